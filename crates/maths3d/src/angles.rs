@@ -1,0 +1,136 @@
+//! Angles: the course's `atan2`, `wrapPi`, degree/radian conversion and clamped inverse
+//! trigonometric functions.
+//!
+//! Everything is in radians; degrees exist only at the user interface.
+
+use core::f64::consts::{PI, TAU};
+
+/// Angles closer than this to ±π/2 are treated as exactly ±π/2 where a canonical form asks
+/// for a test `|p| = 90°` (four units in the last place of π/2, about 8.9 × 10⁻¹⁶ rad).
+pub const POLE_TOLERANCE: f64 = 4.0 * f64::EPSILON;
+
+/// The angle of the point (x, y) from the +x axis, in radians, in (−π, π].
+///
+/// Follows the course's case table: `atan2(0, 0) = 0`; `+π/2` on the positive y axis;
+/// `−π/2` on the negative y axis; `arctan(y/x)` for x > 0; `arctan(y/x) + π` for x < 0 and
+/// y ≥ 0; `arctan(y/x) − π` for x < 0 and y < 0. Two details differ from the C library's
+/// `atan2`: the result is never −π (due west is +π, also for y = −0), and both zeros give +0.
+///
+/// Precondition: x and y finite.
+///
+/// ```
+/// use maths3d::angles::atan2;
+/// use std::f64::consts::PI;
+/// assert_eq!(atan2(0.0, 0.0), 0.0);
+/// assert_eq!(atan2(-0.0, -1.0), PI); // due west is +π, even with a negative zero
+/// let (x, y) = (-3.0_f64, -4.0_f64);
+/// let a = atan2(y, x);
+/// // defining identity: (x, y) = r (cos a, sin a)
+/// assert!((5.0 * a.cos() - x).abs() < 1e-12 && (5.0 * a.sin() - y).abs() < 1e-12);
+/// ```
+pub fn atan2(y: f64, x: f64) -> f64 {
+    if x == 0.0 && y == 0.0 {
+        return 0.0;
+    }
+    let a = y.atan2(x);
+    if a <= -PI {
+        PI
+    } else {
+        a
+    }
+}
+
+/// Wraps an angle into (−π, π]: `a − 2π ⌊(a + π) / 2π⌋`, with −π mapped to +π.
+///
+/// An angle already in (−π, π] is returned unchanged, bit for bit, so wrapping is idempotent.
+/// `wrap_pi(π) = π` and `wrap_pi(−π) = π` (the book's code returns −π: a bug).
+///
+/// Precondition: `a` finite.
+///
+/// ```
+/// use maths3d::angles::wrap_pi;
+/// use std::f64::consts::PI;
+/// assert_eq!(wrap_pi(PI), PI);
+/// assert_eq!(wrap_pi(-PI), PI);
+/// let a = 7.0;
+/// let w = wrap_pi(a);
+/// // defining identity: same angle, modulo a whole number of turns
+/// let turns = (a - w) / (2.0 * PI);
+/// assert!((turns - turns.round()).abs() < 1e-12 && w > -PI && w <= PI);
+/// ```
+pub fn wrap_pi(a: f64) -> f64 {
+    if a > -PI && a <= PI {
+        return a;
+    }
+    let w = a - TAU * ((a + PI) / TAU).floor();
+    if w <= -PI {
+        w + TAU
+    } else if w > PI {
+        w - TAU
+    } else {
+        w
+    }
+}
+
+/// The whole number of turns k such that `wrap_pi(a) = a + 2πk` (k > 0 when turns are added).
+///
+/// ```
+/// use maths3d::angles::{turns_to_wrap, wrap_pi};
+/// use std::f64::consts::PI;
+/// let a = -3.0 * PI; // −540°: one turn added gives −180°, two give +180°
+/// assert_eq!(turns_to_wrap(a), 2);
+/// assert!((a + 2.0 * 2.0 * PI - wrap_pi(a)).abs() < 1e-12);
+/// ```
+pub fn turns_to_wrap(a: f64) -> i64 {
+    ((wrap_pi(a) - a) / TAU).round() as i64
+}
+
+/// Degrees → radians: `x · π / 180`.
+///
+/// ```
+/// assert_eq!(maths3d::angles::radians(180.0), std::f64::consts::PI);
+/// ```
+pub fn radians(degrees: f64) -> f64 {
+    degrees.to_radians()
+}
+
+/// Radians → degrees: `x · 180 / π`.
+///
+/// ```
+/// assert_eq!(maths3d::angles::degrees(std::f64::consts::PI), 180.0);
+/// ```
+pub fn degrees(radians: f64) -> f64 {
+    radians.to_degrees()
+}
+
+/// `asin` with its argument clamped to [−1, 1], so that rounding (1.0000000000000002) never
+/// gives NaN. Result in [−π/2, π/2].
+///
+/// ```
+/// use maths3d::angles::asin_clamped;
+/// assert_eq!(asin_clamped(1.0 + 1e-15), std::f64::consts::FRAC_PI_2);
+/// ```
+pub fn asin_clamped(x: f64) -> f64 {
+    x.clamp(-1.0, 1.0).asin()
+}
+
+/// `acos` with its argument clamped to [−1, 1]. Result in [0, π].
+///
+/// ```
+/// use maths3d::angles::acos_clamped;
+/// assert_eq!(acos_clamped(-1.0 - 1e-15), std::f64::consts::PI);
+/// ```
+pub fn acos_clamped(x: f64) -> f64 {
+    x.clamp(-1.0, 1.0).acos()
+}
+
+/// True when `p` is within [`POLE_TOLERANCE`] of +π/2 or −π/2.
+///
+/// ```
+/// use maths3d::angles::is_pole;
+/// assert!(is_pole(maths3d::angles::radians(90.0)));
+/// assert!(!is_pole(std::f64::consts::FRAC_PI_2 - 1e-12));
+/// ```
+pub fn is_pole(p: f64) -> bool {
+    (p.abs() - core::f64::consts::FRAC_PI_2).abs() <= POLE_TOLERANCE
+}

@@ -1,0 +1,103 @@
+//! Batch forms over flat slices, so that a widget crosses the wasm boundary a few times per
+//! frame, never once per element. Quaternions are `[w, x, y, z]` groups of 4, Euler triples
+//! `[h, p, b]` and vectors `[x, y, z]` groups of 3, as across the wasm boundary.
+//!
+//! Preconditions (checked by the wasm layer): lengths are whole multiples of the group size
+//! and agree with each other; quaternions that must be rotations are non-zero.
+
+use crate::conversions::euler_to_quaternion;
+use crate::euler::Euler;
+use crate::interpolation::Arc;
+use crate::three::to_three_quaternion;
+use glam::{DQuat, DVec3};
+
+#[inline]
+fn read_quat(s: &[f64]) -> DQuat {
+    DQuat::from_xyzw(s[1], s[2], s[3], s[0])
+}
+
+#[inline]
+fn write_quat(q: DQuat, out: &mut [f64]) {
+    out[0] = q.w;
+    out[1] = q.x;
+    out[2] = q.y;
+    out[3] = q.z;
+}
+
+/// `out[i] = a[i] · b[i]` (Hamilton product), for every group of 4.
+///
+/// ```
+/// let (a, b) = ([0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]); // i and j
+/// let mut out = [0.0; 4];
+/// maths3d::batch::quat_multiply(&a, &b, &mut out);
+/// assert_eq!(out, [0.0, 0.0, 0.0, 1.0]); // i·j = k
+/// ```
+pub fn quat_multiply(a: &[f64], b: &[f64], out: &mut [f64]) {
+    for ((qa, qb), o) in a
+        .chunks_exact(4)
+        .zip(b.chunks_exact(4))
+        .zip(out.chunks_exact_mut(4))
+    {
+        write_quat(read_quat(qa) * read_quat(qb), o);
+    }
+}
+
+/// `out[i] = h·p·b` of every Euler triple (radians).
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// maths3d::batch::euler_to_quaternion_many(&[std::f64::consts::PI, 0.0, 0.0], &mut out);
+/// assert!((out[2] - 1.0).abs() < 1e-15); // heading 180° is [0 (0 1 0)]
+/// ```
+pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
+    for (e, o) in eulers.chunks_exact(3).zip(out.chunks_exact_mut(4)) {
+        write_quat(euler_to_quaternion(Euler::new(e[0], e[1], e[2])), o);
+    }
+}
+
+/// `n = out.len() / 4` samples of slerp along one arc, at `t = i / (n − 1)` (t = 0 when n = 1);
+/// the short way unless `long_way`. The arc is set up once, so each sample costs two sines.
+///
+/// ```
+/// use glam::DQuat;
+/// let mut out = [0.0; 12];
+/// let q1 = DQuat::from_rotation_y(1.0);
+/// maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, &mut out);
+/// assert!((out[4] - 0.25f64.cos()).abs() < 1e-15); // the middle one: half of 1 rad
+/// ```
+pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, out: &mut [f64]) {
+    let arc = Arc::new(q0, q1, long_way);
+    let n = out.len() / 4;
+    let dt = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
+    for (i, o) in out.chunks_exact_mut(4).enumerate() {
+        write_quat(arc.at(i as f64 * dt), o);
+    }
+}
+
+/// `out[i] = v` rotated by `quats[i]` (`q [0 v] q⁻¹`), for every quaternion.
+///
+/// ```
+/// let mut out = [0.0; 3];
+/// let s = std::f64::consts::FRAC_1_SQRT_2;
+/// maths3d::batch::rotate_vector_by_each(&[s, 0.0, s, 0.0], glam::DVec3::Z, &mut out);
+/// assert!((out[0] - 1.0).abs() < 1e-15); // heading 90°: forward becomes right
+/// ```
+pub fn rotate_vector_by_each(quats: &[f64], v: DVec3, out: &mut [f64]) {
+    for (q, o) in quats.chunks_exact(4).zip(out.chunks_exact_mut(3)) {
+        let r = read_quat(q).normalize() * v;
+        o.copy_from_slice(&r.to_array());
+    }
+}
+
+/// [`to_three_quaternion`] of every quaternion: `[w, x, y, z]` → three.js's `[−x, −y, z, w]`.
+///
+/// ```
+/// let mut out = [0.0; 4];
+/// maths3d::batch::to_three_many(&[0.5, 0.1, 0.2, 0.3], &mut out);
+/// assert_eq!(out, [-0.1, -0.2, 0.3, 0.5]);
+/// ```
+pub fn to_three_many(quats: &[f64], out: &mut [f64]) {
+    for (q, o) in quats.chunks_exact(4).zip(out.chunks_exact_mut(4)) {
+        o.copy_from_slice(&to_three_quaternion(read_quat(q)));
+    }
+}

@@ -1,0 +1,107 @@
+//! The accumulated-drift experiment: compose N small rotations, as f32 and as f64 matrices
+//! and quaternions, and watch them stop being rotations.
+//!
+//! Every step multiplies the running orientation by the same increment (a rotation of
+//! `angle` about `axis`, rounded once to the working precision). Rounding errors pile up: a
+//! matrix loses its orthonormality, a quaternion its unit length, and both drift away from the
+//! exact orientation `n · angle`. Re-orthonormalizing every k steps keeps them in check.
+
+use crate::conversions::matrix_to_quaternion;
+use crate::matrix::{orthonormality_error, orthonormalize};
+use glam::{DMat3, DQuat, DVec3, Mat3, Quat};
+
+/// The state of the four accumulations after `step` products.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriftSample {
+    pub step: u32,
+    /// `max |MᵀM − I|` of the f32 and f64 matrices.
+    pub matrix_f32: f64,
+    pub matrix_f64: f64,
+    /// `‖q‖ − 1` (signed) of the f32 and f64 quaternions.
+    pub quat_f32: f64,
+    pub quat_f64: f64,
+    /// Angle (radians) between each accumulated orientation (re-orthonormalized or normalized
+    /// to compare) and the exact rotation by `step · angle`.
+    pub matrix_f32_angle: f64,
+    pub matrix_f64_angle: f64,
+    pub quat_f32_angle: f64,
+    pub quat_f64_angle: f64,
+}
+
+/// Parameters of the experiment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DriftSetup {
+    /// Number of products N.
+    pub steps: u32,
+    /// Number of samples of the error curve, evenly spread over 1..=N (at least 1).
+    pub samples: u32,
+    /// The increment: `angle` radians about `axis` (non-zero).
+    pub angle: f64,
+    pub axis: DVec3,
+    /// Re-orthonormalize (Gram–Schmidt) and renormalize every k steps; 0 for never.
+    pub renormalize_every: u32,
+}
+
+fn angle_between(a: DQuat, b: DQuat) -> f64 {
+    let d = a.normalize() * b.normalize().conjugate();
+    2.0 * d.xyz().length().atan2(d.w.abs())
+}
+
+/// Runs the experiment and returns the error curve, `samples` points long.
+///
+/// Preconditions: axis non-zero; steps ≥ 1.
+///
+/// ```
+/// use maths3d::drift::{drift, DriftSetup};
+/// let curve = drift(DriftSetup {
+///     steps: 10_000, samples: 4, angle: 0.01, axis: glam::DVec3::new(1.0, 2.0, 3.0),
+///     renormalize_every: 0,
+/// });
+/// let last = curve.last().unwrap();
+/// assert_eq!(last.step, 10_000);
+/// // f32 drifts far more than f64
+/// assert!(last.quat_f32.abs() > 1000.0 * last.quat_f64.abs());
+/// ```
+pub fn drift(setup: DriftSetup) -> Vec<DriftSample> {
+    let axis = setup.axis.normalize();
+    let inc64 = DQuat::from_axis_angle(axis, setup.angle);
+    let inc32 = Quat::from_axis_angle(axis.as_vec3(), setup.angle as f32);
+    let minc64 = DMat3::from_quat(inc64);
+    let minc32 = Mat3::from_quat(inc32);
+    let (mut q64, mut q32) = (DQuat::IDENTITY, Quat::IDENTITY);
+    let (mut m64, mut m32) = (DMat3::IDENTITY, Mat3::IDENTITY);
+    let samples = setup.samples.clamp(1, setup.steps.max(1));
+    let mut next_sample = 1;
+    let sample_step = |i: u32| -> u32 { ((i as u64 * setup.steps as u64) / samples as u64) as u32 };
+    let mut out = Vec::with_capacity(samples as usize);
+    for n in 1..=setup.steps {
+        q64 = inc64 * q64;
+        q32 = inc32 * q32;
+        m64 = minc64 * m64;
+        m32 = minc32 * m32;
+        if setup.renormalize_every > 0 && n % setup.renormalize_every == 0 {
+            q64 = q64.normalize();
+            q32 = q32.normalize();
+            m64 = orthonormalize(m64);
+            m32 = orthonormalize(m32.as_dmat3()).as_mat3();
+        }
+        if next_sample <= samples && n == sample_step(next_sample) {
+            next_sample += 1;
+            let exact = DQuat::from_axis_angle(axis, setup.angle * n as f64);
+            let m32d = m32.as_dmat3();
+            let q32d = q32.as_dquat();
+            out.push(DriftSample {
+                step: n,
+                matrix_f32: orthonormality_error(m32d),
+                matrix_f64: orthonormality_error(m64),
+                quat_f32: q32d.length() - 1.0,
+                quat_f64: q64.length() - 1.0,
+                matrix_f32_angle: angle_between(matrix_to_quaternion(orthonormalize(m32d)), exact),
+                matrix_f64_angle: angle_between(matrix_to_quaternion(orthonormalize(m64)), exact),
+                quat_f32_angle: angle_between(q32d, exact),
+                quat_f64_angle: angle_between(q64, exact),
+            });
+        }
+    }
+    out
+}

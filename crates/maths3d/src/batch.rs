@@ -5,10 +5,11 @@
 //! Preconditions (checked by the wasm layer): lengths are whole multiples of the group size
 //! and agree with each other; quaternions that must be rotations are non-zero.
 
-use crate::conversions::euler_to_quaternion;
+use crate::conversions::hpb_with;
 use crate::euler::Euler;
 use crate::interpolation::Arc;
 use crate::three::to_three_quaternion;
+use crate::trig::sin_cos_inline;
 use glam::{DQuat, DVec3};
 
 #[inline]
@@ -32,6 +33,7 @@ fn write_quat(q: DQuat, out: &mut [f64]) {
 /// maths3d::batch::quat_multiply(&a, &b, &mut out);
 /// assert_eq!(out, [0.0, 0.0, 0.0, 1.0]); // i·j = k
 /// ```
+#[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn quat_multiply(a: &[f64], b: &[f64], out: &mut [f64]) {
     for ((qa, qb), o) in a
         .chunks_exact(4)
@@ -49,9 +51,10 @@ pub fn quat_multiply(a: &[f64], b: &[f64], out: &mut [f64]) {
 /// maths3d::batch::euler_to_quaternion_many(&[std::f64::consts::PI, 0.0, 0.0], &mut out);
 /// assert!((out[2] - 1.0).abs() < 1e-15); // heading 180° is [0 (0 1 0)]
 /// ```
+#[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
     for (e, o) in eulers.chunks_exact(3).zip(out.chunks_exact_mut(4)) {
-        write_quat(euler_to_quaternion(Euler::new(e[0], e[1], e[2])), o);
+        write_quat(hpb_with(Euler::new(e[0], e[1], e[2]), sin_cos_inline), o);
     }
 }
 
@@ -65,6 +68,7 @@ pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
 /// maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, &mut out);
 /// assert!((out[4] - 0.25f64.cos()).abs() < 1e-15); // the middle one: half of 1 rad
 /// ```
+#[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, out: &mut [f64]) {
     let arc = Arc::new(q0, q1, long_way);
     let n = out.len() / 4;
@@ -82,6 +86,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, out: &mut [f64]) {
 /// maths3d::batch::rotate_vector_by_each(&[s, 0.0, s, 0.0], glam::DVec3::Z, &mut out);
 /// assert!((out[0] - 1.0).abs() < 1e-15); // heading 90°: forward becomes right
 /// ```
+#[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn rotate_vector_by_each(quats: &[f64], v: DVec3, out: &mut [f64]) {
     for (q, o) in quats.chunks_exact(4).zip(out.chunks_exact_mut(3)) {
         let r = read_quat(q).normalize() * v;
@@ -96,6 +101,7 @@ pub fn rotate_vector_by_each(quats: &[f64], v: DVec3, out: &mut [f64]) {
 /// maths3d::batch::to_three_many(&[0.5, 0.1, 0.2, 0.3], &mut out);
 /// assert_eq!(out, [-0.1, -0.2, 0.3, 0.5]);
 /// ```
+#[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn to_three_many(quats: &[f64], out: &mut [f64]) {
     for (q, o) in quats.chunks_exact(4).zip(out.chunks_exact_mut(4)) {
         o.copy_from_slice(&to_three_quaternion(read_quat(q)));

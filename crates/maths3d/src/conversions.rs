@@ -8,8 +8,9 @@ use crate::angles::{atan2, is_pole, wrap_pi};
 use crate::euler::Euler;
 use crate::matrix::{bank, course_rows, heading, pitch};
 use crate::quaternion::{from_wxyz, normalize};
+use crate::trig::sin_cos;
 use core::f64::consts::FRAC_PI_2;
-use glam::{DMat3, DQuat, EulerRot};
+use glam::{DMat3, DQuat};
 
 /// Euler → matrix: the course's `M = B·P·H` (object → upright, row vectors), that is glam's
 /// `R = R_y(h) R_x(p) R_z(b)`.
@@ -40,7 +41,22 @@ pub fn euler_to_matrix(e: Euler) -> DMat3 {
 /// for i in 0..4 { assert!((q[i] - e[i]).abs() < 1e-7); }
 /// ```
 pub fn euler_to_quaternion(e: Euler) -> DQuat {
-    DQuat::from_euler(EulerRot::YXZ, e.h, e.p, e.b)
+    hpb_with(e, sin_cos)
+}
+
+/// The closed form of `h·p·b`, with the (sin, cos) function given: the batch form passes the
+/// inlined one. One formula, two call sites.
+#[inline(always)]
+pub(crate) fn hpb_with(e: Euler, sin_cos: impl Fn(f64) -> (f64, f64)) -> DQuat {
+    let (sh, ch) = sin_cos(0.5 * e.h);
+    let (sp, cp) = sin_cos(0.5 * e.p);
+    let (sb, cb) = sin_cos(0.5 * e.b);
+    DQuat::from_xyzw(
+        ch * sp * cb + sh * cp * sb,
+        sh * cp * cb - ch * sp * sb,
+        ch * cp * sb - sh * sp * cb,
+        ch * cp * cb + sh * sp * sb,
+    )
 }
 
 /// Quaternion → matrix, the course's
@@ -82,40 +98,12 @@ pub struct QuaternionCandidates {
 /// assert!(c.branches[0].is_none());
 /// ```
 pub fn quaternion_candidates(r: DMat3) -> QuaternionCandidates {
-    let m = course_rows(r);
-    let (m11, m12, m13) = (m[0][0], m[0][1], m[0][2]);
-    let (m21, m22, m23) = (m[1][0], m[1][1], m[1][2]);
-    let (m31, m32, m33) = (m[2][0], m[2][1], m[2][2]);
-    let squares = [
-        (m11 + m22 + m33 + 1.0) / 4.0,
-        (m11 - m22 - m33 + 1.0) / 4.0,
-        (-m11 + m22 - m33 + 1.0) / 4.0,
-        (-m11 - m22 + m33 + 1.0) / 4.0,
-    ];
-    let mut chosen = 0;
-    for i in 1..4 {
-        if squares[i] > squares[chosen] {
-            chosen = i;
-        }
-    }
-    let branch = |i: usize| -> Option<DQuat> {
-        if squares[i] <= 0.0 {
-            return None;
-        }
-        let v = squares[i].sqrt();
-        let k = 0.25 / v;
-        let q = match i {
-            0 => [v, (m23 - m32) * k, (m31 - m13) * k, (m12 - m21) * k],
-            1 => [(m23 - m32) * k, v, (m12 + m21) * k, (m31 + m13) * k],
-            2 => [(m31 - m13) * k, (m12 + m21) * k, v, (m23 + m32) * k],
-            _ => [(m12 - m21) * k, (m31 + m13) * k, (m23 + m32) * k, v],
-        };
-        Some(normalize(from_wxyz(q)))
-    };
+    let (squares, chosen) = diagonal_squares(r);
+    let each = |i: usize| (squares[i] > 0.0).then(|| branch(r, squares[i], i));
     QuaternionCandidates {
         squares,
         chosen,
-        branches: [branch(0), branch(1), branch(2), branch(3)],
+        branches: [each(0), each(1), each(2), each(3)],
     }
 }
 
@@ -132,8 +120,46 @@ pub fn quaternion_candidates(r: DMat3) -> QuaternionCandidates {
 /// assert!(back.abs_diff_eq(q, 1e-15) || back.abs_diff_eq(-q, 1e-15));
 /// ```
 pub fn matrix_to_quaternion(r: DMat3) -> DQuat {
-    let c = quaternion_candidates(r);
-    c.branches[c.chosen].unwrap_or(DQuat::IDENTITY)
+    let (squares, chosen) = diagonal_squares(r);
+    branch(r, squares[chosen], chosen)
+}
+
+/// `[w², x², y², z²]` from the diagonal, and the index of the largest (ties to the first).
+fn diagonal_squares(r: DMat3) -> ([f64; 4], usize) {
+    let m = course_rows(r);
+    let (m11, m22, m33) = (m[0][0], m[1][1], m[2][2]);
+    let squares = [
+        (m11 + m22 + m33 + 1.0) / 4.0,
+        (m11 - m22 - m33 + 1.0) / 4.0,
+        (-m11 + m22 - m33 + 1.0) / 4.0,
+        (-m11 - m22 + m33 + 1.0) / 4.0,
+    ];
+    let mut chosen = 0;
+    for i in 1..4 {
+        if squares[i] > squares[chosen] {
+            chosen = i;
+        }
+    }
+    (squares, chosen)
+}
+
+/// The quaternion of branch i (0 = w, 1 = x, 2 = y, 3 = z), whose square is `square` > 0:
+/// that component is `√square`, the others are sums and differences of off-diagonal entries
+/// divided by 4 times it. Normalized.
+#[inline(never)]
+fn branch(r: DMat3, square: f64, i: usize) -> DQuat {
+    let m = course_rows(r);
+    let (m12, m13, m21) = (m[0][1], m[0][2], m[1][0]);
+    let (m23, m31, m32) = (m[1][2], m[2][0], m[2][1]);
+    let v = square.sqrt();
+    let k = 0.25 / v;
+    let q = match i {
+        0 => [v, (m23 - m32) * k, (m31 - m13) * k, (m12 - m21) * k],
+        1 => [(m23 - m32) * k, v, (m12 + m21) * k, (m31 + m13) * k],
+        2 => [(m31 - m13) * k, (m12 + m21) * k, v, (m23 + m32) * k],
+        _ => [(m12 - m21) * k, (m31 + m13) * k, (m23 + m32) * k, v],
+    };
+    normalize(from_wxyz(q))
 }
 
 /// Matrix → canonical Euler angles, accurate at and near the poles.

@@ -8,6 +8,7 @@
 
 use crate::conversions::matrix_to_quaternion;
 use crate::matrix::{orthonormality_error, orthonormalize};
+use crate::quaternion::from_axis_angle;
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat};
 
 /// The state of the four accumulations after `step` products.
@@ -42,6 +43,23 @@ pub struct DriftSetup {
     pub renormalize_every: u32,
 }
 
+fn rotation(unit_axis: DVec3, angle: f64) -> DQuat {
+    from_axis_angle(unit_axis, angle).unwrap_or(DQuat::IDENTITY)
+}
+
+/// Orthonormality error of an accumulated matrix, and its angle to the exact orientation.
+#[inline(never)]
+fn matrix_state(m: DMat3, exact: DQuat) -> (f64, f64) {
+    let q = matrix_to_quaternion(orthonormalize(m));
+    (orthonormality_error(m), angle_between(q, exact))
+}
+
+/// `‖q‖ − 1` of an accumulated quaternion, and its angle to the exact orientation.
+#[inline(never)]
+fn quat_state(q: DQuat, exact: DQuat) -> (f64, f64) {
+    (q.length() - 1.0, angle_between(q, exact))
+}
+
 fn angle_between(a: DQuat, b: DQuat) -> f64 {
     let d = a.normalize() * b.normalize().conjugate();
     2.0 * d.xyz().length().atan2(d.w.abs())
@@ -64,8 +82,14 @@ fn angle_between(a: DQuat, b: DQuat) -> f64 {
 /// ```
 pub fn drift(setup: DriftSetup) -> Vec<DriftSample> {
     let axis = setup.axis.normalize();
-    let inc64 = DQuat::from_axis_angle(axis, setup.angle);
-    let inc32 = Quat::from_axis_angle(axis.as_vec3(), setup.angle as f32);
+    let inc64 = rotation(axis, setup.angle);
+    // the increment rounded once to f32
+    let inc32 = Quat::from_xyzw(
+        inc64.x as f32,
+        inc64.y as f32,
+        inc64.z as f32,
+        inc64.w as f32,
+    );
     let minc64 = DMat3::from_quat(inc64);
     let minc32 = Mat3::from_quat(inc32);
     let (mut q64, mut q32) = (DQuat::IDENTITY, Quat::IDENTITY);
@@ -83,23 +107,25 @@ pub fn drift(setup: DriftSetup) -> Vec<DriftSample> {
             q64 = q64.normalize();
             q32 = q32.normalize();
             m64 = orthonormalize(m64);
-            m32 = orthonormalize(m32.as_dmat3()).as_mat3();
+            m32 = orthonormalize(m32.as_dmat3()).as_mat3(); // Gram–Schmidt in f64, stored as f32
         }
         if next_sample <= samples && n == sample_step(next_sample) {
             next_sample += 1;
-            let exact = DQuat::from_axis_angle(axis, setup.angle * n as f64);
-            let m32d = m32.as_dmat3();
-            let q32d = q32.as_dquat();
+            let exact = rotation(axis, setup.angle * n as f64);
+            let (matrix_f32, matrix_f32_angle) = matrix_state(m32.as_dmat3(), exact);
+            let (matrix_f64, matrix_f64_angle) = matrix_state(m64, exact);
+            let (quat_f32, quat_f32_angle) = quat_state(q32.as_dquat(), exact);
+            let (quat_f64, quat_f64_angle) = quat_state(q64, exact);
             out.push(DriftSample {
                 step: n,
-                matrix_f32: orthonormality_error(m32d),
-                matrix_f64: orthonormality_error(m64),
-                quat_f32: q32d.length() - 1.0,
-                quat_f64: q64.length() - 1.0,
-                matrix_f32_angle: angle_between(matrix_to_quaternion(orthonormalize(m32d)), exact),
-                matrix_f64_angle: angle_between(matrix_to_quaternion(orthonormalize(m64)), exact),
-                quat_f32_angle: angle_between(q32d, exact),
-                quat_f64_angle: angle_between(q64, exact),
+                matrix_f32,
+                matrix_f64,
+                quat_f32,
+                quat_f64,
+                matrix_f32_angle,
+                matrix_f64_angle,
+                quat_f32_angle,
+                quat_f64_angle,
             });
         }
     }

@@ -1,5 +1,6 @@
-//! Why an input is not what a function needs. The messages are French, as the course is:
-//! the wasm layer prefixes them with the function and the argument at fault.
+//! Why an input is not what a function needs. The core reports the reason as data; the wasm
+//! layer turns it into a French sentence that names the function and the argument
+//! (`crates/maths3d-wasm/js/errors.js`).
 
 use core::fmt;
 
@@ -17,87 +18,24 @@ pub enum MathError {
     ZeroMatrix,
     /// The determinant is negative: a reflection, not a rotation.
     Reflection { determinant: f64 },
-    /// The rows are not orthonormal (scaled, sheared or drifted).
+    /// The rows are not orthonormal (scaled, sheared or drifted): `max |MᵀM − I|`.
     NotOrthonormal { error: f64 },
-}
-
-/// Formats a number the French way, in scientific notation when small: `2,5 × 10⁻⁷`.
-pub fn french_number(x: f64) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    if (1e-3..1e6).contains(&x.abs()) {
-        let s = format!("{:.4}", x);
-        let s = s.trim_end_matches('0').trim_end_matches('.');
-        return s.replace('.', ",").replace('-', "−");
-    }
-    let e = x.abs().log10().floor() as i32;
-    let m = x / 10f64.powi(e);
-    let sup: String = e
-        .to_string()
-        .chars()
-        .map(|c| match c {
-            '-' => '⁻',
-            '0' => '⁰',
-            '1' => '¹',
-            '2' => '²',
-            '3' => '³',
-            '4' => '⁴',
-            '5' => '⁵',
-            '6' => '⁶',
-            '7' => '⁷',
-            '8' => '⁸',
-            _ => '⁹',
-        })
-        .collect();
-    format!(
-        "{} × 10{}",
-        format!("{:.1}", m).replace('.', ",").replace('-', "−"),
-        sup
-    )
 }
 
 impl fmt::Display for MathError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            MathError::ZeroQuaternion => write!(
-                f,
-                "c'est le quaternion nul [0, 0, 0, 0]\u{a0}; il ne représente aucune rotation"
-            ),
-            MathError::ZeroVector => write!(
-                f,
-                "c'est le vecteur nul\u{a0}; il n'a pas de direction"
-            ),
-            MathError::ZeroMatrix => write!(
-                f,
-                "c'est la matrice nulle\u{a0}; elle ne représente aucune rotation"
-            ),
-            MathError::Reflection { determinant } => write!(
-                f,
-                "son déterminant vaut {}\u{a0}: c'est une réflexion (repère retourné), pas une rotation",
-                french_number(*determinant)
-            ),
-            MathError::NotOrthonormal { error } => write!(
-                f,
-                "ce n'est pas une matrice de rotation\u{a0}: ses lignes ne sont pas orthonormées \
-                 (écart maximal à l'identité de MᵀM\u{a0}: {}, tolérance\u{a0}: {})",
-                french_number(*error),
-                french_number(ROTATION_TOLERANCE)
-            ),
+            MathError::ZeroQuaternion => f.write_str("zero quaternion"),
+            MathError::ZeroVector => f.write_str("zero vector"),
+            MathError::ZeroMatrix => f.write_str("zero matrix"),
+            MathError::Reflection { determinant } => {
+                write!(f, "reflection (determinant {determinant})")
+            }
+            MathError::NotOrthonormal { error } => {
+                write!(f, "rows not orthonormal (max |MᵀM − I| = {error:e})")
+            }
         }
     }
 }
 
 impl std::error::Error for MathError {}
-
-#[cfg(test)]
-mod tests {
-    use super::french_number;
-
-    #[test]
-    fn french_number_uses_decimal_comma_and_superscripts() {
-        assert_eq!(french_number(0.25), "0,25");
-        assert_eq!(french_number(-1.0), "−1");
-        assert_eq!(french_number(2.5e-7), "2,5 × 10⁻⁷");
-    }
-}

@@ -5,23 +5,41 @@
 //! expr    := term (('+' | '-') term)*
 //! term    := unary (('*' | '×' | '·' | '/' | '÷') unary | unary)*   — juxtaposition multiplies
 //! unary   := ('-' | '+') unary | power
-//! power   := postfix ('^' unary)?
+//! power   := postfix ('^' unary)?                             — whole exponents
 //! postfix := atom '°'?
-//! atom    := number | 'π' | 'pi' | '√' atom | 'sqrt' '(' expr ')' | '(' expr ')'
+//! atom    := number | 'π' | '√' unary | '(' expr ')'      — "pi" reads as π, "sqrt" as √
 //! number  := digits ((',' | '.') digits)?
 //! ```
 //!
-//! Spaces (also no-break ones) are ignored, so `1 000,5` is a thousand and a half. Errors
-//! are French sentences that say where reading stopped.
+//! Spaces (also no-break ones) are ignored, so `1 000,5` is a thousand and a half. An error
+//! says what went wrong and where reading stopped; the wasm layer words it in French.
 
 use core::f64::consts::PI;
 
-/// Why a text is not a number, in French, with the character position (from 0) where reading
-/// stopped.
-#[derive(Clone, Debug, PartialEq)]
+/// What went wrong while reading a number.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParseErrorKind {
+    Empty = 1,
+    MissingNumber = 2,
+    UnclosedParenthesis = 3,
+    Unexpected = 4,
+    DivisionByZero = 5,
+    NegativeSquareRoot = 6,
+    MissingDecimals = 7,
+    TwoDecimalSeparators = 8,
+    NotFinite = 9,
+    DegreesNotExpected = 10,
+    DegreesAndRadians = 11,
+    NonIntegerPower = 12,
+}
+
+/// Why a text is not a number: the kind, the position (in characters from 0, spaces removed)
+/// where reading stopped, and the character found there for [`ParseErrorKind::Unexpected`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParseError {
-    pub message: String,
+    pub kind: ParseErrorKind,
     pub position: usize,
+    pub found: Option<char>,
 }
 
 /// The unit an angle is read in when the text does not say (no `°`, `rad` or `π`).
@@ -38,26 +56,52 @@ struct Parser {
     saw_pi: bool,
 }
 
-fn err<T>(message: impl Into<String>, position: usize) -> Result<T, ParseError> {
+fn err<T>(kind: ParseErrorKind, position: usize) -> Result<T, ParseError> {
     Err(ParseError {
-        message: message.into(),
+        kind,
         position,
+        found: None,
+    })
+}
+
+fn unexpected<T>(c: char, position: usize) -> Result<T, ParseError> {
+    Err(ParseError {
+        kind: ParseErrorKind::Unexpected,
+        position,
+        found: Some(c),
     })
 }
 
 impl Parser {
     fn new(text: &str) -> Parser {
-        let chars = text
-            .chars()
-            .filter(|c| !c.is_whitespace() && *c != '\u{202f}' && *c != '\u{a0}')
-            .map(|c| match c {
+        let mut raw = Vec::with_capacity(text.len());
+        for c in text.chars() {
+            if c.is_whitespace() || c == '\u{202f}' || c == '\u{a0}' {
+                continue;
+            }
+            raw.push(match c {
                 '−' | '–' | '—' => '-',
                 'º' => '°',
                 'Π' => 'π',
                 '∙' | '⋅' => '·',
-                _ => c,
-            })
-            .collect();
+                _ => c.to_ascii_lowercase(),
+            });
+        }
+        // the words "pi" and "sqrt" become the symbols π and √
+        let mut chars = Vec::with_capacity(raw.len());
+        let mut i = 0;
+        while i < raw.len() {
+            if raw[i..].starts_with(&['p', 'i']) {
+                chars.push('π');
+                i += 2;
+            } else if raw[i..].starts_with(&['s', 'q', 'r', 't']) {
+                chars.push('√');
+                i += 4;
+            } else {
+                chars.push(raw[i]);
+                i += 1;
+            }
+        }
         Parser {
             chars,
             pos: 0,
@@ -79,33 +123,11 @@ impl Parser {
         }
     }
 
-    fn eat_word(&mut self, w: &str) -> bool {
-        let n = w.chars().count();
-        let end = self.pos + n;
-        if end <= self.chars.len()
-            && self.chars[self.pos..end]
-                .iter()
-                .map(|c| c.to_ascii_lowercase())
-                .eq(w.chars())
-        {
-            self.pos = end;
-            true
-        } else {
-            false
-        }
-    }
-
     fn starts_atom(&self) -> bool {
         match self.peek() {
-            Some(c) => c.is_ascii_digit() || matches!(c, 'π' | '√' | '(') || self.word_ahead(),
+            Some(c) => c.is_ascii_digit() || matches!(c, 'π' | '√' | '('),
             None => false,
         }
-    }
-
-    fn word_ahead(&self) -> bool {
-        let rest: String = self.chars[self.pos..].iter().take(4).collect();
-        let rest = rest.to_ascii_lowercase();
-        rest.starts_with("pi") || rest.starts_with("sqrt")
     }
 
     fn expr(&mut self) -> Result<f64, ParseError> {
@@ -130,7 +152,7 @@ impl Parser {
                 let at = self.pos;
                 let d = self.unary()?;
                 if d == 0.0 {
-                    return err("division par zéro", at);
+                    return err(ParseErrorKind::DivisionByZero, at);
                 }
                 v /= d;
             } else if self.starts_atom() {
@@ -154,8 +176,12 @@ impl Parser {
     fn power(&mut self) -> Result<f64, ParseError> {
         let base = self.postfix()?;
         if self.eat('^') {
+            let at = self.pos;
             let e = self.unary()?;
-            return Ok(base.powf(e));
+            if e.fract() != 0.0 || e.abs() > 64.0 {
+                return err(ParseErrorKind::NonIntegerPower, at);
+            }
+            return Ok(base.powi(e as i32));
         }
         Ok(base)
     }
@@ -172,12 +198,12 @@ impl Parser {
     fn atom(&mut self) -> Result<f64, ParseError> {
         let at = self.pos;
         match self.peek() {
-            None => err("il manque un nombre à la fin", at),
+            None => err(ParseErrorKind::MissingNumber, at),
             Some('(') => {
                 self.pos += 1;
                 let v = self.expr()?;
                 if !self.eat(')') {
-                    return err("une parenthèse ouverte n'est pas refermée", self.pos);
+                    return err(ParseErrorKind::UnclosedParenthesis, self.pos);
                 }
                 Ok(v)
             }
@@ -188,80 +214,87 @@ impl Parser {
             }
             Some('√') => {
                 self.pos += 1;
-                let v = self.atom()?;
+                let v = self.unary()?;
                 self.sqrt(v, at)
             }
             Some(c) if c.is_ascii_digit() => self.number(),
-            Some(_) if self.eat_word("pi") => {
-                self.saw_pi = true;
-                Ok(PI)
-            }
-            Some(_) if self.eat_word("sqrt") => {
-                if !self.eat('(') {
-                    return err(
-                        "« sqrt » s'écrit avec des parenthèses, par exemple sqrt(2)",
-                        self.pos,
-                    );
-                }
-                let v = self.expr()?;
-                if !self.eat(')') {
-                    return err("une parenthèse ouverte n'est pas refermée", self.pos);
-                }
-                self.sqrt(v, at)
-            }
-            Some(c) => err(format!("le caractère « {c} » n'a pas de sens ici"), at),
+            Some(c) => unexpected(c, at),
         }
     }
 
     fn sqrt(&self, v: f64, at: usize) -> Result<f64, ParseError> {
         if v < 0.0 {
-            return err("la racine carrée d'un nombre négatif n'existe pas", at);
+            return err(ParseErrorKind::NegativeSquareRoot, at);
         }
         Ok(v.sqrt())
     }
 
+    /// digits ((',' | '.') digits)?, read exactly: up to 18 significant digits go into an
+    /// integer mantissa, then one multiplication or division by an exact power of ten.
     fn number(&mut self) -> Result<f64, ParseError> {
-        let start = self.pos;
-        let mut text = String::new();
-        while let Some(c) = self.peek().filter(char::is_ascii_digit) {
-            text.push(c);
+        let mut mantissa: u64 = 0;
+        let mut significant = 0;
+        let mut exponent: i32 = 0;
+        let mut digit = |mantissa: &mut u64, d: u32, fractional: bool| {
+            if significant < 18 {
+                *mantissa = *mantissa * 10 + d as u64;
+                if *mantissa > 0 {
+                    significant += 1;
+                }
+                if fractional {
+                    exponent -= 1;
+                }
+            } else if !fractional {
+                exponent += 1;
+            }
+        };
+        while let Some(d) = self.peek().and_then(|c| c.to_digit(10)) {
+            digit(&mut mantissa, d, false);
             self.pos += 1;
         }
         if matches!(self.peek(), Some(',') | Some('.')) {
             self.pos += 1;
-            text.push('.');
             let mut decimals = 0;
-            while let Some(c) = self.peek().filter(char::is_ascii_digit) {
-                text.push(c);
+            while let Some(d) = self.peek().and_then(|c| c.to_digit(10)) {
+                digit(&mut mantissa, d, true);
                 self.pos += 1;
                 decimals += 1;
             }
             if decimals == 0 {
-                return err("il manque des chiffres après la virgule", self.pos);
+                return err(ParseErrorKind::MissingDecimals, self.pos);
             }
             if matches!(self.peek(), Some(',') | Some('.')) {
-                return err("un nombre ne peut avoir qu'une seule virgule", self.pos);
+                return err(ParseErrorKind::TwoDecimalSeparators, self.pos);
             }
         }
-        text.parse::<f64>()
-            .or_else(|_| err("nombre mal écrit", start))
+        let scale = (0..exponent.unsigned_abs()).fold(1.0f64, |p, _| p * 10.0);
+        let m = mantissa as f64;
+        Ok(if exponent >= 0 { m * scale } else { m / scale })
     }
 }
 
-fn parse(text: &str) -> Result<(f64, Parser), ParseError> {
+/// Parses the whole text; with `allow_rad`, a trailing `rad` is accepted and reported.
+fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError> {
     let mut p = Parser::new(text);
     if p.chars.is_empty() {
-        return err("la réponse est vide", 0);
+        return err(ParseErrorKind::Empty, 0);
+    }
+    let mut explicit_rad = false;
+    if allow_rad && p.chars.len() > 3 {
+        let n = p.chars.len();
+        if p.chars[n - 3..] == ['r', 'a', 'd'] {
+            p.chars.truncate(n - 3);
+            explicit_rad = true;
+        }
     }
     let v = p.expr()?;
     if p.pos < p.chars.len() {
-        let c = p.chars[p.pos];
-        return err(format!("le caractère « {c} » n'a pas de sens ici"), p.pos);
+        return unexpected(p.chars[p.pos], p.pos);
     }
     if !v.is_finite() {
-        return err("le résultat n'est pas un nombre fini", 0);
+        return err(ParseErrorKind::NotFinite, 0);
     }
-    Ok((v, p))
+    Ok((v, p, explicit_rad))
 }
 
 /// Reads a number written the French way (see the module's grammar). A `°` is refused: use
@@ -275,9 +308,9 @@ fn parse(text: &str) -> Result<(f64, Parser), ParseError> {
 /// assert!(parse_number("1,2,3").is_err());
 /// ```
 pub fn parse_number(text: &str) -> Result<f64, ParseError> {
-    let (v, p) = parse(text)?;
+    let (v, p, _) = parse(text, false)?;
     if p.saw_degree {
-        return err("un nombre est attendu ici, pas un angle en degrés", 0);
+        return err(ParseErrorKind::DegreesNotExpected, 0);
     }
     Ok(v)
 }
@@ -295,19 +328,9 @@ pub fn parse_number(text: &str) -> Result<f64, ParseError> {
 /// assert_eq!(parse_angle("1,5 rad", AngleUnit::Degrees).unwrap(), 1.5);
 /// ```
 pub fn parse_angle(text: &str, default_unit: AngleUnit) -> Result<f64, ParseError> {
-    let trimmed = text.trim_end();
-    let lower = trimmed.to_lowercase();
-    let (body, explicit_rad) = if lower.ends_with("rad") {
-        (&trimmed[..trimmed.len() - 3], true)
-    } else {
-        (trimmed, false)
-    };
-    let (v, p) = parse(body)?;
+    let (v, p, explicit_rad) = parse(text, true)?;
     if explicit_rad && p.saw_degree {
-        return err(
-            "un angle ne peut pas être à la fois en degrés et en radians",
-            0,
-        );
+        return err(ParseErrorKind::DegreesAndRadians, 0);
     }
     if p.saw_degree || p.saw_pi || explicit_rad || default_unit == AngleUnit::Radians {
         Ok(v)

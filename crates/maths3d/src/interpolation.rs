@@ -5,6 +5,7 @@
 use crate::angles::wrap_pi;
 use crate::euler::Euler;
 use crate::quaternion::normalize;
+use crate::trig::{sin, sin_cos_inline};
 use glam::{DQuat, DVec3};
 
 /// Below this angle ω between the two quaternions (radians), slerp falls back to nlerp:
@@ -88,6 +89,8 @@ pub struct Arc {
     pub q1: DQuat,
     /// The angle between q0 and q1 on the 4D unit sphere, in [0, π].
     pub omega: f64,
+    /// 1 / sin ω, computed once for the whole arc.
+    inv_sin_omega: f64,
 }
 
 impl Arc {
@@ -102,18 +105,23 @@ impl Arc {
         }
         // ω = 2 atan2(‖q1 − q0‖, ‖q1 + q0‖): accurate for every angle, unlike acos(q0 · q1).
         let omega = 2.0 * (q1 - q0).length().atan2((q1 + q0).length());
-        Arc { q0, q1, omega }
+        Arc {
+            q0,
+            q1,
+            omega,
+            inv_sin_omega: 1.0 / sin(omega),
+        }
     }
 
     /// The unit quaternion at parameter t: `k₀ q0 + k₁ q1` with `k₀ = sin((1 − t)ω) / sin ω`,
     /// `k₁ = sin(tω) / sin ω`; for ω below [`SLERP_NLERP_BELOW`], the normalized lerp.
+    #[inline]
     pub fn at(&self, t: f64) -> DQuat {
         if self.omega < SLERP_NLERP_BELOW {
             return normalize(self.q0 * (1.0 - t) + self.q1 * t);
         }
-        let s = self.omega.sin();
-        let k0 = ((1.0 - t) * self.omega).sin() / s;
-        let k1 = (t * self.omega).sin() / s;
+        let k0 = sin_cos_inline((1.0 - t) * self.omega).0 * self.inv_sin_omega;
+        let k1 = sin_cos_inline(t * self.omega).0 * self.inv_sin_omega;
         normalize(self.q0 * k0 + self.q1 * k1)
     }
 }

@@ -33,6 +33,7 @@ pub mod quaternion;
 pub mod spherical;
 pub mod steps;
 pub mod three;
+pub mod trig;
 
 pub use euler::Euler;
 pub use glam::{DMat3, DQuat, DVec2, DVec3};

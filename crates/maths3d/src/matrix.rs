@@ -5,6 +5,7 @@
 //! column i of R. [`course_rows`] gives M's entries as the course indexes them.
 
 use crate::error::{MathError, ROTATION_TOLERANCE};
+use crate::trig::sin_cos;
 use glam::{DMat3, DVec3};
 
 /// The course's M as rows: `course_rows(r)[i][j]` is `m_(i+1)(j+1)`.
@@ -48,7 +49,8 @@ pub fn to_row_major(r: DMat3) -> [f64; 9] {
 /// assert!(forward.distance(glam::DVec3::X) < 1e-15); // the nose turns right
 /// ```
 pub fn heading(h: f64) -> DMat3 {
-    DMat3::from_rotation_y(h)
+    let (s, c) = sin_cos(h);
+    DMat3::from_cols(DVec3::new(c, 0.0, -s), DVec3::Y, DVec3::new(s, 0.0, c))
 }
 
 /// Pitch p about x. The course's `P = [[1, 0, 0], [0, cos p, sin p], [0, −sin p, cos p]]`,
@@ -60,7 +62,8 @@ pub fn heading(h: f64) -> DMat3 {
 /// assert!(forward.distance(-glam::DVec3::Y) < 1e-15);
 /// ```
 pub fn pitch(p: f64) -> DMat3 {
-    DMat3::from_rotation_x(p)
+    let (s, c) = sin_cos(p);
+    DMat3::from_cols(DVec3::X, DVec3::new(0.0, c, s), DVec3::new(0.0, -s, c))
 }
 
 /// Bank b about z. The course's `B = [[cos b, sin b, 0], [−sin b, cos b, 0], [0, 0, 1]]`,
@@ -72,7 +75,8 @@ pub fn pitch(p: f64) -> DMat3 {
 /// assert!(right.distance(glam::DVec3::Y) < 1e-15);
 /// ```
 pub fn bank(b: f64) -> DMat3 {
-    DMat3::from_rotation_z(b)
+    let (s, c) = sin_cos(b);
+    DMat3::from_cols(DVec3::new(c, s, 0.0), DVec3::new(-s, c, 0.0), DVec3::Z)
 }
 
 /// Applies the course's M to a row vector: `v · M` (which is `R v`).

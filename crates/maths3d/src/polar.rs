@@ -3,6 +3,7 @@
 
 use crate::angles::{atan2, turns_to_wrap, wrap_pi};
 use crate::steps::{Rule, Step, Trace};
+use crate::trig::sin_cos;
 use core::f64::consts::PI;
 use glam::DVec2;
 
@@ -27,7 +28,7 @@ impl Polar {
 /// assert!(v.x.abs() < 1e-15 && (v.y - 2.0).abs() < 1e-15);
 /// ```
 pub fn to_cartesian(p: Polar) -> DVec2 {
-    let (s, c) = p.theta.sin_cos();
+    let (s, c) = sin_cos(p.theta);
     DVec2::new(p.r * c, p.r * s)
 }
 

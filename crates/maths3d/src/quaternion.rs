@@ -4,6 +4,7 @@
 
 use crate::angles::atan2;
 use crate::error::MathError;
+use crate::trig::sin_cos;
 use glam::{DQuat, DVec3};
 
 /// Builds a quaternion from the course's order `[w, x, y, z]`.
@@ -41,7 +42,7 @@ pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, MathError> {
     if len == 0.0 {
         return Err(MathError::ZeroVector);
     }
-    let (s, c) = (0.5 * angle).sin_cos();
+    let (s, c) = sin_cos(0.5 * angle);
     let n = axis / len;
     Ok(DQuat::from_xyzw(s * n.x, s * n.y, s * n.z, c))
 }
@@ -173,6 +174,22 @@ pub fn dot(a: DQuat, b: DQuat) -> f64 {
     a.dot(b)
 }
 
+/// The angle (radians, in [0, π]) of the shortest rotation from orientation a to orientation b:
+/// `2 atan2(‖v‖, |w|)` of `d = b·a*` — the same for a or −a, b or −b.
+/// Preconditions: a, b unit.
+///
+/// ```
+/// use maths3d::quaternion::angle_between;
+/// let a = glam::DQuat::from_rotation_y(0.25);
+/// let b = glam::DQuat::from_rotation_y(1.0);
+/// assert!((angle_between(a, b) - 0.75).abs() < 1e-15);
+/// assert!((angle_between(a, -b) - 0.75).abs() < 1e-15);
+/// ```
+pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
+    let d = b * a.conjugate();
+    2.0 * atan2(d.xyz().length(), d.w.abs())
+}
+
 /// The logarithm `log q = [ln‖q‖, α n̂]` with `q = ‖q‖[cos α, sin α n̂]`, α = atan2(‖v‖, w) in
 /// [0, π]; for a unit quaternion, `[0, α n̂]`. For a real q ([w 0]) the vector part is 0 when
 /// w > 0, and π·x̂ when w < 0 (any axis would do; x is the convention here).
@@ -210,7 +227,7 @@ pub fn exp(p: DQuat) -> DQuat {
     let v = p.xyz();
     let alpha = v.length();
     let scale = p.w.exp();
-    let (s, c) = alpha.sin_cos();
+    let (s, c) = sin_cos(alpha);
     let k = if alpha > 0.0 { s / alpha } else { 1.0 };
     let u = v * (k * scale);
     DQuat::from_xyzw(u.x, u.y, u.z, c * scale)

@@ -8,6 +8,7 @@
 
 use crate::angles::{atan2, is_pole, turns_to_wrap, wrap_pi};
 use crate::steps::{Rule, Step, Trace};
+use crate::trig::sin_cos;
 use core::f64::consts::{FRAC_PI_2, PI, TAU};
 use glam::DVec3;
 
@@ -36,8 +37,8 @@ pub struct SphericalHp {
 /// assert!(v.distance(glam::DVec3::new(0.0, 2.0, 0.0)) < 1e-15);
 /// ```
 pub fn to_cartesian(s: Spherical) -> DVec3 {
-    let (st, ct) = s.theta.sin_cos();
-    let (sp, cp) = s.phi.sin_cos();
+    let (st, ct) = sin_cos(s.theta);
+    let (sp, cp) = sin_cos(s.phi);
     DVec3::new(s.r * sp * ct, s.r * sp * st, s.r * cp)
 }
 
@@ -83,7 +84,7 @@ pub fn canonical(s: Spherical) -> Spherical {
         theta += PI;
         phi = PI - phi;
     }
-    phi = phi.rem_euclid(TAU);
+    phi -= TAU * (phi / TAU).floor();
     if phi > PI {
         phi = TAU - phi;
         theta += PI;
@@ -106,8 +107,8 @@ pub fn canonical(s: Spherical) -> Spherical {
 /// assert!(v.distance(glam::DVec3::new(0.0, -1.0, 0.0)) < 1e-15);
 /// ```
 pub fn hp_to_cartesian(s: SphericalHp) -> DVec3 {
-    let (sh, ch) = s.h.sin_cos();
-    let (sp, cp) = s.p.sin_cos();
+    let (sh, ch) = sin_cos(s.h);
+    let (sp, cp) = sin_cos(s.p);
     DVec3::new(s.r * cp * sh, -s.r * sp, s.r * cp * ch)
 }
 

@@ -1,0 +1,39 @@
+// The course site: static output, lessons from content/, math rendered at build time.
+import { defineConfig } from 'astro/config';
+import remarkDirective from 'remark-directive';
+import remarkMath from 'remark-math';
+import rehypeKatex from 'rehype-katex';
+import { remarkBaseLinks, remarkBlocks, remarkHeadingIds, remarkRestrictHtml } from './web/markdown/structure.mjs';
+import { remarkComputed } from './web/markdown/computed.mjs';
+import { remarkWidgets } from './web/markdown/widgets.mjs';
+
+// BASE_PATH=/cours/ npm run build serves the site under a sub-path.
+const base = process.env.BASE_PATH ?? '/';
+
+export default defineConfig({
+  srcDir: './web',
+  publicDir: './web/public',
+  outDir: './dist',
+  base,
+  trailingSlash: 'always',
+  build: { format: 'directory', inlineStylesheets: 'never', assets: 'assets' },
+  devToolbar: { enabled: false },
+  markdown: {
+    syntaxHighlight: false,
+    remarkPlugins: [
+      remarkMath,
+      remarkDirective,
+      remarkRestrictHtml,
+      remarkHeadingIds,
+      remarkBlocks,
+      remarkComputed,
+      remarkWidgets,
+      [remarkBaseLinks, { base }],
+    ],
+    rehypePlugins: [[rehypeKatex, { output: 'htmlAndMathml', strict: 'error', throwOnError: true }]],
+  },
+  vite: {
+    build: { assetsInlineLimit: 0, chunkSizeWarningLimit: 800 },
+    server: { fs: { allow: ['.'] } },
+  },
+});

@@ -1,0 +1,87 @@
+// The French messages of the core's errors. The wasm layer reports what went wrong as a code
+// and a few numbers (see src/check.rs); this module writes the sentence and throws it, so the
+// text lives in one place and the .wasm carries no strings nor formatting code.
+//
+// Typography: a no-break space (U+00A0) before « : ; ? ! » and inside « guillemets »; numbers
+// with a decimal comma; a narrow no-break space (U+202F) between groups of thousands.
+
+const NBSP = '\u00a0';
+const q = (s) => `«${NBSP}${s}${NBSP}»`;
+
+/** A number the French way: decimal comma, at most 4 decimals, scientific when tiny or huge. */
+export function frenchNumber(x) {
+  if (Number.isNaN(x)) return 'NaN';
+  if (x === Infinity) return '+∞';
+  if (x === -Infinity) return '−∞';
+  const a = Math.abs(x);
+  if (a !== 0 && (a < 1e-3 || (a >= 1e6 && !Number.isInteger(x)) || a >= 1e15)) {
+    const [m, e] = x.toExponential(1).split('e');
+    const sup = { '-': '⁻', '+': '', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' };
+    const mantissa = m.replace(/\.0$/, '').replace('.', ',').replace('-', '−');
+    return `${mantissa} × 10${[...e].map((c) => sup[c]).join('')}`;
+  }
+  return x
+    .toLocaleString('fr-FR', { maximumFractionDigits: 4, useGrouping: true })
+    .replace(/\u00a0/g, '\u202f')
+    .replace('-', '−');
+}
+
+const nonFinite = (x) => (Number.isNaN(x) ? 'NaN' : x > 0 ? '+∞' : '−∞');
+
+/** The reasons of the core's rejections; parse errors have their own table. */
+const REASONS = {
+  1: (a) => `doit être un nombre fini, pas ${nonFinite(a)}`,
+  2: (a, b, d) => `doit contenir ${a} nombres ${d}, il en contient ${frenchNumber(b)}`,
+  3: (a, b) => `contient une valeur non finie (${nonFinite(b)}) à l'indice ${a}`,
+  4: () => `ne convient pas${NBSP}: c'est le quaternion nul [0, 0, 0, 0]${NBSP}; il ne représente aucune rotation`,
+  5: () => `ne convient pas${NBSP}: c'est le vecteur nul${NBSP}; il n'a pas de direction`,
+  6: () => `ne convient pas${NBSP}: c'est la matrice nulle${NBSP}; elle ne représente aucune rotation`,
+  7: (a) =>
+    `ne convient pas${NBSP}: son déterminant vaut ${frenchNumber(a)}${NBSP}: ` +
+    `c'est une réflexion (repère retourné), pas une rotation`,
+  8: (a, b) =>
+    `ne convient pas${NBSP}: ce n'est pas une matrice de rotation, ses lignes ne sont pas ` +
+    `orthonormées (écart maximal de MᵀM à l'identité${NBSP}: ${frenchNumber(a)}, ` +
+    `tolérance${NBSP}: ${frenchNumber(b)})`,
+  9: (a, b, d) =>
+    `doit contenir des groupes de ${a} nombres ${d}, mais sa longueur ${frenchNumber(b)} ` +
+    `n'est pas un multiple de ${a}`,
+  10: (a) => `contient le quaternion nul (groupe ${a}), qui ne représente aucune rotation`,
+  11: (a, b) => `doit être un nombre entier entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
+  12: (a, b, d) => `doit contenir autant d'éléments que ${q(d)} (${frenchNumber(a)}), il en contient ${frenchNumber(b)}`,
+  13: (a, b) => `doit contenir ${frenchNumber(a)} nombres, il en contient ${frenchNumber(b)}`,
+  14: () => `a deux premières lignes parallèles ou nulles${NBSP}: on ne peut pas la réorthonormer`,
+  15: () => `est trop grand${NBSP}: son exponentielle dépasse les nombres représentables`,
+  17: (a) => `doit avoir une longueur multiple de ${a}`,
+};
+
+/** What went wrong while reading a number (code 16), by kind. */
+const PARSE = {
+  1: () => 'la réponse est vide',
+  2: () => 'il manque un nombre à la fin',
+  3: () => "une parenthèse ouverte n'est pas refermée",
+  4: (c) => `le caractère ${q(c)} n'a pas de sens ici`,
+  5: () => 'division par zéro',
+  6: () => "la racine carrée d'un nombre négatif n'existe pas",
+  7: () => 'il manque des chiffres après la virgule',
+  8: () => "un nombre ne peut avoir qu'une seule virgule",
+  9: () => "le résultat n'est pas un nombre fini",
+  10: () => 'un nombre est attendu ici, pas un angle en degrés',
+  11: () => 'un angle ne peut pas être à la fois en degrés et en radians',
+  12: () => 'seules les puissances entières (entre −64 et 64) sont acceptées',
+};
+
+/** The message of an error, without throwing it (also used by the site to show it). */
+export function message(func, arg, code, a, b, detail) {
+  if (code === 16) {
+    const why = (PARSE[a] ?? (() => 'erreur de lecture'))(detail);
+    return `${func}${NBSP}: ${q(arg)} ne se lit pas comme un nombre${NBSP}: ${why} (caractère ${b}).`;
+  }
+  const why = (REASONS[code] ?? (() => `est invalide (code ${code})`))(a, b, detail);
+  return `${func}${NBSP}: ${q(arg)} ${why}.`;
+}
+
+/** Called by the wasm layer: throws the French Error. */
+export function fail(func, arg, code, a, b, detail) {
+  throw new Error(message(func, arg, code, a, b, detail));
+}

@@ -1,0 +1,75 @@
+// `npm run build`: the wasm core, then the site (Astro) into dist/, then the service worker
+// that precaches it, then dist-zip/maths3d-cours.zip for a lecture-hall machine.
+// BASE_PATH=/cours/ serves the site under a sub-path.
+import crypto from 'node:crypto';
+import fs from 'node:fs';
+import path from 'node:path';
+import { root, run, step } from './lib.mjs';
+
+const dist = path.join(root, 'dist');
+
+function files(dir, prefix = '') {
+  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
+    e.isDirectory() ? files(path.join(dir, e.name), `${prefix}${e.name}/`) : [`${prefix}${e.name}`],
+  );
+}
+
+/** Writes dist/sw.js: precache every page and asset (woff2 only among the fonts). */
+export function writeServiceWorker(base) {
+  const all = files(dist).filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f));
+  const hash = crypto.createHash('sha256');
+  for (const f of all.sort()) hash.update(f).update(fs.readFileSync(path.join(dist, f)));
+  const version = `maths3d-${hash.digest('hex').slice(0, 12)}`;
+  const urls = all.map((f) => (f === 'index.html' ? '' : f.endsWith('/index.html') ? f.slice(0, -'index.html'.length) : f));
+  const template = fs.readFileSync(path.join(root, 'web/offline/sw.template.js'), 'utf8');
+  const sw = template
+    .replace('__VERSION__', JSON.stringify(version))
+    .replace('__BASE__', JSON.stringify(base))
+    .replace('__FILES__', JSON.stringify(urls));
+  fs.writeFileSync(path.join(dist, 'sw.js'), sw);
+  return { version, count: urls.length };
+}
+
+/** dist-zip/maths3d-cours.zip: the site, its server, and how to start it. */
+export async function writeZip() {
+  const { zipSync } = await import('fflate');
+  const entries = {};
+  for (const f of files(dist)) entries[`maths3d-cours/site/${f}`] = fs.readFileSync(path.join(dist, f));
+  entries['maths3d-cours/serveur.mjs'] = fs.readFileSync(path.join(root, 'scripts/serve.mjs'));
+  entries['maths3d-cours/LISEZMOI.txt'] = Buffer.from(
+    [
+      'Maths 3D — le cours, pour une salle sans réseau',
+      '',
+      'Avec Node.js (version 18 ou plus) :',
+      '    node serveur.mjs',
+      'puis ouvrez l’adresse affichée (http://127.0.0.1:4321/).',
+      '',
+      'Autre port :  node serveur.mjs --port 8080',
+      'Sans Node.js, avec Python 3 :  cd site && python3 -m http.server 4321',
+      '',
+      'Le site fonctionne ensuite hors ligne : il ne contacte aucun autre serveur.',
+      '',
+    ].join('\n'),
+  );
+  fs.mkdirSync(path.join(root, 'dist-zip'), { recursive: true });
+  const out = path.join(root, 'dist-zip/maths3d-cours.zip');
+  fs.writeFileSync(out, zipSync(entries, { level: 9 }));
+  return out;
+}
+
+export async function buildSite() {
+  const base = process.env.BASE_PATH ?? '/';
+  step(`astro build (base ${base})`, () => run('npx', ['astro', 'build', '--silent']));
+  const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
+  console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);
+  const zip = await writeZip();
+  console.log(`  ${path.relative(root, zip)}: ${(fs.statSync(zip).size / 1024).toFixed(0)} Kio`);
+}
+
+if (import.meta.url === `file://${process.argv[1]}`) {
+  const { setup } = await import('./setup.mjs');
+  const { buildWasm } = await import('./build-wasm.mjs');
+  setup();
+  buildWasm();
+  await buildSite();
+}

@@ -1,0 +1,20 @@
+// `npm test`: installs what is missing, builds, then runs every test: cargo test (unit,
+// integration, property and doc tests), clippy, rustfmt, and vitest (wasm bindings, content,
+// exercises, and the browser tests against the built site).
+import { run, step } from './lib.mjs';
+import { setup } from './setup.mjs';
+import { buildWasm } from './build-wasm.mjs';
+import { buildSite } from './build.mjs';
+
+const started = Date.now();
+setup({ forTests: true });
+buildWasm();
+step('cargo test --workspace', () => run('cargo', ['test', '--workspace', '--quiet']));
+step('cargo clippy -D warnings (host and wasm32)', () => {
+  run('cargo', ['clippy', '--workspace', '--all-targets', '--quiet', '--', '-D', 'warnings']);
+  run('cargo', ['clippy', '-p', 'maths3d-wasm', '--target', 'wasm32-unknown-unknown', '--quiet', '--', '-D', 'warnings']);
+});
+step('cargo fmt --check', () => run('cargo', ['fmt', '--all', '--check']));
+buildSite();
+step('vitest run', () => run('npx', ['vitest', 'run']));
+console.log(`\nTous les tests sont passés en ${((Date.now() - started) / 60000).toFixed(1)} min.`);

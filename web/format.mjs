@@ -1,0 +1,52 @@
+// Displaying numbers the French way: decimal comma, true minus sign, narrow no-break space
+// between thousands, `;` between coordinates (the comma is taken). Display only: every value
+// shown comes from the core.
+
+const NNBSP = '\u202f';
+const NBSP = '\u00a0';
+
+/**
+ * A number with at most `digits` decimals (`fixed`: exactly `digits`).
+ * @param {number} x
+ * @param {number} [digits]
+ * @param {{ fixed?: boolean }} [options]
+ */
+export function fr(x, digits = 4, { fixed = false } = {}) {
+  if (Number.isNaN(x)) return 'NaN';
+  if (!Number.isFinite(x)) return x > 0 ? '+∞' : '−∞';
+  const f = new Intl.NumberFormat('fr-FR', {
+    maximumFractionDigits: digits,
+    minimumFractionDigits: fixed ? digits : 0,
+  });
+  let s = f.format(x);
+  // −0 and values that round to 0 show as 0
+  if (/^-?0([,.]0*)?$/.test(s.replace('\u2212', '-'))) s = s.replace(/^[-\u2212]/, '');
+  return s.replace(/[\u00a0\u202f ]/g, NNBSP).replace('-', '−');
+}
+
+/** The same number for KaTeX: `{,}` keeps the decimal comma from spacing like punctuation. */
+export function frMath(x, digits = 4, options = {}) {
+  return fr(x, digits, options).replace('−', '-').replace(/\u202f/g, '\\,').replace(',', '{,}');
+}
+
+/** An angle in degrees: `45°`. */
+export function frDeg(x, digits = 1) {
+  return `${fr(x, digits)}°`;
+}
+
+/** Coordinates: `(1,5 ; −2 ; 0)`. */
+export function frTuple(values, digits = 4) {
+  return `(${Array.from(values, (v) => fr(v, digits)).join(`${NBSP}; `)})`;
+}
+
+/** A quaternion as the course writes it: `[w (x y z)]`. */
+export function frQuat(q, digits = 4) {
+  const [w, x, y, z] = Array.from(q, (v) => fr(v, digits));
+  return `[${w} (${x} ${y} ${z})]`;
+}
+
+/** A 3×3 matrix (row-major) as a KaTeX bmatrix. */
+export function frMatrixTex(m, digits = 4) {
+  const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => frMath(m[3 * i + j], digits)).join(' & '));
+  return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
+}

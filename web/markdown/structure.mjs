@@ -1,0 +1,86 @@
+// remark plugins for the structure of a lesson:
+// - `## Titre {#topic-id}` gives a heading a stable id (the topic's), checked against the list;
+// - `:::piege`, `:::retenir`, `:::exemple[Titre]`, `:::definition`, `:::erratum` make the
+//   course's highlighted blocks;
+// - root-relative links `/chapitre-2/…` get the site's base path;
+// - raw HTML written in a lesson is refused, but for a few inline tags.
+import { visit } from 'unist-util-visit';
+import { TOPIC_IDS } from '../topics.mjs';
+
+const BLOCKS = {
+  piege: 'Piège',
+  retenir: 'À retenir',
+  exemple: 'Exemple',
+  definition: 'Définition',
+  erratum: 'Erratum du diaporama',
+};
+
+const ALLOWED_HTML = /^<\/?(kbd|sup|sub|br|abbr(\s+title="[^"<>]*")?)\s*\/?>$/i;
+
+function fail(vfile, node, message) {
+  const line = node.position?.start?.line;
+  throw new Error(`${vfile.path}${line ? `:${line}` : ''} : ${message}`);
+}
+
+/** `{#id}` at the end of a heading: its id, which must be a topic id. */
+export function remarkHeadingIds() {
+  return (tree, vfile) => {
+    visit(tree, 'heading', (node) => {
+      const last = node.children[node.children.length - 1];
+      if (last?.type !== 'text') return;
+      const m = last.value.match(/\s*\{#([a-z0-9-]+)\}\s*$/);
+      if (!m) return;
+      if (!TOPIC_IDS.includes(m[1])) fail(vfile, node, `identifiant de section inconnu « ${m[1]} » (voir web/topics.mjs)`);
+      last.value = last.value.slice(0, m.index);
+      node.data = { ...node.data, hProperties: { ...node.data?.hProperties, id: m[1] } };
+    });
+  };
+}
+
+/** The course's blocks, from container directives. */
+export function remarkBlocks() {
+  return (tree, vfile) => {
+    visit(tree, 'containerDirective', (node) => {
+      if (node.name === 'widget') return;
+      const title = BLOCKS[node.name];
+      if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
+      let label = title;
+      if (node.children[0]?.data?.directiveLabel) {
+        const l = node.children.shift();
+        label = `${title}${'\u00a0'}: ${l.children.map((c) => c.value ?? '').join('')}`;
+      }
+      node.data = { hName: 'aside', hProperties: { className: ['bloc', `bloc-${node.name}`] } };
+      node.children.unshift({
+        type: 'paragraph',
+        data: { hProperties: { className: ['bloc-titre'] } },
+        children: [{ type: 'text', value: label }],
+      });
+    });
+    visit(tree, 'textDirective', (node, index, parent) => {
+      // a stray `:mot` in French text (« Note:x ») is text, not a directive
+      const text = `:${node.name}${node.children.length ? `[${node.children.map((c) => c.value ?? '').join('')}]` : ''}`;
+      parent.children.splice(index, 1, { type: 'text', value: text });
+    });
+  };
+}
+
+/** Refuses raw HTML but for a few inline tags. */
+export function remarkRestrictHtml() {
+  return (tree, vfile) => {
+    visit(tree, 'html', (node) => {
+      if (!ALLOWED_HTML.test(node.value.trim())) {
+        fail(vfile, node, `HTML brut refusé « ${node.value.slice(0, 60)} » : utilisez la syntaxe Markdown ou une directive`);
+      }
+    });
+  };
+}
+
+/** Root-relative links get the base path (the site may be served under a sub-path). */
+export function remarkBaseLinks({ base = '/' } = {}) {
+  const prefix = base.replace(/\/$/, '');
+  return (tree) => {
+    visit(tree, ['link', 'definition'], (node) => {
+      if (node.url.startsWith('/') && !node.url.startsWith('//') && prefix) node.url = prefix + node.url;
+    });
+  };
+}

@@ -1,0 +1,31 @@
+// `::widget[Légende]{#topic-id clé=valeur …}` embeds a live widget with its starting state.
+// The build renders the widget's static fallback with the core: a poster (SVG) and the
+// readouts of the starting state, readable without JavaScript, WebGL or WebAssembly, and
+// printed on paper.
+import { visit } from 'unist-util-visit';
+import { core } from '../core/node.mjs';
+import { MODELS } from '../widgets/models.mjs';
+import { WIDGET_IDS } from '../widgets/ids.mjs';
+import { escapeHtml, staticWidget } from '../widgets/static.mjs';
+
+export function remarkWidgets() {
+  return (tree, vfile) => {
+    visit(tree, 'leafDirective', (node, index, parent) => {
+      if (node.name !== 'widget') return;
+      const { id, ...raw } = node.attributes ?? {};
+      const where = `${vfile.path}:${node.position?.start?.line ?? '?'}`;
+      if (!id) throw new Error(`${where} : ::widget sans identifiant (écrivez ::widget{#polaire-2d})`);
+      if (!WIDGET_IDS.includes(id) || !MODELS[id]) {
+        throw new Error(`${where} : widget inconnu « ${id} » (widgets : ${WIDGET_IDS.join(', ')})`);
+      }
+      const model = MODELS[id];
+      const { state, errors } = model.parse(raw);
+      if (errors.length) throw new Error(`${where} : état de départ invalide pour « ${id} » : ${errors.join(' ; ')}`);
+      const caption = node.children.map((c) => c.value ?? '').join('') || model.title;
+      parent.children.splice(index, 1, {
+        type: 'html',
+        value: staticWidget(model, state, core, escapeHtml(caption)),
+      });
+    });
+  };
+}

@@ -1,0 +1,74 @@
+// euler-conventions: heading, pitch and bank of a plane, in the course's convention; the
+// three rotations played one by one with the plane's own axes moving; M and q beside.
+import { Scene } from 'three';
+import type { State } from './controls';
+import { partial, radiansOf } from './euler-conventions.model.mjs';
+import { axes, courseCamera, disposeScene, grid, lights, orient, plane, type Palette } from './scene';
+import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
+import { frDeg } from '../format.mjs';
+
+function createView({ core, renderer, palette }: ViewContext): View {
+  const camera = courseCamera(core, -35, 22, 8);
+  let scene = new Scene();
+  let body: ReturnType<typeof plane>;
+  const build = (p: Palette) => {
+    disposeScene(scene);
+    scene = new Scene();
+    lights(scene);
+    scene.add(grid(p), axes(p, 2.2));
+    body = plane(p);
+    // the plane's own axes, named x′, y′, z′, turn with it
+    body.add(axes(p, 1.35, ['x′', 'y′', 'z′']));
+    scene.add(body);
+    renderer.setClearColor(p.bg);
+  };
+  build(palette);
+  return {
+    render(state: State, pose: Pose | null) {
+      const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...(radiansOf(state, core) as [number, number, number]));
+      orient(core, body, q);
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      camera.aspect = w / h;
+      camera.updateProjectionMatrix();
+    },
+    repaint: build,
+    dispose: () => disposeScene(scene),
+  };
+}
+
+const STAGES = [
+  (s: State) => `Étape 1 sur 3 : cap h = ${frDeg(s.h as number, 0)}, autour de l’axe y.`,
+  (s: State) => `Étape 2 sur 3 : tangage p = ${frDeg(s.p as number, 0)}, autour du nouvel axe x′ de l’avion.`,
+  (s: State) => `Étape 3 sur 3 : roulis b = ${frDeg(s.b as number, 0)}, autour du nouvel axe z′ de l’avion.`,
+];
+
+const widget: WidgetModule = {
+  createView,
+  actions: (host: HostApi) => [
+    {
+      label: 'Jouer les trois rotations',
+      run: async () => {
+        for (let stage = 0; stage < 3; stage++) {
+          host.status(STAGES[stage](host.state));
+          if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
+        }
+        host.status('Les trois rotations sont faites : c’est l’orientation (h ; p ; b).');
+      },
+    },
+    { label: 'Remettre à zéro', run: () => host.set({ h: 0, p: 0, b: 0 }, true) },
+  ],
+  drag(host, e) {
+    if (e.first) return null;
+    const c = host.core;
+    const h = Math.round(c.degrees(c.wrapPi(c.radians((host.state.h as number) + e.dx * 0.6))));
+    const p = Math.max(-90, Math.min(90, Math.round((host.state.p as number) + e.dy * 0.4)));
+    return { h: h === -180 ? 180 : h, p };
+  },
+  describe(state) {
+    return `L’avion et ses axes x′, y′, z′ après un cap de ${frDeg(state.h as number, 0)}, un tangage de ${frDeg(state.p as number, 0)} et un roulis de ${frDeg(state.b as number, 0)}, devant les axes x, y, z du monde.`;
+  },
+};
+
+export default widget;

@@ -1,0 +1,390 @@
+// One widget on the page: its state, its controls, its readouts, its 3D view, its animations.
+// The view (and its WebGL context) exists only while the widget is near the viewport and the
+// pool grants it a context; the controls and readouts live on without it.
+import type { WebGLRenderer } from 'three';
+import { loadCore, type Core } from '../core/index';
+import { buildControls, buttonRow, type Controls, type State } from './controls';
+import { serialize } from './state.mjs';
+import { LOADERS } from './registry';
+import type { DragEvent, HostApi, Model, Pose, View, WidgetModule } from './types';
+
+const FALLBACK_WEBGL =
+  'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge) : l’image montre la figure, et les valeurs restent calculées en direct.';
+
+export interface Pool {
+  acquire(host: Host): void;
+  release(host: Host): void;
+}
+
+export class Host implements HostApi {
+  core!: Core;
+  state: State;
+  reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
+  visible = false;
+  lastVisible = 0;
+  private module?: WidgetModule;
+  private controls?: Controls;
+  private renderer?: WebGLRenderer;
+  private canvas?: HTMLCanvasElement;
+  private view?: View;
+  private pose: Pose | null = null;
+  private frame = 0;
+  private animation?: { cancel: () => void };
+  private starting?: Promise<void>;
+  private hashTimer = 0;
+  private webglFailed = false;
+  private readonly stage: HTMLElement;
+  private readonly statusEl: HTMLElement;
+  private readonly readoutsEl: HTMLElement;
+
+  constructor(
+    readonly figure: HTMLElement,
+    readonly model: Model,
+    initial: State,
+    private readonly pool: Pool,
+  ) {
+    this.state = { ...initial };
+    this.stage = figure.querySelector('.widget-stage')!;
+    this.statusEl = figure.querySelector('.widget-status')!;
+    this.readoutsEl = figure.querySelector('.widget-readouts')!;
+    matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', (e) => (this.reducedMotion = e.matches));
+  }
+
+  get id(): string {
+    return this.model.id;
+  }
+
+  status(message: string): void {
+    this.statusEl.textContent = message;
+  }
+
+  /** Loads the core and the module, builds the controls. Safe to call many times. */
+  start(): Promise<void> {
+    this.starting ??= (async () => {
+      try {
+        const [core, mod, scene] = await Promise.all([loadCore(), LOADERS[this.id](), import('./scene')]);
+        this.core = core;
+        this.module = mod.default;
+        this.sceneModule = scene;
+      } catch (e) {
+        this.starting = undefined;
+        this.status(
+          `Le moteur de calcul n’a pas pu se charger (${(e as Error).message}) : la figure montre son état de départ, calculé à la construction du site.`,
+        );
+        throw e;
+      }
+      this.buildControls();
+      this.update(false);
+    })();
+    return this.starting;
+  }
+
+  private buildControls(): void {
+    const root = this.figure.querySelector<HTMLElement>('.widget-controls')!;
+    root.replaceChildren();
+    const mod = this.module!;
+    this.controls = buildControls(
+      root,
+      this.model.fields,
+      this.core,
+      (key, value) => this.set({ [key]: value }, true),
+      mod.groups ?? [],
+      () => mod.angleUnit?.(this.state) ?? 'deg',
+    );
+    const actions = mod.actions?.(this) ?? [];
+    buttonRow(root, [
+      ...actions.map((a) => ({ label: a.label, onClick: a.run })),
+      { label: 'Copier le lien vers cet état', onClick: () => this.copyLink() },
+    ]);
+    root.hidden = false;
+  }
+
+  /** Shows the state everywhere: controls, readouts, description, view. */
+  private update(fromUser: boolean): void {
+    this.controls?.show(this.state);
+    this.updateReadouts();
+    if (this.canvas && this.module) this.canvas.setAttribute('aria-label', this.module.describe(this.state, this.core));
+    this.invalidate();
+    if (fromUser) {
+      clearTimeout(this.hashTimer);
+      this.hashTimer = window.setTimeout(() => {
+        history.replaceState(history.state, '', `#${this.id}?${serialize(this.model.fields, this.state)}`);
+      }, 250);
+    }
+  }
+
+  private updateReadouts(): void {
+    const readouts = this.model.readouts(this.state, this.core);
+    for (const r of readouts) {
+      const target = this.readoutsEl.querySelector<HTMLElement>(`[data-key="${r.key}"]`);
+      if (!target) continue;
+      if (r.kind === 'matrix') {
+        target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
+      } else if (target.textContent !== r.text) target.textContent = r.text!;
+    }
+  }
+
+  set(patch: State, fromUser = false): void {
+    let changed = false;
+    for (const [k, v] of Object.entries(patch)) {
+      if (this.state[k] !== v) {
+        this.state[k] = v;
+        changed = true;
+      }
+    }
+    if (changed || !fromUser) this.update(fromUser);
+  }
+
+  /** Replaces the whole state (from a link). */
+  replace(state: State): void {
+    this.stop();
+    this.state = { ...state };
+    if (this.core) this.update(false);
+  }
+
+  // ——— the view ———
+
+  /** The widget is near the viewport: make sure it is drawn. */
+  async near(): Promise<void> {
+    try {
+      await this.start();
+    } catch {
+      return;
+    }
+    if (!this.view && !this.webglFailed) this.pool.acquire(this);
+  }
+
+  /** Called by the pool: create the renderer and the view. */
+  attach(): boolean {
+    if (this.view || this.webglFailed || !this.module) return !!this.view;
+    const canvas = document.createElement('canvas');
+    canvas.setAttribute('role', 'img');
+    canvas.setAttribute('aria-label', this.module.describe(this.state, this.core));
+    this.stage.append(canvas);
+    let renderer: WebGLRenderer;
+    try {
+      renderer = this.createRenderer(canvas);
+    } catch {
+      canvas.remove();
+      this.webglFailed = true;
+      this.status(FALLBACK_WEBGL);
+      return false;
+    }
+    this.canvas = canvas;
+    this.renderer = renderer;
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      this.figure.classList.remove('is-live');
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      this.figure.classList.add('is-live');
+      this.invalidate();
+    });
+    this.view = this.module.createView({ core: this.core, renderer, canvas, palette: this.paletteNow() });
+    this.observeSize();
+    this.listenPointer(canvas);
+    this.figure.classList.add('is-live');
+    this.invalidate();
+    return true;
+  }
+
+  private createRenderer(canvas: HTMLCanvasElement): WebGLRenderer {
+    // imported with the module's chunk (three.js), never before
+    const { createRenderer } = this.sceneModule!;
+    return createRenderer(canvas);
+  }
+
+  sceneModule?: typeof import('./scene');
+
+  private paletteNow() {
+    return this.sceneModule!.palette(this.figure);
+  }
+
+  repaint(): void {
+    if (this.view?.repaint) {
+      this.view.repaint(this.paletteNow());
+      this.invalidate();
+    }
+  }
+
+  private resizeObserver?: ResizeObserver;
+  private observeSize(): void {
+    this.resizeObserver = new ResizeObserver(() => {
+      const w = this.stage.clientWidth, h = this.stage.clientHeight;
+      if (!w || !h || !this.renderer || !this.view) return;
+      this.renderer.setSize(w, h, false);
+      this.view.resize(w, h);
+      this.draw();
+    });
+    this.resizeObserver.observe(this.stage);
+  }
+
+  /** Frees the WebGL context; a still image of the last frame stays in its place. */
+  detach(): void {
+    if (!this.view || !this.renderer || !this.canvas) return;
+    this.snapshot();
+    this.stopLoop();
+    this.resizeObserver?.disconnect();
+    this.view.dispose();
+    this.renderer.dispose();
+    this.renderer.forceContextLoss();
+    this.canvas.remove();
+    this.view = undefined;
+    this.renderer = undefined;
+    this.canvas = undefined;
+    this.figure.classList.remove('is-live');
+  }
+
+  /** Keeps the current frame as an image (for a released context, and for printing). */
+  snapshot(): void {
+    if (!this.canvas || !this.view) return;
+    this.draw();
+    let url: string;
+    try {
+      url = this.canvas.toDataURL('image/png');
+    } catch {
+      return;
+    }
+    let holder = this.stage.querySelector<HTMLElement>('.widget-snapshot');
+    if (!holder) {
+      holder = document.createElement('div');
+      holder.className = 'widget-snapshot';
+      holder.setAttribute('aria-hidden', 'true');
+      holder.append(document.createElement('img'));
+      this.stage.prepend(holder);
+    }
+    const img = holder.querySelector('img')!;
+    img.alt = '';
+    img.src = url;
+    this.figure.classList.add('has-snapshot');
+  }
+
+  get isLive(): boolean {
+    return !!this.view;
+  }
+
+  invalidate(): void {
+    if (!this.view || this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.draw();
+    });
+  }
+
+  private draw(): void {
+    if (!this.view || !this.renderer) return;
+    this.view.render(this.state, this.pose);
+  }
+
+  private stopLoop(): void {
+    if (this.frame) cancelAnimationFrame(this.frame);
+    this.frame = 0;
+  }
+
+  setVisible(v: boolean): void {
+    this.visible = v;
+    if (v) this.lastVisible = performance.now();
+  }
+
+  // ——— animations ———
+
+  animate(ms: number, frames: (s: number) => Pose, steps: number[] = [0.5, 1]): Promise<boolean> {
+    this.stop();
+    return new Promise((resolve) => {
+      let cancelled = false;
+      const finish = (done: boolean) => {
+        this.pose = null;
+        this.animation = undefined;
+        this.invalidate();
+        resolve(done);
+      };
+      this.animation = {
+        cancel: () => {
+          cancelled = true;
+          finish(false);
+        },
+      };
+      if (this.reducedMotion) {
+        // no motion: a few still poses, one after the other
+        let i = 0;
+        const next = () => {
+          if (cancelled) return;
+          if (i >= steps.length) return finish(true);
+          this.pose = frames(steps[i++]);
+          this.invalidate();
+          setTimeout(next, 900);
+        };
+        next();
+        return;
+      }
+      let elapsed = 0;
+      let last = performance.now();
+      const tick = (now: number) => {
+        if (cancelled) return;
+        // off-screen, time stands still
+        if (this.visible) elapsed += Math.min(now - last, 100);
+        last = now;
+        const s = Math.min(elapsed / ms, 1);
+        this.pose = frames(s);
+        this.draw();
+        if (s >= 1) finish(true);
+        else requestAnimationFrame(tick);
+      };
+      requestAnimationFrame(tick);
+    });
+  }
+
+  stop(): void {
+    this.animation?.cancel();
+  }
+
+  // ——— pointer ———
+
+  private listenPointer(canvas: HTMLCanvasElement): void {
+    let last: { x: number; y: number } | null = null;
+    const toEvent = (e: PointerEvent, first: boolean): DragEvent => {
+      const r = canvas.getBoundingClientRect();
+      const ev = {
+        dx: last ? e.clientX - last.x : 0,
+        dy: last ? e.clientY - last.y : 0,
+        x: ((e.clientX - r.left) / r.width) * 2 - 1,
+        y: 1 - ((e.clientY - r.top) / r.height) * 2,
+        first,
+      };
+      last = { x: e.clientX, y: e.clientY };
+      return ev;
+    };
+    canvas.addEventListener('pointerdown', (e) => {
+      if (!this.module?.drag || !this.view) return;
+      canvas.setPointerCapture(e.pointerId);
+      this.stop();
+      last = null;
+      const patch = this.module.drag(this, toEvent(e, true), this.view);
+      if (patch) this.set(patch, true);
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      if (!last || !canvas.hasPointerCapture(e.pointerId) || !this.module?.drag || !this.view) return;
+      const patch = this.module.drag(this, toEvent(e, false), this.view);
+      if (patch) this.set(patch, true);
+    });
+    const end = (e: PointerEvent) => {
+      last = null;
+      if (canvas.hasPointerCapture(e.pointerId)) canvas.releasePointerCapture(e.pointerId);
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+  }
+
+  // ——— sharing ———
+
+  private async copyLink(): Promise<void> {
+    const url = `${location.origin}${location.pathname}#${this.id}?${serialize(this.model.fields, this.state)}`;
+    history.replaceState(history.state, '', url);
+    try {
+      await navigator.clipboard.writeText(url);
+      this.status('Lien copié : il rouvre la figure dans cet état.');
+    } catch {
+      this.status(`Copiez ce lien pour rouvrir la figure dans cet état : ${url}`);
+    }
+  }
+}

@@ -1,0 +1,21 @@
+// A small plane whose orientation is obvious: the nose along +z (the course's forward), the
+// wings along x, the fin up (+y), in the course's left-handed frame. Shared by the 3D scene
+// and the posters.
+
+export const PLANE = {
+  /** Points of the outline, course frame. */
+  nose: [0, 0, 1.1],
+  tail: [0, 0, -0.8],
+  wings: [
+    [-1, 0, -0.15],
+    [0, 0, 0.45],
+    [1, 0, -0.15],
+    [0, 0, -0.05],
+  ],
+  fin: [
+    [0, 0, -0.8],
+    [0, 0.45, -0.85],
+    [0, 0, -0.45],
+  ],
+  rightWingTip: [1, 0, -0.15],
+};

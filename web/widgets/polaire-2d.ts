@@ -1,0 +1,159 @@
+// polaire-2d: drag the point P of the plane, or set r and θ; x and y follow, from the core.
+// "Tourner puis avancer" replays the two moves that place (r, θ).
+import {
+  BufferGeometry,
+  CircleGeometry,
+  ConeGeometry,
+  Line,
+  LineBasicMaterial,
+  LineDashedMaterial,
+  LineSegments,
+  Mesh,
+  MeshBasicMaterial,
+  OrthographicCamera,
+  Scene,
+  Vector3,
+} from 'three';
+import type { State } from './controls';
+import { compute, angleText, arcPoints, fields } from './polaire-2d.model.mjs';
+import { disposeScene, label, type Palette } from './scene';
+import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
+import { fr } from '../format.mjs';
+
+const HALF = 4.7;
+
+type PolarView = View & { camera: OrthographicCamera };
+
+function createView({ core, renderer, palette }: ViewContext): PolarView {
+  const scene = new Scene();
+  const camera = new OrthographicCamera(-HALF, HALF, HALF, -HALF, -10, 10);
+  camera.position.z = 5;
+  let p: Palette = palette;
+
+  const gridPts: Vector3[] = [];
+  for (let k = -4; k <= 4; k++) {
+    gridPts.push(new Vector3(k, -4, 0), new Vector3(k, 4, 0), new Vector3(-4, k, 0), new Vector3(4, k, 0));
+  }
+  const grid = new LineSegments(new BufferGeometry().setFromPoints(gridPts), new LineBasicMaterial());
+  const axis = new Line(new BufferGeometry().setFromPoints([new Vector3(0, 0, 0), new Vector3(4.35, 0, 0)]), new LineBasicMaterial());
+  const head = new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial());
+  head.position.set(4.4, 0, 0);
+  head.rotation.z = -Math.PI / 2;
+  const pole = new Mesh(new CircleGeometry(0.08, 20), new MeshBasicMaterial());
+  const point = new Mesh(new CircleGeometry(0.14, 28), new MeshBasicMaterial());
+  const radius = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineBasicMaterial());
+  const ray = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineDashedMaterial({ dashSize: 0.15, gapSize: 0.1 }));
+  const arc = new Line(new BufferGeometry(), new LineBasicMaterial());
+  scene.add(grid, axis, head, pole, radius, ray, arc, point);
+
+  let labels: ReturnType<typeof label>[] = [];
+  const makeLabels = () => {
+    for (const l of labels) {
+      scene.remove(l);
+      disposeScene(l);
+    }
+    const mk = (t: string, c = p.text, h = 0.36) => {
+      const l = label(t, c, h);
+      scene.add(l);
+      return l;
+    };
+    labels = [mk('axe polaire', p.axisX, 0.3), mk('O'), mk('P', p.accent2, 0.42), mk('r', p.accent2), mk('θ', p.accent)];
+  };
+
+  const paint = () => {
+    (grid.material as LineBasicMaterial).color.copy(p.grid);
+    (axis.material as LineBasicMaterial).color.copy(p.axisX);
+    (head.material as MeshBasicMaterial).color.copy(p.axisX);
+    (pole.material as MeshBasicMaterial).color.copy(p.text);
+    (point.material as MeshBasicMaterial).color.copy(p.accent2);
+    (radius.material as LineBasicMaterial).color.copy(p.accent2);
+    (ray.material as LineDashedMaterial).color.copy(p.muted);
+    (arc.material as LineBasicMaterial).color.copy(p.accent);
+    renderer.setClearColor(p.bg);
+    makeLabels();
+  };
+  paint();
+
+  const xy = (r: number, thetaDeg: number) => {
+    const [x, y] = core.polarToCartesian(r, core.radians(thetaDeg));
+    return new Vector3(x, y, 0);
+  };
+
+  return {
+    camera,
+    render(state: State, pose: Pose | null) {
+      const r = state.r as number, theta = state.theta as number;
+      // during "tourner puis avancer": phase 0 turns the ray, phase 1 moves along it
+      const turning = pose?.phase === 0;
+      const shownTheta = turning ? core.lerp(0, theta, pose!.s) : theta;
+      const shownR = pose ? (turning ? 0 : core.lerp(0, r, pose.s)) : r;
+      const P = xy(shownR, shownTheta);
+      point.position.copy(P);
+      point.visible = !turning;
+      radius.geometry.setFromPoints([new Vector3(), P]);
+      ray.visible = !!pose;
+      ray.geometry.setFromPoints([new Vector3(), xy(4.3, shownTheta)]);
+      ray.computeLineDistances();
+      const pts = arcPoints({ ...state, theta: shownTheta }, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
+      arc.geometry.dispose();
+      arc.geometry = new BufferGeometry().setFromPoints(pts);
+      const [axisLabel, o, pl, rl, tl] = labels;
+      axisLabel.position.set(3.4, -0.35, 0);
+      o.position.set(-0.3, -0.3, 0);
+      pl.position.copy(P).add(new Vector3(0.3, 0.3, 0));
+      pl.visible = !turning;
+      rl.position.copy(xy(core.lerp(0, shownR, 0.5), shownTheta)).add(xy(0.3, shownTheta + 90));
+      rl.visible = !turning && shownR > 0.6;
+      tl.position.copy(xy(1.15, core.lerp(0, shownTheta, 0.5)));
+      tl.visible = Math.abs(shownTheta) > 8;
+      renderer.render(scene, camera);
+    },
+    resize(w: number, h: number) {
+      const a = w / h;
+      if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
+      else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
+      camera.updateProjectionMatrix();
+    },
+    repaint(next: Palette) {
+      p = next;
+      paint();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule = {
+  createView,
+  angleUnit: (state) => (state.unit === 'rad' ? 'rad' : 'deg'),
+  actions: (host: HostApi) => [
+    {
+      label: 'Tourner puis avancer',
+      run: async () => {
+        host.status('D’abord tourner de θ…');
+        const done = await host.animate(1400, (s) => ({ phase: 0, s }), [0.5, 1]);
+        if (!done) return;
+        host.status('… ensuite avancer de r.');
+        if (await host.animate(1400, (s) => ({ phase: 1, s }), [0.5, 1])) host.status('');
+      },
+    },
+  ],
+  drag(host, e, view) {
+    // the pointer on the plane, through the camera's extent
+    const cam = (view as PolarView).camera;
+    const x = e.x * cam.right, y = e.y * cam.top;
+    const [r, theta] = host.core.cartesianToPolar(x, y);
+    const f = fields;
+    return {
+      r: Math.min(f.r.max, Math.round(r * 100) / 100),
+      theta: Math.round(host.core.degrees(theta) * 10) / 10,
+    };
+  },
+  describe(state, core) {
+    const { x, y } = compute(state, core);
+    return `Le point P est à la distance ${fr(state.r as number, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire : x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
+  },
+};
+
+export default widget;

@@ -1,0 +1,229 @@
+// Scene helpers shared by every widget: the renderer, the course's left-handed frame drawn in
+// three.js's right-handed one (the course's (x, y, z) is drawn at (x, y, −z); rotations go
+// through the core's toThreeQuaternion), labelled axes, a grid, a plane with an obvious nose,
+// lines and text labels. three.js only draws: every position and orientation comes from the
+// core.
+import {
+  BufferAttribute,
+  BufferGeometry,
+  CanvasTexture,
+  Color,
+  ConeGeometry,
+  DirectionalLight,
+  DoubleSide,
+  EdgesGeometry,
+  GridHelper,
+  Group,
+  HemisphereLight,
+  Line,
+  LineBasicMaterial,
+  LineDashedMaterial,
+  LineSegments,
+  Mesh,
+  MeshLambertMaterial,
+  Object3D,
+  PerspectiveCamera,
+  Quaternion,
+  Scene,
+  SphereGeometry,
+  Sprite,
+  SpriteMaterial,
+  SRGBColorSpace,
+  Vector3,
+  WebGLRenderer,
+  type Material,
+} from 'three';
+import type { Core } from '../core/index';
+import { PLANE } from './plane.mjs';
+
+export type Palette = Record<'bg' | 'text' | 'muted' | 'axisX' | 'axisY' | 'axisZ' | 'plane' | 'planeFill' | 'accent' | 'accent2' | 'grid', Color>;
+
+/** The theme's colours, read from the CSS variables of the figure. */
+export function palette(el: Element): Palette {
+  const cs = getComputedStyle(el);
+  const c = (name: string) => new Color(cs.getPropertyValue(name).trim() || '#888');
+  return {
+    bg: c('--bg'),
+    text: c('--text'),
+    muted: c('--muted'),
+    axisX: c('--axis-x'),
+    axisY: c('--axis-y'),
+    axisZ: c('--axis-z'),
+    plane: c('--plane'),
+    planeFill: c('--plane-fill'),
+    accent: c('--accent'),
+    accent2: c('--accent-2'),
+    grid: c('--grid'),
+  };
+}
+
+/** Throws when WebGL is unavailable; the caller shows the French fallback. */
+export function createRenderer(canvas: HTMLCanvasElement): WebGLRenderer {
+  const renderer = new WebGLRenderer({ canvas, antialias: true, powerPreference: 'low-power' });
+  renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+  renderer.outputColorSpace = SRGBColorSpace;
+  return renderer;
+}
+
+/** A course point [x, y, z] at its three.js position (x, y, −z). */
+export function at(v: ArrayLike<number>): Vector3 {
+  return new Vector3(v[0], v[1], -v[2]);
+}
+
+/** Sets an object's orientation from a course quaternion [w, x, y, z], through the core. */
+export function orient(core: Core, object: Object3D, q: Float64Array): void {
+  const [x, y, z, w] = core.toThreeQuaternion(q);
+  object.quaternion.set(x, y, z, w);
+}
+
+/**
+ * A camera placed and oriented by the core: heading and pitch (degrees) in the course's
+ * convention, looking at the origin from `distance`.
+ */
+export function courseCamera(core: Core, heading: number, pitch: number, distance: number, fov = 40): PerspectiveCamera {
+  const camera = new PerspectiveCamera(fov, 1, 0.1, 100);
+  const q = core.eulerToQuaternion(core.radians(heading), core.radians(pitch), 0);
+  const [x, y, z, w] = core.toThreeQuaternion(q);
+  camera.quaternion.copy(new Quaternion(x, y, z, w));
+  camera.position.copy(at(core.quatRotateVector(q, new Float64Array([0, 0, -distance]))));
+  return camera;
+}
+
+export function lights(scene: Scene): void {
+  scene.add(new HemisphereLight(0xffffff, 0x667788, 2.2));
+  const sun = new DirectionalLight(0xffffff, 1.4);
+  sun.position.set(2, 4, 3);
+  scene.add(sun);
+}
+
+/** A text label that always faces the camera. */
+export function label(text: string, color: Color, height = 0.28): Sprite {
+  const canvas = document.createElement('canvas');
+  const px = 64;
+  const ctx = canvas.getContext('2d')!;
+  ctx.font = `700 ${px}px system-ui, sans-serif`;
+  const w = Math.ceil(ctx.measureText(text).width) + 16;
+  canvas.width = w;
+  canvas.height = px + 16;
+  ctx.font = `700 ${px}px system-ui, sans-serif`;
+  ctx.fillStyle = `#${color.getHexString()}`;
+  ctx.textBaseline = 'middle';
+  ctx.fillText(text, 8, canvas.height / 2);
+  const texture = new CanvasTexture(canvas);
+  texture.colorSpace = SRGBColorSpace;
+  const sprite = new Sprite(new SpriteMaterial({ map: texture, depthTest: false, transparent: true }));
+  sprite.scale.set((height * w) / canvas.height, height, 1);
+  sprite.renderOrder = 10;
+  return sprite;
+}
+
+/** An arrow from the origin along a course direction, with its name at the tip. */
+export function arrow(dir: ArrayLike<number>, length: number, color: Color, name?: string, labelColor?: Color): Group {
+  const g = new Group();
+  const end = at(dir).multiplyScalar(length);
+  const geometry = new BufferGeometry().setFromPoints([new Vector3(), end.clone().multiplyScalar(0.92)]);
+  g.add(new Line(geometry, new LineBasicMaterial({ color })));
+  const cone = new Mesh(new ConeGeometry(0.05 * length, 0.16 * length, 16), new MeshLambertMaterial({ color }));
+  cone.position.copy(end.clone().multiplyScalar(0.92));
+  cone.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
+  g.add(cone);
+  if (name) {
+    const l = label(name, labelColor ?? color);
+    l.position.copy(end.clone().multiplyScalar(1.08));
+    g.add(l);
+  }
+  return g;
+}
+
+/** The course's axes x, y, z, each coloured and named. */
+export function axes(p: Palette, length = 1.8, names = ['x', 'y', 'z']): Group {
+  const g = new Group();
+  g.add(arrow([1, 0, 0], length, p.axisX, names[0]));
+  g.add(arrow([0, 1, 0], length, p.axisY, names[1]));
+  g.add(arrow([0, 0, 1], length, p.axisZ, names[2]));
+  return g;
+}
+
+export function grid(p: Palette, size = 6): GridHelper {
+  const g = new GridHelper(size, size, p.grid, p.grid);
+  g.position.y = -0.001;
+  return g;
+}
+
+function triangles(points: number[][], faces: number[][]): BufferGeometry {
+  const pos: number[] = [];
+  for (const f of faces) for (const i of f) pos.push(points[i][0], points[i][1], -points[i][2]);
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(new Float32Array(pos), 3));
+  g.computeVertexNormals();
+  return g;
+}
+
+/** The plane of plane.mjs: wings, fin, body, and a coloured nose. */
+export function plane(p: Palette, { ghost = false } = {}): Group {
+  const g = new Group();
+  const fill = new MeshLambertMaterial({
+    color: p.planeFill,
+    side: DoubleSide,
+    transparent: ghost,
+    opacity: ghost ? 0.35 : 1,
+    depthWrite: !ghost,
+  });
+  const edge = new LineBasicMaterial({ color: p.plane, transparent: ghost, opacity: ghost ? 0.5 : 1 });
+  const wings = triangles(PLANE.wings, [
+    [0, 1, 3],
+    [3, 1, 2],
+  ]);
+  const fin = triangles(PLANE.fin, [[0, 1, 2]]);
+  for (const geo of [wings, fin]) {
+    g.add(new Mesh(geo, fill));
+    g.add(new LineSegments(new EdgesGeometry(geo), edge));
+  }
+  g.add(new Line(new BufferGeometry().setFromPoints([at(PLANE.tail), at(PLANE.nose)]), edge));
+  const nose = new Mesh(
+    new SphereGeometry(0.09, 16, 12),
+    new MeshLambertMaterial({ color: p.accent2, transparent: ghost, opacity: ghost ? 0.4 : 1 }),
+  );
+  nose.position.copy(at(PLANE.nose));
+  g.add(nose);
+  return g;
+}
+
+/** A polyline through course points given flat [x, y, z, x, y, z, …]. */
+export function polyline(color: Color, capacity: number, dashed = false): Line {
+  const geometry = new BufferGeometry();
+  geometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
+  geometry.setDrawRange(0, 0);
+  const material = dashed ? new LineDashedMaterial({ color, dashSize: 0.08, gapSize: 0.05 }) : new LineBasicMaterial({ color });
+  return new Line(geometry, material);
+}
+
+export function setPoints(line: Line, flat: ArrayLike<number>): void {
+  const attr = line.geometry.getAttribute('position') as BufferAttribute;
+  const n = Math.min(flat.length / 3, attr.count);
+  const a = attr.array as Float32Array;
+  for (let i = 0; i < n; i++) {
+    a[3 * i] = flat[3 * i];
+    a[3 * i + 1] = flat[3 * i + 1];
+    a[3 * i + 2] = -flat[3 * i + 2];
+  }
+  attr.needsUpdate = true;
+  line.geometry.setDrawRange(0, n);
+  line.geometry.computeBoundingSphere();
+  if ((line.material as Material).type === 'LineDashedMaterial') line.computeLineDistances();
+}
+
+/** Frees every geometry, material and texture of a scene. */
+export function disposeScene(root: Object3D): void {
+  root.traverse((o) => {
+    const m = o as Mesh;
+    m.geometry?.dispose();
+    const mats = Array.isArray(m.material) ? m.material : m.material ? [m.material] : [];
+    for (const mat of mats) {
+      (mat as SpriteMaterial).map?.dispose();
+      mat.dispose();
+    }
+  });
+}
+
+export { Color, Group, Scene, Vector3 };

@@ -1,0 +1,43 @@
+// The static form of a widget: the HTML written at build time, before any JavaScript. It
+// shows the poster and the readouts of the starting state (computed by the core), keeps the
+// state for the runtime, and is what a printed page or a browser without WebGL shows.
+import { frQuat } from '../format.mjs';
+
+export const escapeHtml = (s) =>
+  String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
+
+/** One readout as HTML; the runtime updates the elements marked with data-key. */
+export function readoutHtml(r) {
+  const label = `<dt>${r.label}</dt>`;
+  if (r.kind === 'matrix') {
+    const rows = [0, 1, 2]
+      .map((i) => `<tr>${[0, 1, 2].map((j) => `<td data-cell="${3 * i + j}">${escapeHtml(r.cells[3 * i + j])}</td>`).join('')}</tr>`)
+      .join('');
+    return `<div class="readout readout-matrix">${label}<dd><table class="matrix" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption><tbody>${rows}</tbody></table></dd></div>`;
+  }
+  return `<div class="readout">${label}<dd data-key="${r.key}">${escapeHtml(r.text)}</dd></div>`;
+}
+
+export function readoutsHtml(readouts) {
+  return readouts.map(readoutHtml).join('');
+}
+
+export { frQuat };
+
+/** The whole figure, as the build writes it into the lesson. */
+export function staticWidget(model, state, core, captionHtml) {
+  const id = model.id;
+  const stateJson = escapeHtml(JSON.stringify(state));
+  return (
+    `<figure class="widget" data-widget="${id}" data-state="${stateJson}" id="widget-${id}" aria-labelledby="widget-${id}-legende">` +
+    `<figcaption id="widget-${id}-legende">${captionHtml}</figcaption>` +
+    `<div class="widget-body">` +
+    `<div class="widget-stage"><div class="widget-poster">${model.poster(state, core)}</div></div>` +
+    `<div class="widget-panel">` +
+    `<div class="widget-controls" hidden></div>` +
+    `<dl class="widget-readouts" aria-label="Valeurs calculées">${readoutsHtml(model.readouts(state, core))}</dl>` +
+    `<p class="widget-status" role="status" aria-live="polite"></p>` +
+    `<noscript><p class="widget-note">Activez JavaScript pour manipuler cette figure${'\u00a0'}; voici son état de départ.</p></noscript>` +
+    `</div></div></figure>`
+  );
+}

@@ -6,7 +6,8 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/wasm/**/*.test.ts', 'tests/content/**/*.test.ts', 'tests/exercises/**/*.test.ts'],
+          include: ['tests/wasm/**/*.test.ts', 'tests/content/**/*.test.ts', 'tests/exercises/**/*.test.ts', 'tests/size/**/*.test.ts'],
+          testTimeout: 180_000,
         },
       },
       {

@@ -59,6 +59,9 @@ export async function writeZip() {
 
 export async function buildSite() {
   const base = process.env.BASE_PATH ?? '/';
+  // Astro caches rendered lessons; the widgets' static HTML and the computed values depend on
+  // code it does not track (models, the core), so every build renders from scratch.
+  fs.rmSync(path.join(root, 'node_modules/.astro'), { recursive: true, force: true });
   step(`astro build (base ${base})`, () => run('npx', ['astro', 'build', '--silent']));
   const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
   console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);

@@ -16,5 +16,6 @@ step('cargo clippy -D warnings (host and wasm32)', () => {
 });
 step('cargo fmt --check', () => run('cargo', ['fmt', '--all', '--check']));
 buildSite();
-step('vitest run', () => run('npx', ['vitest', 'run']));
+step('vitest : liaisons wasm, contenu, budgets', () => run('npx', ['vitest', 'run', '--project', 'unit']));
+step('vitest : navigateur (Chromium) contre le site construit', () => run('npx', ['vitest', 'run', '--project', 'e2e']));
 console.log(`\nTous les tests sont passés en ${((Date.now() - started) / 60000).toFixed(1)} min.`);

@@ -13,8 +13,8 @@ export function fixText(text) {
   return text
     .replace(/([^\s\u00a0])[ \t]+([:;?!])(?=\s|$)/g, `$1${NBSP}$2`)
     .replace(/([^\s\u00a0])([;?!])(?=\s|$)/g, `$1${NBSP}$2`)
-    .replace(/«[ \t]*/g, `«${NBSP}`)
-    .replace(/[ \t]*»/g, `${NBSP}»`);
+    .replace(/«[ \t\u00a0]*/g, `«${NBSP}`)
+    .replace(/[ \t\u00a0]*»/g, `${NBSP}»`);
 }
 
 export function fixMarkdown(source) {

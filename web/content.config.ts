@@ -4,7 +4,8 @@ import { glob } from 'astro/loaders';
 import { TOPIC_IDS } from './topics.mjs';
 
 const lessons = defineCollection({
-  loader: glob({ pattern: '**/*.md', base: './content' }),
+  // MATHS3D_CONTENT lets the tests build a folder of broken lessons
+  loader: glob({ pattern: '**/*.md', base: process.env.MATHS3D_CONTENT ?? './content' }),
   schema: z
     .object({
       title: z.string().min(3),

@@ -5,7 +5,7 @@ import * as bindings from '../../crates/maths3d-wasm/pkg/maths3d_wasm.js';
 
 const url = new URL('../../crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm', import.meta.url);
 if (!fs.existsSync(url)) {
-  throw new Error('Le cœur wasm n’est pas construit : lancez d’abord « npm run build:wasm ».');
+  throw new Error('Le cœur wasm n’est pas construit : lancez d’abord « npm run build:wasm ».');
 }
 const { memory } = bindings.initSync({ module: fs.readFileSync(url) });
 

@@ -22,7 +22,7 @@ function tokenize(src) {
   let m;
   while (re.lastIndex < src.length) {
     const at = re.lastIndex;
-    if (!(m = re.exec(src))) throw new Error(`caractère inattendu en position ${at + 1} : « ${src.slice(at)} »`);
+    if (!(m = re.exec(src))) throw new Error(`caractère inattendu en position ${at + 1} : « ${src.slice(at)} »`);
     if (m[1] !== undefined) tokens.push({ num: m[2] ? core.radians(Number(m[1])) : Number(m[1]) });
     else if (m[3]) tokens.push({ name: m[3] });
     else if (m[4]) tokens.push({ punct: m[4] });
@@ -54,7 +54,7 @@ export function evaluate(src) {
   };
   const value = () => {
     const t = tokens[i++];
-    if (!t) throw new Error(`expression incomplète : « ${src} »`);
+    if (!t) throw new Error(`expression incomplète : « ${src} »`);
     let v;
     if ('num' in t) v = t.num;
     else if (t.punct === '[') v = new Float64Array(list(']'));
@@ -113,7 +113,7 @@ function substitute(text, math, file) {
     try {
       return format(evaluate(expr), spec ?? '', math);
     } catch (e) {
-      throw new Error(`${file} : valeur calculée « [[= ${expr} ]] » : ${e.message}`);
+      throw new Error(`${file} : valeur calculée « [[= ${expr} ]] » : ${e.message}`);
     }
   });
 }

@@ -19,7 +19,7 @@ const ALLOWED_HTML = /^<\/?(kbd|sup|sub|br|abbr(\s+title="[^"<>]*")?)\s*\/?>$/i;
 
 function fail(vfile, node, message) {
   const line = node.position?.start?.line;
-  throw new Error(`${vfile.path}${line ? `:${line}` : ''} : ${message}`);
+  throw new Error(`${vfile.path}${line ? `:${line}` : ''} : ${message}`);
 }
 
 /** `{#id}` at the end of a heading: its id, which must be a topic id. */
@@ -43,7 +43,7 @@ export function remarkBlocks() {
     visit(tree, 'containerDirective', (node) => {
       if (node.name === 'widget') return;
       const title = BLOCKS[node.name];
-      if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
+      if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
       if (node.children[0]?.data?.directiveLabel) {
         const l = node.children.shift();
@@ -69,7 +69,7 @@ export function remarkRestrictHtml() {
   return (tree, vfile) => {
     visit(tree, 'html', (node) => {
       if (!ALLOWED_HTML.test(node.value.trim())) {
-        fail(vfile, node, `HTML brut refusé « ${node.value.slice(0, 60)} » : utilisez la syntaxe Markdown ou une directive`);
+        fail(vfile, node, `HTML brut refusé « ${node.value.slice(0, 60)} » : utilisez la syntaxe Markdown ou une directive`);
       }
     });
   };

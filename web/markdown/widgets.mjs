@@ -14,13 +14,13 @@ export function remarkWidgets() {
       if (node.name !== 'widget') return;
       const { id, ...raw } = node.attributes ?? {};
       const where = `${vfile.path}:${node.position?.start?.line ?? '?'}`;
-      if (!id) throw new Error(`${where} : ::widget sans identifiant (écrivez ::widget{#polaire-2d})`);
+      if (!id) throw new Error(`${where} : ::widget sans identifiant (écrivez ::widget{#polaire-2d})`);
       if (!WIDGET_IDS.includes(id) || !MODELS[id]) {
-        throw new Error(`${where} : widget inconnu « ${id} » (widgets : ${WIDGET_IDS.join(', ')})`);
+        throw new Error(`${where} : widget inconnu « ${id} » (widgets : ${WIDGET_IDS.join(', ')})`);
       }
       const model = MODELS[id];
       const { state, errors } = model.parse(raw);
-      if (errors.length) throw new Error(`${where} : état de départ invalide pour « ${id} » : ${errors.join(' ; ')}`);
+      if (errors.length) throw new Error(`${where} : état de départ invalide pour « ${id} » : ${errors.join(' ; ')}`);
       const caption = node.children.map((c) => c.value ?? '').join('') || model.title;
       parent.children.splice(index, 1, {
         type: 'html',

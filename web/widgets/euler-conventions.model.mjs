@@ -7,7 +7,7 @@ import { parseState } from './state.mjs';
 import { axes3d, circle, line, polygon, svgDocument, text, view3d } from './svg.mjs';
 
 export const id = 'euler-conventions';
-export const title = 'Cap, tangage, roulis : les trois rotations d’Euler';
+export const title = 'Cap, tangage, roulis : les trois rotations d’Euler';
 
 export const fields = {
   h: { kind: 'number', label: 'h, cap (autour de y)', min: -180, max: 180, step: 1, default: 30, unit: 'deg' },
@@ -33,7 +33,7 @@ export function readouts(state, core) {
   const m = core.eulerToMatrix(h, p, b);
   const q = core.eulerToQuaternion(h, p, b);
   return [
-    { key: 'angles', label: '(h ; p ; b)', kind: 'value', text: `(${frDeg(state.h, 0)}\u00a0; ${frDeg(state.p, 0)}\u00a0; ${frDeg(state.b, 0)})` },
+    { key: 'angles', label: '(h\u00a0; p\u00a0; b)', kind: 'value', text: `(${frDeg(state.h, 0)}\u00a0; ${frDeg(state.p, 0)}\u00a0; ${frDeg(state.b, 0)})` },
     { key: 'M', label: 'M = B·P·H', kind: 'matrix', caption: 'Matrice objet vers monde, lignes = axes de l’objet', cells: Array.from(m, (v) => fr(v, 4, { fixed: true })) },
     { key: 'q', label: 'q = h·p·b', kind: 'value', text: frQuat(q, 4) },
   ];

@@ -39,9 +39,9 @@ function createView({ core, renderer, palette }: ViewContext): View {
 }
 
 const STAGES = [
-  (s: State) => `Étape 1 sur 3 : cap h = ${frDeg(s.h as number, 0)}, autour de l’axe y.`,
-  (s: State) => `Étape 2 sur 3 : tangage p = ${frDeg(s.p as number, 0)}, autour du nouvel axe x′ de l’avion.`,
-  (s: State) => `Étape 3 sur 3 : roulis b = ${frDeg(s.b as number, 0)}, autour du nouvel axe z′ de l’avion.`,
+  (s: State) => `Étape 1 sur 3 : cap h = ${frDeg(s.h as number, 0)}, autour de l’axe y.`,
+  (s: State) => `Étape 2 sur 3 : tangage p = ${frDeg(s.p as number, 0)}, autour du nouvel axe x′ de l’avion.`,
+  (s: State) => `Étape 3 sur 3 : roulis b = ${frDeg(s.b as number, 0)}, autour du nouvel axe z′ de l’avion.`,
 ];
 
 const widget: WidgetModule = {
@@ -54,7 +54,7 @@ const widget: WidgetModule = {
           host.status(STAGES[stage](host.state));
           if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
         }
-        host.status('Les trois rotations sont faites : c’est l’orientation (h ; p ; b).');
+        host.status('Les trois rotations sont faites : c’est l’orientation (h ; p ; b).');
       },
     },
     { label: 'Remettre à zéro', run: () => host.set({ h: 0, p: 0, b: 0 }, true) },

@@ -9,7 +9,7 @@ import { LOADERS } from './registry';
 import type { DragEvent, HostApi, Model, Pose, View, WidgetModule } from './types';
 
 const FALLBACK_WEBGL =
-  'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge) : l’image montre la figure, et les valeurs restent calculées en direct.';
+  'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge) : l’image montre la figure, et les valeurs restent calculées en direct.';
 
 export interface Pool {
   acquire(host: Host): void;
@@ -69,7 +69,7 @@ export class Host implements HostApi {
       } catch (e) {
         this.starting = undefined;
         this.status(
-          `Le moteur de calcul n’a pas pu se charger (${(e as Error).message}) : la figure montre son état de départ, calculé à la construction du site.`,
+          `Le moteur de calcul n’a pas pu se charger (${(e as Error).message}) : la figure montre son état de départ, calculé à la construction du site.`,
         );
         throw e;
       }
@@ -382,9 +382,9 @@ export class Host implements HostApi {
     history.replaceState(history.state, '', url);
     try {
       await navigator.clipboard.writeText(url);
-      this.status('Lien copié : il rouvre la figure dans cet état.');
+      this.status('Lien copié : il rouvre la figure dans cet état.');
     } catch {
-      this.status(`Copiez ce lien pour rouvrir la figure dans cet état : ${url}`);
+      this.status(`Copiez ce lien pour rouvrir la figure dans cet état : ${url}`);
     }
   }
 }

@@ -64,6 +64,6 @@ export function poster(state, core) {
   body += polyline(arcPoints(state, core, 0.8).map(P), 'arc');
   body += line(P([0, 0]), P([x, y]), 'radius');
   body += circle(P([x, y]), 6, 'point');
-  body += text([P([x, y])[0] + 8, P([x, y])[1] - 8], `P (r = ${fr(state.r, 2)} ; θ = ${angleText(state, core)})`);
+  body += text([P([x, y])[0] + 8, P([x, y])[1] - 8], `P (r = ${fr(state.r, 2)} ; θ = ${angleText(state, core)})`);
   return svgDocument(340, 320, `Le point P à la distance ${fr(state.r, 2)} du pôle, à l’angle ${angleText(state, core)}`, body);
 }

@@ -152,7 +152,7 @@ const widget: WidgetModule = {
   },
   describe(state, core) {
     const { x, y } = compute(state, core);
-    return `Le point P est à la distance ${fr(state.r as number, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire : x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
+    return `Le point P est à la distance ${fr(state.r as number, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire : x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
   },
 };
 

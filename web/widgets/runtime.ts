@@ -38,13 +38,13 @@ function fromHash(hosts: Map<string, Host>): void {
   if (!target) return;
   const host = hosts.get(target.id);
   if (!host) {
-    pageNotice(`Le lien vise une figure «\u00a0${target.id.slice(0, 40)}\u00a0» qui n’est pas sur cette page : les figures gardent leur état de départ.`);
+    pageNotice(`Le lien vise une figure «\u00a0${target.id.slice(0, 40)}\u00a0» qui n’est pas sur cette page : les figures gardent leur état de départ.`);
     return;
   }
   const { state, errors } = host.model.parse(target.params);
   if (target.malformed || errors.length) {
     const why = target.malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
-    host.status(`Le lien ne décrit pas un état valide de cette figure (${why}) : l’état de départ est rétabli.`);
+    host.status(`Le lien ne décrit pas un état valide de cette figure (${why}) : l’état de départ est rétabli.`);
     host.replace(host.model.parse(JSON.parse(host.figure.dataset.state ?? '{}')).state);
   } else {
     host.replace(state);

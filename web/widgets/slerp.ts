@@ -84,7 +84,7 @@ const widget: WidgetModule = {
     return { t: Math.round(t * 100) / 100 };
   },
   describe(state) {
-    return `L’avion à t = ${fr(state.t as number, 2)} sur le chemin ${state.way === 'long' ? 'le plus long' : 'le plus court'} entre l’orientation de départ et celle d’arrivée, représentées en transparence ; la ligne pointillée suit le nez.`;
+    return `L’avion à t = ${fr(state.t as number, 2)} sur le chemin ${state.way === 'long' ? 'le plus long' : 'le plus court'} entre l’orientation de départ et celle d’arrivée, représentées en transparence ; la ligne pointillée suit le nez.`;
   },
 };
 

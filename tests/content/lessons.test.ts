@@ -1,0 +1,55 @@
+// Every lesson parses; its topics are known ids with a section each; its widgets exist; a
+// coverage report of the 41 topics (fails only on unknown ids for now).
+import { describe, expect, it } from 'vitest';
+import { TOPIC_IDS, TOPICS } from '../../web/topics.mjs';
+import { WIDGET_IDS } from '../../web/widgets/ids.mjs';
+import { lessonFiles, readLesson } from '../helpers/lessons';
+
+const lessons = lessonFiles().map(readLesson);
+
+describe('lessons', () => {
+  it('there are lessons, and the topic list has the 41 ids of ARCHITECTURE.md', () => {
+    expect(lessons.length).toBeGreaterThan(0);
+    expect(TOPIC_IDS.length).toBe(41);
+    expect(new Set(TOPIC_IDS).size).toBe(41);
+  });
+
+  it.each(lessons.map((l) => [l.file, l]))('%s: front matter has title, chapter, order, topics, summary', (_, l) => {
+    const f = l.front;
+    expect(typeof f.title, `${l.file}: title`).toBe('string');
+    expect([1, 2], `${l.file}: chapter`).toContain(f.chapter);
+    expect(Number.isInteger(f.order), `${l.file}: order`).toBe(true);
+    expect(Array.isArray(f.topics) && f.topics.length > 0, `${l.file}: topics`).toBe(true);
+    expect(typeof f.summary, `${l.file}: summary`).toBe('string');
+  });
+
+  it.each(lessons.map((l) => [l.file, l]))('%s: every topic is a known id and has its section', (_, l) => {
+    for (const t of l.front.topics as string[]) {
+      expect(TOPIC_IDS, `${l.file}: unknown topic « ${t} »`).toContain(t);
+      expect(l.body, `${l.file}: no section {#${t}}`).toMatch(new RegExp(`^#{2,3} .*\\{#${t}\\}\\s*$`, 'm'));
+      const topic = TOPICS.find((x: { id: string }) => x.id === t);
+      expect(topic.chapter, `${l.file}: topic ${t} belongs to chapter ${topic.chapter}`).toBe(l.front.chapter);
+    }
+  });
+
+  it.each(lessons.map((l) => [l.file, l]))('%s: every widget id exists', (_, l) => {
+    for (const m of l.body.matchAll(/::widget(?:\[[^\]]*\])?\{#([a-z0-9-]+)/g)) {
+      expect(WIDGET_IDS, `${l.file}: unknown widget « ${m[1]} »`).toContain(m[1]);
+    }
+  });
+
+  it('no topic is covered twice, and the coverage report is printed', () => {
+    const sections = new Map<string, string>();
+    const widgets = new Map<string, string>();
+    for (const l of lessons) {
+      for (const t of l.front.topics as string[]) {
+        expect(sections.has(t), `${t} covered by ${sections.get(t)} and ${l.file}`).toBe(false);
+        sections.set(t, l.file);
+      }
+      for (const m of l.body.matchAll(/::widget(?:\[[^\]]*\])?\{#([a-z0-9-]+)/g)) widgets.set(m[1], l.file);
+    }
+    const rows = TOPIC_IDS.map((id: string) => `${sections.has(id) ? '✓' : '·'} section  ${widgets.has(id) ? '✓' : '·'} widget  ${id}`);
+    const covered = TOPIC_IDS.filter((id: string) => sections.has(id) && widgets.has(id)).length;
+    console.log(`Couverture : ${covered}/41 notions avec section et widget\n${rows.join('\n')}`);
+  });
+});

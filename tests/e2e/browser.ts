@@ -1,0 +1,112 @@
+// The browser side of the e2e tests: the built site served on localhost by the test itself,
+// Debian's Chromium driven by playwright-core, and a few probes (console errors, requests to
+// other origins, pixels of a widget).
+import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
+import type { Server } from 'node:http';
+import { serve } from '../../scripts/serve.mjs';
+
+export const CHROMIUM_FLAGS = [
+  '--headless=new',
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--no-first-run',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--disable-renderer-backgrounding',
+  '--disable-background-timer-throttling',
+];
+
+export interface Site {
+  server: Server;
+  url: string;
+  browser: Browser;
+  close(): Promise<void>;
+}
+
+export async function openSite(): Promise<Site> {
+  const { server, url } = (await serve({ port: 0 })) as { server: Server; url: string };
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_FLAGS });
+  return {
+    server,
+    url: url.replace(/\/$/, ''),
+    browser,
+    async close() {
+      await browser.close();
+      await new Promise((r) => server.close(r));
+    },
+  };
+}
+
+export interface Watch {
+  errors: string[];
+  external: string[];
+}
+
+/** Records console errors, page errors and every request to another origin (aborted). */
+export async function watch(context: BrowserContext, page: Page, origin: string): Promise<Watch> {
+  const w: Watch = { errors: [], external: [] };
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') w.errors.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => w.errors.push(`pageerror: ${e.message}`));
+  await context.route('**/*', (route) => {
+    const u = route.request().url();
+    if (u.startsWith(origin) || u.startsWith('data:') || u.startsWith('blob:')) return route.continue();
+    w.external.push(u);
+    return route.abort();
+  });
+  return w;
+}
+
+export async function newPage(site: Site, options: BrowserContextOptions = {}): Promise<{ context: BrowserContext; page: Page; w: Watch }> {
+  const context = await site.browser.newContext({ viewport: { width: 1280, height: 900 }, ...options });
+  const page = await context.newPage();
+  const w = await watch(context, page, new URL(site.url).origin);
+  return { context, page, w };
+}
+
+/** Scrolls to the bottom in steps, so that every widget nears the viewport once. */
+export async function scrollThrough(page: Page): Promise<void> {
+  const height = await page.evaluate(() => document.body.scrollHeight);
+  for (let y = 0; y <= height; y += 600) {
+    await page.evaluate((top) => window.scrollTo(0, top), y);
+    await page.waitForTimeout(120);
+  }
+}
+
+/** Waits until the widget draws with WebGL. */
+export async function waitLive(page: Page, id: string): Promise<void> {
+  const fig = page.locator(`figure[data-widget="${id}"]`);
+  await fig.scrollIntoViewIfNeeded();
+  await fig.locator('canvas').waitFor({ state: 'attached', timeout: 30_000 });
+  await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-widget="${id}"]`, { timeout: 30_000 });
+  await page.waitForTimeout(400);
+}
+
+/** Statistics of a screenshot of the widget's stage: share of pixels unlike the background, colours. */
+export async function stagePixels(page: Page, id: string): Promise<{ ink: number; colors: number }> {
+  const png = await page.locator(`figure[data-widget="${id}"] .widget-stage`).screenshot();
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width;
+    c.height = img.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    const bg = [d[4 * (c.width * 5 + 5)], d[4 * (c.width * 5 + 5) + 1], d[4 * (c.width * 5 + 5) + 2]];
+    let ink = 0;
+    const colors = new Set<number>();
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - bg[0]) + Math.abs(d[i + 1] - bg[1]) + Math.abs(d[i + 2] - bg[2]) > 30) ink++;
+      colors.add((d[i] >> 3) * 1024 + (d[i + 1] >> 3) * 32 + (d[i + 2] >> 3));
+    }
+    return { ink: ink / (d.length / 4), colors: colors.size };
+  }, png.toString('base64'));
+}
+
+export const PAGES = ['/', '/chapitre-1/polaires-plan/', '/chapitre-2/angles-euler/', '/chapitre-2/slerp/'];

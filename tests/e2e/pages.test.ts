@@ -1,0 +1,69 @@
+// Every page loads with no console error and no request to another origin; every widget
+// draws pixels that are not blank; axe-core finds no violation, in both themes.
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { builtPages, pageUrl } from '../helpers/lessons';
+import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site } from './browser';
+
+let site: Site;
+beforeAll(async () => {
+  site = await openSite();
+});
+afterAll(async () => site?.close());
+
+const pages = builtPages()
+  .filter((p) => p !== '404.html')
+  .map(pageUrl);
+const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+describe('every page', () => {
+  it.each(pages)('%s loads, runs its widgets, logs no error, asks no other origin', async (url) => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(site.url + url, { waitUntil: 'networkidle' });
+    await scrollThrough(page);
+    const ids = await page.$$eval('figure.widget[data-widget]', (fs) => fs.map((f) => (f as HTMLElement).dataset.widget!));
+    for (const id of ids) await waitLive(page, id);
+    await page.waitForTimeout(300);
+    expect(w.errors, `erreurs de console sur ${url}`).toEqual([]);
+    expect(w.external, `requêtes vers d’autres origines sur ${url}`).toEqual([]);
+    await context.close();
+  });
+
+  it.each(pages)('%s has no axe-core violation, light and dark', async (url) => {
+    for (const scheme of ['light', 'dark'] as const) {
+      const { context, page } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
+      await page.goto(site.url + url, { waitUntil: 'networkidle' });
+      await scrollThrough(page);
+      await page.evaluate(axeSource);
+      const violations = await page.evaluate(async () => {
+        // @ts-expect-error axe is global once injected
+        const r = await axe.run(document, { resultTypes: ['violations'] });
+        return r.violations.map((v: { id: string; help: string; nodes: { target: string[] }[] }) => `${v.id}: ${v.help} → ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(' | ')}`);
+      });
+      expect(violations, `axe (${scheme}) sur ${url}`).toEqual([]);
+      await context.close();
+    }
+  });
+});
+
+describe('every widget draws', () => {
+  const widgets = [
+    ['polaire-2d', '/chapitre-1/polaires-plan/'],
+    ['euler-conventions', '/chapitre-2/angles-euler/'],
+    ['slerp', '/chapitre-2/slerp/'],
+  ];
+  it.each(widgets)('%s: its canvas shows a drawing, not a blank or black square', async (id, url) => {
+    const { context, page } = await newPage(site);
+    await page.goto(site.url + url, { waitUntil: 'networkidle' });
+    await waitLive(page, id);
+    // the poster is hidden once live: these pixels are WebGL's
+    expect(await page.locator(`figure[data-widget="${id}"] .widget-poster`).isVisible()).toBe(false);
+    const { ink, colors } = await stagePixels(page, id);
+    expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
+    expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
+    expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
+    await page.locator(`figure[data-widget="${id}"]`).screenshot({ path: `tests/.artifacts/${id}.png` });
+    await context.close();
+  });
+});

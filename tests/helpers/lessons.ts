@@ -1,0 +1,39 @@
+// The lessons as files: front matter, body, and the built pages in dist/.
+import fs from 'node:fs';
+import path from 'node:path';
+import yaml from 'js-yaml';
+
+export const root = path.resolve(import.meta.dirname, '../..');
+export const dist = path.join(root, 'dist');
+
+export interface LessonFile {
+  file: string;
+  front: Record<string, unknown>;
+  body: string;
+}
+
+export function lessonFiles(dir = path.join(root, 'content')): string[] {
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? lessonFiles(path.join(dir, e.name)) : e.name.endsWith('.md') ? [path.join(dir, e.name)] : []));
+}
+
+export function readLesson(file: string): LessonFile {
+  const src = fs.readFileSync(file, 'utf8');
+  const m = src.match(/^---\n([\s\S]*?)\n---\n/);
+  if (!m) throw new Error(`${file}: pas d’en-tête (front matter)`);
+  return { file: path.relative(root, file), front: yaml.load(m[1]) as Record<string, unknown>, body: src.slice(m[0].length) };
+}
+
+export function builtPages(dir = dist, prefix = ''): string[] {
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) =>
+      e.isDirectory() ? builtPages(path.join(dir, e.name), `${prefix}${e.name}/`) : e.name.endsWith('.html') ? [`${prefix}${e.name}`] : [],
+    );
+}
+
+/** Page file → its URL path (`chapitre-1/x/index.html` → `/chapitre-1/x/`). */
+export function pageUrl(file: string): string {
+  return `/${file.replace(/index\.html$/, '')}`;
+}

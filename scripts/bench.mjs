@@ -1,0 +1,56 @@
+// `npm run bench` (not pass/fail): the core's batch forms against the same loops in three.js
+// math, the sizes of the .wasm, and Lighthouse (mobile preset) on the home page and the lessons
+// with the reference widgets, against the built site.
+import fs from 'node:fs';
+import path from 'node:path';
+import zlib from 'node:zlib';
+import { root } from './lib.mjs';
+import { serve } from './serve.mjs';
+
+const { runCoreBench } = await import('../tests/bench/core-vs-three.mjs');
+
+console.log('\n— Cœur (wasm, zéro copie) contre three.js, 10⁵ éléments, médiane —');
+for (const r of runCoreBench()) {
+  console.log(
+    `${r.name.padEnd(28)} wasm ${r.wasmMs.toFixed(2)} ms · three.js ${r.threeMs.toFixed(2)} ms · rapport ${r.ratio.toFixed(2)} ${r.ratio <= 0.7 ? '✓' : '✗ (cible ≤ 0,7)'}`,
+  );
+}
+
+const wasm = path.join(root, 'crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm');
+const raw = fs.readFileSync(wasm);
+const gz = zlib.gzipSync(raw, { level: 9 }).length;
+console.log(`\n— Taille —\n.wasm : ${raw.length} octets, ${gz} octets gzip (${(gz / 1024).toFixed(1)} Kio, cible ≤ 24 Kio)`);
+
+if (!fs.existsSync(path.join(root, 'dist/index.html'))) {
+  console.log('\n(dist/ absent : lancez npm run build pour mesurer Lighthouse)');
+  process.exit(0);
+}
+
+const { default: lighthouse } = await import('lighthouse');
+const chromeLauncher = await import('chrome-launcher');
+const { server, url } = await serve({ port: 0 });
+const chrome = await chromeLauncher.launch({
+  chromePath: '/usr/bin/chromium',
+  chromeFlags: ['--headless=new', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+});
+console.log('\n— Lighthouse (préréglage mobile) —');
+const pages = ['', 'chapitre-1/polaires-plan/', 'chapitre-2/angles-euler/', 'chapitre-2/slerp/'];
+for (const p of pages) {
+  const result = await lighthouse(url + p, {
+    port: chrome.port,
+    output: 'json',
+    logLevel: 'error',
+    onlyCategories: ['performance', 'accessibility', 'best-practices'],
+  });
+  const c = result.lhr.categories;
+  const score = (k) => Math.round((c[k]?.score ?? 0) * 100);
+  const failed = Object.values(result.lhr.audits)
+    .filter((a) => a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary')
+    .map((a) => a.id);
+  console.log(
+    `/${p.padEnd(28)} performance ${score('performance')} · accessibilité ${score('accessibility')} · bonnes pratiques ${score('best-practices')}` +
+      (failed.length ? `  (audits à revoir : ${failed.join(', ')})` : ''),
+  );
+}
+await chrome.kill();
+server.close();

@@ -5,6 +5,7 @@
 // Standalone on purpose (built-ins only, no import from the project): the same file is the
 // server of the zip an instructor unpacks on a lecture-hall machine.
 import http from 'node:http';
+import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -30,6 +31,18 @@ const TYPES = {
   '.txt': 'text/plain; charset=utf-8',
   '.xml': 'application/xml',
 };
+
+const COMPRESSIBLE = /^(text\/|application\/(json|wasm|xml|manifest)|image\/svg)/;
+const gzipped = new Map(); // file → { mtime, body }
+
+function gzipOf(file) {
+  const mtime = fs.statSync(file).mtimeMs;
+  const hit = gzipped.get(file);
+  if (hit && hit.mtime === mtime) return hit.body;
+  const body = zlib.gzipSync(fs.readFileSync(file), { level: 9 });
+  gzipped.set(file, { mtime, body });
+  return body;
+}
 
 /** Starts the server; resolves with { server, url }. */
 export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.0.0.1' } = {}) {
@@ -65,6 +78,13 @@ export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.
       'Referrer-Policy': 'no-referrer',
       'Cache-Control': path.basename(file) === 'sw.js' || type.startsWith('text/html') ? 'no-cache' : 'max-age=3600',
     };
+    // compressed like any static host would
+    if (COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+      const body = gzipOf(file);
+      res.writeHead(200, { ...headers, 'Content-Encoding': 'gzip', 'Content-Length': body.length, Vary: 'Accept-Encoding' });
+      res.end(req.method === 'HEAD' ? undefined : body);
+      return;
+    }
     res.writeHead(200, headers);
     if (req.method === 'HEAD') res.end();
     else fs.createReadStream(file).pipe(res);

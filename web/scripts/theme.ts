@@ -17,7 +17,7 @@ export function setupTheme(): void {
     button.setAttribute('aria-pressed', String(dark));
     label.textContent = 'Thème sombre';
   };
-  button.hidden = false;
+  button.removeAttribute('data-pending');
   show();
   button.addEventListener('click', () => {
     const next = current() === 'sombre' ? 'clair' : 'sombre';

@@ -17,6 +17,15 @@ export const fields = {
 
 export const parse = (raw) => parseState(fields, raw);
 
+export const actions = [
+  { id: 'jouer', label: 'Jouer les trois rotations' },
+  { id: 'zero', label: 'Remettre à zéro' },
+];
+
+export function describe(state) {
+  return `L’avion et ses axes x′, y′, z′ après un cap de ${frDeg(state.h, 0)}, un tangage de ${frDeg(state.p, 0)} et un roulis de ${frDeg(state.b, 0)}, devant les axes x, y, z du monde.`;
+}
+
 export function radiansOf(state, core) {
   return [core.radians(state.h), core.radians(state.p), core.radians(state.b)];
 }

@@ -8,17 +8,17 @@ import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
 import { frDeg } from '../format.mjs';
 
 function createView({ core, renderer, palette }: ViewContext): View {
-  const camera = courseCamera(core, -35, 22, 8);
+  const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   let scene = new Scene();
   let body: ReturnType<typeof plane>;
   const build = (p: Palette) => {
     disposeScene(scene);
     scene = new Scene();
     lights(scene);
-    scene.add(grid(p), axes(p, 2.2));
+    scene.add(grid(p), axes(p, 2.4));
     body = plane(p);
     // the plane's own axes, named x′, y′, z′, turn with it
-    body.add(axes(p, 1.35, ['x′', 'y′', 'z′']));
+    body.add(axes(p, 1.9, ['x′', 'y′', 'z′']));
     scene.add(body);
     renderer.setClearColor(p.bg);
   };
@@ -46,28 +46,20 @@ const STAGES = [
 
 const widget: WidgetModule = {
   createView,
-  actions: (host: HostApi) => [
-    {
-      label: 'Jouer les trois rotations',
-      run: async () => {
-        for (let stage = 0; stage < 3; stage++) {
-          host.status(STAGES[stage](host.state));
-          if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
-        }
-        host.status('Les trois rotations sont faites : c’est l’orientation (h ; p ; b).');
-      },
-    },
-    { label: 'Remettre à zéro', run: () => host.set({ h: 0, p: 0, b: 0 }, true) },
-  ],
+  async run(id, host: HostApi) {
+    if (id === 'zero') return host.set({ h: 0, p: 0, b: 0 }, true);
+    for (let stage = 0; stage < 3; stage++) {
+      host.status(STAGES[stage](host.state));
+      if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
+    }
+    host.status('Les trois rotations sont faites\u00a0: c’est l’orientation (h\u00a0; p\u00a0; b).');
+  },
   drag(host, e) {
     if (e.first) return null;
     const c = host.core;
     const h = Math.round(c.degrees(c.wrapPi(c.radians((host.state.h as number) + e.dx * 0.6))));
     const p = Math.max(-90, Math.min(90, Math.round((host.state.p as number) + e.dy * 0.4)));
     return { h: h === -180 ? 180 : h, p };
-  },
-  describe(state) {
-    return `L’avion et ses axes x′, y′, z′ après un cap de ${frDeg(state.h as number, 0)}, un tangage de ${frDeg(state.p as number, 0)} et un roulis de ${frDeg(state.b as number, 0)}, devant les axes x, y, z du monde.`;
   },
 };
 

@@ -1,20 +1,27 @@
-// One widget on the page: its state, its controls, its readouts, its 3D view, its animations.
-// The view (and its WebGL context) exists only while the widget is near the viewport and the
-// pool grants it a context; the controls and readouts live on without it.
+// One widget on the page: its state, its controls, its readouts, and its view.
+//
+// It comes alive in two stages. First the core (24 KiB of wasm): the controls, the readouts and
+// a live SVG drawing of the state, enough to use the widget fully. Then, once the reader
+// engages (touches the page, or the widget has been on screen a moment), the WebGL view: the
+// widget's module and three.js, and a WebGL context that the pool may take back when the
+// widget scrolls far away. Without WebGL, the SVG drawing simply stays.
 import type { WebGLRenderer } from 'three';
 import { loadCore, type Core } from '../core/index';
-import { buildControls, buttonRow, type Controls, type State } from './controls';
+import { bindControls, type Controls, type State } from './controls';
 import { serialize } from './state.mjs';
 import { LOADERS } from './registry';
 import type { DragEvent, HostApi, Model, Pose, View, WidgetModule } from './types';
 
 const FALLBACK_WEBGL =
-  'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge) : l’image montre la figure, et les valeurs restent calculées en direct.';
+  'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge)\u00a0: le dessin ci-contre suit l’état, et les valeurs restent calculées en direct.';
 
 export interface Pool {
   acquire(host: Host): void;
   release(host: Host): void;
 }
+
+/** Lets the browser paint and handle input between two pieces of work. */
+const yieldToBrowser = () => new Promise<void>((r) => setTimeout(r, 0));
 
 export class Host implements HostApi {
   core!: Core;
@@ -23,17 +30,23 @@ export class Host implements HostApi {
   visible = false;
   lastVisible = 0;
   private module?: WidgetModule;
+  private scene?: typeof import('./scene');
   private controls?: Controls;
   private renderer?: WebGLRenderer;
   private canvas?: HTMLCanvasElement;
   private view?: View;
   private pose: Pose | null = null;
   private frame = 0;
+  private posterFrame = 0;
   private animation?: { cancel: () => void };
   private starting?: Promise<void>;
+  private loading3d?: Promise<boolean>;
   private hashTimer = 0;
   private webglFailed = false;
+  private drawn = false;
+  private resizeObserver?: ResizeObserver;
   private readonly stage: HTMLElement;
+  private readonly poster: HTMLElement;
   private readonly statusEl: HTMLElement;
   private readonly readoutsEl: HTMLElement;
 
@@ -45,6 +58,7 @@ export class Host implements HostApi {
   ) {
     this.state = { ...initial };
     this.stage = figure.querySelector('.widget-stage')!;
+    this.poster = figure.querySelector('.widget-poster')!;
     this.statusEl = figure.querySelector('.widget-status')!;
     this.readoutsEl = figure.querySelector('.widget-readouts')!;
     matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', (e) => (this.reducedMotion = e.matches));
@@ -58,53 +72,51 @@ export class Host implements HostApi {
     this.statusEl.textContent = message;
   }
 
-  /** Loads the core and the module, builds the controls. Safe to call many times. */
+  // ——— stage 1: the core, the controls, the readouts, the SVG drawing ———
+
+  /** Loads the core, builds the controls. Safe to call many times. */
   start(): Promise<void> {
     this.starting ??= (async () => {
       try {
-        const [core, mod, scene] = await Promise.all([loadCore(), LOADERS[this.id](), import('./scene')]);
-        this.core = core;
-        this.module = mod.default;
-        this.sceneModule = scene;
+        this.core = await loadCore();
       } catch (e) {
         this.starting = undefined;
         this.status(
-          `Le moteur de calcul n’a pas pu se charger (${(e as Error).message}) : la figure montre son état de départ, calculé à la construction du site.`,
+          `Le moteur de calcul n’a pas pu se charger (${(e as Error).message})\u00a0: la figure montre son état de départ, calculé à la construction du site.`,
         );
         throw e;
       }
-      this.buildControls();
+      performance.mark(`maths3d:${this.id}:core`);
+      this.bindControls();
       this.update(false);
     })();
     return this.starting;
   }
 
-  private buildControls(): void {
-    const root = this.figure.querySelector<HTMLElement>('.widget-controls')!;
-    root.replaceChildren();
-    const mod = this.module!;
-    this.controls = buildControls(
-      root,
+  private bindControls(): void {
+    this.controls = bindControls(
+      this.figure.querySelector<HTMLElement>('.widget-controls')!,
       this.model.fields,
       this.core,
       (key, value) => this.set({ [key]: value }, true),
-      mod.groups ?? [],
-      () => mod.angleUnit?.(this.state) ?? 'deg',
+      (id) => (id === 'copier-lien' ? this.copyLink() : this.runAction(id)),
+      () => this.model.angleUnit?.(this.state) ?? 'deg',
     );
-    const actions = mod.actions?.(this) ?? [];
-    buttonRow(root, [
-      ...actions.map((a) => ({ label: a.label, onClick: a.run })),
-      { label: 'Copier le lien vers cet état', onClick: () => this.copyLink() },
-    ]);
-    root.hidden = false;
   }
 
-  /** Shows the state everywhere: controls, readouts, description, view. */
+  private async runAction(id: string): Promise<void> {
+    await this.boot3d();
+    await this.module?.run?.(id, this);
+  }
+
+  /** Shows the state everywhere: controls, readouts, description, view or drawing. */
   private update(fromUser: boolean): void {
     this.controls?.show(this.state);
     this.updateReadouts();
-    if (this.canvas && this.module) this.canvas.setAttribute('aria-label', this.module.describe(this.state, this.core));
-    this.invalidate();
+    const description = this.model.describe(this.state, this.core);
+    if (this.canvas) this.canvas.setAttribute('aria-label', description);
+    if (this.view) this.invalidate();
+    else this.redrawPoster();
     if (fromUser) {
       clearTimeout(this.hashTimer);
       this.hashTimer = window.setTimeout(() => {
@@ -114,14 +126,24 @@ export class Host implements HostApi {
   }
 
   private updateReadouts(): void {
-    const readouts = this.model.readouts(this.state, this.core);
-    for (const r of readouts) {
+    for (const r of this.model.readouts(this.state, this.core)) {
       const target = this.readoutsEl.querySelector<HTMLElement>(`[data-key="${r.key}"]`);
       if (!target) continue;
-      if (r.kind === 'matrix') {
-        target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
-      } else if (target.textContent !== r.text) target.textContent = r.text!;
+      if (r.kind === 'matrix') target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
+      else if (target.textContent !== r.text) target.textContent = r.text!;
     }
+  }
+
+  /** The SVG drawing of the state (the model's poster), redrawn at most once a frame. */
+  private redrawPoster(): void {
+    if (this.posterFrame) return;
+    this.posterFrame = requestAnimationFrame(() => {
+      this.posterFrame = 0;
+      // built by the model from the core's numbers and escaped text; parsed, never innerHTML
+      const doc = new DOMParser().parseFromString(this.model.poster(this.state, this.core), 'image/svg+xml');
+      this.poster.replaceChildren(document.importNode(doc.documentElement, true));
+      this.figure.classList.remove('has-snapshot');
+    });
   }
 
   set(patch: State, fromUser = false): void {
@@ -142,34 +164,60 @@ export class Host implements HostApi {
     if (this.core) this.update(false);
   }
 
-  // ——— the view ———
+  // ——— stage 2: the WebGL view ———
 
-  /** The widget is near the viewport: make sure it is drawn. */
-  async near(): Promise<void> {
-    try {
-      await this.start();
-    } catch {
-      return;
-    }
-    if (!this.view && !this.webglFailed) this.pool.acquire(this);
+  /** Loads the view's module and three.js (once); false without WebGL or on failure. */
+  boot3d(): Promise<boolean> {
+    this.loading3d ??= (async () => {
+      try {
+        await this.start();
+      } catch {
+        // the core did not load: start() has said so; a later attempt may succeed
+        this.loading3d = undefined;
+        return false;
+      }
+      if (this.webglFailed) return false;
+      try {
+        const [mod, scene] = await Promise.all([LOADERS[this.id](), import('./scene')]);
+        this.module = mod.default;
+        this.scene = scene;
+      } catch {
+        this.loading3d = undefined;
+        this.status('La vue 3D n’a pas pu se charger\u00a0: le dessin ci-contre suit l’état.');
+        return false;
+      }
+      performance.mark(`maths3d:${this.id}:module`);
+      await yieldToBrowser();
+      this.pool.acquire(this);
+      return !!this.view;
+    })();
+    return this.loading3d;
   }
 
-  /** Called by the pool: create the renderer and the view. */
+  /** The WebGL view, now (loading it if needed, taking a context back if it was released). */
+  async show3d(): Promise<void> {
+    await this.boot3d();
+    if (!this.view && !this.webglFailed && this.module) this.pool.acquire(this);
+  }
+
+  /** Called by the pool: creates the renderer and the view. */
   attach(): boolean {
-    if (this.view || this.webglFailed || !this.module) return !!this.view;
+    if (this.view) return true;
+    if (this.webglFailed || !this.module || !this.scene) return false;
     const canvas = document.createElement('canvas');
     canvas.setAttribute('role', 'img');
-    canvas.setAttribute('aria-label', this.module.describe(this.state, this.core));
+    canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
     this.stage.append(canvas);
     let renderer: WebGLRenderer;
     try {
-      renderer = this.createRenderer(canvas);
+      renderer = this.scene.createRenderer(canvas);
     } catch {
       canvas.remove();
       this.webglFailed = true;
       this.status(FALLBACK_WEBGL);
       return false;
     }
+    performance.mark(`maths3d:${this.id}:renderer`);
     this.canvas = canvas;
     this.renderer = renderer;
     canvas.addEventListener('webglcontextlost', (e) => {
@@ -180,34 +228,21 @@ export class Host implements HostApi {
       this.figure.classList.add('is-live');
       this.invalidate();
     });
-    this.view = this.module.createView({ core: this.core, renderer, canvas, palette: this.paletteNow() });
+    this.view = this.module.createView({ core: this.core, renderer, canvas, palette: this.scene.palette(this.figure) });
     this.observeSize();
     this.listenPointer(canvas);
-    this.figure.classList.add('is-live');
+    // shown once the first frame is drawn, so the drawing never blinks
     this.invalidate();
     return true;
   }
 
-  private createRenderer(canvas: HTMLCanvasElement): WebGLRenderer {
-    // imported with the module's chunk (three.js), never before
-    const { createRenderer } = this.sceneModule!;
-    return createRenderer(canvas);
-  }
-
-  sceneModule?: typeof import('./scene');
-
-  private paletteNow() {
-    return this.sceneModule!.palette(this.figure);
-  }
-
   repaint(): void {
-    if (this.view?.repaint) {
-      this.view.repaint(this.paletteNow());
+    if (this.view?.repaint && this.scene) {
+      this.view.repaint(this.scene.palette(this.figure));
       this.invalidate();
     }
   }
 
-  private resizeObserver?: ResizeObserver;
   private observeSize(): void {
     this.resizeObserver = new ResizeObserver(() => {
       const w = this.stage.clientWidth, h = this.stage.clientHeight;
@@ -232,6 +267,7 @@ export class Host implements HostApi {
     this.view = undefined;
     this.renderer = undefined;
     this.canvas = undefined;
+    this.drawn = false;
     this.figure.classList.remove('is-live');
   }
 
@@ -274,6 +310,11 @@ export class Host implements HostApi {
   private draw(): void {
     if (!this.view || !this.renderer) return;
     this.view.render(this.state, this.pose);
+    if (!this.drawn) {
+      this.drawn = true;
+      this.figure.classList.add('is-live');
+      performance.mark(`maths3d:${this.id}:first-frame`);
+    }
   }
 
   private stopLoop(): void {
@@ -382,9 +423,9 @@ export class Host implements HostApi {
     history.replaceState(history.state, '', url);
     try {
       await navigator.clipboard.writeText(url);
-      this.status('Lien copié : il rouvre la figure dans cet état.');
+      this.status('Lien copié\u00a0: il rouvre la figure dans cet état.');
     } catch {
-      this.status(`Copiez ce lien pour rouvrir la figure dans cet état : ${url}`);
+      this.status(`Copiez ce lien pour rouvrir la figure dans cet état\u00a0: ${url}`);
     }
   }
 }

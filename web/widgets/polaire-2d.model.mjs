@@ -15,6 +15,17 @@ export const fields = {
 
 export const parse = (raw) => parseState(fields, raw);
 
+/** The buttons; the view module runs them. */
+export const actions = [{ id: 'tourner-avancer', label: 'Tourner puis avancer' }];
+
+export const angleUnit = (state) => (state.unit === 'rad' ? 'rad' : 'deg');
+
+/** What the figure shows, for screen readers. */
+export function describe(state, core) {
+  const { x, y } = compute(state, core);
+  return `Le point P est à la distance ${fr(state.r, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire\u00a0: x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
+}
+
 /** Everything the figure shows, from the core. */
 export function compute(state, core) {
   const theta = core.radians(state.theta);

@@ -15,10 +15,9 @@ import {
   Vector3,
 } from 'three';
 import type { State } from './controls';
-import { compute, angleText, arcPoints, fields } from './polaire-2d.model.mjs';
+import { arcPoints, fields } from './polaire-2d.model.mjs';
 import { disposeScene, label, type Palette } from './scene';
 import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
-import { fr } from '../format.mjs';
 
 const HALF = 4.7;
 
@@ -126,33 +125,22 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
 
 const widget: WidgetModule = {
   createView,
-  angleUnit: (state) => (state.unit === 'rad' ? 'rad' : 'deg'),
-  actions: (host: HostApi) => [
-    {
-      label: 'Tourner puis avancer',
-      run: async () => {
-        host.status('D’abord tourner de θ…');
-        const done = await host.animate(1400, (s) => ({ phase: 0, s }), [0.5, 1]);
-        if (!done) return;
-        host.status('… ensuite avancer de r.');
-        if (await host.animate(1400, (s) => ({ phase: 1, s }), [0.5, 1])) host.status('');
-      },
-    },
-  ],
+  async run(id, host: HostApi) {
+    if (id !== 'tourner-avancer') return;
+    host.status('D’abord tourner de θ…');
+    if (!(await host.animate(1400, (s) => ({ phase: 0, s }), [0.5, 1]))) return;
+    host.status('… ensuite avancer de r.');
+    if (await host.animate(1400, (s) => ({ phase: 1, s }), [0.5, 1])) host.status('');
+  },
   drag(host, e, view) {
     // the pointer on the plane, through the camera's extent
     const cam = (view as PolarView).camera;
     const x = e.x * cam.right, y = e.y * cam.top;
     const [r, theta] = host.core.cartesianToPolar(x, y);
-    const f = fields;
     return {
-      r: Math.min(f.r.max, Math.round(r * 100) / 100),
+      r: Math.min(fields.r.max, Math.round(r * 100) / 100),
       theta: Math.round(host.core.degrees(theta) * 10) / 10,
     };
-  },
-  describe(state, core) {
-    const { x, y } = compute(state, core);
-    return `Le point P est à la distance ${fr(state.r as number, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire : x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
   },
 };
 

@@ -70,21 +70,51 @@ export function startWidgets(): void {
   addEventListener('hashchange', () => fromHash(hosts));
 
   const byFigure = new Map([...hosts.values()].map((h) => [h.figure, h]));
-  // start a little before the widget scrolls in
-  const near = new IntersectionObserver(
+  const near = new Set<Host>();
+
+  // The WebGL view comes when the reader engages with the page (a touch, a key, a scroll),
+  // or when a widget has stayed on screen for a moment; until then the core's SVG drawing
+  // does the job, and the page loads light.
+  let engaged = false;
+  const engage = () => {
+    if (engaged) return;
+    engaged = true;
+    for (const h of near) h.show3d();
+  };
+  for (const type of ['pointerdown', 'keydown', 'wheel', 'touchstart', 'scroll']) {
+    addEventListener(type, engage, { once: true, passive: true, capture: true });
+  }
+
+  // near the viewport: the core, the controls, the drawing (and the 3D view if engaged)
+  const nearObserver = new IntersectionObserver(
     (entries) => {
-      for (const e of entries) if (e.isIntersecting) byFigure.get(e.target as HTMLElement)?.near();
+      for (const e of entries) {
+        const h = byFigure.get(e.target as HTMLElement);
+        if (!h) continue;
+        if (e.isIntersecting) {
+          near.add(h);
+          h.start().then(() => engaged && h.show3d(), () => {});
+        } else near.delete(h);
+      }
     },
     { rootMargin: '400px 0px' },
   );
-  // visible: animations run, contexts are kept
+  // on screen: animations run; after a moment of idle reading, the 3D view comes too
   const seen = new IntersectionObserver((entries) => {
-    for (const e of entries) byFigure.get(e.target as HTMLElement)?.setVisible(e.isIntersecting);
+    for (const e of entries) {
+      const h = byFigure.get(e.target as HTMLElement);
+      if (!h) continue;
+      h.setVisible(e.isIntersecting);
+      if (e.isIntersecting) {
+        setTimeout(() => {
+          if (!h.visible) return;
+          const go = () => h.show3d();
+          if ('requestIdleCallback' in window) requestIdleCallback(go, { timeout: 2000 });
+          else go();
+        }, 2500);
+      }
+    }
   });
-  for (const h of hosts.values()) {
-    near.observe(h.figure);
-    seen.observe(h.figure);
-  }
   // far away: give the WebGL context back
   const far = new IntersectionObserver(
     (entries) => {
@@ -95,7 +125,11 @@ export function startWidgets(): void {
     },
     { rootMargin: '1200px 0px' },
   );
-  for (const h of hosts.values()) far.observe(h.figure);
+  for (const h of hosts.values()) {
+    nearObserver.observe(h.figure);
+    seen.observe(h.figure);
+    far.observe(h.figure);
+  }
 
   document.addEventListener('maths3d:theme', () => {
     for (const h of hosts.values()) h.repaint();

@@ -6,7 +6,11 @@
 import {
   BufferAttribute,
   BufferGeometry,
+  BoxGeometry,
+  CatmullRomCurve3,
+  TubeGeometry,
   CanvasTexture,
+  CylinderGeometry,
   Color,
   ConeGeometry,
   DirectionalLight,
@@ -78,14 +82,21 @@ export function orient(core: Core, object: Object3D, q: Float64Array): void {
 
 /**
  * A camera placed and oriented by the core: heading and pitch (degrees) in the course's
- * convention, looking at the origin from `distance`.
+ * convention, looking at `target` (course frame) from `distance`.
  */
-export function courseCamera(core: Core, heading: number, pitch: number, distance: number, fov = 40): PerspectiveCamera {
+export function courseCamera(
+  core: Core,
+  heading: number,
+  pitch: number,
+  distance: number,
+  target: [number, number, number] = [0, 0, 0],
+  fov = 40,
+): PerspectiveCamera {
   const camera = new PerspectiveCamera(fov, 1, 0.1, 100);
   const q = core.eulerToQuaternion(core.radians(heading), core.radians(pitch), 0);
   const [x, y, z, w] = core.toThreeQuaternion(q);
   camera.quaternion.copy(new Quaternion(x, y, z, w));
-  camera.position.copy(at(core.quatRotateVector(q, new Float64Array([0, 0, -distance]))));
+  camera.position.copy(at(target).add(at(core.quatRotateVector(q, new Float64Array([0, 0, -distance])))));
   return camera;
 }
 
@@ -121,9 +132,12 @@ export function label(text: string, color: Color, height = 0.28): Sprite {
 export function arrow(dir: ArrayLike<number>, length: number, color: Color, name?: string, labelColor?: Color): Group {
   const g = new Group();
   const end = at(dir).multiplyScalar(length);
-  const geometry = new BufferGeometry().setFromPoints([new Vector3(), end.clone().multiplyScalar(0.92)]);
-  g.add(new Line(geometry, new LineBasicMaterial({ color })));
-  const cone = new Mesh(new ConeGeometry(0.05 * length, 0.16 * length, 16), new MeshLambertMaterial({ color }));
+  const material = new MeshLambertMaterial({ color });
+  const shaft = new Mesh(new CylinderGeometry(0.012 * length, 0.012 * length, 0.86 * length, 8), material);
+  shaft.position.copy(end.clone().multiplyScalar(0.43));
+  shaft.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
+  g.add(shaft);
+  const cone = new Mesh(new ConeGeometry(0.045 * length, 0.14 * length, 16), material);
   cone.position.copy(end.clone().multiplyScalar(0.92));
   cone.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
   g.add(cone);
@@ -186,7 +200,22 @@ export function plane(p: Palette, { ghost = false } = {}): Group {
   );
   nose.position.copy(at(PLANE.nose));
   g.add(nose);
+  // the right wing tip is marked, so that a roll is never ambiguous
+  const tip = new Mesh(
+    new BoxGeometry(0.16, 0.05, 0.16),
+    new MeshLambertMaterial({ color: p.axisX, transparent: ghost, opacity: ghost ? 0.4 : 1 }),
+  );
+  tip.position.copy(at(PLANE.rightWingTip));
+  g.add(tip);
   return g;
+}
+
+/** A tube through course points given flat [x, y, z, …]: a trail that reads on a projector. */
+export function tube(color: Color, flat: ArrayLike<number>, radius = 0.025): Mesh {
+  const pts: Vector3[] = [];
+  for (let i = 0; i + 2 < flat.length; i += 3) pts.push(at([flat[i], flat[i + 1], flat[i + 2]]));
+  const geometry = pts.length >= 2 ? new TubeGeometry(new CatmullRomCurve3(pts), Math.max(8, pts.length * 2), radius, 6) : new BufferGeometry();
+  return new Mesh(geometry, new MeshLambertMaterial({ color }));
 }
 
 /** A polyline through course points given flat [x, y, z, x, y, z, …]. */

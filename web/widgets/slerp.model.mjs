@@ -24,6 +24,19 @@ export const fields = {
 
 export const parse = (raw) => parseState(fields, raw);
 
+export const groups = [
+  { legend: 'Orientation de départ q₀', keys: ['h0', 'p0', 'b0'] },
+  { legend: 'Orientation d’arrivée q₁', keys: ['h1', 'p1', 'b1'] },
+];
+
+export const actions = [{ id: 'animer', label: 'Lancer l’animation (t de 0 à 1)' }];
+
+export const layout = 'wide';
+
+export function describe(state) {
+  return `L’avion à t = ${fr(state.t, 2)} sur le chemin ${state.way === 'long' ? 'le plus long' : 'le plus court'} entre l’orientation de départ et celle d’arrivée, représentées en transparence\u00a0; la ligne pointillée suit le nez.`;
+}
+
 export function ends(state, core) {
   const r = (x) => core.radians(x);
   return [

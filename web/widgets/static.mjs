@@ -2,6 +2,7 @@
 // shows the poster and the readouts of the starting state (computed by the core), keeps the
 // state for the runtime, and is what a printed page or a browser without WebGL shows.
 import { frQuat } from '../format.mjs';
+import { controlsHtml } from './controls-html.mjs';
 
 export const escapeHtml = (s) =>
   String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
@@ -29,12 +30,12 @@ export function staticWidget(model, state, core, captionHtml) {
   const id = model.id;
   const stateJson = escapeHtml(JSON.stringify(state));
   return (
-    `<figure class="widget" data-widget="${id}" data-state="${stateJson}" id="widget-${id}" aria-labelledby="widget-${id}-legende">` +
+    `<figure class="widget${model.layout === 'wide' ? ' widget-wide' : ''}" data-widget="${id}" data-state="${stateJson}" id="widget-${id}" aria-labelledby="widget-${id}-legende">` +
     `<figcaption id="widget-${id}-legende">${captionHtml}</figcaption>` +
     `<div class="widget-body">` +
     `<div class="widget-stage"><div class="widget-poster">${model.poster(state, core)}</div></div>` +
     `<div class="widget-panel">` +
-    `<div class="widget-controls" hidden></div>` +
+    `<div class="widget-controls">${controlsHtml(model, state, core)}</div>` +
     `<dl class="widget-readouts" aria-label="Valeurs calculées">${readoutsHtml(model.readouts(state, core))}</dl>` +
     `<p class="widget-status" role="status" aria-live="polite"></p>` +
     `<noscript><p class="widget-note">Activez JavaScript pour manipuler cette figure${'\u00a0'}; voici son état de départ.</p></noscript>` +

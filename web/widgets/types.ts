@@ -43,22 +43,29 @@ export interface DragEvent {
   first: boolean;
 }
 
+/** A widget's model (`<id>.model.mjs`): shared by the build and the browser, no three.js. */
 export interface Model {
   id: string;
   title: string;
   fields: Record<string, Field>;
+  groups?: { legend: string; keys: string[] }[];
+  /** The buttons; the view module runs them. */
+  actions?: { id: string; label: string }[];
+  layout?: 'wide';
   parse(raw: Record<string, unknown>): { state: State; errors: string[] };
   readouts(state: State, core: Core): { key: string; label: string; kind: string; text?: string; cells?: string[] }[];
-}
-
-export interface WidgetModule {
-  groups?: { legend: string; keys: string[] }[];
-  /** Extra buttons (animations, resets). */
-  actions?(host: HostApi): { label: string; run: () => void }[];
-  createView(ctx: ViewContext): View;
-  /** Pointer dragging in the view, a second way to change the state. */
-  drag?(host: HostApi, e: DragEvent, view: View): State | null;
+  /** The still image of a state, as SVG (the poster, and the live view without WebGL). */
+  poster(state: State, core: Core): string;
   /** A short French description of what the view shows, for screen readers. */
   describe(state: State, core: Core): string;
   angleUnit?(state: State): 'deg' | 'rad';
+}
+
+/** A widget's 3D view (`<id>.ts`): loaded with three.js, when the reader engages. */
+export interface WidgetModule {
+  createView(ctx: ViewContext): View;
+  /** Runs the model's action `id` (an animation, a reset). */
+  run?(id: string, host: HostApi): Promise<void> | void;
+  /** Pointer dragging in the view, a second way to change the state. */
+  drag?(host: HostApi, e: DragEvent, view: View): State | null;
 }

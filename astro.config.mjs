@@ -13,7 +13,8 @@ const base = process.env.BASE_PATH ?? '/';
 export default defineConfig({
   srcDir: './web',
   publicDir: './web/public',
-  outDir: './dist',
+  // MATHS3D_OUT: the sub-path test builds a second site beside dist/
+  outDir: process.env.MATHS3D_OUT ?? './dist',
   base,
   trailingSlash: 'always',
   build: { format: 'directory', inlineStylesheets: 'never', assets: 'assets' },

@@ -6,7 +6,8 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { root, run, step } from './lib.mjs';
 
-const dist = path.join(root, 'dist');
+// MATHS3D_OUT builds elsewhere (the sub-path test builds a second site beside dist/)
+const dist = process.env.MATHS3D_OUT ? path.resolve(process.env.MATHS3D_OUT) : path.join(root, 'dist');
 
 function files(dir, prefix = '') {
   return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
@@ -63,8 +64,13 @@ export async function buildSite() {
   // code it does not track (models, the core), so every build renders from scratch.
   fs.rmSync(path.join(root, 'node_modules/.astro'), { recursive: true, force: true });
   step(`astro build (base ${base})`, () => run('npx', ['astro', 'build', '--silent']));
+  // built outside the project, Astro leaves its content-layer files in the output: not site files
+  if (process.env.MATHS3D_OUT) {
+    for (const f of ['collections', 'content-assets.mjs', 'content-modules.mjs']) fs.rmSync(path.join(dist, f), { recursive: true, force: true });
+  }
   const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
   console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);
+  if (process.env.MATHS3D_OUT) return;
   const zip = await writeZip();
   console.log(`  ${path.relative(root, zip)}: ${(fs.statSync(zip).size / 1024).toFixed(0)} Kio`);
 }

@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { root } from '../helpers/lessons';
+import { buildEnv, root } from '../helpers/lessons';
 
 const GOOD_FRONT = 'title: "Essai"\nchapter: 1\norder: 1\ntopics: [polaire-2d]\nsummary: "Une leçon d’essai, pour le test."';
 
@@ -17,7 +17,7 @@ function buildWith(name: string, lesson: string) {
   const r = spawnSync('npx', ['astro', 'build', '--outDir', out], {
     cwd: root,
     encoding: 'utf8',
-    env: { ...process.env, MATHS3D_CONTENT: dir, ASTRO_TELEMETRY_DISABLED: '1' },
+    env: buildEnv({ MATHS3D_CONTENT: dir }),
     timeout: 120_000,
   });
   fs.rmSync(dir, { recursive: true, force: true });

@@ -37,3 +37,13 @@ export function builtPages(dir = dist, prefix = ''): string[] {
 export function pageUrl(file: string): string {
   return `/${file.replace(/index\.html$/, '')}`;
 }
+
+/**
+ * The environment for a child build: without what vitest adds to process.env (BASE_URL,
+ * MODE, NODE_ENV=test…), which Astro would read as its own.
+ */
+export function buildEnv(extra: Record<string, string>): NodeJS.ProcessEnv {
+  const env = { ...process.env };
+  for (const k of Object.keys(env)) if (/^(BASE_URL|MODE|DEV|PROD|SSR|NODE_ENV|VITEST.*|TEST)$/.test(k)) delete env[k];
+  return { ...env, ASTRO_TELEMETRY_DISABLED: '1', ...extra };
+}

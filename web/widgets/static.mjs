@@ -11,10 +11,15 @@ export const escapeHtml = (s) =>
 export function readoutHtml(r) {
   const label = `<dt>${r.label}</dt>`;
   if (r.kind === 'matrix') {
+    // row and column headers for screen readers ("ligne 2, colonne 3"), hidden on screen
+    const head = `<thead class="visually-hidden"><tr><th scope="col">ligne</th>${[1, 2, 3].map((j) => `<th scope="col">colonne ${j}</th>`).join('')}</tr></thead>`;
     const rows = [0, 1, 2]
-      .map((i) => `<tr>${[0, 1, 2].map((j) => `<td data-cell="${3 * i + j}">${escapeHtml(r.cells[3 * i + j])}</td>`).join('')}</tr>`)
+      .map(
+        (i) =>
+          `<tr><th scope="row" class="visually-hidden">ligne ${i + 1}</th>${[0, 1, 2].map((j) => `<td data-cell="${3 * i + j}">${escapeHtml(r.cells[3 * i + j])}</td>`).join('')}</tr>`,
+      )
       .join('');
-    return `<div class="readout readout-matrix">${label}<dd><table class="matrix" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption><tbody>${rows}</tbody></table></dd></div>`;
+    return `<div class="readout readout-matrix">${label}<dd><table class="matrix" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption>${head}<tbody>${rows}</tbody></table></dd></div>`;
   }
   return `<div class="readout">${label}<dd data-key="${r.key}">${escapeHtml(r.text)}</dd></div>`;
 }

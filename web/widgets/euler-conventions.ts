@@ -3,7 +3,8 @@
 import { Scene } from 'three';
 import type { State } from './controls';
 import { partial, radiansOf } from './euler-conventions.model.mjs';
-import { axes, courseCamera, disposeScene, grid, lights, orient, plane, type Palette } from './scene';
+import { PLANE } from './plane.mjs';
+import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
 import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
 import { frDeg } from '../format.mjs';
 
@@ -11,7 +12,11 @@ function createView({ core, renderer, palette }: ViewContext): View {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   let scene = new Scene();
   let body: ReturnType<typeof plane>;
+  let marker: ReturnType<typeof tube> | null = null;
+  let markerColor = palette.accent;
   const build = (p: Palette) => {
+    markerColor = p.accent;
+    marker = null;
     disposeScene(scene);
     scene = new Scene();
     lights(scene);
@@ -27,6 +32,20 @@ function createView({ core, renderer, palette }: ViewContext): View {
     render(state: State, pose: Pose | null) {
       const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...(radiansOf(state, core) as [number, number, number]));
       orient(core, body, q);
+      if (marker) {
+        scene.remove(marker);
+        disposeScene(marker);
+        marker = null;
+      }
+      if (pose && pose.s > 0) {
+        // the angle swept so far: the path of the nose (heading, pitch) or of the right wing tip (bank)
+        const ref = new Float64Array(pose.stage === 2 ? PLANE.rightWingTip : PLANE.nose);
+        const n = 24;
+        const pts = new Float64Array(3 * (n + 1));
+        for (let i = 0; i <= n; i++) pts.set(core.quatRotateVector(partial(state, core, pose.stage, core.lerp(0, pose.s, i / n)), ref), 3 * i);
+        marker = tube(markerColor, pts, 0.035);
+        scene.add(marker);
+      }
       renderer.render(scene, camera);
     },
     resize(w, h) {

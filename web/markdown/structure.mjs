@@ -7,6 +7,7 @@
 import { visit } from 'unist-util-visit';
 import { TOPIC_IDS } from '../topics.mjs';
 
+// :::figure is handled apart (a figure with a caption, not a highlighted block)
 const BLOCKS = {
   piege: 'Piège',
   retenir: 'À retenir',
@@ -41,7 +42,13 @@ export function remarkHeadingIds() {
 export function remarkBlocks() {
   return (tree, vfile) => {
     visit(tree, 'containerDirective', (node) => {
-      if (node.name === 'widget') return;
+      if (node.name === 'figure') {
+        // :::figure[Légende] around an image: a figure with its caption
+        const label = node.children[0]?.data?.directiveLabel ? node.children.shift() : null;
+        node.data = { hName: 'figure', hProperties: { className: ['figure'] } };
+        if (label) node.children.push({ type: 'paragraph', data: { hName: 'figcaption' }, children: label.children });
+        return;
+      }
       const title = BLOCKS[node.name];
       if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
@@ -79,7 +86,7 @@ export function remarkRestrictHtml() {
 export function remarkBaseLinks({ base = '/' } = {}) {
   const prefix = base.replace(/\/$/, '');
   return (tree) => {
-    visit(tree, ['link', 'definition'], (node) => {
+    visit(tree, ['link', 'definition', 'image'], (node) => {
       if (node.url.startsWith('/') && !node.url.startsWith('//') && prefix) node.url = prefix + node.url;
     });
   };

@@ -4,13 +4,27 @@
 // printed on paper.
 import { visit } from 'unist-util-visit';
 import { core } from '../core/node.mjs';
+import { FIGURES } from '../figures/index.mjs';
 import { MODELS } from '../widgets/models.mjs';
 import { WIDGET_IDS } from '../widgets/ids.mjs';
 import { escapeHtml, staticWidget } from '../widgets/static.mjs';
 
+/** `::figure[Légende]{#id}`: a figure drawn by the core at build time (web/figures/). */
+function figureHtml(node, where) {
+  const id = node.attributes?.id;
+  const fig = FIGURES[id];
+  if (!fig) throw new Error(`${where} : figure inconnue « ${id} » (figures : ${Object.keys(FIGURES).join(', ')})`);
+  const caption = node.children.map((c) => c.value ?? '').join('');
+  return `<figure class="figure" id="figure-${id}"><div class="figure-art">${fig.svg(core)}</div>${caption ? `<figcaption>${escapeHtml(caption)}</figcaption>` : ''}</figure>`;
+}
+
 export function remarkWidgets() {
   return (tree, vfile) => {
     visit(tree, 'leafDirective', (node, index, parent) => {
+      if (node.name === 'figure') {
+        parent.children.splice(index, 1, { type: 'html', value: figureHtml(node, `${vfile.path}:${node.position?.start?.line ?? '?'}`) });
+        return;
+      }
       if (node.name !== 'widget') return;
       const { id, ...raw } = node.attributes ?? {};
       const where = `${vfile.path}:${node.position?.start?.line ?? '?'}`;

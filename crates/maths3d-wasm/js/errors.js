@@ -53,6 +53,7 @@ const REASONS = {
   14: () => `a deux premières lignes parallèles ou nulles${NBSP}: on ne peut pas la réorthonormer`,
   15: () => `est trop grand${NBSP}: son exponentielle dépasse les nombres représentables`,
   17: (a) => `doit avoir une longueur multiple de ${a}`,
+  18: (a, b) => `doit être strictement compris entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
 };
 
 /** What went wrong while reading a number (code 16), by kind. */

@@ -38,6 +38,7 @@ pub enum Code {
     ExpOverflow = 15,
     Parse = 16,
     LengthNotMultiple = 17,
+    OpenRange = 18,
 }
 
 /// The function being called, for the messages.

@@ -1,6 +1,6 @@
 //! Interpolation of numbers, points, angles and orientations, one at a time and in batches.
 
-use crate::check::{out, Call};
+use crate::check::{out, Call, Code};
 use maths3d::euler::Euler;
 use maths3d::interpolation as interp;
 use maths3d::quaternion::to_wxyz;
@@ -62,6 +62,18 @@ pub fn lerp_euler(e0: &[f64], e1: &[f64], t: f64, wrapped: bool) -> Vec<f64> {
         interp::lerp_euler_naive(a, b, t)
     };
     out(e.to_array())
+}
+
+/// The slerp weights [k₀, k₁] for an arc of angle ω (0 < ω < π) at t.
+#[wasm_bindgen(js_name = slerpWeights)]
+pub fn slerp_weights(omega: f64, t: f64) -> Vec<f64> {
+    let c = Call("slerpWeights");
+    let omega = c.num("ω", omega);
+    if omega <= 0.0 || omega >= core::f64::consts::PI {
+        c.fail("ω", Code::OpenRange, 0.0, core::f64::consts::PI, "");
+    }
+    let (k0, k1) = interp::slerp_weights(omega, c.num("t", t));
+    out([k0, k1])
 }
 
 /// Slerp, the short way (unit result; slerp(q, −q, t) = q; t outside [0, 1] extrapolates).

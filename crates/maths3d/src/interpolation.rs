@@ -82,6 +82,29 @@ pub fn lerp_euler_wrapped(e0: Euler, e1: Euler, t: f64) -> Euler {
     )
 }
 
+/// The weights of slerp: `k₀ = sin((1 − t)ω) / sin ω`, `k₁ = sin(tω) / sin ω`, so that the point
+/// at fraction t of an arc of angle ω (radians) between unit vectors v₀ and v₁ is
+/// `k₀ v₀ + k₁ v₁` — in the plane as on the 4D sphere of quaternions.
+/// Precondition: 0 < ω < π.
+///
+/// ```
+/// use maths3d::interpolation::slerp_weights;
+/// let (k0, k1) = slerp_weights(std::f64::consts::FRAC_PI_2, 0.5);
+/// let s = std::f64::consts::FRAC_1_SQRT_2;
+/// assert!((k0 - s).abs() < 1e-15 && (k1 - s).abs() < 1e-15); // sin 45° / sin 90°
+/// ```
+pub fn slerp_weights(omega: f64, t: f64) -> (f64, f64) {
+    weights(omega, 1.0 / sin(omega), t)
+}
+
+#[inline(always)]
+fn weights(omega: f64, inv_sin_omega: f64, t: f64) -> (f64, f64) {
+    (
+        sin_cos_inline((1.0 - t) * omega).0 * inv_sin_omega,
+        sin_cos_inline(t * omega).0 * inv_sin_omega,
+    )
+}
+
 /// The arc slerp walks: both ends unit, `q1` signed for the chosen way, and the angle ω.
 #[derive(Clone, Copy, Debug)]
 pub struct Arc {
@@ -120,8 +143,7 @@ impl Arc {
         if self.omega < SLERP_NLERP_BELOW {
             return normalize(self.q0 * (1.0 - t) + self.q1 * t);
         }
-        let k0 = sin_cos_inline((1.0 - t) * self.omega).0 * self.inv_sin_omega;
-        let k1 = sin_cos_inline(t * self.omega).0 * self.inv_sin_omega;
+        let (k0, k1) = weights(self.omega, self.inv_sin_omega, t);
         normalize(self.q0 * k0 + self.q1 * k1)
     }
 }

@@ -6,7 +6,7 @@ import { serve } from './serve.mjs';
 
 setup();
 buildWasm();
-buildSite();
+await buildSite();
 const port = Number(process.env.PORT ?? 4321);
 serve({ port, base: process.env.BASE_PATH ?? '/' }).then(
   ({ url }) => console.log(`\n  Le cours est prêt : ${url}\n  (Ctrl+C pour arrêter)\n`),

@@ -15,7 +15,7 @@ step('cargo clippy -D warnings (host and wasm32)', () => {
   run('cargo', ['clippy', '-p', 'maths3d-wasm', '--target', 'wasm32-unknown-unknown', '--quiet', '--', '-D', 'warnings']);
 });
 step('cargo fmt --check', () => run('cargo', ['fmt', '--all', '--check']));
-buildSite();
+await buildSite();
 step('vitest : liaisons wasm, contenu, budgets', () => run('npx', ['vitest', 'run', '--project', 'unit']));
 step('vitest : navigateur (Chromium) contre le site construit', () => run('npx', ['vitest', 'run', '--project', 'e2e']));
 console.log(`\nTous les tests sont passés en ${((Date.now() - started) / 60000).toFixed(1)} min.`);

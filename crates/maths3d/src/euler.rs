@@ -17,16 +17,32 @@ pub struct Euler {
 }
 
 impl Euler {
+    /// Heading, pitch, bank in radians.
+    ///
+    /// ```
+    /// let e = maths3d::Euler::new(0.1, 0.2, 0.3);
+    /// assert_eq!(e.to_array(), [0.1, 0.2, 0.3]);
+    /// ```
     pub const fn new(h: f64, p: f64, b: f64) -> Self {
         Euler { h, p, b }
     }
 
-    /// From degrees, for examples and tests: `Euler::from_degrees(30.0, 45.0, 60.0)`.
+    /// From degrees, for examples and tests: `x · π / 180` for each angle.
+    ///
+    /// ```
+    /// let e = maths3d::Euler::from_degrees(180.0, 90.0, 0.0);
+    /// assert_eq!(e.to_array(), [std::f64::consts::PI, std::f64::consts::FRAC_PI_2, 0.0]);
+    /// ```
     pub fn from_degrees(h: f64, p: f64, b: f64) -> Self {
         Euler::new(h.to_radians(), p.to_radians(), b.to_radians())
     }
 
-    /// `[h, p, b]` in degrees.
+    /// `[h, p, b]` in degrees: `x · 180 / π` for each angle.
+    ///
+    /// ```
+    /// let d = maths3d::Euler::from_degrees(30.0, 45.0, 60.0).to_degrees();
+    /// for (a, b) in d.iter().zip([30.0, 45.0, 60.0]) { assert!((a - b).abs() < 1e-12); }
+    /// ```
     pub fn to_degrees(self) -> [f64; 3] {
         [
             self.h.to_degrees(),
@@ -35,6 +51,11 @@ impl Euler {
         ]
     }
 
+    /// `[h, p, b]` in radians, the layout of the wasm boundary.
+    ///
+    /// ```
+    /// assert_eq!(maths3d::Euler::new(1.0, 2.0, 3.0).to_array(), [1.0, 2.0, 3.0]);
+    /// ```
     pub fn to_array(self) -> [f64; 3] {
         [self.h, self.p, self.b]
     }

@@ -57,7 +57,15 @@ pub fn lerp_angle_wrapped(a0: f64, a1: f64, t: f64) -> f64 {
     a0 + t * wrap_pi(a1 - a0)
 }
 
-/// Naive Euler lerp, angle by angle.
+/// Naive Euler lerp, angle by angle: `θ₀ + t (θ₁ − θ₀)` for h, p and b.
+///
+/// ```
+/// use maths3d::interpolation::lerp_euler_naive;
+/// use maths3d::Euler;
+/// // 720° → 45°: the naive way turns back through 382,5° at mid-course
+/// let e = lerp_euler_naive(Euler::from_degrees(720.0, 0.0, 0.0), Euler::from_degrees(45.0, 0.0, 0.0), 0.5);
+/// assert!((e.to_degrees()[0] - 382.5).abs() < 1e-12);
+/// ```
 pub fn lerp_euler_naive(e0: Euler, e1: Euler, t: f64) -> Euler {
     Euler::new(
         lerp_angle_naive(e0.h, e1.h, t),
@@ -119,6 +127,15 @@ pub struct Arc {
 impl Arc {
     /// The arc from q0 to q1 (normalized); the short way flips q1 when `q0 · q1 < 0`, the long
     /// way when `q0 · q1 > 0`. Precondition: q0, q1 ≠ 0.
+    ///
+    /// ```
+    /// use maths3d::interpolation::Arc;
+    /// use glam::DQuat;
+    /// let q1 = DQuat::from_rotation_y(1.0);
+    /// let arc = Arc::new(DQuat::IDENTITY, -q1, false); // −q1: the same orientation
+    /// assert!(arc.q1.abs_diff_eq(q1, 1e-15)); // flipped back for the short way
+    /// assert!((arc.omega - 0.5).abs() < 1e-15); // the 4D angle is half the rotation's
+    /// ```
     pub fn new(q0: DQuat, q1: DQuat, long_way: bool) -> Arc {
         let q0 = normalize(q0);
         let mut q1 = normalize(q1);
@@ -138,6 +155,13 @@ impl Arc {
 
     /// The unit quaternion at parameter t: `k₀ q0 + k₁ q1` with `k₀ = sin((1 − t)ω) / sin ω`,
     /// `k₁ = sin(tω) / sin ω`; for ω below [`SLERP_NLERP_BELOW`], the normalized lerp.
+    ///
+    /// ```
+    /// use maths3d::interpolation::Arc;
+    /// use glam::DQuat;
+    /// let arc = Arc::new(DQuat::IDENTITY, DQuat::from_rotation_x(1.0), false);
+    /// assert!(arc.at(0.25).abs_diff_eq(DQuat::from_rotation_x(0.25), 1e-15));
+    /// ```
     #[inline]
     pub fn at(&self, t: f64) -> DQuat {
         if self.omega < SLERP_NLERP_BELOW {

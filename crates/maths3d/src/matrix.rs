@@ -36,6 +36,12 @@ pub fn from_row_major(m: [f64; 9]) -> DMat3 {
 }
 
 /// glam's R as the course's M, row-major: `R.to_cols_array()`.
+///
+/// ```
+/// use maths3d::matrix::{heading, to_row_major};
+/// // heading 90°: row 3 of M, the nose, is +x
+/// assert_eq!(to_row_major(heading(std::f64::consts::FRAC_PI_2))[6], 1.0);
+/// ```
 pub fn to_row_major(r: DMat3) -> [f64; 9] {
     r.to_cols_array()
 }

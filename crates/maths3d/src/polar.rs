@@ -15,6 +15,12 @@ pub struct Polar {
 }
 
 impl Polar {
+    /// The pair (r, θ), θ in radians.
+    ///
+    /// ```
+    /// let p = maths3d::polar::Polar::new(2.0, 0.5);
+    /// assert_eq!((p.r, p.theta), (2.0, 0.5));
+    /// ```
     pub const fn new(r: f64, theta: f64) -> Self {
         Polar { r, theta }
     }

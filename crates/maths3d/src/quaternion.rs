@@ -8,16 +8,32 @@ use crate::trig::sin_cos;
 use glam::{DQuat, DVec3};
 
 /// Builds a quaternion from the course's order `[w, x, y, z]`.
+///
+/// ```
+/// let q = maths3d::quaternion::from_wxyz([1.0, 2.0, 3.0, 4.0]);
+/// assert_eq!((q.w, q.x, q.y, q.z), (1.0, 2.0, 3.0, 4.0));
+/// ```
 pub fn from_wxyz(q: [f64; 4]) -> DQuat {
     DQuat::from_xyzw(q[1], q[2], q[3], q[0])
 }
 
-/// The course's order `[w, x, y, z]`.
+/// The course's order `[w, x, y, z]` (glam stores x, y, z, w).
+///
+/// ```
+/// use maths3d::quaternion::{from_wxyz, to_wxyz};
+/// assert_eq!(to_wxyz(from_wxyz([0.5, 0.1, 0.2, 0.3])), [0.5, 0.1, 0.2, 0.3]);
+/// ```
 pub fn to_wxyz(q: DQuat) -> [f64; 4] {
     [q.w, q.x, q.y, q.z]
 }
 
-/// `Err(ZeroQuaternion)` when every component is 0.
+/// `Err(ZeroQuaternion)` when every component is 0: such a q describes no rotation.
+///
+/// ```
+/// use maths3d::quaternion::{check_nonzero, from_wxyz};
+/// assert!(check_nonzero(from_wxyz([0.0; 4])).is_err());
+/// assert!(check_nonzero(from_wxyz([0.0, 0.0, 0.0, 1e-300])).is_ok());
+/// ```
 pub fn check_nonzero(q: DQuat) -> Result<(), MathError> {
     if q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0 {
         Err(MathError::ZeroQuaternion)

@@ -32,6 +32,11 @@ pub enum Rule {
 
 impl Rule {
     /// A stable integer code for the rule, used across the wasm boundary.
+    ///
+    /// ```
+    /// use maths3d::steps::Rule;
+    /// assert_eq!(Rule::GimbalMergeBank.code(), 7);
+    /// ```
     pub fn code(self) -> u8 {
         match self {
             Rule::ZeroRadius => 1,
@@ -47,6 +52,12 @@ impl Rule {
     }
 
     /// The turns added by a wrapping rule, 0 for the others.
+    ///
+    /// ```
+    /// use maths3d::steps::Rule;
+    /// assert_eq!(Rule::WrapHeading { turns: -2 }.turns(), -2);
+    /// assert_eq!(Rule::ZeroRadius.turns(), 0);
+    /// ```
     pub fn turns(self) -> i64 {
         match self {
             Rule::WrapTheta { turns }

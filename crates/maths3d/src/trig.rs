@@ -64,6 +64,11 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 
 /// [`sin_cos`], always inlined: for the batch loops, where the call would cost more than the
 /// polynomials.
+///
+/// ```
+/// use maths3d::trig::{sin_cos, sin_cos_inline};
+/// assert_eq!(sin_cos_inline(2.5), sin_cos(2.5));
+/// ```
 #[inline(always)]
 pub fn sin_cos_inline(x: f64) -> (f64, f64) {
     if x == 0.0 {

@@ -16,6 +16,37 @@ for (const r of runCoreBench()) {
   );
 }
 
+// What a widget computes per frame, with the same models as the browser (readouts included).
+{
+  const { core } = await import('../web/core/node.mjs');
+  const { MODELS } = await import('../web/widgets/models.mjs');
+  const { PLANE } = await import('../web/widgets/plane.mjs');
+  const N = 5000;
+  const slerp = MODELS.slerp;
+  const state = slerp.parse({}).state;
+  const samples = new core.Float64Buffer(4 * 96), points = new core.Float64Buffer(3 * 96);
+  const nose = new Float64Array(PLANE.nose);
+  let t0 = performance.now();
+  for (let i = 0; i < N; i++) {
+    state.t = i / N;
+    slerp.readouts(state, core);
+    const [q0, q1] = slerp.ends(state, core);
+    slerp.at(state, core);
+    core.slerpSamplesInto(q0, q1, false, samples);
+    core.rotateVectorInto(samples, nose, points);
+  }
+  const perSlerp = ((performance.now() - t0) / N) * 1000;
+  const euler = MODELS['euler-conventions'];
+  const es = euler.parse({}).state;
+  t0 = performance.now();
+  for (let i = 0; i < N; i++) {
+    euler.readouts(es, core);
+    for (let k = 0; k <= 24; k++) core.quatRotateVector(euler.partial(es, core, 1, k / 24), nose);
+  }
+  const perEuler = ((performance.now() - t0) / N) * 1000;
+  console.log(`\n— Calcul par image d’animation (cible ≤ 1 ms) —\nslerp (valeurs affichées, pose, chemin de 96 points) : ${perSlerp.toFixed(0)} µs\neuler-conventions (valeurs affichées, arc de 25 points) : ${perEuler.toFixed(0)} µs`);
+}
+
 const wasm = path.join(root, 'crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm');
 const raw = fs.readFileSync(wasm);
 const gz = zlib.gzipSync(raw, { level: 9 }).length;

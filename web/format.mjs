@@ -5,6 +5,18 @@
 const NNBSP = '\u202f';
 const NBSP = '\u00a0';
 
+// Intl.NumberFormat is costly to build and the widgets format every frame: one per setting.
+const formatters = new Map();
+function formatter(digits, fixed) {
+  const key = `${digits}${fixed ? 'f' : ''}`;
+  let f = formatters.get(key);
+  if (!f) {
+    f = new Intl.NumberFormat('fr-FR', { maximumFractionDigits: digits, minimumFractionDigits: fixed ? digits : 0 });
+    formatters.set(key, f);
+  }
+  return f;
+}
+
 /**
  * A number with at most `digits` decimals (`fixed`: exactly `digits`).
  * @param {number} x
@@ -14,11 +26,7 @@ const NBSP = '\u00a0';
 export function fr(x, digits = 4, { fixed = false } = {}) {
   if (Number.isNaN(x)) return 'NaN';
   if (!Number.isFinite(x)) return x > 0 ? '+∞' : '−∞';
-  const f = new Intl.NumberFormat('fr-FR', {
-    maximumFractionDigits: digits,
-    minimumFractionDigits: fixed ? digits : 0,
-  });
-  let s = f.format(x);
+  let s = formatter(digits, fixed).format(x);
   // −0 and values that round to 0 show as 0
   if (/^-?0([,.]0*)?$/.test(s.replace('\u2212', '-'))) s = s.replace(/^[-\u2212]/, '');
   return s.replace(/[\u00a0\u202f ]/g, NNBSP).replace('-', '−');

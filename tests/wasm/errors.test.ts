@@ -36,7 +36,7 @@ describe('non-finite numbers', () => {
     expectFrench(() => core.wrapPi('1,5' as unknown as number), 'wrapPi', 'a', 'NaN');
   });
   it('a non-finite entry of an array is located', () => {
-    expectFrench(() => core.quatNorm(new Float64Array([1, NaN, 0, 0])), 'quatNorm', 'q', "à l'indice 1");
+    expectFrench(() => core.quatNorm(new Float64Array([1, NaN, 0, 0])), 'quatNorm', 'q', 'à l’indice 1');
   });
 });
 
@@ -104,12 +104,12 @@ describe('French numbers', () => {
     expect(Math.abs(core.parseAngle(text, true) - value)).toBeLessThan(1e-15);
   });
   it.each([
-    ['1,2,3', "qu'une seule virgule"],
+    ['1,2,3', 'qu’une seule virgule'],
     ['', 'vide'],
-    ['2x', '«\u00a0x\u00a0» n\'a pas de sens ici'],
-    ['(1+2', "n'est pas refermée"],
+    ['2x', '«\u00a0x\u00a0» n’a pas de sens ici'],
+    ['(1+2', 'n’est pas refermée'],
     ['1/0', 'division par zéro'],
-    ['√−1', "racine carrée d'un nombre négatif"],
+    ['√−1', 'racine carrée d’un nombre négatif'],
   ])('parseNumber(%j) explains the problem', (text, why) => {
     const m = errorOf(() => core.parseNumber(text)).message;
     expect(m, m).toContain('ne se lit pas comme un nombre');

@@ -32,23 +32,23 @@ const nonFinite = (x) => (Number.isNaN(x) ? 'NaN' : x > 0 ? '+∞' : '−∞');
 const REASONS = {
   1: (a) => `doit être un nombre fini, pas ${nonFinite(a)}`,
   2: (a, b, d) => `doit contenir ${a} nombres ${d}, il en contient ${frenchNumber(b)}`,
-  3: (a, b) => `contient une valeur non finie (${nonFinite(b)}) à l'indice ${a}`,
-  4: () => `ne convient pas${NBSP}: c'est le quaternion nul [0, 0, 0, 0]${NBSP}; il ne représente aucune rotation`,
-  5: () => `ne convient pas${NBSP}: c'est le vecteur nul${NBSP}; il n'a pas de direction`,
-  6: () => `ne convient pas${NBSP}: c'est la matrice nulle${NBSP}; elle ne représente aucune rotation`,
+  3: (a, b) => `contient une valeur non finie (${nonFinite(b)}) à l’indice ${a}`,
+  4: () => `ne convient pas${NBSP}: c’est le quaternion nul [0, 0, 0, 0]${NBSP}; il ne représente aucune rotation`,
+  5: () => `ne convient pas${NBSP}: c’est le vecteur nul${NBSP}; il n’a pas de direction`,
+  6: () => `ne convient pas${NBSP}: c’est la matrice nulle${NBSP}; elle ne représente aucune rotation`,
   7: (a) =>
     `ne convient pas${NBSP}: son déterminant vaut ${frenchNumber(a)}${NBSP}: ` +
-    `c'est une réflexion (repère retourné), pas une rotation`,
+    `c’est une réflexion (repère retourné), pas une rotation`,
   8: (a, b) =>
-    `ne convient pas${NBSP}: ce n'est pas une matrice de rotation, ses lignes ne sont pas ` +
-    `orthonormées (écart maximal de MᵀM à l'identité${NBSP}: ${frenchNumber(a)}, ` +
+    `ne convient pas${NBSP}: ce n’est pas une matrice de rotation, ses lignes ne sont pas ` +
+    `orthonormées (écart maximal de MᵀM à l’identité${NBSP}: ${frenchNumber(a)}, ` +
     `tolérance${NBSP}: ${frenchNumber(b)})`,
   9: (a, b, d) =>
     `doit contenir des groupes de ${a} nombres ${d}, mais sa longueur ${frenchNumber(b)} ` +
-    `n'est pas un multiple de ${a}`,
+    `n’est pas un multiple de ${a}`,
   10: (a) => `contient le quaternion nul (groupe ${a}), qui ne représente aucune rotation`,
   11: (a, b) => `doit être un nombre entier entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
-  12: (a, b, d) => `doit contenir autant d'éléments que ${q(d)} (${frenchNumber(a)}), il en contient ${frenchNumber(b)}`,
+  12: (a, b, d) => `doit contenir autant d’éléments que ${q(d)} (${frenchNumber(a)}), il en contient ${frenchNumber(b)}`,
   13: (a, b) => `doit contenir ${frenchNumber(a)} nombres, il en contient ${frenchNumber(b)}`,
   14: () => `a deux premières lignes parallèles ou nulles${NBSP}: on ne peut pas la réorthonormer`,
   15: () => `est trop grand${NBSP}: son exponentielle dépasse les nombres représentables`,
@@ -60,13 +60,13 @@ const REASONS = {
 const PARSE = {
   1: () => 'la réponse est vide',
   2: () => 'il manque un nombre à la fin',
-  3: () => "une parenthèse ouverte n'est pas refermée",
-  4: (c) => `le caractère ${q(c)} n'a pas de sens ici`,
+  3: () => "une parenthèse ouverte n’est pas refermée",
+  4: (c) => `le caractère ${q(c)} n’a pas de sens ici`,
   5: () => 'division par zéro',
-  6: () => "la racine carrée d'un nombre négatif n'existe pas",
+  6: () => "la racine carrée d’un nombre négatif n’existe pas",
   7: () => 'il manque des chiffres après la virgule',
-  8: () => "un nombre ne peut avoir qu'une seule virgule",
-  9: () => "le résultat n'est pas un nombre fini",
+  8: () => "un nombre ne peut avoir qu’une seule virgule",
+  9: () => "le résultat n’est pas un nombre fini",
   10: () => 'un nombre est attendu ici, pas un angle en degrés',
   11: () => 'un angle ne peut pas être à la fois en degrés et en radians',
   12: () => 'seules les puissances entières (entre −64 et 64) sont acceptées',

@@ -16,6 +16,7 @@ step('cargo clippy -D warnings (host and wasm32)', () => {
 });
 step('cargo fmt --check', () => run('cargo', ['fmt', '--all', '--check']));
 await buildSite();
+step('tsc --noEmit (the site’s TypeScript)', () => run('npx', ['tsc', '--noEmit', '-p', 'tsconfig.json']));
 step('vitest : liaisons wasm, contenu, budgets', () => run('npx', ['vitest', 'run', '--project', 'unit']));
 step('vitest : navigateur (Chromium) contre le site construit', () => run('npx', ['vitest', 'run', '--project', 'e2e']));
 console.log(`\nTous les tests sont passés en ${((Date.now() - started) / 60000).toFixed(1)} min.`);

@@ -8,7 +8,7 @@ export type Lesson = CollectionEntry<'lessons'>;
 export function lessonSlug(lesson: Lesson): string {
   return lesson.id
     .split('/')
-    .map((part) => part.replace(/^\d+-/, ''))
+    .map((part: string) => part.replace(/^\d+-/, ''))
     .join('/');
 }
 
@@ -23,7 +23,7 @@ export function homeUrl(): string {
 
 export async function lessonsInOrder(): Promise<Lesson[]> {
   const all = await getCollection('lessons');
-  return all.sort((a, b) => a.data.chapter - b.data.chapter || a.data.order - b.data.order);
+  return all.sort((a: Lesson, b: Lesson) => a.data.chapter - b.data.chapter || a.data.order - b.data.order);
 }
 
 export function chapterTitle(n: number): string {

@@ -93,7 +93,12 @@ export function startWidgets(): void {
         if (!h) continue;
         if (e.isIntersecting) {
           near.add(h);
-          h.start().then(() => engaged && h.show3d(), () => {});
+          h.start().then(
+            () => {
+              if (engaged) void h.show3d();
+            },
+            () => {},
+          );
         } else near.delete(h);
       }
     },

@@ -21,7 +21,6 @@ import {
   HemisphereLight,
   Line,
   LineBasicMaterial,
-  LineDashedMaterial,
   LineSegments,
   Mesh,
   MeshLambertMaterial,
@@ -35,7 +34,6 @@ import {
   SRGBColorSpace,
   Vector3,
   WebGLRenderer,
-  type Material,
 } from 'three';
 import type { Core } from '../core/index';
 import { PLANE } from './plane.mjs';
@@ -218,30 +216,6 @@ export function tube(color: Color, flat: ArrayLike<number>, radius = 0.025): Mes
   return new Mesh(geometry, new MeshLambertMaterial({ color }));
 }
 
-/** A polyline through course points given flat [x, y, z, x, y, z, …]. */
-export function polyline(color: Color, capacity: number, dashed = false): Line {
-  const geometry = new BufferGeometry();
-  geometry.setAttribute('position', new BufferAttribute(new Float32Array(3 * capacity), 3));
-  geometry.setDrawRange(0, 0);
-  const material = dashed ? new LineDashedMaterial({ color, dashSize: 0.08, gapSize: 0.05 }) : new LineBasicMaterial({ color });
-  return new Line(geometry, material);
-}
-
-export function setPoints(line: Line, flat: ArrayLike<number>): void {
-  const attr = line.geometry.getAttribute('position') as BufferAttribute;
-  const n = Math.min(flat.length / 3, attr.count);
-  const a = attr.array as Float32Array;
-  for (let i = 0; i < n; i++) {
-    a[3 * i] = flat[3 * i];
-    a[3 * i + 1] = flat[3 * i + 1];
-    a[3 * i + 2] = -flat[3 * i + 2];
-  }
-  attr.needsUpdate = true;
-  line.geometry.setDrawRange(0, n);
-  line.geometry.computeBoundingSphere();
-  if ((line.material as Material).type === 'LineDashedMaterial') line.computeLineDistances();
-}
-
 /** Frees every geometry, material and texture of a scene. */
 export function disposeScene(root: Object3D): void {
   root.traverse((o) => {
@@ -255,4 +229,3 @@ export function disposeScene(root: Object3D): void {
   });
 }
 
-export { Color, Group, Scene, Vector3 };

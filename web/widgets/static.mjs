@@ -1,7 +1,6 @@
 // The static form of a widget: the HTML written at build time, before any JavaScript. It
 // shows the poster and the readouts of the starting state (computed by the core), keeps the
 // state for the runtime, and is what a printed page or a browser without WebGL shows.
-import { frQuat } from '../format.mjs';
 import { controlsHtml } from './controls-html.mjs';
 
 export const escapeHtml = (s) =>
@@ -28,7 +27,6 @@ export function readoutsHtml(readouts) {
   return readouts.map(readoutHtml).join('');
 }
 
-export { frQuat };
 
 /** The whole figure, as the build writes it into the lesson. */
 export function staticWidget(model, state, core, captionHtml) {

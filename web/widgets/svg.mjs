@@ -1,7 +1,5 @@
 // Drawing helpers for the posters: the still image of a widget, rendered at build time (and
 // printed). Coordinates come from the core; this only maps them to the SVG canvas.
-import { fr } from '../format.mjs';
-
 export const escapeXml = (s) =>
   String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 
@@ -51,4 +49,3 @@ export function axes3d(project, length = 1.6) {
   return out;
 }
 
-export { fr };

@@ -7,7 +7,8 @@ import { core } from '../core/node.mjs';
 import { FIGURES } from '../figures/index.mjs';
 import { MODELS } from '../widgets/models.mjs';
 import { WIDGET_IDS } from '../widgets/ids.mjs';
-import { escapeHtml, staticWidget } from '../widgets/static.mjs';
+import { escapeHtml } from '../html.mjs';
+import { staticWidget } from '../widgets/static.mjs';
 
 /** `::figure[Légende]{#id}`: a figure drawn by the core at build time (web/figures/). */
 function figureHtml(node, where) {

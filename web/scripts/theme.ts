@@ -11,11 +11,9 @@ function current(): 'clair' | 'sombre' {
 export function setupTheme(): void {
   const button = document.querySelector<HTMLButtonElement>('.theme-toggle');
   if (!button) return;
-  const label = button.querySelector('.theme-toggle-label')!;
   const show = () => {
     const dark = current() === 'sombre';
     button.setAttribute('aria-pressed', String(dark));
-    label.textContent = 'Thème sombre';
   };
   button.removeAttribute('data-pending');
   show();

@@ -53,7 +53,8 @@ export class Host implements HostApi {
   constructor(
     readonly figure: HTMLElement,
     readonly model: Model,
-    initial: State,
+    /** The lesson's starting state, restored when a link is bad. */
+    readonly initial: State,
     private readonly pool: Pool,
   ) {
     this.state = { ...initial };
@@ -86,7 +87,6 @@ export class Host implements HostApi {
         );
         throw e;
       }
-      performance.mark(`maths3d:${this.id}:core`);
       this.bindControls();
       this.update(false);
     })();
@@ -113,8 +113,7 @@ export class Host implements HostApi {
   private update(fromUser: boolean): void {
     this.controls?.show(this.state);
     this.updateReadouts();
-    const description = this.model.describe(this.state, this.core);
-    if (this.canvas) this.canvas.setAttribute('aria-label', description);
+    if (this.canvas) this.canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
     if (this.view) this.invalidate();
     else this.redrawPoster();
     if (fromUser) {
@@ -186,7 +185,6 @@ export class Host implements HostApi {
         this.status('La vue 3D n’a pas pu se charger\u00a0: le dessin ci-contre suit l’état.');
         return false;
       }
-      performance.mark(`maths3d:${this.id}:module`);
       await yieldToBrowser();
       this.pool.acquire(this);
       return !!this.view;
@@ -217,7 +215,6 @@ export class Host implements HostApi {
       this.status(FALLBACK_WEBGL);
       return false;
     }
-    performance.mark(`maths3d:${this.id}:renderer`);
     this.canvas = canvas;
     this.renderer = renderer;
     canvas.addEventListener('webglcontextlost', (e) => {
@@ -313,7 +310,6 @@ export class Host implements HostApi {
     if (!this.drawn) {
       this.drawn = true;
       this.figure.classList.add('is-live');
-      performance.mark(`maths3d:${this.id}:first-frame`);
     }
   }
 

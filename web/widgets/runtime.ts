@@ -45,7 +45,7 @@ function fromHash(hosts: Map<string, Host>): void {
   if (target.malformed || errors.length) {
     const why = target.malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
     host.status(`Le lien ne décrit pas un état valide de cette figure (${why}) : l’état de départ est rétabli.`);
-    host.replace(host.model.parse(JSON.parse(host.figure.dataset.state ?? '{}')).state);
+    host.replace(host.initial);
   } else {
     host.replace(state);
   }

@@ -1,10 +1,8 @@
 // The static form of a widget: the HTML written at build time, before any JavaScript. It
 // shows the poster and the readouts of the starting state (computed by the core), keeps the
 // state for the runtime, and is what a printed page or a browser without WebGL shows.
+import { escapeHtml } from '../html.mjs';
 import { controlsHtml } from './controls-html.mjs';
-
-export const escapeHtml = (s) =>
-  String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
 
 /** One readout as HTML; the runtime updates the elements marked with data-key. */
 export function readoutHtml(r) {

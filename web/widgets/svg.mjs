@@ -1,13 +1,11 @@
 // Drawing helpers for the posters: the still image of a widget, rendered at build time (and
 // printed). Coordinates come from the core; this only maps them to the SVG canvas.
-export const escapeXml = (s) =>
-  String(s).replace(/[&<>"']/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;', '"': '&quot;', "'": '&#39;' })[c]);
-
+import { escapeHtml } from '../html.mjs';
 /** An SVG document of `width × height` drawing units, with a title for screen readers. */
 export function svgDocument(width, height, title, body) {
   return (
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${width} ${height}" role="img" ` +
-    `aria-label="${escapeXml(title)}" class="poster-svg"><title>${escapeXml(title)}</title>${body}</svg>`
+    `aria-label="${escapeHtml(title)}" class="poster-svg"><title>${escapeHtml(title)}</title>${body}</svg>`
   );
 }
 
@@ -19,7 +17,7 @@ export const polygon = (pts, cls) =>
   `<polygon points="${pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(' ')}" class="${cls}"/>`;
 export const circle = (c, r, cls) => `<circle cx="${c[0].toFixed(1)}" cy="${c[1].toFixed(1)}" r="${r}" class="${cls}"/>`;
 export const text = (p, s, cls = 'label') =>
-  `<text x="${p[0].toFixed(1)}" y="${p[1].toFixed(1)}" class="${cls}">${escapeXml(s)}</text>`;
+  `<text x="${p[0].toFixed(1)}" y="${p[1].toFixed(1)}" class="${cls}">${escapeHtml(s)}</text>`;
 
 /**
  * A view of the course's 3D frame: points are expressed in the camera's frame with the core

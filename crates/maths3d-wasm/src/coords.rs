@@ -123,7 +123,8 @@ pub fn canonical_spherical(r: f64, theta: f64, phi: f64) -> Vec<f64> {
     out([s.r, s.theta, s.phi])
 }
 
-fn hp(c: Call, r: f64, h: f64, p: f64) -> SphericalHp {
+/// (r, h, p) checked finite.
+pub(crate) fn hp(c: Call, r: f64, h: f64, p: f64) -> SphericalHp {
     SphericalHp {
         r: c.num("r", r),
         h: c.num("h", h),

@@ -2,12 +2,14 @@
 //! experiment, batch forms, and reading French numbers.
 
 use crate::check::{Call, Code};
+use crate::coords::hp;
+use crate::rotations::euler_args;
 use glam::DVec3;
 use maths3d::drift::{drift, DriftSetup};
-use maths3d::euler::{self, Euler};
+use maths3d::euler;
 use maths3d::input::{self, AngleUnit, ParseError};
 use maths3d::polar::{self, Polar};
-use maths3d::spherical::{self, SphericalHp};
+use maths3d::spherical;
 use maths3d::steps::Step;
 use wasm_bindgen::prelude::*;
 
@@ -37,12 +39,7 @@ pub fn canonical_polar_steps(r: f64, theta: f64) -> Vec<f64> {
 /// 5 p > 90°, 9 h wrapped, 6 |p| = 90° ⇒ h = 0.
 #[wasm_bindgen(js_name = canonicalSphericalHpSteps)]
 pub fn canonical_spherical_hp_steps(r: f64, h: f64, p: f64) -> Vec<f64> {
-    let c = Call("canonicalSphericalHpSteps");
-    let s = SphericalHp {
-        r: c.num("r", r),
-        h: c.num("h", h),
-        p: c.num("p", p),
-    };
+    let s = hp(Call("canonicalSphericalHpSteps"), r, h, p);
     flatten(&spherical::hp_canonical_steps(s), |s| [s.r, s.h, s.p])
 }
 
@@ -51,8 +48,7 @@ pub fn canonical_spherical_hp_steps(r: f64, h: f64, p: f64) -> Vec<f64> {
 /// 9 h wrapped.
 #[wasm_bindgen(js_name = canonicalEulerSteps)]
 pub fn canonical_euler_steps(h: f64, p: f64, b: f64) -> Vec<f64> {
-    let c = Call("canonicalEulerSteps");
-    let e = Euler::new(c.num("h", h), c.num("p", p), c.num("b", b));
+    let e = euler_args(Call("canonicalEulerSteps"), h, p, b);
     flatten(&euler::canonical_steps(e), |e| [e.h, e.p, e.b])
 }
 

@@ -8,7 +8,8 @@ use maths3d::quaternion::{self as quat, to_wxyz};
 use maths3d::{matrix, three};
 use wasm_bindgen::prelude::*;
 
-fn euler_args(c: Call, h: f64, p: f64, b: f64) -> Euler {
+/// (h, p, b) checked finite.
+pub(crate) fn euler_args(c: Call, h: f64, p: f64, b: f64) -> Euler {
     Euler::new(c.num("h", h), c.num("p", p), c.num("b", b))
 }
 

@@ -8,21 +8,19 @@
 use crate::conversions::hpb_with;
 use crate::euler::Euler;
 use crate::interpolation::Arc;
+use crate::quaternion::{from_wxyz, to_wxyz};
 use crate::three::to_three_quaternion;
 use crate::trig::sin_cos_inline;
 use glam::{DQuat, DVec3};
 
 #[inline]
 fn read_quat(s: &[f64]) -> DQuat {
-    DQuat::from_xyzw(s[1], s[2], s[3], s[0])
+    from_wxyz([s[0], s[1], s[2], s[3]])
 }
 
 #[inline]
 fn write_quat(q: DQuat, out: &mut [f64]) {
-    out[0] = q.w;
-    out[1] = q.x;
-    out[2] = q.y;
-    out[3] = q.z;
+    out.copy_from_slice(&to_wxyz(q));
 }
 
 /// `out[i] = a[i] · b[i]` (Hamilton product), for every group of 4.

@@ -8,7 +8,7 @@
 
 use crate::conversions::matrix_to_quaternion;
 use crate::matrix::{orthonormality_error, orthonormalize};
-use crate::quaternion::from_axis_angle;
+use crate::quaternion::{angle_between, from_axis_angle};
 use glam::{DMat3, DQuat, DVec3, Mat3, Quat};
 
 /// The state of the four accumulations after `step` products.
@@ -57,12 +57,7 @@ fn matrix_state(m: DMat3, exact: DQuat) -> (f64, f64) {
 /// `‖q‖ − 1` of an accumulated quaternion, and its angle to the exact orientation.
 #[inline(never)]
 fn quat_state(q: DQuat, exact: DQuat) -> (f64, f64) {
-    (q.length() - 1.0, angle_between(q, exact))
-}
-
-fn angle_between(a: DQuat, b: DQuat) -> f64 {
-    let d = a.normalize() * b.normalize().conjugate();
-    2.0 * d.xyz().length().atan2(d.w.abs())
+    (q.length() - 1.0, angle_between(q.normalize(), exact))
 }
 
 /// Runs the experiment and returns the error curve, `samples` points long.

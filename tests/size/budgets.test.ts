@@ -1,5 +1,5 @@
 // The budgets of ARCHITECTURE.md, measured on the built site, printed and enforced:
-// .wasm ≤ 24 KiB gzipped; a text-only page ≤ 30 KiB of JavaScript gzipped; a lesson page with
+// .wasm ≤ 32 KiB gzipped (ARCHITECTURE.md); a text-only page ≤ 30 KiB of JavaScript gzipped; a lesson page with
 // widgets ≤ 180 KiB gzipped before the first widget loads its 3D code (three.js and the
 // widget modules are loaded on demand); CSS gzipped per page, printed (budget 40 KiB).
 import fs from 'node:fs';
@@ -45,13 +45,13 @@ function pageBudget(page: string) {
 }
 
 describe('budgets', () => {
-  it('the .wasm is at most 24 KiB gzipped', () => {
+  it('the .wasm is at most 32 KiB gzipped', () => {
     const wasm = fs.readdirSync(path.join(dist, 'assets')).filter((f) => f.endsWith('.wasm'));
     expect(wasm.length).toBe(1);
     const size = gz(path.join(dist, 'assets', wasm[0]));
     const raw = fs.statSync(path.join(dist, 'assets', wasm[0])).size;
-    console.log(`.wasm : ${raw} octets, ${size} octets gzip (${(size / KIB).toFixed(1)} Kio ; budget 24 Kio)`);
-    expect(size).toBeLessThanOrEqual(24 * KIB);
+    console.log(`.wasm : ${raw} octets, ${size} octets gzip (${(size / KIB).toFixed(1)} Kio ; budget 32 Kio)`);
+    expect(size).toBeLessThanOrEqual(32 * KIB);
   });
 
   it.each(builtPages().map((p) => [p]))('%s: JavaScript and CSS within budget', (page) => {

@@ -3,13 +3,23 @@
 // Usage: node scripts/serve.mjs [dir] [--port 4321] [--base /cours/]
 //        node serveur.mjs            (in the unpacked zip)
 // Standalone on purpose (built-ins only, no import from the project): the same file is the
-// server of the zip an instructor unpacks on a lecture-hall machine.
+// server of the zip an instructor unpacks on a lecture-hall machine (Node 18 or later).
+//
+// Nothing a client sends ends the process: a target that does not decode is a 400, a file that
+// vanishes between two steps (a rebuild while serving) is a 404, every stream has an error
+// handler, and the handler runs inside one `try`. GET and HEAD only (405 otherwise); symlinks
+// that lead out of the site are not followed; ETag / Last-Modified with 304; single byte
+// ranges (206, 416); gzip for text and wasm; a folder named without its slash redirects.
 import http from 'node:http';
 import zlib from 'node:zlib';
 import fs from 'node:fs';
+import fsp from 'node:fs/promises';
 import path from 'node:path';
+import { pipeline } from 'node:stream';
+import { promisify } from 'node:util';
 import { fileURLToPath } from 'node:url';
 
+const gzip = promisify(zlib.gzip);
 const here = path.dirname(fileURLToPath(import.meta.url));
 // in the zip, the site sits next to this file; in the repository, in ../dist
 const DEFAULT_DIR = fs.existsSync(path.join(here, 'site')) ? path.join(here, 'site') : path.resolve(here, '../dist');
@@ -20,94 +30,348 @@ const TYPES = {
   '.mjs': 'text/javascript; charset=utf-8',
   '.css': 'text/css; charset=utf-8',
   '.json': 'application/json; charset=utf-8',
+  '.map': 'application/json; charset=utf-8',
   '.webmanifest': 'application/manifest+json',
   '.wasm': 'application/wasm',
   '.svg': 'image/svg+xml',
   '.png': 'image/png',
+  '.jpg': 'image/jpeg',
+  '.jpeg': 'image/jpeg',
+  '.webp': 'image/webp',
   '.ico': 'image/x-icon',
   '.woff2': 'font/woff2',
   '.woff': 'font/woff',
   '.ttf': 'font/ttf',
   '.txt': 'text/plain; charset=utf-8',
   '.xml': 'application/xml',
+  '.pdf': 'application/pdf',
+};
+const TEXT = 'text/plain; charset=utf-8';
+const COMPRESSIBLE = /^(text\/|application\/(json|wasm|xml|manifest)|image\/svg|font\/ttf)/;
+
+// The pages' own policy (web/layouts/Base.astro's <meta>, kept equal by tests/server), plus
+// frame-ancestors, which only a header can carry. Sent with every response, errors included.
+const CSP = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "style-src 'self'",
+  "style-src-attr 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "font-src 'self'",
+  "connect-src 'self'",
+  "worker-src 'self'",
+  "manifest-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+  "frame-ancestors 'self'",
+].join('; ');
+const SECURITY = {
+  'Content-Security-Policy': CSP,
+  'X-Content-Type-Options': 'nosniff',
+  'Referrer-Policy': 'no-referrer',
+  'X-Frame-Options': 'SAMEORIGIN',
 };
 
-const COMPRESSIBLE = /^(text\/|application\/(json|wasm|xml|manifest)|image\/svg)/;
-const gzipped = new Map(); // file → { mtime, body }
+/** `cours`, `/cours`, `cours/`, `//cours//` → `/cours/`; `''` → `/`. */
+export function normalizeBase(base) {
+  const segments = String(base ?? '/').split('/').filter(Boolean);
+  return segments.length ? `/${segments.join('/')}/` : '/';
+}
 
-function gzipOf(file) {
-  const mtime = fs.statSync(file).mtimeMs;
+/**
+ * The request target → its decoded, normalized path segments, whether it ended with a slash,
+ * and its query string (kept for redirects, made header-safe). Null when the target is not a
+ * path (`*`, a malformed absolute URL), does not decode (`%`, `%zz`, `%c3`, lone surrogates),
+ * or decodes to a NUL or a backslash. `..` never climbs above the root.
+ */
+export function parseTarget(raw) {
+  let target = raw;
+  if (!target.startsWith('/')) {
+    // absolute form (`GET http://host/path`): only its path counts
+    if (!/^https?:\/\//i.test(target)) return null;
+    try {
+      const u = new URL(target);
+      target = u.pathname + u.search;
+    } catch {
+      return null;
+    }
+  }
+  const q = target.indexOf('?');
+  const rawPath = q < 0 ? target : target.slice(0, q);
+  let decoded;
+  try {
+    decoded = decodeURIComponent(rawPath);
+  } catch {
+    return null;
+  }
+  if (/[\0\\]/.test(decoded)) return null;
+  const segments = [];
+  for (const s of decoded.split('/')) {
+    if (s === '..') segments.pop();
+    else if (s !== '' && s !== '.') segments.push(s);
+  }
+  return { segments, slash: decoded.endsWith('/'), query: q < 0 ? '' : headerSafe(target.slice(q)) };
+}
+
+/** Percent-encodes what a header value cannot carry (req.url holds bytes as latin1 chars). */
+function headerSafe(s) {
+  return s.replace(/[^\x21-\x7e]/g, (c) =>
+    c.charCodeAt(0) < 256 ? `%${c.charCodeAt(0).toString(16).toUpperCase().padStart(2, '0')}` : encodeURIComponent(c),
+  );
+}
+
+/** Whether `real` is `root` or lies inside it (both real paths). */
+function inside(root, real) {
+  const rel = path.relative(root, real);
+  return rel === '' || (rel !== '..' && !rel.startsWith(`..${path.sep}`) && !path.isAbsolute(rel));
+}
+
+/** The real path and stat of `segments` under the site, or null (missing, or out of the site). */
+async function locate(root, segments) {
+  try {
+    const realRoot = await fsp.realpath(root);
+    const real = await fsp.realpath(path.join(realRoot, ...segments));
+    if (!inside(realRoot, real)) return null;
+    return { real, stat: await fsp.stat(real) };
+  } catch {
+    return null;
+  }
+}
+
+function sendText(req, res, status, text, headers = {}) {
+  const body = Buffer.from(text, 'utf8');
+  res.writeHead(status, { ...SECURITY, 'Content-Type': TEXT, 'Content-Length': body.length, 'Cache-Control': 'no-cache', ...headers });
+  res.end(req.method === 'HEAD' ? undefined : body);
+}
+
+/** 404, with the site's own 404.html when it has one. */
+async function sendNotFound(root, req, res) {
+  const page = await locate(root, ['404.html']);
+  let body = null;
+  if (page?.stat.isFile()) body = await fsp.readFile(page.real).catch(() => null);
+  if (!body) return sendText(req, res, 404, 'Page introuvable\n');
+  res.writeHead(404, { ...SECURITY, 'Content-Type': TYPES['.html'], 'Content-Length': body.length, 'Cache-Control': 'no-cache' });
+  res.end(req.method === 'HEAD' ? undefined : body);
+}
+
+// file → { key, body: Promise<Buffer> }; at most GZIP_CACHE bytes, emptied when full
+const GZIP_MAX_FILE = 16 << 20;
+const GZIP_CACHE = 64 << 20;
+const gzipped = new Map();
+let gzippedBytes = 0;
+
+/** The gzip of an open file, cached by (inode, size, mtime). */
+function gzipOf(file, fh, stat) {
+  const key = `${stat.ino}:${stat.size}:${stat.mtimeMs}`;
   const hit = gzipped.get(file);
-  if (hit && hit.mtime === mtime) return hit.body;
-  const body = zlib.gzipSync(fs.readFileSync(file), { level: 9 });
-  gzipped.set(file, { mtime, body });
+  if (hit && hit.key === key) return hit.body;
+  if (gzippedBytes > GZIP_CACHE) {
+    gzipped.clear();
+    gzippedBytes = 0;
+  }
+  const body = fh.readFile().then((raw) => gzip(raw, { level: 9 }));
+  gzipped.set(file, { key, body });
+  body.then(
+    (b) => {
+      gzippedBytes += b.length;
+    },
+    () => gzipped.delete(file),
+  );
   return body;
 }
 
-/** Starts the server; resolves with { server, url }. */
-export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.0.0.1' } = {}) {
-  const prefix = base.endsWith('/') ? base : `${base}/`;
-  const server = http.createServer((req, res) => {
-    const url = new URL(req.url ?? '/', 'http://localhost');
-    let pathname = decodeURIComponent(url.pathname);
-    if (!pathname.startsWith(prefix)) {
-      if (pathname === prefix.slice(0, -1)) {
-        res.writeHead(301, { Location: prefix }).end();
-        return;
-      }
-      res.writeHead(404, { 'Content-Type': 'text/plain; charset=utf-8' }).end('Page introuvable');
-      return;
-    }
-    pathname = pathname.slice(prefix.length - 1);
-    let file = path.join(dir, path.normalize(pathname).replace(/^(\.\.[/\\])+/, ''));
-    if (!file.startsWith(dir)) {
-      res.writeHead(403).end();
-      return;
-    }
-    if (fs.existsSync(file) && fs.statSync(file).isDirectory()) file = path.join(file, 'index.html');
-    if (!fs.existsSync(file)) {
-      const notFound = path.join(dir, '404.html');
-      res.writeHead(404, { 'Content-Type': TYPES['.html'] });
-      fs.createReadStream(fs.existsSync(notFound) ? notFound : path.join(dir, 'index.html')).pipe(res);
-      return;
-    }
-    const type = TYPES[path.extname(file)] ?? 'application/octet-stream';
-    const headers = {
-      'Content-Type': type,
-      'X-Content-Type-Options': 'nosniff',
-      'Referrer-Policy': 'no-referrer',
-      'Cache-Control': path.basename(file) === 'sw.js' || type.startsWith('text/html') ? 'no-cache' : 'max-age=3600',
-    };
-    // compressed like any static host would
-    if (COMPRESSIBLE.test(type) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
-      const body = gzipOf(file);
-      res.writeHead(200, { ...headers, 'Content-Encoding': 'gzip', 'Content-Length': body.length, Vary: 'Accept-Encoding' });
-      res.end(req.method === 'HEAD' ? undefined : body);
-      return;
-    }
-    res.writeHead(200, headers);
-    if (req.method === 'HEAD') res.end();
-    else fs.createReadStream(file).pipe(res);
+/** `bytes=a-b`, `bytes=a-`, `bytes=-n` → { start, end } (inclusive); 'unsatisfiable'; or null (ignored: a list, another unit, bad syntax). */
+export function parseRange(header, size) {
+  const m = /^bytes=[ \t]*(\d*)-(\d*)[ \t]*$/i.exec(header);
+  if (!m || (m[1] === '' && m[2] === '')) return null;
+  if (m[1] === '') {
+    const n = Number(m[2]);
+    return n === 0 || size === 0 ? 'unsatisfiable' : { start: Math.max(0, size - n), end: size - 1 };
+  }
+  const start = Number(m[1]);
+  const last = m[2] === '' ? Infinity : Number(m[2]);
+  if (last < start) return null;
+  return start >= size ? 'unsatisfiable' : { start, end: Math.min(last, size - 1) };
+}
+
+/** If-None-Match (any of the file's tags, weak comparison), else If-Modified-Since (to the second). */
+function notModified(req, tags, mtimeMs) {
+  const inm = req.headers['if-none-match'];
+  if (inm !== undefined) return inm.split(',').some((t) => (t = t.trim().replace(/^W\//, '')) === '*' || tags.includes(t));
+  const since = Date.parse(req.headers['if-modified-since'] ?? '');
+  return !Number.isNaN(since) && Math.floor(mtimeMs / 1000) * 1000 <= since;
+}
+
+/** If-Range: the Range counts only when the file is still the one the client has. */
+function rangeStillValid(req, etag, mtimeMs) {
+  const v = req.headers['if-range'];
+  if (v === undefined) return true;
+  if (v.startsWith('"') || v.startsWith('W/')) return v === etag;
+  return Date.parse(v) === Math.floor(mtimeMs / 1000) * 1000;
+}
+
+/** Streams `fh` from `start` to `end` (inclusive) into `res`; closes `fh` however it ends. */
+function stream(res, fh, start, end) {
+  if (end < start) {
+    res.end();
+    fh.close().catch(() => {});
+    return;
+  }
+  const rs = fh.createReadStream({ start, end, autoClose: true });
+  pipeline(rs, res, () => {
+    // a client that goes away, or a read error after the headers: nothing more to do
   });
+}
+
+/** Serves one regular file, found at `file`; 404 if it is gone by the time it is opened. */
+async function sendFile(root, req, res, file) {
+  let fh;
+  try {
+    fh = await fsp.open(file, 'r');
+  } catch {
+    return sendNotFound(root, req, res);
+  }
+  let streaming = false;
+  try {
+    const stat = await fh.stat();
+    if (!stat.isFile()) return await sendNotFound(root, req, res);
+    const type = TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
+    const compressible = COMPRESSIBLE.test(type);
+    const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
+    const gzTag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}-gz"`;
+    const headers = {
+      ...SECURITY,
+      'Content-Type': type,
+      'Cache-Control': path.basename(file) === 'sw.js' || type.startsWith('text/html') ? 'no-cache' : 'max-age=3600',
+      'Last-Modified': new Date(stat.mtimeMs).toUTCString(),
+      'Accept-Ranges': 'bytes',
+    };
+    if (compressible) headers.Vary = 'Accept-Encoding';
+    const wantsGzip = compressible && stat.size <= GZIP_MAX_FILE && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '');
+
+    if (notModified(req, [etag, gzTag], stat.mtimeMs)) {
+      res.writeHead(304, { ...headers, ETag: wantsGzip ? gzTag : etag });
+      return res.end();
+    }
+    const range = req.method === 'GET' && req.headers.range && rangeStillValid(req, etag, stat.mtimeMs) ? parseRange(req.headers.range, stat.size) : null;
+    if (range === 'unsatisfiable') {
+      return sendText(req, res, 416, 'Plage demandée hors du fichier\n', { 'Content-Range': `bytes */${stat.size}`, 'Accept-Ranges': 'bytes' });
+    }
+    if (range) {
+      res.writeHead(206, { ...headers, ETag: etag, 'Content-Range': `bytes ${range.start}-${range.end}/${stat.size}`, 'Content-Length': range.end - range.start + 1 });
+      streaming = true;
+      return stream(res, fh, range.start, range.end);
+    }
+    if (wantsGzip) {
+      const body = await gzipOf(file, fh, stat);
+      res.writeHead(200, { ...headers, ETag: gzTag, 'Content-Encoding': 'gzip', 'Content-Length': body.length });
+      return res.end(req.method === 'HEAD' ? undefined : body);
+    }
+    res.writeHead(200, { ...headers, ETag: etag, 'Content-Length': stat.size });
+    if (req.method === 'HEAD') return res.end();
+    streaming = true;
+    return stream(res, fh, 0, stat.size - 1);
+  } finally {
+    if (!streaming) fh.close().catch(() => {});
+  }
+}
+
+/** One request: method, target, base, then the file, the folder's index.html, or 404. */
+async function respond(site, req, res) {
+  if (req.method !== 'GET' && req.method !== 'HEAD') {
+    return sendText(req, res, 405, 'Méthode non autorisée : ce serveur ne fait que lire le site.\n', { Allow: 'GET, HEAD' });
+  }
+  const target = parseTarget(req.url ?? '');
+  if (!target) return sendText(req, res, 400, 'Requête invalide : adresse mal formée.\n');
+  const { segments, slash, query } = target;
+  const inBase = site.base.every((s, i) => segments[i] === s);
+  if (!inBase) return sendNotFound(site.root, req, res);
+  const sub = segments.slice(site.base.length);
+  let found = await locate(site.root, sub);
+  if (found?.stat.isDirectory()) {
+    if (!slash) {
+      const location = `/${[...site.base, ...sub].map(encodeURIComponent).join('/')}/`.replace(/^\/\/$/, '/');
+      res.writeHead(301, { ...SECURITY, Location: location + query, 'Content-Length': 0, 'Cache-Control': 'no-cache' });
+      return res.end();
+    }
+    found = await locate(site.root, [...sub, 'index.html']);
+  } else if (slash) {
+    found = null; // a file named as if it were a folder
+  }
+  if (!found?.stat.isFile()) return sendNotFound(site.root, req, res);
+  return sendFile(site.root, req, res, found.real);
+}
+
+/** The last resort: a response if none has started, else the connection is cut. */
+function fail(res, err) {
+  console.error(`Erreur interne du serveur : ${err?.message ?? err}`);
+  if (res.headersSent) res.destroy();
+  else {
+    try {
+      sendText({ method: 'GET' }, res, 500, 'Erreur interne du serveur\n');
+    } catch {
+      res.destroy();
+    }
+  }
+}
+
+/**
+ * Starts the server on `host:port` (port 0: any free port) for the site in `dir`, under the
+ * path `base` (normalized: `cours` → `/cours/`). Resolves with { server, url }.
+ */
+export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.0.0.1' } = {}) {
+  const prefix = normalizeBase(base);
+  const site = { root: path.resolve(dir), base: prefix.split('/').filter(Boolean) };
+  const server = http.createServer((req, res) => {
+    req.on('error', () => {});
+    res.on('error', () => res.destroy());
+    try {
+      respond(site, req, res).catch((err) => fail(res, err));
+    } catch (err) {
+      fail(res, err);
+    }
+  });
+  // A client that half-closes after its request (shutdown(SHUT_WR)) still gets its response:
+  // without this, Node ends the socket as soon as the client's end arrives.
+  server.httpAllowHalfOpen = true;
   return new Promise((resolve, reject) => {
     server.once('error', reject);
     server.listen(port, host, () => {
+      server.off('error', reject);
+      server.on('error', (e) => console.error(`Erreur du serveur : ${e.message}`));
       const actual = server.address().port;
-      resolve({ server, url: `http://${host === '0.0.0.0' ? 'localhost' : host}:${actual}${prefix}` });
+      const shown = host === '0.0.0.0' || host === '::' ? 'localhost' : host.includes(':') ? `[${host}]` : host;
+      resolve({ server, url: `http://${shown}:${actual}${prefix}` });
     });
   });
 }
 
 function arg(name, fallback) {
   const i = process.argv.indexOf(`--${name}`);
-  return i > 0 ? process.argv[i + 1] : fallback;
+  if (i > 0 && i + 1 < process.argv.length) return process.argv[i + 1];
+  const eq = process.argv.find((a) => a.startsWith(`--${name}=`));
+  return eq ? eq.slice(name.length + 3) : fallback;
 }
 
-if (import.meta.url === `file://${process.argv[1]}`) {
+/** Whether this file is the one node was asked to run (also from a path with spaces, accents, or on Windows). */
+function isMain() {
+  if (!process.argv[1]) return false;
+  const self = fileURLToPath(import.meta.url);
+  try {
+    return fs.realpathSync(process.argv[1]) === fs.realpathSync(self);
+  } catch {
+    return path.resolve(process.argv[1]) === self;
+  }
+}
+
+if (isMain()) {
   const dirArg = process.argv[2] && !process.argv[2].startsWith('--') ? path.resolve(process.argv[2]) : undefined;
   const port = Number(arg('port', process.env.PORT ?? 4321));
   const base = arg('base', process.env.BASE_PATH ?? '/');
-  serve({ dir: dirArg, port, base }).then(
+  const dir = dirArg ?? DEFAULT_DIR;
+  if (!fs.existsSync(path.join(dir, 'index.html'))) console.error(`Attention : pas de site dans ${dir} (lancez « npm run build »).`);
+  serve({ dir, port, base }).then(
     ({ url }) => console.log(`\nLe cours est servi sur ${url}\n(Ctrl+C pour arrêter)`),
     (e) => {
       console.error(`Impossible de servir le site sur le port ${port} : ${e.message}`);

@@ -181,6 +181,15 @@ function gzipOf(file, fh, stat) {
   return body;
 }
 
+/** Whether Accept-Encoding lists gzip (or *) without q=0. */
+function acceptsGzip(header = '') {
+  return header.split(',').some((item) => {
+    const [name, ...params] = item.trim().toLowerCase().split(';');
+    const q = params.map((p) => p.trim()).find((p) => p.startsWith('q='));
+    return (name.trim() === 'gzip' || name.trim() === '*') && !(q && Number(q.slice(2)) === 0);
+  });
+}
+
 /** `bytes=a-b`, `bytes=a-`, `bytes=-n` → { start, end } (inclusive); 'unsatisfiable'; or null (ignored: a list, another unit, bad syntax). */
 export function parseRange(header, size) {
   const m = /^bytes=[ \t]*(\d*)-(\d*)[ \t]*$/i.exec(header);
@@ -198,7 +207,10 @@ export function parseRange(header, size) {
 /** If-None-Match (any of the file's tags, weak comparison), else If-Modified-Since (to the second). */
 function notModified(req, tags, mtimeMs) {
   const inm = req.headers['if-none-match'];
-  if (inm !== undefined) return inm.split(',').some((t) => (t = t.trim().replace(/^W\//, '')) === '*' || tags.includes(t));
+  if (inm !== undefined) {
+    const listed = inm.split(',').map((t) => t.trim().replace(/^W\//, ''));
+    return listed.some((t) => t === '*' || tags.includes(t));
+  }
   const since = Date.parse(req.headers['if-modified-since'] ?? '');
   return !Number.isNaN(since) && Math.floor(mtimeMs / 1000) * 1000 <= since;
 }
@@ -248,7 +260,7 @@ async function sendFile(root, req, res, file) {
       'Accept-Ranges': 'bytes',
     };
     if (compressible) headers.Vary = 'Accept-Encoding';
-    const wantsGzip = compressible && stat.size <= GZIP_MAX_FILE && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '');
+    const wantsGzip = compressible && stat.size <= GZIP_MAX_FILE && acceptsGzip(req.headers['accept-encoding']);
 
     if (notModified(req, [etag, gzTag], stat.mtimeMs)) {
       res.writeHead(304, { ...headers, ETag: wantsGzip ? gzTag : etag });

@@ -251,7 +251,7 @@ async function sendFile(root, req, res, file) {
     const type = TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
     const compressible = COMPRESSIBLE.test(type);
     const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
-    const gzTag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}-gz"`;
+    const gzTag = etag.replace(/"$/, '-gz"');
     const headers = {
       ...SECURITY,
       'Content-Type': type,
@@ -292,10 +292,10 @@ async function sendFile(root, req, res, file) {
 /** One request: method, target, base, then the file, the folder's index.html, or 404. */
 async function respond(site, req, res) {
   if (req.method !== 'GET' && req.method !== 'HEAD') {
-    return sendText(req, res, 405, 'Méthode non autorisée : ce serveur ne fait que lire le site.\n', { Allow: 'GET, HEAD' });
+    return sendText(req, res, 405, 'Méthode non autorisée : ce serveur ne fait que lire le site.\n', { Allow: 'GET, HEAD' });
   }
   const target = parseTarget(req.url ?? '');
-  if (!target) return sendText(req, res, 400, 'Requête invalide : adresse mal formée.\n');
+  if (!target) return sendText(req, res, 400, 'Requête invalide : adresse mal formée.\n');
   const { segments, slash, query } = target;
   const inBase = site.base.every((s, i) => segments[i] === s);
   if (!inBase) return sendNotFound(site.root, req, res);
@@ -317,7 +317,7 @@ async function respond(site, req, res) {
 
 /** The last resort: a response if none has started, else the connection is cut. */
 function fail(res, err) {
-  console.error(`Erreur interne du serveur : ${err?.message ?? err}`);
+  console.error(`Erreur interne du serveur : ${err?.message ?? err}`);
   if (res.headersSent) res.destroy();
   else {
     try {
@@ -351,7 +351,7 @@ export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.
     server.once('error', reject);
     server.listen(port, host, () => {
       server.off('error', reject);
-      server.on('error', (e) => console.error(`Erreur du serveur : ${e.message}`));
+      server.on('error', (e) => console.error(`Erreur du serveur : ${e.message}`));
       const actual = server.address().port;
       const shown = host === '0.0.0.0' || host === '::' ? 'localhost' : host.includes(':') ? `[${host}]` : host;
       resolve({ server, url: `http://${shown}:${actual}${prefix}` });
@@ -382,11 +382,11 @@ if (isMain()) {
   const port = Number(arg('port', process.env.PORT ?? 4321));
   const base = arg('base', process.env.BASE_PATH ?? '/');
   const dir = dirArg ?? DEFAULT_DIR;
-  if (!fs.existsSync(path.join(dir, 'index.html'))) console.error(`Attention : pas de site dans ${dir} (lancez « npm run build »).`);
+  if (!fs.existsSync(path.join(dir, 'index.html'))) console.error(`Attention : pas de site dans ${dir} (lancez « npm run build »).`);
   serve({ dir, port, base }).then(
     ({ url }) => console.log(`\nLe cours est servi sur ${url}\n(Ctrl+C pour arrêter)`),
     (e) => {
-      console.error(`Impossible de servir le site sur le port ${port} : ${e.message}`);
+      console.error(`Impossible de servir le site sur le port ${port} : ${e.message}`);
       process.exit(1);
     },
   );

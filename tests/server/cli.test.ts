@@ -100,7 +100,7 @@ describe('the zip’s node serveur.mjs', () => {
     expect(Buffer.from(entry).equals(fs.readFileSync(SERVER)), 'the zip’s serveur.mjs equals scripts/serve.mjs').toBe(true);
   });
 
-  it('started from a folder named « Cours de maths – é », serves the site beside it and survives the same session', async () => {
+  it('started from a folder named « Cours de maths – é », serves the site beside it and survives the same session', async () => {
     const c = await startChild('serveur.mjs', ['--port', '0'], unpacked);
     try {
       const big = await fetch(new URL('assets/big.bin', c.url));

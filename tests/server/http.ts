@@ -1,6 +1,6 @@
 // What the server tests share: a small site in a temporary folder, raw HTTP over node:net
 // (to send what fetch refuses to send, and to half-close), and the server as a child process.
-import { spawn, type ChildProcess } from 'node:child_process';
+import { spawn, type ChildProcessWithoutNullStreams } from 'node:child_process';
 import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
@@ -28,7 +28,7 @@ export function rawRequest(port: number, request: string | Buffer, { halfClose =
       if (halfClose) socket.end();
     });
     const timer = setTimeout(() => socket.destroy(), timeoutMs);
-    socket.on('data', (d) => chunks.push(d));
+    socket.on('data', (d: Buffer) => chunks.push(d));
     socket.on('error', () => {});
     socket.on('close', () => {
       clearTimeout(timer);
@@ -109,7 +109,7 @@ export function makeSite(): Fixture {
 }
 
 export interface Child {
-  child: ChildProcess;
+  child: ChildProcessWithoutNullStreams;
   url: string;
   port: number;
   output(): string;
@@ -120,20 +120,20 @@ export interface Child {
 
 /** Runs `node <script> ...args` in `cwd` and waits for the address it prints (or its exit). */
 export function startChild(script: string, args: string[], cwd: string, timeoutMs = 20_000): Promise<Child> {
-  const child = spawn(process.execPath, [script, ...args], { cwd, stdio: ['ignore', 'pipe', 'pipe'] });
+  const child = spawn(process.execPath, [script, ...args], { cwd });
   let out = '';
-  child.stdout!.on('data', (d) => (out += d));
-  child.stderr!.on('data', (d) => (out += d));
+  child.stdout.on('data', (d) => (out += d));
+  child.stderr.on('data', (d) => (out += d));
   return new Promise((resolve, reject) => {
     const timer = setTimeout(() => {
       child.kill();
-      reject(new Error(`${script} n’a affiché aucune adresse en ${timeoutMs} ms ; sortie :\n${out}`));
+      reject(new Error(`${script} n’a affiché aucune adresse en ${timeoutMs} ms ; sortie :\n${out}`));
     }, timeoutMs);
     const onData = () => {
       const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\/\S*/);
       if (!m) return;
       clearTimeout(timer);
-      child.stdout!.off('data', onData);
+      child.stdout.off('data', onData);
       resolve({
         child,
         url: m[0],
@@ -148,10 +148,10 @@ export function startChild(script: string, args: string[], cwd: string, timeoutM
           }),
       });
     };
-    child.stdout!.on('data', onData);
+    child.stdout.on('data', onData);
     child.once('exit', (code, signal) => {
       clearTimeout(timer);
-      reject(new Error(`${script} s’est arrêté (code ${code}, signal ${signal}) avant d’afficher une adresse ; sortie :\n${out}`));
+      reject(new Error(`${script} s’est arrêté (code ${code}, signal ${signal}) avant d’afficher une adresse ; sortie :\n${out}`));
     });
   });
 }

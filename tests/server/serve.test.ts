@@ -48,7 +48,7 @@ describe('serve(): nothing a client sends ends the server', () => {
   // `//[` is a path that decodes (to a file named `[` that does not exist): 404, not 400
   const expected = (target: string) => (target === '//[' ? 404 : 400);
 
-  it.each(MALFORMED.map((t) => [t]))('the target %s gets its 4xx, and the server answers the next request', async (target) => {
+  it.each(MALFORMED.map((t): [string] => [t]))('the target %s gets its 4xx, and the server answers the next request', async (target: string) => {
     const r = await get(target);
     expectStatus(r, expected(target), `GET ${target}`);
     expect(r.headers['content-security-policy'], `GET ${target}: the security headers`).toBeTruthy();

@@ -13,13 +13,15 @@
 import http from 'node:http';
 import zlib from 'node:zlib';
 import fs from 'node:fs';
-import fsp from 'node:fs/promises';
 import path from 'node:path';
 import { pipeline } from 'node:stream';
 import { promisify } from 'node:util';
 import { fileURLToPath } from 'node:url';
 
 const gzip = promisify(zlib.gzip);
+const readFd = promisify(fs.readFile);
+// O_NONBLOCK: a FIFO put in the site cannot hang the open (0 where it does not exist, Windows)
+const OPEN_FLAGS = fs.constants.O_RDONLY | (fs.constants.O_NONBLOCK ?? 0);
 const here = path.dirname(fileURLToPath(import.meta.url));
 // in the zip, the site sits next to this file; in the repository, in ../dist
 const DEFAULT_DIR = fs.existsSync(path.join(here, 'site')) ? path.join(here, 'site') : path.resolve(here, '../dist');
@@ -127,13 +129,17 @@ function inside(root, real) {
   return rel === '' || (rel !== '..' && !rel.startsWith(`..${path.sep}`) && !path.isAbsolute(rel));
 }
 
-/** The real path and stat of `segments` under the site, or null (missing, or out of the site). */
-async function locate(root, segments) {
+/**
+ * The real path and stat of `segments` under the site, or null (missing, or out of the site).
+ * Synchronous, as metadata on a local disk is microseconds; what may change afterwards is
+ * settled by sendFile, which opens the file once and reads only through that descriptor.
+ */
+function locate(root, segments) {
   try {
-    const realRoot = await fsp.realpath(root);
-    const real = await fsp.realpath(path.join(realRoot, ...segments));
+    const realRoot = fs.realpathSync.native(root);
+    const real = fs.realpathSync.native(path.join(realRoot, ...segments));
     if (!inside(realRoot, real)) return null;
-    return { real, stat: await fsp.stat(real) };
+    return { real, stat: fs.statSync(real) };
   } catch {
     return null;
   }
@@ -146,10 +152,14 @@ function sendText(req, res, status, text, headers = {}) {
 }
 
 /** 404, with the site's own 404.html when it has one. */
-async function sendNotFound(root, req, res) {
-  const page = await locate(root, ['404.html']);
+function sendNotFound(root, req, res) {
+  const page = locate(root, ['404.html']);
   let body = null;
-  if (page?.stat.isFile()) body = await fsp.readFile(page.real).catch(() => null);
+  try {
+    if (page?.stat.isFile()) body = fs.readFileSync(page.real);
+  } catch {
+    // gone since: the plain-text 404
+  }
   if (!body) return sendText(req, res, 404, 'Page introuvable\n');
   res.writeHead(404, { ...SECURITY, 'Content-Type': TYPES['.html'], 'Content-Length': body.length, 'Cache-Control': 'no-cache' });
   res.end(req.method === 'HEAD' ? undefined : body);
@@ -161,8 +171,8 @@ const GZIP_CACHE = 64 << 20;
 const gzipped = new Map();
 let gzippedBytes = 0;
 
-/** The gzip of an open file, cached by (inode, size, mtime). */
-function gzipOf(file, fh, stat) {
+/** The gzip of an open file (descriptor `fd`), cached by (inode, size, mtime). */
+function gzipOf(file, fd, stat) {
   const key = `${stat.ino}:${stat.size}:${stat.mtimeMs}`;
   const hit = gzipped.get(file);
   if (hit && hit.key === key) return hit.body;
@@ -170,7 +180,7 @@ function gzipOf(file, fh, stat) {
     gzipped.clear();
     gzippedBytes = 0;
   }
-  const body = fh.readFile().then((raw) => gzip(raw, { level: 9 }));
+  const body = readFd(fd).then((raw) => gzip(raw, { level: 9 }));
   gzipped.set(file, { key, body });
   body.then(
     (b) => {
@@ -223,14 +233,14 @@ function rangeStillValid(req, etag, mtimeMs) {
   return Date.parse(v) === Math.floor(mtimeMs / 1000) * 1000;
 }
 
-/** Streams `fh` from `start` to `end` (inclusive) into `res`; closes `fh` however it ends. */
-function stream(res, fh, start, end) {
+/** Streams the open `fd` from `start` to `end` (inclusive) into `res`; closes `fd` however it ends. */
+function stream(res, file, fd, start, end) {
   if (end < start) {
     res.end();
-    fh.close().catch(() => {});
+    fs.close(fd, () => {});
     return;
   }
-  const rs = fh.createReadStream({ start, end, autoClose: true });
+  const rs = fs.createReadStream(file, { fd, start, end, autoClose: true });
   pipeline(rs, res, () => {
     // a client that goes away, or a read error after the headers: nothing more to do
   });
@@ -238,16 +248,16 @@ function stream(res, fh, start, end) {
 
 /** Serves one regular file, found at `file`; 404 if it is gone by the time it is opened. */
 async function sendFile(root, req, res, file) {
-  let fh;
+  let fd;
   try {
-    fh = await fsp.open(file, 'r');
+    fd = fs.openSync(file, OPEN_FLAGS);
   } catch {
     return sendNotFound(root, req, res);
   }
   let streaming = false;
   try {
-    const stat = await fh.stat();
-    if (!stat.isFile()) return await sendNotFound(root, req, res);
+    const stat = fs.fstatSync(fd);
+    if (!stat.isFile()) return sendNotFound(root, req, res);
     const type = TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
     const compressible = COMPRESSIBLE.test(type);
     const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
@@ -273,19 +283,19 @@ async function sendFile(root, req, res, file) {
     if (range) {
       res.writeHead(206, { ...headers, ETag: etag, 'Content-Range': `bytes ${range.start}-${range.end}/${stat.size}`, 'Content-Length': range.end - range.start + 1 });
       streaming = true;
-      return stream(res, fh, range.start, range.end);
+      return stream(res, file, fd, range.start, range.end);
     }
     if (wantsGzip) {
-      const body = await gzipOf(file, fh, stat);
+      const body = await gzipOf(file, fd, stat);
       res.writeHead(200, { ...headers, ETag: gzTag, 'Content-Encoding': 'gzip', 'Content-Length': body.length });
       return res.end(req.method === 'HEAD' ? undefined : body);
     }
     res.writeHead(200, { ...headers, ETag: etag, 'Content-Length': stat.size });
     if (req.method === 'HEAD') return res.end();
     streaming = true;
-    return stream(res, fh, 0, stat.size - 1);
+    return stream(res, file, fd, 0, stat.size - 1);
   } finally {
-    if (!streaming) fh.close().catch(() => {});
+    if (!streaming) fs.close(fd, () => {});
   }
 }
 
@@ -300,14 +310,14 @@ async function respond(site, req, res) {
   const inBase = site.base.every((s, i) => segments[i] === s);
   if (!inBase) return sendNotFound(site.root, req, res);
   const sub = segments.slice(site.base.length);
-  let found = await locate(site.root, sub);
+  let found = locate(site.root, sub);
   if (found?.stat.isDirectory()) {
     if (!slash) {
       const location = `/${[...site.base, ...sub].map(encodeURIComponent).join('/')}/`.replace(/^\/\/$/, '/');
       res.writeHead(301, { ...SECURITY, Location: location + query, 'Content-Length': 0, 'Cache-Control': 'no-cache' });
       return res.end();
     }
-    found = await locate(site.root, [...sub, 'index.html']);
+    found = locate(site.root, [...sub, 'index.html']);
   } else if (slash) {
     found = null; // a file named as if it were a folder
   }

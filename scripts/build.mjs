@@ -15,20 +15,30 @@ function files(dir, prefix = '') {
   );
 }
 
-/** Writes dist/sw.js: precache every page and asset (woff2 only among the fonts). */
+/**
+ * Writes dist/sw.js: precache every page and asset (woff2 only among the fonts). The files that
+ * Vite writes to assets/ have content-hashed names (`name.<8 characters>.ext`): the worker may
+ * take them from the HTTP cache or an older cache; the others (pages, theme.js, favicon.svg, the manifest) keep their names from build to build, so it
+ * refetches them. The version hashes every precached file and the worker's template: any change
+ * in either gives a new worker and a new cache.
+ */
 export function writeServiceWorker(base) {
-  const all = files(dist).filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f));
-  const hash = crypto.createHash('sha256');
-  for (const f of all.sort()) hash.update(f).update(fs.readFileSync(path.join(dist, f)));
-  const version = `maths3d-${hash.digest('hex').slice(0, 12)}`;
-  const urls = all.map((f) => (f === 'index.html' ? '' : f.endsWith('/index.html') ? f.slice(0, -'index.html'.length) : f));
+  const all = files(dist).filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f)).sort();
   const template = fs.readFileSync(path.join(root, 'web/offline/sw.template.js'), 'utf8');
+  const hash = crypto.createHash('sha256').update(template);
+  for (const f of all) hash.update(f).update(fs.readFileSync(path.join(dist, f)));
+  const version = `maths3d-${hash.digest('hex').slice(0, 12)}`;
+  const url = (f) => (f === 'index.html' ? '' : f.endsWith('/index.html') ? f.slice(0, -'index.html'.length) : f);
+  const isHashed = (f) => /^assets\/[^/]+\.[\w-]{8}\.\w+$/.test(f);
+  const hashed = all.filter(isHashed);
+  const named = all.filter((f) => !isHashed(f)).map(url);
   const sw = template
     .replace('__VERSION__', JSON.stringify(version))
     .replace('__BASE__', JSON.stringify(base))
-    .replace('__FILES__', JSON.stringify(urls));
+    .replace('__FILES__', JSON.stringify(named))
+    .replace('__HASHED__', JSON.stringify(hashed));
   fs.writeFileSync(path.join(dist, 'sw.js'), sw);
-  return { version, count: urls.length };
+  return { version, count: all.length };
 }
 
 /** dist-zip/maths3d-cours.zip: the site, its server, and how to start it. */

@@ -7,7 +7,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import type { Server } from 'node:http';
-import type { BrowserContext, Page } from 'playwright-core';
+import type { BrowserContext, Page, Worker } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { serve } from '../../scripts/serve.mjs';
 import { buildEnv, dist, root } from '../helpers/lessons';
@@ -44,6 +44,9 @@ function consoleProblems(context: BrowserContext): string[] {
     if (m.type() === 'error' || m.type() === 'warning') seen.push(`${m.worker() ? 'worker' : 'page'} ${m.type()}: ${m.text()}`);
   });
   context.on('weberror', (e) => seen.push(`weberror: ${e.error().message}`));
+  const inWorker = (w: Worker) => w.on('console', (m) => ['error', 'warning'].includes(m.type()) && seen.push(`worker ${m.type()}: ${m.text()}`));
+  context.serviceWorkers().forEach(inWorker);
+  context.on('serviceworker', inWorker);
   return seen;
 }
 
@@ -253,10 +256,10 @@ describe('offline', () => {
     }
   });
 
-  it('offline, an asset that was never precached gives a 503 in French, and no unhandled rejection', async () => {
+  it('offline, an asset that was never precached gives a 503 in French, not a network error', async () => {
     const { context, page } = await newPage(site);
-    const problems = consoleProblems(context);
     await visitOnce(page, `${site.url}/`);
+    const problems = consoleProblems(context);
     const ttf = fs.readdirSync(path.join(dist, 'assets')).find((f) => f.endsWith('.ttf'))!;
     await context.setOffline(true);
     const results = await page.evaluate(
@@ -275,7 +278,7 @@ describe('offline', () => {
     await page.waitForTimeout(300);
     expect(
       problems.filter((p) => /Uncaught|FetchEvent|ERR_FAILED|rejected/.test(p)),
-      'erreurs non gérées (page ou worker)',
+      'erreurs réseau ou rejets non gérés (console de la page ou du worker)',
     ).toEqual([]);
     await context.close();
   });

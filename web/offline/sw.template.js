@@ -1,25 +1,31 @@
-// The service worker: precaches the whole site at the first visit, so that every page works
-// offline afterwards. Pages: the network first (fresh when online), the cache when offline.
-// Assets (hashed names): the cache first. Other origins: never touched (there are none).
+// The service worker: precaches the whole site of one build at install, so that every page
+// works offline after one visit.
+// - Pages and un-hashed files (theme.js, favicon.svg, the manifest): the network first (fresh
+//   when online), this build's precache when offline. Precached with `cache: 'reload'`, so a
+//   new build never precaches a stale copy from the HTTP cache.
+// - Hashed assets (assets/*.<hash>.*): the precache first; their content never changes.
+// - Nothing is cached at run time: the precache is the whole site, keyed without query strings.
+// - A new worker waits until no tab uses the old one (no skipWaiting): an open tab keeps the
+//   worker, and the cache, of the build it was loaded from, lazy chunks included.
+// - Offline, it answers as the server does: the 404 page with the status 404, a lesson address
+//   without its final slash redirected to the lesson, and a 503 for anything else.
 const VERSION = __VERSION__;
 const BASE = __BASE__;
 const FILES = __FILES__;
+const HASHED = __HASHED__;
+
+const hashed = new Set(HASHED.map((f) => BASE + f));
 
 self.addEventListener('install', (event) => {
-  event.waitUntil(
-    caches
-      .open(VERSION)
-      .then((cache) => cache.addAll(FILES.map((f) => BASE + f)))
-      .then(() => self.skipWaiting()),
-  );
+  event.waitUntil(precache());
 });
 
 self.addEventListener('activate', (event) => {
   event.waitUntil(
-    caches
-      .keys()
-      .then((keys) => Promise.all(keys.filter((k) => k.startsWith('maths3d-') && k !== VERSION).map((k) => caches.delete(k))))
-      .then(() => self.clients.claim()),
+    Promise.all([
+      caches.keys().then((keys) => Promise.all(keys.filter((k) => k.startsWith('maths3d-') && k !== VERSION).map((k) => caches.delete(k)))),
+      self.registration.navigationPreload?.enable(),
+    ]).then(() => self.clients.claim()),
   );
 });
 
@@ -27,36 +33,65 @@ self.addEventListener('fetch', (event) => {
   const request = event.request;
   const url = new URL(request.url);
   if (request.method !== 'GET' || url.origin !== self.location.origin || !url.pathname.startsWith(BASE)) return;
-  if (request.mode === 'navigate') {
-    event.respondWith(
-      fetch(request)
-        .then((response) => {
-          if (response.ok) {
-            const copy = response.clone();
-            caches.open(VERSION).then((cache) => cache.put(request, copy));
-          }
-          return response;
-        })
-        .catch(() =>
-          caches
-            .match(request, { ignoreSearch: true })
-            .then((hit) => hit || caches.match(BASE + '404.html'))
-            .then((hit) => hit || new Response('Hors ligne : cette page n’a pas encore été visitée.', { status: 503, headers: { 'Content-Type': 'text/plain; charset=utf-8' } })),
-        ),
-    );
-    return;
-  }
-  event.respondWith(
-    caches.match(request, { ignoreSearch: true }).then(
-      (hit) =>
-        hit ||
-        fetch(request).then((response) => {
-          if (response.ok) {
-            const copy = response.clone();
-            caches.open(VERSION).then((cache) => cache.put(request, copy));
-          }
-          return response;
-        }),
-    ),
-  );
+  if (request.mode === 'navigate') event.respondWith(page(event, url));
+  else if (hashed.has(url.pathname)) event.respondWith(cached(url).then((hit) => hit || network(request, url)));
+  else event.respondWith(network(request, url));
 });
+
+/** Fills this version's cache: un-hashed files from the network, hashed ones from any older cache or the HTTP cache. */
+async function precache() {
+  const cache = await caches.open(VERSION);
+  await Promise.all([
+    cache.addAll(FILES.map((f) => new Request(BASE + f, { cache: 'reload' }))),
+    ...HASHED.map(async (f) => {
+      const old = await caches.match(BASE + f);
+      return old ? cache.put(BASE + f, old) : cache.add(BASE + f);
+    }),
+  ]);
+}
+
+/** This version's copy of `url`, whatever its query string; undefined if there is none. */
+async function cached(url) {
+  const cache = await caches.open(VERSION);
+  return cache.match(url.origin + url.pathname, { ignoreSearch: true, ignoreVary: true });
+}
+
+/** A page: the navigation preload (or the network) first, this version's precache when offline. */
+async function page(event, url) {
+  try {
+    return (await event.preloadResponse) || (await fetch(event.request));
+  } catch {
+    return offlinePage(url);
+  }
+}
+
+/** The offline answer to a navigation: the page, a redirect to the slash form, or the 404 page with the status 404. */
+async function offlinePage(url) {
+  const path = url.pathname.endsWith('/index.html') ? url.pathname.slice(0, -'index.html'.length) : url.pathname;
+  const hit = await cached(new URL(path, url));
+  if (hit) return hit;
+  if (!path.endsWith('/') && !/\.[a-z0-9]+$/i.test(path) && (await cached(new URL(`${path}/`, url)))) {
+    return Response.redirect(`${url.origin}${path}/${url.search}`, 301);
+  }
+  const notFound = await cached(new URL(`${BASE}404.html`, url));
+  if (notFound) return new Response(notFound.body, { status: 404, statusText: 'Not Found', headers: notFound.headers });
+  return unavailable();
+}
+
+/** Any other file: the network first, this version's precache when offline, else a 503. */
+async function network(request, url) {
+  try {
+    return await fetch(request);
+  } catch {
+    return (await cached(url)) || unavailable();
+  }
+}
+
+/** The answer when neither the network nor the precache has the file. */
+function unavailable() {
+  return new Response('Hors ligne : ce fichier n’est pas dans le cache du cours.', {
+    status: 503,
+    statusText: 'Service Unavailable',
+    headers: { 'Content-Type': 'text/plain; charset=utf-8' },
+  });
+}

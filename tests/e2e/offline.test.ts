@@ -93,17 +93,22 @@ async function copiedSite() {
 }
 
 /**
- * Asks for an update and waits until the worker of `version` has settled: waiting for the old
- * one's tabs to close, or active (then the caches of older versions are gone).
+ * Asks for an update and waits until the worker of `version` has settled: still waiting after a
+ * second (for the old worker's tabs to close), or active with the older caches gone. (A worker
+ * that calls skipWaiting is "waiting" for a few milliseconds only.)
  */
 async function waitInstalled(page: Page, version: string): Promise<void> {
   await page.evaluate(async (v) => {
     const reg = await navigator.serviceWorker.ready;
     await reg.update();
+    let waitingSince = 0;
     for (;;) {
       const names = await caches.keys();
-      const activated = names.every((n) => n.includes(v)) && reg.active?.state === 'activated';
-      if (names.some((n) => n.includes(v)) && !reg.installing && (reg.waiting || activated)) return;
+      if (reg.active?.state === 'activated' && reg.active.scriptURL && names.length > 0 && names.every((n) => n.includes(v))) return;
+      if (reg.waiting && !reg.installing) {
+        waitingSince ||= Date.now();
+        if (Date.now() - waitingSince > 1000) return;
+      } else waitingSince = 0;
       await new Promise((r) => setTimeout(r, 100));
     }
   }, version);

@@ -74,6 +74,7 @@ async function copiedSite() {
   return {
     dir,
     url,
+    server,
     /** Applies `change` to the files, writes sw.js again, returns the new version. */
     rebuild(change: (dir: string) => void): string {
       change(dir);
@@ -255,6 +256,31 @@ describe('offline', () => {
           () => false,
         );
       expect({ live, failed }, 'le widget de l’onglet ouvert avant la nouvelle version, et les requêtes en erreur').toEqual({ live: true, failed: [] });
+    } finally {
+      await context.close();
+      await copy.close();
+    }
+  });
+
+  it('a new build downloads only its changed files: the unchanged hashed assets come from the old cache', async () => {
+    const copy = await copiedSite();
+    const context = await site.browser.newContext();
+    const page = await context.newPage();
+    // routing turns the HTTP cache off: only the worker's caches can spare a download
+    await watch(context, page, new URL(copy.url).origin);
+    try {
+      await visitOnce(page, copy.url);
+      const version = copy.rebuild((dir) => fs.appendFileSync(path.join(dir, 'theme.js'), '\n// next build\n'));
+      const assets = countRequests(copy.server, (p) => p.startsWith('/assets/'));
+      const others = countRequests(copy.server, (p) => !p.startsWith('/assets/') && p !== '/sw.js');
+      await waitInstalled(page, version);
+      assets.stop();
+      others.stop();
+      const named = fs.readdirSync(copy.dir, { recursive: true, withFileTypes: true }).filter((e) => e.isFile() && !e.parentPath.includes('assets') && e.name !== 'sw.js');
+      expect({ assets: assets.count, others: others.count }, 'requêtes au serveur pendant l’installation de la nouvelle version').toEqual({
+        assets: 0,
+        others: named.length,
+      });
     } finally {
       await context.close();
       await copy.close();

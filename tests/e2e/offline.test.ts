@@ -41,7 +41,7 @@ function cacheContents(page: Page): Promise<Record<string, string[]>> {
 function consoleProblems(context: BrowserContext): string[] {
   const seen: string[] = [];
   context.on('console', (m) => {
-    if (m.type() === 'error' || m.type() === 'warning') seen.push(`${m.worker() ? 'worker' : 'page'} ${m.type()}: ${m.text()}`);
+    if (!m.worker() && (m.type() === 'error' || m.type() === 'warning')) seen.push(`page ${m.type()}: ${m.text()}`);
   });
   context.on('weberror', (e) => seen.push(`weberror: ${e.error().message}`));
   const inWorker = (w: Worker) => w.on('console', (m) => ['error', 'warning'].includes(m.type()) && seen.push(`worker ${m.type()}: ${m.text()}`));
@@ -50,7 +50,7 @@ function consoleProblems(context: BrowserContext): string[] {
   return seen;
 }
 
-/** Server requests whose path is `pathname` (counted from now on). */
+/** Counts the server's requests that `test` accepts, from now until `stop()`. */
 function countRequests(server: Server, test: (pathname: string, headers: Record<string, unknown>) => boolean): { count: number; stop(): void } {
   const counter = {
     count: 0,
@@ -84,9 +84,10 @@ async function copiedSite() {
         { cwd: root, encoding: 'utf8', env: buildEnv({ MATHS3D_OUT: dir }) },
       );
       expect(r.status, r.stderr).toBe(0);
-      return JSON.parse(r.stdout.trim().split('\n').at(-1)!).version;
+      return JSON.parse(r.stdout.trim().split('\n').at(-1) ?? '{}').version;
     },
     async close() {
+      server.closeAllConnections();
       await new Promise((r) => server.close(r));
       fs.rmSync(dir, { recursive: true, force: true });
     },
@@ -188,6 +189,7 @@ describe('offline', () => {
     try {
       await visitOnce(page, copy.url);
       const [oldCache] = Object.keys(await cacheContents(page));
+      expect(copy.rebuild(() => {}), 'sans changement, la version reste la même').toBe(oldCache);
       const marker = `build-${Date.now()}`;
       const version = copy.rebuild((dir) => {
         fs.appendFileSync(path.join(dir, 'theme.js'), `\n// ${marker}\n`);
@@ -291,7 +293,8 @@ describe('offline', () => {
     const { context, page } = await newPage(site);
     await visitOnce(page, `${site.url}/`);
     const problems = consoleProblems(context);
-    const ttf = fs.readdirSync(path.join(dist, 'assets')).find((f) => f.endsWith('.ttf'))!;
+    const ttf = fs.readdirSync(path.join(dist, 'assets')).find((f) => f.endsWith('.ttf'));
+    expect(ttf, 'une police .ttf, servie mais jamais précachée').toBeDefined();
     await context.setOffline(true);
     const results = await page.evaluate(
       (urls) =>

@@ -152,6 +152,12 @@ function sendText(req, res, status, text, headers = {}) {
 }
 
 /** 404, with the site's own 404.html when it has one. */
+/** Whether `file` lies in the site's `assets/` folder, whose names carry a content hash. */
+function isHashedAsset(root, file) {
+  const rel = path.relative(fs.realpathSync.native(root), file);
+  return rel.startsWith(`assets${path.sep}`);
+}
+
 function sendNotFound(root, req, res) {
   const page = locate(root, ['404.html']);
   let body = null;
@@ -265,7 +271,10 @@ async function sendFile(root, req, res, file) {
     const headers = {
       ...SECURITY,
       'Content-Type': type,
-      'Cache-Control': path.basename(file) === 'sw.js' || type.startsWith('text/html') ? 'no-cache' : 'max-age=3600',
+      // Astro names what it puts in assets/ by content hash: cached for good. Everything else
+      // (pages, sw.js, theme.js, the favicon, the manifest) keeps its name across builds, so the
+      // browser revalidates it every time (a 304 with the ETag).
+      'Cache-Control': isHashedAsset(root, file) ? 'max-age=31536000, immutable' : 'no-cache',
       'Last-Modified': new Date(stat.mtimeMs).toUTCString(),
       'Accept-Ranges': 'bytes',
     };

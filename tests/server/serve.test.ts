@@ -324,3 +324,15 @@ describe('serve() on the built site (dist/)', () => {
     expect(r.headers.location).toBe('/chapitre-2/slerp/?t=0.25');
   });
 });
+
+describe('caching', () => {
+  it('hashed files in assets/ are cached for good; pages and un-hashed files are revalidated every time', async () => {
+    const asset = await get('/assets/style.css');
+    expectStatus(asset, 200, '/assets/style.css');
+    expect(asset.headers['cache-control'], 'an asset named by its hash').toBe('max-age=31536000, immutable');
+    for (const target of ['/', '/chapitre-2/slerp/', '/404.html']) {
+      const r = await get(target);
+      expect(r.headers['cache-control'], `${target}: revalidated (ETag) so a new build shows at once`).toBe('no-cache');
+    }
+  });
+});

@@ -32,8 +32,8 @@ describe('non-finite numbers', () => {
   ])('eulerToMatrix(h = %s) is refused', (x, shown) => {
     expectFrench(() => core.eulerToMatrix(x as number, 0, 0), 'eulerToMatrix', 'h', 'doit être un nombre fini', shown);
   });
-  it('a text where a number is expected is refused as NaN', () => {
-    expectFrench(() => core.wrapPi('1,5' as unknown as number), 'wrapPi', 'a', 'NaN');
+  it('a text where a number is expected is refused as a text, not read as NaN', () => {
+    expectFrench(() => core.wrapPi('1,5' as unknown as number), 'wrapPi', 'a', 'doit être un nombre', 'le texte «\u00a01,5\u00a0»');
   });
   it('a non-finite entry of an array is located', () => {
     expectFrench(() => core.quatNorm(new Float64Array([1, NaN, 0, 0])), 'quatNorm', 'q', 'à l’indice 1');

@@ -1,6 +1,8 @@
 // The French messages of the core's errors. The wasm layer reports what went wrong as a code
-// and a few numbers (see src/check.rs); this module writes the sentence and throws it, so the
-// text lives in one place and the .wasm carries no strings nor formatting code.
+// and a few numbers (see src/check.rs); this module writes the sentence and builds the Error,
+// which the wasm layer returns and wasm-bindgen's glue throws, so the text lives in one place
+// and the .wasm carries no strings nor formatting code. It also reads the JS values the wasm
+// layer cannot see: arrays of numbers (readNumbers) and Float64Buffers (bufferHandle).
 //
 // Typography: a no-break space (U+00A0) before « : ; ? ! » and inside « guillemets »; numbers
 // with a decimal comma; a narrow no-break space (U+202F) between groups of thousands.
@@ -28,6 +30,36 @@ export function frenchNumber(x) {
 
 const nonFinite = (x) => (Number.isNaN(x) ? 'NaN' : x > 0 ? '+∞' : '−∞');
 
+/** Whether `v` is an object made by wasm-bindgen (a Float64Buffer, the one class exported). */
+const isHandle = (v) => typeof v === 'object' && v !== null && typeof v.__wbg_ptr === 'number';
+
+/** What a JS value is, in French, for the messages (short: a long text is cut). */
+export function describe(v) {
+  if (v === null) return 'null';
+  if (v === undefined) return 'undefined (argument absent)';
+  switch (typeof v) {
+    case 'string':
+      return `le texte ${q(v.length > 20 ? `${v.slice(0, 20)}…` : v)}`;
+    case 'number':
+      return `le nombre ${frenchNumber(v)}`;
+    case 'bigint':
+      return `le BigInt ${v}n`;
+    case 'boolean':
+      return `le booléen ${v}`;
+    case 'symbol':
+      return 'un symbole';
+    case 'function':
+      return 'une fonction';
+  }
+  if (isHandle(v)) return v.__wbg_ptr === 0 ? 'un Float64Buffer déjà libéré par free()' : 'un Float64Buffer';
+  if (Array.isArray(v)) return v.length === 0 ? 'un tableau vide' : `un tableau de ${v.length} éléments`;
+  if (ArrayBuffer.isView(v)) return `un ${v.constructor.name}`;
+  return 'un objet';
+}
+
+/** The entry `i` of an array, described (for code 21). */
+const entry = (v, i) => describe(v?.[i]);
+
 /** The reasons of the core's rejections; parse errors have their own table. */
 const REASONS = {
   1: (a) => `doit être un nombre fini, pas ${nonFinite(a)}`,
@@ -54,7 +86,23 @@ const REASONS = {
   15: () => `est trop grand${NBSP}: son exponentielle dépasse les nombres représentables`,
   17: (a) => `doit avoir une longueur multiple de ${a}`,
   18: (a, b) => `doit être strictement compris entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
+  19: (a, b, d, v) => `doit être un nombre, pas ${describe(v)}`,
+  20: (a, b, d, v) => `doit être un tableau de nombres (Array ou Float64Array), pas ${describe(v)}`,
+  21: (a, b, d, v) => `doit contenir des nombres, mais à l’indice ${a} il y a ${entry(v, a)}`,
+  22: (a, b, d, v) =>
+    isHandle(v) ? 'est un Float64Buffer déjà libéré par free()' : `doit être un Float64Buffer, pas ${describe(v)}`,
+  23: (a, b, d) =>
+    `est le même Float64Buffer que ${q(d)}${NBSP}: le résultat ne peut pas être écrit ` +
+    `dans une entrée, prenez un autre Float64Buffer`,
+  24: (a, b, d, v) => `doit être un texte, pas ${describe(v)}`,
+  25: (a, b, d, v) => `doit être un booléen (true ou false), pas ${describe(v)}`,
+  26: (a, b) => `est trop long${NBSP}: ${frenchNumber(a)} caractères, au plus ${frenchNumber(b)}`,
 };
+
+/** Why a result is refused (code 27): it has no argument to name. */
+const result = (a, b) =>
+  `le résultat dépasse les nombres représentables (il vaudrait ${nonFinite(b)}, ` +
+  `valeur d’indice ${a})${NBSP}: ces arguments sont trop grands ou trop petits pour ce calcul`;
 
 /** What went wrong while reading a number (code 16), by kind. */
 const PARSE = {
@@ -73,16 +121,50 @@ const PARSE = {
 };
 
 /** The message of an error, without throwing it (also used by the site to show it). */
-export function message(func, arg, code, a, b, detail) {
+export function message(func, arg, code, a, b, detail, value) {
   if (code === 16) {
     const why = (PARSE[a] ?? (() => 'erreur de lecture'))(detail);
     return `${func}${NBSP}: ${q(arg)} ne se lit pas comme un nombre${NBSP}: ${why} (caractère ${b}).`;
   }
-  const why = (REASONS[code] ?? (() => `est invalide (code ${code})`))(a, b, detail);
+  if (code === 27) return `${func}${NBSP}: ${result(a, b)}.`;
+  const why = (REASONS[code] ?? (() => `est invalide (code ${code})`))(a, b, detail, value);
   return `${func}${NBSP}: ${q(arg)} ${why}.`;
 }
 
-/** Called by the wasm layer: throws the French Error. */
-export function fail(func, arg, code, a, b, detail) {
-  throw new Error(message(func, arg, code, a, b, detail));
+/**
+ * Called by the wasm layer: builds (does not throw) the French Error. Besides its message, it
+ * carries the reason as data, so that a caller need not read the sentence: `func` (the
+ * export), `arg` (the argument, '' for a result), `code` (the reason, as in REASONS; 16 for a
+ * text that does not read as a number), `a`, `b` (its numbers: for code 16 the kind of
+ * PARSE and the position, from 1) and `detail` (its text, '' when none).
+ */
+export function error(func, arg, code, a, b, detail, value) {
+  const e = new Error(message(func, arg, code, a, b, detail, value));
+  return Object.assign(e, { func, arg, code, a, b, detail });
+}
+
+/**
+ * Called by the wasm layer: copies the array of numbers `v` (an Array or a typed array) into
+ * `out` when it fits, and returns its length; NaN when `v` is not an array, −(i + 1) when its
+ * entry i is not a JS number (a text, null, a BigInt… are not converted).
+ */
+export function readNumbers(v, out) {
+  if (v instanceof Float64Array) {
+    if (v.length <= out.length) out.set(v);
+    return v.length;
+  }
+  if (!Array.isArray(v) && !(ArrayBuffer.isView(v) && !(v instanceof DataView))) return NaN;
+  const n = v.length;
+  if (n > out.length) return n;
+  for (let i = 0; i < n; i++) {
+    const x = v[i];
+    if (typeof x !== 'number') return -(i + 1);
+    out[i] = x;
+  }
+  return n;
+}
+
+/** Called by the wasm layer: the handle of a live Float64Buffer, 0 for any other value. */
+export function bufferHandle(v) {
+  return isHandle(v) ? v.__wbg_ptr : 0;
 }

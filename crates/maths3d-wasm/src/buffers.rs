@@ -6,10 +6,22 @@
 //!
 //! Views must be recreated after the memory grows (their `buffer` is then detached); the
 //! site's core loader does it.
+//!
+//! The functions take their buffers as JS values and check them here: a value that is not a
+//! live `Float64Buffer` (another object, `null`, a buffer already freed) or an output buffer
+//! that is also an input is refused with a French error, before anything is borrowed.
 
-use crate::check::{Call, Code};
+use crate::check::{Arr, Buf, Call, Code, Flag, Num, Res};
 use maths3d::batch;
+use wasm_bindgen::__rt::{Ref, RefMut, WasmRefCell};
 use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(module = "/js/errors.js")]
+extern "C" {
+    /// The handle of a live `Float64Buffer` (its `__wbg_ptr`), 0 for any other value.
+    #[wasm_bindgen(js_name = bufferHandle)]
+    fn buffer_handle(value: &JsValue) -> u32;
+}
 
 /// A block of f64 owned by the wasm module.
 #[wasm_bindgen(js_name = Float64Buffer)]
@@ -21,11 +33,13 @@ pub struct Buffer {
 impl Buffer {
     /// A buffer of `length` zeros (at most 2²⁴ numbers).
     #[wasm_bindgen(constructor)]
-    pub fn new(length: f64) -> Buffer {
-        let n = Call("Float64Buffer").count("length", length, 0, 1 << 24);
-        Buffer {
+    pub fn new(length: &Num) -> Res<Buffer> {
+        let c = Call("Float64Buffer");
+        let n = c.count("length", length, 0, 1 << 24);
+        c.done()?;
+        Ok(Buffer {
             data: vec![0.0; n as usize],
-        }
+        })
     }
 
     /// Byte offset of the first number in the wasm memory.
@@ -41,45 +55,85 @@ impl Buffer {
     }
 }
 
+/// The cell wasm-bindgen keeps a live `Float64Buffer` in (the object's handle points to it).
+fn cell<'a>(c: Call, arg: &str, v: &'a JsValue) -> Res<&'a WasmRefCell<Buffer>> {
+    match buffer_handle(v) {
+        0 => Err(c.refuse(arg, Code::NotABuffer, 0.0, v)),
+        // SAFETY: a non-zero handle of a live Float64Buffer is the pointer wasm-bindgen made
+        // with `Rc::into_raw` of its `WasmRefCell<Buffer>`; it stays valid while `v` lives.
+        p => Ok(unsafe { &*(p as usize as *const WasmRefCell<Buffer>) }),
+    }
+}
+
+/// An input buffer, borrowed for reading.
+fn input<'a>(c: Call, arg: &str, v: &'a JsValue) -> Res<Ref<'a, Buffer>> {
+    Ok(cell(c, arg, v)?.borrow())
+}
+
+/// The output buffer, borrowed for writing once checked to be none of the `inputs`.
+fn output<'a>(c: Call, v: &'a JsValue, inputs: &[(&str, &JsValue)]) -> Res<RefMut<'a, Buffer>> {
+    let out = cell(c, "out", v)?;
+    for (name, i) in inputs {
+        if buffer_handle(i) == buffer_handle(v) {
+            return Err(c.fail("out", Code::SameBuffer, 0.0, 0.0, name));
+        }
+    }
+    Ok(out.borrow_mut())
+}
+
 /// out[i] = a[i]·b[i] for every quaternion of the buffers (all the same length).
 #[wasm_bindgen(js_name = quatMultiplyInto)]
-pub fn quat_multiply_into(a: &Buffer, b: &Buffer, out: &mut Buffer) {
+pub fn quat_multiply_into(a: &Buf, b: &Buf, out: &Buf) -> Res<()> {
     let c = Call("quatMultiplyInto");
-    let n = c.groups("a", &a.data, 4, "[w, x, y, z]");
-    let m = c.groups("b", &b.data, 4, "[w, x, y, z]");
+    let (ra, rb) = (input(c, "a", a)?, input(c, "b", b)?);
+    let n = c.groups("a", &ra.data, 4, "[w, x, y, z]")?;
+    let m = c.groups("b", &rb.data, 4, "[w, x, y, z]")?;
     if n != m {
-        c.fail("b", Code::CountMismatch, n as f64, m as f64, "a");
+        return Err(c.fail("b", Code::CountMismatch, n as f64, m as f64, "a"));
     }
-    c.out_length("out", out.data.len(), n * 4);
-    batch::quat_multiply(&a.data, &b.data, &mut out.data);
+    let mut o = output(c, out, &[("a", &**a), ("b", &**b)])?;
+    c.out_length("out", o.data.len(), n * 4)?;
+    batch::quat_multiply(&ra.data, &rb.data, &mut o.data);
+    c.results(&o.data)
 }
 
 /// out = q = h·p·b for every Euler triple of `eulers`.
 #[wasm_bindgen(js_name = eulerToQuaternionInto)]
-pub fn euler_to_quaternion_into(eulers: &Buffer, out: &mut Buffer) {
+pub fn euler_to_quaternion_into(eulers: &Buf, out: &Buf) -> Res<()> {
     let c = Call("eulerToQuaternionInto");
-    let n = c.groups("eulers", &eulers.data, 3, "[h, p, b]");
-    c.out_length("out", out.data.len(), n * 4);
-    batch::euler_to_quaternion_many(&eulers.data, &mut out.data);
+    let e = input(c, "eulers", eulers)?;
+    let n = c.groups("eulers", &e.data, 3, "[h, p, b]")?;
+    let mut o = output(c, out, &[("eulers", &**eulers)])?;
+    c.out_length("out", o.data.len(), n * 4)?;
+    batch::euler_to_quaternion_many(&e.data, &mut o.data);
+    c.results(&o.data)
 }
 
 /// Fills `out` with `out.length / 4` slerp samples along one arc, t = i / (n − 1).
 #[wasm_bindgen(js_name = slerpSamplesInto)]
-pub fn slerp_samples_into(q0: &[f64], q1: &[f64], long_way: bool, out: &mut Buffer) {
+pub fn slerp_samples_into(q0: &Arr, q1: &Arr, long_way: &Flag, out: &Buf) -> Res<()> {
     let c = Call("slerpSamplesInto");
     let (q0, q1) = (c.rotation_quat("q0", q0), c.rotation_quat("q1", q1));
-    if out.data.len() % 4 != 0 {
-        c.fail("out", Code::LengthNotMultiple, 4.0, 0.0, "");
+    let long_way = c.flag("longWay", long_way);
+    c.done()?;
+    let mut o = output(c, out, &[])?;
+    if o.data.len() % 4 != 0 {
+        return Err(c.fail("out", Code::LengthNotMultiple, 4.0, 0.0, ""));
     }
-    batch::slerp_samples(q0, q1, long_way, &mut out.data);
+    batch::slerp_samples(q0, q1, long_way, &mut o.data);
+    c.results(&o.data)
 }
 
 /// out[i] = v rotated by quats[i] (3 numbers per quaternion).
 #[wasm_bindgen(js_name = rotateVectorInto)]
-pub fn rotate_vector_into(quats: &Buffer, v: &[f64], out: &mut Buffer) {
+pub fn rotate_vector_into(quats: &Buf, v: &Arr, out: &Buf) -> Res<()> {
     let c = Call("rotateVectorInto");
-    let n = c.rotation_quats("quats", &quats.data);
+    let q = input(c, "quats", quats)?;
+    let n = c.rotation_quats("quats", &q.data)?;
     let v = c.vec3("v", v);
-    c.out_length("out", out.data.len(), n * 3);
-    batch::rotate_vector_by_each(&quats.data, v, &mut out.data);
+    c.done()?;
+    let mut o = output(c, out, &[("quats", &**quats)])?;
+    c.out_length("out", o.data.len(), n * 3)?;
+    batch::rotate_vector_by_each(&q.data, v, &mut o.data);
+    c.results(&o.data)
 }

@@ -10,6 +10,9 @@
 const NBSP = '\u00a0';
 const q = (s) => `«${NBSP}${s}${NBSP}»`;
 
+/** The French number format (made once: `toLocaleString` would make one per call). */
+const FRENCH = new Intl.NumberFormat('fr-FR', { maximumFractionDigits: 4, useGrouping: true });
+
 /** A number the French way: decimal comma, at most 4 decimals, scientific when tiny or huge. */
 export function frenchNumber(x) {
   if (Number.isNaN(x)) return 'NaN';
@@ -22,8 +25,7 @@ export function frenchNumber(x) {
     const mantissa = m.replace(/\.0$/, '').replace('.', ',').replace('-', '−');
     return `${mantissa} × 10${[...e].map((c) => sup[c]).join('')}`;
   }
-  return x
-    .toLocaleString('fr-FR', { maximumFractionDigits: 4, useGrouping: true })
+  return FRENCH.format(x)
     .replace(/\u00a0/g, '\u202f')
     .replace('-', '−');
 }

@@ -52,8 +52,8 @@ pub fn lerp_angle(a0: &Num, a1: &Num, t: &Num, wrapped: &Flag) -> Res<f64> {
 #[wasm_bindgen(js_name = lerpEuler)]
 pub fn lerp_euler(e0: &Arr, e1: &Arr, t: &Num, wrapped: &Flag) -> Res<Vec<f64>> {
     let c = Call("lerpEuler");
-    let [h0, p0, b0] = c.array::<3>("e0", &e0, "[h, p, b]", [0.0; 3]);
-    let [h1, p1, b1] = c.array::<3>("e1", &e1, "[h, p, b]", [0.0; 3]);
+    let [h0, p0, b0] = c.array::<3>("e0", e0, "[h, p, b]", [0.0; 3]);
+    let [h1, p1, b1] = c.array::<3>("e1", e1, "[h, p, b]", [0.0; 3]);
     let (a, b) = (Euler::new(h0, p0, b0), Euler::new(h1, p1, b1));
     let t = c.num("t", t);
     let e = if c.flag("wrapped", wrapped) {

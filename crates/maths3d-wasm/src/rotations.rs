@@ -215,7 +215,7 @@ pub fn quat_log(q: &Arr) -> Res<Vec<f64>> {
 #[wasm_bindgen(js_name = quatExp)]
 pub fn quat_exp(v: &Arr) -> Res<Vec<f64>> {
     let c = Call("quatExp");
-    let p = c.vec_or_quat("v", &v, "[w, x, y, z] (ou 3 nombres [x, y, z])");
+    let p = c.vec_or_quat("v", v, "[w, x, y, z] (ou 3 nombres [x, y, z])");
     let e = quat::exp(p);
     if !e.is_finite() {
         return Err(c.fail("v", Code::ExpOverflow, 0.0, 0.0, ""));

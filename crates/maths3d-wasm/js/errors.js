@@ -129,6 +129,7 @@ export function message(func, arg, code, a, b, detail, value) {
     return `${func}${NBSP}: ${q(arg)} ne se lit pas comme un nombre${NBSP}: ${why} (caractère ${b}).`;
   }
   if (code === 27) return `${func}${NBSP}: ${result(a, b)}.`;
+  if (code === 28) return `${func}${NBSP}: la mémoire du module est épuisée, le résultat demandé est trop grand.`;
   const why = (REASONS[code] ?? (() => `est invalide (code ${code})`))(a, b, detail, value);
   return `${func}${NBSP}: ${q(arg)} ${why}.`;
 }
@@ -136,7 +137,7 @@ export function message(func, arg, code, a, b, detail, value) {
 /**
  * Called by the wasm layer: builds (does not throw) the French Error. Besides its message, it
  * carries the reason as data, so that a caller need not read the sentence: `func` (the
- * export), `arg` (the argument, '' for a result), `code` (the reason, as in REASONS; 16 for a
+ * export), `arg` (the argument, '' for a result: codes 27 and 28), `code` (the reason, as in REASONS; 16 for a
  * text that does not read as a number), `a`, `b` (its numbers: for code 16 the kind of
  * PARSE and the position, from 1) and `detail` (its text, '' when none).
  */

@@ -55,9 +55,13 @@ unsafe impl GlobalAlloc for SizeClasses {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         let s = &mut *self.0.get();
         let k = class(layout);
-        let head = s.free[k as usize];
+        // a block of 2³² bytes or more cannot be had (and would overflow the size below)
+        let Some(slot) = s.free.get_mut(k as usize) else {
+            return null_mut();
+        };
+        let head = *slot;
         if !head.is_null() {
-            s.free[k as usize] = *(head as *mut *mut u8);
+            *slot = *(head as *mut *mut u8);
             return head;
         }
         let size = 1usize << k;
@@ -82,9 +86,10 @@ unsafe impl GlobalAlloc for SizeClasses {
     #[inline(never)]
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         let s = &mut *self.0.get();
-        let k = class(layout) as usize;
-        *(ptr as *mut *mut u8) = s.free[k];
-        s.free[k] = ptr;
+        if let Some(slot) = s.free.get_mut(class(layout) as usize) {
+            *(ptr as *mut *mut u8) = *slot;
+            *slot = ptr;
+        }
     }
 
     #[inline(never)]

@@ -17,6 +17,7 @@ use core::cell::UnsafeCell;
 use glam::{DMat3, DQuat, DVec3};
 use maths3d::error::{MathError, ROTATION_TOLERANCE};
 use maths3d::{matrix, quaternion};
+use std::alloc::{alloc, Layout};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(module = "/js/errors.js")]
@@ -57,6 +58,9 @@ extern "C" {
     pub type Buf;
 }
 
+/// The numbers a call returns, as the `Float64Array` wasm-bindgen makes of them.
+pub type Floats = Box<[f64]>;
+
 /// What a call returns: the value, or the French `Error` to throw.
 pub type Res<T> = Result<T, JsValue>;
 
@@ -91,6 +95,7 @@ pub enum Code {
     NotABoolean = 25,
     TooLong = 26,
     ResultNotFinite = 27,
+    OutOfMemory = 28,
 }
 
 /// The first error of the call in progress, kept until the call returns (the module runs on
@@ -229,7 +234,8 @@ impl Call {
             self.refuse_soft(arg, Code::NotAString, 0.0, v);
             return String::new();
         };
-        let n = s.chars().count();
+        // characters: the bytes that do not continue a UTF-8 sequence
+        let n = s.bytes().filter(|b| b & 0xc0 != 0x80).count();
         if n > max {
             self.fail_soft(arg, Code::TooLong, n as f64, max as f64, "");
             return String::new();
@@ -260,8 +266,10 @@ impl Call {
             self.refuse_soft(arg, Code::NotANumberEntry, -n - 1.0, v);
         } else if n > out.len() as f64 {
             self.fail_soft(arg, Code::WrongLength, out.len() as f64, n, layout);
-        } else if self.finite(arg, &out[..n as usize]) {
-            return Some(n as usize);
+        } else if let Some(read) = out.get(..n as usize) {
+            if self.finite(arg, read) {
+                return Some(read.len());
+            }
         }
         None
     }
@@ -418,18 +426,40 @@ impl Call {
         Ok(x)
     }
 
-    /// A fixed-size result, checked as [`Call::results`] says, as the `Float64Array`
-    /// wasm-bindgen returns (one copy of this code per size, not one per export).
+    /// A copy of `r` in a block of its own size, or the error that the memory is exhausted
+    /// (allocated by hand: `to_vec` would bring in the panic of a failed allocation).
     #[inline(never)]
-    pub fn out<const N: usize>(self, a: [f64; N]) -> Res<Vec<f64>> {
-        self.results(&a)?;
-        Ok(a.to_vec())
+    fn block(self, r: &[f64]) -> Res<Floats> {
+        let Ok(layout) = Layout::array::<f64>(r.len()) else {
+            return Err(self.fail("", Code::OutOfMemory, 0.0, 0.0, ""));
+        };
+        if layout.size() == 0 {
+            return Ok(Floats::default());
+        }
+        // SAFETY: the layout has a non-zero size; the block is filled before it is read, and
+        // the Box frees it with the layout of `[f64]` of this length, the one allocated.
+        unsafe {
+            let p = alloc(layout) as *mut f64;
+            if p.is_null() {
+                return Err(self.fail("", Code::OutOfMemory, 0.0, 0.0, ""));
+            }
+            core::ptr::copy_nonoverlapping(r.as_ptr(), p, r.len());
+            Ok(Box::from_raw(core::ptr::slice_from_raw_parts_mut(
+                p,
+                r.len(),
+            )))
+        }
+    }
+
+    /// A fixed-size result, checked as [`Call::results`] says.
+    pub fn out<const N: usize>(self, a: [f64; N]) -> Res<Floats> {
+        self.many(&a)
     }
 
     /// A result of any length, checked as [`Call::results`] says.
     #[inline(never)]
-    pub fn many(self, v: Vec<f64>) -> Res<Vec<f64>> {
-        self.results(&v)?;
-        Ok(v)
+    pub fn many(self, r: &[f64]) -> Res<Floats> {
+        self.results(r)?;
+        self.block(r)
     }
 }

@@ -1,6 +1,6 @@
 //! Angles, polar, cylindrical and spherical coordinates.
 
-use crate::check::{Call, Code, Num, Res};
+use crate::check::{Call, Code, Floats, Num, Res};
 use glam::{DVec2, DVec3};
 use maths3d::angles;
 use maths3d::cylindrical::{self, Cylindrical};
@@ -48,14 +48,14 @@ fn xyz(c: Call, x: &Num, y: &Num, z: &Num) -> DVec3 {
 
 /// (r, θ) → [x, y].
 #[wasm_bindgen(js_name = polarToCartesian)]
-pub fn polar_to_cartesian(r: &Num, theta: &Num) -> Res<Vec<f64>> {
+pub fn polar_to_cartesian(r: &Num, theta: &Num) -> Res<Floats> {
     let c = Call("polarToCartesian");
     c.out(polar::to_cartesian(polar_args(c, r, theta)).to_array())
 }
 
 /// (x, y) → canonical [r, θ].
 #[wasm_bindgen(js_name = cartesianToPolar)]
-pub fn cartesian_to_polar(x: &Num, y: &Num) -> Res<Vec<f64>> {
+pub fn cartesian_to_polar(x: &Num, y: &Num) -> Res<Floats> {
     let c = Call("cartesianToPolar");
     let p = polar::from_cartesian(DVec2::new(c.num("x", x), c.num("y", y)));
     c.out([p.r, p.theta])
@@ -63,7 +63,7 @@ pub fn cartesian_to_polar(x: &Num, y: &Num) -> Res<Vec<f64>> {
 
 /// (r, θ) → canonical [r, θ].
 #[wasm_bindgen(js_name = canonicalPolar)]
-pub fn canonical_polar(r: &Num, theta: &Num) -> Res<Vec<f64>> {
+pub fn canonical_polar(r: &Num, theta: &Num) -> Res<Floats> {
     let c = Call("canonicalPolar");
     let p = polar::canonical(polar_args(c, r, theta));
     c.out([p.r, p.theta])
@@ -71,7 +71,7 @@ pub fn canonical_polar(r: &Num, theta: &Num) -> Res<Vec<f64>> {
 
 /// The k-th alias ((−1)ᵏ r, θ + kπ).
 #[wasm_bindgen(js_name = polarAlias)]
-pub fn polar_alias(r: &Num, theta: &Num, k: &Num) -> Res<Vec<f64>> {
+pub fn polar_alias(r: &Num, theta: &Num, k: &Num) -> Res<Floats> {
     let c = Call("polarAlias");
     let p = polar_args(c, r, theta);
     let k = c.num("k", k);
@@ -84,7 +84,7 @@ pub fn polar_alias(r: &Num, theta: &Num, k: &Num) -> Res<Vec<f64>> {
 
 /// (r, θ, z) → [x, y, z].
 #[wasm_bindgen(js_name = cylindricalToCartesian)]
-pub fn cylindrical_to_cartesian(r: &Num, theta: &Num, z: &Num) -> Res<Vec<f64>> {
+pub fn cylindrical_to_cartesian(r: &Num, theta: &Num, z: &Num) -> Res<Floats> {
     let c = Call("cylindricalToCartesian");
     let cy = Cylindrical {
         r: c.num("r", r),
@@ -96,7 +96,7 @@ pub fn cylindrical_to_cartesian(r: &Num, theta: &Num, z: &Num) -> Res<Vec<f64>> 
 
 /// (x, y, z) → canonical [r, θ, z].
 #[wasm_bindgen(js_name = cartesianToCylindrical)]
-pub fn cartesian_to_cylindrical(x: &Num, y: &Num, z: &Num) -> Res<Vec<f64>> {
+pub fn cartesian_to_cylindrical(x: &Num, y: &Num, z: &Num) -> Res<Floats> {
     let c = Call("cartesianToCylindrical");
     let cy = cylindrical::from_cartesian(xyz(c, x, y, z));
     c.out([cy.r, cy.theta, cy.z])
@@ -113,7 +113,7 @@ fn spherical_args(c: Call, r: &Num, theta: &Num, phi: &Num) -> Spherical {
 
 /// Math convention (right-handed, z up): (r, θ, φ) → [x, y, z].
 #[wasm_bindgen(js_name = sphericalToCartesian)]
-pub fn spherical_to_cartesian(r: &Num, theta: &Num, phi: &Num) -> Res<Vec<f64>> {
+pub fn spherical_to_cartesian(r: &Num, theta: &Num, phi: &Num) -> Res<Floats> {
     let c = Call("sphericalToCartesian");
     let s = spherical_args(c, r, theta, phi);
     c.out(spherical::to_cartesian(s).to_array())
@@ -121,7 +121,7 @@ pub fn spherical_to_cartesian(r: &Num, theta: &Num, phi: &Num) -> Res<Vec<f64>> 
 
 /// Math convention: (x, y, z) → canonical [r, θ, φ], φ ∈ [0, π].
 #[wasm_bindgen(js_name = cartesianToSpherical)]
-pub fn cartesian_to_spherical(x: &Num, y: &Num, z: &Num) -> Res<Vec<f64>> {
+pub fn cartesian_to_spherical(x: &Num, y: &Num, z: &Num) -> Res<Floats> {
     let c = Call("cartesianToSpherical");
     let s = spherical::from_cartesian(xyz(c, x, y, z));
     c.out([s.r, s.theta, s.phi])
@@ -129,7 +129,7 @@ pub fn cartesian_to_spherical(x: &Num, y: &Num, z: &Num) -> Res<Vec<f64>> {
 
 /// Math convention: canonical [r, θ, φ] of the same point.
 #[wasm_bindgen(js_name = canonicalSpherical)]
-pub fn canonical_spherical(r: &Num, theta: &Num, phi: &Num) -> Res<Vec<f64>> {
+pub fn canonical_spherical(r: &Num, theta: &Num, phi: &Num) -> Res<Floats> {
     let c = Call("canonicalSpherical");
     let s = spherical::canonical(spherical_args(c, r, theta, phi));
     c.out([s.r, s.theta, s.phi])
@@ -147,14 +147,14 @@ pub(crate) fn hp(c: Call, r: &Num, h: &Num, p: &Num) -> SphericalHp {
 /// Game convention (left-handed, y up): (r, h, p) → [x, y, z] with x = r cos p sin h,
 /// y = −r sin p, z = r cos p cos h.
 #[wasm_bindgen(js_name = sphericalHpToCartesian)]
-pub fn spherical_hp_to_cartesian(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> {
+pub fn spherical_hp_to_cartesian(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("sphericalHpToCartesian");
     c.out(spherical::hp_to_cartesian(hp(c, r, h, p)).to_array())
 }
 
 /// Game convention: (x, y, z) → canonical [r, h, p].
 #[wasm_bindgen(js_name = cartesianToSphericalHp)]
-pub fn cartesian_to_spherical_hp(x: &Num, y: &Num, z: &Num) -> Res<Vec<f64>> {
+pub fn cartesian_to_spherical_hp(x: &Num, y: &Num, z: &Num) -> Res<Floats> {
     let c = Call("cartesianToSphericalHp");
     let s = spherical::cartesian_to_hp(xyz(c, x, y, z));
     c.out([s.r, s.h, s.p])
@@ -162,7 +162,7 @@ pub fn cartesian_to_spherical_hp(x: &Num, y: &Num, z: &Num) -> Res<Vec<f64>> {
 
 /// Game convention: canonical [r, h, p] of the same point.
 #[wasm_bindgen(js_name = canonicalSphericalHp)]
-pub fn canonical_spherical_hp(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> {
+pub fn canonical_spherical_hp(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("canonicalSphericalHp");
     let s = spherical::hp_canonical(hp(c, r, h, p));
     c.out([s.r, s.h, s.p])
@@ -170,7 +170,7 @@ pub fn canonical_spherical_hp(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> {
 
 /// The alias (h + π, π − p) of the same point.
 #[wasm_bindgen(js_name = sphericalHpAlias)]
-pub fn spherical_hp_alias(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> {
+pub fn spherical_hp_alias(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("sphericalHpAlias");
     let s = spherical::hp_alias(hp(c, r, h, p));
     c.out([s.r, s.h, s.p])

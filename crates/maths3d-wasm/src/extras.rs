@@ -1,7 +1,7 @@
 //! What the widgets need beyond the stable minimum: the algorithms step by step, the drift
 //! experiment, batch forms, and reading French numbers.
 
-use crate::check::{Arr, Call, Code, Flag, Num, Res, Text};
+use crate::check::{Arr, Call, Code, Flag, Floats, Num, Res, Text};
 use crate::coords::hp;
 use crate::rotations::euler_args;
 use glam::DVec3;
@@ -32,20 +32,20 @@ fn flatten<T, const N: usize>(steps: &[Step<T>], state: impl Fn(&T) -> [f64; N])
 /// The polar canonicalization step by step: groups of 5 `[code, applied, turns, r, θ]`.
 /// Codes: 1 r = 0, 2 r < 0, 3 θ wrapped.
 #[wasm_bindgen(js_name = canonicalPolarSteps)]
-pub fn canonical_polar_steps(r: &Num, theta: &Num) -> Res<Vec<f64>> {
+pub fn canonical_polar_steps(r: &Num, theta: &Num) -> Res<Floats> {
     let c = Call("canonicalPolarSteps");
     let steps = polar::canonical_steps(Polar::new(c.num("r", r), c.num("θ", theta)));
-    c.many(flatten(&steps, |p| [p.r, p.theta]))
+    c.many(&flatten(&steps, |p| [p.r, p.theta]))
 }
 
 /// The spherical (h, p) canonicalization step by step: groups of 6
 /// `[code, applied, turns, r, h, p]`. Codes: 1 r = 0, 2 r < 0, 4 p wrapped into [−90°, 270°),
 /// 5 p > 90°, 9 h wrapped, 6 |p| = 90° ⇒ h = 0.
 #[wasm_bindgen(js_name = canonicalSphericalHpSteps)]
-pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> {
+pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("canonicalSphericalHpSteps");
     let s = hp(c, r, h, p);
-    c.many(flatten(&spherical::hp_canonical_steps(s), |s| {
+    c.many(&flatten(&spherical::hp_canonical_steps(s), |s| {
         [s.r, s.h, s.p]
     }))
 }
@@ -54,10 +54,10 @@ pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Vec<f64>> 
 /// Codes: 4 p wrapped, 5 |p| > 90°, 7 gimbal lock (bank merged into heading), 8 b wrapped,
 /// 9 h wrapped.
 #[wasm_bindgen(js_name = canonicalEulerSteps)]
-pub fn canonical_euler_steps(h: &Num, p: &Num, b: &Num) -> Res<Vec<f64>> {
+pub fn canonical_euler_steps(h: &Num, p: &Num, b: &Num) -> Res<Floats> {
     let c = Call("canonicalEulerSteps");
     let e = euler_args(c, h, p, b);
-    c.many(flatten(&euler::canonical_steps(e), |e| [e.h, e.p, e.b]))
+    c.many(&flatten(&euler::canonical_steps(e), |e| [e.h, e.p, e.b]))
 }
 
 /// The accumulated-drift experiment: `steps` products of a rotation by `angle` about `axis`, as
@@ -71,7 +71,7 @@ pub fn drift_experiment(
     angle: &Num,
     axis: &Arr,
     renormalize_every: &Num,
-) -> Res<Vec<f64>> {
+) -> Res<Floats> {
     let c = Call("driftExperiment");
     let steps = c.count("steps", steps, 1, 10_000_000);
     let samples = c.count("samples", samples, 1, 10_000);
@@ -99,7 +99,7 @@ pub fn drift_experiment(
             s.quat_f64_angle,
         ]);
     }
-    c.many(out)
+    c.many(&out)
 }
 
 /// The French error for a text that does not read as a number.

@@ -1,6 +1,6 @@
 //! Euler angles, matrices, quaternions and the conversions between them.
 
-use crate::check::{Arr, Call, Code, Num, Res};
+use crate::check::{Arr, Call, Code, Floats, Num, Res};
 use glam::DQuat;
 use maths3d::conversions as conv;
 use maths3d::euler::{self, Euler};
@@ -14,60 +14,60 @@ pub(crate) fn euler_args(c: Call, h: &Num, p: &Num, b: &Num) -> Euler {
 }
 
 /// A quaternion result `[w, x, y, z]`, checked finite.
-fn q_out(c: Call, q: DQuat) -> Res<Vec<f64>> {
+fn q_out(c: Call, q: DQuat) -> Res<Floats> {
     c.out(to_wxyz(q))
 }
 
 /// A matrix result, row-major, checked finite.
-fn m_out(c: Call, m: glam::DMat3) -> Res<Vec<f64>> {
+fn m_out(c: Call, m: glam::DMat3) -> Res<Floats> {
     c.out(matrix::to_row_major(m))
 }
 
 /// (h, p, b) → M = B·P·H, row-major.
 #[wasm_bindgen(js_name = eulerToMatrix)]
-pub fn euler_to_matrix(h: &Num, p: &Num, b: &Num) -> Res<Vec<f64>> {
+pub fn euler_to_matrix(h: &Num, p: &Num, b: &Num) -> Res<Floats> {
     let c = Call("eulerToMatrix");
     m_out(c, conv::euler_to_matrix(euler_args(c, h, p, b)))
 }
 
 /// (h, p, b) → q = h·p·b, `[w, x, y, z]`.
 #[wasm_bindgen(js_name = eulerToQuaternion)]
-pub fn euler_to_quaternion(h: &Num, p: &Num, b: &Num) -> Res<Vec<f64>> {
+pub fn euler_to_quaternion(h: &Num, p: &Num, b: &Num) -> Res<Floats> {
     let c = Call("eulerToQuaternion");
     q_out(c, conv::euler_to_quaternion(euler_args(c, h, p, b)))
 }
 
 /// M (a rotation) → canonical [h, p, b], accurate at and near the poles.
 #[wasm_bindgen(js_name = matrixToEuler)]
-pub fn matrix_to_euler(m: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_to_euler(m: &Arr) -> Res<Floats> {
     let c = Call("matrixToEuler");
     c.out(conv::matrix_to_euler(c.rotation_matrix("M", m)).to_array())
 }
 
 /// q (non-zero) → canonical [h, p, b], direct method.
 #[wasm_bindgen(js_name = quaternionToEuler)]
-pub fn quaternion_to_euler(q: &Arr) -> Res<Vec<f64>> {
+pub fn quaternion_to_euler(q: &Arr) -> Res<Floats> {
     let c = Call("quaternionToEuler");
     c.out(conv::quaternion_to_euler(c.rotation_quat("q", q)).to_array())
 }
 
 /// (h, p, b) → canonical [h, p, b] of the same orientation.
 #[wasm_bindgen(js_name = canonicalEuler)]
-pub fn canonical_euler(h: &Num, p: &Num, b: &Num) -> Res<Vec<f64>> {
+pub fn canonical_euler(h: &Num, p: &Num, b: &Num) -> Res<Floats> {
     let c = Call("canonicalEuler");
     c.out(euler::canonical(euler_args(c, h, p, b)).to_array())
 }
 
 /// q (non-zero, normalized first) → M row-major.
 #[wasm_bindgen(js_name = quaternionToMatrix)]
-pub fn quaternion_to_matrix(q: &Arr) -> Res<Vec<f64>> {
+pub fn quaternion_to_matrix(q: &Arr) -> Res<Floats> {
     let c = Call("quaternionToMatrix");
     m_out(c, conv::quaternion_to_matrix(c.rotation_quat("q", q)))
 }
 
 /// M (a rotation) → unit q by the largest-component method (w may be negative).
 #[wasm_bindgen(js_name = matrixToQuaternion)]
-pub fn matrix_to_quaternion(m: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_to_quaternion(m: &Arr) -> Res<Floats> {
     let c = Call("matrixToQuaternion");
     q_out(c, conv::matrix_to_quaternion(c.rotation_matrix("M", m)))
 }
@@ -75,7 +75,7 @@ pub fn matrix_to_quaternion(m: &Arr) -> Res<Vec<f64>> {
 /// The four candidates of matrix → quaternion: `[w², x², y², z², chosen]` followed, for each of
 /// w, x, y, z, by `[valid (0|1), w, x, y, z]` of the quaternion that branch gives (25 numbers).
 #[wasm_bindgen(js_name = matrixToQuaternionCandidates)]
-pub fn matrix_to_quaternion_candidates(m: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_to_quaternion_candidates(m: &Arr) -> Res<Floats> {
     let c = Call("matrixToQuaternionCandidates");
     let cand = conv::quaternion_candidates(c.rotation_matrix("M", m));
     let mut flat = [0.0; 25];
@@ -106,21 +106,21 @@ pub fn matrix_determinant(m: &Arr) -> Res<f64> {
 
 /// Mᵀ, which is M⁻¹ for a rotation.
 #[wasm_bindgen(js_name = matrixTranspose)]
-pub fn matrix_transpose(m: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_transpose(m: &Arr) -> Res<Floats> {
     let c = Call("matrixTranspose");
     m_out(c, matrix::inverse(c.matrix("M", m)))
 }
 
 /// A·B for row vectors: the rotation "A, then B" (v·A·B).
 #[wasm_bindgen(js_name = matrixMultiply)]
-pub fn matrix_multiply(a: &Arr, b: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_multiply(a: &Arr, b: &Arr) -> Res<Floats> {
     let c = Call("matrixMultiply");
     m_out(c, matrix::concat(c.matrix("A", a), c.matrix("B", b)))
 }
 
 /// v · M for a row vector v.
 #[wasm_bindgen(js_name = matrixApply)]
-pub fn matrix_apply(m: &Arr, v: &Arr) -> Res<Vec<f64>> {
+pub fn matrix_apply(m: &Arr, v: &Arr) -> Res<Floats> {
     let c = Call("matrixApply");
     let (r, v) = (c.matrix("M", m), c.vec3("v", v));
     c.out(matrix::apply(r, v).to_array())
@@ -128,7 +128,7 @@ pub fn matrix_apply(m: &Arr, v: &Arr) -> Res<Vec<f64>> {
 
 /// Gram–Schmidt re-orthonormalization of M's rows (rows 1 and 2 independent).
 #[wasm_bindgen(js_name = orthonormalize)]
-pub fn orthonormalize(m: &Arr) -> Res<Vec<f64>> {
+pub fn orthonormalize(m: &Arr) -> Res<Floats> {
     let c = Call("orthonormalize");
     let r = c.matrix("M", m);
     if r.x_axis.cross(r.y_axis).length() < 1e-12 {
@@ -139,21 +139,21 @@ pub fn orthonormalize(m: &Arr) -> Res<Vec<f64>> {
 
 /// a·b (Hamilton).
 #[wasm_bindgen(js_name = quatMultiply)]
-pub fn quat_multiply(a: &Arr, b: &Arr) -> Res<Vec<f64>> {
+pub fn quat_multiply(a: &Arr, b: &Arr) -> Res<Floats> {
     let c = Call("quatMultiply");
     q_out(c, quat::multiply(c.quat("a", a), c.quat("b", b)))
 }
 
 /// q* = [w, −x, −y, −z].
 #[wasm_bindgen(js_name = quatConjugate)]
-pub fn quat_conjugate(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_conjugate(q: &Arr) -> Res<Floats> {
     let c = Call("quatConjugate");
     q_out(c, quat::conjugate(c.quat("q", q)))
 }
 
 /// q⁻¹ = q* / ‖q‖² (q ≠ 0).
 #[wasm_bindgen(js_name = quatInverse)]
-pub fn quat_inverse(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_inverse(q: &Arr) -> Res<Floats> {
     let c = Call("quatInverse");
     q_out(c, quat::inverse(c.rotation_quat("q", q)))
 }
@@ -167,7 +167,7 @@ pub fn quat_norm(q: &Arr) -> Res<f64> {
 
 /// q/‖q‖ (q ≠ 0).
 #[wasm_bindgen(js_name = quatNormalize)]
-pub fn quat_normalize(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_normalize(q: &Arr) -> Res<Floats> {
     let c = Call("quatNormalize");
     q_out(c, quat::normalize(c.rotation_quat("q", q)))
 }
@@ -181,14 +181,14 @@ pub fn quat_dot(a: &Arr, b: &Arr) -> Res<f64> {
 
 /// −q.
 #[wasm_bindgen(js_name = quatNegate)]
-pub fn quat_negate(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_negate(q: &Arr) -> Res<Floats> {
     let c = Call("quatNegate");
     q_out(c, quat::negate(c.quat("q", q)))
 }
 
 /// (axis n ≠ 0, θ) → [cos θ/2, sin θ/2 n̂].
 #[wasm_bindgen(js_name = quatFromAxisAngle)]
-pub fn quat_from_axis_angle(n: &Arr, theta: &Num) -> Res<Vec<f64>> {
+pub fn quat_from_axis_angle(n: &Arr, theta: &Num) -> Res<Floats> {
     let c = Call("quatFromAxisAngle");
     let axis = c.direction("n", n);
     let theta = c.num("θ", theta);
@@ -198,7 +198,7 @@ pub fn quat_from_axis_angle(n: &Arr, theta: &Num) -> Res<Vec<f64>> {
 
 /// q (≠ 0) → [nx, ny, nz, θ], θ ∈ [0, 2π].
 #[wasm_bindgen(js_name = quatToAxisAngle)]
-pub fn quat_to_axis_angle(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_to_axis_angle(q: &Arr) -> Res<Floats> {
     let c = Call("quatToAxisAngle");
     let (n, theta) = quat::to_axis_angle(c.rotation_quat("q", q));
     c.out([n.x, n.y, n.z, theta])
@@ -206,14 +206,14 @@ pub fn quat_to_axis_angle(q: &Arr) -> Res<Vec<f64>> {
 
 /// log q = [ln‖q‖, α n̂] (q ≠ 0); [0, α n̂] for a unit q.
 #[wasm_bindgen(js_name = quatLog)]
-pub fn quat_log(q: &Arr) -> Res<Vec<f64>> {
+pub fn quat_log(q: &Arr) -> Res<Floats> {
     let c = Call("quatLog");
     q_out(c, quat::log(c.rotation_quat("q", q)))
 }
 
 /// exp of a quaternion `[w, x, y, z]` or of a pure vector `[x, y, z]`; exp(0) = [1, 0, 0, 0].
 #[wasm_bindgen(js_name = quatExp)]
-pub fn quat_exp(v: &Arr) -> Res<Vec<f64>> {
+pub fn quat_exp(v: &Arr) -> Res<Floats> {
     let c = Call("quatExp");
     let p = c.vec_or_quat("v", v, "[w, x, y, z] (ou 3 nombres [x, y, z])");
     let e = quat::exp(p);
@@ -225,7 +225,7 @@ pub fn quat_exp(v: &Arr) -> Res<Vec<f64>> {
 
 /// qᵗ = exp(t log q) (q ≠ 0).
 #[wasm_bindgen(js_name = quatPow)]
-pub fn quat_pow(q: &Arr, t: &Num) -> Res<Vec<f64>> {
+pub fn quat_pow(q: &Arr, t: &Num) -> Res<Floats> {
     let c = Call("quatPow");
     q_out(c, quat::pow(c.rotation_quat("q", q), c.num("t", t)))
 }
@@ -240,14 +240,14 @@ pub fn quat_angle(a: &Arr, b: &Arr) -> Res<f64> {
 
 /// d = b·a⁻¹ (a ≠ 0), so that d·a = b.
 #[wasm_bindgen(js_name = quatDifference)]
-pub fn quat_difference(a: &Arr, b: &Arr) -> Res<Vec<f64>> {
+pub fn quat_difference(a: &Arr, b: &Arr) -> Res<Floats> {
     let c = Call("quatDifference");
     q_out(c, quat::difference(c.rotation_quat("a", a), c.quat("b", b)))
 }
 
 /// q [0 v] q⁻¹ (q ≠ 0), equal to v · M.
 #[wasm_bindgen(js_name = quatRotateVector)]
-pub fn quat_rotate_vector(q: &Arr, v: &Arr) -> Res<Vec<f64>> {
+pub fn quat_rotate_vector(q: &Arr, v: &Arr) -> Res<Floats> {
     let c = Call("quatRotateVector");
     let r = quat::rotate_vector(c.rotation_quat("q", q), c.vec3("v", v));
     c.out(r.to_array())
@@ -255,7 +255,7 @@ pub fn quat_rotate_vector(q: &Arr, v: &Arr) -> Res<Vec<f64>> {
 
 /// The course's q as three.js's [x, y, z, w] in three.js's frame: (−x, −y, z, w).
 #[wasm_bindgen(js_name = toThreeQuaternion)]
-pub fn to_three_quaternion(q: &Arr) -> Res<Vec<f64>> {
+pub fn to_three_quaternion(q: &Arr) -> Res<Floats> {
     let c = Call("toThreeQuaternion");
     let q = c.rotation_quat("q", q);
     c.out(three::to_three_quaternion(quat::normalize(q)))
@@ -263,7 +263,7 @@ pub fn to_three_quaternion(q: &Arr) -> Res<Vec<f64>> {
 
 /// The course's M as three.js `Matrix4.elements` (16, column-major) in three.js's frame.
 #[wasm_bindgen(js_name = toThreeMatrix)]
-pub fn to_three_matrix(m: &Arr) -> Res<Vec<f64>> {
+pub fn to_three_matrix(m: &Arr) -> Res<Floats> {
     let c = Call("toThreeMatrix");
     c.out(three::to_three_matrix(c.rotation_matrix("M", m)))
 }

@@ -37,9 +37,8 @@ impl Buffer {
         let c = Call("Float64Buffer");
         let n = c.count("length", length, 0, 1 << 24);
         c.done()?;
-        Ok(Buffer {
-            data: vec![0.0; n as usize],
-        })
+        let data = c.zeros(n as usize)?.into_vec();
+        Ok(Buffer { data })
     }
 
     /// Byte offset of the first number in the wasm memory.

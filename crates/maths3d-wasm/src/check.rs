@@ -17,7 +17,7 @@ use core::cell::UnsafeCell;
 use glam::{DMat3, DQuat, DVec3};
 use maths3d::error::{MathError, ROTATION_TOLERANCE};
 use maths3d::{matrix, quaternion};
-use std::alloc::{alloc, Layout};
+use std::alloc::{alloc_zeroed, Layout};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(module = "/js/errors.js")]
@@ -426,29 +426,31 @@ impl Call {
         Ok(x)
     }
 
-    /// A copy of `r` in a block of its own size, or the error that the memory is exhausted
-    /// (allocated by hand: `to_vec` would bring in the panic of a failed allocation).
+    /// A block of `n` zeros, or the error that the memory is exhausted (allocated by hand:
+    /// `vec!` and `to_vec` would bring in the panic of a failed allocation).
     #[inline(never)]
-    fn block(self, r: &[f64]) -> Res<Floats> {
-        let Ok(layout) = Layout::array::<f64>(r.len()) else {
+    pub fn zeros(self, n: usize) -> Res<Floats> {
+        let Ok(layout) = Layout::array::<f64>(n) else {
             return Err(self.fail("", Code::OutOfMemory, 0.0, 0.0, ""));
         };
         if layout.size() == 0 {
             return Ok(Floats::default());
         }
-        // SAFETY: the layout has a non-zero size; the block is filled before it is read, and
-        // the Box frees it with the layout of `[f64]` of this length, the one allocated.
+        // SAFETY: the layout has a non-zero size; zeros are valid f64; the Box frees the block
+        // with the layout of `[f64]` of this length, the one allocated.
         unsafe {
-            let p = alloc(layout) as *mut f64;
+            let p = alloc_zeroed(layout) as *mut f64;
             if p.is_null() {
                 return Err(self.fail("", Code::OutOfMemory, 0.0, 0.0, ""));
             }
-            core::ptr::copy_nonoverlapping(r.as_ptr(), p, r.len());
-            Ok(Box::from_raw(core::ptr::slice_from_raw_parts_mut(
-                p,
-                r.len(),
-            )))
+            Ok(Box::from_raw(core::ptr::slice_from_raw_parts_mut(p, n)))
         }
+    }
+
+    /// A result computed in place, checked as [`Call::results`] says.
+    pub fn checked(self, r: Floats) -> Res<Floats> {
+        self.results(&r)?;
+        Ok(r)
     }
 
     /// A fixed-size result, checked as [`Call::results`] says.
@@ -456,10 +458,14 @@ impl Call {
         self.many(&a)
     }
 
-    /// A result of any length, checked as [`Call::results`] says.
+    /// A result of any length, checked as [`Call::results`] says, copied.
     #[inline(never)]
     pub fn many(self, r: &[f64]) -> Res<Floats> {
         self.results(r)?;
-        self.block(r)
+        let mut b = self.zeros(r.len())?;
+        for (o, x) in b.iter_mut().zip(r) {
+            *o = *x;
+        }
+        Ok(b)
     }
 }

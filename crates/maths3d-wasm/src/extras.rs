@@ -18,15 +18,19 @@ use wasm_bindgen::prelude::*;
 const MAX_TEXT: usize = 200;
 
 /// Flattens steps as groups `[rule code, applied (0|1), turns, ...state]`.
-fn flatten<T, const N: usize>(steps: &[Step<T>], state: impl Fn(&T) -> [f64; N]) -> Vec<f64> {
-    let mut out = vec![0.0; steps.len() * (3 + N)];
+fn flatten<T, const N: usize>(
+    c: Call,
+    steps: &[Step<T>],
+    state: impl Fn(&T) -> [f64; N],
+) -> Res<Floats> {
+    let mut out = c.zeros(steps.len() * (3 + N))?;
     for (s, o) in steps.iter().zip(out.chunks_exact_mut(3 + N)) {
         o[0] = s.rule.code() as f64;
         o[1] = if s.applied { 1.0 } else { 0.0 };
         o[2] = s.rule.turns() as f64;
         o[3..].copy_from_slice(&state(&s.state));
     }
-    out
+    c.checked(out)
 }
 
 /// The polar canonicalization step by step: groups of 5 `[code, applied, turns, r, θ]`.
@@ -35,7 +39,7 @@ fn flatten<T, const N: usize>(steps: &[Step<T>], state: impl Fn(&T) -> [f64; N])
 pub fn canonical_polar_steps(r: &Num, theta: &Num) -> Res<Floats> {
     let c = Call("canonicalPolarSteps");
     let steps = polar::canonical_steps(Polar::new(c.num("r", r), c.num("θ", theta)));
-    c.many(&flatten(&steps, |p| [p.r, p.theta]))
+    flatten(c, &steps, |p| [p.r, p.theta])
 }
 
 /// The spherical (h, p) canonicalization step by step: groups of 6
@@ -45,9 +49,9 @@ pub fn canonical_polar_steps(r: &Num, theta: &Num) -> Res<Floats> {
 pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("canonicalSphericalHpSteps");
     let s = hp(c, r, h, p);
-    c.many(&flatten(&spherical::hp_canonical_steps(s), |s| {
+    flatten(c, &spherical::hp_canonical_steps(s), |s| {
         [s.r, s.h, s.p]
-    }))
+    })
 }
 
 /// The Euler canonicalization step by step: groups of 6 `[code, applied, turns, h, p, b]`.
@@ -57,7 +61,7 @@ pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
 pub fn canonical_euler_steps(h: &Num, p: &Num, b: &Num) -> Res<Floats> {
     let c = Call("canonicalEulerSteps");
     let e = euler_args(c, h, p, b);
-    c.many(&flatten(&euler::canonical_steps(e), |e| [e.h, e.p, e.b]))
+    flatten(c, &euler::canonical_steps(e), |e| [e.h, e.p, e.b])
 }
 
 /// The accumulated-drift experiment: `steps` products of a rotation by `angle` about `axis`, as
@@ -85,9 +89,9 @@ pub fn drift_experiment(
         axis,
         renormalize_every,
     });
-    let mut out = Vec::with_capacity(curve.len() * 9);
-    for s in curve {
-        out.extend_from_slice(&[
+    let mut out = c.zeros(curve.len() * 9)?;
+    for (s, o) in curve.iter().zip(out.chunks_exact_mut(9)) {
+        o.copy_from_slice(&[
             s.step as f64,
             s.matrix_f32,
             s.matrix_f64,
@@ -99,19 +103,20 @@ pub fn drift_experiment(
             s.quat_f64_angle,
         ]);
     }
-    c.many(&out)
+    c.checked(out)
 }
 
 /// The French error for a text that does not read as a number.
 fn parse_error(c: Call, text: &str, e: ParseError) -> JsValue {
-    let shown: String = text.chars().take(40).collect();
+    let end = text.char_indices().nth(40).map_or(text.len(), |(i, _)| i);
+    let shown = text.get(..end).unwrap_or(text);
     let mut found = [0u8; 4];
     let found: &str = match e.found {
         Some(ch) => ch.encode_utf8(&mut found),
         None => "",
     };
     let (kind, position) = (e.kind as u32 as f64, (e.position + 1) as f64);
-    c.fail(&shown, Code::Parse, kind, position, found)
+    c.fail(shown, Code::Parse, kind, position, found)
 }
 
 /// Reads a number written the French way: `1,5`, `−2`, `√2/2`, `π/4`, `(1+√3)/2`.

@@ -29,11 +29,11 @@ pub fn lerp_frames(a: &Arr, b: &Arr, frames: &Num) -> Res<Floats> {
     let c = Call("lerpFrames");
     let (a, b) = (c.vec3("a", a), c.vec3("b", b));
     let n = c.count("frames", frames, 1, 100_000);
-    let mut out = Vec::with_capacity(3 * n as usize);
-    for i in 1..=n {
-        out.extend(interp::lerp_point(a, b, i as f64 / n as f64).to_array());
+    let mut out = c.zeros(3 * n as usize)?;
+    for (i, o) in (1..=n).zip(out.chunks_exact_mut(3)) {
+        o.copy_from_slice(&interp::lerp_point(a, b, i as f64 / n as f64).to_array());
     }
-    c.many(&out)
+    c.checked(out)
 }
 
 /// θ₀ + t (θ₁ − θ₀), or with `wrapped` θ₀ + t · wrapPi(θ₁ − θ₀).

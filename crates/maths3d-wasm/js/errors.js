@@ -167,6 +167,11 @@ export function readNumbers(v, out) {
   return n;
 }
 
+/** Called by the wasm layer: `v` if it is a JS number, NaN otherwise (nothing converted). */
+export function numberOf(v) {
+  return typeof v === 'number' ? v : Number.NaN;
+}
+
 /** Called by the wasm layer: the handle of a live Float64Buffer, 0 for any other value. */
 export function bufferHandle(v) {
   return isHandle(v) ? v.__wbg_ptr : 0;

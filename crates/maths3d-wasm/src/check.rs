@@ -37,6 +37,9 @@ extern "C" {
     /// is not an array, −(i + 1) when entry i is not a number.
     #[wasm_bindgen(js_name = readNumbers)]
     fn read_numbers(value: &JsValue, out: &mut [f64]) -> f64;
+    /// `value` if it is a JS number, NaN otherwise (one call, the result in a register).
+    #[wasm_bindgen(js_name = numberOf)]
+    fn number_of(value: &JsValue) -> f64;
 }
 
 #[wasm_bindgen]
@@ -210,12 +213,22 @@ impl Call {
     /// A finite JS number (not a string, `null`, a BigInt…); 0 when refused.
     #[inline(never)]
     pub fn num(self, arg: &str, v: &Num) -> f64 {
+        let x = number_of(v);
+        if x.is_finite() {
+            return x;
+        }
+        self.not_finite(arg, v);
+        0.0
+    }
+
+    /// Records why `v` is not a finite number.
+    #[cold]
+    #[inline(never)]
+    fn not_finite(self, arg: &str, v: &JsValue) {
         match v.as_f64() {
-            Some(x) if x.is_finite() => return x,
             Some(x) => self.fail_soft(arg, Code::NotFinite, x, 0.0, ""),
             None => self.refuse_soft(arg, Code::NotANumber, 0.0, v),
         }
-        0.0
     }
 
     /// A JS boolean; false when refused.

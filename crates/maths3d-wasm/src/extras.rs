@@ -49,9 +49,7 @@ pub fn canonical_polar_steps(r: &Num, theta: &Num) -> Res<Floats> {
 pub fn canonical_spherical_hp_steps(r: &Num, h: &Num, p: &Num) -> Res<Floats> {
     let c = Call("canonicalSphericalHpSteps");
     let s = hp(c, r, h, p);
-    flatten(c, &spherical::hp_canonical_steps(s), |s| {
-        [s.r, s.h, s.p]
-    })
+    flatten(c, &spherical::hp_canonical_steps(s), |s| [s.r, s.h, s.p])
 }
 
 /// The Euler canonicalization step by step: groups of 6 `[code, applied, turns, h, p, b]`.

@@ -137,9 +137,9 @@ export function message(func, arg, code, a, b, detail, value) {
 /**
  * Called by the wasm layer: builds (does not throw) the French Error. Besides its message, it
  * carries the reason as data, so that a caller need not read the sentence: `func` (the
- * export), `arg` (the argument, '' for a result: codes 27 and 28), `code` (the reason, as in REASONS; 16 for a
- * text that does not read as a number), `a`, `b` (its numbers: for code 16 the kind of
- * PARSE and the position, from 1) and `detail` (its text, '' when none).
+ * export), `arg` (the argument; '' for a result, codes 27 and 28), `code` (the reason, as in
+ * REASONS; 16 for a text that does not read as a number), `a`, `b` (its numbers: for code 16
+ * the kind of PARSE and the position, from 1) and `detail` (its text, '' when none).
  */
 export function error(func, arg, code, a, b, detail, value) {
   const e = new Error(message(func, arg, code, a, b, detail, value));

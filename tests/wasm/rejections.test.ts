@@ -92,6 +92,19 @@ describe('100,000 rejected calls in one module instance', () => {
   });
 });
 
+describe('big arrays of a rejected call', () => {
+  it('are not copied into the module, nor left there', () => {
+    const big = new Float64Array(1 << 20); // 8 MiB
+    const bytes = core.memory.buffer.byteLength;
+    for (let i = 0; i < 100; i++) {
+      expect(() => core.fn('quatNorm')(big)).toThrow(/il en contient 1\u202f048\u202f576/);
+      expect(() => core.fn('matrixApply')(big, [0, 0, 1])).toThrow(/«\u00a0M\u00a0»/);
+    }
+    const grown = core.memory.buffer.byteLength - bytes;
+    expect(grown, `memory grew by ${grown} bytes over 200 rejected calls with 8 MiB arrays`).toBeLessThanOrEqual(1 << 20);
+  });
+});
+
 describe('buffers of a rejected call', () => {
   it('are not left borrowed: each can then be an output', () => {
     const a = buffer([1, 0, 0, 0, 1, 0, 0, 0]);

@@ -9,7 +9,8 @@
 //!
 //! The functions take their buffers as JS values and check them here: a value that is not a
 //! live `Float64Buffer` (another object, `null`, a buffer already freed) or an output buffer
-//! that is also an input is refused with a French error, before anything is borrowed.
+//! that is also an input is refused with a French error, before anything is borrowed or
+//! written. A result that is not finite is reported once `out` is written.
 
 use crate::check::{Arr, Buf, Call, Code, Flag, Num, Res};
 use maths3d::batch;

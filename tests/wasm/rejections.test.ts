@@ -85,7 +85,20 @@ describe('100,000 rejected calls in one module instance', () => {
     expect(grown, `memory grew by ${grown} bytes over 100,000 rejected calls`).toBeLessThanOrEqual(1 << 20);
   });
 
-  it('known values are right after the rejections', () => {
+  it('known values are right after 40,000 more texts and 12,000 zero quaternions refused', () => {
+    const refusals = (n: number, f: () => unknown, why: string) => {
+      for (let i = 0; i < n; i++) {
+        try {
+          f();
+        } catch (e) {
+          if (!(e as Error).message.includes(why)) throw new Error(`refusal ${i}: expected "${why}", got: ${e}`);
+          continue;
+        }
+        throw new Error(`refusal ${i}: not refused`);
+      }
+    };
+    refusals(40_000, () => core.fn('parseNumber')('x'), 'ne se lit pas');
+    refusals(12_000, () => core.fn('quatNormalize')([0, 0, 0, 0]), 'quaternion nul');
     expect(core.fn('parseNumber')('1,5')).toBe(1.5);
     expect(Array.from(core.fn('quatNormalize')([2, 0, 0, 0]) as Float64Array)).toEqual([1, 0, 0, 0]);
     expect(core.fn('wrapPi')(3 * Math.PI)).toBeCloseTo(Math.PI, 15);

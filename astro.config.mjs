@@ -6,6 +6,7 @@ import rehypeKatex from 'rehype-katex';
 import { remarkBaseLinks, remarkBlocks, remarkHeadingIds, remarkRestrictHtml } from './web/markdown/structure.mjs';
 import { remarkComputed } from './web/markdown/computed.mjs';
 import { remarkWidgets } from './web/markdown/widgets.mjs';
+import { checkBuiltTextIntegration } from './scripts/check-built-text.mjs';
 
 // BASE_PATH=/cours/ npm run build serves the site under a sub-path.
 const base = process.env.BASE_PATH ?? '/';
@@ -19,6 +20,8 @@ export default defineConfig({
   trailingSlash: 'always',
   build: { format: 'directory', inlineStylesheets: 'never', assets: 'assets' },
   devToolbar: { enabled: false },
+  // after the build: no page shows `[[=`, NaN, undefined, Infinity or [object Object]
+  integrations: [checkBuiltTextIntegration()],
   markdown: {
     syntaxHighlight: false,
     remarkPlugins: [

@@ -2,43 +2,96 @@
 // results, so a worked example can never show a wrong value:
 //
 //   [[= eulerToQuaternion(30°, 45°, 60°) | quat 4 ]]   → [0,8224 (0,4397 0,0223 0,3604)]
-//   $M = [[= eulerToMatrix(30°, 45°, 60°) | mat 4 ]]$    → a KaTeX matrix
+//   $M = [[= eulerToMatrix(30°, 45°, 60°) | mat 4 ]]$    → a KaTeX matrix (also in $$ … $$)
 //   [[= deg(canonicalEuler(30°, 100°, 20°)) | tuple 0 ]] → (−150 ; 80 ; −160)
 //   [[= quaternionToEuler([0.5, 0.5, 0.5, 0.5])[0] | deg 1 ]]
+//   [[= quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4 ]]
 //
 // Expression: a call of any core function (arguments: numbers with a dot, angles with °,
 // arrays […], nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
 // Format: `num` (default), `deg` (appends °), `tuple`, `quat`, `mat` (math only), then the
 // number of decimals (at most; `4f` for exactly 4).
+// Every number comes from the core: this module parses, calls and formats, it does no math.
+// A value that cannot be computed or shown (unknown function, bad argument, NaN, an array where
+// a number is expected, an unclosed `[[=`) fails the build with the file and the expression.
 import { visit } from 'unist-util-visit';
 import { core } from '../core/node.mjs';
 import { fr, frDeg, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
 
-const PATTERN = /\[\[=\s*([^|\]]+?)\s*(?:\|\s*([^\]]*?)\s*)?\]\]/g;
+const OPEN = '[[=';
+
+/**
+ * Finds every `[[= expression | format ]]` in `text`, brackets in the expression nested
+ * (`f([1, 0])[2]`): `{ start, end, source, expr, spec }`, `end` exclusive.
+ * Throws on a `[[=` without its `]]` or with unbalanced brackets.
+ */
+export function findComputed(text) {
+  const found = [];
+  for (let start = text.indexOf(OPEN); start >= 0; start = text.indexOf(OPEN, start + 1)) {
+    const stack = [];
+    let bar = -1;
+    let i = start + OPEN.length;
+    for (; i < text.length; i++) {
+      const c = text[i];
+      if (c === '(' || c === '[') stack.push(c);
+      else if (c === ')' || (c === ']' && stack.length)) {
+        if (stack.pop() !== (c === ')' ? '(' : '[')) throw new Error(`parenthèses mal appariées dans « ${text.slice(start, i + 1)} »`);
+      } else if (c === ']') break;
+      else if (c === '|' && !stack.length && bar < 0) bar = i;
+    }
+    if (text.slice(i, i + 2) !== ']]') {
+      const shown = text.slice(start, start + 80).replace(/\s+/g, ' ');
+      throw new Error(`« ${OPEN} » sans « ]] » qui le ferme : « ${shown} »`);
+    }
+    const end = i + 2;
+    const inner = text.slice(start + OPEN.length, i);
+    const expr = (bar < 0 ? inner : text.slice(start + OPEN.length, bar)).trim();
+    const spec = bar < 0 ? '' : text.slice(bar + 1, i).trim();
+    found.push({ start, end, source: text.slice(start, end), expr, spec });
+    start = end - 1;
+  }
+  return found;
+}
 
 function tokenize(src) {
   const tokens = [];
-  const re = /\s*(?:(-?\d+(?:\.\d+)?(?:e-?\d+)?)(°?)|([A-Za-z_][A-Za-z0-9_]*)|([()[\],]))/y;
+  const re = /\s*(?:([-\u2212]?\d+(?:\.\d+)?(?:e[-+]?\d+)?)(°?)|([A-Za-z_][A-Za-z0-9_]*)|([()[\],]))/y;
   let m;
-  while (re.lastIndex < src.length) {
+  while (!/^\s*$/.test(src.slice(re.lastIndex))) {
     const at = re.lastIndex;
-    if (!(m = re.exec(src))) throw new Error(`caractère inattendu en position ${at + 1} : « ${src.slice(at)} »`);
-    if (m[1] !== undefined) tokens.push({ num: m[2] ? core.radians(Number(m[1])) : Number(m[1]) });
-    else if (m[3]) tokens.push({ name: m[3] });
-    else if (m[4]) tokens.push({ punct: m[4] });
-    if (/^\s*$/.test(src.slice(re.lastIndex))) break;
+    m = re.exec(src);
+    if (!m) throw new Error(`caractère inattendu en position ${at + 1} : « ${src.slice(at).trim()} »`);
+    if (m[1] !== undefined) {
+      const n = Number(m[1].replace('\u2212', '-'));
+      tokens.push({ num: m[2] ? core.radians(n) : n });
+    } else if (m[3]) tokens.push({ name: m[3] });
+    else tokens.push({ punct: m[4] });
   }
   return tokens;
 }
 
-const toDegrees = (v) => (typeof v === 'number' ? core.degrees(v) : Array.from(v, (x) => core.degrees(x)));
+const isArrayLike = (v) => Array.isArray(v) || ArrayBuffer.isView(v);
+const toDegrees = (v) => (typeof v === 'number' ? core.degrees(v) : Float64Array.from(v, (x) => core.degrees(x)));
 
-/** Evaluates an expression with the core. */
+/** The core function called `name`: exported, lower-case, not the loader. */
+function coreFunction(name) {
+  const f = core[name];
+  if (typeof f !== 'function' || !/^[a-z]/.test(name) || name === 'initSync') {
+    throw new Error(`le cœur n’a pas de fonction « ${name} »`);
+  }
+  return f;
+}
+
+/**
+ * Evaluates an expression with the core: calls, number and array literals, indexing.
+ * Returns a number or a Float64Array; throws (in French) on anything else.
+ */
 export function evaluate(src) {
   const tokens = tokenize(src);
   let i = 0;
+  const where = () => `dans « ${src} »`;
   const expect = (p) => {
-    if (tokens[i]?.punct !== p) throw new Error(`« ${p} » attendu dans « ${src} »`);
+    if (tokens[i]?.punct !== p) throw new Error(`« ${p} » attendu ${where()}`);
     i++;
   };
   const list = (close) => {
@@ -54,40 +107,62 @@ export function evaluate(src) {
   };
   const value = () => {
     const t = tokens[i++];
-    if (!t) throw new Error(`expression incomplète : « ${src} »`);
+    if (!t) throw new Error(`expression incomplète : « ${src} »`);
     let v;
     if ('num' in t) v = t.num;
-    else if (t.punct === '[') v = new Float64Array(list(']'));
-    else if (t.name) {
+    else if (t.punct === '[') {
+      const items = list(']');
+      if (!items.every((x) => typeof x === 'number')) throw new Error(`un tableau ne contient que des nombres ${where()}`);
+      v = Float64Array.from(items);
+    } else if (t.name) {
       expect('(');
       const args = list(')');
-      if (t.name === 'deg') v = toDegrees(args[0]);
-      else {
-        const f = core[t.name];
-        if (typeof f !== 'function') throw new Error(`le cœur n’a pas de fonction « ${t.name} »`);
-        v = f(...args);
+      if (t.name === 'deg') {
+        if (args.length !== 1) throw new Error(`deg(…) prend un seul argument ${where()}`);
+        v = toDegrees(args[0]);
+      } else {
+        v = coreFunction(t.name)(...args);
       }
-    } else throw new Error(`« ${t.punct} » inattendu dans « ${src} »`);
+      if (typeof v !== 'number' && !isArrayLike(v)) throw new Error(`${t.name}(…) ne rend ni un nombre ni un tableau`);
+    } else throw new Error(`« ${t.punct} » inattendu ${where()}`);
     while (tokens[i]?.punct === '[') {
       i++;
       const k = value();
       expect(']');
+      if (!isArrayLike(v)) throw new Error(`indice [${k}] sur un nombre ${where()}`);
+      if (!Number.isInteger(k) || k < 0 || k >= v.length) throw new Error(`indice [${k}] hors de 0…${v.length - 1} ${where()}`);
       v = v[k];
     }
     return v;
   };
   const v = value();
-  if (i !== tokens.length) throw new Error(`reste inattendu dans « ${src} »`);
+  if (i !== tokens.length) throw new Error(`reste inattendu ${where()}`);
   return v;
 }
 
-/** Formats a computed value for text or for math. */
+/** Checks that `value` has the shape `kind` shows, and that every number in it is finite. */
+function checkShape(value, kind) {
+  const wanted = { num: 0, deg: 0, tuple: -1, quat: 4, mat: 9 }[kind];
+  if (wanted === undefined) throw new Error(`format inconnu « ${kind} » (num, deg, tuple, quat, mat)`);
+  if (wanted === 0 && typeof value !== 'number') {
+    throw new Error(`le format « ${kind} » attend un nombre, la valeur est un tableau de ${value.length} : indexez-la ([i]) ou choisissez tuple, quat, mat`);
+  }
+  if (wanted !== 0 && !isArrayLike(value)) throw new Error(`le format « ${kind} » attend un tableau, la valeur est un nombre`);
+  if (wanted > 0 && value.length !== wanted) throw new Error(`le format « ${kind} » attend ${wanted} nombres, la valeur en a ${value.length}`);
+  const numbers = typeof value === 'number' ? [value] : Array.from(value);
+  if (!numbers.every(Number.isFinite)) throw new Error(`valeur non finie : ${numbers.join(', ')}`);
+}
+
+/** Formats a computed value for text or for math (`math`: KaTeX source). */
 export function format(value, spec = '', math = false) {
   const parts = spec.split(/\s+/).filter(Boolean);
+  const unknown = parts.find((p) => !/^[a-z]+$/.test(p) && !/^\d+f?$/.test(p));
+  if (unknown) throw new Error(`format illisible « ${spec} » (attendu : type puis décimales, « quat 4 »)`);
   const kind = parts.find((p) => /^[a-z]+$/.test(p)) ?? 'num';
   const d = parts.find((p) => /^\d+f?$/.test(p));
   const digits = d ? parseInt(d, 10) : 4;
   const fixed = d?.endsWith('f') ?? false;
+  checkShape(value, kind);
   const one = (x) => (math ? frMath(x, digits, { fixed }) : fr(x, digits, { fixed }));
   switch (kind) {
     case 'num':
@@ -100,33 +175,54 @@ export function format(value, spec = '', math = false) {
       return math
         ? `[${one(value[0])}\\ (${Array.from(value.slice(1), one).join('\\ \\ ')})]`
         : frQuat(value, digits);
-    case 'mat':
-      if (!math) throw new Error('le format « mat » ne s’emploie que dans une formule ($…$)');
+    default: // mat
+      if (!math) throw new Error('le format « mat » ne s’emploie que dans une formule ($…$ ou $$…$$)');
       return frMatrixTex(value, digits);
-    default:
-      throw new Error(`format inconnu « ${kind} »`);
   }
 }
 
-function substitute(text, math, file) {
-  return text.replace(PATTERN, (_, expr, spec) => {
+/** `text` with every computed value replaced by its formatted value. */
+export function substitute(text, math, file) {
+  let found;
+  try {
+    found = findComputed(text);
+  } catch (e) {
+    throw new Error(`${file} : valeur calculée : ${e.message}`);
+  }
+  let out = '';
+  let last = 0;
+  for (const c of found) {
     try {
-      return format(evaluate(expr), spec ?? '', math);
+      out += text.slice(last, c.start) + format(evaluate(c.expr), c.spec, math);
     } catch (e) {
-      throw new Error(`${file} : valeur calculée « [[= ${expr} ]] » : ${e.message}`);
+      throw new Error(`${file} : valeur calculée « ${c.source} » : ${e.message}`);
     }
-  });
+    last = c.end;
+  }
+  return out + text.slice(last);
 }
 
-/** remark plugin: replaces every [[= … ]] in text, inline code excluded, and in math. */
+/** Sets the text of a hast tree built by remark-math (`data.hChildren`) to `value`. */
+function setHastText(children, value) {
+  for (const child of children ?? []) {
+    if (child.type === 'text') child.value = value;
+    else setHastText(child.children, value);
+  }
+}
+
+/**
+ * remark plugin: replaces every [[= … ]] in text (inline code excluded), in inline math and in
+ * display math. remark-math keeps a copy of the TeX in `data.hChildren` (a text node for
+ * `$…$`, `pre > code > text` for `$$…$$`), which is what rehype-katex renders: both are set.
+ */
 export function remarkComputed() {
   return (tree, vfile) => {
+    const file = vfile.path ?? vfile.history?.[0] ?? 'leçon';
     visit(tree, (node) => {
-      if (node.type === 'text' && node.value.includes('[[=')) node.value = substitute(node.value, false, vfile.path);
-      if ((node.type === 'inlineMath' || node.type === 'math') && node.value.includes('[[=')) {
-        node.value = substitute(node.value, true, vfile.path);
-        // remark-math also keeps the source in data.hChildren
-        if (node.data?.hChildren?.[0]?.type === 'text') node.data.hChildren[0].value = node.value;
+      if (node.type === 'text' && node.value.includes(OPEN)) node.value = substitute(node.value, false, file);
+      if ((node.type === 'inlineMath' || node.type === 'math') && node.value.includes(OPEN)) {
+        node.value = substitute(node.value, true, file);
+        setHastText(node.data?.hChildren, node.value);
       }
     });
   };

@@ -17,20 +17,26 @@ export function fixText(text) {
     .replace(/[ \t\u00a0]*»/g, `${NBSP}»`);
 }
 
+// A protected span stands in the text as one private-use character while the text is fixed, so
+// that the punctuation after it sees a word before it: `$x$ :` → `$x$\u00a0:`.
+const HOLE = '\ue000';
+
+/** `text` with the no-break spaces, protected spans (math, code, computed values…) untouched. */
+export function fixBody(text) {
+  if (text.includes(HOLE)) throw new Error('typo-fr : le texte contient U+E000, réservé à l’outil');
+  const spans = [];
+  const holed = text.replace(PROTECTED, (m) => (spans.push(m), HOLE));
+  let k = 0;
+  return fixText(holed).replace(/\ue000/g, () => spans[k++]);
+}
+
 export function fixMarkdown(source) {
   const fm = source.match(/^---\n[\s\S]*?\n---\n/);
   const head = fm ? fm[0] : '';
   const body = source.slice(head.length);
   const fixedHead = head.replace(/^(\s*(?:title|summary):\s*)"(.*)"$/gm, (_, k, v) => `${k}"${fixText(v)}"`);
-  let out = '';
-  let last = 0;
-  for (const m of body.matchAll(PROTECTED)) {
-    out += fixText(body.slice(last, m.index)) + m[0];
-    last = m.index + m[0].length;
-  }
-  out += fixText(body.slice(last));
   // list markers and headings keep their plain syntax
-  return fixedHead + out;
+  return fixedHead + fixBody(body);
 }
 
 function lessonFiles(dir = path.join(root, 'content')) {

@@ -4,19 +4,20 @@
 //   [[= eulerToQuaternion(30°, 45°, 60°) | quat 4 ]]   → [0,8224 (0,4397 0,0223 0,3604)]
 //   $M = [[= eulerToMatrix(30°, 45°, 60°) | mat 4 ]]$    → a KaTeX matrix (also in $$ … $$)
 //   [[= deg(canonicalEuler(30°, 100°, 20°)) | tuple 0 ]] → (−150 ; 80 ; −160)
-//   [[= quaternionToEuler([0.5, 0.5, 0.5, 0.5])[0] | deg 1 ]]
+//   [[= quaternionToEuler([0.5, 0.5, 0.5, 0.5])[0] | deg 1 ]]    → 90°
 //   [[= quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4 ]]
 //
 // Expression: a call of any core function (arguments: numbers with a dot, angles with °,
 // arrays […], nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
-// Format: `num` (default), `deg` (appends °), `tuple`, `quat`, `mat` (math only), then the
-// number of decimals (at most; `4f` for exactly 4).
+// Format: `num` (default), `deg` (an angle in radians, as the core returns it, shown in degrees
+// with °), `tuple`, `quat`, `mat` (math only), then the number of decimals (at most; `4f` for
+// exactly 4). `deg(…)` is for tuples of angles: `deg(…) | deg` would convert twice, and fails.
 // Every number comes from the core: this module parses, calls and formats, it does no math.
 // A value that cannot be computed or shown (unknown function, bad argument, NaN, an array where
 // a number is expected, an unclosed `[[=`) fails the build with the file and the expression.
 import { visit } from 'unist-util-visit';
 import { core } from '../core/node.mjs';
-import { fr, frDeg, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
+import { fr, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
 
 const OPEN = '[[=';
 
@@ -167,8 +168,10 @@ export function format(value, spec = '', math = false) {
   switch (kind) {
     case 'num':
       return one(value);
-    case 'deg':
-      return math ? `${one(value)}^\\circ` : frDeg(value, digits);
+    case 'deg': {
+      const degrees = core.degrees(value);
+      return math ? `${one(degrees)}^\\circ` : `${one(degrees)}°`;
+    }
     case 'tuple':
       return math ? `(${Array.from(value, one).join(';\\ ')})` : frTuple(value, digits);
     case 'quat':
@@ -193,6 +196,9 @@ export function substitute(text, math, file) {
   let last = 0;
   for (const c of found) {
     try {
+      if (/^deg\s*\(/.test(c.expr) && /(^|\s)deg(\s|$)/.test(c.spec)) {
+        throw new Error('deg(…) rend des degrés, que le format « deg » convertirait une seconde fois : gardez l’un des deux');
+      }
       out += text.slice(last, c.start) + format(evaluate(c.expr), c.spec, math);
     } catch (e) {
       throw new Error(`${file} : valeur calculée « ${c.source} » : ${e.message}`);

@@ -3,7 +3,8 @@
 // KaTeX's output and its TeX annotation included, plus the alt, title, aria-label and
 // aria-valuetext a reader hears) must hold no `[[=` (a computed value left as written) and no
 // `NaN`, `undefined`, `Infinity` or `[object Object]`. Each problem names the page and its
-// lesson file, and for a `[[=` the expression as the lesson writes it, with its line.
+// lesson file, and for a `[[=` the expression as the lesson writes it, with its line. A lesson
+// with no built page (Astro drops a lesson that failed to render) fails the check too.
 // Used by the Astro build (astro.config.mjs, `checkBuiltText()` integration), and by hand:
 //   node scripts/check-built-text.mjs [dist] [content]
 import fs from 'node:fs';
@@ -40,11 +41,7 @@ export function pageText(html) {
 /** `chapitre-2/angles-euler/index.html` → the lesson file it is built from, if any. */
 export function lessonFor(page, contentDir) {
   const slug = page.replace(/(^|\/)index\.html$/, '').replace(/\.html$/, '');
-  for (const file of markdownFiles(contentDir)) {
-    const rel = path.relative(contentDir, file).replace(/\\/g, '/').replace(/\.md$/, '');
-    if (rel.split('/').map((p) => p.replace(/^\d+-/, '')).join('/') === slug) return file;
-  }
-  return undefined;
+  return markdownFiles(contentDir).find((file) => pageOf(contentDir, file) === `${slug}/index.html`);
 }
 
 function markdownFiles(dir) {
@@ -102,9 +99,23 @@ export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
   return problems;
 }
 
-/** Checks every built page of `dist`; returns the problems (empty: the site reads well). */
+/** `chapitre-2/05-angles-euler.md` → `chapitre-2/angles-euler/index.html`, as web/lib/lessons.ts names it. */
+function pageOf(contentDir, file) {
+  const rel = path.relative(contentDir, file).replace(/\\/g, '/').replace(/\.md$/, '');
+  return `${rel.split('/').map((p) => p.replace(/^\d+-/, '')).join('/')}/index.html`;
+}
+
+/**
+ * Checks every built page of `dist`, and that every lesson has its page (Astro drops a lesson
+ * whose Markdown fails to render when it is the only one, and the build would pass without it).
+ * Returns the problems (empty: the site reads well).
+ */
 export function checkBuiltText(dist, contentDir = path.join(root, 'content')) {
-  return htmlFiles(dist).flatMap((page) => checkPage(dist, page, contentDir));
+  const pages = htmlFiles(dist);
+  const missing = markdownFiles(contentDir)
+    .filter((file) => !pages.includes(pageOf(contentDir, file)))
+    .map((file) => ({ page: pageOf(contentDir, file), lesson: path.relative(root, file), what: 'la leçon n’a pas de page construite (erreur de rendu plus haut ?)' }));
+  return [...missing, ...pages.flatMap((page) => checkPage(dist, page, contentDir))];
 }
 
 /** One French message for a list of problems. */

@@ -1,9 +1,9 @@
 // Computed values ([[= … ]]) through the real build: every documented form (in text, in inline
-// math, in display math; each format; arrays, indexing, nested calls, deg(…)) is rendered by
-// `astro build` from a lesson of its own, read back from the built page (the text, or KaTeX's
-// MathML output) and compared with the value the core gives for the same call. A bad
-// expression, and a page that shows NaN, undefined, Infinity or [object Object], fail the
-// build with the lesson file in the message.
+// math, in display math, in a table cell; each format; arrays, indexing, nested calls, deg(…))
+// is rendered by `astro build` from a lesson of its own, read back from the built page (the
+// text, or KaTeX's MathML output) and compared with the value the core gives for the same call.
+// A bad expression, and a page that shows NaN, undefined, Infinity or [object Object], fail
+// the build with the lesson file in the message.
 import { spawnSync } from 'node:child_process';
 import crypto from 'node:crypto';
 import fs from 'node:fs';
@@ -61,7 +61,8 @@ interface Value {
 
 interface Case {
   name: string;
-  where: 'text' | 'inline' | 'display';
+  /** in a paragraph, in $…$, in $$…$$, or in a table cell (as text or as $…$) */
+  where: 'text' | 'inline' | 'display' | 'cell' | 'cell-math';
   /** the text or TeX around the values, `{0}`, `{1}`… for them; no digits (they are read back) */
   template: string;
   values: Value[];
@@ -225,15 +226,41 @@ const CASES: Case[] = [
       shape: /^-?\d\{,\}\d{4}$/,
     })),
   },
+  {
+    name: 'table cell, text: the separator written \\|',
+    where: 'cell',
+    template: 'le nez pique de {0}',
+    values: [
+      {
+        src: 'quaternionToEuler(eulerToQuaternion(30°, 45°, 60°))[1] | deg 0',
+        expected: () => core.degrees(core.quaternionToEuler(core.eulerToQuaternion(rad(30), rad(45), rad(60)))[1]),
+        digits: 0,
+        shape: /^−?\d+°$/,
+      },
+    ],
+  },
+  {
+    name: 'table cell, inline math: the separator written \\|',
+    where: 'cell-math',
+    template: '\\mathbf{q} = {0}',
+    values: [{ src: 'eulerToQuaternion(30°, 45°, 60°) | quat 4', expected: () => core.eulerToQuaternion(rad(30), rad(45), rad(60)), digits: 4, shape: /^\[.*\\ \(.*\)\]$/ }],
+  },
 ];
 
-const fill = (c: Case) => c.template.replace(/\{(\d+)\}/g, (_, i) => `[[= ${c.values[Number(i)].src} ]]`);
+/** The case's Markdown: its template with each value written `[[= src ]]` (`\|` in a table). */
+const fill = (c: Case) =>
+  c.template.replace(/\{(\d+)\}/g, (_, i) => {
+    const src = c.values[Number(i)].src;
+    return `[[= ${c.where.startsWith('cell') ? src.replace('|', '\\|') : src} ]]`;
+  });
 
 /** The lesson: each case between the markers CAS<i> and FIN<i>. */
 function lessonBody(): string {
   return CASES.map((c, i) => {
     if (c.where === 'text') return `CAS${i} ${fill(c)} FIN${i}\n`;
     if (c.where === 'inline') return `CAS${i} $${fill(c)}$ FIN${i}\n`;
+    if (c.where === 'cell') return `| cas | valeur |\n|---|---|\n| un | CAS${i} ${fill(c)} FIN${i} |\n`;
+    if (c.where === 'cell-math') return `| cas | valeur |\n|---|---|\n| un | CAS${i} $${fill(c)}$ FIN${i} |\n`;
     return `CAS${i}\n\n$$\n${fill(c)}\n$$\n\nFIN${i}\n`;
   }).join('\n');
 }
@@ -307,7 +334,7 @@ describe('computed values in the built page equal the core’s', () => {
       const e = v.expected();
       return typeof e === 'number' ? [e] : Array.from(e);
     });
-    if (c.where === 'text') {
+    if (c.where === 'text' || c.where === 'cell') {
       const text = decode(chunk.replace(/<[^>]*>/g, ''));
       const pieces = slots(c.template, text);
       expect(pieces, `the text around the values is the lesson’s: ${JSON.stringify(text)}`).not.toBeNull();

@@ -9,6 +9,7 @@
 //
 // Expression: a call of any core function (arguments: numbers with a dot, angles with °,
 // arrays […], nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
+// In a table cell, write the separator `\|` (GFM would end the cell at a bare `|`).
 // Format: `num` (default), `deg` (an angle in radians, as the core returns it, shown in degrees
 // with °), `tuple`, `quat`, `mat` (math only), then the number of decimals (at most; `4f` for
 // exactly 4). `deg(…)` is for tuples of angles: `deg(…) | deg` would convert twice, and fails.
@@ -39,6 +40,8 @@ export function findComputed(text) {
         if (stack.pop() !== (c === ')' ? '(' : '[')) throw new Error(`parenthèses mal appariées dans « ${text.slice(start, i + 1)} »`);
       } else if (c === ']') break;
       else if (c === '|' && !stack.length && bar < 0) bar = i;
+      // in a table cell the separator is written \| (math keeps the backslash, text does not)
+      else if (c === '\\' && text[i + 1] === '|' && !stack.length && bar < 0) bar = i++;
     }
     if (text.slice(i, i + 2) !== ']]') {
       const shown = text.slice(start, start + 80).replace(/\s+/g, ' ');
@@ -47,7 +50,7 @@ export function findComputed(text) {
     const end = i + 2;
     const inner = text.slice(start + OPEN.length, i);
     const expr = (bar < 0 ? inner : text.slice(start + OPEN.length, bar)).trim();
-    const spec = bar < 0 ? '' : text.slice(bar + 1, i).trim();
+    const spec = bar < 0 ? '' : text.slice(bar + (text[bar] === '\\' ? 2 : 1), i).trim();
     found.push({ start, end, source: text.slice(start, end), expr, spec });
     start = end - 1;
   }

@@ -3,19 +3,116 @@
 //! Every rotation formula of the course needs `sin` and `cos` of the same angle (half angles of
 //! Euler → quaternion, the two slerp weights…). Computing them together halves the work, and
 //! keeps the wasm binary free of a second libm. Accuracy: within 2 units in the last place of
-//! the C library's results for |x| ≤ 10⁶ rad (checked by the tests); beyond, the reduction loses
-//! about |x| · 10⁻¹⁶ rad, which no angle of this course comes near.
+//! the C library's results for |x| ≤ 10⁶ rad, and within a few units of 10⁻¹⁶ (absolute) for
+//! every finite f64 beyond (checked by the tests against `f64::sin`/`f64::cos`, up to 1.8 · 10³⁰⁸);
+//! |sin x| ≤ 1 and |cos x| ≤ 1 always.
 //!
-//! Method: `x = k · π/2 + r` with |r| ≤ π/4 (Cody–Waite: π/2 in three parts, the first two of 33
-//! bits so that `k · part` is exact for |k| < 2²⁰), then Taylor polynomials of sin r and cos r to
+//! Method: `x = k · π/2 + r` with |r| ≤ π/4, then Taylor polynomials of sin r and cos r to
 //! degree 17 and 16 (truncation below 10⁻¹⁸ on [−π/4, π/4]), then the quadrant k mod 4 swaps
-//! and signs them.
+//! and signs them. The reduction is Cody–Waite below 10⁶ rad (π/2 in three parts, the first
+//! two of 33 bits so that `k · part` is exact for |k| < 2²⁰), and Payne–Hanek beyond: the
+//! 53-bit mantissa times the 192 bits of 2/π that matter at its exponent, in exact integer
+//! arithmetic, gives k mod 4 and the fraction of x · 2/π to 128 bits.
 
 /// π/2 = P1 + P2 + P3 to about 10⁻³⁷.
 const P1: f64 = 1.5707963267341256;
 const P2: f64 = 6.077100506303966e-11;
 const P3: f64 = 2.0222662487959506e-21;
 const TWO_OVER_PI: f64 = core::f64::consts::FRAC_2_PI;
+
+/// At and beyond this |x| (radians) `k · P1` would no longer be exact: Payne–Hanek takes over.
+const CODY_WAITE_BELOW: f64 = 1e6;
+
+/// The first 1216 bits of 2/π: bit i of the table (from the top of word 0, i ≥ 1) weighs 2⁻ⁱ.
+/// An f64 of exponent e needs bits e − 53 … e + 138, all within.
+static TWO_OVER_PI_BITS: [u64; 19] = [
+    0xA2F9836E4E441529,
+    0xFC2757D1F534DDC0,
+    0xDB6295993C439041,
+    0xFE5163ABDEBBC561,
+    0xB7246E3A424DD2E0,
+    0x06492EEA09D1921C,
+    0xFE1DEB1CB129A73E,
+    0xE88235F52EBB4484,
+    0xE99C7026B45F7E41,
+    0x3991D639835339F4,
+    0x9C845F8BBDF9283B,
+    0x1FF897FFDE05980F,
+    0xEF2F118B5A0A6D1F,
+    0x6D367ECF27CB09B7,
+    0x4F463F669E5FEA2D,
+    0x7527BAC7EBE5F17B,
+    0x3D0739F78A5292EA,
+    0x6BFB5FB11F8D5D08,
+    0x56033046FC7B6BAB,
+];
+
+/// 2⁻¹²⁸.
+const TWO_POW_M128: f64 = 1.0 / 340_282_366_920_938_463_463_374_607_431_768_211_456.0;
+
+/// 64 bits of 2/π from bit `start` on (bit i weighs 2⁻ⁱ; bits i ≤ 0 are zero).
+fn two_over_pi_bits(start: i32) -> u64 {
+    if start < 1 {
+        let shift = 1 - start;
+        return if shift >= 64 {
+            0
+        } else {
+            two_over_pi_bits(1) >> shift
+        };
+    }
+    let i = (start - 1) as usize;
+    let word = |j: usize| TWO_OVER_PI_BITS.get(j).copied().unwrap_or(0);
+    let (j, off) = (i / 64, i % 64);
+    if off == 0 {
+        word(j)
+    } else {
+        (word(j) << off) | (word(j + 1) >> (64 - off))
+    }
+}
+
+/// Payne–Hanek: `a = k · π/2 + r` for a ≥ [`CODY_WAITE_BELOW`], finite; returns `(k mod 4, r)`
+/// with |r| ≤ π/4. With `a = m · 2ᵉ` (m the 53-bit integer mantissa), the bits of 2/π of weight
+/// above 2¹⁻ᵉ only add multiples of 4 to `a · 2/π`, so the window of 192 bits from 2⁻⁽ᵉ⁻¹⁾ on
+/// gives k mod 4 exactly and the fraction to 2⁻¹³⁷: `m · W` has its binary point at bit 190.
+#[cold]
+#[inline(never)]
+fn reduce_large(a: f64) -> (u32, f64) {
+    let bits = a.to_bits();
+    let m = ((bits & ((1 << 52) - 1)) | (1 << 52)) as u128;
+    let start = ((bits >> 52) as i32) - 1075 - 1; // a = m · 2^(start + 1)
+    let p2 = m * two_over_pi_bits(start + 128) as u128;
+    let mid = m * two_over_pi_bits(start + 64) as u128 + (p2 >> 64);
+    let hi = m * two_over_pi_bits(start) as u128 + (mid >> 64);
+    let k = (hi >> 62) as u32 & 3;
+    // the 128 bits below the point; read as signed, a fraction ≥ ½ becomes f − 1 and k + 1
+    let f = ((hi << 66) | ((mid as u64 as u128) << 2) | ((p2 as u64) >> 62) as u128) as i128;
+    let r = f as f64 * TWO_POW_M128 * core::f64::consts::FRAC_PI_2;
+    ((k + (f < 0) as u32) & 3, r)
+}
+
+/// The quadrant's swap and signs: `(sin, cos)` of `k · π/2 + r` from those of r.
+#[inline(always)]
+fn quadrant(k: u32, s: f64, c: f64) -> (f64, f64) {
+    match k & 3 {
+        0 => (s, c),
+        1 => (c, -s),
+        2 => (-s, -c),
+        _ => (-c, s),
+    }
+}
+
+/// [`sin_cos`] for |x| ≥ [`CODY_WAITE_BELOW`]: out of line, rare.
+#[cold]
+#[inline(never)]
+fn sin_cos_large(x: f64) -> (f64, f64) {
+    let (k, r) = reduce_large(x.abs());
+    let (s, c) = quadrant(k, sin_kernel(r), cos_kernel(r));
+    if x < 0.0 {
+        (-s, c)
+    } else {
+        (s, c)
+    }
+}
 
 /// sin r for |r| ≤ π/4: r − r³/3! + r⁵/5! − … + r¹⁷/17!.
 #[inline]
@@ -77,15 +174,12 @@ pub fn sin_cos_inline(x: f64) -> (f64, f64) {
     if x.abs() <= core::f64::consts::FRAC_PI_4 {
         return (sin_kernel(x), cos_kernel(x));
     }
+    if x.abs() >= CODY_WAITE_BELOW {
+        return sin_cos_large(x);
+    }
     let k = (x * TWO_OVER_PI).round_ties_even(); // one wasm instruction (f64.nearest)
     let r = ((x - k * P1) - k * P2) - k * P3;
-    let (s, c) = (sin_kernel(r), cos_kernel(r));
-    match (k as i64).rem_euclid(4) {
-        0 => (s, c),
-        1 => (c, -s),
-        2 => (-s, -c),
-        _ => (-c, s),
-    }
+    quadrant(k as i64 as u32, sin_kernel(r), cos_kernel(r))
 }
 
 /// `sin x`. Precondition: x finite.

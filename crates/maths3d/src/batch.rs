@@ -57,7 +57,7 @@ pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
 }
 
 /// `n = out.len() / 4` samples of slerp along one arc, at `t = i / (n − 1)` (t = 0 when n = 1);
-/// the short way unless `long_way`. The arc is set up once, so each sample costs two sines.
+/// the short way unless `long_way`. The arc is set up once, so each sample costs one sine and cosine.
 ///
 /// ```
 /// use glam::DQuat;

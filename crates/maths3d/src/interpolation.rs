@@ -5,12 +5,37 @@
 use crate::angles::wrap_pi;
 use crate::euler::Euler;
 use crate::quaternion::normalize;
-use crate::trig::{sin, sin_cos_inline};
+use crate::trig::{sin, sin_cos, sin_cos_inline};
+use core::f64::consts::FRAC_PI_2;
 use glam::{DQuat, DVec3};
 
-/// Below this angle ω between the two quaternions (radians), slerp falls back to nlerp:
-/// the two differ by less than ω³ ≈ 10⁻¹⁸ there, and sin ω no longer divides safely at 0.
+/// Below this angle ω (radians), [`slerp_weights`] replaces `sin x / x` by its series
+/// `1 − x²/6` (exact to 10⁻²⁶ there): ω = 0 and subnormal ω then give the lerp weights
+/// `(1 − t, t)` rather than 0/0. (Slerp itself needs no fallback: see [`Arc::at`].)
 pub const SLERP_NLERP_BELOW: f64 = 1e-6;
+
+/// `(sin tω, cos tω)` for finite t and |ω| ≤ 4, also when the product tω overflows f64 (t past
+/// 4 · 10³⁰⁷): then `tω/4 = (t/4) ω` is reduced instead and the angle doubled twice
+/// (`sin 2u = 2 sin u cos u`, `cos 2u = (cos u − sin u)(cos u + sin u)`), a few ulps more.
+#[inline(always)]
+fn sin_cos_of(t: f64, omega: f64) -> (f64, f64) {
+    let x = t * omega;
+    if x.is_finite() {
+        sin_cos_inline(x)
+    } else {
+        sin_cos_quadrupled(0.25 * t * omega)
+    }
+}
+
+#[cold]
+#[inline(never)]
+fn sin_cos_quadrupled(u: f64) -> (f64, f64) {
+    let (mut s, mut c) = sin_cos(u);
+    for _ in 0..2 {
+        (s, c) = (2.0 * s * c, (c - s) * (c + s));
+    }
+    (s.clamp(-1.0, 1.0), c.clamp(-1.0, 1.0))
+}
 
 /// `lerp(a, b, t) = a + t (b − a)`.
 ///
@@ -93,40 +118,65 @@ pub fn lerp_euler_wrapped(e0: Euler, e1: Euler, t: f64) -> Euler {
 /// The weights of slerp: `k₀ = sin((1 − t)ω) / sin ω`, `k₁ = sin(tω) / sin ω`, so that the point
 /// at fraction t of an arc of angle ω (radians) between unit vectors v₀ and v₁ is
 /// `k₀ v₀ + k₁ v₁` — in the plane as on the 4D sphere of quaternions.
-/// Precondition: 0 < ω < π.
+///
+/// Total on finite input with 0 ≤ ω < π: at ω = 0 (and below [`SLERP_NLERP_BELOW`]) the
+/// weights are their limit `k = a · sinc(aω) / sinc(ω)` (a = 1 − t or t), which is `(1 − t, t)` at
+/// ω = 0; t outside [0, 1] extrapolates, also for |t| up to `f64::MAX`. As ω nears π the
+/// weights grow like 1 / sin ω (about 8 · 10¹⁵ at the double nearest π): the ends are then
+/// nearly opposite and `k₀ v₀ + k₁ v₁` cancels, which is why [`Arc`] does not use them.
 ///
 /// ```
 /// use maths3d::interpolation::slerp_weights;
 /// let (k0, k1) = slerp_weights(std::f64::consts::FRAC_PI_2, 0.5);
 /// let s = std::f64::consts::FRAC_1_SQRT_2;
 /// assert!((k0 - s).abs() < 1e-15 && (k1 - s).abs() < 1e-15); // sin 45° / sin 90°
+/// assert_eq!(slerp_weights(0.0, 0.25), (0.75, 0.25)); // the limit: lerp's weights
 /// ```
 pub fn slerp_weights(omega: f64, t: f64) -> (f64, f64) {
-    weights(omega, 1.0 / sin(omega), t)
-}
-
-#[inline(always)]
-fn weights(omega: f64, inv_sin_omega: f64, t: f64) -> (f64, f64) {
+    if omega.abs() < SLERP_NLERP_BELOW {
+        let sinc = |x: f64| {
+            if x.abs() < SLERP_NLERP_BELOW {
+                1.0 - x * x / 6.0
+            } else {
+                sin(x) / x
+            }
+        };
+        let k = |a: f64| a * (sinc(a * omega) / sinc(omega));
+        return (k(1.0 - t), k(t));
+    }
+    let inv_sin_omega = 1.0 / sin(omega);
     (
-        sin_cos_inline((1.0 - t) * omega).0 * inv_sin_omega,
-        sin_cos_inline(t * omega).0 * inv_sin_omega,
+        sin_cos_of(1.0 - t, omega).0 * inv_sin_omega,
+        sin_cos_of(t, omega).0 * inv_sin_omega,
     )
 }
 
-/// The arc slerp walks: both ends unit, `q1` signed for the chosen way, and the angle ω.
+/// The arc slerp walks: both ends unit, `q1` signed for the chosen way, the angle ω, and the
+/// unit tangent u at q0 (the direction of q1 seen from q0, perpendicular to q0 in 4D).
 #[derive(Clone, Copy, Debug)]
 pub struct Arc {
     pub q0: DQuat,
     pub q1: DQuat,
     /// The angle between q0 and q1 on the 4D unit sphere, in [0, π].
     pub omega: f64,
-    /// 1 / sin ω, computed once for the whole arc.
-    inv_sin_omega: f64,
+    /// `(q1 − (q0 · q1) q0) / ‖…‖`, so that `q1 = cos ω q0 + sin ω u`.
+    tangent: DQuat,
 }
+
+/// Below this length the tangent of a long-way arc is no direction at all (q1 = −q0 up to
+/// rounding): [`Arc::new`] then takes the stated one.
+const NO_TANGENT: f64 = 4.0 * f64::EPSILON;
 
 impl Arc {
     /// The arc from q0 to q1 (normalized); the short way flips q1 when `q0 · q1 < 0`, the long
     /// way when `q0 · q1 > 0`. Precondition: q0, q1 ≠ 0.
+    ///
+    /// Equal orientations (q1 = ±q0, up to rounding) have a short way of angle 0 (slerp stays
+    /// at q0) and a long way that is a half great circle of the 4D sphere, from q0 to −q0,
+    /// along which any tangent would do. The long way then takes, by convention, the full turn
+    /// about the upright y axis (the heading axis): `u = [0 (0 1 0)] · q0`, so that
+    /// `slerp_long(q, q, t) = [cos πt (0 sin πt 0)] · q`, the orientation q turned by 2πt about
+    /// y (t = ½: heading + 180°; t = 1: −q, the same orientation as q).
     ///
     /// ```
     /// use maths3d::interpolation::Arc;
@@ -144,17 +194,32 @@ impl Arc {
             q1 = -q1;
         }
         // ω = 2 atan2(‖q1 − q0‖, ‖q1 + q0‖): accurate for every angle, unlike acos(q0 · q1).
-        let omega = 2.0 * (q1 - q0).length().atan2((q1 + q0).length());
+        let (minus, plus) = (q1 - q0, q1 + q0);
+        let omega = 2.0 * minus.length().atan2(plus.length());
+        // q1 − (q0 · q1) q0, from whichever of q1 ∓ q0 is the smaller: no cancellation
+        let near = if omega <= FRAC_PI_2 { minus } else { plus };
+        let perp = near - q0 * near.dot(q0);
+        let none = if omega > FRAC_PI_2 {
+            perp.length() < NO_TANGENT
+        } else {
+            perp == DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0) // ω = 0: the tangent is never used
+        };
+        let tangent = if none {
+            DQuat::from_xyzw(0.0, 1.0, 0.0, 0.0) * q0
+        } else {
+            normalize(perp)
+        };
         Arc {
             q0,
             q1,
             omega,
-            inv_sin_omega: 1.0 / sin(omega),
+            tangent,
         }
     }
 
-    /// The unit quaternion at parameter t: `k₀ q0 + k₁ q1` with `k₀ = sin((1 − t)ω) / sin ω`,
-    /// `k₁ = sin(tω) / sin ω`; for ω below [`SLERP_NLERP_BELOW`], the normalized lerp.
+    /// The unit quaternion at parameter t: `cos(tω) q0 + sin(tω) u`, the same point as
+    /// `k₀ q0 + k₁ q1` with the weights of [`slerp_weights`], without their division by sin ω:
+    /// exact at ω = 0, ω = π and every angle between, for every finite t.
     ///
     /// ```
     /// use maths3d::interpolation::Arc;
@@ -164,17 +229,14 @@ impl Arc {
     /// ```
     #[inline]
     pub fn at(&self, t: f64) -> DQuat {
-        if self.omega < SLERP_NLERP_BELOW {
-            return normalize(self.q0 * (1.0 - t) + self.q1 * t);
-        }
-        let (k0, k1) = weights(self.omega, self.inv_sin_omega, t);
-        normalize(self.q0 * k0 + self.q1 * k1)
+        let (s, c) = sin_cos_of(t, self.omega);
+        normalize(self.q0 * c + self.tangent * s)
     }
 }
 
 /// Spherical linear interpolation, the short way: `slerp(q0, q1, t) = (q1 q0⁻¹)ᵗ q0`,
-/// computed as `k₀ q0 + k₁ q1` on the 4D arc (see [`Arc::at`]). Constant angular speed;
-/// `slerp(q, −q, t) = q` (never NaN); t outside [0, 1] extrapolates. Unit result.
+/// computed on the 4D arc (see [`Arc::at`]). Constant angular speed; `slerp(q, ±q, t) = q`
+/// (never NaN); t outside [0, 1] extrapolates, for every finite t. Unit result.
 /// Preconditions: q0, q1 ≠ 0 (they are normalized first).
 ///
 /// ```
@@ -191,7 +253,10 @@ pub fn slerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
 }
 
 /// Slerp the long way round (the sign of q1 chosen so that `q0 · q1 ≤ 0`): the same two
-/// orientations, joined by the other arc, of angle 2π − Δθ.
+/// orientations, joined by the other arc, of angle 2π − Δθ. Between equal orientations
+/// (q1 = ±q0) the long way is the full turn about the upright y axis:
+/// `slerp_long(q, q, t) = [cos πt (0 sin πt 0)] · q` (see [`Arc::new`]). Unit result for every
+/// finite t. Preconditions: q0, q1 ≠ 0.
 ///
 /// ```
 /// use maths3d::interpolation::slerp_long;
@@ -200,14 +265,19 @@ pub fn slerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
 /// // the long way turns by 2π − 1 rad the other way: half of it is 0.5 − π
 /// let expected = DQuat::from_rotation_y(0.5 - std::f64::consts::PI);
 /// assert!(half.abs_diff_eq(expected, 1e-14) || half.abs_diff_eq(-expected, 1e-14));
+/// // equal orientations: half of the full turn about y is heading 180°
+/// let q = DQuat::from_rotation_x(0.3);
+/// let turned = DQuat::from_rotation_y(std::f64::consts::PI) * q;
+/// assert!(slerp_long(q, q, 0.5).abs_diff_eq(turned, 1e-15));
 /// ```
 pub fn slerp_long(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
     Arc::new(q0, q1, true).at(t)
 }
 
 /// Normalized lerp, the short way: `((1 − t) q0 + t q1) / ‖(1 − t) q0 + t q1‖` with q1 negated
-/// when `q0 · q1 < 0`. Same path as slerp, not the same speed (fast in the middle).
-/// Preconditions: q0, q1 ≠ 0.
+/// when `q0 · q1 < 0`. Same path as slerp, not the same speed (fast in the middle). t outside
+/// [0, 1] extrapolates along the same great circle (towards q1 − q0 as |t| grows), for every
+/// finite t; nlerp(q, ±q, t) = q. Preconditions: q0, q1 ≠ 0.
 ///
 /// ```
 /// use maths3d::interpolation::{nlerp, slerp};
@@ -222,5 +292,9 @@ pub fn nlerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
     if q0.dot(q1) < 0.0 {
         q1 = -q1;
     }
-    normalize(q0 * (1.0 - t) + q1 * t)
+    if t.abs() <= 1.0 {
+        return normalize(q0 * (1.0 - t) + q1 * t);
+    }
+    // the same direction divided by |t|, which cannot overflow: q0 / |t| ± (q1 − q0)
+    normalize(q0 * (1.0 / t.abs()) + (q1 - q0) * t.signum())
 }

@@ -97,24 +97,50 @@ pub fn negate(q: DQuat) -> DQuat {
     -q
 }
 
-/// `‖q‖ = √(w² + x² + y² + z²)`.
+/// `‖q‖ = √(w² + x² + y² + z²)`, without overflow or underflow on the way: exact to an ulp for
+/// subnormal entries and for entries up to 10³⁰⁸ (∞ only when ‖q‖ itself exceeds `f64::MAX`).
 ///
 /// ```
 /// let q = maths3d::quaternion::from_wxyz([1.0, 1.0, 1.0, 1.0]);
 /// assert_eq!(maths3d::quaternion::norm(q), 2.0);
 /// ```
 pub fn norm(q: DQuat) -> f64 {
-    q.length()
+    let l2 = q.length_squared();
+    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
+        return l2.sqrt();
+    }
+    let m = largest_entry(q);
+    if m == 0.0 {
+        return 0.0;
+    }
+    m * (q / m).length()
 }
 
-/// `q / ‖q‖`. Precondition: q non-zero.
+/// `max(|w|, |x|, |y|, |z|)`: the scale that brings every entry within [−1, 1].
+fn largest_entry(q: DQuat) -> f64 {
+    glam::DVec4::from(q).abs().max_element()
+}
+
+/// `q / ‖q‖`, for every finite non-zero q: when ‖q‖² would underflow (subnormal entries) or
+/// overflow (entries past 10¹⁵⁴), q is first divided by its largest entry, so that a
+/// quaternion of entries 10⁻³¹⁰ or 10³⁰⁸ is a direction like any other. Precondition: q
+/// non-zero (else NaN; the wasm layer checks it).
 ///
 /// ```
-/// use maths3d::quaternion::{from_wxyz, norm, normalize};
+/// use maths3d::quaternion::{from_wxyz, norm, normalize, to_wxyz};
 /// assert!((norm(normalize(from_wxyz([3.0, 0.0, 4.0, 0.0]))) - 1.0).abs() < 1e-15);
+/// let tiny = normalize(from_wxyz([3e-320, 0.0, 4e-320, 0.0])); // subnormal entries
+/// assert!((to_wxyz(tiny)[2] - 0.8).abs() < 1e-3); // 4e-320 has few significant bits
+/// let huge = normalize(from_wxyz([1e308, 1e308, 1e308, 1e308]));
+/// assert_eq!(to_wxyz(huge), [0.5; 4]);
 /// ```
 pub fn normalize(q: DQuat) -> DQuat {
-    q / q.length()
+    let l2 = q.length_squared();
+    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
+        return q / l2.sqrt();
+    }
+    let scaled = q / largest_entry(q);
+    scaled / scaled.length()
 }
 
 /// The conjugate `q* = [w (−x −y −z)]`: the opposite displacement when q is unit.
@@ -128,7 +154,8 @@ pub fn conjugate(q: DQuat) -> DQuat {
     q.conjugate()
 }
 
-/// The inverse `q⁻¹ = q* / ‖q‖²` (the deck writes `/‖q‖`: an erratum). Precondition: q ≠ 0.
+/// The inverse `q⁻¹ = q* / ‖q‖²` (the deck writes `/‖q‖`: an erratum), computed as
+/// `(q / ‖q‖)* / ‖q‖` so that it is finite whenever the result is. Precondition: q ≠ 0.
 ///
 /// ```
 /// use maths3d::quaternion::{from_wxyz, inverse, multiply};
@@ -136,7 +163,8 @@ pub fn conjugate(q: DQuat) -> DQuat {
 /// assert!(multiply(q, inverse(q)).abs_diff_eq(glam::DQuat::IDENTITY, 1e-15));
 /// ```
 pub fn inverse(q: DQuat) -> DQuat {
-    q.conjugate() / q.length_squared()
+    // (q / ‖q‖)* / ‖q‖: no ‖q‖² to overflow or underflow on the way
+    normalize(q).conjugate() / norm(q)
 }
 
 /// The Hamilton product `a·b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂]`. As rotations: b first,

@@ -3,7 +3,8 @@
 //!
 //! Everything is in radians; degrees exist only at the user interface.
 
-use core::f64::consts::{PI, TAU};
+use crate::trig::quarter_turns;
+use core::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// Angles closer than this to ±π/2 are treated as exactly ±π/2 where a canonical form asks
 /// for a test `|p| = 90°` (four units in the last place of π/2, about 8.9 × 10⁻¹⁶ rad).
@@ -43,6 +44,8 @@ pub fn atan2(y: f64, x: f64) -> f64 {
 /// Wraps an angle into (−π, π]: `a − 2π ⌊(a + π) / 2π⌋`, with −π mapped to +π.
 ///
 /// An angle already in (−π, π] is returned unchanged, bit for bit, so wrapping is idempotent.
+/// From 10⁶ rad on the reduction is exact (Payne–Hanek, as in [`crate::trig`]): wrapPi(10³⁰⁸)
+/// is the true angle of 10³⁰⁸ rad on the circle, within 10⁻¹⁵.
 /// `wrap_pi(π) = π` and `wrap_pi(−π) = π` (the book's code returns −π: a bug).
 ///
 /// Precondition: `a` finite.
@@ -62,7 +65,11 @@ pub fn wrap_pi(a: f64) -> f64 {
     if a > -PI && a <= PI {
         return a;
     }
-    let w = a - TAU * ((a + PI) / TAU).floor();
+    let w = if a.abs() < EXACT_WRAP_FROM {
+        a - TAU * ((a + PI) / TAU).floor()
+    } else {
+        wrap_huge(a)
+    };
     if w <= -PI {
         w + TAU
     } else if w > PI {
@@ -72,7 +79,52 @@ pub fn wrap_pi(a: f64) -> f64 {
     }
 }
 
-/// The whole number of turns k such that `wrap_pi(a) = a + 2πk` (k > 0 when turns are added).
+/// From this |a| on (radians), [`wrap_pi`] reduces exactly (the bits of 2/π) rather than with
+/// `a − 2π⌊…⌋`, whose rounding error grows like |a| · 10⁻¹⁶ (it would be 10²⁹² at 10³⁰⁸).
+const EXACT_WRAP_FROM: f64 = 1e6;
+
+/// `a` modulo 2π for |a| ≥ [`EXACT_WRAP_FROM`], from its exact quarter turns: `a = kπ/2 + r`.
+#[cold]
+fn wrap_huge(a: f64) -> f64 {
+    let (k, r) = quarter_turns(a);
+    match k {
+        0 => r,
+        1 => FRAC_PI_2 + r,
+        2 if r > 0.0 => r - PI,
+        2 => PI + r,
+        _ => r - FRAC_PI_2,
+    }
+}
+
+/// `a` wrapped into [0, 2π): the same angle, for every finite a (exact reduction past 10⁶).
+///
+/// ```
+/// use maths3d::angles::wrap_two_pi;
+/// use std::f64::consts::{PI, TAU};
+/// assert_eq!(wrap_two_pi(-PI / 2.0), 1.5 * PI);
+/// let w = wrap_two_pi(1e308);
+/// assert!((0.0..TAU).contains(&w));
+/// ```
+pub fn wrap_two_pi(a: f64) -> f64 {
+    let w = if a.abs() < EXACT_WRAP_FROM {
+        a - TAU * (a / TAU).floor()
+    } else {
+        let w = wrap_pi(a);
+        if w < 0.0 {
+            w + TAU
+        } else {
+            w
+        }
+    };
+    if w >= TAU || w < 0.0 {
+        0.0
+    } else {
+        w
+    }
+}
+
+/// The whole number of turns k such that `wrap_pi(a) = a + 2πk` (k > 0 when turns are added),
+/// saturated to the range of i64 (|a| past 5.8 · 10¹⁹ rad).
 ///
 /// ```
 /// use maths3d::angles::{turns_to_wrap, wrap_pi};

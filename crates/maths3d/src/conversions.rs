@@ -224,6 +224,7 @@ pub fn matrix_to_euler(r: DMat3) -> Euler {
 /// }
 /// ```
 pub fn quaternion_to_euler(q: DQuat) -> Euler {
+    let q = normalize(q);
     let (u, v) = (q.w + q.x, q.y - q.z);
     let (s, t) = (q.w - q.x, q.y + q.z);
     let p = (2.0 * atan2(u.hypot(v), s.hypot(t)) - FRAC_PI_2).clamp(-FRAC_PI_2, FRAC_PI_2);

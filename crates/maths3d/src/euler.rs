@@ -128,7 +128,15 @@ pub fn canonical_steps(e: Euler) -> Vec<Step<Euler>> {
     let pole = is_pole(c.p);
     if pole {
         c.p = FRAC_PI_2.copysign(c.p);
-        c.h = if c.p > 0.0 { c.h - c.b } else { c.h + c.b };
+        let merged = if c.p > 0.0 { c.h - c.b } else { c.h + c.b };
+        // h ∓ b past f64::MAX (both near 10³⁰⁸): merge the wrapped angles instead
+        c.h = if merged.is_finite() {
+            merged
+        } else if c.p > 0.0 {
+            wrap_pi(c.h) - wrap_pi(c.b)
+        } else {
+            wrap_pi(c.h) + wrap_pi(c.b)
+        };
         c.b = 0.0;
     }
     t.push(Rule::GimbalMergeBank, pole, c);

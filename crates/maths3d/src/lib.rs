@@ -30,6 +30,7 @@ pub mod interpolation;
 pub mod matrix;
 pub mod polar;
 pub mod quaternion;
+pub mod scaled;
 pub mod spherical;
 pub mod steps;
 pub mod three;

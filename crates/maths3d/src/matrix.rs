@@ -5,6 +5,7 @@
 //! column i of R. [`course_rows`] gives M's entries as the course indexes them.
 
 use crate::error::{MathError, ROTATION_TOLERANCE};
+use crate::scaled::{ldexp, ldexp_vec, scale_exponent, unit};
 use crate::trig::sin_cos;
 use glam::{DMat3, DVec3};
 
@@ -128,7 +129,42 @@ pub fn inverse(r: DMat3) -> DMat3 {
 /// ```
 pub fn orthonormality_error(r: DMat3) -> f64 {
     let g = r.transpose() * r - DMat3::IDENTITY;
-    g.to_cols_array().iter().fold(0.0, |m, x| m.max(x.abs()))
+    // entries past 10¹⁵⁴ overflow MᵀM: report f64::MAX, never ∞ or NaN
+    let e = g.to_cols_array().iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if g.is_finite() {
+        e
+    } else {
+        f64::MAX
+    }
+}
+
+/// The determinant `det M` (= det R), computed on columns scaled by powers of two (exact), so
+/// that entries of 10²⁰⁰ or subnormal ones give the right value whenever it fits in f64:
+/// `det R = 2^(e₁+e₂+e₃) det(R with column i divided by 2^eᵢ)`. ±∞ only when |det M| is beyond
+/// `f64::MAX` (e.g. 10²⁰⁰ · I, of determinant 10⁶⁰⁰); 0 for a zero column.
+///
+/// ```
+/// use maths3d::matrix::{determinant, heading};
+/// use glam::{DMat3, DVec3};
+/// assert!((determinant(heading(0.3)) - 1.0).abs() < 1e-15);
+/// let m = DMat3::from_diagonal(DVec3::new(1e200, 1e-200, -3.0));
+/// assert!((determinant(m) + 3.0).abs() < 1e-15); // 1e200 · 1e-200 · (−3)
+/// assert_eq!(determinant(DMat3::IDENTITY * 1e200), f64::INFINITY); // 10⁶⁰⁰
+/// ```
+pub fn determinant(r: DMat3) -> f64 {
+    let cols = [r.x_axis, r.y_axis, r.z_axis];
+    let mut scaled = [DVec3::ZERO; 3];
+    let mut e = 0;
+    for (i, c) in cols.iter().enumerate() {
+        match scale_exponent(&c.to_array()) {
+            None => return 0.0,
+            Some(k) => {
+                scaled[i] = ldexp_vec(*c, -k);
+                e += k;
+            }
+        }
+    }
+    ldexp(DMat3::from_cols(scaled[0], scaled[1], scaled[2]).determinant(), e)
 }
 
 /// Checks that the matrix is a rotation: not zero, determinant positive, rows orthonormal to
@@ -145,7 +181,7 @@ pub fn check_rotation(r: DMat3) -> Result<(), MathError> {
     if r.to_cols_array().iter().all(|&x| x == 0.0) {
         return Err(MathError::ZeroMatrix);
     }
-    let determinant = r.determinant();
+    let determinant = determinant(r).clamp(-f64::MAX, f64::MAX);
     if determinant < 0.0 {
         return Err(MathError::Reflection { determinant });
     }
@@ -160,7 +196,8 @@ pub fn check_rotation(r: DMat3) -> Result<(), MathError> {
 /// its component along row 1 and is normalized, row 3 is `row1 × row2`. The first row keeps
 /// its direction exactly; the result is a rotation (det = +1).
 ///
-/// Precondition: rows 1 and 2 are linearly independent.
+/// Huge or subnormal rows are scaled first (by powers of two). Precondition: rows 1 and 2 are
+/// linearly independent (else NaN).
 ///
 /// ```
 /// use maths3d::matrix::{heading, orthonormalize, orthonormality_error};
@@ -170,8 +207,10 @@ pub fn check_rotation(r: DMat3) -> Result<(), MathError> {
 /// assert!((fixed.determinant() - 1.0).abs() < 1e-15);
 /// ```
 pub fn orthonormalize(r: DMat3) -> DMat3 {
-    let r1 = r.x_axis.normalize();
-    let r2 = (r.y_axis - r1 * r1.dot(r.y_axis)).normalize();
+    let nan = DVec3::splat(f64::NAN);
+    let r1 = unit(r.x_axis).unwrap_or(nan);
+    let y = ldexp_vec(r.y_axis, -scale_exponent(&r.y_axis.to_array()).unwrap_or(0));
+    let r2 = unit(y - r1 * r1.dot(y)).unwrap_or(nan);
     let r3 = r1.cross(r2);
     DMat3::from_cols(r1, r2, r3)
 }

@@ -4,6 +4,7 @@
 
 use crate::angles::atan2;
 use crate::error::MathError;
+use crate::scaled;
 use crate::trig::sin_cos;
 use glam::{DQuat, DVec3};
 
@@ -44,7 +45,8 @@ pub fn check_nonzero(q: DQuat) -> Result<(), MathError> {
 
 /// The rotation by `angle` (radians) about `axis`: `[cos(θ/2), sin(θ/2) n̂]` with n̂ = axis/‖axis‖.
 ///
-/// Precondition: axis non-zero (else `Err(ZeroVector)`).
+/// Precondition: axis non-zero (else `Err(ZeroVector)`); huge or subnormal axes are
+/// directions like any other.
 ///
 /// ```
 /// use maths3d::quaternion::{from_axis_angle, to_wxyz};
@@ -54,12 +56,8 @@ pub fn check_nonzero(q: DQuat) -> Result<(), MathError> {
 /// for (a, b) in to_wxyz(q).iter().zip(e) { assert!((a - b).abs() < 1e-15); }
 /// ```
 pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, MathError> {
-    let len = axis.length();
-    if len == 0.0 {
-        return Err(MathError::ZeroVector);
-    }
+    let n = scaled::unit(axis).ok_or(MathError::ZeroVector)?;
     let (s, c) = sin_cos(0.5 * angle);
-    let n = axis / len;
     Ok(DQuat::from_xyzw(s * n.x, s * n.y, s * n.z, c))
 }
 
@@ -76,13 +74,8 @@ pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, MathError> {
 /// ```
 pub fn to_axis_angle(q: DQuat) -> (DVec3, f64) {
     let v = q.xyz();
-    let s = v.length();
-    let theta = 2.0 * atan2(s, q.w);
-    if s == 0.0 {
-        (DVec3::X, theta)
-    } else {
-        (v / s, theta)
-    }
+    let theta = 2.0 * atan2(scaled::length(v), q.w);
+    (scaled::unit(v).unwrap_or(DVec3::X), theta)
 }
 
 /// `−q = [−w (−x −y −z)]`: the same angular displacement.
@@ -181,7 +174,8 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 }
 
 /// Rotates v by q: `q [0 v] q⁻¹`, equal to `v · M` with M the course's matrix of q.
-/// q need not be unit (its length cancels). Precondition: q ≠ 0.
+/// q need not be unit (its length cancels). Finite for every finite v whose rotated entries fit
+/// in f64 (v is scaled by a power of two on the way). Precondition: q ≠ 0.
 ///
 /// ```
 /// use maths3d::quaternion::rotate_vector;
@@ -190,7 +184,11 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 /// assert!(v.distance(glam::DVec3::X) < 1e-15);
 /// ```
 pub fn rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
-    normalize(q) * v
+    match scaled::scale_exponent(&v.to_array()) {
+        None => v,
+        // rotate v / 2ᵉ (entries within [−2, 2]) and scale back: no overflow on the way
+        Some(e) => scaled::ldexp_vec(normalize(q) * scaled::ldexp_vec(v, -e), e),
+    }
 }
 
 /// The displacement d from orientation a to orientation b: `d = b·a⁻¹`, so that `d·a = b`.
@@ -248,11 +246,10 @@ pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
 /// ```
 pub fn log(q: DQuat) -> DQuat {
     let v = q.xyz();
-    let s = v.length();
-    let n = q.length();
-    let alpha = atan2(s, q.w);
-    let a = if s > 0.0 {
-        v * (alpha / s)
+    let n = norm(q);
+    let alpha = atan2(scaled::length(v), q.w);
+    let a = if let Some(axis) = scaled::unit(v) {
+        axis * alpha
     } else if q.w < 0.0 {
         DVec3::new(alpha, 0.0, 0.0)
     } else {
@@ -269,7 +266,7 @@ pub fn log(q: DQuat) -> DQuat {
 /// ```
 pub fn exp(p: DQuat) -> DQuat {
     let v = p.xyz();
-    let alpha = v.length();
+    let alpha = scaled::length(v);
     let scale = p.w.exp();
     let (s, c) = sin_cos(alpha);
     let k = if alpha > 0.0 { s / alpha } else { 1.0 };

@@ -6,7 +6,8 @@
 //! - **Game convention** ([`SphericalHp`]): the course's left-handed frame (x right, y up,
 //!   z forward); heading h turns right about y, pitch p looks down.
 
-use crate::angles::{atan2, is_pole, turns_to_wrap, wrap_pi};
+use crate::angles::{atan2, is_pole, turns_to_wrap, wrap_pi, wrap_two_pi};
+use crate::scaled;
 use crate::steps::{Rule, Step, Trace};
 use crate::trig::sin_cos;
 use core::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -54,7 +55,7 @@ pub fn to_cartesian(s: Spherical) -> DVec3 {
 pub fn from_cartesian(v: DVec3) -> Spherical {
     let rho = v.x.hypot(v.y);
     Spherical {
-        r: v.length(),
+        r: scaled::length(v),
         theta: atan2(v.y, v.x),
         phi: atan2(rho, v.z),
     }
@@ -84,7 +85,7 @@ pub fn canonical(s: Spherical) -> Spherical {
         theta += PI;
         phi = PI - phi;
     }
-    phi -= TAU * (phi / TAU).floor();
+    phi = wrap_two_pi(phi);
     if phi > PI {
         phi = TAU - phi;
         theta += PI;
@@ -125,7 +126,7 @@ pub fn hp_to_cartesian(s: SphericalHp) -> DVec3 {
 pub fn cartesian_to_hp(v: DVec3) -> SphericalHp {
     let horizontal = v.x.hypot(v.z);
     SphericalHp {
-        r: v.length(),
+        r: scaled::length(v),
         h: atan2(v.x, v.z),
         p: atan2(-v.y, horizontal),
     }
@@ -197,12 +198,16 @@ pub fn hp_canonical_steps(s: SphericalHp) -> Vec<Step<SphericalHp>> {
     t.push(Rule::NegativeRadius, negative, c);
     // [−π/2, 3π/2): shift by π/2 and wrap into [0, 2π).
     let shifted = c.p + FRAC_PI_2;
-    let turns = if (0.0..TAU).contains(&shifted) {
-        0
+    let (turns, wrapped) = if (0.0..TAU).contains(&shifted) {
+        (0, c.p)
+    } else if shifted.abs() < 1e6 {
+        let turns = -((shifted / TAU).floor() as i64);
+        (turns, c.p + turns as f64 * TAU)
     } else {
-        -((shifted / TAU).floor() as i64)
+        // exact reduction; the count of turns saturates to i64
+        let wrapped = wrap_two_pi(shifted) - FRAC_PI_2;
+        (((wrapped - c.p) / TAU).round() as i64, wrapped)
     };
-    let wrapped = c.p + turns as f64 * TAU;
     t.push(
         Rule::WrapPitch { turns },
         turns != 0,

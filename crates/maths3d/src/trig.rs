@@ -90,6 +90,27 @@ fn reduce_large(a: f64) -> (u32, f64) {
     ((k + (f < 0) as u32) & 3, r)
 }
 
+/// `x = k · π/2 + r` with |r| ≤ π/4 (to rounding), for every finite x: returns `(k mod 4, r)`.
+/// The reduction is exact (Payne–Hanek beyond 10⁶ rad), so that an angle of 10³⁰⁸ rad has a
+/// well-defined place on the circle. Precondition: x finite.
+///
+/// ```
+/// use maths3d::trig::quarter_turns;
+/// let (k, r) = quarter_turns(10.0); // 10 = 6 · π/2 + 0.575…
+/// assert_eq!(k, 2);
+/// assert!((r - (10.0 - 3.0 * std::f64::consts::PI)).abs() < 1e-15);
+/// let (k, r) = quarter_turns(1e300);
+/// assert!(k < 4 && r.abs() <= std::f64::consts::FRAC_PI_4);
+/// ```
+pub fn quarter_turns(x: f64) -> (u32, f64) {
+    if x.abs() >= CODY_WAITE_BELOW {
+        let (k, r) = reduce_large(x.abs());
+        return if x < 0.0 { ((4 - k) & 3, -r) } else { (k, r) };
+    }
+    let k = (x * TWO_OVER_PI).round_ties_even();
+    (k as i64 as u32 & 3, ((x - k * P1) - k * P2) - k * P3)
+}
+
 /// The quadrant's swap and signs: `(sin, cos)` of `k · π/2 + r` from those of r.
 #[inline(always)]
 fn quadrant(k: u32, s: f64, c: f64) -> (f64, f64) {

@@ -96,6 +96,26 @@ fn wrap_huge(a: f64) -> f64 {
     }
 }
 
+/// `a + b` as an angle: the plain sum while both are below 10⁶ rad, else the sum of their
+/// [`wrap_pi`]s (the same angle modulo 2π), so that a half turn added to 10²² rad is not
+/// rounded away and the sum of two angles near 10³⁰⁸ does not overflow. Precondition: finite.
+///
+/// ```
+/// use maths3d::angles::{angle_sum, wrap_pi};
+/// use std::f64::consts::PI;
+/// assert_eq!(angle_sum(1.0, PI), 1.0 + PI);
+/// let a = angle_sum(1e22, PI); // 1e22 + π would round to 1e22
+/// assert!((wrap_pi(a - PI) - wrap_pi(1e22)).abs() < 1e-15);
+/// assert!(angle_sum(1e308, 1e308).is_finite());
+/// ```
+pub fn angle_sum(a: f64, b: f64) -> f64 {
+    if a.abs() < EXACT_WRAP_FROM && b.abs() < EXACT_WRAP_FROM {
+        a + b
+    } else {
+        wrap_pi(a) + wrap_pi(b)
+    }
+}
+
 /// `a` wrapped into [0, 2π): the same angle, for every finite a (exact reduction past 10⁶).
 ///
 /// ```

@@ -8,7 +8,7 @@
 use crate::conversions::hpb_with;
 use crate::euler::Euler;
 use crate::interpolation::Arc;
-use crate::quaternion::{from_wxyz, to_wxyz};
+use crate::quaternion::{from_wxyz, normalize, to_wxyz};
 use crate::three::to_three_quaternion;
 use crate::trig::sin_cos_inline;
 use glam::{DQuat, DVec3};
@@ -87,7 +87,7 @@ pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, out: &mut [f64]) {
 #[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn rotate_vector_by_each(quats: &[f64], v: DVec3, out: &mut [f64]) {
     for (q, o) in quats.chunks_exact(4).zip(out.chunks_exact_mut(3)) {
-        let r = read_quat(q).normalize() * v;
+        let r = normalize(read_quat(q)) * v;
         o.copy_from_slice(&r.to_array());
     }
 }

@@ -4,7 +4,7 @@
 //!
 //! Conversions to and from matrices and quaternions live in [`crate::conversions`].
 
-use crate::angles::{is_pole, turns_to_wrap, wrap_pi};
+use crate::angles::{angle_sum, is_pole, turns_to_wrap, wrap_pi};
 use crate::steps::{Rule, Step, Trace};
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -121,21 +121,22 @@ pub fn canonical_steps(e: Euler) -> Vec<Step<Euler>> {
 
     let beyond = c.p.abs() > FRAC_PI_2 && !is_pole(c.p);
     if beyond {
-        c = Euler::new(c.h + PI, PI.copysign(c.p) - c.p, c.b + PI);
+        c = Euler::new(
+            angle_sum(c.h, PI),
+            PI.copysign(c.p) - c.p,
+            angle_sum(c.b, PI),
+        );
     }
     t.push(Rule::PitchBeyondVertical, beyond, c);
 
     let pole = is_pole(c.p);
     if pole {
         c.p = FRAC_PI_2.copysign(c.p);
-        let merged = if c.p > 0.0 { c.h - c.b } else { c.h + c.b };
-        // h ∓ b past f64::MAX (both near 10³⁰⁸): merge the wrapped angles instead
-        c.h = if merged.is_finite() {
-            merged
-        } else if c.p > 0.0 {
-            wrap_pi(c.h) - wrap_pi(c.b)
+        // h ∓ b as angles: neither rounded away nor overflowing when they are huge
+        c.h = if c.p > 0.0 {
+            angle_sum(c.h, -c.b)
         } else {
-            wrap_pi(c.h) + wrap_pi(c.b)
+            angle_sum(c.h, c.b)
         };
         c.b = 0.0;
     }

@@ -5,7 +5,7 @@
 use crate::angles::wrap_pi;
 use crate::euler::Euler;
 use crate::quaternion::normalize;
-use crate::trig::{sin, sin_cos, sin_cos_inline};
+use crate::trig::{sin, sin_cos_product};
 use core::f64::consts::FRAC_PI_2;
 use glam::{DQuat, DVec3};
 
@@ -13,29 +13,6 @@ use glam::{DQuat, DVec3};
 /// `1 − x²/6` (exact to 10⁻²⁶ there): ω = 0 and subnormal ω then give the lerp weights
 /// `(1 − t, t)` rather than 0/0. (Slerp itself needs no fallback: see [`Arc::at`].)
 pub const SLERP_NLERP_BELOW: f64 = 1e-6;
-
-/// `(sin tω, cos tω)` for finite t and |ω| ≤ 4, also when the product tω overflows f64 (t past
-/// 4 · 10³⁰⁷): then `tω/4 = (t/4) ω` is reduced instead and the angle doubled twice
-/// (`sin 2u = 2 sin u cos u`, `cos 2u = (cos u − sin u)(cos u + sin u)`), a few ulps more.
-#[inline(always)]
-fn sin_cos_of(t: f64, omega: f64) -> (f64, f64) {
-    let x = t * omega;
-    if x.is_finite() {
-        sin_cos_inline(x)
-    } else {
-        sin_cos_quadrupled(0.25 * t * omega)
-    }
-}
-
-#[cold]
-#[inline(never)]
-fn sin_cos_quadrupled(u: f64) -> (f64, f64) {
-    let (mut s, mut c) = sin_cos(u);
-    for _ in 0..2 {
-        (s, c) = (2.0 * s * c, (c - s) * (c + s));
-    }
-    (s.clamp(-1.0, 1.0), c.clamp(-1.0, 1.0))
-}
 
 /// `lerp(a, b, t) = a + t (b − a)`.
 ///
@@ -146,8 +123,8 @@ pub fn slerp_weights(omega: f64, t: f64) -> (f64, f64) {
     }
     let inv_sin_omega = 1.0 / sin(omega);
     (
-        sin_cos_of(1.0 - t, omega).0 * inv_sin_omega,
-        sin_cos_of(t, omega).0 * inv_sin_omega,
+        sin_cos_product(1.0 - t, omega).0 * inv_sin_omega,
+        sin_cos_product(t, omega).0 * inv_sin_omega,
     )
 }
 
@@ -229,7 +206,7 @@ impl Arc {
     /// ```
     #[inline]
     pub fn at(&self, t: f64) -> DQuat {
-        let (s, c) = sin_cos_of(t, self.omega);
+        let (s, c) = sin_cos_product(t, self.omega);
         normalize(self.q0 * c + self.tangent * s)
     }
 }

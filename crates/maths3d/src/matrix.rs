@@ -164,7 +164,10 @@ pub fn determinant(r: DMat3) -> f64 {
             }
         }
     }
-    ldexp(DMat3::from_cols(scaled[0], scaled[1], scaled[2]).determinant(), e)
+    ldexp(
+        DMat3::from_cols(scaled[0], scaled[1], scaled[2]).determinant(),
+        e,
+    )
 }
 
 /// Checks that the matrix is a rotation: not zero, determinant positive, rows orthonormal to

@@ -1,7 +1,7 @@
 //! 2D polar coordinates (r, θ): the pole is the origin, the polar axis is +x, θ is measured
 //! counterclockwise from it, in radians. First turn by θ, then move forward by r.
 
-use crate::angles::{atan2, turns_to_wrap, wrap_pi};
+use crate::angles::{angle_sum, atan2, turns_to_wrap, wrap_pi};
 use crate::steps::{Rule, Step, Trace};
 use crate::trig::sin_cos;
 use core::f64::consts::PI;
@@ -112,7 +112,7 @@ pub fn canonical_steps(p: Polar) -> Vec<Step<Polar>> {
     t.push(Rule::ZeroRadius, false, s);
     let negative = s.r < 0.0;
     if negative {
-        s = Polar::new(-s.r, s.theta + PI);
+        s = Polar::new(-s.r, angle_sum(s.theta, PI));
     }
     t.push(Rule::NegativeRadius, negative, s);
     let turns = turns_to_wrap(s.theta);

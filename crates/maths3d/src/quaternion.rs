@@ -5,7 +5,7 @@
 use crate::angles::atan2;
 use crate::error::MathError;
 use crate::scaled;
-use crate::trig::sin_cos;
+use crate::trig::{sin_cos, sin_cos_product};
 use glam::{DQuat, DVec3};
 
 /// Builds a quaternion from the course's order `[w, x, y, z]`.
@@ -127,6 +127,7 @@ fn largest_entry(q: DQuat) -> f64 {
 /// let huge = normalize(from_wxyz([1e308, 1e308, 1e308, 1e308]));
 /// assert_eq!(to_wxyz(huge), [0.5; 4]);
 /// ```
+#[inline]
 pub fn normalize(q: DQuat) -> DQuat {
     let l2 = q.length_squared();
     if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
@@ -246,7 +247,7 @@ pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
 /// ```
 pub fn log(q: DQuat) -> DQuat {
     let v = q.xyz();
-    let n = norm(q);
+    let n = norm(q); // ∞ only past f64::MAX: see ln_norm
     let alpha = atan2(scaled::length(v), q.w);
     let a = if let Some(axis) = scaled::unit(v) {
         axis * alpha
@@ -255,7 +256,17 @@ pub fn log(q: DQuat) -> DQuat {
     } else {
         DVec3::ZERO
     };
-    DQuat::from_xyzw(a.x, a.y, a.z, n.ln())
+    DQuat::from_xyzw(a.x, a.y, a.z, ln_norm(q, n))
+}
+
+/// `ln ‖q‖`, also when ‖q‖ is beyond f64::MAX (entries near 10³⁰⁸): `e ln 2 + ln ‖q / 2ᵉ‖`.
+fn ln_norm(q: DQuat, n: f64) -> f64 {
+    if n.is_finite() {
+        return n.ln();
+    }
+    let e = scaled::exponent(largest_entry(q));
+    let s = q * scaled::ldexp(1.0, -e);
+    e as f64 * core::f64::consts::LN_2 + s.length().ln()
 }
 
 /// The exponential `exp [w, α n̂] = e^w [cos α, sin α n̂]`; `exp [0, 0] = [1, 0]` (never NaN).
@@ -276,7 +287,9 @@ pub fn exp(p: DQuat) -> DQuat {
 
 /// The power `qᵗ = exp(t log q)`: t times the displacement of q (a fraction when 0 < t < 1,
 /// the reverse when t < 0). It depends on the sign of q: q and −q give different qᵗ. No
-/// small-angle shortcut (the book's code returns q unchanged below 1.6°: a bug).
+/// small-angle shortcut (the book's code returns q unchanged below 1.6°: a bug). Computed as
+/// `‖q‖ᵗ [cos tα, sin tα n̂]` (α, n̂ as in [`log`]): a unit q gives a unit qᵗ for every finite t
+/// (|t| up to f64::MAX); ‖q‖ᵗ beyond f64::MAX gives ±∞ entries, never NaN.
 /// Precondition: q ≠ 0.
 ///
 /// ```
@@ -286,5 +299,17 @@ pub fn exp(p: DQuat) -> DQuat {
 /// assert!(pow(q, 2.0).abs_diff_eq(q * q, 1e-15));
 /// ```
 pub fn pow(q: DQuat, t: f64) -> DQuat {
-    exp(log(q) * t)
+    let v = q.xyz();
+    let alpha = atan2(scaled::length(v), q.w);
+    let axis = scaled::unit(v).unwrap_or(DVec3::X); // a real q: log's convention, π about x
+    let (s, c) = sin_cos_product(t, alpha);
+    let scale = (t * ln_norm(q, norm(q))).exp();
+    // ‖q‖ᵗ past f64::MAX: ±∞ where the direction has a component, 0 (not NaN) where it has none
+    let times = |x: f64| if x == 0.0 { x } else { x * scale };
+    DQuat::from_xyzw(
+        times(s * axis.x),
+        times(s * axis.y),
+        times(s * axis.z),
+        times(c),
+    )
 }

@@ -6,7 +6,7 @@
 //! - **Game convention** ([`SphericalHp`]): the course's left-handed frame (x right, y up,
 //!   z forward); heading h turns right about y, pitch p looks down.
 
-use crate::angles::{atan2, is_pole, turns_to_wrap, wrap_pi, wrap_two_pi};
+use crate::angles::{angle_sum, atan2, is_pole, turns_to_wrap, wrap_pi, wrap_two_pi};
 use crate::scaled;
 use crate::steps::{Rule, Step, Trace};
 use crate::trig::sin_cos;
@@ -82,13 +82,13 @@ pub fn canonical(s: Spherical) -> Spherical {
     let (mut r, mut theta, mut phi) = (s.r, s.theta, s.phi);
     if r < 0.0 {
         r = -r;
-        theta += PI;
-        phi = PI - phi;
+        theta = angle_sum(theta, PI);
+        phi = angle_sum(PI, -phi);
     }
     phi = wrap_two_pi(phi);
     if phi > PI {
         phi = TAU - phi;
-        theta += PI;
+        theta = angle_sum(theta, PI);
     }
     theta = wrap_pi(theta);
     if phi == 0.0 || phi == PI {
@@ -191,7 +191,7 @@ pub fn hp_canonical_steps(s: SphericalHp) -> Vec<Step<SphericalHp>> {
     if negative {
         c = SphericalHp {
             r: -c.r,
-            h: c.h + PI,
+            h: angle_sum(c.h, PI),
             p: -c.p,
         };
     }
@@ -216,7 +216,7 @@ pub fn hp_canonical_steps(s: SphericalHp) -> Vec<Step<SphericalHp>> {
     c.p = wrapped;
     let beyond = c.p > FRAC_PI_2 && !is_pole(c.p);
     if beyond {
-        c.h += PI;
+        c.h = angle_sum(c.h, PI);
         c.p = PI - c.p;
     }
     t.push(Rule::PitchBeyondVertical, beyond, c);

@@ -2,19 +2,34 @@
 //! `2π/3`, `45°`, `1 000`, `(1+√3)/2`. The grammar:
 //!
 //! ```text
-//! expr    := term (('+' | '-') term)*
-//! term    := unary (('*' | '×' | '·' | '/' | '÷') unary | unary)*   — juxtaposition multiplies
-//! unary   := ('-' | '+') unary | power
-//! power   := postfix ('^' unary)?                             — whole exponents
-//! postfix := atom '°'?
-//! atom    := number | 'π' | '√' unary | '(' expr ')'      — "pi" reads as π, "sqrt" as √
-//! number  := digits ((',' | '.') digits)?
+//! expr     := term (('+' | '-') term)*
+//! term     := unary (('*' | '×' | '·' | '/' | '÷') unary | postfix)*  — juxtaposition multiplies
+//! unary    := ('-' | '+') unary | postfix
+//! postfix  := power '°'?                        — 10^2° is (10²)°
+//! power    := atom ('^' exponent)?
+//! exponent := ('-' | '+') exponent | atom ('^' exponent)?   — whole, no degrees; 2^3^2 = 2⁹
+//! atom     := number | 'π' | '√' unary | '(' expr ')'     — "pi" reads as π, "sqrt" as √
+//! number   := group (' ' digit digit digit)* ((',' | '.') digits)?
+//! group    := digits, of 1 to 3 digits when a space follows
 //! ```
 //!
-//! Spaces (also no-break ones) are ignored, so `1 000,5` is a thousand and a half. An error
-//! says what went wrong and where reading stopped; the wasm layer words it in French.
+//! **Spaces.** Between the parts of an expression a space (also a no-break or narrow no-break
+//! one, any Unicode white space) is ignored: `2 π`, `1 + √ 2`. Inside a number a space only
+//! groups thousands, before exactly three digits, in the integer part: `1 000`, `12 345,5`,
+//! `1 000 000` are fine; `1 00`, `1 2 3`, `1000 000` and `1,5 2` are errors
+//! ([`ParseErrorKind::SpaceInNumber`]), never a silent product or concatenation.
+//!
+//! **Positions** count characters of the text as typed, from 0, spaces included. Any other
+//! invisible character (zero-width space U+200B, soft hyphen U+00AD, BOM U+FEFF, control
+//! characters) is [`ParseErrorKind::Unexpected`], reported with the character so that the
+//! message can name it. Nesting (parentheses, signs, √, exponents) is limited to
+//! [`MAX_DEPTH`] levels ([`ParseErrorKind::TooDeep`]), so that no text overflows the stack.
+//! The wasm layer words the errors in French.
 
 use core::f64::consts::PI;
+
+/// The deepest nesting of parentheses, unary signs, square roots and exponents accepted.
+pub const MAX_DEPTH: u32 = 64;
 
 /// What went wrong while reading a number.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -31,10 +46,16 @@ pub enum ParseErrorKind {
     DegreesNotExpected = 10,
     DegreesAndRadians = 11,
     NonIntegerPower = 12,
+    /// A space between digits that does not group thousands (`1 00`, `1 2 3`, `1,5 2`); the
+    /// error carries the space found.
+    SpaceInNumber = 13,
+    /// More than [`MAX_DEPTH`] nested parentheses, signs, square roots or exponents.
+    TooDeep = 14,
 }
 
-/// Why a text is not a number: the kind, the position (in characters from 0, spaces removed)
-/// where reading stopped, and the character found there for [`ParseErrorKind::Unexpected`].
+/// Why a text is not a number: the kind, the position (in characters of the text as typed,
+/// from 0, spaces included) where reading stopped, and the character found there for
+/// [`ParseErrorKind::Unexpected`] and [`ParseErrorKind::SpaceInNumber`].
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct ParseError {
     pub kind: ParseErrorKind,
@@ -49,9 +70,21 @@ pub enum AngleUnit {
     Radians,
 }
 
+/// A character of the text, normalized (`−` → `-`, lower case, "pi" → π…), with where it
+/// was typed and what was typed there. Spaces stay in the stream as `' '`.
+#[derive(Clone, Copy)]
+struct Token {
+    c: char,
+    typed: char,
+    at: usize,
+}
+
 struct Parser {
-    chars: Vec<char>,
+    tokens: Vec<Token>,
     pos: usize,
+    /// The character count of the text: the position of "the end".
+    end: usize,
+    depth: u32,
     saw_degree: bool,
     saw_pi: bool,
 }
@@ -64,54 +97,88 @@ fn err<T>(kind: ParseErrorKind, position: usize) -> Result<T, ParseError> {
     })
 }
 
-fn unexpected<T>(c: char, position: usize) -> Result<T, ParseError> {
+fn unexpected<T>(t: Token) -> Result<T, ParseError> {
     Err(ParseError {
         kind: ParseErrorKind::Unexpected,
-        position,
-        found: Some(c),
+        position: t.at,
+        found: Some(t.typed),
     })
+}
+
+/// Spaces: every Unicode white space (U+0020, U+00A0, U+202F, U+2009, tabs…).
+fn is_space(c: char) -> bool {
+    c.is_whitespace()
 }
 
 impl Parser {
     fn new(text: &str) -> Parser {
-        let mut raw = Vec::with_capacity(text.len());
-        for c in text.chars() {
-            if c.is_whitespace() || c == '\u{202f}' || c == '\u{a0}' {
-                continue;
-            }
-            raw.push(match c {
+        let mut raw: Vec<Token> = Vec::with_capacity(text.len());
+        let mut end = 0;
+        for (at, typed) in text.chars().enumerate() {
+            end = at + 1;
+            let c = match typed {
+                c if is_space(c) => ' ',
                 '−' | '–' | '—' => '-',
                 'º' => '°',
                 'Π' => 'π',
                 '∙' | '⋅' => '·',
-                _ => c.to_ascii_lowercase(),
-            });
+                c => c.to_ascii_lowercase(),
+            };
+            raw.push(Token { c, typed, at });
         }
-        // the words "pi" and "sqrt" become the symbols π and √
-        let mut chars = Vec::with_capacity(raw.len());
+        // the words "pi" and "sqrt" become the symbols π and √, at the place of their first letter
+        let word = |i: usize, w: &[char]| {
+            raw.len() >= i + w.len() && raw[i..i + w.len()].iter().zip(w).all(|(t, c)| t.c == *c)
+        };
+        let mut tokens = Vec::with_capacity(raw.len());
         let mut i = 0;
         while i < raw.len() {
-            if raw[i..].starts_with(&['p', 'i']) {
-                chars.push('π');
+            if word(i, &['p', 'i']) {
+                tokens.push(Token { c: 'π', ..raw[i] });
                 i += 2;
-            } else if raw[i..].starts_with(&['s', 'q', 'r', 't']) {
-                chars.push('√');
+            } else if word(i, &['s', 'q', 'r', 't']) {
+                tokens.push(Token { c: '√', ..raw[i] });
                 i += 4;
             } else {
-                chars.push(raw[i]);
+                tokens.push(raw[i]);
                 i += 1;
             }
         }
         Parser {
-            chars,
+            tokens,
             pos: 0,
+            end,
+            depth: 0,
             saw_degree: false,
             saw_pi: false,
         }
     }
 
-    fn peek(&self) -> Option<char> {
-        self.chars.get(self.pos).copied()
+    fn skip_spaces(&mut self) {
+        while self.tokens.get(self.pos).is_some_and(|t| t.c == ' ') {
+            self.pos += 1;
+        }
+    }
+
+    /// The next character that is not a space.
+    fn peek(&mut self) -> Option<char> {
+        self.skip_spaces();
+        self.tokens.get(self.pos).map(|t| t.c)
+    }
+
+    /// The position of the next character that is not a space (or the end).
+    fn here(&mut self) -> usize {
+        self.skip_spaces();
+        self.tokens.get(self.pos).map_or(self.end, |t| t.at)
+    }
+
+    /// The character right at the cursor, spaces included.
+    fn at_cursor(&self) -> Option<char> {
+        self.tokens.get(self.pos).map(|t| t.c)
+    }
+
+    fn digit_at(&self, i: usize) -> Option<u32> {
+        self.tokens.get(i).and_then(|t| t.c.to_digit(10))
     }
 
     fn eat(&mut self, c: char) -> bool {
@@ -123,7 +190,16 @@ impl Parser {
         }
     }
 
-    fn starts_atom(&self) -> bool {
+    /// One level deeper (a parenthesis, a sign, a root, an exponent), or `TooDeep`.
+    fn descend(&mut self, at: usize) -> Result<(), ParseError> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return err(ParseErrorKind::TooDeep, at);
+        }
+        Ok(())
+    }
+
+    fn starts_atom(&mut self) -> bool {
         match self.peek() {
             Some(c) => c.is_ascii_digit() || matches!(c, 'π' | '√' | '('),
             None => false,
@@ -149,14 +225,14 @@ impl Parser {
             if self.eat('*') || self.eat('×') || self.eat('·') {
                 v *= self.unary()?;
             } else if self.eat('/') || self.eat('÷') {
-                let at = self.pos;
+                let at = self.here();
                 let d = self.unary()?;
                 if d == 0.0 {
                     return err(ParseErrorKind::DivisionByZero, at);
                 }
                 v /= d;
             } else if self.starts_atom() {
-                v *= self.power()?;
+                v *= self.postfix()?;
             } else {
                 return Ok(v);
             }
@@ -164,20 +240,36 @@ impl Parser {
     }
 
     fn unary(&mut self) -> Result<f64, ParseError> {
+        let at = self.here();
         if self.eat('-') {
-            return Ok(-self.unary()?);
+            self.descend(at)?;
+            let v = -self.unary()?;
+            self.depth -= 1;
+            return Ok(v);
         }
         if self.eat('+') {
-            return self.unary();
+            self.descend(at)?;
+            let v = self.unary()?;
+            self.depth -= 1;
+            return Ok(v);
         }
-        self.power()
+        self.postfix()
+    }
+
+    fn postfix(&mut self) -> Result<f64, ParseError> {
+        let v = self.power()?;
+        if self.eat('°') {
+            self.saw_degree = true;
+            return Ok(v.to_radians());
+        }
+        Ok(v)
     }
 
     fn power(&mut self) -> Result<f64, ParseError> {
-        let base = self.postfix()?;
+        let base = self.atom()?;
         if self.eat('^') {
-            let at = self.pos;
-            let e = self.unary()?;
+            let at = self.here();
+            let e = self.exponent()?;
             if e.fract() != 0.0 || e.abs() > 64.0 {
                 return err(ParseErrorKind::NonIntegerPower, at);
             }
@@ -186,25 +278,43 @@ impl Parser {
         Ok(base)
     }
 
-    fn postfix(&mut self) -> Result<f64, ParseError> {
-        let v = self.atom()?;
-        if self.eat('°') {
-            self.saw_degree = true;
-            return Ok(v.to_radians());
-        }
+    /// An exponent: signs, then an atom and maybe its own exponent; never a `°`.
+    fn exponent(&mut self) -> Result<f64, ParseError> {
+        let at = self.here();
+        self.descend(at)?;
+        let v = if self.eat('-') {
+            -self.exponent()?
+        } else if self.eat('+') {
+            self.exponent()?
+        } else {
+            let base = self.atom()?;
+            if self.eat('^') {
+                let at = self.here();
+                let e = self.exponent()?;
+                if e.fract() != 0.0 || e.abs() > 64.0 {
+                    return err(ParseErrorKind::NonIntegerPower, at);
+                }
+                base.powi(e as i32)
+            } else {
+                base
+            }
+        };
+        self.depth -= 1;
         Ok(v)
     }
 
     fn atom(&mut self) -> Result<f64, ParseError> {
-        let at = self.pos;
+        let at = self.here();
         match self.peek() {
             None => err(ParseErrorKind::MissingNumber, at),
             Some('(') => {
                 self.pos += 1;
+                self.descend(at)?;
                 let v = self.expr()?;
                 if !self.eat(')') {
-                    return err(ParseErrorKind::UnclosedParenthesis, self.pos);
+                    return err(ParseErrorKind::UnclosedParenthesis, self.here());
                 }
+                self.depth -= 1;
                 Ok(v)
             }
             Some('π') => {
@@ -214,11 +324,13 @@ impl Parser {
             }
             Some('√') => {
                 self.pos += 1;
+                self.descend(at)?;
                 let v = self.unary()?;
+                self.depth -= 1;
                 self.sqrt(v, at)
             }
             Some(c) if c.is_ascii_digit() => self.number(),
-            Some(c) => unexpected(c, at),
+            Some(_) => unexpected(self.tokens[self.pos]),
         }
     }
 
@@ -229,8 +341,22 @@ impl Parser {
         Ok(v.sqrt())
     }
 
-    /// digits ((',' | '.') digits)?, read exactly: up to 18 significant digits go into an
-    /// integer mantissa, then one multiplication or division by an exact power of ten.
+    /// A space at the cursor followed by a digit: inside a number, so it must group thousands.
+    fn space_then_digit(&self) -> bool {
+        self.at_cursor() == Some(' ') && self.digit_at(self.pos + 1).is_some()
+    }
+
+    fn space_error<T>(&self) -> Result<T, ParseError> {
+        let t = self.tokens[self.pos];
+        Err(ParseError {
+            kind: ParseErrorKind::SpaceInNumber,
+            position: t.at,
+            found: Some(t.typed),
+        })
+    }
+
+    /// group (' ' ddd)* ((',' | '.') digits)?, read exactly: up to 18 significant digits go
+    /// into an integer mantissa, then one multiplication or division by an exact power of ten.
     fn number(&mut self) -> Result<f64, ParseError> {
         let mut mantissa: u64 = 0;
         let mut significant = 0;
@@ -248,23 +374,45 @@ impl Parser {
                 exponent += 1;
             }
         };
-        while let Some(d) = self.peek().and_then(|c| c.to_digit(10)) {
+        let mut group = 0;
+        while let Some(d) = self.digit_at(self.pos) {
             digit(&mut mantissa, d, false);
             self.pos += 1;
+            group += 1;
         }
-        if matches!(self.peek(), Some(',') | Some('.')) {
+        while self.space_then_digit() {
+            // a thousands separator: after 1 to 3 digits, before exactly 3
+            let three = (1..=3).all(|k| self.digit_at(self.pos + k).is_some())
+                && self.digit_at(self.pos + 4).is_none();
+            if group > 3 || !three {
+                return self.space_error();
+            }
+            for k in 1..=3 {
+                digit(
+                    &mut mantissa,
+                    self.digit_at(self.pos + k).unwrap_or(0),
+                    false,
+                );
+            }
+            self.pos += 4;
+            group = 3;
+        }
+        if matches!(self.at_cursor(), Some(',') | Some('.')) {
             self.pos += 1;
             let mut decimals = 0;
-            while let Some(d) = self.peek().and_then(|c| c.to_digit(10)) {
+            while let Some(d) = self.digit_at(self.pos) {
                 digit(&mut mantissa, d, true);
                 self.pos += 1;
                 decimals += 1;
             }
             if decimals == 0 {
-                return err(ParseErrorKind::MissingDecimals, self.pos);
+                return err(ParseErrorKind::MissingDecimals, self.here());
             }
-            if matches!(self.peek(), Some(',') | Some('.')) {
-                return err(ParseErrorKind::TwoDecimalSeparators, self.pos);
+            if matches!(self.at_cursor(), Some(',') | Some('.')) {
+                return err(ParseErrorKind::TwoDecimalSeparators, self.here());
+            }
+            if self.space_then_digit() {
+                return self.space_error();
             }
         }
         let scale = (0..exponent.unsigned_abs()).fold(1.0f64, |p, _| p * 10.0);
@@ -276,20 +424,25 @@ impl Parser {
 /// Parses the whole text; with `allow_rad`, a trailing `rad` is accepted and reported.
 fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError> {
     let mut p = Parser::new(text);
-    if p.chars.is_empty() {
+    while p.tokens.last().is_some_and(|t| t.c == ' ') {
+        p.tokens.pop();
+    }
+    if p.peek().is_none() {
         return err(ParseErrorKind::Empty, 0);
     }
     let mut explicit_rad = false;
-    if allow_rad && p.chars.len() > 3 {
-        let n = p.chars.len();
-        if p.chars[n - 3..] == ['r', 'a', 'd'] {
-            p.chars.truncate(n - 3);
+    let n = p.tokens.len();
+    if allow_rad && n > 3 {
+        let tail: Vec<char> = p.tokens[n - 3..].iter().map(|t| t.c).collect();
+        if tail == ['r', 'a', 'd'] {
+            p.tokens.truncate(n - 3);
+            p.end = p.tokens[n - 4].at + 1;
             explicit_rad = true;
         }
     }
     let v = p.expr()?;
-    if p.pos < p.chars.len() {
-        return unexpected(p.chars[p.pos], p.pos);
+    if p.peek().is_some() {
+        return unexpected(p.tokens[p.pos]);
     }
     if !v.is_finite() {
         return err(ParseErrorKind::NotFinite, 0);
@@ -306,6 +459,7 @@ fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError>
 /// assert!((parse_number("√2/2").unwrap() - std::f64::consts::FRAC_1_SQRT_2).abs() < 1e-16);
 /// assert_eq!(parse_number("−1 000,25").unwrap(), -1000.25);
 /// assert!(parse_number("1,2,3").is_err());
+/// assert!(parse_number("1 00").is_err()); // a space groups exactly three digits
 /// ```
 pub fn parse_number(text: &str) -> Result<f64, ParseError> {
     let (v, p, _) = parse(text, false)?;

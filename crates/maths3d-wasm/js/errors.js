@@ -56,12 +56,64 @@ const REASONS = {
   18: (a, b) => `doit être strictement compris entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
 };
 
-/** What went wrong while reading a number (code 16), by kind. */
+/** The characters a student cannot see (spaces, joiners, marks, controls), named in French. */
+const INVISIBLE = {
+  0x09: 'la tabulation',
+  0x0a: 'le saut de ligne',
+  0x0d: 'le retour chariot',
+  0x20: 'l’espace',
+  0xa0: 'l’espace insécable',
+  0xad: 'le trait d’union conditionnel',
+  0x2007: 'l’espace tabulaire',
+  0x2009: 'l’espace fine',
+  0x200a: 'l’espace ultrafine',
+  0x200b: 'l’espace sans chasse',
+  0x200c: 'l’antiliant sans chasse',
+  0x200d: 'le liant sans chasse',
+  0x200e: 'la marque gauche-à-droite',
+  0x200f: 'la marque droite-à-gauche',
+  0x202f: 'l’espace fine insécable',
+  0x2060: 'le gluon de mots',
+  0x3000: 'l’espace idéographique',
+  0xfeff: 'l’indicateur d’ordre des octets',
+};
+
+/** `U+200B`: a code point as Unicode writes it. */
+const codePoint = (cp) => `U+${cp.toString(16).toUpperCase().padStart(4, '0')}`;
+
+/** The French name of an invisible character (with its article), or null if it is visible. */
+function invisibleName(c) {
+  const cp = c.codePointAt(0);
+  if (INVISIBLE[cp]) return INVISIBLE[cp];
+  if (cp < 0x20 || (cp >= 0x7f && cp < 0xa0)) return 'un caractère de contrôle';
+  if (/^\p{White_Space}$/u.test(c)) return 'une espace';
+  if (/^\p{Cf}$/u.test(c)) return 'un caractère de mise en forme';
+  return null;
+}
+
+/**
+ * A character as a message shows it: quoted when it is visible (le caractère « x »), named
+ * with its code point when it is not (l’espace sans chasse (U+200B, invisible)): quoting it
+ * would show the student nothing.
+ */
+function shown(c) {
+  if (!c) return 'un caractère';
+  const name = invisibleName(c);
+  return name === null ? `le caractère ${q(c)}` : `${name} (${codePoint(c.codePointAt(0))}, invisible)`;
+}
+
+/** A space as a message shows it: l’espace insécable (U+00A0). */
+function shownSpace(c) {
+  const name = c ? invisibleName(c) : null;
+  return name === null ? 'une espace' : `${name} (${codePoint(c.codePointAt(0))})`;
+}
+
+/** What went wrong while reading a number (code 16), by kind; `c` is the character found. */
 const PARSE = {
   1: () => 'la réponse est vide',
   2: () => 'il manque un nombre à la fin',
   3: () => "une parenthèse ouverte n’est pas refermée",
-  4: (c) => `le caractère ${q(c)} n’a pas de sens ici`,
+  4: (c) => `${shown(c)} n’a pas de sens ici`,
   5: () => 'division par zéro',
   6: () => "la racine carrée d’un nombre négatif n’existe pas",
   7: () => 'il manque des chiffres après la virgule',
@@ -70,6 +122,11 @@ const PARSE = {
   10: () => 'un nombre est attendu ici, pas un angle en degrés',
   11: () => 'un angle ne peut pas être à la fois en degrés et en radians',
   12: () => 'seules les puissances entières (entre −64 et 64) sont acceptées',
+  13: (c) =>
+    `${shownSpace(c)} ne peut séparer que des groupes de trois ` +
+    `chiffres, comme dans 1\u202f000 ou 12\u202f345,5${NBSP}: écrivez le nombre sans espace ` +
+    `ou regroupez ses chiffres par trois`,
+  14: () => 'l’expression est trop imbriquée (plus de 64 parenthèses, signes ou racines emboîtés)',
 };
 
 /** The message of an error, without throwing it (also used by the site to show it). */

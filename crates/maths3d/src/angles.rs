@@ -108,6 +108,7 @@ fn wrap_huge(a: f64) -> f64 {
 /// assert!((wrap_pi(a - PI) - wrap_pi(1e22)).abs() < 1e-15);
 /// assert!(angle_sum(1e308, 1e308).is_finite());
 /// ```
+#[inline(never)] // shared by every canonical form
 pub fn angle_sum(a: f64, b: f64) -> f64 {
     if a.abs() < EXACT_WRAP_FROM && b.abs() < EXACT_WRAP_FROM {
         a + b
@@ -136,10 +137,10 @@ pub fn wrap_two_pi(a: f64) -> f64 {
             w
         }
     };
-    if w >= TAU || w < 0.0 {
-        0.0
-    } else {
+    if (0.0..TAU).contains(&w) {
         w
+    } else {
+        0.0
     }
 }
 

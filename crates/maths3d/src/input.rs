@@ -267,18 +267,18 @@ impl Parser {
 
     fn power(&mut self) -> Result<f64, ParseError> {
         let base = self.atom()?;
-        if self.eat('^') {
-            let at = self.here();
-            let e = self.exponent()?;
-            if e.fract() != 0.0 || e.abs() > 64.0 {
-                return err(ParseErrorKind::NonIntegerPower, at);
-            }
-            return Ok(base.powi(e as i32));
+        if !self.eat('^') {
+            return Ok(base);
         }
-        Ok(base)
+        let at = self.here();
+        let e = self.exponent()?;
+        if e.fract() != 0.0 || e.abs() > 64.0 {
+            return err(ParseErrorKind::NonIntegerPower, at);
+        }
+        Ok(base.powi(e as i32))
     }
 
-    /// An exponent: signs, then an atom and maybe its own exponent; never a `°`.
+    /// An exponent: signs, then a power (right-associative: 2^3^2 = 2⁹); never a `°`.
     fn exponent(&mut self) -> Result<f64, ParseError> {
         let at = self.here();
         self.descend(at)?;
@@ -287,17 +287,7 @@ impl Parser {
         } else if self.eat('+') {
             self.exponent()?
         } else {
-            let base = self.atom()?;
-            if self.eat('^') {
-                let at = self.here();
-                let e = self.exponent()?;
-                if e.fract() != 0.0 || e.abs() > 64.0 {
-                    return err(ParseErrorKind::NonIntegerPower, at);
-                }
-                base.powi(e as i32)
-            } else {
-                base
-            }
+            self.power()?
         };
         self.depth -= 1;
         Ok(v)
@@ -341,11 +331,6 @@ impl Parser {
         Ok(v.sqrt())
     }
 
-    /// A space at the cursor followed by a digit: inside a number, so it must group thousands.
-    fn space_then_digit(&self) -> bool {
-        self.at_cursor() == Some(' ') && self.digit_at(self.pos + 1).is_some()
-    }
-
     fn space_error<T>(&self) -> Result<T, ParseError> {
         let t = self.tokens[self.pos];
         Err(ParseError {
@@ -355,65 +340,51 @@ impl Parser {
         })
     }
 
-    /// group (' ' ddd)* ((',' | '.') digits)?, read exactly: up to 18 significant digits go
-    /// into an integer mantissa, then one multiplication or division by an exact power of ten.
+    /// digits with thousands spaces, then maybe a decimal part, read exactly: up to 18
+    /// significant digits go into an integer mantissa, then one multiplication or division by
+    /// an exact power of ten. A space followed by a digit must group thousands: after a first
+    /// group of 1 to 3 digits, before exactly 3, in the integer part only.
     fn number(&mut self) -> Result<f64, ParseError> {
         let mut mantissa: u64 = 0;
         let mut significant = 0;
         let mut exponent: i32 = 0;
-        let mut digit = |mantissa: &mut u64, d: u32, fractional: bool| {
-            if significant < 18 {
-                *mantissa = *mantissa * 10 + d as u64;
-                if *mantissa > 0 {
-                    significant += 1;
+        let mut fractional = false;
+        let mut group = 0; // digits since the start or the last space
+        loop {
+            match self.at_cursor() {
+                Some(c @ '0'..='9') => {
+                    if significant < 18 {
+                        mantissa = mantissa * 10 + (c as u64 - '0' as u64);
+                        if mantissa > 0 {
+                            significant += 1;
+                        }
+                        exponent -= fractional as i32;
+                    } else {
+                        exponent += !fractional as i32;
+                    }
+                    group += 1;
                 }
-                if fractional {
-                    exponent -= 1;
+                Some(' ') if self.digit_at(self.pos + 1).is_some() => {
+                    let three = (1..=3).all(|k| self.digit_at(self.pos + k).is_some())
+                        && self.digit_at(self.pos + 4).is_none();
+                    if fractional || group > 3 || !three {
+                        return self.space_error();
+                    }
+                    group = 0;
                 }
-            } else if !fractional {
-                exponent += 1;
+                Some(',' | '.') if fractional => {
+                    return err(ParseErrorKind::TwoDecimalSeparators, self.here());
+                }
+                Some(',' | '.') => {
+                    fractional = true;
+                    if self.digit_at(self.pos + 1).is_none() {
+                        self.pos += 1;
+                        return err(ParseErrorKind::MissingDecimals, self.here());
+                    }
+                }
+                _ => break,
             }
-        };
-        let mut group = 0;
-        while let Some(d) = self.digit_at(self.pos) {
-            digit(&mut mantissa, d, false);
             self.pos += 1;
-            group += 1;
-        }
-        while self.space_then_digit() {
-            // a thousands separator: after 1 to 3 digits, before exactly 3
-            let three = (1..=3).all(|k| self.digit_at(self.pos + k).is_some())
-                && self.digit_at(self.pos + 4).is_none();
-            if group > 3 || !three {
-                return self.space_error();
-            }
-            for k in 1..=3 {
-                digit(
-                    &mut mantissa,
-                    self.digit_at(self.pos + k).unwrap_or(0),
-                    false,
-                );
-            }
-            self.pos += 4;
-            group = 3;
-        }
-        if matches!(self.at_cursor(), Some(',') | Some('.')) {
-            self.pos += 1;
-            let mut decimals = 0;
-            while let Some(d) = self.digit_at(self.pos) {
-                digit(&mut mantissa, d, true);
-                self.pos += 1;
-                decimals += 1;
-            }
-            if decimals == 0 {
-                return err(ParseErrorKind::MissingDecimals, self.here());
-            }
-            if matches!(self.at_cursor(), Some(',') | Some('.')) {
-                return err(ParseErrorKind::TwoDecimalSeparators, self.here());
-            }
-            if self.space_then_digit() {
-                return self.space_error();
-            }
         }
         let scale = (0..exponent.unsigned_abs()).fold(1.0f64, |p, _| p * 10.0);
         let m = mantissa as f64;
@@ -430,15 +401,15 @@ fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError>
     if p.peek().is_none() {
         return err(ParseErrorKind::Empty, 0);
     }
-    let mut explicit_rad = false;
     let n = p.tokens.len();
-    if allow_rad && n > 3 {
-        let tail: Vec<char> = p.tokens[n - 3..].iter().map(|t| t.c).collect();
-        if tail == ['r', 'a', 'd'] {
-            p.tokens.truncate(n - 3);
-            p.end = p.tokens[n - 4].at + 1;
-            explicit_rad = true;
-        }
+    let explicit_rad = allow_rad
+        && n > 3
+        && p.tokens[n - 3].c == 'r'
+        && p.tokens[n - 2].c == 'a'
+        && p.tokens[n - 1].c == 'd';
+    if explicit_rad {
+        p.tokens.truncate(n - 3);
+        p.end = p.tokens[n - 4].at + 1;
     }
     let v = p.expr()?;
     if p.peek().is_some() {

@@ -5,7 +5,7 @@
 use crate::angles::wrap_pi;
 use crate::euler::Euler;
 use crate::quaternion::normalize;
-use crate::trig::{sin, sin_cos_product};
+use crate::trig::{sin, sin_cos_product, sin_cos_product_inline};
 use core::f64::consts::FRAC_PI_2;
 use glam::{DQuat, DVec3};
 
@@ -206,7 +206,7 @@ impl Arc {
     /// ```
     #[inline]
     pub fn at(&self, t: f64) -> DQuat {
-        let (s, c) = sin_cos_product(t, self.omega);
+        let (s, c) = sin_cos_product_inline(t, self.omega);
         normalize(self.q0 * c + self.tangent * s)
     }
 }

@@ -5,7 +5,7 @@
 //! column i of R. [`course_rows`] gives M's entries as the course indexes them.
 
 use crate::error::{MathError, ROTATION_TOLERANCE};
-use crate::scaled::{ldexp, ldexp_vec, scale_exponent, unit};
+use crate::scaled::{factor, unit};
 use crate::trig::sin_cos;
 use glam::{DMat3, DVec3};
 
@@ -138,9 +138,10 @@ pub fn orthonormality_error(r: DMat3) -> f64 {
     }
 }
 
-/// The determinant `det M` (= det R), computed on columns scaled by powers of two (exact), so
-/// that entries of 10²⁰⁰ or subnormal ones give the right value whenever it fits in f64:
-/// `det R = 2^(e₁+e₂+e₃) det(R with column i divided by 2^eᵢ)`. ±∞ only when |det M| is beyond
+/// The determinant `det M` (= det R), computed on columns divided by their largest entries sᵢ,
+/// so that entries of 10²⁰⁰ or subnormal ones give the right value whenever it fits in f64:
+/// `det R = s₁ s₂ s₃ det(R with column i divided by sᵢ)`, the product taken in the order that
+/// keeps it in range. ±∞ only when |det M| is beyond
 /// `f64::MAX` (e.g. 10²⁰⁰ · I, of determinant 10⁶⁰⁰); 0 for a zero column.
 ///
 /// ```
@@ -153,21 +154,33 @@ pub fn orthonormality_error(r: DMat3) -> f64 {
 /// ```
 pub fn determinant(r: DMat3) -> f64 {
     let cols = [r.x_axis, r.y_axis, r.z_axis];
-    let mut scaled = [DVec3::ZERO; 3];
-    let mut e = 0;
-    for (i, c) in cols.iter().enumerate() {
-        match scale_exponent(&c.to_array()) {
-            None => return 0.0,
-            Some(k) => {
-                scaled[i] = ldexp_vec(*c, -k);
-                e += k;
-            }
+    let mut scales = [0.0; 3];
+    for (s, c) in scales.iter_mut().zip(cols) {
+        *s = c.abs().max_element();
+        if *s == 0.0 {
+            return 0.0;
         }
     }
-    ldexp(
-        DMat3::from_cols(scaled[0], scaled[1], scaled[2]).determinant(),
-        e,
-    )
+    let [a, b, c] = scales;
+    let d = DMat3::from_cols(cols[0] / a, cols[1] / b, cols[2] / c).determinant();
+    // d · a · b · c, multiplying by whichever scale keeps the running product nearest 1
+    let mut rest = scales;
+    for (i, j) in [(0, 1), (1, 2), (0, 1)] {
+        if rest[i] > rest[j] {
+            rest.swap(i, j);
+        }
+    }
+    let (mut p, mut lo, mut hi) = (d, 0, 3); // rest[lo..hi] still to multiply
+    while lo < hi {
+        if p.abs() >= 1.0 {
+            p *= rest[lo];
+            lo += 1;
+        } else {
+            hi -= 1;
+            p *= rest[hi];
+        }
+    }
+    p
 }
 
 /// Checks that the matrix is a rotation: not zero, determinant positive, rows orthonormal to
@@ -199,7 +212,7 @@ pub fn check_rotation(r: DMat3) -> Result<(), MathError> {
 /// its component along row 1 and is normalized, row 3 is `row1 × row2`. The first row keeps
 /// its direction exactly; the result is a rotation (det = +1).
 ///
-/// Huge or subnormal rows are scaled first (by powers of two). Precondition: rows 1 and 2 are
+/// Huge or subnormal rows are scaled first (by 2⁻⁶⁰⁰ or 2⁶⁰⁰). Precondition: rows 1 and 2 are
 /// linearly independent (else NaN).
 ///
 /// ```
@@ -212,7 +225,7 @@ pub fn check_rotation(r: DMat3) -> Result<(), MathError> {
 pub fn orthonormalize(r: DMat3) -> DMat3 {
     let nan = DVec3::splat(f64::NAN);
     let r1 = unit(r.x_axis).unwrap_or(nan);
-    let y = ldexp_vec(r.y_axis, -scale_exponent(&r.y_axis.to_array()).unwrap_or(0));
+    let y = r.y_axis * factor(r.y_axis.length_squared());
     let r2 = unit(y - r1 * r1.dot(y)).unwrap_or(nan);
     let r3 = r1.cross(r2);
     DMat3::from_cols(r1, r2, r3)

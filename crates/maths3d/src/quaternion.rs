@@ -98,24 +98,12 @@ pub fn negate(q: DQuat) -> DQuat {
 /// assert_eq!(maths3d::quaternion::norm(q), 2.0);
 /// ```
 pub fn norm(q: DQuat) -> f64 {
-    let l2 = q.length_squared();
-    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
-        return l2.sqrt();
-    }
-    let m = largest_entry(q);
-    if m == 0.0 {
-        return 0.0;
-    }
-    m * (q / m).length()
-}
-
-/// `max(|w|, |x|, |y|, |z|)`: the scale that brings every entry within [−1, 1].
-fn largest_entry(q: DQuat) -> f64 {
-    glam::DVec4::from(q).abs().max_element()
+    let k = scaled::factor(q.length_squared());
+    (q * k).length() / k
 }
 
 /// `q / ‖q‖`, for every finite non-zero q: when ‖q‖² would underflow (subnormal entries) or
-/// overflow (entries past 10¹⁵⁴), q is first divided by its largest entry, so that a
+/// overflow (entries past 10¹⁵⁴), q is first scaled by 2⁶⁰⁰ or 2⁻⁶⁰⁰ ([`crate::scaled`]), so that a
 /// quaternion of entries 10⁻³¹⁰ or 10³⁰⁸ is a direction like any other. Precondition: q
 /// non-zero (else NaN; the wasm layer checks it).
 ///
@@ -127,14 +115,9 @@ fn largest_entry(q: DQuat) -> f64 {
 /// let huge = normalize(from_wxyz([1e308, 1e308, 1e308, 1e308]));
 /// assert_eq!(to_wxyz(huge), [0.5; 4]);
 /// ```
-#[inline]
 pub fn normalize(q: DQuat) -> DQuat {
-    let l2 = q.length_squared();
-    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
-        return q / l2.sqrt();
-    }
-    let scaled = q / largest_entry(q);
-    scaled / scaled.length()
+    let s = q * scaled::factor(q.length_squared());
+    s / s.length()
 }
 
 /// The conjugate `q* = [w (−x −y −z)]`: the opposite displacement when q is unit.
@@ -176,7 +159,7 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 
 /// Rotates v by q: `q [0 v] q⁻¹`, equal to `v · M` with M the course's matrix of q.
 /// q need not be unit (its length cancels). Finite for every finite v whose rotated entries fit
-/// in f64 (v is scaled by a power of two on the way). Precondition: q ≠ 0.
+/// in f64 (huge v is scaled by 2⁻⁶⁰⁰ on the way). Precondition: q ≠ 0.
 ///
 /// ```
 /// use maths3d::quaternion::rotate_vector;
@@ -185,11 +168,13 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 /// assert!(v.distance(glam::DVec3::X) < 1e-15);
 /// ```
 pub fn rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
-    match scaled::scale_exponent(&v.to_array()) {
-        None => v,
-        // rotate v / 2ᵉ (entries within [−2, 2]) and scale back: no overflow on the way
-        Some(e) => scaled::ldexp_vec(normalize(q) * scaled::ldexp_vec(v, -e), e),
-    }
+    // entries past 10¹⁵⁴ would overflow on the way: rotate v · 2⁻⁶⁰⁰ and scale back
+    let k = if v.length_squared() > f64::MAX {
+        scaled::DOWN
+    } else {
+        1.0
+    };
+    (normalize(q) * (v * k)) / k
 }
 
 /// The displacement d from orientation a to orientation b: `d = b·a⁻¹`, so that `d·a = b`.
@@ -264,9 +249,7 @@ fn ln_norm(q: DQuat, n: f64) -> f64 {
     if n.is_finite() {
         return n.ln();
     }
-    let e = scaled::exponent(largest_entry(q));
-    let s = q * scaled::ldexp(1.0, -e);
-    e as f64 * core::f64::consts::LN_2 + s.length().ln()
+    (q * scaled::DOWN).length().ln() + 600.0 * core::f64::consts::LN_2
 }
 
 /// The exponential `exp [w, α n̂] = e^w [cos α, sin α n̂]`; `exp [0, 0] = [1, 0]` (never NaN).

@@ -1,63 +1,28 @@
-//! Lengths, normalizations and products that neither overflow nor underflow on the way: a
-//! vector of entries 10³⁰⁰ has a length, and one of subnormal entries a direction. The
-//! result is ∞ only when the exact value itself is beyond `f64::MAX`.
+//! Lengths and directions that neither overflow nor underflow on the way: a vector of entries
+//! 10³⁰⁰ has a length, and one of subnormal entries a direction. A result is ∞ only when the
+//! exact value itself is beyond `f64::MAX`.
 //!
-//! Method: scale by a power of two (exact) that brings the largest entry near 1, compute,
-//! then scale back.
+//! Method: when the squared length is out of range (∞, or below the smallest normal), scale by
+//! 2⁻⁶⁰⁰ or 2⁶⁰⁰ (exact), compute, and scale back. One step is enough for every finite vector
+//! of 3 or 4 entries: 2⁻⁶⁰⁰ brings f64::MAX to 10¹²⁷, 2⁶⁰⁰ brings 5 · 10⁻³²⁴ to 10⁻¹⁴³.
 
 use glam::DVec3;
 
-/// The binary exponent e of x ≠ 0 finite, such that `2ᵉ ≤ |x| < 2ᵉ⁺¹` (subnormals included).
-///
-/// ```
-/// use maths3d::scaled::exponent;
-/// assert_eq!(exponent(1.0), 0);
-/// assert_eq!(exponent(-3.0), 1);
-/// assert_eq!(exponent(f64::MIN_POSITIVE / 4.0), -1024);
-/// ```
-pub fn exponent(x: f64) -> i32 {
-    let biased = ((x.to_bits() >> 52) & 0x7ff) as i32;
-    if biased == 0 {
-        // subnormal: 2⁵⁴ x is normal
-        return exponent(x * 18_014_398_509_481_984.0) - 54;
-    }
-    biased - 1023
-}
+/// 2⁶⁰⁰.
+pub const UP: f64 = 4.149515568880993e180;
+/// 2⁻⁶⁰⁰.
+pub const DOWN: f64 = 2.409919865102884e-181;
 
-/// `x · 2ⁿ`, exact unless the result overflows (±∞) or falls into the subnormals (rounded).
-///
-/// ```
-/// use maths3d::scaled::ldexp;
-/// assert_eq!(ldexp(3.0, 4), 48.0);
-/// assert_eq!(ldexp(1.0, -1074), 5e-324);
-/// assert_eq!(ldexp(1.5, 2000), f64::INFINITY);
-/// ```
-pub fn ldexp(mut x: f64, mut n: i32) -> f64 {
-    let step = |k: i32| f64::from_bits(((1023 + k) as u64) << 52);
-    while n > 1000 {
-        x *= step(1000);
-        n -= 1000;
-        if x.is_infinite() {
-            return x;
-        }
+/// The factor (1, 2⁻⁶⁰⁰ or 2⁶⁰⁰) that brings a squared length `l2` into the normal range.
+#[inline]
+pub fn factor(l2: f64) -> f64 {
+    if l2 > f64::MAX {
+        DOWN
+    } else if l2 < f64::MIN_POSITIVE {
+        UP
+    } else {
+        1.0
     }
-    while n < -1000 {
-        x *= step(-1000);
-        n += 1000;
-    }
-    x * step(n)
-}
-
-/// The power of two 2⁻ᵉ that brings the largest |entry| of `entries` into [1, 2), as the
-/// exponent e; `None` when every entry is 0.
-///
-/// ```
-/// assert_eq!(maths3d::scaled::scale_exponent(&[3.0, -0.5]), Some(1));
-/// assert_eq!(maths3d::scaled::scale_exponent(&[0.0, -0.0]), None);
-/// ```
-pub fn scale_exponent(entries: &[f64]) -> Option<i32> {
-    let m = entries.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    (m > 0.0).then(|| exponent(m))
 }
 
 /// `‖v‖`, without overflow or underflow: finite whenever ‖v‖ ≤ `f64::MAX`.
@@ -69,14 +34,8 @@ pub fn scale_exponent(entries: &[f64]) -> Option<i32> {
 /// assert_eq!(length(DVec3::new(3e-320, 0.0, 4e-320)), 5e-320);
 /// ```
 pub fn length(v: DVec3) -> f64 {
-    let l2 = v.length_squared();
-    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
-        return l2.sqrt();
-    }
-    match scale_exponent(&v.to_array()) {
-        None => 0.0,
-        Some(e) => ldexp(ldexp_vec(v, -e).length(), e),
-    }
+    let k = factor(v.length_squared());
+    (v * k).length() / k
 }
 
 /// `v / ‖v‖`, for every finite non-zero v (subnormal or huge entries included); `None` for
@@ -90,16 +49,7 @@ pub fn length(v: DVec3) -> f64 {
 /// assert_eq!(unit(DVec3::ZERO), None);
 /// ```
 pub fn unit(v: DVec3) -> Option<DVec3> {
-    let l2 = v.length_squared();
-    if (f64::MIN_POSITIVE..=f64::MAX).contains(&l2) {
-        return Some(v / l2.sqrt());
-    }
-    let e = scale_exponent(&v.to_array())?;
-    let s = ldexp_vec(v, -e);
-    Some(s / s.length())
-}
-
-/// `v · 2ⁿ`, entry by entry.
-pub fn ldexp_vec(v: DVec3, n: i32) -> DVec3 {
-    DVec3::new(ldexp(v.x, n), ldexp(v.y, n), ldexp(v.z, n))
+    let s = v * factor(v.length_squared());
+    let l = s.length();
+    (l > 0.0).then(|| s / l)
 }

@@ -206,7 +206,7 @@ pub fn sin_cos_inline(x: f64) -> (f64, f64) {
 /// `(sin tω, cos tω)` for finite t and |ω| ≤ 4 (an angle of the 4D arc, at most π), also when
 /// the product tω overflows f64 (t past 4 · 10³⁰⁷): then `tω/4 = (t/4) ω` is reduced instead
 /// and the angle doubled twice (`sin 2u = 2 sin u cos u`, `cos 2u = (cos u − sin u)(cos u +
-/// sin u)`), which costs a few ulps. Always inlined: the slerp loops call it per sample.
+/// sin u)`), which costs a few ulps.
 ///
 /// ```
 /// use maths3d::trig::{sin_cos, sin_cos_product};
@@ -214,8 +214,23 @@ pub fn sin_cos_inline(x: f64) -> (f64, f64) {
 /// let (s, c) = sin_cos_product(f64::MAX, 3.0); // 5.4e308 rad: beyond f64, still an angle
 /// assert!((s * s + c * c - 1.0).abs() < 1e-15);
 /// ```
-#[inline(always)]
 pub fn sin_cos_product(t: f64, omega: f64) -> (f64, f64) {
+    let x = t * omega;
+    if x.is_finite() {
+        sin_cos(x)
+    } else {
+        sin_cos_quadrupled(0.25 * t * omega)
+    }
+}
+
+/// [`sin_cos_product`], always inlined: for the slerp loops, which call it per sample.
+///
+/// ```
+/// use maths3d::trig::{sin_cos_product, sin_cos_product_inline};
+/// assert_eq!(sin_cos_product_inline(1e308, 3.0), sin_cos_product(1e308, 3.0));
+/// ```
+#[inline(always)]
+pub fn sin_cos_product_inline(t: f64, omega: f64) -> (f64, f64) {
     let x = t * omega;
     if x.is_finite() {
         sin_cos_inline(x)

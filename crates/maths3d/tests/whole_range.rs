@@ -385,3 +385,61 @@ fn rotations_of_huge_and_subnormal_vectors_keep_their_length() {
         1e-15,
     );
 }
+
+#[test]
+fn determinants_of_huge_and_tiny_entries_are_exact_when_they_fit() {
+    use maths3d::matrix::determinant;
+    let r = euler_to_matrix(Euler::from_degrees(30.0, 45.0, 60.0));
+    for k in [-340, -200, -100, 0, 100, 200, 340] {
+        let s = 2f64.powi(k);
+        let expected = 2f64.powi(3 * k);
+        let got = determinant(r * s);
+        assert!(
+            (got / expected - 1.0).abs() < 1e-14,
+            "det(2^{k} R): expected {expected:e}, got {got:e}"
+        );
+    }
+    let m = DMat3::from_diagonal(DVec3::new(1e200, 1e200, 1e-250));
+    assert_close(
+        "det diag(1e200, 1e200, 1e-250)",
+        1e150,
+        determinant(m),
+        1e136,
+    );
+    let m = DMat3::from_diagonal(DVec3::new(1e200, 1e-200, -3.0));
+    assert_close("det diag(1e200, 1e-200, −3)", -3.0, determinant(m), 1e-15);
+    assert_eq!(
+        determinant(DMat3::IDENTITY * 1e200),
+        f64::INFINITY,
+        "det(1e200 I) = 1e600"
+    );
+    assert_eq!(
+        determinant(DMat3::from_cols(DVec3::X, DVec3::ZERO, DVec3::Z)),
+        0.0
+    );
+    // singular, of huge entries (their products overflow): exactly 0
+    let rank2 = DMat3::from_cols(
+        DVec3::splat(1e200),
+        DVec3::new(1e200, -1e200, 1e200),
+        DVec3::splat(1e200),
+    );
+    assert_eq!(determinant(rank2), 0.0);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(10_000))]
+
+    #[test]
+    fn determinants_are_finite_or_beyond_max(a in finite3(), b in finite3(), c in finite3()) {
+        let m = DMat3::from_cols(a, b, c);
+        let d = maths3d::matrix::determinant(m);
+        prop_assert!(!d.is_nan(), "det({m:?}) = NaN");
+        let check = maths3d::matrix::check_rotation(m);
+        if let Err(maths3d::error::MathError::NotOrthonormal { error }) = check {
+            prop_assert!(error.is_finite(), "orthonormality error {error}");
+        }
+        if let Err(maths3d::error::MathError::Reflection { determinant }) = check {
+            prop_assert!(determinant.is_finite(), "reported determinant {determinant}");
+        }
+    }
+}

@@ -86,6 +86,8 @@ fn sin_cos_within_1e_minus_9_of_the_c_library_in_every_binade() {
 
 #[test]
 fn sin_cos_keep_their_sign_at_the_hardest_reduction() {
+    // x is within 2⁻⁶¹ of a multiple of π/2: cos x ≈ −4.7 · 10⁻¹⁹, and its sign and first
+    // digits are right only if the reduction kept 120 bits of 2/π
     let x = worst_case_for_reduction();
     let (s, c) = sin_cos(x);
     println!(
@@ -93,16 +95,16 @@ fn sin_cos_keep_their_sign_at_the_hardest_reduction() {
         x.sin(),
         x.cos()
     );
+    let sin_error = (s - x.sin()).abs();
     assert!(
-        (s - x.sin()).abs() <= 4.0 * f64::EPSILON * x.sin().abs().max(1e-300) + 1e-300
-            || (s - x.sin()).abs() <= 1e-16,
-        "sin({x:e}): expected {:e}, got {s:e}, difference {:e}",
-        x.sin(),
-        (s - x.sin()).abs()
+        sin_error <= 2.0 * f64::EPSILON,
+        "sin({x:e}): expected {:e}, got {s:e}, difference {sin_error:e}",
+        x.sin()
     );
+    let relative = ((c - x.cos()) / x.cos()).abs();
     assert!(
-        (c - x.cos()).abs() <= 4.0 * f64::EPSILON,
-        "cos({x:e}): expected {:e}, got {c:e}",
+        relative <= 1e-14,
+        "cos({x:e}): expected {:e}, got {c:e}, relative difference {relative:e}",
         x.cos()
     );
 }

@@ -154,6 +154,7 @@ impl Parser {
         }
     }
 
+    #[inline(never)] // called everywhere: one copy keeps the wasm small
     fn skip_spaces(&mut self) {
         while self.tokens.get(self.pos).is_some_and(|t| t.c == ' ') {
             self.pos += 1;
@@ -161,12 +162,14 @@ impl Parser {
     }
 
     /// The next character that is not a space.
+    #[inline(never)]
     fn peek(&mut self) -> Option<char> {
         self.skip_spaces();
         self.tokens.get(self.pos).map(|t| t.c)
     }
 
     /// The position of the next character that is not a space (or the end).
+    #[inline(never)]
     fn here(&mut self) -> usize {
         self.skip_spaces();
         self.tokens.get(self.pos).map_or(self.end, |t| t.at)
@@ -181,6 +184,7 @@ impl Parser {
         self.tokens.get(i).and_then(|t| t.c.to_digit(10))
     }
 
+    #[inline(never)]
     fn eat(&mut self, c: char) -> bool {
         if self.peek() == Some(c) {
             self.pos += 1;
@@ -191,6 +195,7 @@ impl Parser {
     }
 
     /// One level deeper (a parenthesis, a sign, a root, an exponent), or `TooDeep`.
+    #[inline(never)]
     fn descend(&mut self, at: usize) -> Result<(), ParseError> {
         self.depth += 1;
         if self.depth > MAX_DEPTH {

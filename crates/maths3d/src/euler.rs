@@ -4,7 +4,7 @@
 //!
 //! Conversions to and from matrices and quaternions live in [`crate::conversions`].
 
-use crate::angles::{is_pole, turns_to_wrap, wrap_pi};
+use crate::angles::{angle_sum, is_pole, turns_to_wrap, wrap_pi};
 use crate::steps::{Rule, Step, Trace};
 use core::f64::consts::{FRAC_PI_2, PI};
 
@@ -121,14 +121,23 @@ pub fn canonical_steps(e: Euler) -> Vec<Step<Euler>> {
 
     let beyond = c.p.abs() > FRAC_PI_2 && !is_pole(c.p);
     if beyond {
-        c = Euler::new(c.h + PI, PI.copysign(c.p) - c.p, c.b + PI);
+        c = Euler::new(
+            angle_sum(c.h, PI),
+            PI.copysign(c.p) - c.p,
+            angle_sum(c.b, PI),
+        );
     }
     t.push(Rule::PitchBeyondVertical, beyond, c);
 
     let pole = is_pole(c.p);
     if pole {
         c.p = FRAC_PI_2.copysign(c.p);
-        c.h = if c.p > 0.0 { c.h - c.b } else { c.h + c.b };
+        // h ∓ b as angles: neither rounded away nor overflowing when they are huge
+        c.h = if c.p > 0.0 {
+            angle_sum(c.h, -c.b)
+        } else {
+            angle_sum(c.h, c.b)
+        };
         c.b = 0.0;
     }
     t.push(Rule::GimbalMergeBank, pole, c);

@@ -4,7 +4,8 @@
 
 use crate::angles::atan2;
 use crate::error::MathError;
-use crate::trig::sin_cos;
+use crate::scaled;
+use crate::trig::{sin_cos, sin_cos_product};
 use glam::{DQuat, DVec3};
 
 /// Builds a quaternion from the course's order `[w, x, y, z]`.
@@ -44,7 +45,8 @@ pub fn check_nonzero(q: DQuat) -> Result<(), MathError> {
 
 /// The rotation by `angle` (radians) about `axis`: `[cos(θ/2), sin(θ/2) n̂]` with n̂ = axis/‖axis‖.
 ///
-/// Precondition: axis non-zero (else `Err(ZeroVector)`).
+/// Precondition: axis non-zero (else `Err(ZeroVector)`); huge or subnormal axes are
+/// directions like any other.
 ///
 /// ```
 /// use maths3d::quaternion::{from_axis_angle, to_wxyz};
@@ -54,12 +56,8 @@ pub fn check_nonzero(q: DQuat) -> Result<(), MathError> {
 /// for (a, b) in to_wxyz(q).iter().zip(e) { assert!((a - b).abs() < 1e-15); }
 /// ```
 pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, MathError> {
-    let len = axis.length();
-    if len == 0.0 {
-        return Err(MathError::ZeroVector);
-    }
+    let n = scaled::unit(axis).ok_or(MathError::ZeroVector)?;
     let (s, c) = sin_cos(0.5 * angle);
-    let n = axis / len;
     Ok(DQuat::from_xyzw(s * n.x, s * n.y, s * n.z, c))
 }
 
@@ -76,13 +74,8 @@ pub fn from_axis_angle(axis: DVec3, angle: f64) -> Result<DQuat, MathError> {
 /// ```
 pub fn to_axis_angle(q: DQuat) -> (DVec3, f64) {
     let v = q.xyz();
-    let s = v.length();
-    let theta = 2.0 * atan2(s, q.w);
-    if s == 0.0 {
-        (DVec3::X, theta)
-    } else {
-        (v / s, theta)
-    }
+    let theta = 2.0 * atan2(scaled::length(v), q.w);
+    (scaled::unit(v).unwrap_or(DVec3::X), theta)
 }
 
 /// `−q = [−w (−x −y −z)]`: the same angular displacement.
@@ -97,24 +90,34 @@ pub fn negate(q: DQuat) -> DQuat {
     -q
 }
 
-/// `‖q‖ = √(w² + x² + y² + z²)`.
+/// `‖q‖ = √(w² + x² + y² + z²)`, without overflow or underflow on the way: exact to an ulp for
+/// subnormal entries and for entries up to 10³⁰⁸ (∞ only when ‖q‖ itself exceeds `f64::MAX`).
 ///
 /// ```
 /// let q = maths3d::quaternion::from_wxyz([1.0, 1.0, 1.0, 1.0]);
 /// assert_eq!(maths3d::quaternion::norm(q), 2.0);
 /// ```
 pub fn norm(q: DQuat) -> f64 {
-    q.length()
+    let k = scaled::factor(q.length_squared());
+    (q * k).length() / k
 }
 
-/// `q / ‖q‖`. Precondition: q non-zero.
+/// `q / ‖q‖`, for every finite non-zero q: when ‖q‖² would underflow (subnormal entries) or
+/// overflow (entries past 10¹⁵⁴), q is first scaled by 2⁶⁰⁰ or 2⁻⁶⁰⁰ ([`crate::scaled`]), so that a
+/// quaternion of entries 10⁻³¹⁰ or 10³⁰⁸ is a direction like any other. Precondition: q
+/// non-zero (else NaN; the wasm layer checks it).
 ///
 /// ```
-/// use maths3d::quaternion::{from_wxyz, norm, normalize};
+/// use maths3d::quaternion::{from_wxyz, norm, normalize, to_wxyz};
 /// assert!((norm(normalize(from_wxyz([3.0, 0.0, 4.0, 0.0]))) - 1.0).abs() < 1e-15);
+/// let tiny = normalize(from_wxyz([3e-320, 0.0, 4e-320, 0.0])); // subnormal entries
+/// assert!((to_wxyz(tiny)[2] - 0.8).abs() < 1e-3); // 4e-320 has few significant bits
+/// let huge = normalize(from_wxyz([1e308, 1e308, 1e308, 1e308]));
+/// assert_eq!(to_wxyz(huge), [0.5; 4]);
 /// ```
 pub fn normalize(q: DQuat) -> DQuat {
-    q / q.length()
+    let s = q * scaled::factor(q.length_squared());
+    s / s.length()
 }
 
 /// The conjugate `q* = [w (−x −y −z)]`: the opposite displacement when q is unit.
@@ -128,7 +131,8 @@ pub fn conjugate(q: DQuat) -> DQuat {
     q.conjugate()
 }
 
-/// The inverse `q⁻¹ = q* / ‖q‖²` (the deck writes `/‖q‖`: an erratum). Precondition: q ≠ 0.
+/// The inverse `q⁻¹ = q* / ‖q‖²` (the deck writes `/‖q‖`: an erratum), computed as
+/// `(q / ‖q‖)* / ‖q‖` so that it is finite whenever the result is. Precondition: q ≠ 0.
 ///
 /// ```
 /// use maths3d::quaternion::{from_wxyz, inverse, multiply};
@@ -136,7 +140,8 @@ pub fn conjugate(q: DQuat) -> DQuat {
 /// assert!(multiply(q, inverse(q)).abs_diff_eq(glam::DQuat::IDENTITY, 1e-15));
 /// ```
 pub fn inverse(q: DQuat) -> DQuat {
-    q.conjugate() / q.length_squared()
+    // (q / ‖q‖)* / ‖q‖: no ‖q‖² to overflow or underflow on the way
+    normalize(q).conjugate() / norm(q)
 }
 
 /// The Hamilton product `a·b = [w₁w₂ − v₁·v₂, w₁v₂ + w₂v₁ + v₁ × v₂]`. As rotations: b first,
@@ -153,7 +158,8 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 }
 
 /// Rotates v by q: `q [0 v] q⁻¹`, equal to `v · M` with M the course's matrix of q.
-/// q need not be unit (its length cancels). Precondition: q ≠ 0.
+/// q need not be unit (its length cancels). Finite for every finite v whose rotated entries fit
+/// in f64 (huge v is scaled by 2⁻⁶⁰⁰ on the way). Precondition: q ≠ 0.
 ///
 /// ```
 /// use maths3d::quaternion::rotate_vector;
@@ -162,7 +168,13 @@ pub fn multiply(a: DQuat, b: DQuat) -> DQuat {
 /// assert!(v.distance(glam::DVec3::X) < 1e-15);
 /// ```
 pub fn rotate_vector(q: DQuat, v: DVec3) -> DVec3 {
-    normalize(q) * v
+    // entries past 10¹⁵⁴ would overflow on the way: rotate v · 2⁻⁶⁰⁰ and scale back
+    let k = if v.length_squared() > f64::MAX {
+        scaled::DOWN
+    } else {
+        1.0
+    };
+    (normalize(q) * (v * k)) / k
 }
 
 /// The displacement d from orientation a to orientation b: `d = b·a⁻¹`, so that `d·a = b`.
@@ -220,17 +232,24 @@ pub fn angle_between(a: DQuat, b: DQuat) -> f64 {
 /// ```
 pub fn log(q: DQuat) -> DQuat {
     let v = q.xyz();
-    let s = v.length();
-    let n = q.length();
-    let alpha = atan2(s, q.w);
-    let a = if s > 0.0 {
-        v * (alpha / s)
+    let n = norm(q); // ∞ only past f64::MAX: see ln_norm
+    let alpha = atan2(scaled::length(v), q.w);
+    let a = if let Some(axis) = scaled::unit(v) {
+        axis * alpha
     } else if q.w < 0.0 {
         DVec3::new(alpha, 0.0, 0.0)
     } else {
         DVec3::ZERO
     };
-    DQuat::from_xyzw(a.x, a.y, a.z, n.ln())
+    DQuat::from_xyzw(a.x, a.y, a.z, ln_norm(q, n))
+}
+
+/// `ln ‖q‖`, also when ‖q‖ is beyond f64::MAX (entries near 10³⁰⁸): `e ln 2 + ln ‖q / 2ᵉ‖`.
+fn ln_norm(q: DQuat, n: f64) -> f64 {
+    if n.is_finite() {
+        return n.ln();
+    }
+    (q * scaled::DOWN).length().ln() + 600.0 * core::f64::consts::LN_2
 }
 
 /// The exponential `exp [w, α n̂] = e^w [cos α, sin α n̂]`; `exp [0, 0] = [1, 0]` (never NaN).
@@ -241,7 +260,7 @@ pub fn log(q: DQuat) -> DQuat {
 /// ```
 pub fn exp(p: DQuat) -> DQuat {
     let v = p.xyz();
-    let alpha = v.length();
+    let alpha = scaled::length(v);
     let scale = p.w.exp();
     let (s, c) = sin_cos(alpha);
     let k = if alpha > 0.0 { s / alpha } else { 1.0 };
@@ -251,7 +270,9 @@ pub fn exp(p: DQuat) -> DQuat {
 
 /// The power `qᵗ = exp(t log q)`: t times the displacement of q (a fraction when 0 < t < 1,
 /// the reverse when t < 0). It depends on the sign of q: q and −q give different qᵗ. No
-/// small-angle shortcut (the book's code returns q unchanged below 1.6°: a bug).
+/// small-angle shortcut (the book's code returns q unchanged below 1.6°: a bug). Computed as
+/// `‖q‖ᵗ [cos tα, sin tα n̂]` (α, n̂ as in [`log`]): a unit q gives a unit qᵗ for every finite t
+/// (|t| up to f64::MAX); ‖q‖ᵗ beyond f64::MAX gives ±∞ entries, never NaN.
 /// Precondition: q ≠ 0.
 ///
 /// ```
@@ -261,5 +282,17 @@ pub fn exp(p: DQuat) -> DQuat {
 /// assert!(pow(q, 2.0).abs_diff_eq(q * q, 1e-15));
 /// ```
 pub fn pow(q: DQuat, t: f64) -> DQuat {
-    exp(log(q) * t)
+    let v = q.xyz();
+    let alpha = atan2(scaled::length(v), q.w);
+    let axis = scaled::unit(v).unwrap_or(DVec3::X); // a real q: log's convention, π about x
+    let (s, c) = sin_cos_product(t, alpha);
+    let scale = (t * ln_norm(q, norm(q))).exp();
+    // ‖q‖ᵗ past f64::MAX: ±∞ where the direction has a component, 0 (not NaN) where it has none
+    let times = |x: f64| if x == 0.0 { x } else { x * scale };
+    DQuat::from_xyzw(
+        times(s * axis.x),
+        times(s * axis.y),
+        times(s * axis.z),
+        times(c),
+    )
 }

@@ -87,7 +87,6 @@ const REASONS = {
   14: () => `a deux premières lignes parallèles ou nulles${NBSP}: on ne peut pas la réorthonormer`,
   15: () => `est trop grand${NBSP}: son exponentielle dépasse les nombres représentables`,
   17: (a) => `doit avoir une longueur multiple de ${a}`,
-  18: (a, b) => `doit être strictement compris entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
   19: (a, b, d, v) => `doit être un nombre, pas ${describe(v)}`,
   20: (a, b, d, v) => `doit être un tableau de nombres (Array ou Float64Array), pas ${describe(v)}`,
   21: (a, b, d, v) => `doit contenir des nombres, mais à l’indice ${a} il y a ${entry(v, a)}`,
@@ -99,6 +98,7 @@ const REASONS = {
   24: (a, b, d, v) => `doit être un texte, pas ${describe(v)}`,
   25: (a, b, d, v) => `doit être un booléen (true ou false), pas ${describe(v)}`,
   26: (a, b) => `est trop long${NBSP}: ${frenchNumber(a)} caractères, au plus ${frenchNumber(b)}`,
+  29: (a, b) => `doit être compris entre ${frenchNumber(a)} (inclus) et ${frenchNumber(b)} (exclu)`,
 };
 
 /** Why a result is refused (code 27): it has no argument to name. */

@@ -88,7 +88,6 @@ pub enum Code {
     ExpOverflow = 15,
     Parse = 16,
     LengthNotMultiple = 17,
-    OpenRange = 18,
     NotANumber = 19,
     NotAnArray = 20,
     NotANumberEntry = 21,
@@ -99,6 +98,7 @@ pub enum Code {
     TooLong = 26,
     ResultNotFinite = 27,
     OutOfMemory = 28,
+    HalfOpenRange = 29,
 }
 
 /// The first error of the call in progress, kept until the call returns (the module runs on

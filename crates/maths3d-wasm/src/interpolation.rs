@@ -64,13 +64,14 @@ pub fn lerp_euler(e0: &Arr, e1: &Arr, t: &Num, wrapped: &Flag) -> Res<Floats> {
     c.out(e.to_array())
 }
 
-/// The slerp weights [k₀, k₁] for an arc of angle ω (0 < ω < π) at t.
+/// The slerp weights [k₀, k₁] for an arc of angle ω (0 ≤ ω < π) at t; at ω = 0 their limit,
+/// lerp's weights (1 − t, t).
 #[wasm_bindgen(js_name = slerpWeights)]
 pub fn slerp_weights(omega: &Num, t: &Num) -> Res<Floats> {
     let c = Call("slerpWeights");
     let omega = c.num("ω", omega);
-    if omega <= 0.0 || omega >= core::f64::consts::PI {
-        return Err(c.fail("ω", Code::OpenRange, 0.0, core::f64::consts::PI, ""));
+    if !(0.0..core::f64::consts::PI).contains(&omega) {
+        return Err(c.fail("ω", Code::HalfOpenRange, 0.0, core::f64::consts::PI, ""));
     }
     let (k0, k1) = interp::slerp_weights(omega, c.num("t", t));
     c.out([k0, k1])

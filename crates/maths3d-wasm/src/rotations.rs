@@ -5,7 +5,7 @@ use glam::DQuat;
 use maths3d::conversions as conv;
 use maths3d::euler::{self, Euler};
 use maths3d::quaternion::{self as quat, to_wxyz};
-use maths3d::{matrix, three};
+use maths3d::{matrix, scaled, three};
 use wasm_bindgen::prelude::*;
 
 /// (h, p, b) checked finite.
@@ -101,7 +101,7 @@ pub fn matrix_orthonormality_error(m: &Arr) -> Res<f64> {
 #[wasm_bindgen(js_name = matrixDeterminant)]
 pub fn matrix_determinant(m: &Arr) -> Res<f64> {
     let c = Call("matrixDeterminant");
-    c.scalar(c.matrix("M", m).determinant())
+    c.scalar(matrix::determinant(c.matrix("M", m)))
 }
 
 /// Mᵀ, which is M⁻¹ for a rotation.
@@ -131,7 +131,12 @@ pub fn matrix_apply(m: &Arr, v: &Arr) -> Res<Floats> {
 pub fn orthonormalize(m: &Arr) -> Res<Floats> {
     let c = Call("orthonormalize");
     let r = c.matrix("M", m);
-    if r.x_axis.cross(r.y_axis).length() < 1e-12 {
+    // parallel or zero rows, judged on their directions (so that tiny or huge rows are fine)
+    let independent = match (scaled::unit(r.x_axis), scaled::unit(r.y_axis)) {
+        (Some(a), Some(b)) => a.cross(b).length() >= 1e-12,
+        _ => false,
+    };
+    if !independent {
         return Err(c.fail("M", Code::ParallelRows, 0.0, 0.0, ""));
     }
     m_out(c, matrix::orthonormalize(r))

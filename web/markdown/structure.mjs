@@ -2,6 +2,8 @@
 // - `## Titre {#topic-id}` gives a heading a stable id (the topic's), checked against the list;
 // - `:::piege`, `:::retenir`, `:::exemple[Titre]`, `:::definition`, `:::erratum` make the
 //   course's highlighted blocks;
+// - `:::verifiez[Question]` is a self-check: the question shown, the answer (the block's body)
+//   folded in a <details> that the reader opens, and that prints open;
 // - root-relative links `/chapitre-2/…` get the site's base path;
 // - raw HTML written in a lesson is refused, but for a few inline tags.
 import { visit } from 'unist-util-visit';
@@ -49,6 +51,7 @@ export function remarkBlocks() {
         if (label) node.children.push({ type: 'paragraph', data: { hName: 'figcaption' }, children: label.children });
         return;
       }
+      if (node.name === 'verifiez') return selfCheck(vfile, node);
       const title = BLOCKS[node.name];
       if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
@@ -69,6 +72,30 @@ export function remarkBlocks() {
       parent.children.splice(index, 1, { type: 'text', value: text });
     });
   };
+}
+
+/**
+ * `:::verifiez[Question]` → an aside titled « Vérifiez-vous », the question, then the answer
+ * folded: <details><summary>Voir la réponse</summary>…</details>. The question is required.
+ */
+function selfCheck(vfile, node) {
+  const label = node.children[0]?.data?.directiveLabel ? node.children.shift() : null;
+  if (!label || label.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa question entre crochets : « :::verifiez[Question ?] »');
+  if (node.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa réponse dans son corps');
+  const answer = {
+    type: 'selfCheckAnswer',
+    data: { hName: 'details', hProperties: { className: ['verifiez-reponse'] } },
+    children: [
+      { type: 'paragraph', data: { hName: 'summary' }, children: [{ type: 'text', value: 'Voir la réponse' }] },
+      ...node.children,
+    ],
+  };
+  node.data = { hName: 'aside', hProperties: { className: ['bloc', 'bloc-verifiez'] } };
+  node.children = [
+    { type: 'paragraph', data: { hProperties: { className: ['bloc-titre'] } }, children: [{ type: 'text', value: 'Vérifiez-vous' }] },
+    { type: 'paragraph', data: { hProperties: { className: ['verifiez-question'] } }, children: label.children },
+    answer,
+  ];
 }
 
 /** Refuses raw HTML but for a few inline tags. */

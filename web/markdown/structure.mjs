@@ -4,6 +4,7 @@
 //   course's highlighted blocks;
 // - `:::verifiez[Question]` is a self-check: the question shown, the answer (the block's body)
 //   folded in a <details> that the reader opens, and that prints open;
+// - punctuation right after inline math (« $x$, ») stays on the math's line;
 // - root-relative links `/chapitre-2/…` get the site's base path;
 // - raw HTML written in a lesson is refused, but for a few inline tags.
 import { visit } from 'unist-util-visit';
@@ -66,12 +67,38 @@ export function remarkBlocks() {
         children: [{ type: 'text', value: label }],
       });
     });
+    bindMathPunctuation(tree);
     visit(tree, 'textDirective', (node, index, parent) => {
       // a stray `:mot` in French text (« Note:x ») is text, not a directive
       const text = `:${node.name}${node.children.length ? `[${node.children.map((c) => c.value ?? '').join('')}]` : ''}`;
       parent.children.splice(index, 1, { type: 'text', value: text });
     });
   };
+}
+
+// KaTeX draws inline math as inline blocks, and Chromium breaks the line after one even before
+// a comma or a no-break space (a word joiner does not stop it). The math and the punctuation or
+// no-break-spaced unit glued to it go in one unbreakable span. Only short formulas: a long one
+// (or a computed value, whose width is unknown here) must keep its own break points.
+const GLUED = /^(?:\u00a0\S+|[,.;:!?)\]»…]+)/;
+const GLUE_MAX_TEX = 40;
+
+/** `$x$, …` → <span style="white-space: nowrap">$x$,</span> … */
+function bindMathPunctuation(tree) {
+  visit(tree, 'inlineMath', (node, index, parent) => {
+    const next = parent?.children[index + 1];
+    if (node.value.length > GLUE_MAX_TEX || node.value.includes('[[=')) return;
+    const glued = next?.type === 'text' ? next.value.match(GLUED) : null;
+    if (!glued) return;
+    next.value = next.value.slice(glued[0].length);
+    const span = {
+      type: 'mathGlue',
+      data: { hName: 'span', hProperties: { style: 'white-space: nowrap' } },
+      children: [node, { type: 'text', value: glued[0] }],
+    };
+    parent.children.splice(index, next.value ? 1 : 2, span);
+    return index + 1;
+  });
 }
 
 /**

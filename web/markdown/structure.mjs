@@ -2,6 +2,9 @@
 // - `## Titre {#topic-id}` gives a heading a stable id (the topic's), checked against the list;
 // - `:::piege`, `:::retenir`, `:::exemple[Titre]`, `:::definition`, `:::erratum` make the
 //   course's highlighted blocks;
+// - `:::verifiez[Question]` is a self-check: the question shown, the answer (the block's body)
+//   folded in a <details> that the reader opens, and that prints open;
+// - punctuation right after inline math (« $x$, ») stays on the math's line;
 // - root-relative links `/chapitre-2/…` get the site's base path;
 // - raw HTML written in a lesson is refused, but for a few inline tags.
 import { visit } from 'unist-util-visit';
@@ -49,6 +52,7 @@ export function remarkBlocks() {
         if (label) node.children.push({ type: 'paragraph', data: { hName: 'figcaption' }, children: label.children });
         return;
       }
+      if (node.name === 'verifiez') return selfCheck(vfile, node);
       const title = BLOCKS[node.name];
       if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
@@ -63,12 +67,62 @@ export function remarkBlocks() {
         children: [{ type: 'text', value: label }],
       });
     });
+    bindMathPunctuation(tree);
     visit(tree, 'textDirective', (node, index, parent) => {
       // a stray `:mot` in French text (« Note:x ») is text, not a directive
       const text = `:${node.name}${node.children.length ? `[${node.children.map((c) => c.value ?? '').join('')}]` : ''}`;
       parent.children.splice(index, 1, { type: 'text', value: text });
     });
   };
+}
+
+// KaTeX draws inline math as inline blocks, and Chromium breaks the line after one even before
+// a comma or a no-break space (a word joiner does not stop it). The math and the punctuation or
+// no-break-spaced unit glued to it go in one unbreakable span. Only short formulas: a long one
+// (or a computed value, whose width is unknown here) must keep its own break points.
+const GLUED = /^(?:\u00a0\S+|[,.;:!?)\]»…]+)/;
+const GLUE_MAX_TEX = 40;
+
+/** `$x$, …` → <span style="white-space: nowrap">$x$,</span> … */
+function bindMathPunctuation(tree) {
+  visit(tree, 'inlineMath', (node, index, parent) => {
+    const next = parent?.children[index + 1];
+    if (node.value.length > GLUE_MAX_TEX || node.value.includes('[[=')) return;
+    const glued = next?.type === 'text' ? next.value.match(GLUED) : null;
+    if (!glued) return;
+    next.value = next.value.slice(glued[0].length);
+    const span = {
+      type: 'mathGlue',
+      data: { hName: 'span', hProperties: { style: 'white-space: nowrap' } },
+      children: [node, { type: 'text', value: glued[0] }],
+    };
+    parent.children.splice(index, next.value ? 1 : 2, span);
+    return index + 1;
+  });
+}
+
+/**
+ * `:::verifiez[Question]` → an aside titled « Vérifiez-vous », the question, then the answer
+ * folded: <details><summary>Voir la réponse</summary>…</details>. The question is required.
+ */
+function selfCheck(vfile, node) {
+  const label = node.children[0]?.data?.directiveLabel ? node.children.shift() : null;
+  if (!label || label.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa question entre crochets : « :::verifiez[Question ?] »');
+  if (node.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa réponse dans son corps');
+  const answer = {
+    type: 'selfCheckAnswer',
+    data: { hName: 'details', hProperties: { className: ['verifiez-reponse'] } },
+    children: [
+      { type: 'paragraph', data: { hName: 'summary' }, children: [{ type: 'text', value: 'Voir la réponse' }] },
+      ...node.children,
+    ],
+  };
+  node.data = { hName: 'aside', hProperties: { className: ['bloc', 'bloc-verifiez'] } };
+  node.children = [
+    { type: 'paragraph', data: { hProperties: { className: ['bloc-titre'] } }, children: [{ type: 'text', value: 'Vérifiez-vous' }] },
+    { type: 'paragraph', data: { hProperties: { className: ['verifiez-question'] } }, children: label.children },
+    answer,
+  ];
 }
 
 /** Refuses raw HTML but for a few inline tags. */

@@ -1,0 +1,264 @@
+// The checks every engine passes, written once: each engine's test file only says how to drive
+// its browser (an `Engine`). One browser per engine for the whole file, one page per lesson:
+// the page loads, every widget comes alive (a WebGL canvas that draws, no fallback notice),
+// one keyboard interaction per widget gives the core's values, and nothing went wrong on the
+// way (no page error, no console error, no request to another origin, no failed request).
+import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
+import { core } from '../../helpers/core';
+import fs from 'node:fs';
+import path from 'node:path';
+import { builtPages, dist, pageUrl } from '../../helpers/lessons';
+import { fr, frQuat } from '../../../web/format.mjs';
+import { decodePng, inkOf } from './png';
+import { openTestSite, type TestSite } from './site';
+
+export type Key = 'ArrowRight' | 'End';
+
+/** One tab of the engine's browser. */
+export interface EnginePage {
+  /** Navigates and waits for the load event. */
+  goto(url: string): Promise<void>;
+  /** Runs a function in the page (serialized: no closure over test variables). */
+  evaluate<T, A extends unknown[]>(fn: (...args: A) => T, ...args: A): Promise<T>;
+  /** A PNG of the element, scrolled into view. */
+  screenshot(selector: string): Promise<Buffer>;
+  /** Focuses the element and presses a key, as a keyboard does. */
+  press(selector: string, key: Key): Promise<void>;
+  /** Page errors, console errors and warnings; URLs of other origins asked for. */
+  problems(): Promise<{ errors: string[]; external: string[] }>;
+  close(): Promise<void>;
+}
+
+export interface Engine {
+  version: string;
+  /** A new tab for the site at `origin` (requests elsewhere are other origins). */
+  newPage(origin: string): Promise<EnginePage>;
+  close(): Promise<void>;
+}
+
+export interface EngineSpec {
+  name: string;
+  /** Starts the browser on the X display given. */
+  launch(display: string): Promise<Engine>;
+}
+
+const FALLBACK = /n’est pas disponible|n’a pas pu se charger/;
+const NOT_FOUND = '/page-inexistante/';
+
+/** Home, every lesson and the 404 page (asked for at a path that does not exist), with the widgets each one has. */
+export const ENGINE_PAGES = builtPages().map((file) => ({
+  url: file === '404.html' ? NOT_FOUND : pageUrl(file),
+  widgets: [...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure[^>]*\bdata-widget="([^"]+)"/g)].map((m) => m[1]),
+}));
+
+const rad = (deg: number) => core.radians(deg);
+type Readouts = Record<string, string | string[]>;
+
+/**
+ * One keyboard interaction per widget: the slider it focuses, the key it presses, and the
+ * readouts that must follow, computed here by the core from the state the sliders show after
+ * the key (`v`, by field).
+ */
+export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: Record<string, number>) => Readouts }> = {
+  'polaire-2d': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const [x, y] = core.polarToCartesian(v.r, rad(v.theta));
+      return { r: fr(v.r, 2), x: fr(x, 3), y: fr(y, 3) };
+    },
+  },
+  'euler-conventions': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => ({
+      M: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })),
+      q: frQuat(core.eulerToQuaternion(rad(v.h), rad(v.p), rad(v.b)), 4),
+    }),
+  },
+  slerp: {
+    field: 't',
+    key: 'End',
+    expected: (v) => {
+      const q0 = core.eulerToQuaternion(rad(v.h0), rad(v.p0), rad(v.b0));
+      const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
+      return { t: fr(v.t, 2), q: frQuat(core.slerp(q0, q1, v.t), 4) };
+    },
+  },
+};
+
+/**
+ * What probe.js saw in the page: its errors, and the URLs of other origins the page asked for,
+ * whether the CSP blocked them (securitypolicyviolation) or they went out (resource timing).
+ */
+export function readProbe(page: EnginePage): Promise<{ errors: string[]; external: string[] }> {
+  return page.evaluate(() => {
+    const probe = (window as unknown as { __engineProbe?: { errors: string[]; blocked: { uri: string; directive: string }[] } }).__engineProbe;
+    if (!probe) return { errors: ['probe.js did not run in this page'], external: [] };
+    const other = (u: string) => /^https?:/.test(u) && new URL(u).origin !== location.origin;
+    const timed = performance.getEntriesByType('resource').map((e) => e.name).filter(other);
+    const blocked = probe.blocked.filter((b) => other(b.uri)).map((b) => b.uri);
+    const refused = probe.blocked.filter((b) => !other(b.uri)).map((b) => `CSP ${b.directive}: ${b.uri}`);
+    return { errors: [...probe.errors, ...refused], external: [...new Set([...blocked, ...timed])] };
+  });
+}
+
+const figure = (id: string) => `figure[data-widget="${id}"]`;
+
+/** Polls `read` until `done` holds (or the time runs out); returns the last value read. */
+async function poll<T>(read: () => Promise<T>, done: (v: T) => boolean, ms = 10_000): Promise<T> {
+  const end = Date.now() + ms;
+  let v = await read();
+  while (!done(v) && Date.now() < end) {
+    await new Promise((r) => setTimeout(r, 100));
+    v = await read();
+  }
+  return v;
+}
+
+/** The range inputs of a widget: value, min, max, step, by field. */
+function sliders(page: EnginePage, id: string) {
+  return page.evaluate((sel: string) => {
+    const out: Record<string, { value: number; min: number; max: number; step: number }> = {};
+    for (const i of document.querySelectorAll<HTMLInputElement>(`${sel} input[type="range"][data-field]`)) {
+      out[i.dataset.field!] = { value: Number(i.value), min: Number(i.min), max: Number(i.max), step: Number(i.step) };
+    }
+    return out;
+  }, figure(id));
+}
+
+/** The widget's readouts as shown: text, or the cells of a matrix. */
+function readouts(page: EnginePage, id: string, keys: string[]) {
+  return page.evaluate(
+    (sel: string, ks: string[]) => {
+      const out: Record<string, string | string[]> = {};
+      for (const k of ks) {
+        const el = document.querySelector(`${sel} [data-key="${k}"]`);
+        out[k] = el?.tagName === 'TABLE' ? [...el.querySelectorAll('td')].map((td) => td.textContent ?? '') : (el?.textContent ?? '(absent)');
+      }
+      return out;
+    },
+    figure(id),
+    keys,
+  );
+}
+
+/** The widget's view as the reader gets it: live (a drawn canvas), the poster, or a notice. */
+function liveness(page: EnginePage, id: string) {
+  return page.evaluate((sel: string) => {
+    const f = document.querySelector<HTMLElement>(sel)!;
+    const poster = f.querySelector<HTMLElement>('.widget-poster');
+    return {
+      live: f.classList.contains('is-live'),
+      canvas: !!f.querySelector('.widget-stage canvas'),
+      posterShown: !!poster && getComputedStyle(poster).visibility !== 'hidden' && getComputedStyle(poster).display !== 'none',
+      status: f.querySelector('.widget-status')?.textContent ?? '',
+    };
+  }, figure(id));
+}
+
+export function engineSuite(spec: EngineSpec): void {
+  let site: TestSite;
+  let engine: Engine;
+  beforeAll(async () => {
+    site = await openTestSite();
+    const started = Date.now();
+    engine = await spec.launch(inject('display'));
+    console.log(`${spec.name} ${engine.version}: started in ${Date.now() - started} ms`);
+  });
+  afterAll(async () => {
+    await engine?.close();
+    await site?.close();
+  });
+
+  it(`${spec.name}: the watchers catch a page error and a request to another origin (they are not blind)`, async () => {
+    const page = await engine.newPage(site.url);
+    await page.goto(`${site.url}/`);
+    await page.evaluate(() => {
+      const img = document.createElement('img');
+      img.src = 'https://example.invalid/sonde.png';
+      document.body.append(img);
+      setTimeout(() => {
+        throw new Error('sonde');
+      });
+    });
+    const seen = await poll(
+      () => page.problems(),
+      (p) => p.external.length > 0 && p.errors.some((e) => e.includes('sonde')),
+      5_000,
+    );
+    expect(seen.external, 'the request to example.invalid').toContain('https://example.invalid/sonde.png');
+    expect(seen.errors.join('\n'), 'the error thrown').toContain('sonde');
+    await page.close();
+  });
+
+  describe.each(ENGINE_PAGES)(`${spec.name}: $url`, ({ url, widgets }) => {
+    let page: EnginePage;
+    beforeAll(async () => {
+      site.clearLog();
+      page = await engine.newPage(site.url);
+      await page.goto(site.url + url);
+      const found = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')].map((f) => f.dataset.widget!));
+      expect(found, `the widgets of ${url}`).toEqual(widgets);
+      // a scroll engages the reader: every widget near the viewport loads its WebGL view
+      await page.evaluate(() => window.scrollBy(0, 1));
+    });
+    afterAll(async () => page?.close());
+
+    if (widgets.length > 0) it('runs every widget live: a WebGL canvas that draws, no fallback notice', async () => {
+      for (const id of widgets) {
+        await page.evaluate((sel: string) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), figure(id));
+        const state = await poll(
+          () => liveness(page, id),
+          (s) => (s.live && s.canvas) || FALLBACK.test(s.status),
+          30_000,
+        );
+        expect(state, `${id}: live with a canvas, no notice, the poster hidden`).toEqual({ live: true, canvas: true, posterShown: false, status: '' });
+        await new Promise((r) => setTimeout(r, 300));
+        const { ink, colors } = inkOf(decodePng(await page.screenshot(`${figure(id)} .widget-stage`)));
+        expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
+        expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
+        expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
+      }
+    });
+
+    if (widgets.length > 0) it('answers the keyboard: one key on a slider of each widget, and the readouts are the core’s', async () => {
+      for (const id of widgets) {
+        const k = KEYBOARD[id];
+        expect(k, `${id}: a keyboard interaction to test (KEYBOARD in tests/e2e/engines/suite.ts)`).toBeDefined();
+        const before = await sliders(page, id);
+        const s = before[k.field];
+        const want = k.key === 'End' ? s.max : Math.min(s.max, s.value + s.step);
+        expect(want, `${id}: ${k.key} on ${k.field} must change it (start ${s.value})`).not.toBe(s.value);
+        const input = `${figure(id)} input[type="range"][data-field="${k.field}"]`;
+        // the controls are enabled once the core has loaded
+        await poll(() => page.evaluate((sel: string) => document.querySelector<HTMLInputElement>(sel)!.disabled, input), (d) => !d, 20_000);
+        await page.press(input, k.key);
+        const after = await poll(
+          () => sliders(page, id),
+          (v) => Math.abs(v[k.field].value - want) < 1e-9,
+          5_000,
+        );
+        expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
+        const values = Object.fromEntries(Object.entries(after).map(([f, v]) => [f, v.value]));
+        const expected = k.expected(values);
+        const shown = await poll(
+          () => readouts(page, id, Object.keys(expected)),
+          // key by key: a driver may hand the object back with its keys in another order
+          (r) => Object.keys(expected).every((key) => JSON.stringify(r[key]) === JSON.stringify(expected[key])),
+          5_000,
+        );
+        expect(shown, `${id}: readouts after ${k.key} on ${k.field}, state ${JSON.stringify(values)}`).toEqual(expected);
+      }
+    });
+
+    it('logs no error, asks no other origin, and every request it makes succeeds', async () => {
+      await new Promise((r) => setTimeout(r, 300));
+      const { errors, external } = await page.problems();
+      expect(errors, `${spec.name}: errors on ${url}`).toEqual([]);
+      expect(external, `${spec.name}: requests to other origins from ${url}`).toEqual([]);
+      const failed = site.log.filter((s) => s.status >= 400 && !(url === NOT_FOUND && s.path === NOT_FOUND));
+      expect(failed, `${spec.name}: failed requests from ${url}`).toEqual([]);
+    });
+  });
+}

@@ -1,6 +1,7 @@
 // `npm test`: installs what is missing, builds, then runs every test: cargo test (unit,
 // integration, property and doc tests), clippy, rustfmt, and vitest (wasm bindings, content,
-// exercises, and the browser tests against the built site).
+// exercises, and the browser tests against the built site, in Chromium, then in Firefox and
+// WebKit).
 import { run, step } from './lib.mjs';
 import { setup } from './setup.mjs';
 import { buildWasm } from './build-wasm.mjs';
@@ -19,4 +20,5 @@ await buildSite();
 step('tsc --noEmit (the site’s TypeScript)', () => run('npx', ['tsc', '--noEmit', '-p', 'tsconfig.json']));
 step('vitest : liaisons wasm, contenu, budgets', () => run('npx', ['vitest', 'run', '--project', 'unit']));
 step('vitest : navigateur (Chromium) contre le site construit', () => run('npx', ['vitest', 'run', '--project', 'e2e']));
+step('vitest : Firefox (Gecko) et WebKit contre le site construit', () => run('npx', ['vitest', 'run', '--project', 'engines']));
 console.log(`\nTous les tests sont passés en ${((Date.now() - started) / 60000).toFixed(1)} min.`);

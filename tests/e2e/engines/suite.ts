@@ -7,7 +7,7 @@ import { afterAll, beforeAll, describe, expect, inject, it } from 'vitest';
 import { core } from '../../helpers/core';
 import fs from 'node:fs';
 import path from 'node:path';
-import { builtPages, dist, pageUrl } from '../../helpers/lessons';
+import { builtPages, dist, pageUrl, root } from '../../helpers/lessons';
 import { fr, frQuat } from '../../../web/format.mjs';
 import { decodePng, inkOf } from './png';
 import { openTestSite, type TestSite } from './site';
@@ -42,6 +42,7 @@ export interface EngineSpec {
   launch(display: string): Promise<Engine>;
 }
 
+const ARTIFACTS = path.join(root, 'tests/.artifacts');
 const FALLBACK = /n’est pas disponible|n’a pas pu se charger/;
 const NOT_FOUND = '/page-inexistante/';
 
@@ -215,7 +216,10 @@ export function engineSuite(spec: EngineSpec): void {
         );
         expect(state, `${id}: live with a canvas, no notice, the poster hidden`).toEqual({ live: true, canvas: true, posterShown: false, status: '' });
         await new Promise((r) => setTimeout(r, 300));
-        const { ink, colors } = inkOf(decodePng(await page.screenshot(`${figure(id)} .widget-stage`)));
+        const png = await page.screenshot(`${figure(id)} .widget-stage`);
+        fs.mkdirSync(ARTIFACTS, { recursive: true });
+        fs.writeFileSync(path.join(ARTIFACTS, `${spec.name.toLowerCase()}-${id}.png`), png);
+        const { ink, colors } = inkOf(decodePng(png));
         expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
         expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
         expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);

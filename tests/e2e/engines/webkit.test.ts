@@ -4,9 +4,9 @@
 // log endpoint): page errors and the requests to other origins come from probe.js.
 import { Builder, By, Capabilities, Key, type WebDriver } from 'selenium-webdriver';
 import remote from 'selenium-webdriver/remote/index.js';
+import { MINIBROWSER } from '../../../scripts/setup.mjs';
 import { engineSuite, readProbe, type Engine, type EnginePage } from './suite';
 
-const MINIBROWSER = '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
 const KEYS = { ArrowRight: Key.ARROW_RIGHT, End: Key.END };
 
 /** The one window of the session, as a page (WebDriver classic drives one tab at a time). */

@@ -37,6 +37,13 @@ async function geckoPage(page: Page, origin: string): Promise<EnginePage> {
       const probe = await readProbe(self);
       return { errors: [...errors], external: [...new Set([...intercepted, ...probe.external])] };
     },
+    moveMouse: (to) => page.mouse.move(...to),
+    async drag(from, to) {
+      await page.mouse.move(...from);
+      await page.mouse.down();
+      await page.mouse.move(...to, { steps: 4 });
+      await page.mouse.up();
+    },
     close: () => page.close(),
   };
   return self;

@@ -24,6 +24,10 @@ export interface EnginePage {
   screenshot(selector: string): Promise<Buffer>;
   /** Focuses the element and presses a key, as a keyboard does. */
   press(selector: string, key: Key): Promise<void>;
+  /** Moves the mouse to a viewport point (CSS px). */
+  moveMouse(to: [number, number]): Promise<void>;
+  /** Presses the mouse at viewport point `from` (CSS px), moves it to `to` in a few steps, releases it. */
+  drag(from: [number, number], to: [number, number]): Promise<void>;
   /** Page errors, console errors and warnings; URLs of other origins asked for. */
   problems(): Promise<{ errors: string[]; external: string[] }>;
   close(): Promise<void>;
@@ -191,6 +195,53 @@ export function engineSuite(spec: EngineSpec): void {
     expect(seen.external, 'the request to example.invalid').toContain('https://example.invalid/sonde.png');
     expect(seen.errors.join('\n'), 'the error thrown').toContain('sonde');
     await page.close();
+  });
+
+  // Found in Gecko: a drag that ends due west of the pole, a hair below the polar axis, gave
+  // θ = −180°, outside the canonical (−180°, 180°]. The pointer lands on whole pixels; the page
+  // is shifted by a fraction of a pixel so that the axis runs about 0.03 px above that row, as it
+  // may on any layout (it did, by chance, on the lesson's layout in Firefox).
+  // `it.fails` until web/widgets/polaire-2d.ts folds the rounded angle back into (−180°, 180°]
+  // (drag(): `theta: d <= -180 ? d + 360 : d` on the rounded degrees); then make it `it`.
+  describe(`${spec.name}: dragging the point of polaire-2d`, () => {
+    it.fails('due west of the pole, a hair (0.03 px) below the axis, θ reads 180° (canonical), never −180°', async () => {
+      const id = 'polaire-2d';
+      const page = await engine.newPage(site.url);
+      await page.goto(`${site.url}/chapitre-1/polaires-plan/`);
+      await page.evaluate((sel: string) => {
+        document.querySelector(sel)!.scrollIntoView({ block: 'center' });
+        scrollTo(0, Math.round(scrollY));
+      }, figure(id));
+      await poll(() => liveness(page, id), (s) => s.live, 30_000);
+      const canvasBox = () =>
+        page.evaluate((sel: string) => {
+          const r = document.querySelector(`${sel} canvas`)!.getBoundingClientRect();
+          return { x: r.x, y: r.y, width: r.width, height: r.height, cy: r.y + r.height / 2 };
+        }, figure(id));
+      // where a pointer sent to a whole pixel lands in the page (Gecko: a fixed fraction off)
+      await page.evaluate(() => addEventListener('pointermove', (e) => ((window as unknown as { __pointer: number[] }).__pointer = [e.clientX, e.clientY]), true));
+      await page.moveMouse([10, 10]);
+      const offset = (await poll(() => page.evaluate(() => (window as unknown as { __pointer?: number[] }).__pointer), (p) => !!p))![1] - 10;
+      const before = await canvasBox();
+      const gap = Math.ceil(before.cy - offset) + offset - before.cy;
+      await page.evaluate((px: number) => (document.documentElement.style.paddingTop = `${px}px`), gap >= 0.03 ? gap - 0.03 : gap + 0.97);
+      const box = await canvasBox();
+      const row = Math.ceil(box.cy - offset);
+      // layouts round to 1/60 px (Gecko) or 1/64 px (WebKit): anything under 0.1 px is within
+      // 0.05° of due west at a quarter of the canvas from the pole
+      const below = row + offset - box.cy;
+      expect(below > 0 && below < 0.08, `the pointer row lies 0 to 0.08 px below the axis (${below} px)`).toBe(true);
+      await page.drag([Math.round(box.x + box.width / 2), row], [Math.round(box.x + box.width * 0.25), row]);
+      const shown = await poll(
+        () => readouts(page, id, ['theta']).then((r) => r.theta),
+        (t) => t !== '40°',
+        5_000,
+      );
+      const at = await page.evaluate(() => (window as unknown as { __pointer: number[] }).__pointer);
+      expect(at[1] - box.cy, `the pointer as the page got it (${at}) a hair below the axis (y = ${box.cy})`).toBeGreaterThan(0);
+      expect(shown, `θ after the drag (canonical: in (−180°, 180°]); the pointer ended at ${at}, the pole at ${[box.x + box.width / 2, box.cy]}`).toBe('180°');
+      await page.close();
+    });
   });
 
   describe.each(ENGINE_PAGES)(`${spec.name}: $url`, ({ url, widgets }) => {

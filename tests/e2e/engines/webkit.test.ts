@@ -2,12 +2,15 @@
 // driven by selenium-webdriver through Debian's WebKitWebDriver, headful on the run's Xvfb
 // with Mesa's software rasterizer. WebKitWebDriver speaks classic WebDriver only (no BiDi, no
 // log endpoint): page errors and the requests to other origins come from probe.js.
-import { Builder, By, Capabilities, Key, type WebDriver } from 'selenium-webdriver';
+import { Builder, By, Capabilities, Key, Origin, type WebDriver } from 'selenium-webdriver';
 import remote from 'selenium-webdriver/remote/index.js';
 import { MINIBROWSER } from '../../../scripts/setup.mjs';
 import { engineSuite, readProbe, type Engine, type EnginePage } from './suite';
 
 const KEYS = { ArrowRight: Key.ARROW_RIGHT, End: Key.END };
+
+/** A viewport point for WebDriver classic actions, which move the pointer to whole pixels. */
+const at = ([x, y]: [number, number]) => ({ origin: Origin.VIEWPORT, x: Math.round(x), y: Math.round(y) });
 
 /** The one window of the session, as a page (WebDriver classic drives one tab at a time). */
 function webkitPage(driver: WebDriver): EnginePage {
@@ -26,6 +29,12 @@ function webkitPage(driver: WebDriver): EnginePage {
       const el = await driver.findElement(By.css(selector));
       await driver.executeScript('arguments[0].focus()', el);
       await driver.actions().sendKeys(KEYS[key]).perform();
+    },
+    async moveMouse(to) {
+      await driver.actions().move(at(to)).perform();
+    },
+    async drag(from, to) {
+      await driver.actions().move(at(from)).press().move({ ...at(to), duration: 100 }).release().perform();
     },
     problems: () => readProbe(self),
     async close() {

@@ -27,7 +27,8 @@ async function geckoPage(page: Page, origin: string): Promise<EnginePage> {
     evaluate: (fn, ...args) => page.evaluate(fn as never, ...args) as never,
     async screenshot(selector) {
       const el = await page.waitForSelector(selector);
-      return Buffer.from(await el!.screenshot({ scrollIntoView: true }));
+      await el!.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+      return Buffer.from(await el!.screenshot());
     },
     async press(selector, key) {
       await page.focus(selector);

@@ -1,8 +1,10 @@
-// The page-side watcher for an engine whose driver reports neither page errors nor console
-// messages (WebKitWebDriver speaks classic WebDriver only). The test server puts this script
-// first in every page's <head>, so it listens before any script of the site runs. It records
-// uncaught errors, rejected promises, console errors and warnings, failed resource loads and
-// Content-Security-Policy violations; the test reads `window.__engineProbe`.
+// The page-side watcher, put first in every page's <head> by the test server (site.ts), so it
+// listens before any script of the site runs. It records uncaught errors, rejected promises,
+// console errors and warnings, failed resource loads and Content-Security-Policy violations;
+// the test reads `window.__engineProbe`. In WebKit it is the one source of page errors
+// (WebKitWebDriver speaks classic WebDriver only: no BiDi, no log endpoint); in every engine
+// its CSP violations list the other origins the page tried, which the CSP blocks before any
+// driver sees a request.
 (() => {
   const probe = { errors: [], blocked: [] };
   window.__engineProbe = probe;

@@ -200,19 +200,20 @@ export function engineSuite(spec: EngineSpec): void {
   // Found in Gecko: a drag that ends due west of the pole, a hair below the polar axis, gave
   // θ = −180°, outside the canonical (−180°, 180°]. The pointer lands on whole pixels; the page
   // is shifted by a fraction of a pixel so that the axis runs about 0.03 px above that row, as it
-  // may on any layout (it did, by chance, on the lesson's layout in Firefox).
-  // `it.fails` until web/widgets/polaire-2d.ts folds the rounded angle back into (−180°, 180°]
-  // (drag(): `theta: d <= -180 ? d + 360 : d` on the rounded degrees); then make it `it`.
-  describe(`${spec.name}: dragging the point of polaire-2d`, () => {
-    it.fails('due west of the pole, a hair (0.03 px) below the axis, θ reads 180° (canonical), never −180°', async () => {
-      const id = 'polaire-2d';
-      const page = await engine.newPage(site.url);
+  // may on any layout (it did, by chance, on the lesson's layout in Firefox at 1280 × 900).
+  describe(`${spec.name}: dragging the point of polaire-2d due west, a hair below the axis`, () => {
+    const id = 'polaire-2d';
+    let page: EnginePage;
+    let drag: { theta: string; pointer: number[]; pole: number[] };
+    beforeAll(async () => {
+      page = await engine.newPage(site.url);
       await page.goto(`${site.url}/chapitre-1/polaires-plan/`);
       await page.evaluate((sel: string) => {
         document.querySelector(sel)!.scrollIntoView({ block: 'center' });
         scrollTo(0, Math.round(scrollY));
       }, figure(id));
-      await poll(() => liveness(page, id), (s) => s.live, 30_000);
+      const live = await poll(() => liveness(page, id), (s) => s.live, 30_000);
+      expect(live.live, `${id} live`).toBe(true);
       const canvasBox = () =>
         page.evaluate((sel: string) => {
           const r = document.querySelector(`${sel} canvas`)!.getBoundingClientRect();
@@ -227,20 +228,29 @@ export function engineSuite(spec: EngineSpec): void {
       await page.evaluate((px: number) => (document.documentElement.style.paddingTop = `${px}px`), gap >= 0.03 ? gap - 0.03 : gap + 0.97);
       const box = await canvasBox();
       const row = Math.ceil(box.cy - offset);
-      // layouts round to 1/60 px (Gecko) or 1/64 px (WebKit): anything under 0.1 px is within
-      // 0.05° of due west at a quarter of the canvas from the pole
-      const below = row + offset - box.cy;
-      expect(below > 0 && below < 0.08, `the pointer row lies 0 to 0.08 px below the axis (${below} px)`).toBe(true);
       await page.drag([Math.round(box.x + box.width / 2), row], [Math.round(box.x + box.width * 0.25), row]);
-      const shown = await poll(
-        () => readouts(page, id, ['theta']).then((r) => r.theta),
+      const theta = await poll(
+        () => readouts(page, id, ['theta']).then((r) => r.theta as string),
         (t) => t !== '40°',
         5_000,
       );
-      const at = await page.evaluate(() => (window as unknown as { __pointer: number[] }).__pointer);
-      expect(at[1] - box.cy, `the pointer as the page got it (${at}) a hair below the axis (y = ${box.cy})`).toBeGreaterThan(0);
-      expect(shown, `θ after the drag (canonical: in (−180°, 180°]); the pointer ended at ${at}, the pole at ${[box.x + box.width / 2, box.cy]}`).toBe('180°');
-      await page.close();
+      const pointer = await page.evaluate(() => (window as unknown as { __pointer: number[] }).__pointer);
+      drag = { theta, pointer, pole: [box.x + box.width / 2, box.cy] };
+    });
+    afterAll(async () => page?.close());
+
+    it('the pointer ended a hair (under 0.08 px) below the axis, a quarter of the canvas west of the pole', () => {
+      // layouts round to 1/60 px (Gecko) or 1/64 px (WebKit): under 0.1 px is within 0.05° of
+      // due west at this distance, where θ rounds to ±180.0°
+      const below = drag.pointer[1] - drag.pole[1];
+      expect(below > 0 && below < 0.08, `pointer ${drag.pointer}, pole ${drag.pole}: ${below} px below`).toBe(true);
+      expect(drag.pointer[0], `pointer ${drag.pointer}, pole ${drag.pole}`).toBeLessThan(drag.pole[0]);
+    });
+
+    // `it.fails` until web/widgets/polaire-2d.ts folds the rounded angle back into (−180°, 180°]
+    // (in drag(): `d <= -180 ? d + 360 : d` on the rounded degrees d); then make it `it`.
+    it.fails('θ reads 180° (canonical), never −180°', () => {
+      expect(drag.theta, `θ after the drag (canonical: in (−180°, 180°]); pointer ${drag.pointer}, pole ${drag.pole}`).toBe('180°');
     });
   });
 

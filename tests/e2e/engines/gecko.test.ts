@@ -1,7 +1,7 @@
 // The pages and the widgets in Gecko: Debian's firefox-esr, driven by puppeteer-core over
-// WebDriver BiDi, headful on the run's Xvfb (headless Firefox has no WebGL here) with Mesa's
-// software rasterizer. Page errors and console messages come from BiDi; requests to other
-// origins from request interception (aborted) and from probe.js.
+// WebDriver BiDi, headful on the run's Xvfb (headless, without a display, it has no WebGL
+// here), with Mesa's software rasterizer. Page errors and console messages come from BiDi;
+// requests to other origins from request interception (aborted) and from probe.js.
 import puppeteer, { type Page } from 'puppeteer-core';
 import { engineSuite, readProbe, type Engine, type EnginePage } from './suite';
 

@@ -25,6 +25,9 @@ export default defineConfig({
           name: 'engines',
           include: ['tests/e2e/engines/**/*.test.ts'],
           globalSetup: ['tests/e2e/engines/xvfb.ts'],
+          // one worker per engine: the two browsers wait on each other's GPU-less drawing less
+          // than on their own (22 s for both, 31 s one after the other, on this machine)
+          maxWorkers: 2,
           testTimeout: 120_000,
           hookTimeout: 120_000,
         },

@@ -176,24 +176,26 @@ export function engineSuite(spec: EngineSpec): void {
     await site?.close();
   });
 
-  it(`${spec.name}: the watchers catch a page error and a request to another origin (they are not blind)`, async () => {
+  it(`${spec.name}: the watchers catch a console warning, an uncaught exception and a request to another origin (they are not blind)`, async () => {
     const page = await engine.newPage(site.url);
     await page.goto(`${site.url}/`);
     await page.evaluate(() => {
       const img = document.createElement('img');
       img.src = 'https://example.invalid/sonde.png';
       document.body.append(img);
+      console.warn('sonde-console');
       setTimeout(() => {
-        throw new Error('sonde');
+        throw new Error('sonde-exception');
       });
     });
     const seen = await poll(
       () => page.problems(),
-      (p) => p.external.length > 0 && p.errors.some((e) => e.includes('sonde')),
+      (p) => p.external.length > 0 && ['sonde-console', 'sonde-exception'].every((w) => p.errors.some((e) => e.includes(w))),
       5_000,
     );
     expect(seen.external, 'the request to example.invalid').toContain('https://example.invalid/sonde.png');
-    expect(seen.errors.join('\n'), 'the error thrown').toContain('sonde');
+    expect(seen.errors.join('\n'), 'the console warning').toContain('sonde-console');
+    expect(seen.errors.join('\n'), 'the uncaught exception').toContain('sonde-exception');
     await page.close();
   });
 

@@ -14,9 +14,22 @@ export default defineConfig({
         test: {
           name: 'e2e',
           include: ['tests/e2e/**/*.test.ts'],
+          exclude: ['tests/e2e/engines/**'],
           fileParallelism: false,
           testTimeout: 120_000,
           hookTimeout: 180_000,
+        },
+      },
+      {
+        test: {
+          name: 'engines',
+          include: ['tests/e2e/engines/**/*.test.ts'],
+          globalSetup: ['tests/e2e/engines/xvfb.ts'],
+          // one worker per engine: the two browsers wait on each other's GPU-less drawing less
+          // than on their own (22 s for both, 31 s one after the other, on this machine)
+          maxWorkers: 2,
+          testTimeout: 120_000,
+          hookTimeout: 120_000,
         },
       },
     ],

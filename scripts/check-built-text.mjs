@@ -78,7 +78,11 @@ function around(text, index, length) {
  * lesson's line) or the broken value in its context.
  */
 export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
-  const text = pageText(fs.readFileSync(path.join(dist, page), 'utf8'));
+  const html = fs.readFileSync(path.join(dist, page), 'utf8');
+  const text = pageText(html);
+  // a lesson may name NaN, undefined or Infinity as code (`NaN` in the Markdown): that is
+  // the word explained, not a broken value
+  const prose = pageText(html.replace(/<code\b[^>]*>\s*(?:NaN|undefined|[+-]?Infinity)\s*<\/code>/g, ''));
   const lesson = lessonFor(page, contentDir);
   const source = lesson ? fs.readFileSync(lesson, 'utf8') : '';
   const lessonName = lesson ? path.relative(root, lesson) : undefined;
@@ -93,8 +97,8 @@ export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
     seen.add(what);
     problems.push({ page, lesson: lessonName, what: `valeur calculée laissée telle quelle : ${what}` });
   }
-  for (const m of text.matchAll(BROKEN)) {
-    problems.push({ page, lesson: lessonName, what: `« ${m[0]} » affiché : « ${around(text, m.index, m[0].length)} »` });
+  for (const m of prose.matchAll(BROKEN)) {
+    problems.push({ page, lesson: lessonName, what: `« ${m[0]} » affiché : « ${around(prose, m.index, m[0].length)} »` });
   }
   return problems;
 }

@@ -42,19 +42,34 @@ export function frDeg(x, digits = 1) {
   return `${fr(x, digits)}°`;
 }
 
-/** Coordinates: `(1,5 ; −2 ; 0)`. */
-export function frTuple(values, digits = 4) {
-  return `(${Array.from(values, (v) => fr(v, digits)).join(`${NBSP}; `)})`;
+/**
+ * Coordinates: `(1,5 ; −2 ; 0)`.
+ * @param {ArrayLike<number>} values
+ * @param {number} [digits]
+ * @param {{ fixed?: boolean }} [options] `fixed`: exactly `digits` decimals in every component
+ */
+export function frTuple(values, digits = 4, options = {}) {
+  return `(${Array.from(values, (v) => fr(v, digits, options)).join(`${NBSP}; `)})`;
 }
 
-/** A quaternion as the course writes it: `[w (x y z)]`. */
-export function frQuat(q, digits = 4) {
-  const [w, x, y, z] = Array.from(q, (v) => fr(v, digits));
+/**
+ * A quaternion as the course writes it: `[w (x y z)]`.
+ * @param {ArrayLike<number>} q
+ * @param {number} [digits]
+ * @param {{ fixed?: boolean }} [options]
+ */
+export function frQuat(q, digits = 4, options = {}) {
+  const [w, x, y, z] = Array.from(q, (v) => fr(v, digits, options));
   return `[${w} (${x} ${y} ${z})]`;
 }
 
-/** A 3×3 matrix (row-major) as a KaTeX bmatrix. */
-export function frMatrixTex(m, digits = 4) {
-  const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => frMath(m[3 * i + j], digits)).join(' & '));
+/**
+ * A 3×3 matrix (row-major) as a KaTeX bmatrix.
+ * @param {ArrayLike<number>} m
+ * @param {number} [digits]
+ * @param {{ fixed?: boolean }} [options]
+ */
+export function frMatrixTex(m, digits = 4, options = {}) {
+  const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => frMath(m[3 * i + j], digits, options)).join(' & '));
   return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
 }

@@ -397,6 +397,12 @@ describe('the post-build check reads what a reader sees', () => {
     return checkPage(dir, 'page.html', path.join(dir, 'aucun-contenu')).map((p: { what: string }) => p.what);
   };
 
+  it('accepts NaN, undefined and Infinity written as code (the word explained), not as prose', () => {
+    expect(check('<p>Le résultat n’est pas un nombre (<code>NaN</code>), ni <code>Infinity</code>.</p>')).toEqual([]);
+    expect(check('<p>Le résultat vaut NaN.</p>').length, 'NaN in prose').toBe(1);
+    expect(check('<p>Le résultat vaut <code>NaN + 1</code>.</p>').length, 'NaN inside a longer piece of code').toBe(1);
+  });
+
   it('finds NaN spelled out by KaTeX one letter per span', () => {
     const html = '<p><span class="katex-html"><span class="mord">N</span><span class="mord">a</span><span class="mord">N</span></span></p>';
     expect(check(html)).toEqual([expect.stringContaining('« NaN »')]);

@@ -16,7 +16,7 @@
 // Every number comes from the core: this module parses, calls and formats, it does no math.
 // A value that cannot be computed or shown (unknown function, bad argument, NaN, an array where
 // a number is expected, an unclosed `[[=`) fails the build with the file and the expression.
-import { visit } from 'unist-util-visit';
+import { SKIP, visit } from 'unist-util-visit';
 import { core } from '../core/node.mjs';
 import { fr, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
 
@@ -176,39 +176,48 @@ export function format(value, spec = '', math = false) {
       return math ? `${one(degrees)}^\\circ` : `${one(degrees)}°`;
     }
     case 'tuple':
-      return math ? `(${Array.from(value, one).join(';\\ ')})` : frTuple(value, digits);
+      return math ? `(${Array.from(value, one).join(';\\ ')})` : frTuple(value, digits, { fixed });
     case 'quat':
       return math
         ? `[${one(value[0])}\\ (${Array.from(value.slice(1), one).join('\\ \\ ')})]`
-        : frQuat(value, digits);
+        : frQuat(value, digits, { fixed });
     default: // mat
       if (!math) throw new Error('le format « mat » ne s’emploie que dans une formule ($…$ ou $$…$$)');
-      return frMatrixTex(value, digits);
+      return frMatrixTex(value, digits, { fixed });
   }
 }
 
 /** `text` with every computed value replaced by its formatted value. */
 export function substitute(text, math, file) {
+  return substituteParts(text, file, math)
+    .map((p) => (typeof p === 'string' ? p : p.value))
+    .join('');
+}
+
+/** `text` cut into its plain pieces (strings) and its formatted values (`{ value }`). */
+function substituteParts(text, file, math = false) {
   let found;
   try {
     found = findComputed(text);
   } catch (e) {
     throw new Error(`${file} : valeur calculée : ${e.message}`);
   }
-  let out = '';
+  const out = [];
   let last = 0;
   for (const c of found) {
     try {
       if (/^deg\s*\(/.test(c.expr) && /(^|\s)deg(\s|$)/.test(c.spec)) {
         throw new Error('deg(…) rend des degrés, que le format « deg » convertirait une seconde fois : gardez l’un des deux');
       }
-      out += text.slice(last, c.start) + format(evaluate(c.expr), c.spec, math);
+      if (c.start > last) out.push(text.slice(last, c.start));
+      out.push({ value: format(evaluate(c.expr), c.spec, math) });
     } catch (e) {
       throw new Error(`${file} : valeur calculée « ${c.source} » : ${e.message}`);
     }
     last = c.end;
   }
-  return out + text.slice(last);
+  if (last < text.length) out.push(text.slice(last));
+  return out;
 }
 
 /** Sets the text of a hast tree built by remark-math (`data.hChildren`) to `value`. */
@@ -228,7 +237,16 @@ export function remarkComputed() {
   return (tree, vfile) => {
     const file = vfile.path ?? vfile.history?.[0] ?? 'leçon';
     visit(tree, (node) => {
-      if (node.type === 'text' && node.value.includes(OPEN)) node.value = substitute(node.value, false, file);
+      if (node.type === 'text' && node.value.includes(OPEN)) {
+        // each value in a span that does not break (a tuple or a quaternion stays on one line)
+        node.type = 'computedText';
+        node.data = { hName: 'span' };
+        node.children = substituteParts(node.value, file).map((part) =>
+          typeof part === 'string' ? { type: 'text', value: part } : { type: 'computedValue', data: { hName: 'span', hProperties: { className: ['nobr'] } }, children: [{ type: 'text', value: part.value }] },
+        );
+        delete node.value;
+        return SKIP;
+      }
       if ((node.type === 'inlineMath' || node.type === 'math') && node.value.includes(OPEN)) {
         node.value = substitute(node.value, true, file);
         setHastText(node.data?.hChildren, node.value);

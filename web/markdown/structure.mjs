@@ -83,7 +83,7 @@ export function remarkBlocks() {
 const GLUED = /^(?:\u00a0\S+|[,.;:!?)\]»…]+)/;
 const GLUE_MAX_TEX = 40;
 
-/** `$x$, …` → <span style="white-space: nowrap">$x$,</span> … */
+/** `$x$, …` → <span class="nobr">$x$,</span> … */
 function bindMathPunctuation(tree) {
   visit(tree, 'inlineMath', (node, index, parent) => {
     const next = parent?.children[index + 1];
@@ -93,7 +93,7 @@ function bindMathPunctuation(tree) {
     next.value = next.value.slice(glued[0].length);
     const span = {
       type: 'mathGlue',
-      data: { hName: 'span', hProperties: { style: 'white-space: nowrap' } },
+      data: { hName: 'span', hProperties: { className: ['nobr'] } },
       children: [node, { type: 'text', value: glued[0] }],
     };
     parent.children.splice(index, next.value ? 1 : 2, span);

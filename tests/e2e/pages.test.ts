@@ -67,3 +67,26 @@ describe('every widget draws', () => {
     await context.close();
   });
 });
+
+describe('self-checks (« Vérifiez-vous »)', () => {
+  it('hide their answer on screen until asked, with the keyboard too, and print it unfolded', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
+    const answer = page.locator('.verifiez-reponse').first();
+    const body = answer.locator('summary + *');
+    expect(await answer.locator('summary').isVisible(), 'the « Voir la réponse » button is shown').toBe(true);
+    expect(await body.isVisible(), 'the answer is folded on screen').toBe(false);
+    await answer.locator('summary').focus();
+    await page.keyboard.press('Enter');
+    expect(await body.isVisible(), 'Enter on the summary unfolds the answer').toBe(true);
+
+    const printed = await context.newPage();
+    await printed.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
+    await printed.emulateMedia({ media: 'print' });
+    const all = printed.locator('.verifiez-reponse summary + *');
+    const n = await all.count();
+    expect(n, 'the page has self-checks').toBeGreaterThan(0);
+    for (let i = 0; i < n; i++) expect(await all.nth(i).isVisible(), `printed answer ${i + 1} of ${n} is shown, unfolded`).toBe(true);
+    await context.close();
+  });
+});

@@ -1,12 +1,10 @@
 // euler-conventions: heading, pitch and bank of a plane, in the course's convention; the
 // three rotations played one by one with the plane's own axes moving; M and q beside.
 import { Scene } from 'three';
-import type { State } from './controls';
 import { partial, radiansOf } from './euler-conventions.model.mjs';
 import { PLANE } from './plane.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
-import { frDeg } from '../format.mjs';
+import type { Pose, State, View, ViewContext, WidgetModule } from './types';
 
 function createView({ core, renderer, palette }: ViewContext): View {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
@@ -30,7 +28,7 @@ function createView({ core, renderer, palette }: ViewContext): View {
   build(palette);
   return {
     render(state: State, pose: Pose | null) {
-      const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...(radiansOf(state, core) as [number, number, number]));
+      const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...radiansOf(state, core));
       orient(core, body, q);
       if (marker) {
         scene.remove(marker);
@@ -57,22 +55,8 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
 }
 
-const STAGES = [
-  (s: State) => `Étape 1 sur 3 : cap h = ${frDeg(s.h as number, 0)}, autour de l’axe y.`,
-  (s: State) => `Étape 2 sur 3 : tangage p = ${frDeg(s.p as number, 0)}, autour du nouvel axe x′ de l’avion.`,
-  (s: State) => `Étape 3 sur 3 : roulis b = ${frDeg(s.b as number, 0)}, autour du nouvel axe z′ de l’avion.`,
-];
-
 const widget: WidgetModule = {
   createView,
-  async run(id, host: HostApi) {
-    if (id === 'zero') return host.set({ h: 0, p: 0, b: 0 }, true);
-    for (let stage = 0; stage < 3; stage++) {
-      host.status(STAGES[stage](host.state));
-      if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
-    }
-    host.status('Les trois rotations sont faites\u00a0: c’est l’orientation (h\u00a0; p\u00a0; b).');
-  },
   drag(host, e) {
     if (e.first) return null;
     const c = host.core;

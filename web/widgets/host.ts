@@ -1,16 +1,19 @@
-// One widget on the page: its state, its controls, its readouts, and its view.
+// One widget instance on the page: its state, its controls, its readouts, and its view.
 //
 // It comes alive in two stages. First the core (24 KiB of wasm): the controls, the readouts and
 // a live SVG drawing of the state, enough to use the widget fully. Then, once the reader
 // engages (touches the page, or the widget has been on screen a moment), the WebGL view: the
 // widget's module and three.js, and a WebGL context that the pool may take back when the
 // widget scrolls far away. Without WebGL, the SVG drawing simply stays.
+//
+// The state is observable: `subscribe` listeners hear every change with its origin (`user`,
+// `remote`, `link`, `animation`, `reset`), so a presenter's window and a student's moves can be
+// told apart. The model's actions (a patch, or a timeline) run here, without three.js.
 import type { WebGLRenderer } from 'three';
 import { loadCore, type Core } from '../core/index';
-import { bindControls, type Controls, type State } from './controls';
-import { serialize } from './state.mjs';
-import { LOADERS } from './registry';
-import type { DragEvent, HostApi, Model, Pose, View, WidgetModule } from './types';
+import { bindControls, type Controls } from './controls';
+import { encodeHash, serialize } from './state.mjs';
+import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Segment, State, View, WidgetModule } from './types';
 
 const FALLBACK_WEBGL =
   'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge)\u00a0: le dessin ci-contre suit l’état, et les valeurs restent calculées en direct.';
@@ -20,8 +23,23 @@ export interface Pool {
   release(host: Host): void;
 }
 
+/** What a status line says, and why: a later good state clears only an `error` notice, a good link only a `link` one. */
+type NoticeKind = 'info' | 'link' | 'error';
+
 /** Lets the browser paint and handle input between two pieces of work. */
 const yieldToBrowser = () => new Promise<void>((r) => setTimeout(r, 0));
+
+/** The French notice for a state the widget cannot show. */
+const drawError = (e: unknown) =>
+  `Cet état ne peut pas être dessiné (${(e as Error)?.message ?? String(e)})\u00a0; la figure reprendra dès que l’état le permettra.`;
+
+/** The value of a field after an animation step: rounded to the field's step (no 0,35000000000000003). */
+function onStep(model: Model, key: string, x: number): number {
+  const f = model.fields[key];
+  if (f?.kind !== 'range') return x;
+  const decimals = (String(f.step).split('.')[1] ?? '').length;
+  return Number((Math.round(x / f.step) * f.step).toFixed(decimals));
+}
 
 export class Host implements HostApi {
   core!: Core;
@@ -29,6 +47,7 @@ export class Host implements HostApi {
   reducedMotion = matchMedia('(prefers-reduced-motion: reduce)').matches;
   visible = false;
   lastVisible = 0;
+  readonly model: Model;
   private module?: WidgetModule;
   private scene?: typeof import('./scene');
   private controls?: Controls;
@@ -41,10 +60,11 @@ export class Host implements HostApi {
   private animation?: { cancel: () => void };
   private starting?: Promise<void>;
   private loading3d?: Promise<boolean>;
-  private hashTimer = 0;
   private webglFailed = false;
   private drawn = false;
+  private noticeKind: NoticeKind | null = null;
   private resizeObserver?: ResizeObserver;
+  private readonly listeners = new Set<(c: Change) => void>();
   private readonly stage: HTMLElement;
   private readonly poster: HTMLElement;
   private readonly statusEl: HTMLElement;
@@ -52,11 +72,14 @@ export class Host implements HostApi {
 
   constructor(
     readonly figure: HTMLElement,
-    readonly model: Model,
+    /** This figure's instance id: the widget's id, or `<id>-2`, `<id>-3`… (from the build). */
+    readonly id: string,
+    readonly entry: Entry,
     /** The lesson's starting state, restored when a link is bad. */
     readonly initial: State,
     private readonly pool: Pool,
   ) {
+    this.model = entry.model;
     this.state = { ...initial };
     this.stage = figure.querySelector('.widget-stage')!;
     this.poster = figure.querySelector('.widget-poster')!;
@@ -65,12 +88,26 @@ export class Host implements HostApi {
     matchMedia('(prefers-reduced-motion: reduce)').addEventListener('change', (e) => (this.reducedMotion = e.matches));
   }
 
-  get id(): string {
-    return this.model.id;
+  /** Shows a French message in the widget's status line (an empty message clears it). */
+  status(message: string, kind: NoticeKind = 'info'): void {
+    this.statusEl.textContent = message;
+    this.noticeKind = message ? kind : null;
   }
 
-  status(message: string): void {
-    this.statusEl.textContent = message;
+  /** Clears the status line if it holds a notice of this kind. */
+  clearNotice(kind: NoticeKind): void {
+    if (this.noticeKind === kind) this.status('');
+  }
+
+  /** Calls `fn` on every change of state from now on; returns the unsubscribe function. */
+  subscribe(fn: (change: Change) => void): () => void {
+    this.listeners.add(fn);
+    return () => this.listeners.delete(fn);
+  }
+
+  private emit(patch: State, origin: Origin, action?: string): void {
+    const change: Change = { state: { ...this.state }, patch, origin, ...(action ? { action } : {}) };
+    for (const fn of this.listeners) fn(change);
   }
 
   // ——— stage 1: the core, the controls, the readouts, the SVG drawing ———
@@ -88,7 +125,7 @@ export class Host implements HostApi {
         throw e;
       }
       this.bindControls();
-      this.update(false);
+      this.update();
     })();
     return this.starting;
   }
@@ -98,30 +135,31 @@ export class Host implements HostApi {
       this.figure.querySelector<HTMLElement>('.widget-controls')!,
       this.model.fields,
       this.core,
-      (key, value) => this.set({ [key]: value }, true),
-      (id) => (id === 'copier-lien' ? this.copyLink() : this.runAction(id)),
+      (key, value) => this.set({ [key]: value }, 'user'),
+      (id) => (id === 'copier-lien' ? this.copyLink() : void this.run(id)),
       () => this.model.angleUnit?.(this.state) ?? 'deg',
     );
   }
 
-  private async runAction(id: string): Promise<void> {
-    await this.boot3d();
-    await this.module?.run?.(id, this);
-  }
-
   /** Shows the state everywhere: controls, readouts, description, view or drawing. */
-  private update(fromUser: boolean): void {
+  private update(): void {
+    if (!this.core) return;
     this.controls?.show(this.state);
-    this.updateReadouts();
-    if (this.canvas) this.canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
+    try {
+      this.updateReadouts();
+      if (this.canvas) this.canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
+      this.clearNotice('error');
+    } catch (e) {
+      this.fail(e);
+    }
     if (this.view) this.invalidate();
     else this.redrawPoster();
-    if (fromUser) {
-      clearTimeout(this.hashTimer);
-      this.hashTimer = window.setTimeout(() => {
-        history.replaceState(history.state, '', `#${this.id}?${serialize(this.model.fields, this.state)}`);
-      }, 250);
-    }
+  }
+
+  /** A state the model or the view cannot show: a French notice, and dashes for the values. */
+  private fail(e: unknown): void {
+    this.status(drawError(e), 'error');
+    for (const el of this.readoutsEl.querySelectorAll<HTMLElement>('dd[data-key], td')) el.textContent = '—';
   }
 
   private updateReadouts(): void {
@@ -138,29 +176,74 @@ export class Host implements HostApi {
     if (this.posterFrame) return;
     this.posterFrame = requestAnimationFrame(() => {
       this.posterFrame = 0;
+      let svg: string;
+      try {
+        svg = this.model.poster(this.state, this.core);
+      } catch (e) {
+        return this.fail(e);
+      }
       // built by the model from the core's numbers and escaped text; parsed, never innerHTML
-      const doc = new DOMParser().parseFromString(this.model.poster(this.state, this.core), 'image/svg+xml');
+      const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
       this.poster.replaceChildren(document.importNode(doc.documentElement, true));
       this.figure.classList.remove('has-snapshot');
     });
   }
 
-  set(patch: State, fromUser = false): void {
-    let changed = false;
+  /**
+   * Changes some keys of the state; listeners hear it with its origin. A change by the reader
+   * stops a running animation.
+   */
+  set(patch: State, origin: Origin = 'user', action?: string): void {
+    const changed: State = {};
     for (const [k, v] of Object.entries(patch)) {
-      if (this.state[k] !== v) {
+      if (!(k in this.model.fields)) continue;
+      if (JSON.stringify(this.state[k]) !== JSON.stringify(v)) {
         this.state[k] = v;
-        changed = true;
+        changed[k] = v;
       }
     }
-    if (changed || !fromUser) this.update(fromUser);
+    if (origin === 'user' || origin === 'remote') this.stop();
+    if (Object.keys(changed).length || action) {
+      this.update();
+      this.emit(changed, origin, action);
+    }
   }
 
-  /** Replaces the whole state (from a link). */
-  replace(state: State): void {
+  /** Replaces the whole state (from a link, or a reset to the lesson's state). */
+  replace(state: State, origin: Origin = 'link'): void {
     this.stop();
+    const patch: State = {};
+    for (const k of Object.keys(this.model.fields)) if (JSON.stringify(this.state[k]) !== JSON.stringify(state[k])) patch[k] = state[k];
     this.state = { ...state };
-    if (this.core) this.update(false);
+    this.update();
+    this.emit(patch, origin);
+  }
+
+  /**
+   * Runs the model's action `id`: a patch (origin `reset` if the action is one, else `origin`)
+   * or a timeline. Resolves when it is over (false if it was cancelled or is unknown).
+   */
+  async run(id: string, origin: Origin = 'user'): Promise<boolean> {
+    const action = this.model.actions?.find((a) => a.id === id);
+    if (!action) return false;
+    await this.start();
+    if ('patch' in action) {
+      this.stop();
+      this.set(action.patch(this.state), action.reset ? 'reset' : origin, id);
+      return true;
+    }
+    return this.play(action, origin);
+  }
+
+  private async play(action: Extract<Action, { timeline: Segment[] }>, origin: Origin): Promise<boolean> {
+    this.stop();
+    this.emit({}, origin, action.id);
+    for (const segment of action.timeline) {
+      if (segment.status) this.status(segment.status(this.state));
+      if (!(await this.animate(segment))) return false;
+    }
+    if (action.done) this.status(action.done(this.state));
+    return true;
   }
 
   // ——— stage 2: the WebGL view ———
@@ -177,7 +260,7 @@ export class Host implements HostApi {
       }
       if (this.webglFailed) return false;
       try {
-        const [mod, scene] = await Promise.all([LOADERS[this.id](), import('./scene')]);
+        const [mod, scene] = await Promise.all([this.entry.load(), import('./scene')]);
         this.module = mod.default;
         this.scene = scene;
       } catch {
@@ -304,9 +387,15 @@ export class Host implements HostApi {
     });
   }
 
+  /** Draws now; a draw that throws leaves a French notice, and the next good state draws again. */
   private draw(): void {
     if (!this.view || !this.renderer) return;
-    this.view.render(this.state, this.pose);
+    try {
+      this.view.render(this.state, this.pose);
+    } catch (e) {
+      this.fail(e);
+      return;
+    }
     if (!this.drawn) {
       this.drawn = true;
       this.figure.classList.add('is-live');
@@ -325,7 +414,20 @@ export class Host implements HostApi {
 
   // ——— animations ———
 
-  animate(ms: number, frames: (s: number) => Pose, steps: number[] = [0.5, 1]): Promise<boolean> {
+  /**
+   * Plays one stretch of a timeline (see `Segment`): pose keys go to the view, state keys to
+   * the state (origin `animation`). Off-screen, time stands still. Under reduced motion, a few
+   * still fractions one after the other. Resolves true at the end, false if cancelled.
+   */
+  private animate(segment: Segment): Promise<boolean> {
+    const at = (s: number) => {
+      const lerp = (k: string, [a, b]: [number, number]) => [k, this.core.lerp(a, b, s)] as const;
+      if (segment.state) {
+        const patch = Object.fromEntries(Object.entries(segment.state).map(([k, r]) => [k, onStep(this.model, k, lerp(k, r)[1])]));
+        this.set(patch, 'animation');
+      }
+      this.pose = segment.pose ? Object.fromEntries(Object.entries(segment.pose).map(([k, r]) => lerp(k, r))) : null;
+    };
     this.stop();
     return new Promise((resolve) => {
       let cancelled = false;
@@ -342,12 +444,12 @@ export class Host implements HostApi {
         },
       };
       if (this.reducedMotion) {
-        // no motion: a few still poses, one after the other
+        const steps = segment.steps ?? [0.5, 1];
         let i = 0;
         const next = () => {
           if (cancelled) return;
           if (i >= steps.length) return finish(true);
-          this.pose = frames(steps[i++]);
+          at(steps[i++]);
           this.invalidate();
           setTimeout(next, 900);
         };
@@ -358,11 +460,10 @@ export class Host implements HostApi {
       let last = performance.now();
       const tick = (now: number) => {
         if (cancelled) return;
-        // off-screen, time stands still
         if (this.visible) elapsed += Math.min(now - last, 100);
         last = now;
-        const s = Math.min(elapsed / ms, 1);
-        this.pose = frames(s);
+        const s = Math.min(elapsed / segment.ms, 1);
+        at(s);
         this.draw();
         if (s >= 1) finish(true);
         else requestAnimationFrame(tick);
@@ -397,12 +498,12 @@ export class Host implements HostApi {
       this.stop();
       last = null;
       const patch = this.module.drag(this, toEvent(e, true), this.view);
-      if (patch) this.set(patch, true);
+      if (patch) this.set(patch, 'user');
     });
     canvas.addEventListener('pointermove', (e) => {
       if (!last || !canvas.hasPointerCapture(e.pointerId) || !this.module?.drag || !this.view) return;
       const patch = this.module.drag(this, toEvent(e, false), this.view);
-      if (patch) this.set(patch, true);
+      if (patch) this.set(patch, 'user');
     });
     const end = (e: PointerEvent) => {
       last = null;
@@ -415,8 +516,8 @@ export class Host implements HostApi {
   // ——— sharing ———
 
   private async copyLink(): Promise<void> {
-    const url = `${location.origin}${location.pathname}#${this.id}?${serialize(this.model.fields, this.state)}`;
-    history.replaceState(history.state, '', url);
+    const hash = encodeHash({ widgets: new Map([[this.id, serialize(this.model.fields, this.state)]]) });
+    const url = `${location.origin}${location.pathname}${hash}`;
     try {
       await navigator.clipboard.writeText(url);
       this.status('Lien copié\u00a0: il rouvre la figure dans cet état.');

@@ -1,10 +1,6 @@
-// Every widget's model, by id (shared by the build and the browser runtime).
-import * as polaire2d from './polaire-2d.model.mjs';
-import * as eulerConventions from './euler-conventions.model.mjs';
-import * as slerp from './slerp.model.mjs';
+// @ts-check
+// Every widget's model, by id (derived from the registry; for the build and the bench).
+import { REGISTRY } from './registry.mjs';
 
-export const MODELS = {
-  'polaire-2d': polaire2d,
-  'euler-conventions': eulerConventions,
-  slerp,
-};
+/** @type {Record<string, import('./types').Model>} */
+export const MODELS = Object.fromEntries(REGISTRY.map((e) => [e.id, e.model]));

@@ -1,9 +1,14 @@
+// @ts-check
 // A small plane whose orientation is obvious: the nose along +z (the course's forward), the
 // wings along x, the fin up (+y), the right wing tip marked, in the course's left-handed frame.
-// Shared by the 3D scene and the posters.
+// Shared by the 3D scene and the posters, with the posters' SVG drawing of it.
+import { circle, line, polygon } from './svg.mjs';
+
+/** @typedef {import('./types').Core} Core */
+/** @typedef {(v: ArrayLike<number>) => number[]} Project */
 
 const S = 1.5;
-const scale = (p) => p.map((v) => v * S);
+const scale = (/** @type {number[]} */ p) => p.map((v) => v * S);
 
 export const PLANE = {
   /** Points of the outline, course frame. */
@@ -22,3 +27,35 @@ export const PLANE = {
   ].map(scale),
   rightWingTip: scale([1, 0, -0.15]),
 };
+
+/**
+ * The plane's outline rotated by the unit quaternion q ([w, x, y, z]), then projected.
+ * @param {Core} core
+ * @param {Float64Array} q
+ * @param {Project} project
+ */
+export function planeOutline(core, q, project) {
+  const rot = (/** @type {number[]} */ v) => project(core.quatRotateVector(q, new Float64Array(v)));
+  return {
+    wings: PLANE.wings.map(rot),
+    fin: PLANE.fin.map(rot),
+    nose: rot(PLANE.nose),
+    tail: rot(PLANE.tail),
+  };
+}
+
+/**
+ * The plane rotated by q, as SVG: wings, body, fin and nose, each with class `cls`.
+ * @param {Core} core
+ * @param {Float64Array} q
+ * @param {Project} project
+ */
+export function planeSvg(core, q, project, cls = 'plane') {
+  const o = planeOutline(core, q, project);
+  return (
+    polygon(o.wings, `${cls} wing`) +
+    line(o.tail, o.nose, `${cls} body`) +
+    polygon(o.fin, `${cls} fin`) +
+    circle(o.nose, 4, `${cls} nose`)
+  );
+}

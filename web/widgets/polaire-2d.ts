@@ -14,10 +14,9 @@ import {
   Scene,
   Vector3,
 } from 'three';
-import type { State } from './controls';
-import { arcPoints, fields } from './polaire-2d.model.mjs';
+import model, { arcPoints } from './polaire-2d.model.mjs';
 import { disposeScene, label, type Palette } from './scene';
-import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
+import type { Pose, State, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 4.7;
 
@@ -93,7 +92,7 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
       ray.visible = !!pose;
       ray.geometry.setFromPoints([new Vector3(), xy(4.3, shownTheta)]);
       ray.computeLineDistances();
-      const pts = arcPoints({ ...state, theta: shownTheta }, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
+      const pts = arcPoints(shownTheta, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
       arc.geometry.dispose();
       arc.geometry = new BufferGeometry().setFromPoints(pts);
       const [axisLabel, o, pl, rl, tl] = labels;
@@ -125,20 +124,13 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
 
 const widget: WidgetModule = {
   createView,
-  async run(id, host: HostApi) {
-    if (id !== 'tourner-avancer') return;
-    host.status('D’abord tourner de θ…');
-    if (!(await host.animate(1400, (s) => ({ phase: 0, s }), [0.5, 1]))) return;
-    host.status('… ensuite avancer de r.');
-    if (await host.animate(1400, (s) => ({ phase: 1, s }), [0.5, 1])) host.status('');
-  },
   drag(host, e, view) {
     // the pointer on the plane, through the camera's extent
     const cam = (view as PolarView).camera;
     const x = e.x * cam.right, y = e.y * cam.top;
     const [r, theta] = host.core.cartesianToPolar(x, y);
     return {
-      r: Math.min(fields.r.max, Math.round(r * 100) / 100),
+      r: Math.min((model.fields.r as { max: number }).max, Math.round(r * 100) / 100),
       theta: Math.round(host.core.degrees(theta) * 10) / 10,
     };
   },

@@ -1,10 +1,11 @@
-// The widget runtime: finds the widgets of the page, restores a state from the URL hash,
-// starts each widget when it nears the viewport, and keeps at most a few WebGL contexts alive
+// The widget runtime: finds the widgets of the page (one host per figure, keyed by its
+// instance id: a page may hold the same widget twice), restores states from the URL hash and
+// keeps the hash in step with the reader's changes (state.mjs says how it is written), starts
+// each widget when it nears the viewport, and keeps at most a few WebGL contexts alive
 // (browsers drop contexts past about 16), releasing those that scrolled away.
-import { MODELS } from './models.mjs';
-import { parseHash } from './state.mjs';
+import { entry } from './registry.mjs';
+import { decodeHash, encodeHash, parseState, serialize } from './state.mjs';
 import { Host, type Pool } from './host';
-import type { Model } from './types';
 
 const MAX_CONTEXTS = 3;
 
@@ -25,51 +26,99 @@ class ContextPool implements Pool {
   }
 }
 
+/** The page's notice line; an empty message hides it. */
 function pageNotice(message: string): void {
   const el = document.querySelector<HTMLElement>('.page-notice');
   if (!el) return;
   el.textContent = message;
-  el.hidden = false;
+  el.hidden = !message;
 }
 
-/** The state a link asks for, validated; a bad link gets a French notice and the default. */
-function fromHash(hosts: Map<string, Host>): void {
-  const target = parseHash(location.hash);
-  if (!target) return;
-  const host = hosts.get(target.id);
-  if (!host) {
-    pageNotice(`Le lien vise une figure «\u00a0${target.id.slice(0, 40)}\u00a0» qui n’est pas sur cette page : les figures gardent leur état de départ.`);
-    return;
+/** The hosts of the page, by instance id, and what the URL hash says of them. */
+class Page {
+  readonly hosts = new Map<string, Host>();
+  /** The instances whose state the hash carries (from a link, or changed by the reader). */
+  private readonly linked = new Set<string>();
+  private slide: number | null = null;
+  private timer = 0;
+
+  /** The states a link asks for, validated; a bad one gets a French notice and the lesson's state. */
+  fromHash(): void {
+    const target = decodeHash(location.hash);
+    // a new link: the notices of the previous one go
+    pageNotice('');
+    for (const h of this.hosts.values()) h.clearNotice('link');
+    if (!target) return;
+    this.slide = target.slide;
+    const missing = [...target.widgets.keys()].filter((id) => !this.hosts.has(id));
+    if (missing.length) {
+      const names = missing.map((id) => `«\u00a0${id.slice(0, 40)}\u00a0»`).join(', ');
+      pageNotice(`Le lien vise ${missing.length > 1 ? 'des figures' : 'une figure'} ${names} qui ${missing.length > 1 ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: les figures gardent leur état de départ.`);
+    }
+    let first: Host | undefined;
+    for (const [id, params] of target.widgets) {
+      const host = this.hosts.get(id);
+      if (!host) continue;
+      first ??= host;
+      const { state, errors } = parseState(host.model.fields, params);
+      if (target.malformed || errors.length) {
+        const why = target.malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
+        host.replace(host.initial, 'link');
+        host.status(`Le lien ne décrit pas un état valide de cette figure (${why})\u00a0: l’état de départ est rétabli.`, 'link');
+        this.linked.delete(id);
+      } else {
+        // keys the link does not give keep the lesson's starting state
+        const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
+        host.replace({ ...host.initial, ...given }, 'link');
+        this.linked.add(id);
+      }
+    }
+    first?.figure.scrollIntoView({ block: 'start' });
   }
-  const { state, errors } = host.model.parse(target.params);
-  if (target.malformed || errors.length) {
-    const why = target.malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
-    host.status(`Le lien ne décrit pas un état valide de cette figure (${why}) : l’état de départ est rétabli.`);
-    host.replace(host.initial);
-  } else {
-    host.replace(state);
+
+  /** After a change by the reader: the hash, a moment later, holds every linked instance's state. */
+  changed(id: string): void {
+    this.linked.add(id);
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => {
+      const widgets = new Map<string, string>();
+      for (const [i, h] of this.hosts) if (this.linked.has(i)) widgets.set(i, serialize(h.model.fields, h.state));
+      history.replaceState(history.state, '', encodeHash({ slide: this.slide, widgets }) || location.pathname);
+    }, 250);
   }
-  host.figure.scrollIntoView({ block: 'start' });
 }
+
+/**
+ * Every host of the page, by instance id; also `window.maths3dWidgets`, for a presenter's
+ * window (subscribe, set with origin `remote`, run an action by id) and for the tests.
+ */
+export const hosts = new Map<string, Host>();
+(globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets = hosts;
 
 export function startWidgets(): void {
   const pool = new ContextPool();
-  const hosts = new Map<string, Host>();
+  const page = new Page();
   for (const figure of document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')) {
-    const model = (MODELS as Record<string, Model>)[figure.dataset.widget!];
-    if (!model) continue;
+    const e = entry(figure.dataset.widget!);
+    if (!e) continue;
+    const id = figure.dataset.instance ?? e.id;
     let initial: Record<string, unknown> = {};
     try {
       initial = JSON.parse(figure.dataset.state ?? '{}');
     } catch {
       /* the build wrote it; defaults if it was damaged */
     }
-    hosts.set(model.id, new Host(figure, model, model.parse(initial).state, pool));
+    const host = new Host(figure, id, e, parseState(e.model.fields, initial).state, pool);
+    host.subscribe((c) => {
+      if (c.origin === 'user' || c.origin === 'reset') page.changed(id);
+    });
+    page.hosts.set(id, host);
+    hosts.set(id, host);
   }
-  fromHash(hosts);
-  addEventListener('hashchange', () => fromHash(hosts));
+  page.fromHash();
+  addEventListener('hashchange', () => page.fromHash());
 
-  const byFigure = new Map([...hosts.values()].map((h) => [h.figure, h]));
+  const byFigure = new Map([...page.hosts.values()].map((h) => [h.figure, h]));
   const near = new Set<Host>();
 
   // The WebGL view comes when the reader engages with the page (a touch, a key, a scroll),

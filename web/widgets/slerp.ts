@@ -2,11 +2,10 @@
 // arc — the short way or the long way. The path uses the core's zero-copy batch forms.
 import { Scene } from 'three';
 import { view as wasmView } from '../core/index';
-import type { State } from './controls';
 import { PLANE } from './plane.mjs';
 import { at as slerpAt, ends } from './slerp.model.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { HostApi, View, ViewContext, WidgetModule } from './types';
+import type { State, View, ViewContext, WidgetModule } from './types';
 
 const SAMPLES = 96;
 
@@ -63,17 +62,6 @@ function createView({ core, renderer, palette }: ViewContext): View {
 
 const widget: WidgetModule = {
   createView,
-  async run(id, host: HostApi) {
-    if (id !== 'animer') return;
-    await host.animate(
-      3000,
-      (s) => {
-        host.set({ t: Math.round(s * 100) / 100 });
-        return {};
-      },
-      [0, 0.25, 0.5, 0.75, 1],
-    );
-  },
   drag(host, e) {
     if (e.first) return null;
     const t = Math.max(0, Math.min(1, (host.state.t as number) + e.dx / 300));

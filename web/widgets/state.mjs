@@ -1,80 +1,141 @@
-// A widget's state is a small plain object (angles in degrees, t, toggles) described by fields.
-// It round-trips through the URL hash — `#slerp?h0=0&p0=0&…&t=0.5` — and every value coming
-// from outside (a hash, a lesson's front matter) is validated: a bad one gets a French message
-// and its default.
+// @ts-check
+// A widget's state is a small plain object (angles in degrees, t, choices) described by its
+// fields (fields.mjs). Every value coming from outside (a hash, a lesson's attributes, a
+// second window) is validated here: a bad one gets a French message and its default.
+//
+// The URL hash, read and written only here. Three forms:
+//   #section                              a plain anchor: no state
+//   #<instance>?k=v&k=v                   one widget (the historical form, still written when a
+//                                         single widget has state and there is no slide number):
+//                                         `#slerp?h0=0&p0=0&b0=0&h1=150&p1=-30&b1=60&t=0.5&way=court`
+//   #<slide>&<instance>.<k>=<v>&…         any number of widgets and an optional slide number
+//                                         first: `#3&slerp.t=0.5&euler-conventions.h=30`;
+//                                         `#slerp.t=0.5&slerp-2.t=0.9` without a slide
+// An instance is a widget's id for its first figure on the page, `<id>-2`, `<id>-3`… for the
+// next ones (the build numbers them). Keys an instance does not give keep the lesson's starting
+// state. Values are percent-encoded; numbers are written with a dot and at most 6 decimals.
+
+import { KINDS, readField } from './fields.mjs';
 
 /**
- * @typedef {{ kind: 'number', label: string, min: number, max: number, step: number, default: number, unit?: 'deg' | '' }} NumberField
- * @typedef {{ kind: 'choice', label: string, values: string[], labels?: Record<string, string>, default: string }} ChoiceField
- * @typedef {{ kind: 'bool', label: string, default: boolean }} BoolField
- * @typedef {Record<string, NumberField | ChoiceField | BoolField>} Fields
+ * @typedef {import('./fields.mjs').Field} Field
+ * @typedef {import('./fields.mjs').State} State
+ * @typedef {{ slide: number | null, widgets: Map<string, Record<string, string>>, malformed: boolean }} HashState
  */
 
-const q = (s) => `«\u00a0${s}\u00a0»`;
-
-/** The default state. */
+/**
+ * The default state of some fields.
+ * @param {Record<string, Field>} fields
+ * @returns {State}
+ */
 export function defaults(fields) {
-  return Object.fromEntries(Object.entries(fields).map(([k, f]) => [k, f.default]));
+  return Object.fromEntries(Object.entries(fields).map(([k, f]) => [k, Array.isArray(f.default) ? [...f.default] : f.default]));
 }
 
 /**
  * Reads raw strings (or numbers) into a state; unknown keys and bad values are reported in
  * French and replaced by defaults, never thrown.
- * @returns {{ state: Record<string, number | string | boolean>, errors: string[] }}
+ * @param {Record<string, Field>} fields
+ * @param {Record<string, unknown> | null | undefined} raw
+ * @returns {{ state: State, errors: string[] }}
  */
 export function parseState(fields, raw) {
   const state = defaults(fields);
   const errors = [];
   for (const [key, value] of Object.entries(raw ?? {})) {
     const f = fields[key];
-    const shown = String(value).slice(0, 30);
     if (!f) {
-      errors.push(`paramètre inconnu ${q(key)}`);
+      errors.push(`paramètre inconnu «\u00a0${key}\u00a0»`);
       continue;
     }
-    if (f.kind === 'number') {
-      const x = typeof value === 'number' ? value : Number(String(value).trim().replace(',', '.').replace('−', '-'));
-      if (String(value).trim() === '' || !Number.isFinite(x)) errors.push(`${q(key)} doit être un nombre (reçu ${q(shown)})`);
-      else if (x < f.min || x > f.max) errors.push(`${q(key)} doit être entre ${f.min} et ${f.max} (reçu ${shown})`);
-      else state[key] = x;
-    } else if (f.kind === 'choice') {
-      if (f.values.includes(String(value))) state[key] = String(value);
-      else errors.push(`${q(key)} doit valoir ${f.values.map(q).join(' ou ')} (reçu ${q(shown)})`);
-    } else {
-      const v = String(value);
-      if (['1', 'true', 'oui'].includes(v)) state[key] = true;
-      else if (['0', 'false', 'non'].includes(v)) state[key] = false;
-      else errors.push(`${q(key)} doit valoir 1 ou 0 (reçu ${q(shown)})`);
-    }
+    const r = readField(key, f, value);
+    if ('error' in r) errors.push(r.error);
+    else state[key] = r.value;
   }
   return { state, errors };
 }
 
-/** The state as URL parameters, in field order. */
+/**
+ * The state as URL parameters, in field order: `h=30&p=45&b=60`.
+ * @param {Record<string, Field>} fields
+ * @param {State} state
+ */
 export function serialize(fields, state) {
-  return Object.keys(fields)
-    .map((k) => {
-      const v = state[k];
-      const s = typeof v === 'boolean' ? (v ? '1' : '0') : typeof v === 'number' ? String(Math.round(v * 1e6) / 1e6) : v;
-      return `${k}=${encodeURIComponent(s)}`;
-    })
+  return Object.entries(fields)
+    .map(([k, f]) => `${k}=${encodeURIComponent(KINDS[f.kind].write(f, state[k]))}`)
     .join('&');
 }
 
+const SINGLE = /^([a-z0-9-]+)\?(.*)$/s;
+const PAIR = /^([a-z0-9-]+)\.([A-Za-z0-9_]+)=(.*)$/s;
+
 /**
- * Splits a hash `#id?k=v&…` into the widget id and its raw parameters; null for a plain
- * anchor (`#section`).
+ * Reads a hash in any of the three forms; null for a plain anchor (`#section`) or an empty hash.
+ * Never throws: bad percent-encoding gives `malformed: true` (with what could be read).
+ * @param {string} hash
+ * @returns {HashState | null}
  */
-export function parseHash(hash) {
+export function decodeHash(hash) {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
-  const i = h.indexOf('?');
-  if (i < 0) return null;
-  let id, params;
-  try {
-    id = decodeURIComponent(h.slice(0, i));
-    params = Object.fromEntries(new URLSearchParams(h.slice(i + 1)));
-  } catch {
-    return { id: h.slice(0, i), params: {}, malformed: true };
+  if (!h) return null;
+  /** @type {HashState} */
+  const out = { slide: null, widgets: new Map(), malformed: false };
+  const dec = (/** @type {string} */ s) => {
+    try {
+      return decodeURIComponent(s.replace(/\+/g, ' '));
+    } catch {
+      out.malformed = true;
+      return null;
+    }
+  };
+  const single = h.match(SINGLE);
+  if (single) {
+    /** @type {Record<string, string>} */
+    const params = {};
+    for (const part of single[2].split('&')) {
+      if (!part) continue;
+      const i = part.indexOf('=');
+      const k = dec(i < 0 ? part : part.slice(0, i));
+      const v = dec(i < 0 ? '' : part.slice(i + 1));
+      if (k === null || v === null) continue;
+      params[k] = v;
+    }
+    out.widgets.set(single[1], params);
+    return out;
   }
-  return { id, params, malformed: false };
+  const parts = h.split('&');
+  const slide = /^\d{1,4}$/.test(parts[0]) ? Number(parts.shift()) : null;
+  if (slide === null && !parts.some((p) => PAIR.test(p))) return null; // a plain anchor
+  out.slide = slide;
+  for (const part of parts) {
+    const m = part.match(PAIR);
+    if (!m) {
+      if (part) out.malformed = true;
+      continue;
+    }
+    const v = dec(m[3]);
+    if (v === null) continue;
+    const params = out.widgets.get(m[1]) ?? {};
+    params[m[2]] = v;
+    out.widgets.set(m[1], params);
+  }
+  return out;
+}
+
+/**
+ * Writes a hash: the single-widget form when there is one widget and no slide, else the
+ * multi form. Params are already serialized (`serialize`) per instance.
+ * @param {{ slide?: number | null, widgets: Map<string, string> }} s  instance → `k=v&k=v`
+ * @returns {string}  with its leading `#`, or '' when there is nothing to say
+ */
+export function encodeHash({ slide = null, widgets }) {
+  if (slide === null && widgets.size === 1) {
+    const [[id, params]] = widgets;
+    return `#${id}?${params}`;
+  }
+  const parts = slide === null ? [] : [String(slide)];
+  for (const [id, params] of widgets) {
+    for (const kv of params.split('&')) if (kv) parts.push(`${id}.${kv}`);
+  }
+  return parts.length ? `#${parts.join('&')}` : '';
 }

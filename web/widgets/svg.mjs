@@ -1,7 +1,17 @@
+// @ts-check
 // Drawing helpers for the posters: the still image of a widget, rendered at build time (and
 // printed). Coordinates come from the core; this only maps them to the SVG canvas.
 import { escapeHtml } from '../html.mjs';
-/** An SVG document of `width × height` drawing units, with a title for screen readers. */
+
+/** @typedef {ArrayLike<number>} Point  x, y on the canvas (then, for view3d, the depth) */
+
+/**
+ * An SVG document of `width × height` drawing units, with a title for screen readers.
+ * @param {number} width
+ * @param {number} height
+ * @param {string} title
+ * @param {string} body
+ */
 export function svgDocument(width, height, title, body) {
   return (
     `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 ${width} ${height}" role="img" ` +
@@ -9,36 +19,40 @@ export function svgDocument(width, height, title, body) {
   );
 }
 
-export const line = (a, b, cls) =>
+const xy = (/** @type {Point} */ p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`;
+
+export const line = (/** @type {Point} */ a, /** @type {Point} */ b, /** @type {string} */ cls) =>
   `<line x1="${a[0].toFixed(1)}" y1="${a[1].toFixed(1)}" x2="${b[0].toFixed(1)}" y2="${b[1].toFixed(1)}" class="${cls}"/>`;
-export const polyline = (pts, cls) =>
-  `<polyline points="${pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(' ')}" class="${cls}"/>`;
-export const polygon = (pts, cls) =>
-  `<polygon points="${pts.map((p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`).join(' ')}" class="${cls}"/>`;
-export const circle = (c, r, cls) => `<circle cx="${c[0].toFixed(1)}" cy="${c[1].toFixed(1)}" r="${r}" class="${cls}"/>`;
-export const text = (p, s, cls = 'label') =>
+export const polyline = (/** @type {Point[]} */ pts, /** @type {string} */ cls) => `<polyline points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
+export const polygon = (/** @type {Point[]} */ pts, /** @type {string} */ cls) => `<polygon points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
+export const circle = (/** @type {Point} */ c, /** @type {number} */ r, /** @type {string} */ cls) => `<circle cx="${c[0].toFixed(1)}" cy="${c[1].toFixed(1)}" r="${r}" class="${cls}"/>`;
+export const text = (/** @type {Point} */ p, /** @type {string} */ s, cls = 'label') =>
   `<text x="${p[0].toFixed(1)}" y="${p[1].toFixed(1)}" class="${cls}">${escapeHtml(s)}</text>`;
 
 /**
  * A view of the course's 3D frame: points are expressed in the camera's frame with the core
  * (v · Mᵀ, M the camera's orientation), then scaled onto the canvas. x right, y up.
  */
+/**
+ * @param {import('./types').Core} core
+ * @returns {(v: ArrayLike<number>) => number[]}
+ */
 export function view3d(core, { heading = -35, pitch = 22, scale = 60, cx = 160, cy = 130 } = {}) {
   const mt = core.matrixTranspose(core.eulerToMatrix(core.radians(heading), core.radians(pitch), 0));
-  return (v) => {
+  return (/** @type {ArrayLike<number>} */ v) => {
     const c = core.matrixApply(mt, new Float64Array(v));
     return [cx + scale * c[0], cy - scale * c[1], c[2]];
   };
 }
 
 /** The course's axes, labelled (never colour alone). */
-export function axes3d(project, length = 1.6) {
+export function axes3d(/** @type {(v: ArrayLike<number>) => number[]} */ project, length = 1.6) {
   let out = '';
-  for (const [v, name] of [
+  for (const [v, name] of /** @type {[number[], string][]} */ ([
     [[length, 0, 0], 'x'],
     [[0, length, 0], 'y'],
     [[0, 0, length], 'z'],
-  ]) {
+  ])) {
     const o = project([0, 0, 0]);
     const e = project(v);
     out += line(o, e, `axis axis-${name}`);

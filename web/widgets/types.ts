@@ -1,11 +1,81 @@
-// What a widget module provides to the runtime.
+// The contracts between the runtime, the widgets' models and their views.
 import type { WebGLRenderer } from 'three';
 import type { Core } from '../core/index';
-import type { Field, State } from './controls';
+import type { Field, State, Value } from './fields.mjs';
 import type { Palette } from './scene';
 
-/** A transient pose of an animation (not part of the state, not in the URL). */
+export type { Core, Field, State, Value };
+
+/**
+ * Where a change of state comes from: the reader (`user`: a control, a drag), a presenter's
+ * window (`remote`), a link (`link`: the URL hash), a running animation (`animation`), a reset
+ * action (`reset`). Only `user` and `reset` changes are written to the URL.
+ */
+export type Origin = 'user' | 'remote' | 'link' | 'animation' | 'reset';
+
+/** What a `Host.subscribe` listener receives: the new state, what changed, and why. */
+export interface Change {
+  state: Readonly<State>;
+  patch: Readonly<State>;
+  origin: Origin;
+  /** Set when the change starts an action (a replay in another window runs it by id). */
+  action?: string;
+}
+
+/** A transient pose of an animation (seen only by the view: not the state, not in the URL). */
 export type Pose = Record<string, number>;
+
+/**
+ * One stretch of an animation: over `ms`, each listed key goes linearly from its first number
+ * to its second. `state` keys are state fields (the controls and readouts follow; the values
+ * are rounded to the field's step; the URL does not change); `pose` keys are the view's
+ * transient pose. Under reduced motion, the stretch shows the still fractions `steps`
+ * (default ½ then 1) instead.
+ */
+export interface Segment {
+  ms: number;
+  state?: Record<string, [number, number]>;
+  pose?: Record<string, [number, number]>;
+  steps?: number[];
+  /** A French sentence shown while the stretch plays. */
+  status?(state: State): string;
+}
+
+/**
+ * A button of the widget. Either a pure patch of the state (a reset, a random pick; `reset`
+ * makes its origin `reset`), or a timeline; the runtime runs both, without the 3D view.
+ */
+export type Action =
+  | { id: string; label: string; patch(state: State): State; reset?: boolean }
+  | { id: string; label: string; timeline: Segment[]; done?(state: State): string };
+
+export interface Readout {
+  key: string;
+  label: string;
+  kind: 'value' | 'matrix';
+  text?: string;
+  cells?: string[];
+  caption?: string;
+}
+
+/** A widget's model (`<id>.model.mjs`): shared by the build and the browser, no three.js. */
+export interface Model {
+  id: string;
+  title: string;
+  fields: Record<string, Field>;
+  groups?: { legend: string; keys: string[] }[];
+  actions?: Action[];
+  layout?: 'wide';
+  /** The numbers the widget shows, from the core (graders and sync read these). */
+  compute(state: State, core: Core): Record<string, number | ArrayLike<number>>;
+  /** The numbers of `compute`, formatted the French way, with their labels. */
+  readouts(state: State, core: Core): Readout[];
+  /** The still image of a state, as SVG (the poster, and the live view without WebGL). */
+  poster(state: State, core: Core): string;
+  /** A short French description of what the view shows, for screen readers. */
+  describe(state: State, core: Core): string;
+  angleUnit?(state: State): 'deg' | 'rad';
+}
 
 export interface ViewContext {
   core: Core;
@@ -15,6 +85,7 @@ export interface ViewContext {
 }
 
 export interface View {
+  /** Draws a state (and an animation's pose); may throw: the host then shows a notice. */
   render(state: State, pose: Pose | null): void;
   resize(width: number, height: number): void;
   /** Recolours for a theme change. */
@@ -22,15 +93,10 @@ export interface View {
   dispose(): void;
 }
 
+/** What a view's drag handler sees of its host. */
 export interface HostApi {
   readonly core: Core;
   readonly state: State;
-  readonly reducedMotion: boolean;
-  set(patch: State, fromUser?: boolean): void;
-  /** Runs `frames(s)` for s from 0 to 1 over `ms`; `steps` discrete poses under reduced motion. */
-  animate(ms: number, frames: (s: number) => Pose, steps?: number[]): Promise<boolean>;
-  stop(): void;
-  status(message: string): void;
 }
 
 export interface DragEvent {
@@ -43,29 +109,16 @@ export interface DragEvent {
   first: boolean;
 }
 
-/** A widget's model (`<id>.model.mjs`): shared by the build and the browser, no three.js. */
-export interface Model {
-  id: string;
-  title: string;
-  fields: Record<string, Field>;
-  groups?: { legend: string; keys: string[] }[];
-  /** The buttons; the view module runs them. */
-  actions?: { id: string; label: string }[];
-  layout?: 'wide';
-  parse(raw: Record<string, unknown>): { state: State; errors: string[] };
-  readouts(state: State, core: Core): { key: string; label: string; kind: string; text?: string; cells?: string[] }[];
-  /** The still image of a state, as SVG (the poster, and the live view without WebGL). */
-  poster(state: State, core: Core): string;
-  /** A short French description of what the view shows, for screen readers. */
-  describe(state: State, core: Core): string;
-  angleUnit?(state: State): 'deg' | 'rad';
-}
-
 /** A widget's 3D view (`<id>.ts`): loaded with three.js, when the reader engages. */
 export interface WidgetModule {
   createView(ctx: ViewContext): View;
-  /** Runs the model's action `id` (an animation, a reset). */
-  run?(id: string, host: HostApi): Promise<void> | void;
   /** Pointer dragging in the view, a second way to change the state. */
   drag?(host: HostApi, e: DragEvent, view: View): State | null;
+}
+
+/** One widget: its id (a topic id), its model, and the loader of its 3D view. */
+export interface Entry {
+  id: string;
+  model: Model;
+  load(): Promise<{ default: WidgetModule }>;
 }

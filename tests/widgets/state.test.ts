@@ -1,0 +1,83 @@
+// The URL hash, read and written in one place (state.mjs): the historical one-widget form,
+// the multi form with a slide number, plain anchors, bad input; states validated field by field.
+import { describe, expect, it } from 'vitest';
+import { decodeHash, encodeHash, parseState, serialize } from '../../web/widgets/state.mjs';
+import { MODELS } from '../../web/widgets/models.mjs';
+
+const slerp = MODELS.slerp.fields;
+const obj = (m: Map<string, Record<string, string>> | undefined) => Object.fromEntries(m ?? []);
+
+describe('decodeHash', () => {
+  it('reads the historical form « #id?k=v » (old links keep working)', () => {
+    const h = decodeHash('#slerp?h0=0&t=0.5&way=long');
+    expect(h && { slide: h.slide, malformed: h.malformed, widgets: obj(h.widgets) }).toEqual({
+      slide: null,
+      malformed: false,
+      widgets: { slerp: { h0: '0', t: '0.5', way: 'long' } },
+    });
+  });
+
+  it('reads the multi form: a slide number, then instance.key=value for several widgets', () => {
+    const h = decodeHash('#3&slerp.t=0.5&euler-conventions.h=30&slerp-2.way=long');
+    expect(h && { slide: h.slide, widgets: obj(h.widgets) }).toEqual({
+      slide: 3,
+      widgets: { slerp: { t: '0.5' }, 'euler-conventions': { h: '30' }, 'slerp-2': { way: 'long' } },
+    });
+  });
+
+  it('reads a slide number alone, and the multi form without a slide', () => {
+    expect(decodeHash('#12')?.slide).toBe(12);
+    expect(obj(decodeHash('#polaire-2d.r=2&polaire-2d.theta=-45')?.widgets)).toEqual({ 'polaire-2d': { r: '2', theta: '-45' } });
+  });
+
+  it('gives null for a plain anchor or an empty hash', () => {
+    for (const h of ['', '#', '#polaire-2d', '#sommaire', '#a.b']) expect(decodeHash(h), h).toBeNull();
+  });
+
+  it('marks bad percent-encoding as malformed, without throwing', () => {
+    expect(decodeHash('#slerp?t=%E0%A4%A')?.malformed).toBe(true);
+    expect(decodeHash('#2&slerp.t=%E0%A4%A')?.malformed).toBe(true);
+    expect(decodeHash('#2&slerp.t=0.5&n’importe')?.malformed).toBe(true);
+  });
+});
+
+describe('encodeHash', () => {
+  it('writes one widget without a slide in the historical form', () => {
+    expect(encodeHash({ widgets: new Map([['euler-conventions', 'h=10&p=20&b=29']]) })).toBe('#euler-conventions?h=10&p=20&b=29');
+  });
+
+  it('writes several widgets, or a slide, in the multi form, which reads back the same', () => {
+    const widgets = new Map([
+      ['slerp', 't=0.5&way=long'],
+      ['slerp-2', 't=0.9'],
+    ]);
+    const hash = encodeHash({ slide: 4, widgets });
+    expect(hash).toBe('#4&slerp.t=0.5&slerp.way=long&slerp-2.t=0.9');
+    expect(obj(decodeHash(hash)!.widgets)).toEqual({ slerp: { t: '0.5', way: 'long' }, 'slerp-2': { t: '0.9' } });
+    expect(encodeHash({ widgets: new Map() })).toBe('');
+  });
+
+  it('round-trips a whole state through the hash, percent-encoding included', () => {
+    const state = { ...parseState(slerp, {}).state, t: 0.123456789, h1: -170 };
+    const hash = encodeHash({ slide: 1, widgets: new Map([['slerp', serialize(slerp, state)]]) });
+    const back = parseState(slerp, decodeHash(hash)!.widgets.get('slerp'));
+    expect(back.errors).toEqual([]);
+    expect(back.state).toEqual({ ...state, t: 0.123457 });
+  });
+});
+
+describe('parseState', () => {
+  it('reports each bad value in French and keeps its default', () => {
+    const { state, errors } = parseState(MODELS['euler-conventions'].fields, { h: 'abc', p: '500', x: '1' });
+    expect(state).toEqual({ h: 30, p: 45, b: 60 });
+    expect(errors).toEqual([
+      '«\u00a0h\u00a0» doit être un nombre (reçu «\u00a0abc\u00a0»)',
+      '«\u00a0p\u00a0» doit être entre -90 et 90 (reçu 500)',
+      'paramètre inconnu «\u00a0x\u00a0»',
+    ]);
+  });
+
+  it('reads French decimals and the true minus sign', () => {
+    expect(parseState(slerp, { t: '0,25', h0: '−30' }).state).toMatchObject({ t: 0.25, h0: -30 });
+  });
+});

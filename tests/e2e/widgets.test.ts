@@ -1,11 +1,20 @@
 // The three reference widgets answer the keyboard (APG slider keys, French text input), and
-// their readouts are the core's values; the URL hash restores a state; a bad hash gets a
-// French notice and the default state.
+// their readouts are the core's values; the URL hash restores a state (one widget, or several
+// and a slide number); a bad hash gets a French notice and the default state, and the next good
+// link clears it; a state the view cannot draw gets a notice and the widget recovers; changes
+// are observable with their origin; a page may hold the same widget twice.
+import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
+import type { Server } from 'node:http';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { Page } from 'playwright-core';
+import { chromium, type Browser, type Page } from 'playwright-core';
 import { core } from '../helpers/core';
+import { buildEnv, root } from '../helpers/lessons';
 import { fr, frQuat } from '../../web/format.mjs';
-import { newPage, openSite, waitLive, type Site } from './browser';
+import { serve } from '../../scripts/serve.mjs';
+import { CHROMIUM_FLAGS, newPage, openSite, waitLive, watch, type Site } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -19,6 +28,11 @@ const matrixCells = (page: Page, id: string) =>
   page.locator(`figure[data-widget="${id}"] table[data-key="M"] td`).allTextContents();
 const slider = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] input[type="range"]`).nth(n);
 const textField = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] .control input[type="text"]`).nth(n);
+/** A quaternion as the slerp widget shows it: exactly 4 decimals. */
+const quat4 = (q: ArrayLike<number>) => {
+  const [w, x, y, z] = Array.from(q, (v) => fr(v, 4, { fixed: true }));
+  return `[${w} (${x} ${y} ${z})]`;
+};
 
 async function open(url: string, id: string) {
   const { context, page, w } = await newPage(site);
@@ -131,7 +145,7 @@ describe('slerp', () => {
     await page.keyboard.press('ArrowRight');
     const q0 = core.eulerToQuaternion(0, 0, 0);
     const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
-    await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe(frQuat(core.slerp(q0, q1, 0.36), 4));
+    await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe(quat4(core.slerp(q0, q1, 0.36)));
     expect(await readout(page, 'slerp', 't').textContent()).toBe('0,36');
     await context.close();
   });
@@ -141,7 +155,93 @@ describe('slerp', () => {
     await page.locator('figure[data-widget="slerp"] input[type="radio"][value="long"]').check();
     const q0 = core.eulerToQuaternion(0, 0, 0);
     const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
-    await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe(frQuat(core.slerpLong(q0, q1, 0.35), 4));
+    await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe(quat4(core.slerpLong(q0, q1, 0.35)));
+    await context.close();
+  });
+
+  it('shows ω beside q₀ · q₁ (cos ω = q₀ · q₁) and the rotation 2ω, with fixed decimals', async () => {
+    const { context, page } = await open('/chapitre-2/slerp/', 'slerp');
+    const q0 = core.eulerToQuaternion(0, 0, 0);
+    const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
+    const half = core.quatAngle(q0, q1) / 2;
+    expect(await readout(page, 'slerp', 'dot').textContent()).toBe(fr(core.quatDot(q0, q1), 4, { fixed: true }));
+    expect(await readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(core.degrees(half), 2, { fixed: true })}°`);
+    expect(await readout(page, 'slerp', 'angle').textContent()).toBe(`${fr(core.degrees(2 * half), 2, { fixed: true })}°`);
+    const labels = await page.locator('figure[data-widget="slerp"] .widget-readouts dt').allTextContents();
+    expect(labels.some((l) => l.includes('cos ω = ±q₀ · q₁')), labels.join(' | ')).toBe(true);
+    expect(labels.some((l) => l.includes('= 2ω')), labels.join(' | ')).toBe(true);
+    // the long way: ω and the rotation are those of the arc taken
+    await page.locator('figure[data-widget="slerp"] input[type="radio"][value="long"]').check();
+    await expect.poll(() => readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(180 - core.degrees(half), 2, { fixed: true })}°`);
+    expect(await readout(page, 'slerp', 'angle').textContent()).toBe(`${fr(360 - core.degrees(2 * half), 2, { fixed: true })}°`);
+    await context.close();
+  });
+
+  it('two equal orientations the long way: a French notice, no NaN; the next good state draws again', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url}/chapitre-2/slerp/#slerp?h0=0&p0=0&b0=0&h1=0&p1=0&b1=0&t=0.35&way=long`, { waitUntil: 'networkidle' });
+    const status = page.locator('figure[data-widget="slerp"] .widget-status');
+    await expect.poll(() => status.textContent()).toContain('le chemin le plus long n’est pas défini');
+    expect(await readout(page, 'slerp', 'q').textContent()).not.toContain('NaN');
+    // the 3D view comes (after a moment on screen), fails to draw this state, and says so
+    await page.locator('figure[data-widget="slerp"] canvas').waitFor({ state: 'attached', timeout: 30_000 });
+    await page.waitForTimeout(500);
+    expect(await status.textContent()).toContain('le chemin le plus long n’est pas défini');
+    await page.locator('figure[data-widget="slerp"] input[type="radio"][value="court"]').check();
+    await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe('[1,0000 (0,0000 0,0000 0,0000)]');
+    expect(await status.textContent()).toBe('');
+    await waitLive(page, 'slerp');
+    // and it keeps drawing: a new state changes the pixels of the canvas
+    const before = await page.locator('figure[data-widget="slerp"] canvas').screenshot();
+    await textField(page, 'slerp', 3).fill('90');
+    await textField(page, 'slerp', 3).press('Enter');
+    await expect.poll(async () => Buffer.compare(before, await page.locator('figure[data-widget="slerp"] canvas').screenshot())).not.toBe(0);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('observable state', () => {
+  it('every change carries its origin: user, remote, reset, link, animation; only user and reset go to the URL', async () => {
+    const { context, page } = await open('/chapitre-2/angles-euler/', 'euler-conventions');
+    await page.evaluate(() => {
+      const host = (window as unknown as { maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; action?: string; patch: object }) => void): void }> }).maths3dWidgets.get('euler-conventions')!;
+      (window as unknown as { seen: string[] }).seen = [];
+      host.subscribe((c) => (window as unknown as { seen: string[] }).seen.push(`${c.origin}${c.action ? `:${c.action}` : ''} ${JSON.stringify(c.patch)}`));
+    });
+    const seen = () => page.evaluate(() => (window as unknown as { seen: string[] }).seen);
+    await slider(page, 'euler-conventions', 0).focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(seen).toEqual(['user {"h":31}']);
+    await page.waitForTimeout(400);
+    expect(new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60');
+    await page.evaluate(() => (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets.get('euler-conventions')!.set({ b: 10 }, 'remote'));
+    await page.waitForTimeout(400);
+    expect(await seen()).toEqual(['user {"h":31}', 'remote {"b":10}']);
+    expect(new URL(page.url()).hash, 'a remote change is not written to the URL').toBe('#euler-conventions?h=31&p=45&b=60');
+    await page.getByRole('button', { name: 'Remettre à zéro' }).click();
+    await expect.poll(seen).toContain('reset:zero {"h":0,"p":0,"b":0}');
+    await page.evaluate(() => (location.hash = '#euler-conventions?h=5&p=6&b=7'));
+    await expect.poll(seen).toContain('link {"h":5,"p":6,"b":7}');
+    await page.getByRole('button', { name: 'Jouer les trois rotations' }).click();
+    await expect.poll(seen).toContain('user:jouer {}');
+    await context.close();
+  });
+
+  it('an animation of the state moves t with origin « animation », and leaves the URL alone', async () => {
+    const { context, page } = await open('/chapitre-2/slerp/', 'slerp');
+    await page.evaluate(() => {
+      const w = window as unknown as { seen: string[]; maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; patch: { t?: number } }) => void): void }> };
+      w.seen = [];
+      w.maths3dWidgets.get('slerp')!.subscribe((c) => c.patch.t !== undefined && w.seen.push(`${c.origin} ${c.patch.t}`));
+    });
+    await page.getByRole('button', { name: /Lancer l’animation/ }).click();
+    await expect.poll(() => readout(page, 'slerp', 't').textContent(), { timeout: 15_000 }).toBe('1,00');
+    const seen = await page.evaluate(() => (window as unknown as { seen: string[] }).seen);
+    expect(seen.length).toBeGreaterThan(3);
+    expect(seen.every((s) => s.startsWith('animation ')), seen.join(', ')).toBe(true);
+    expect(seen.at(-1)).toBe('animation 1');
+    expect(new URL(page.url()).hash).toBe('');
     await context.close();
   });
 });
@@ -177,6 +277,39 @@ describe('the URL hash', () => {
     await context.close();
   });
 
+  it('the multi form: a slide number and some keys of a widget; the others keep the lesson’s state', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url}/chapitre-2/angles-euler/#2&euler-conventions.h=10`, { waitUntil: 'networkidle' });
+    await waitLive(page, 'euler-conventions');
+    const m = core.eulerToMatrix(r(10), r(45), r(60));
+    await expect.poll(() => matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
+    await slider(page, 'euler-conventions', 1).focus();
+    await page.keyboard.press('ArrowRight');
+    await page.waitForTimeout(500);
+    expect(new URL(page.url()).hash, 'the slide number stays').toBe('#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('after a bad link, a good link (hashchange) clears the old notices', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}/chapitre-2/angles-euler/#euler-conventions?h=abc`, { waitUntil: 'networkidle' });
+    await waitLive(page, 'euler-conventions');
+    const status = page.locator('figure[data-widget="euler-conventions"] .widget-status');
+    await expect.poll(() => status.textContent()).toContain('Le lien ne décrit pas un état valide');
+    await page.evaluate(() => (location.hash = '#euler-conventions?h=10&p=20&b=30'));
+    await expect.poll(() => status.textContent()).toBe('');
+    const m = core.eulerToMatrix(r(10), r(20), r(30));
+    expect(await matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
+    // and the page notice of a link to a missing figure goes too
+    await page.evaluate(() => (location.hash = '#inconnu?x=1'));
+    await expect.poll(() => page.locator('.page-notice').textContent()).toContain('n’est pas sur cette page');
+    await page.evaluate(() => (location.hash = '#euler-conventions?h=11&p=20&b=30'));
+    await expect.poll(() => page.locator('.page-notice').isVisible()).toBe(false);
+    expect(await page.locator('.page-notice').textContent()).toBe('');
+    await context.close();
+  });
+
   it('a link to a widget that is not on the page gets a page notice', async () => {
     const { context, page } = await newPage(site);
     await page.goto(`${site.url}/chapitre-2/slerp/#inconnu?x=1`, { waitUntil: 'networkidle' });
@@ -189,6 +322,113 @@ describe('the URL hash', () => {
     await page.goto(`${site.url}/chapitre-2/slerp/#slerp?t=%E0%A4%A`, { waitUntil: 'networkidle' });
     await waitLive(page, 'slerp');
     await expect.poll(() => page.locator('figure[data-widget="slerp"] .widget-status').textContent()).toContain('état de départ est rétabli');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});
+
+describe('the same widget twice on one page', () => {
+  let server: Server;
+  let browser: Browser;
+  let url = '';
+  let out = '';
+  const LESSON = [
+    '---',
+    'title: "Deux fois slerp"',
+    'chapter: 2',
+    'order: 1',
+    'topics: [slerp]',
+    'summary: "Une page d’essai avec deux figures du même widget."',
+    '---',
+    '## Slerp {#slerp}',
+    '',
+    '::widget[La première figure.]{#slerp}',
+    '',
+    'Entre les deux figures, du texte.',
+    '',
+    '::widget[La seconde figure.]{#slerp t=0.8 way=long}',
+    '',
+  ].join('\n');
+
+  beforeAll(async () => {
+    const content = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-deux-'));
+    fs.mkdirSync(path.join(content, 'chapitre-2'));
+    fs.writeFileSync(path.join(content, 'chapitre-2', '01-deux-slerp.md'), LESSON);
+    out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-deux-dist-'));
+    // the project's own build (site and service worker) of a second content folder
+    const b = spawnSync('node', ['scripts/build.mjs'], { cwd: root, encoding: 'utf8', env: buildEnv({ MATHS3D_CONTENT: content, MATHS3D_OUT: out }), timeout: 170_000 });
+    fs.rmSync(content, { recursive: true, force: true });
+    if (b.status !== 0) throw new Error(`fixture build failed:\n${b.stdout.slice(-1500)}\n${b.stderr.slice(-1500)}`);
+    const page = fs.readdirSync(path.join(out, 'chapitre-2'))[0];
+    ({ server, url } = (await serve({ dir: out, port: 0 })) as { server: Server; url: string });
+    url = `${url.replace(/\/$/, '')}/chapitre-2/${page}/`;
+    browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_FLAGS });
+  });
+  afterAll(async () => {
+    await browser?.close();
+    if (server) await new Promise((r) => server.close(r));
+    if (out) fs.rmSync(out, { recursive: true, force: true });
+  });
+
+  const fig = (page: Page, instance: string) => page.locator(`figure[data-instance="${instance}"]`);
+  async function openTwice(hash = '') {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await context.newPage();
+    const w = await watch(context, page, new URL(url).origin);
+    await page.goto(url + hash, { waitUntil: 'networkidle' });
+    for (const i of ['slerp', 'slerp-2']) {
+      await fig(page, i).scrollIntoViewIfNeeded();
+      await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-instance="${i}"]`, { timeout: 30_000 });
+    }
+    return { context, page, w };
+  }
+
+  it('each figure has its own ids: slerp-t-range, then slerp-t-range-2; every label names its own input', async () => {
+    const { context, page, w } = await openTwice();
+    expect(await fig(page, 'slerp').getAttribute('id')).toBe('widget-slerp');
+    expect(await fig(page, 'slerp-2').getAttribute('id')).toBe('widget-slerp-2');
+    expect(await page.locator('#slerp-t-range').count()).toBe(1);
+    expect(await page.locator('#slerp-t-range-2').count()).toBe(1);
+    const dupes = await page.evaluate(() => {
+      const ids = [...document.querySelectorAll('[id]')].map((e) => e.id);
+      return ids.filter((id, i) => ids.indexOf(id) !== i);
+    });
+    expect(dupes, 'ids used twice').toEqual([]);
+    const orphans = await page.evaluate(() => [...document.querySelectorAll('label[for]')].filter((l) => !document.getElementById((l as HTMLLabelElement).htmlFor)).map((l) => (l as HTMLLabelElement).htmlFor));
+    expect(orphans).toEqual([]);
+    expect(await fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,80');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('moving one figure moves only that one; the hash holds both; a reload restores both', async () => {
+    const { context, page } = await openTwice();
+    await page.locator('#slerp-t-range-2').focus();
+    await page.keyboard.press('ArrowLeft');
+    const q0 = core.eulerToQuaternion(0, 0, 0);
+    const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
+    await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="q"]').textContent()).toBe(quat4(core.slerpLong(q0, q1, 0.79)));
+    expect(await fig(page, 'slerp').locator('[data-key="t"]').textContent(), 'the first figure did not move').toBe('0,35');
+    await page.waitForTimeout(400);
+    expect(new URL(page.url()).hash).toBe('#slerp-2?h0=0&p0=0&b0=0&h1=150&p1=-30&b1=60&t=0.79&way=long');
+    await page.locator('#slerp-t-range').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.waitForTimeout(400);
+    expect(new URL(page.url()).hash).toBe(
+      '#slerp.h0=0&slerp.p0=0&slerp.b0=0&slerp.h1=150&slerp.p1=-30&slerp.b1=60&slerp.t=0.36&slerp.way=court' +
+        '&slerp-2.h0=0&slerp-2.p0=0&slerp-2.b0=0&slerp-2.h1=150&slerp-2.p1=-30&slerp-2.b1=60&slerp-2.t=0.79&slerp-2.way=long',
+    );
+    await page.reload({ waitUntil: 'networkidle' });
+    await expect.poll(() => fig(page, 'slerp').locator('[data-key="t"]').textContent()).toBe('0,36');
+    await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,79');
+    await context.close();
+  });
+
+  it('a link to the second figure sets it alone', async () => {
+    const { context, page, w } = await openTwice('#slerp-2.t=0.1');
+    await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,10');
+    expect(await fig(page, 'slerp-2').locator('input[value="long"]').isChecked(), 'its other keys keep its lesson state').toBe(true);
+    expect(await fig(page, 'slerp').locator('[data-key="t"]').textContent()).toBe('0,35');
     expect(w.errors).toEqual([]);
     await context.close();
   });

@@ -110,7 +110,7 @@ export function startWidgets(): void {
     }
     const host = new Host(figure, id, e, parseState(e.model.fields, initial).state, pool);
     host.subscribe((c) => {
-      if (c.origin === 'user' || c.origin === 'reset') page.changed(id);
+      if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
     });
     page.hosts.set(id, host);
     hosts.set(id, host);

@@ -32,7 +32,7 @@ const SAME = 1e-6;
  * @param {State} state
  * @param {Core} core
  */
-function path(state, core) {
+export function path(state, core) {
   const [q0, q1] = ends(state, core);
   if (state.way === 'long' && core.quatAngle(q0, q1) < SAME) {
     throw new Error('le chemin le plus long n’est pas défini quand q₀ et q₁ donnent la même orientation\u00a0: choisissez deux orientations différentes, ou le chemin le plus court');

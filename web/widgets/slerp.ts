@@ -3,7 +3,7 @@
 import { Scene } from 'three';
 import { view as wasmView } from '../core/index';
 import { PLANE } from './plane.mjs';
-import { at as slerpAt, ends } from './slerp.model.mjs';
+import { at as slerpAt, path } from './slerp.model.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
 import type { State, View, ViewContext, WidgetModule } from './types';
 
@@ -31,7 +31,8 @@ function createView({ core, renderer, palette }: ViewContext): View {
   build(palette);
   return {
     render(state: State) {
-      const [q0, q1] = ends(state, core);
+      // checked first: the long way between equal orientations throws here, before the core's batch forms
+      const [q0, q1] = path(state, core);
       const key = `${q0.join()}|${q1.join()}|${state.way}`;
       if (key !== pathKey) {
         core.slerpSamplesInto(q0, q1, state.way === 'long', samples);

@@ -62,6 +62,8 @@ export class Host implements HostApi {
   private loading3d?: Promise<boolean>;
   private webglFailed = false;
   private drawn = false;
+  /** The last draw threw: the view is rebuilt before the next one. */
+  private broken = false;
   private noticeKind: NoticeKind | null = null;
   private resizeObserver?: ResizeObserver;
   private readonly listeners = new Set<(c: Change) => void>();
@@ -150,16 +152,16 @@ export class Host implements HostApi {
       if (this.canvas) this.canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
       this.clearNotice('error');
     } catch (e) {
-      this.fail(e);
+      this.fail(e, true);
     }
     if (this.view) this.invalidate();
     else this.redrawPoster();
   }
 
-  /** A state the model or the view cannot show: a French notice, and dashes for the values. */
-  private fail(e: unknown): void {
+  /** A state the model or the view cannot show: a French notice (and dashes for values that could not be computed). */
+  private fail(e: unknown, values = false): void {
     this.status(drawError(e), 'error');
-    for (const el of this.readoutsEl.querySelectorAll<HTMLElement>('dd[data-key], td')) el.textContent = '—';
+    if (values) for (const el of this.readoutsEl.querySelectorAll<HTMLElement>('dd[data-key], td')) el.textContent = '—';
   }
 
   private updateReadouts(): void {
@@ -387,12 +389,18 @@ export class Host implements HostApi {
     });
   }
 
-  /** Draws now; a draw that throws leaves a French notice, and the next good state draws again. */
+  /**
+   * Draws now. A draw that throws leaves a French notice, and the view is rebuilt before the
+   * next draw (a throw may leave it half-updated, or a core buffer borrowed): the next good
+   * state draws again.
+   */
   private draw(): void {
     if (!this.view || !this.renderer) return;
     try {
+      if (this.broken) this.rebuildView();
       this.view.render(this.state, this.pose);
     } catch (e) {
+      this.broken = true;
       this.fail(e);
       return;
     }
@@ -400,6 +408,17 @@ export class Host implements HostApi {
       this.drawn = true;
       this.figure.classList.add('is-live');
     }
+  }
+
+  private rebuildView(): void {
+    try {
+      this.view!.dispose();
+    } catch {
+      // a buffer the failed draw left borrowed cannot be freed: it is dropped with the view
+    }
+    this.view = this.module!.createView({ core: this.core, renderer: this.renderer!, canvas: this.canvas!, palette: this.scene!.palette(this.figure) });
+    this.view.resize(this.stage.clientWidth || 1, this.stage.clientHeight || 1);
+    this.broken = false;
   }
 
   private stopLoop(): void {

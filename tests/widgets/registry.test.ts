@@ -39,7 +39,7 @@ describe('the widget registry', () => {
       const src = fs.readFileSync(path.join(root, 'web/widgets', `${e.id}.model.mjs`), 'utf8');
       expect(src, `${e.id}.model.mjs`).not.toMatch(/from '\.\/[^']+\.model\.mjs'/);
       expect(src.split('\n')[0], `${e.id}.model.mjs starts with // @ts-check`).toBe('// @ts-check');
-      expect(src, `${e.id}.model.mjs: @type {…Model}`).toMatch(/@type \{import\('\.\/types'\)\.Model\}/);
+      expect(src, `${e.id}.model.mjs: @type {…Model}`).toMatch(/@type \{import\('\.\/types'\)\.Model(<[^\n]*>)?\}/);
     }
   });
 });

@@ -7,17 +7,17 @@ import { planeOutline, planeSvg } from './plane.mjs';
 import { axes3d, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
-/** @typedef {import('./types').State} State */
+/** @typedef {{ h: number, p: number, b: number }} S  heading, pitch, bank in degrees */
 
 /** (h, p, b) in radians. */
-export function radiansOf(/** @type {State} */ state, /** @type {Core} */ core) {
-  return /** @type {[number, number, number]} */ ([state.h, state.p, state.b].map((d) => core.radians(/** @type {number} */ (d))));
+export function radiansOf(/** @type {S} */ state, /** @type {Core} */ core) {
+  return /** @type {[number, number, number]} */ ([state.h, state.p, state.b].map((d) => core.radians(d)));
 }
 
 /**
  * The orientation after the first `stage` rotations (0, 1 or 2 done), the next one done at
  * fraction s ∈ [0, 1]: q = h·p·b with the later angles still 0.
- * @param {State} state
+ * @param {S} state
  * @param {Core} core
  * @param {number} stage
  */
@@ -27,12 +27,21 @@ export function partial(state, core, stage, s = 1) {
   return core.eulerToQuaternion(f(0, h), f(1, p), f(2, b));
 }
 
-const deg = (/** @type {unknown} */ x) => frDeg(/** @type {number} */ (x), 0);
+const deg = (/** @type {number} */ x) => frDeg(x, 0);
 
-/** @param {number} stage @param {string} text */
-const rotation = (stage, text) => ({ ms: 1300, pose: { stage: /** @type {[number, number]} */ ([stage, stage]), s: /** @type {[number, number]} */ ([0, 1]) }, status: (/** @type {State} */ s) => text.replace('@', deg(s['hpb'[stage]])) });
+/**
+ * The stretch of the animation that plays rotation `stage` (0 heading, 1 pitch, 2 bank).
+ * @param {0 | 1 | 2} stage
+ * @param {string} text  its status line, `@` standing for the angle
+ * @returns {import('./types').Segment<S>}
+ */
+const rotation = (stage, text) => ({
+  ms: 1300,
+  pose: { stage: [stage, stage], s: [0, 1] },
+  status: (s) => text.replace('@', deg([s.h, s.p, s.b][stage])),
+});
 
-/** @type {import('./types').Model} */
+/** @type {import('./types').Model<S, { h: number, p: number, b: number, M: Float64Array, q: Float64Array }>} */
 const model = {
   id: 'euler-conventions',
   title: 'Cap, tangage, roulis : les trois rotations d’Euler',
@@ -61,7 +70,7 @@ const model = {
   },
 
   readouts(state, core) {
-    const { M, q } = /** @type {Record<string, Float64Array>} */ (model.compute(state, core));
+    const { M, q } = model.compute(state, core);
     return [
       { key: 'angles', label: '(h\u00a0; p\u00a0; b)', kind: 'value', text: `(${deg(state.h)}\u00a0; ${deg(state.p)}\u00a0; ${deg(state.b)})` },
       { key: 'M', label: 'M = B·P·H', kind: 'matrix', caption: 'Matrice objet vers monde, lignes = axes de l’objet', cells: Array.from(M, (v) => fr(v, 4, { fixed: true })) },
@@ -75,7 +84,7 @@ const model = {
 
   poster(state, core) {
     const project = view3d(core, { scale: 70, cx: 170, cy: 150 });
-    const q = /** @type {Float64Array} */ (model.compute(state, core).q);
+    const q = model.compute(state, core).q;
     let body = axes3d(project, 1.7);
     body += planeSvg(core, q, project);
     const nose = planeOutline(core, q, project).nose;

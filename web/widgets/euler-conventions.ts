@@ -2,11 +2,12 @@
 // three rotations played one by one with the plane's own axes moving; M and q beside.
 import { Scene } from 'three';
 import { partial, radiansOf } from './euler-conventions.model.mjs';
+import type { S as EulerState } from './euler-conventions.model.mjs';
 import { PLANE } from './plane.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { Pose, State, View, ViewContext, WidgetModule } from './types';
+import type { Pose, View, ViewContext, WidgetModule } from './types';
 
-function createView({ core, renderer, palette }: ViewContext): View {
+function createView({ core, renderer, palette }: ViewContext): View<EulerState> {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   let scene = new Scene();
   let body: ReturnType<typeof plane>;
@@ -27,7 +28,7 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
   build(palette);
   return {
-    render(state: State, pose: Pose | null) {
+    render(state: EulerState, pose: Pose | null) {
       const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...radiansOf(state, core));
       orient(core, body, q);
       if (marker) {
@@ -55,13 +56,13 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
 }
 
-const widget: WidgetModule = {
+const widget: WidgetModule<EulerState> = {
   createView,
   drag(host, e) {
     if (e.first) return null;
     const c = host.core;
-    const h = Math.round(c.degrees(c.wrapPi(c.radians((host.state.h as number) + e.dx * 0.6))));
-    const p = Math.max(-90, Math.min(90, Math.round((host.state.p as number) + e.dy * 0.4)));
+    const h = Math.round(c.degrees(c.wrapPi(c.radians(host.state.h + e.dx * 0.6))));
+    const p = Math.max(-90, Math.min(90, Math.round(host.state.p + e.dy * 0.4)));
     return { h: h === -180 ? 180 : h, p };
   },
 };

@@ -48,12 +48,12 @@ export class Host implements HostApi {
   visible = false;
   lastVisible = 0;
   readonly model: Model;
-  private module?: WidgetModule;
+  private module?: WidgetModule<any>;
   private scene?: typeof import('./scene');
   private controls?: Controls;
   private renderer?: WebGLRenderer;
   private canvas?: HTMLCanvasElement;
-  private view?: View;
+  private view?: View<any>;
   private pose: Pose | null = null;
   private frame = 0;
   private posterFrame = 0;
@@ -231,7 +231,7 @@ export class Host implements HostApi {
     await this.start();
     if ('patch' in action) {
       this.stop();
-      this.set(action.patch(this.state), action.reset ? 'reset' : origin, id);
+      this.set(action.patch(this.state) as State, action.reset ? 'reset' : origin, id);
       return true;
     }
     return this.play(action, origin);
@@ -517,12 +517,12 @@ export class Host implements HostApi {
       this.stop();
       last = null;
       const patch = this.module.drag(this, toEvent(e, true), this.view);
-      if (patch) this.set(patch, 'user');
+      if (patch) this.set(patch as State, 'user');
     });
     canvas.addEventListener('pointermove', (e) => {
       if (!last || !canvas.hasPointerCapture(e.pointerId) || !this.module?.drag || !this.view) return;
       const patch = this.module.drag(this, toEvent(e, false), this.view);
-      if (patch) this.set(patch, 'user');
+      if (patch) this.set(patch as State, 'user');
     });
     const end = (e: PointerEvent) => {
       last = null;

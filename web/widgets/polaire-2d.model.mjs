@@ -5,12 +5,11 @@ import { fr, frDeg } from '../format.mjs';
 import { circle, line, polyline, svgDocument, text } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
-/** @typedef {import('./types').State} State */
+/** @typedef {{ r: number, theta: number, unit: 'deg' | 'rad' }} S  r, θ in degrees, the unit shown */
 
 /** The angle as the chosen unit shows it. */
-export function angleText(/** @type {State} */ state, /** @type {Core} */ core) {
-  const theta = /** @type {number} */ (state.theta);
-  return state.unit === 'rad' ? `${fr(core.radians(theta), 4)}\u00a0rad` : frDeg(theta, 1);
+export function angleText(/** @type {S} */ state, /** @type {Core} */ core) {
+  return state.unit === 'rad' ? `${fr(core.radians(state.theta), 4)}\u00a0rad` : frDeg(state.theta, 1);
 }
 
 /**
@@ -29,7 +28,7 @@ export function arcPoints(thetaDeg, core, radius, n = 32) {
   return pts;
 }
 
-/** @type {import('./types').Model} */
+/** @type {import('./types').Model<S, { r: number, theta: number, x: number, y: number }>} */
 const model = {
   id: 'polaire-2d',
   title: 'Un point du plan en coordonnées polaires',
@@ -53,13 +52,13 @@ const model = {
   angleUnit: (state) => (state.unit === 'rad' ? 'rad' : 'deg'),
 
   compute(state, core) {
-    const theta = core.radians(/** @type {number} */ (state.theta));
-    const [x, y] = core.polarToCartesian(/** @type {number} */ (state.r), theta);
-    return { r: /** @type {number} */ (state.r), theta, x, y };
+    const theta = core.radians(state.theta);
+    const [x, y] = core.polarToCartesian(state.r, theta);
+    return { r: state.r, theta, x, y };
   },
 
   readouts(state, core) {
-    const { r, x, y } = /** @type {Record<string, number>} */ (model.compute(state, core));
+    const { r, x, y } = model.compute(state, core);
     return [
       { key: 'r', label: 'r', kind: 'value', text: fr(r, 2) },
       { key: 'theta', label: 'θ', kind: 'value', text: angleText(state, core) },
@@ -69,8 +68,8 @@ const model = {
   },
 
   describe(state, core) {
-    const { x, y } = /** @type {Record<string, number>} */ (model.compute(state, core));
-    return `Le point P est à la distance ${fr(/** @type {number} */ (state.r), 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire\u00a0: x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
+    const { x, y } = model.compute(state, core);
+    return `Le point P est à la distance ${fr(state.r, 2)} du pôle, à l’angle ${angleText(state, core)} de l’axe polaire\u00a0: x = ${fr(x, 3)}, y = ${fr(y, 3)}.`;
   },
 
   poster(state, core) {
@@ -85,9 +84,9 @@ const model = {
     body += text(P([3.1, -0.45]), 'axe polaire');
     body += circle(P([0, 0]), 4, 'pole');
     body += text(P([-0.9, -0.45]), 'pôle');
-    const { x, y } = /** @type {Record<string, number>} */ (model.compute(state, core));
-    const r = fr(/** @type {number} */ (state.r), 2);
-    body += polyline(arcPoints(/** @type {number} */ (state.theta), core, 0.8).map(P), 'arc');
+    const { x, y } = model.compute(state, core);
+    const r = fr(state.r, 2);
+    body += polyline(arcPoints(state.theta, core, 0.8).map(P), 'arc');
     body += line(P([0, 0]), P([x, y]), 'radius');
     body += circle(P([x, y]), 6, 'point');
     body += text([P([x, y])[0] + 8, P([x, y])[1] - 8], `P (r = ${r} ; θ = ${angleText(state, core)})`);

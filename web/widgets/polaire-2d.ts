@@ -15,12 +15,13 @@ import {
   Vector3,
 } from 'three';
 import model, { arcPoints } from './polaire-2d.model.mjs';
+import type { S as PolarState } from './polaire-2d.model.mjs';
 import { disposeScene, label, type Palette } from './scene';
-import type { Pose, State, View, ViewContext, WidgetModule } from './types';
+import type { Pose, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 4.7;
 
-type PolarView = View & { camera: OrthographicCamera };
+type PolarView = View<PolarState> & { camera: OrthographicCamera };
 
 function createView({ core, renderer, palette }: ViewContext): PolarView {
   const scene = new Scene();
@@ -79,8 +80,8 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
 
   return {
     camera,
-    render(state: State, pose: Pose | null) {
-      const r = state.r as number, theta = state.theta as number;
+    render(state: PolarState, pose: Pose | null) {
+      const { r, theta } = state;
       // during "tourner puis avancer": phase 0 turns the ray, phase 1 moves along it
       const turning = pose?.phase === 0;
       const shownTheta = turning ? core.lerp(0, theta, pose!.s) : theta;
@@ -122,7 +123,7 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
   };
 }
 
-const widget: WidgetModule = {
+const widget: WidgetModule<PolarState> = {
   createView,
   drag(host, e, view) {
     // the pointer on the plane, through the camera's extent

@@ -6,11 +6,10 @@ import { PLANE, planeOutline, planeSvg } from './plane.mjs';
 import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
-/** @typedef {import('./types').State} State */
+/** @typedef {{ h0: number, p0: number, b0: number, h1: number, p1: number, b1: number, t: number, way: 'court' | 'long' }} S  angles in degrees */
 
 const angle = (/** @type {string} */ label, /** @type {number} */ def, min = -180, max = 180) =>
   /** @type {import('./fields.mjs').RangeField} */ ({ kind: 'range', label, min, max, step: 1, default: def, unit: 'deg' });
-const num = (/** @type {unknown} */ x) => /** @type {number} */ (x);
 /** A quaternion with exactly 4 decimals: `[0,9238 (0,0000 0,3827 0,0000)]`. */
 const quat = (/** @type {ArrayLike<number>} */ q) => {
   const [w, x, y, z] = Array.from(q, (v) => fr(v, 4, { fixed: true }));
@@ -18,8 +17,8 @@ const quat = (/** @type {ArrayLike<number>} */ q) => {
 };
 
 /** q0 and q1, unit quaternions [w, x, y, z], from the state's Euler angles (degrees). */
-export function ends(/** @type {State} */ state, /** @type {Core} */ core) {
-  const r = (/** @type {unknown} */ x) => core.radians(num(x));
+export function ends(/** @type {S} */ state, /** @type {Core} */ core) {
+  const r = core.radians;
   return [core.eulerToQuaternion(r(state.h0), r(state.p0), r(state.b0)), core.eulerToQuaternion(r(state.h1), r(state.p1), r(state.b1))];
 }
 
@@ -29,7 +28,7 @@ const SAME = 1e-6;
 /**
  * q0 and q1, checked for the chosen way: the long way from q to ±q is not defined (every great
  * circle through q and −q is one, and the core gives NaN), so it throws a French error.
- * @param {State} state
+ * @param {S} state
  * @param {Core} core
  */
 export function path(state, core) {
@@ -42,17 +41,17 @@ export function path(state, core) {
 
 /**
  * slerp(q0, q1, t), the short or the long way (unit quaternion [w, x, y, z]).
- * @param {State} state
+ * @param {S} state
  * @param {Core} core
  */
-export function at(state, core, t = num(state.t)) {
+export function at(state, core, t = state.t) {
   const [q0, q1] = path(state, core);
   return state.way === 'long' ? core.slerpLong(q0, q1, t) : core.slerp(q0, q1, t);
 }
 
 /**
  * The nose's path, n points (course frame, flat [x, y, z, …]), with the core's batch forms.
- * @param {State} state
+ * @param {S} state
  * @param {Core} core
  */
 export function nosePath(state, core, n = 64) {
@@ -69,7 +68,7 @@ export function nosePath(state, core, n = 64) {
   }
 }
 
-/** @type {import('./types').Model} */
+/** @type {import('./types').Model<S, { q0: Float64Array, q1: Float64Array, dot: number, omega: number, rotation: number, t: number, q: Float64Array }>} */
 const model = {
   id: 'slerp',
   title: 'Slerp entre deux orientations',
@@ -98,25 +97,25 @@ const model = {
     const [q0, q1] = ends(state, core);
     const half = core.quatAngle(q0, q1) / 2;
     const omega = state.way === 'long' ? Math.PI - half : half;
-    return { q0, q1, dot: core.quatDot(q0, q1), omega, rotation: 2 * omega, t: num(state.t), q: at(state, core) };
+    return { q0, q1, dot: core.quatDot(q0, q1), omega, rotation: 2 * omega, t: state.t, q: at(state, core) };
   },
 
   readouts(state, core) {
     const c = model.compute(state, core);
-    const deg = (/** @type {unknown} */ x) => `${fr(core.degrees(num(x)), 2, { fixed: true })}°`;
+    const deg = (/** @type {number} */ x) => `${fr(core.degrees(x), 2, { fixed: true })}°`;
     return [
-      { key: 'q0', label: 'q₀', kind: 'value', text: quat(/** @type {Float64Array} */ (c.q0)) },
-      { key: 'q1', label: 'q₁', kind: 'value', text: quat(/** @type {Float64Array} */ (c.q1)) },
-      { key: 'dot', label: 'q₀ · q₁', kind: 'value', text: fr(num(c.dot), 4, { fixed: true }) },
+      { key: 'q0', label: 'q₀', kind: 'value', text: quat(c.q0) },
+      { key: 'q1', label: 'q₁', kind: 'value', text: quat(c.q1) },
+      { key: 'dot', label: 'q₀ · q₁', kind: 'value', text: fr(c.dot, 4, { fixed: true }) },
       { key: 'omega', label: 'ω, l’arc de q₀ à q₁ (cos ω = ±q₀ · q₁)', kind: 'value', text: deg(c.omega) },
       { key: 'angle', label: 'Rotation de q₀ à q₁ = 2ω', kind: 'value', text: deg(c.rotation) },
-      { key: 't', label: 't', kind: 'value', text: fr(num(c.t), 2, { fixed: true }) },
-      { key: 'q', label: 'slerp(q₀, q₁, t)', kind: 'value', text: quat(/** @type {Float64Array} */ (c.q)) },
+      { key: 't', label: 't', kind: 'value', text: fr(c.t, 2, { fixed: true }) },
+      { key: 'q', label: 'slerp(q₀, q₁, t)', kind: 'value', text: quat(c.q) },
     ];
   },
 
   describe(state) {
-    return `L’avion à t = ${fr(num(state.t), 2)} sur le chemin ${state.way === 'long' ? 'le plus long' : 'le plus court'} entre l’orientation de départ et celle d’arrivée, représentées en transparence\u00a0; la ligne pointillée suit le nez.`;
+    return `L’avion à t = ${fr(state.t, 2)} sur le chemin ${state.way === 'long' ? 'le plus long' : 'le plus court'} entre l’orientation de départ et celle d’arrivée, représentées en transparence\u00a0; la ligne pointillée suit le nez.`;
   },
 
   poster(state, core) {
@@ -134,7 +133,7 @@ const model = {
     const n0 = planeOutline(core, q0, project).nose;
     const n1 = planeOutline(core, q1, project).nose;
     body += text([n0[0] + 6, n0[1] + 14], 'q₀') + text([n1[0] + 6, n1[1] + 14], 'q₁');
-    return svgDocument(340, 300, `L’avion à t = ${fr(num(state.t), 2)} entre les orientations q₀ et q₁, et le chemin de son nez`, body);
+    return svgDocument(340, 300, `L’avion à t = ${fr(state.t, 2)} entre les orientations q₀ et q₁, et le chemin de son nez`, body);
   },
 };
 

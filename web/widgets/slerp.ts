@@ -4,12 +4,13 @@ import { Scene } from 'three';
 import { view as wasmView } from '../core/index';
 import { PLANE } from './plane.mjs';
 import { at as slerpAt, path } from './slerp.model.mjs';
+import type { S as SlerpState } from './slerp.model.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { State, View, ViewContext, WidgetModule } from './types';
+import type { View, ViewContext, WidgetModule } from './types';
 
 const SAMPLES = 96;
 
-function createView({ core, renderer, palette }: ViewContext): View {
+function createView({ core, renderer, palette }: ViewContext): View<SlerpState> {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   const samples = new core.Float64Buffer(4 * SAMPLES);
   const points = new core.Float64Buffer(3 * SAMPLES);
@@ -30,7 +31,7 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
   build(palette);
   return {
-    render(state: State) {
+    render(state: SlerpState) {
       // checked first: the long way between equal orientations throws here, before the core's batch forms
       const [q0, q1] = path(state, core);
       const key = `${q0.join()}|${q1.join()}|${state.way}`;
@@ -61,11 +62,11 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
 }
 
-const widget: WidgetModule = {
+const widget: WidgetModule<SlerpState> = {
   createView,
   drag(host, e) {
     if (e.first) return null;
-    const t = Math.max(0, Math.min(1, (host.state.t as number) + e.dx / 300));
+    const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
     return { t: Math.round(t * 100) / 100 };
   },
 };

@@ -32,22 +32,22 @@ export type Pose = Record<string, number>;
  * transient pose. Under reduced motion, the stretch shows the still fractions `steps`
  * (default ½ then 1) instead.
  */
-export interface Segment {
+export interface Segment<S = State> {
   ms: number;
   state?: Record<string, [number, number]>;
   pose?: Record<string, [number, number]>;
   steps?: number[];
   /** A French sentence shown while the stretch plays. */
-  status?(state: State): string;
+  status?(state: S): string;
 }
 
 /**
  * A button of the widget. Either a pure patch of the state (a reset, a random pick; `reset`
  * makes its origin `reset`), or a timeline; the runtime runs both, without the 3D view.
  */
-export type Action =
-  | { id: string; label: string; patch(state: State): State; reset?: boolean }
-  | { id: string; label: string; timeline: Segment[]; done?(state: State): string };
+export type Action<S = State> =
+  | { id: string; label: string; patch(state: S): Partial<S>; reset?: boolean }
+  | { id: string; label: string; timeline: Segment<S>[]; done?(state: S): string };
 
 export interface Readout {
   key: string;
@@ -58,24 +58,30 @@ export interface Readout {
   caption?: string;
 }
 
-/** A widget's model (`<id>.model.mjs`): shared by the build and the browser, no three.js. */
-export interface Model {
+/**
+ * A widget's model (`<id>.model.mjs`): shared by the build and the browser, no three.js. `S`
+ * is the shape of its state (what its fields hold), `C` what `compute` returns.
+ */
+export interface Model<S = State, C extends Computed = Computed> {
   id: string;
   title: string;
   fields: Record<string, Field>;
   groups?: { legend: string; keys: string[] }[];
-  actions?: Action[];
+  actions?: Action<S>[];
   layout?: 'wide';
   /** The numbers the widget shows, from the core (graders and sync read these). */
-  compute(state: State, core: Core): Record<string, number | ArrayLike<number>>;
+  compute(state: S, core: Core): C;
   /** The numbers of `compute`, formatted the French way, with their labels. */
-  readouts(state: State, core: Core): Readout[];
+  readouts(state: S, core: Core): Readout[];
   /** The still image of a state, as SVG (the poster, and the live view without WebGL). */
-  poster(state: State, core: Core): string;
+  poster(state: S, core: Core): string;
   /** A short French description of what the view shows, for screen readers. */
-  describe(state: State, core: Core): string;
-  angleUnit?(state: State): 'deg' | 'rad';
+  describe(state: S, core: Core): string;
+  angleUnit?(state: S): 'deg' | 'rad';
 }
+
+/** What `Model.compute` returns: named numbers and arrays of numbers (a quaternion, a matrix). */
+export type Computed = Record<string, number | Float64Array>;
 
 export interface ViewContext {
   core: Core;
@@ -84,9 +90,9 @@ export interface ViewContext {
   palette: Palette;
 }
 
-export interface View {
+export interface View<S = State> {
   /** Draws a state (and an animation's pose); may throw: the host then shows a notice. */
-  render(state: State, pose: Pose | null): void;
+  render(state: S, pose: Pose | null): void;
   resize(width: number, height: number): void;
   /** Recolours for a theme change. */
   repaint?(palette: Palette): void;
@@ -94,9 +100,9 @@ export interface View {
 }
 
 /** What a view's drag handler sees of its host. */
-export interface HostApi {
+export interface HostApi<S = State> {
   readonly core: Core;
-  readonly state: State;
+  readonly state: S;
 }
 
 export interface DragEvent {
@@ -110,15 +116,16 @@ export interface DragEvent {
 }
 
 /** A widget's 3D view (`<id>.ts`): loaded with three.js, when the reader engages. */
-export interface WidgetModule {
-  createView(ctx: ViewContext): View;
+export interface WidgetModule<S = State> {
+  createView(ctx: ViewContext): View<S>;
   /** Pointer dragging in the view, a second way to change the state. */
-  drag?(host: HostApi, e: DragEvent, view: View): State | null;
+  drag?(host: HostApi<S>, e: DragEvent, view: View<S>): Partial<S> | null;
 }
 
 /** One widget: its id (a topic id), its model, and the loader of its 3D view. */
 export interface Entry {
   id: string;
-  model: Model;
-  load(): Promise<{ default: WidgetModule }>;
+  /** Each model has its own state shape (validated by its fields). */
+  model: Model<any, any>;
+  load(): Promise<{ default: WidgetModule<any> }>;
 }

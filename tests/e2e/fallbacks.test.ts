@@ -36,6 +36,27 @@ describe('fallbacks', () => {
     await context.close();
   });
 
+  it('without WebGL, the model’s actions still run: a reset patch, and a timeline of the state', async () => {
+    const { context, page, w } = await newPage(site);
+    await context.addInitScript(NO_WEBGL);
+    await page.goto(`${site.url}/chapitre-2/slerp/`, { waitUntil: 'networkidle' });
+    const fig = page.locator('figure[data-widget="slerp"]');
+    await fig.scrollIntoViewIfNeeded();
+    await expect.poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('La vue 3D n’est pas disponible');
+    await page.getByRole('button', { name: /Lancer l’animation/ }).click();
+    await expect.poll(() => fig.locator('[data-key="t"]').textContent(), { timeout: 15_000 }).toBe('1,00');
+    // the drawing followed: the poster shows the final t
+    await expect.poll(() => fig.locator('.widget-poster svg title').textContent()).toContain('t = 1 ');
+    await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
+    const euler = page.locator('figure[data-widget="euler-conventions"]');
+    await euler.scrollIntoViewIfNeeded();
+    await expect.poll(() => euler.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('La vue 3D n’est pas disponible');
+    await page.getByRole('button', { name: 'Remettre à zéro' }).click();
+    await expect.poll(() => euler.locator('[data-key="angles"]').textContent()).toBe('(0°\u00a0; 0°\u00a0; 0°)');
+    expect(w.errors.filter((e) => !/WebGL/i.test(e))).toEqual([]);
+    await context.close();
+  });
+
   it('when the wasm cannot be fetched: a French notice, the build-time values stay', async () => {
     const { context, page, w } = await newPage(site);
     await context.route('**/*.wasm', (route) => route.abort());

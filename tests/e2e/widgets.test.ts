@@ -103,6 +103,20 @@ describe('polaire-2d', () => {
   });
 });
 
+describe('polaire-2d, its timeline', () => {
+  it('“Tourner puis avancer” says each move, then clears its status; the state is unchanged', async () => {
+    const { context, page, w } = await open('/chapitre-1/polaires-plan/', 'polaire-2d');
+    await page.getByRole('button', { name: 'Tourner puis avancer' }).click();
+    const status = page.locator('figure[data-widget="polaire-2d"] .widget-status');
+    await expect.poll(() => status.textContent()).toBe('D’abord tourner de θ…');
+    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('… ensuite avancer de r.');
+    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('');
+    expect(await readout(page, 'polaire-2d', 'r').textContent()).toBe('2,5');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('euler-conventions', () => {
   it('ArrowRight on h turns by 1°; M and q are the core’s', async () => {
     const { context, page } = await open('/chapitre-2/angles-euler/', 'euler-conventions');

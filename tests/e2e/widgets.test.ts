@@ -201,6 +201,9 @@ describe('slerp', () => {
     await page.locator('figure[data-widget="slerp"] canvas').waitFor({ state: 'attached', timeout: 30_000 });
     await page.waitForTimeout(500);
     expect(await status.textContent()).toContain('le chemin le plus long n’est pas défini');
+    // in place of the figure, a drawing that says so: never the image of another state
+    expect(await page.locator('figure[data-widget="slerp"] .widget-poster svg title').textContent()).toBe('Cet état ne peut pas être dessiné');
+    expect(await page.locator('figure[data-widget="slerp"] .widget-poster').isVisible()).toBe(true);
     await page.locator('figure[data-widget="slerp"] input[type="radio"][value="court"]').check();
     await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe('[1,0000 (0,0000 0,0000 0,0000)]');
     expect(await status.textContent()).toBe('');

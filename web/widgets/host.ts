@@ -13,6 +13,7 @@ import type { WebGLRenderer } from 'three';
 import { loadCore, type Core } from '../core/index';
 import { bindControls, type Controls } from './controls';
 import { encodeHash, serialize } from './state.mjs';
+import { svgDocument, text } from './svg.mjs';
 import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Segment, State, View, WidgetModule } from './types';
 
 const FALLBACK_WEBGL =
@@ -158,10 +159,18 @@ export class Host implements HostApi {
     else this.redrawPoster();
   }
 
-  /** A state the model or the view cannot show: a French notice (and dashes for values that could not be computed). */
+  /**
+   * A state the model or the view cannot show: a French notice, a drawing that says so in place
+   * of the figure (never the image of another state), and dashes for values that could not be
+   * computed.
+   */
   private fail(e: unknown, values = false): void {
     this.status(drawError(e), 'error');
     if (values) for (const el of this.readoutsEl.querySelectorAll<HTMLElement>('dd[data-key], td')) el.textContent = '—';
+    const doc = new DOMParser().parseFromString(svgDocument(340, 300, 'Cet état ne peut pas être dessiné', text([60, 155], 'Cet état ne peut pas être dessiné.')), 'image/svg+xml');
+    this.poster.replaceChildren(document.importNode(doc.documentElement, true));
+    this.figure.classList.remove('is-live', 'has-snapshot');
+    this.drawn = false;
   }
 
   private updateReadouts(): void {

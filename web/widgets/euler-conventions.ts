@@ -1,14 +1,13 @@
 // euler-conventions: heading, pitch and bank of a plane, in the course's convention; the
 // three rotations played one by one with the plane's own axes moving; M and q beside.
 import { Scene } from 'three';
-import type { State } from './controls';
 import { partial, radiansOf } from './euler-conventions.model.mjs';
+import type { S as EulerState } from './euler-conventions.model.mjs';
 import { PLANE } from './plane.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
-import { frDeg } from '../format.mjs';
+import type { Pose, View, ViewContext, WidgetModule } from './types';
 
-function createView({ core, renderer, palette }: ViewContext): View {
+function createView({ core, renderer, palette }: ViewContext): View<EulerState> {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   let scene = new Scene();
   let body: ReturnType<typeof plane>;
@@ -29,8 +28,8 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
   build(palette);
   return {
-    render(state: State, pose: Pose | null) {
-      const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...(radiansOf(state, core) as [number, number, number]));
+    render(state: EulerState, pose: Pose | null) {
+      const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...radiansOf(state, core));
       orient(core, body, q);
       if (marker) {
         scene.remove(marker);
@@ -57,27 +56,13 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
 }
 
-const STAGES = [
-  (s: State) => `Étape 1 sur 3 : cap h = ${frDeg(s.h as number, 0)}, autour de l’axe y.`,
-  (s: State) => `Étape 2 sur 3 : tangage p = ${frDeg(s.p as number, 0)}, autour du nouvel axe x′ de l’avion.`,
-  (s: State) => `Étape 3 sur 3 : roulis b = ${frDeg(s.b as number, 0)}, autour du nouvel axe z′ de l’avion.`,
-];
-
-const widget: WidgetModule = {
+const widget: WidgetModule<EulerState> = {
   createView,
-  async run(id, host: HostApi) {
-    if (id === 'zero') return host.set({ h: 0, p: 0, b: 0 }, true);
-    for (let stage = 0; stage < 3; stage++) {
-      host.status(STAGES[stage](host.state));
-      if (!(await host.animate(1300, (s) => ({ stage, s }), [0.5, 1]))) return;
-    }
-    host.status('Les trois rotations sont faites\u00a0: c’est l’orientation (h\u00a0; p\u00a0; b).');
-  },
   drag(host, e) {
     if (e.first) return null;
     const c = host.core;
-    const h = Math.round(c.degrees(c.wrapPi(c.radians((host.state.h as number) + e.dx * 0.6))));
-    const p = Math.max(-90, Math.min(90, Math.round((host.state.p as number) + e.dy * 0.4)));
+    const h = Math.round(c.degrees(c.wrapPi(c.radians(host.state.h + e.dx * 0.6))));
+    const p = Math.max(-90, Math.min(90, Math.round(host.state.p + e.dy * 0.4)));
     return { h: h === -180 ? 180 : h, p };
   },
 };

@@ -14,14 +14,14 @@ import {
   Scene,
   Vector3,
 } from 'three';
-import type { State } from './controls';
-import { arcPoints, fields } from './polaire-2d.model.mjs';
+import model, { arcPoints } from './polaire-2d.model.mjs';
+import type { S as PolarState } from './polaire-2d.model.mjs';
 import { disposeScene, label, type Palette } from './scene';
-import type { HostApi, Pose, View, ViewContext, WidgetModule } from './types';
+import type { Pose, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 4.7;
 
-type PolarView = View & { camera: OrthographicCamera };
+type PolarView = View<PolarState> & { camera: OrthographicCamera };
 
 function createView({ core, renderer, palette }: ViewContext): PolarView {
   const scene = new Scene();
@@ -80,8 +80,8 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
 
   return {
     camera,
-    render(state: State, pose: Pose | null) {
-      const r = state.r as number, theta = state.theta as number;
+    render(state: PolarState, pose: Pose | null) {
+      const { r, theta } = state;
       // during "tourner puis avancer": phase 0 turns the ray, phase 1 moves along it
       const turning = pose?.phase === 0;
       const shownTheta = turning ? core.lerp(0, theta, pose!.s) : theta;
@@ -93,7 +93,7 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
       ray.visible = !!pose;
       ray.geometry.setFromPoints([new Vector3(), xy(4.3, shownTheta)]);
       ray.computeLineDistances();
-      const pts = arcPoints({ ...state, theta: shownTheta }, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
+      const pts = arcPoints(shownTheta, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
       arc.geometry.dispose();
       arc.geometry = new BufferGeometry().setFromPoints(pts);
       const [axisLabel, o, pl, rl, tl] = labels;
@@ -123,22 +123,15 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
   };
 }
 
-const widget: WidgetModule = {
+const widget: WidgetModule<PolarState> = {
   createView,
-  async run(id, host: HostApi) {
-    if (id !== 'tourner-avancer') return;
-    host.status('D’abord tourner de θ…');
-    if (!(await host.animate(1400, (s) => ({ phase: 0, s }), [0.5, 1]))) return;
-    host.status('… ensuite avancer de r.');
-    if (await host.animate(1400, (s) => ({ phase: 1, s }), [0.5, 1])) host.status('');
-  },
   drag(host, e, view) {
     // the pointer on the plane, through the camera's extent
     const cam = (view as PolarView).camera;
     const x = e.x * cam.right, y = e.y * cam.top;
     const [r, theta] = host.core.cartesianToPolar(x, y);
     return {
-      r: Math.min(fields.r.max, Math.round(r * 100) / 100),
+      r: Math.min((model.fields.r as { max: number }).max, Math.round(r * 100) / 100),
       theta: Math.round(host.core.degrees(theta) * 10) / 10,
     };
   },

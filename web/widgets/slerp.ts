@@ -2,15 +2,15 @@
 // arc — the short way or the long way. The path uses the core's zero-copy batch forms.
 import { Scene } from 'three';
 import { view as wasmView } from '../core/index';
-import type { State } from './controls';
 import { PLANE } from './plane.mjs';
-import { at as slerpAt, ends } from './slerp.model.mjs';
+import { at as slerpAt, path } from './slerp.model.mjs';
+import type { S as SlerpState } from './slerp.model.mjs';
 import { axes, courseCamera, disposeScene, grid, lights, orient, plane, tube, type Palette } from './scene';
-import type { HostApi, View, ViewContext, WidgetModule } from './types';
+import type { View, ViewContext, WidgetModule } from './types';
 
 const SAMPLES = 96;
 
-function createView({ core, renderer, palette }: ViewContext): View {
+function createView({ core, renderer, palette }: ViewContext): View<SlerpState> {
   const camera = courseCamera(core, -35, 22, 8.2, [0, 0.6, 0]);
   const samples = new core.Float64Buffer(4 * SAMPLES);
   const points = new core.Float64Buffer(3 * SAMPLES);
@@ -31,8 +31,9 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
   build(palette);
   return {
-    render(state: State) {
-      const [q0, q1] = ends(state, core);
+    render(state: SlerpState) {
+      // checked first: the long way between equal orientations throws here, before the core's batch forms
+      const [q0, q1] = path(state, core);
       const key = `${q0.join()}|${q1.join()}|${state.way}`;
       if (key !== pathKey) {
         core.slerpSamplesInto(q0, q1, state.way === 'long', samples);
@@ -61,22 +62,11 @@ function createView({ core, renderer, palette }: ViewContext): View {
   };
 }
 
-const widget: WidgetModule = {
+const widget: WidgetModule<SlerpState> = {
   createView,
-  async run(id, host: HostApi) {
-    if (id !== 'animer') return;
-    await host.animate(
-      3000,
-      (s) => {
-        host.set({ t: Math.round(s * 100) / 100 });
-        return {};
-      },
-      [0, 0.25, 0.5, 0.75, 1],
-    );
-  },
   drag(host, e) {
     if (e.first) return null;
-    const t = Math.max(0, Math.min(1, (host.state.t as number) + e.dx / 300));
+    const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
     return { t: Math.round(t * 100) / 100 };
   },
 };

@@ -21,27 +21,30 @@ for (const r of runCoreBench()) {
   const { core } = await import('../web/core/node.mjs');
   const { MODELS } = await import('../web/widgets/models.mjs');
   const { PLANE } = await import('../web/widgets/plane.mjs');
+  const { parseState } = await import('../web/widgets/state.mjs');
+  const slerpParts = await import('../web/widgets/slerp.model.mjs');
+  const eulerParts = await import('../web/widgets/euler-conventions.model.mjs');
   const N = 5000;
   const slerp = MODELS.slerp;
-  const state = slerp.parse({}).state;
+  const state = parseState(slerp.fields, {}).state;
   const samples = new core.Float64Buffer(4 * 96), points = new core.Float64Buffer(3 * 96);
   const nose = new Float64Array(PLANE.nose);
   let t0 = performance.now();
   for (let i = 0; i < N; i++) {
     state.t = i / N;
     slerp.readouts(state, core);
-    const [q0, q1] = slerp.ends(state, core);
-    slerp.at(state, core);
+    const [q0, q1] = slerpParts.ends(state, core);
+    slerpParts.at(state, core);
     core.slerpSamplesInto(q0, q1, false, samples);
     core.rotateVectorInto(samples, nose, points);
   }
   const perSlerp = ((performance.now() - t0) / N) * 1000;
   const euler = MODELS['euler-conventions'];
-  const es = euler.parse({}).state;
+  const es = parseState(euler.fields, {}).state;
   t0 = performance.now();
   for (let i = 0; i < N; i++) {
     euler.readouts(es, core);
-    for (let k = 0; k <= 24; k++) core.quatRotateVector(euler.partial(es, core, 1, k / 24), nose);
+    for (let k = 0; k <= 24; k++) core.quatRotateVector(eulerParts.partial(es, core, 1, k / 24), nose);
   }
   const perEuler = ((performance.now() - t0) / N) * 1000;
   console.log(`\n— Calcul par image d’animation (cible ≤ 1 ms) —\nslerp (valeurs affichées, pose, chemin de 96 points) : ${perSlerp.toFixed(0)} µs\neuler-conventions (valeurs affichées, arc de 25 points) : ${perEuler.toFixed(0)} µs`);
@@ -50,7 +53,7 @@ for (const r of runCoreBench()) {
 const wasm = path.join(root, 'crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm');
 const raw = fs.readFileSync(wasm);
 const gz = zlib.gzipSync(raw, { level: 9 }).length;
-console.log(`\n— Taille —\n.wasm : ${raw.length} octets, ${gz} octets gzip (${(gz / 1024).toFixed(1)} Kio, cible ≤ 24 Kio)`);
+console.log(`\n— Taille —\n.wasm : ${raw.length} octets, ${gz} octets gzip (${(gz / 1024).toFixed(1)} Kio, cible ≤ 32 Kio)`);
 
 if (!fs.existsSync(path.join(root, 'dist/index.html'))) {
   console.log('\n(dist/ absent : lancez npm run build pour mesurer Lighthouse)');

@@ -130,9 +130,13 @@ const widget: WidgetModule<PolarState> = {
     const cam = (view as PolarView).camera;
     const x = e.x * cam.right, y = e.y * cam.top;
     const [r, theta] = host.core.cartesianToPolar(x, y);
+    // rounding to 0,1° can leave the canonical range (−179,96° → −180°): the core brings the
+    // rounded angle back into (−180°, 180°]
+    const rounded = host.core.radians(Math.round(host.core.degrees(theta) * 10) / 10);
+    const canonical = host.core.degrees(host.core.canonicalPolar(1, rounded)[1]);
     return {
       r: Math.min((model.fields.r as { max: number }).max, Math.round(r * 100) / 100),
-      theta: Math.round(host.core.degrees(theta) * 10) / 10,
+      theta: Math.round(canonical * 10) / 10,
     };
   },
 };

@@ -26,8 +26,9 @@ export function ends(/** @type {S} */ state, /** @type {Core} */ core) {
 const SAME = 1e-6;
 
 /**
- * q0 and q1, checked for the chosen way: the long way from q to ±q is not defined (every great
- * circle through q and −q is one, and the core gives NaN), so it throws a French error.
+ * q0 and q1, checked for the chosen way: the long way from q to ±q is not unique (every great
+ * circle through q and −q is one). The core stays total there (it takes the full turn about
+ * the vertical axis, see `slerpLong`), but the figure says the truth: a French error.
  * @param {S} state
  * @param {Core} core
  */

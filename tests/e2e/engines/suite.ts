@@ -249,9 +249,7 @@ export function engineSuite(spec: EngineSpec): void {
       expect(drag.pointer[0], `pointer ${drag.pointer}, pole ${drag.pole}`).toBeLessThan(drag.pole[0]);
     });
 
-    // `it.fails` until web/widgets/polaire-2d.ts folds the rounded angle back into (−180°, 180°]
-    // (in drag(): `d <= -180 ? d + 360 : d` on the rounded degrees d); then make it `it`.
-    it.fails('θ reads 180° (canonical), never −180°', () => {
+    it('θ reads 180° (canonical), never −180°', () => {
       expect(drag.theta, `θ after the drag (canonical: in (−180°, 180°]); pointer ${drag.pointer}, pole ${drag.pole}`).toBe('180°');
     });
   });

@@ -87,7 +87,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
     expected: (v) => {
       const q0 = core.eulerToQuaternion(rad(v.h0), rad(v.p0), rad(v.b0));
       const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
-      return { t: fr(v.t, 2), q: frQuat(core.slerp(q0, q1, v.t), 4) };
+      return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4) };
     },
   },
 };

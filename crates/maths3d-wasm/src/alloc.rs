@@ -53,7 +53,9 @@ fn grow(pages: usize) -> *mut u8 {
 unsafe impl GlobalAlloc for SizeClasses {
     #[inline(never)]
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        let s = &mut *self.0.get();
+        // SAFETY: single-threaded (see `Sync` above) and not reentrant: no other reference to
+        // the state is alive while this one is.
+        let s = unsafe { &mut *self.0.get() };
         let k = class(layout);
         // a block of 2³² bytes or more cannot be had (and would overflow the size below)
         let Some(slot) = s.free.get_mut(k as usize) else {
@@ -61,7 +63,8 @@ unsafe impl GlobalAlloc for SizeClasses {
         };
         let head = *slot;
         if !head.is_null() {
-            *slot = *(head as *mut *mut u8);
+            // SAFETY: a freed block of this class starts with the link to the next one.
+            *slot = unsafe { *(head as *mut *mut u8) };
             return head;
         }
         let size = 1usize << k;
@@ -77,7 +80,8 @@ unsafe impl GlobalAlloc for SizeClasses {
             }
             s.bump = page as usize;
             s.end = s.bump + PAGE;
-            return self.alloc(layout);
+            // SAFETY: same layout, which the caller guaranteed valid.
+            return unsafe { self.alloc(layout) };
         }
         s.bump = start + size;
         start as *mut u8
@@ -85,25 +89,33 @@ unsafe impl GlobalAlloc for SizeClasses {
 
     #[inline(never)]
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
-        let s = &mut *self.0.get();
+        // SAFETY: as in `alloc`.
+        let s = unsafe { &mut *self.0.get() };
         if let Some(slot) = s.free.get_mut(class(layout) as usize) {
-            *(ptr as *mut *mut u8) = *slot;
+            // SAFETY: `ptr` is a block of this class (at least 16 bytes, aligned), given back
+            // by its owner: its first word becomes the free-list link.
+            unsafe { *(ptr as *mut *mut u8) = *slot };
             *slot = ptr;
         }
     }
 
     #[inline(never)]
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        let new_layout = Layout::from_size_align_unchecked(new_size, layout.align());
+        // SAFETY: the caller guarantees that `new_size`, rounded up to `layout.align()`, fits.
+        let new_layout = unsafe { Layout::from_size_align_unchecked(new_size, layout.align()) };
         if class(new_layout) == class(layout) {
             return ptr;
         }
-        let new = self.alloc(new_layout);
-        if !new.is_null() {
-            core::ptr::copy_nonoverlapping(ptr, new, layout.size().min(new_size));
-            self.dealloc(ptr, layout);
+        // SAFETY: `new_layout` is valid (above); `ptr` was allocated with `layout`, and the two
+        // blocks are distinct, each at least `min(old, new)` bytes long.
+        unsafe {
+            let new = self.alloc(new_layout);
+            if !new.is_null() {
+                core::ptr::copy_nonoverlapping(ptr, new, layout.size().min(new_size));
+                self.dealloc(ptr, layout);
+            }
+            new
         }
-        new
     }
 }
 

@@ -1,3 +1,4 @@
+// @ts-check
 // Displaying numbers the French way: decimal comma, true minus sign, narrow no-break space
 // between thousands, `;` between coordinates (the comma is taken). Display only: every value
 // shown comes from the core.
@@ -6,7 +7,12 @@ const NNBSP = '\u202f';
 const NBSP = '\u00a0';
 
 // Intl.NumberFormat is costly to build and the widgets format every frame: one per setting.
+/** @type {Map<string, Intl.NumberFormat>} */
 const formatters = new Map();
+/**
+ * @param {number} digits
+ * @param {boolean} fixed
+ */
 function formatter(digits, fixed) {
   const key = `${digits}${fixed ? 'f' : ''}`;
   let f = formatters.get(key);
@@ -32,12 +38,21 @@ export function fr(x, digits = 4, { fixed = false } = {}) {
   return s.replace(/[\u00a0\u202f ]/g, NNBSP).replace('-', '−');
 }
 
-/** The same number for KaTeX: `{,}` keeps the decimal comma from spacing like punctuation. */
+/**
+ * The same number for KaTeX: `{,}` keeps the decimal comma from spacing like punctuation.
+ * @param {number} x
+ * @param {number} [digits]
+ * @param {{ fixed?: boolean }} [options]
+ */
 export function frMath(x, digits = 4, options = {}) {
   return fr(x, digits, options).replace('−', '-').replace(/\u202f/g, '\\,').replace(',', '{,}');
 }
 
-/** An angle in degrees: `45°`. */
+/**
+ * An angle in degrees: `45°`.
+ * @param {number} x
+ * @param {number} [digits]
+ */
 export function frDeg(x, digits = 1) {
   return `${fr(x, digits)}°`;
 }

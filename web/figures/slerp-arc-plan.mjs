@@ -1,3 +1,4 @@
+// @ts-check
 // The figure of "Un arc sur l'hypersphère", in the plane: two unit vectors v0, v1 at an angle ω,
 // the vector vt at the fraction t of the arc, and its decomposition k0 v0 + k1 v1. Every
 // position comes from the core (polarToCartesian, slerpWeights).
@@ -6,14 +7,18 @@ import { circle, line, polygon, polyline, svgDocument, text } from '../widgets/s
 
 export const id = 'slerp-arc-plan';
 
+/**
+ * @param {import('../core/index').Core} core
+ * @returns {string}
+ */
 export function svg(core) {
   const a0 = core.radians(15), a1 = core.radians(105), t = 0.35;
   const omega = core.wrapPi(a1 - a0);
   const [k0, k1] = core.slerpWeights(omega, t);
   const S = 150, C = [70, 240];
-  const P = ([x, y]) => [C[0] + S * x, C[1] - S * y];
-  const at = (r, a) => P(core.polarToCartesian(r, a));
-  const arc = (r, from, to, n = 40) => Array.from({ length: n + 1 }, (_, i) => at(r, core.lerp(from, to, i / n)));
+  const P = (/** @type {Float64Array | number[]} */ [x, y]) => [C[0] + S * x, C[1] - S * y];
+  const at = (/** @type {number} */ r, /** @type {number} */ a) => P(core.polarToCartesian(r, a));
+  const arc = (/** @type {number} */ r, /** @type {number} */ from, /** @type {number} */ to, n = 40) => Array.from({ length: n + 1 }, (_, i) => at(r, core.lerp(from, to, i / n)));
   const at_t = core.lerp(a0, a1, t);
   const o = P([0, 0]);
   const tip0 = at(k0, a0);

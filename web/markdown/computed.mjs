@@ -1,3 +1,4 @@
+// @ts-check
 // Numbers computed by the core at build time. A lesson writes the inputs, the build writes the
 // results, so a worked example can never show a wrong value:
 //
@@ -23,9 +24,23 @@ import { fr, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
 const OPEN = '[[=';
 
 /**
+ * @typedef {import('mdast').Root} Root
+ * @typedef {import('mdast-util-math').InlineMath} InlineMath  (also registers remark-math's nodes)
+ * @typedef {import('vfile').VFile} VFile
+ * @typedef {number | Float64Array | number[]} Value  a computed value: a number, or the numbers of an array
+ * @typedef {Float64Array | number[]} Numbers
+ * @typedef {{ start: number, end: number, source: string, expr: string, spec: string }} Computed
+ * @typedef {{ num: number, name?: never, punct?: never } | { name: string, punct?: never } | { punct: string, name?: never }} Token  a number (an angle already in radians), a name or a punctuation mark
+ * @typedef {{ type: string, value?: string, children?: HastText[] }} HastText  a hast node, read for its text
+ * @typedef {{ type: string, value?: string, data?: import('mdast').Data, children?: import('unist').Node[] }} Rewritten  an mdast node given this module's own type (computedText), rendered through data.hName
+ */
+
+/**
  * Finds every `[[= expression | format ]]` in `text`, brackets in the expression nested
  * (`f([1, 0])[2]`): `{ start, end, source, expr, spec }`, `end` exclusive.
  * Throws on a `[[=` without its `]]` or with unbalanced brackets.
+ * @param {string} text
+ * @returns {Computed[]}
  */
 export function findComputed(text) {
   const found = [];
@@ -57,6 +72,10 @@ export function findComputed(text) {
   return found;
 }
 
+/**
+ * @param {string} src
+ * @returns {Token[]}
+ */
 function tokenize(src) {
   const tokens = [];
   const re = /\s*(?:([-\u2212]?\d+(?:\.\d+)?(?:e[-+]?\d+)?)(°?)|([A-Za-z_][A-Za-z0-9_]*)|([()[\],]))/y;
@@ -74,31 +93,43 @@ function tokenize(src) {
   return tokens;
 }
 
+/**
+ * @param {unknown} v
+ * @returns {v is Numbers}
+ */
 const isArrayLike = (v) => Array.isArray(v) || ArrayBuffer.isView(v);
-const toDegrees = (v) => (typeof v === 'number' ? core.degrees(v) : Float64Array.from(v, (x) => core.degrees(x)));
+const toDegrees = (/** @type {Value} */ v) => (typeof v === 'number' ? core.degrees(v) : Float64Array.from(v, (x) => core.degrees(x)));
 
-/** The core function called `name`: exported, lower-case, not the loader. */
+/**
+ * The core function called `name`: exported, lower-case, not the loader.
+ * @param {string} name
+ * @returns {(...args: Value[]) => unknown} what it returns is checked by the caller
+ */
 function coreFunction(name) {
-  const f = core[name];
+  const f = /** @type {Record<string, unknown>} */ (core)[name];
   if (typeof f !== 'function' || !/^[a-z]/.test(name) || name === 'initSync') {
     throw new Error(`le cœur n’a pas de fonction « ${name} »`);
   }
-  return f;
+  return /** @type {(...args: Value[]) => unknown} */ (f);
 }
 
 /**
  * Evaluates an expression with the core: calls, number and array literals, indexing.
  * Returns a number or a Float64Array; throws (in French) on anything else.
+ * @param {string} src
+ * @returns {Value}
  */
 export function evaluate(src) {
   const tokens = tokenize(src);
   let i = 0;
   const where = () => `dans « ${src} »`;
-  const expect = (p) => {
+  const expect = (/** @type {string} */ p) => {
     if (tokens[i]?.punct !== p) throw new Error(`« ${p} » attendu ${where()}`);
     i++;
   };
+  /** @type {(close: string) => Value[]} */
   const list = (close) => {
+    /** @type {Value[]} */
     const out = [];
     if (tokens[i]?.punct === close) return i++, out;
     for (;;) {
@@ -109,6 +140,7 @@ export function evaluate(src) {
     expect(close);
     return out;
   };
+  /** @type {() => Value} */
   const value = () => {
     const t = tokens[i++];
     if (!t) throw new Error(`expression incomplète : « ${src} »`);
@@ -134,7 +166,7 @@ export function evaluate(src) {
       const k = value();
       expect(']');
       if (!isArrayLike(v)) throw new Error(`indice [${k}] sur un nombre ${where()}`);
-      if (!Number.isInteger(k) || k < 0 || k >= v.length) throw new Error(`indice [${k}] hors de 0…${v.length - 1} ${where()}`);
+      if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= v.length) throw new Error(`indice [${k}] hors de 0…${v.length - 1} ${where()}`);
       v = v[k];
     }
     return v;
@@ -144,20 +176,31 @@ export function evaluate(src) {
   return v;
 }
 
-/** Checks that `value` has the shape `kind` shows, and that every number in it is finite. */
+/**
+ * Checks that `value` has the shape `kind` shows, and that every number in it is finite.
+ * @param {Value} value
+ * @param {string} kind
+ */
 function checkShape(value, kind) {
-  const wanted = { num: 0, deg: 0, tuple: -1, quat: 4, mat: 9 }[kind];
+  const wanted = /** @type {Record<string, number | undefined>} */ ({ num: 0, deg: 0, tuple: -1, quat: 4, mat: 9 })[kind];
   if (wanted === undefined) throw new Error(`format inconnu « ${kind} » (num, deg, tuple, quat, mat)`);
   if (wanted === 0 && typeof value !== 'number') {
     throw new Error(`le format « ${kind} » attend un nombre, la valeur est un tableau de ${value.length} : indexez-la ([i]) ou choisissez tuple, quat, mat`);
   }
   if (wanted !== 0 && !isArrayLike(value)) throw new Error(`le format « ${kind} » attend un tableau, la valeur est un nombre`);
-  if (wanted > 0 && value.length !== wanted) throw new Error(`le format « ${kind} » attend ${wanted} nombres, la valeur en a ${value.length}`);
+  // wanted > 0: an array (checked above)
+  if (wanted > 0 && /** @type {Numbers} */ (value).length !== wanted) throw new Error(`le format « ${kind} » attend ${wanted} nombres, la valeur en a ${/** @type {Numbers} */ (value).length}`);
   const numbers = typeof value === 'number' ? [value] : Array.from(value);
   if (!numbers.every(Number.isFinite)) throw new Error(`valeur non finie : ${numbers.join(', ')}`);
 }
 
-/** Formats a computed value for text or for math (`math`: KaTeX source). */
+/**
+ * Formats a computed value for text or for math (`math`: KaTeX source).
+ * @param {Value} value
+ * @param {string} [spec]
+ * @param {boolean} [math]
+ * @returns {string}
+ */
 export function format(value, spec = '', math = false) {
   const parts = spec.split(/\s+/).filter(Boolean);
   const unknown = parts.find((p) => !/^[a-z]+$/.test(p) && !/^\d+f?$/.test(p));
@@ -167,40 +210,52 @@ export function format(value, spec = '', math = false) {
   const digits = d ? parseInt(d, 10) : 4;
   const fixed = d?.endsWith('f') ?? false;
   checkShape(value, kind);
-  const one = (x) => (math ? frMath(x, digits, { fixed }) : fr(x, digits, { fixed }));
+  const one = (/** @type {number} */ x) => (math ? frMath(x, digits, { fixed }) : fr(x, digits, { fixed }));
   switch (kind) {
     case 'num':
-      return one(value);
+      return one(/** @type {number} */ (value));
     case 'deg': {
-      const degrees = core.degrees(value);
+      const degrees = core.degrees(/** @type {number} */ (value));
       return math ? `${one(degrees)}^\\circ` : `${one(degrees)}°`;
     }
     case 'tuple':
-      return math ? `(${Array.from(value, one).join(';\\ ')})` : frTuple(value, digits, { fixed });
+      return math ? `(${Array.from(/** @type {Numbers} */ (value), one).join(';\\ ')})` : frTuple(/** @type {Numbers} */ (value), digits, { fixed });
     case 'quat':
       return math
-        ? `[${one(value[0])}\\ (${Array.from(value.slice(1), one).join('\\ \\ ')})]`
-        : frQuat(value, digits, { fixed });
+        ? `[${one(/** @type {Numbers} */ (value)[0])}\\ (${Array.from(/** @type {Numbers} */ (value).slice(1), one).join('\\ \\ ')})]`
+        : frQuat(/** @type {Numbers} */ (value), digits, { fixed });
     default: // mat
       if (!math) throw new Error('le format « mat » ne s’emploie que dans une formule ($…$ ou $$…$$)');
-      return frMatrixTex(value, digits, { fixed });
+      return frMatrixTex(/** @type {Numbers} */ (value), digits, { fixed });
   }
 }
 
-/** `text` with every computed value replaced by its formatted value. */
+/**
+ * `text` with every computed value replaced by its formatted value.
+ * @param {string} text
+ * @param {boolean} math
+ * @param {string} file
+ * @returns {string}
+ */
 export function substitute(text, math, file) {
   return substituteParts(text, file, math)
     .map((p) => (typeof p === 'string' ? p : p.value))
     .join('');
 }
 
-/** `text` cut into its plain pieces (strings) and its formatted values (`{ value }`). */
+/**
+ * `text` cut into its plain pieces (strings) and its formatted values (`{ value }`).
+ * @param {string} text
+ * @param {string} file
+ * @param {boolean} [math]
+ * @returns {(string | { value: string })[]}
+ */
 function substituteParts(text, file, math = false) {
   let found;
   try {
     found = findComputed(text);
   } catch (e) {
-    throw new Error(`${file} : valeur calculée : ${e.message}`);
+    throw new Error(`${file} : valeur calculée : ${/** @type {Error} */ (e).message}`);
   }
   const out = [];
   let last = 0;
@@ -212,7 +267,7 @@ function substituteParts(text, file, math = false) {
       if (c.start > last) out.push(text.slice(last, c.start));
       out.push({ value: format(evaluate(c.expr), c.spec, math) });
     } catch (e) {
-      throw new Error(`${file} : valeur calculée « ${c.source} » : ${e.message}`);
+      throw new Error(`${file} : valeur calculée « ${c.source} » : ${/** @type {Error} */ (e).message}`);
     }
     last = c.end;
   }
@@ -220,7 +275,11 @@ function substituteParts(text, file, math = false) {
   return out;
 }
 
-/** Sets the text of a hast tree built by remark-math (`data.hChildren`) to `value`. */
+/**
+ * Sets the text of a hast tree built by remark-math (`data.hChildren`) to `value`.
+ * @param {HastText[] | undefined} children
+ * @param {string} value
+ */
 function setHastText(children, value) {
   for (const child of children ?? []) {
     if (child.type === 'text') child.value = value;
@@ -232,6 +291,7 @@ function setHastText(children, value) {
  * remark plugin: replaces every [[= … ]] in text (inline code excluded), in inline math and in
  * display math. remark-math keeps a copy of the TeX in `data.hChildren` (a text node for
  * `$…$`, `pre > code > text` for `$$…$$`), which is what rehype-katex renders: both are set.
+ * @returns {(tree: Root, vfile: VFile) => void}
  */
 export function remarkComputed() {
   return (tree, vfile) => {
@@ -239,12 +299,13 @@ export function remarkComputed() {
     visit(tree, (node) => {
       if (node.type === 'text' && node.value.includes(OPEN)) {
         // each value in a span that does not break (a tuple or a quaternion stays on one line)
-        node.type = 'computedText';
-        node.data = { hName: 'span' };
-        node.children = substituteParts(node.value, file).map((part) =>
+        const span = /** @type {Rewritten} */ (node); // the text node, made a span
+        span.type = 'computedText';
+        span.data = { hName: 'span' };
+        span.children = substituteParts(node.value, file).map((part) =>
           typeof part === 'string' ? { type: 'text', value: part } : { type: 'computedValue', data: { hName: 'span', hProperties: { className: ['nobr'] } }, children: [{ type: 'text', value: part.value }] },
         );
-        delete node.value;
+        delete span.value;
         return SKIP;
       }
       if ((node.type === 'inlineMath' || node.type === 'math') && node.value.includes(OPEN)) {

@@ -1,3 +1,4 @@
+// @ts-check
 // remark plugins for the structure of a lesson:
 // - `## Titre {#topic-id}` gives a heading a stable id (the topic's), checked against the list;
 // - `:::piege`, `:::retenir`, `:::exemple[Titre]`, `:::definition`, `:::erratum` make the
@@ -10,7 +11,20 @@
 import { visit } from 'unist-util-visit';
 import { TOPIC_IDS } from '../topics.mjs';
 
+/**
+ * @typedef {import('mdast').Root} Root
+ * @typedef {import('mdast').Paragraph} Paragraph
+ * @typedef {import('mdast-util-directive').ContainerDirective} ContainerDirective
+ * @typedef {import('mdast-util-math').InlineMath} InlineMath  (also registers remark-math's nodes)
+ * @typedef {import('vfile').VFile} VFile
+ * @typedef {(tree: Root, vfile: VFile) => void} Transformer
+ * @typedef {{ type: string, data?: import('mdast').Data, children: import('unist').Node[] }} Custom  a node of this module's own type (mathGlue, selfCheckAnswer), rendered through data.hName
+ * @typedef {{ children: (import('mdast').RootContent | Custom)[] }} Rewritten  a parent given such nodes
+ * @typedef {{ type: string, value?: string }} Inline  a phrasing node, read for its text (`value`: literals only)
+ */
+
 // :::figure is handled apart (a figure with a caption, not a highlighted block)
+/** @type {Record<string, string>} */
 const BLOCKS = {
   piege: 'Piège',
   retenir: 'À retenir',
@@ -21,12 +35,21 @@ const BLOCKS = {
 
 const ALLOWED_HTML = /^<\/?(kbd|sup|sub|br|abbr(\s+title="[^"<>]*")?)\s*\/?>$/i;
 
+/**
+ * @param {VFile} vfile
+ * @param {import('unist').Node} node
+ * @param {string} message
+ * @returns {never}
+ */
 function fail(vfile, node, message) {
   const line = node.position?.start?.line;
   throw new Error(`${vfile.path}${line ? `:${line}` : ''} : ${message}`);
 }
 
-/** `{#id}` at the end of a heading: its id, which must be a topic id. */
+/**
+ * `{#id}` at the end of a heading: its id, which must be a topic id.
+ * @returns {Transformer}
+ */
 export function remarkHeadingIds() {
   return (tree, vfile) => {
     visit(tree, 'heading', (node) => {
@@ -41,13 +64,16 @@ export function remarkHeadingIds() {
   };
 }
 
-/** The course's blocks, from container directives. */
+/**
+ * The course's blocks, from container directives.
+ * @returns {Transformer}
+ */
 export function remarkBlocks() {
   return (tree, vfile) => {
     visit(tree, 'containerDirective', (node) => {
       if (node.name === 'figure') {
         // :::figure[Légende] around an image: a figure with its caption
-        const label = node.children[0]?.data?.directiveLabel ? node.children.shift() : null;
+        const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel ? /** @type {Paragraph} */ (node.children.shift()) : null;
         node.data = { hName: 'figure', hProperties: { className: ['figure'] } };
         if (label) node.children.push({ type: 'paragraph', data: { hName: 'figcaption' }, children: label.children });
         return;
@@ -56,9 +82,9 @@ export function remarkBlocks() {
       const title = BLOCKS[node.name];
       if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
-      if (node.children[0]?.data?.directiveLabel) {
-        const l = node.children.shift();
-        label = `${title}${'\u00a0'}: ${l.children.map((c) => c.value ?? '').join('')}`;
+      if (/** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel) {
+        const l = /** @type {Paragraph} */ (node.children.shift());
+        label = `${title}${'\u00a0'}: ${l.children.map((/** @type {Inline} */ c) => c.value ?? '').join('')}`;
       }
       node.data = { hName: 'aside', hProperties: { className: ['bloc', `bloc-${node.name}`] } };
       node.children.unshift({
@@ -70,8 +96,9 @@ export function remarkBlocks() {
     bindMathPunctuation(tree);
     visit(tree, 'textDirective', (node, index, parent) => {
       // a stray `:mot` in French text (« Note:x ») is text, not a directive
-      const text = `:${node.name}${node.children.length ? `[${node.children.map((c) => c.value ?? '').join('')}]` : ''}`;
-      parent.children.splice(index, 1, { type: 'text', value: text });
+      const text = `:${node.name}${node.children.length ? `[${node.children.map((/** @type {Inline} */ c) => c.value ?? '').join('')}]` : ''}`;
+      // a text directive is never the root: it has a parent and an index
+      /** @type {import('mdast').Parent} */ (parent).children.splice(/** @type {number} */ (index), 1, { type: 'text', value: text });
     });
   };
 }
@@ -83,30 +110,36 @@ export function remarkBlocks() {
 const GLUED = /^(?:\u00a0\S+|[,.;:!?)\]»…]+)/;
 const GLUE_MAX_TEX = 40;
 
-/** `$x$, …` → <span class="nobr">$x$,</span> … */
+/**
+ * `$x$, …` → <span class="nobr">$x$,</span> …
+ * @param {Root} tree
+ */
 function bindMathPunctuation(tree) {
   visit(tree, 'inlineMath', (node, index, parent) => {
-    const next = parent?.children[index + 1];
+    const next = parent?.children[/** @type {number} */ (index) + 1];
     if (node.value.length > GLUE_MAX_TEX || node.value.includes('[[=')) return;
     const glued = next?.type === 'text' ? next.value.match(GLUED) : null;
     if (!glued) return;
-    next.value = next.value.slice(glued[0].length);
+    const nextText = /** @type {import('mdast').Text} */ (next); // glued: the next node is a text
+    nextText.value = nextText.value.slice(glued[0].length);
     const span = {
       type: 'mathGlue',
       data: { hName: 'span', hProperties: { className: ['nobr'] } },
       children: [node, { type: 'text', value: glued[0] }],
     };
-    parent.children.splice(index, next.value ? 1 : 2, span);
-    return index + 1;
+    /** @type {Rewritten} */ (parent).children.splice(/** @type {number} */ (index), nextText.value ? 1 : 2, span);
+    return /** @type {number} */ (index) + 1;
   });
 }
 
 /**
  * `:::verifiez[Question]` → an aside titled « Vérifiez-vous », the question, then the answer
  * folded: <details><summary>Voir la réponse</summary>…</details>. The question is required.
+ * @param {VFile} vfile
+ * @param {ContainerDirective} node
  */
 function selfCheck(vfile, node) {
-  const label = node.children[0]?.data?.directiveLabel ? node.children.shift() : null;
+  const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel ? /** @type {Paragraph} */ (node.children.shift()) : null;
   if (!label || label.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa question entre crochets : « :::verifiez[Question ?] »');
   if (node.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa réponse dans son corps');
   const answer = {
@@ -118,14 +151,17 @@ function selfCheck(vfile, node) {
     ],
   };
   node.data = { hName: 'aside', hProperties: { className: ['bloc', 'bloc-verifiez'] } };
-  node.children = [
+  /** @type {Rewritten} */ (node).children = [
     { type: 'paragraph', data: { hProperties: { className: ['bloc-titre'] } }, children: [{ type: 'text', value: 'Vérifiez-vous' }] },
     { type: 'paragraph', data: { hProperties: { className: ['verifiez-question'] } }, children: label.children },
     answer,
   ];
 }
 
-/** Refuses raw HTML but for a few inline tags. */
+/**
+ * Refuses raw HTML but for a few inline tags.
+ * @returns {Transformer}
+ */
 export function remarkRestrictHtml() {
   return (tree, vfile) => {
     visit(tree, 'html', (node) => {
@@ -136,11 +172,15 @@ export function remarkRestrictHtml() {
   };
 }
 
-/** Root-relative links get the base path (the site may be served under a sub-path). */
+/**
+ * Root-relative links get the base path (the site may be served under a sub-path).
+ * @param {{ base?: string }} [options]
+ * @returns {(tree: Root) => void}
+ */
 export function remarkBaseLinks({ base = '/' } = {}) {
   const prefix = base.replace(/\/$/, '');
   return (tree) => {
-    visit(tree, ['link', 'definition', 'image'], (node) => {
+    visit(tree, /** @type {const} */ (['link', 'definition', 'image']), (node) => {
       if (node.url.startsWith('/') && !node.url.startsWith('//') && prefix) node.url = prefix + node.url;
     });
   };

@@ -1,3 +1,4 @@
+// @ts-check
 // The service worker: precaches the whole site of one build at install, so that every page
 // works offline after one visit.
 // - Pages and un-hashed files (theme.js, favicon.svg, the manifest): the network first (fresh
@@ -9,30 +10,44 @@
 //   worker, and the cache, of the build it was loaded from, lazy chunks included.
 // - Offline, it answers as the server does: the 404 page with the status 404, a lesson address
 //   without its final slash redirected to the lesson, and a 503 for anything else.
+
+/**
+ * The service-worker types this file uses (lib.webworker's, which the site's DOM lib lacks).
+ * @typedef {Event & { waitUntil(promise: Promise<unknown>): void }} WorkerEvent
+ * @typedef {WorkerEvent & { request: Request, preloadResponse: Promise<Response | undefined>, respondWith(response: Response | Promise<Response>): void }} WorkerFetchEvent
+ * @typedef {{
+ *   addEventListener(type: 'install' | 'activate', listener: (event: WorkerEvent) => void): void,
+ *   addEventListener(type: 'fetch', listener: (event: WorkerFetchEvent) => void): void,
+ *   registration: ServiceWorkerRegistration,
+ *   clients: { claim(): Promise<void> },
+ *   location: { origin: string },
+ * }} WorkerScope
+ */
 const VERSION = __VERSION__;
 const BASE = __BASE__;
 const FILES = __FILES__;
 const HASHED = __HASHED__;
 
 const hashed = new Set(HASHED.map((f) => BASE + f));
+const worker = /** @type {WorkerScope} */ (/** @type {unknown} */ (self));
 
-self.addEventListener('install', (event) => {
+worker.addEventListener('install', (event) => {
   event.waitUntil(precache());
 });
 
-self.addEventListener('activate', (event) => {
+worker.addEventListener('activate', (event) => {
   event.waitUntil(
     Promise.all([
       caches.keys().then((keys) => Promise.all(keys.filter((k) => k.startsWith('maths3d-') && k !== VERSION).map((k) => caches.delete(k)))),
-      self.registration.navigationPreload?.enable(),
-    ]).then(() => self.clients.claim()),
+      worker.registration.navigationPreload?.enable(),
+    ]).then(() => worker.clients.claim()),
   );
 });
 
-self.addEventListener('fetch', (event) => {
+worker.addEventListener('fetch', (event) => {
   const request = event.request;
   const url = new URL(request.url);
-  if (request.method !== 'GET' || url.origin !== self.location.origin || !url.pathname.startsWith(BASE)) return;
+  if (request.method !== 'GET' || url.origin !== worker.location.origin || !url.pathname.startsWith(BASE)) return;
   if (request.mode === 'navigate') event.respondWith(page(event, url));
   else if (hashed.has(url.pathname)) event.respondWith(cached(url).then((hit) => hit || network(request, url)));
   else event.respondWith(network(request, url));
@@ -50,13 +65,21 @@ async function precache() {
   ]);
 }
 
-/** This version's copy of `url`, whatever its query string; undefined if there is none. */
+/**
+ * This version's copy of `url`, whatever its query string; undefined if there is none.
+ * @param {URL} url
+ */
 async function cached(url) {
   const cache = await caches.open(VERSION);
   return cache.match(url.origin + url.pathname, { ignoreSearch: true, ignoreVary: true });
 }
 
-/** A page: the navigation preload (or the network) first, this version's precache when offline. */
+/**
+ * A page: the navigation preload (or the network) first, this version's precache when offline.
+ * @param {WorkerFetchEvent} event
+ * @param {URL} url
+ * @returns {Promise<Response>}
+ */
 async function page(event, url) {
   try {
     return (await event.preloadResponse) || (await fetch(event.request));
@@ -65,7 +88,11 @@ async function page(event, url) {
   }
 }
 
-/** The offline answer to a navigation: the page, a redirect to the slash form, or the 404 page with the status 404. */
+/**
+ * The offline answer to a navigation: the page, a redirect to the slash form, or the 404 page with the status 404.
+ * @param {URL} url
+ * @returns {Promise<Response>}
+ */
 async function offlinePage(url) {
   const path = url.pathname.endsWith('/index.html') ? url.pathname.slice(0, -'index.html'.length) : url.pathname;
   const hit = await cached(new URL(path, url));
@@ -78,7 +105,12 @@ async function offlinePage(url) {
   return unavailable();
 }
 
-/** Any other file: the network first, this version's precache when offline, else a 503. */
+/**
+ * Any other file: the network first, this version's precache when offline, else a 503.
+ * @param {Request} request
+ * @param {URL} url
+ * @returns {Promise<Response>}
+ */
 async function network(request, url) {
   try {
     return await fetch(request);

@@ -54,21 +54,26 @@ describe('control ids', () => {
 });
 
 describe('entryError', () => {
+  it('agrees with the core’s sentence (a masculine subject): « Le texte saisi est trop long », not « Cette valeur est trop long »', () => {
+    const e = Object.assign(new Error('parseNumber\u00a0: «\u00a0texte\u00a0» est trop long\u00a0: 300 caractères, au plus 200.'), { func: 'parseNumber', arg: 'texte', code: 26 });
+    expect(entryError(e)).toBe('Le texte saisi est trop long\u00a0: 300 caractères, au plus 200.');
+  });
+
   const message = 'parseAngle\u00a0: «\u00a045 degrés\u00a0» ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).';
   it('uses the core error’s func and arg, when it carries them, to drop the prefix', () => {
     const e = Object.assign(new Error(message), { func: 'parseAngle', arg: '45 degrés', code: 16 });
-    expect(entryError(e)).toBe('Cette valeur ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).');
+    expect(entryError(e)).toBe('Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).');
   });
 
   it('keeps an argument with « » inside it whole (the old sentence parsing cut it short)', () => {
     const arg = '1 » 2';
     const m = `parseNumber\u00a0: «\u00a0${arg}\u00a0» ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).`;
     const e = Object.assign(new Error(m), { func: 'parseNumber', arg, code: 16 });
-    expect(entryError(e)).toBe('Cette valeur ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).');
+    expect(entryError(e)).toBe('Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).');
   });
 
   it('falls back to the message when the error has no code', () => {
-    expect(entryError(new Error(message))).toMatch(/^Cette valeur ne se lit pas comme un nombre/);
+    expect(entryError(new Error(message))).toMatch(/^Le texte saisi ne se lit pas comme un nombre/);
     expect(entryError(new Error('Choisissez une valeur entre 0 et 4.'))).toBe('Choisissez une valeur entre 0 et 4.');
   });
 
@@ -79,6 +84,6 @@ describe('entryError', () => {
     } catch (e) {
       err = e;
     }
-    expect(entryError(err)).toMatch(/^Cette valeur ne se lit pas comme un nombre/);
+    expect(entryError(err)).toMatch(/^Le texte saisi ne se lit pas comme un nombre/);
   });
 });

@@ -72,9 +72,23 @@ describe('parseState', () => {
     expect(state).toEqual({ h: 30, p: 45, b: 60 });
     expect(errors).toEqual([
       '«\u00a0h\u00a0» doit être un nombre (reçu «\u00a0abc\u00a0»)',
-      '«\u00a0p\u00a0» doit être entre -90 et 90 (reçu 500)',
+      '«\u00a0p\u00a0» doit être entre −90 et 90 (reçu 500)',
       'paramètre inconnu «\u00a0x\u00a0»',
     ]);
+  });
+
+  it('treats keys every JS object has (__proto__, constructor, toString, hasOwnProperty) as unknown parameters', () => {
+    const { state, errors } = parseState(MODELS['euler-conventions'].fields, JSON.parse('{"__proto__": "x", "constructor": "1", "toString": "1", "hasOwnProperty": "0"}'));
+    expect(state).toEqual({ h: 30, p: 45, b: 60 });
+    expect(errors).toEqual(['__proto__', 'constructor', 'toString', 'hasOwnProperty'].map((k) => `paramètre inconnu «\u00a0${k}\u00a0»`));
+  });
+
+  it('reads plain decimals only, as the text fields do: no hexadecimal, exponent or Infinity', () => {
+    for (const raw of ['0x10', '1e1', 'Infinity', '0b11', ' ', '1.', '.5']) {
+      const { state, errors } = parseState(MODELS['euler-conventions'].fields, { h: raw });
+      expect(state.h, `h=${raw} keeps the default`).toBe(30);
+      expect(errors.length, `h=${raw} is refused: ${JSON.stringify(errors)}`).toBe(1);
+    }
   });
 
   it('reads French decimals and the true minus sign', () => {

@@ -37,11 +37,14 @@ const q = (/** @type {string} */ s) => `«${NBSP}${s}${NBSP}»`;
 const shownRaw = (/** @type {unknown} */ v) => String(v).slice(0, 30);
 const round6 = (/** @type {number} */ x) => String(Math.round(x * 1e6) / 1e6);
 
+/** A plain decimal as links and lessons write it: no hexadecimal, exponent, `Infinity` or blank. */
+const DECIMAL = /^[-−]?\d+(?:[.,]\d+)?$/;
+
 /** A raw number as a link or a lesson writes it (`1.5`, `1,5`, `−2`); NaN if it is not one. */
 function rawNumber(/** @type {unknown} */ v) {
   if (typeof v === 'number') return v;
   const s = String(v).trim();
-  return s === '' ? NaN : Number(s.replace(',', '.').replace('−', '-'));
+  return DECIMAL.test(s) ? Number(s.replace(',', '.').replace('−', '-')) : NaN;
 }
 
 /**
@@ -56,10 +59,10 @@ export function entryError(e) {
   const message = String(err.message ?? err);
   if (typeof err.code === 'number' && typeof err.func === 'string' && typeof err.arg === 'string') {
     const prefix = `${err.func}${NBSP}: ${q(err.arg)} `;
-    if (message.startsWith(prefix)) return `Cette valeur ${message.slice(prefix.length)}`;
+    if (message.startsWith(prefix)) return `Le texte saisi ${message.slice(prefix.length)}`;
     return message;
   }
-  return message.replace(/^[A-Za-z]+\u00a0: «\u00a0.*?\u00a0» /, 'Cette valeur ');
+  return message.replace(/^[A-Za-z]+\u00a0: «\u00a0.*?\u00a0» /, 'Le texte saisi ');
 }
 
 /** "30 degrés", "0,5236 radian", "2,5": what a screen reader says for a slider value. */
@@ -107,7 +110,7 @@ const range = {
   read(/** @type {RangeField} */ f, raw) {
     const x = rawNumber(raw);
     if (!Number.isFinite(x)) return { error: `${q('KEY')} doit être un nombre (reçu ${q(shownRaw(raw))})` };
-    if (x < f.min || x > f.max) return { error: `${q('KEY')} doit être entre ${f.min} et ${f.max} (reçu ${shownRaw(raw)})` };
+    if (x < f.min || x > f.max) return { error: `${q('KEY')} doit être entre ${fr(f.min, 6)} et ${fr(f.max, 6)} (reçu ${shownRaw(raw)})` };
     return { value: x };
   },
   write: (_f, v) => round6(v),

@@ -43,7 +43,8 @@ export function parseState(fields, raw) {
   const state = defaults(fields);
   const errors = [];
   for (const [key, value] of Object.entries(raw ?? {})) {
-    const f = fields[key];
+    // own keys only: `__proto__`, `constructor` or `toString` in a link are unknown parameters
+    const f = Object.hasOwn(fields, key) ? fields[key] : undefined;
     if (!f) {
       errors.push(`paramètre inconnu «\u00a0${key}\u00a0»`);
       continue;

@@ -20,8 +20,13 @@ import { fileURLToPath } from 'node:url';
 
 const gzip = promisify(zlib.gzip);
 const readFd = promisify(fs.readFile);
-// O_NONBLOCK: a FIFO put in the site cannot hang the open (0 where it does not exist, Windows)
-const OPEN_FLAGS = fs.constants.O_RDONLY | (fs.constants.O_NONBLOCK ?? 0);
+// O_NONBLOCK: a FIFO put in the site cannot hang the open; O_NOFOLLOW: a symlink swapped in
+// for the file after locate() checked it is not followed (ELOOP → 404). 0 where they do not
+// exist (Windows).
+const OPEN_FLAGS = fs.constants.O_RDONLY | (fs.constants.O_NONBLOCK ?? 0) | (fs.constants.O_NOFOLLOW ?? 0);
+// On Linux, /proc/self/fd/<fd> names what an open descriptor really is: checked against the
+// site's root, it catches a folder of the path swapped for a symlink between check and open.
+const PROC_FD = process.platform === 'linux' && fs.existsSync('/proc/self/fd');
 const here = path.dirname(fileURLToPath(import.meta.url));
 // in the zip, the site sits next to this file; in the repository, in ../dist
 const DEFAULT_DIR = fs.existsSync(path.join(here, 'site')) ? path.join(here, 'site') : path.resolve(here, '../dist');
@@ -130,19 +135,47 @@ function inside(root, real) {
 }
 
 /**
- * The real path and stat of `segments` under the site, or null (missing, or out of the site).
- * Synchronous, as metadata on a local disk is microseconds; what may change afterwards is
- * settled by sendFile, which opens the file once and reads only through that descriptor.
+ * The real path and lstat of `segments` under the site (and the site's real root), or null
+ * (missing, out of the site, or a symlink by the time it is looked at: swapped in since the
+ * realpath). Synchronous, as metadata on a local disk is microseconds; what may change
+ * afterwards is settled by openLocated, which opens the file once, checks that the descriptor
+ * is the file seen here, and reads only through that descriptor.
  */
 function locate(root, segments) {
   try {
     const realRoot = fs.realpathSync.native(root);
     const real = fs.realpathSync.native(path.join(realRoot, ...segments));
     if (!inside(realRoot, real)) return null;
-    return { real, stat: fs.statSync(real) };
+    const stat = fs.lstatSync(real);
+    if (stat.isSymbolicLink()) return null;
+    return { real, stat, realRoot };
   } catch {
     return null;
   }
+}
+
+/**
+ * Opens the regular file `found` (from locate) without following a symlink at its end, and
+ * returns the descriptor with its fstat, or null (closed) when it is gone, is not a regular
+ * file, is not the file locate saw (device and inode), or (Linux) lies outside the site.
+ */
+function openLocated(found) {
+  let fd;
+  try {
+    fd = fs.openSync(found.real, OPEN_FLAGS);
+  } catch {
+    return null;
+  }
+  try {
+    const stat = fs.fstatSync(fd);
+    let ok = stat.isFile() && stat.dev === found.stat.dev && stat.ino === found.stat.ino;
+    if (ok && PROC_FD) ok = inside(found.realRoot, fs.readlinkSync(`/proc/self/fd/${fd}`));
+    if (ok) return { fd, stat };
+  } catch {
+    // gone, or /proc would not say: not served
+  }
+  fs.close(fd, () => {});
+  return null;
 }
 
 function sendText(req, res, status, text, headers = {}) {
@@ -160,11 +193,16 @@ function isHashedAsset(root, file) {
 
 function sendNotFound(root, req, res) {
   const page = locate(root, ['404.html']);
+  const opened = page?.stat.isFile() ? openLocated(page) : null;
   let body = null;
-  try {
-    if (page?.stat.isFile()) body = fs.readFileSync(page.real);
-  } catch {
-    // gone since: the plain-text 404
+  if (opened) {
+    try {
+      body = fs.readFileSync(opened.fd);
+    } catch {
+      // unreadable: the plain-text 404
+    } finally {
+      fs.close(opened.fd, () => {});
+    }
   }
   if (!body) return sendText(req, res, 404, 'Page introuvable\n');
   res.writeHead(404, { ...SECURITY, 'Content-Type': TYPES['.html'], 'Content-Length': body.length, 'Cache-Control': 'no-cache' });
@@ -197,13 +235,64 @@ function gzipOf(file, fd, stat) {
   return body;
 }
 
-/** Whether Accept-Encoding lists gzip (or *) without q=0. */
-function acceptsGzip(header = '') {
-  return header.split(',').some((item) => {
-    const [name, ...params] = item.trim().toLowerCase().split(';');
-    const q = params.map((p) => p.trim()).find((p) => p.startsWith('q='));
-    return (name.trim() === 'gzip' || name.trim() === '*') && !(q && Number(q.slice(2)) === 0);
-  });
+/**
+ * Whether Accept-Encoding accepts gzip (RFC 9110 §12.5.3): gzip (or x-gzip) listed with q > 0;
+ * when gzip is not listed, `*` with q > 0. An explicit `gzip;q=0` wins over `*`; an item whose
+ * q is not a qvalue is ignored. (identity;q=0 is not honoured: gzip or identity can always go.)
+ */
+export function acceptsGzip(header = '') {
+  let gzipQ = null;
+  let anyQ = null;
+  for (const item of String(header).split(',')) {
+    const [name, ...params] = item.split(';').map((p) => p.trim().toLowerCase());
+    let q = 1;
+    const qParam = params.find((p) => /^q[ \t]*=/.test(p));
+    if (qParam !== undefined) {
+      const v = qParam.replace(/^q[ \t]*=[ \t]*/, '');
+      if (!/^(0(\.\d{0,3})?|1(\.0{0,3})?)$/.test(v)) continue;
+      q = Number(v);
+    }
+    if (name === 'gzip' || name === 'x-gzip') gzipQ = Math.max(gzipQ ?? 0, q);
+    else if (name === '*') anyQ = Math.max(anyQ ?? 0, q);
+  }
+  return gzipQ !== null ? gzipQ > 0 : anyQ !== null && anyQ > 0;
+}
+
+const DAYS = ['Sun', 'Mon', 'Tue', 'Wed', 'Thu', 'Fri', 'Sat'];
+const LONG_DAYS = ['Sunday', 'Monday', 'Tuesday', 'Wednesday', 'Thursday', 'Friday', 'Saturday'];
+const MONTHS = ['Jan', 'Feb', 'Mar', 'Apr', 'May', 'Jun', 'Jul', 'Aug', 'Sep', 'Oct', 'Nov', 'Dec'];
+
+/**
+ * An HTTP-date (RFC 9110 §5.6.7) → milliseconds since the epoch, or NaN: IMF-fixdate
+ * (`Sun, 06 Nov 1994 08:49:37 GMT`) and the two obsolete forms (`Sunday, 06-Nov-94 08:49:37 GMT`,
+ * `Sun Nov  6 08:49:37 1994`), case-sensitive as the grammar is, with a day that exists and a
+ * day name that matches it. Nothing else (Date.parse takes `x 2030` or `99999`).
+ */
+export function parseHttpDate(value, now = Date.now()) {
+  if (typeof value !== 'string') return NaN;
+  let day, mon, year, hh, mm, ss, wday;
+  let m = /^(Mon|Tue|Wed|Thu|Fri|Sat|Sun), (\d{2}) (\w{3}) (\d{4}) (\d{2}):(\d{2}):(\d{2}) GMT$/.exec(value);
+  if (m) {
+    [, wday, day, mon, year, hh, mm, ss] = m;
+    wday = DAYS.indexOf(wday);
+  } else if ((m = /^(Monday|Tuesday|Wednesday|Thursday|Friday|Saturday|Sunday), (\d{2})-(\w{3})-(\d{2}) (\d{2}):(\d{2}):(\d{2}) GMT$/.exec(value))) {
+    [, wday, day, mon, year, hh, mm, ss] = m;
+    wday = LONG_DAYS.indexOf(wday);
+    // a two-digit year more than 50 years ahead is in the previous century
+    const thisYear = new Date(now).getUTCFullYear();
+    year = 2000 + Number(year) + Math.floor((thisYear - 2000) / 100) * 100;
+    if (year > thisYear + 50) year -= 100;
+  } else if ((m = /^(Mon|Tue|Wed|Thu|Fri|Sat|Sun) (\w{3}) ([ \d]\d) (\d{2}):(\d{2}):(\d{2}) (\d{4})$/.exec(value))) {
+    [, wday, mon, day, hh, mm, ss, year] = m;
+    wday = DAYS.indexOf(wday);
+  } else return NaN;
+  const month = MONTHS.indexOf(mon);
+  [day, year, hh, mm, ss] = [day, year, hh, mm, ss].map((x) => Number(String(x).trim()));
+  if (month < 0 || hh > 23 || mm > 59 || ss > 60) return NaN;
+  const t = Date.UTC(year, month, day, hh, mm, Math.min(ss, 59));
+  const d = new Date(t);
+  if (d.getUTCFullYear() !== year || d.getUTCDate() !== day || d.getUTCMonth() !== month || d.getUTCDay() !== wday) return NaN;
+  return t;
 }
 
 /** `bytes=a-b`, `bytes=a-`, `bytes=-n` → { start, end } (inclusive); 'unsatisfiable'; or null (ignored: a list, another unit, bad syntax). */
@@ -227,8 +316,10 @@ function notModified(req, tags, mtimeMs) {
     const listed = inm.split(',').map((t) => t.trim().replace(/^W\//, ''));
     return listed.some((t) => t === '*' || tags.includes(t));
   }
-  const since = Date.parse(req.headers['if-modified-since'] ?? '');
-  return !Number.isNaN(since) && Math.floor(mtimeMs / 1000) * 1000 <= since;
+  // RFC 9110 §13.1.3: ignored unless a valid HTTP-date, and ignored when in the future
+  const now = Date.now();
+  const since = parseHttpDate(req.headers['if-modified-since'], now);
+  return !Number.isNaN(since) && since <= now && Math.floor(mtimeMs / 1000) * 1000 <= since;
 }
 
 /** If-Range: the Range counts only when the file is still the one the client has. */
@@ -236,7 +327,7 @@ function rangeStillValid(req, etag, mtimeMs) {
   const v = req.headers['if-range'];
   if (v === undefined) return true;
   if (v.startsWith('"') || v.startsWith('W/')) return v === etag;
-  return Date.parse(v) === Math.floor(mtimeMs / 1000) * 1000;
+  return parseHttpDate(v) === Math.floor(mtimeMs / 1000) * 1000;
 }
 
 /** Streams the open `fd` from `start` to `end` (inclusive) into `res`; closes `fd` however it ends. */
@@ -252,18 +343,17 @@ function stream(res, file, fd, start, end) {
   });
 }
 
-/** Serves one regular file, found at `file`; 404 if it is gone by the time it is opened. */
-async function sendFile(root, req, res, file) {
-  let fd;
-  try {
-    fd = fs.openSync(file, OPEN_FLAGS);
-  } catch {
-    return sendNotFound(root, req, res);
-  }
+/**
+ * Serves one regular file, `found` by locate; 404 if by the time it is opened it is gone or
+ * is no longer that file (see openLocated).
+ */
+async function sendFile(root, req, res, found) {
+  const file = found.real;
+  const opened = openLocated(found);
+  if (!opened) return sendNotFound(root, req, res);
+  const { fd, stat } = opened;
   let streaming = false;
   try {
-    const stat = fs.fstatSync(fd);
-    if (!stat.isFile()) return sendNotFound(root, req, res);
     const type = TYPES[path.extname(file).toLowerCase()] ?? 'application/octet-stream';
     const compressible = COMPRESSIBLE.test(type);
     const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
@@ -331,7 +421,7 @@ async function respond(site, req, res) {
     found = null; // a file named as if it were a folder
   }
   if (!found?.stat.isFile()) return sendNotFound(site.root, req, res);
-  return sendFile(site.root, req, res, found.real);
+  return sendFile(site.root, req, res, found);
 }
 
 /** The last resort: a response if none has started, else the connection is cut. */
@@ -348,17 +438,82 @@ function fail(res, err) {
 }
 
 /**
+ * What Node itself refuses (a target without its leading slash, a raw non-ASCII byte, an
+ * unknown method, headers over the limit, a header timeout): a minimal response with the
+ * security headers, then the socket is destroyed, as Node's own handler does. Never throws.
+ */
+function onClientError(err, socket) {
+  try {
+    const inFlight = socket._httpMessage;
+    if (err?.code !== 'ECONNRESET' && socket.writable && !(inFlight && inFlight.headersSent)) {
+      const status =
+        { HPE_HEADER_OVERFLOW: 431, HPE_CHUNK_EXTENSIONS_OVERFLOW: 413, ERR_HTTP_REQUEST_TIMEOUT: 408 }[err?.code] ?? 400;
+      const body = Buffer.from(status === 408 ? 'Délai dépassé\n' : 'Requête invalide\n', 'utf8');
+      const headers = { ...SECURITY, 'Content-Type': TEXT, 'Content-Length': body.length, 'Cache-Control': 'no-cache', Connection: 'close' };
+      const head = `HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n${Object.entries(headers).map(([k, v]) => `${k}: ${v}\r\n`).join('')}\r\n`;
+      socket.write(Buffer.concat([Buffer.from(head, 'latin1'), body]));
+    }
+  } catch {
+    // nothing more to say to this client
+  }
+  try {
+    socket.destroy();
+  } catch {
+    // already gone
+  }
+}
+
+/**
  * Starts the server on `host:port` (port 0: any free port) for the site in `dir`, under the
  * path `base` (normalized: `cours` → `/cours/`). Resolves with { server, url }.
+ * Slow clients are bounded: `headersTimeout` (ms for the whole request head), `requestTimeout`
+ * (ms for the whole request), `keepAliveTimeout` (ms an idle kept-alive socket waits), and at
+ * most `maxConnections` sockets at once (the next ones are dropped).
  */
-export function serve({ dir = DEFAULT_DIR, port = 4321, base = '/', host = '127.0.0.1' } = {}) {
+export function serve({
+  dir = DEFAULT_DIR,
+  port = 4321,
+  base = '/',
+  host = '127.0.0.1',
+  headersTimeout = 10_000,
+  requestTimeout = 30_000,
+  keepAliveTimeout = 5_000,
+  maxConnections = 1024,
+} = {}) {
   const prefix = normalizeBase(base);
   const site = { root: path.resolve(dir), base: prefix.split('/').filter(Boolean) };
-  const server = http.createServer((req, res) => {
+  const options = {
+    headersTimeout,
+    // Node rejects a headersTimeout above requestTimeout: the request gets at least as long
+    requestTimeout: requestTimeout > 0 && headersTimeout > requestTimeout ? headersTimeout : requestTimeout,
+    keepAliveTimeout,
+    // how often Node looks for requests past those timeouts (30 s by default, which would let a
+    // slow head live up to headersTimeout + 30 s)
+    connectionsCheckingInterval: Math.max(50, Math.min(1000, Math.floor(Math.min(headersTimeout || 1000, requestTimeout || 1000) / 4))),
+  };
+  const handler = (req, res) => {
     req.on('error', () => {});
     res.on('error', () => res.destroy());
     try {
       respond(site, req, res).catch((err) => fail(res, err));
+    } catch (err) {
+      fail(res, err);
+    }
+  };
+  let server;
+  try {
+    server = http.createServer(options, handler);
+  } catch (err) {
+    return Promise.reject(err); // an option Node refuses (a negative timeout)
+  }
+  server.maxConnections = maxConnections;
+  server.on('clientError', onClientError);
+  // `Expect:` other than 100-continue: the 417 with the security headers (Node's has none)
+  server.on('checkExpectation', (req, res) => {
+    req.on('error', () => {});
+    res.on('error', () => res.destroy());
+    try {
+      sendText(req, res, 417, 'Attente non prise en charge\n', { Connection: 'close' });
     } catch (err) {
       fail(res, err);
     }

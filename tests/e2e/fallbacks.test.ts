@@ -31,7 +31,7 @@ describe('fallbacks', () => {
     await fig.locator('input[type="range"]').first().focus();
     await page.keyboard.press('ArrowRight');
     const [x] = core.polarToCartesian(2.6, core.radians(40));
-    await expect.poll(() => fig.locator('[data-key="x"]').textContent()).toBe(fr(x, 3));
+    await expect.poll(() => fig.locator('[data-key="x"]').textContent()).toBe(fr(x, 3, { fixed: true }));
     expect(w.errors.filter((e) => !/WebGL/i.test(e))).toEqual([]);
     await context.close();
   });

@@ -47,8 +47,8 @@ describe('polaire-2d', () => {
     await slider(page, 'polaire-2d', 0).focus();
     await page.keyboard.press('ArrowRight');
     const [x, y] = core.polarToCartesian(2.6, r(40));
-    await expect.poll(() => readout(page, 'polaire-2d', 'x').textContent()).toBe(fr(x, 3));
-    expect(await readout(page, 'polaire-2d', 'y').textContent()).toBe(fr(y, 3));
+    await expect.poll(() => readout(page, 'polaire-2d', 'x').textContent()).toBe(fr(x, 3, { fixed: true }));
+    expect(await readout(page, 'polaire-2d', 'y').textContent()).toBe(fr(y, 3, { fixed: true }));
     expect(await readout(page, 'polaire-2d', 'r').textContent()).toBe('2,6');
     // the focused slider shows a visible focus ring
     const outline = await slider(page, 'polaire-2d', 0).evaluate((e) => getComputedStyle(e).outlineStyle);
@@ -75,7 +75,7 @@ describe('polaire-2d', () => {
     await theta.press('Enter');
     await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe('45°');
     const [x] = core.polarToCartesian(2.5, Math.PI / 4);
-    expect(await readout(page, 'polaire-2d', 'x').textContent()).toBe(fr(x, 3));
+    expect(await readout(page, 'polaire-2d', 'x').textContent()).toBe(fr(x, 3, { fixed: true }));
     await theta.fill('1,5 rad');
     await theta.press('Enter');
     await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe(`${fr(core.degrees(1.5), 1)}°`);
@@ -98,7 +98,7 @@ describe('polaire-2d', () => {
     await page.mouse.up();
     // due west of the pole: θ = 180° (canonical), x < 0, y = 0
     await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe('180°');
-    expect(await readout(page, 'polaire-2d', 'y').textContent()).toBe('0');
+    expect(await readout(page, 'polaire-2d', 'y').textContent()).toBe('0,000');
     await context.close();
   });
 });
@@ -124,7 +124,7 @@ describe('euler-conventions', () => {
     await page.keyboard.press('ArrowRight');
     const m = core.eulerToMatrix(r(31), r(45), r(60));
     await expect.poll(() => matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
-    expect(await readout(page, 'euler-conventions', 'q').textContent()).toBe(frQuat(core.eulerToQuaternion(r(31), r(45), r(60)), 4));
+    expect(await readout(page, 'euler-conventions', 'q').textContent()).toBe(frQuat(core.eulerToQuaternion(r(31), r(45), r(60)), 4, { fixed: true }));
     await context.close();
   });
 
@@ -138,7 +138,7 @@ describe('euler-conventions', () => {
     await b.fill('−30');
     await b.press('Enter');
     const q = core.eulerToQuaternion(r(30), r(after), r(-30));
-    await expect.poll(() => readout(page, 'euler-conventions', 'q').textContent()).toBe(frQuat(q, 4));
+    await expect.poll(() => readout(page, 'euler-conventions', 'q').textContent()).toBe(frQuat(q, 4, { fixed: true }));
     await context.close();
   });
 

@@ -62,8 +62,8 @@ const model = {
     return [
       { key: 'r', label: 'r', kind: 'value', text: fr(r, 2) },
       { key: 'theta', label: 'θ', kind: 'value', text: angleText(state, core) },
-      { key: 'x', label: 'x = r cos θ', kind: 'value', text: fr(x, 3) },
-      { key: 'y', label: 'y = r sin θ', kind: 'value', text: fr(y, 3) },
+      { key: 'x', label: 'x = r cos θ', kind: 'value', text: fr(x, 3, { fixed: true }) },
+      { key: 'y', label: 'y = r sin θ', kind: 'value', text: fr(y, 3, { fixed: true }) },
     ];
   },
 
@@ -89,7 +89,10 @@ const model = {
     body += polyline(arcPoints(state.theta, core, 0.8).map(P), 'arc');
     body += line(P([0, 0]), P([x, y]), 'radius');
     body += circle(P([x, y]), 6, 'point');
-    body += text([P([x, y])[0] + 8, P([x, y])[1] - 8], `P (r = ${r} ; θ = ${angleText(state, core)})`);
+    // the label reads away from the pole, so that it stays inside the figure on either side
+    const [px, py] = P([x, y]);
+    const label = `P (r = ${r}\u00a0; θ = ${angleText(state, core)})`;
+    body += x > 0 ? text([px - 8, py - 10], label, 'label label-end') : text([px + 8, py - 10], label);
     return svgDocument(340, 320, `Le point P à la distance ${r} du pôle, à l’angle ${angleText(state, core)}`, body);
   },
 };

@@ -1,7 +1,7 @@
 // @ts-check
 // slerp: two orientations q0 and q1 (given by Euler angles), the orientation slerp(q0, q1, t)
 // between them, the path of the nose, the short or the long way. All from the core.
-import { fr } from '../format.mjs';
+import { fr, frQuat } from '../format.mjs';
 import { PLANE, planeOutline, planeSvg } from './plane.mjs';
 import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 
@@ -11,10 +11,7 @@ import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 const angle = (/** @type {string} */ label, /** @type {number} */ def, min = -180, max = 180) =>
   /** @type {import('./fields.mjs').RangeField} */ ({ kind: 'range', label, min, max, step: 1, default: def, unit: 'deg' });
 /** A quaternion with exactly 4 decimals: `[0,9238 (0,0000 0,3827 0,0000)]`. */
-const quat = (/** @type {ArrayLike<number>} */ q) => {
-  const [w, x, y, z] = Array.from(q, (v) => fr(v, 4, { fixed: true }));
-  return `[${w} (${x} ${y} ${z})]`;
-};
+const quat = (/** @type {ArrayLike<number>} */ q) => frQuat(q, 4, { fixed: true });
 
 /** q0 and q1, unit quaternions [w, x, y, z], from the state's Euler angles (degrees). */
 export function ends(/** @type {S} */ state, /** @type {Core} */ core) {

@@ -70,7 +70,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
     key: 'ArrowRight',
     expected: (v) => {
       const [x, y] = core.polarToCartesian(v.r, rad(v.theta));
-      return { r: fr(v.r, 2), x: fr(x, 3), y: fr(y, 3) };
+      return { r: fr(v.r, 2), x: fr(x, 3, { fixed: true }), y: fr(y, 3, { fixed: true }) };
     },
   },
   'euler-conventions': {
@@ -78,7 +78,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
     key: 'ArrowRight',
     expected: (v) => ({
       M: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })),
-      q: frQuat(core.eulerToQuaternion(rad(v.h), rad(v.p), rad(v.b)), 4),
+      q: frQuat(core.eulerToQuaternion(rad(v.h), rad(v.p), rad(v.b)), 4, { fixed: true }),
     }),
   },
   slerp: {
@@ -87,7 +87,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
     expected: (v) => {
       const q0 = core.eulerToQuaternion(rad(v.h0), rad(v.p0), rad(v.b0));
       const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
-      return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4) };
+      return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4, { fixed: true }) };
     },
   },
 };

@@ -450,3 +450,49 @@ describe('the same widget twice on one page', () => {
     await context.close();
   });
 });
+
+describe('keyboard alone', () => {
+  it.each([
+    ['/chapitre-1/polaires-plan/', 'polaire-2d-r-range'],
+    ['/chapitre-2/angles-euler/', 'euler-conventions-h-range'],
+    ['/chapitre-2/slerp/', 'slerp-t-range'],
+  ])('%s: Tab from the top of the page reaches %s, live (disabled controls would be skipped)', async (url, id) => {
+    const { context, page } = await newPage(site);
+    await page.goto(site.url + url, { waitUntil: 'networkidle' });
+    let reached = false;
+    for (let i = 0; i < 80 && !reached; i++) {
+      await page.keyboard.press('Tab');
+      await page.waitForTimeout(60);
+      reached = await page.evaluate((want) => document.activeElement?.id === want, id);
+    }
+    expect(reached, `#${id} never had the focus after 80 Tab presses`).toBe(true);
+    await page.keyboard.press('ArrowRight');
+    expect(await page.locator(`#${id}`).isDisabled()).toBe(false);
+    await context.close();
+  });
+});
+
+describe('on a phone (390×844)', () => {
+  it.each([
+    ['/chapitre-2/slerp/', 'slerp', 'slerp-t-range'],
+    ['/chapitre-2/angles-euler/', 'euler-conventions', 'euler-conventions-b-range'],
+    ['/chapitre-1/polaires-plan/', 'polaire-2d', 'polaire-2d-theta-range'],
+  ])('%s: the figure stays on screen while its control %s is at the bottom of the screen', async (url, id, control) => {
+    const { context, page } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+    await page.goto(site.url + url, { waitUntil: 'networkidle' });
+    await waitLive(page, id);
+    // scroll so that the control sits 100 px above the bottom edge, as a thumb would reach it
+    await page.evaluate((c) => {
+      const r = document.getElementById(c)!.getBoundingClientRect();
+      scrollBy(0, r.bottom - (innerHeight - 100));
+    }, control);
+    await page.waitForTimeout(200);
+    const stage = await page.locator(`figure[data-widget="${id}"] .widget-stage`).boundingBox();
+    const slider = await page.locator(`#${control}`).boundingBox();
+    expect(slider!.y + slider!.height, 'the control is near the bottom of the screen').toBeGreaterThan(844 - 160);
+    expect(stage!.y, `top of the figure on screen (stage ${JSON.stringify(stage)})`).toBeGreaterThanOrEqual(0);
+    expect(stage!.y + stage!.height, 'bottom of the figure above the control').toBeLessThanOrEqual(slider!.y);
+    await page.screenshot({ path: path.join(root, 'tests/.artifacts', `phone-${id}.png`) });
+    await context.close();
+  });
+});

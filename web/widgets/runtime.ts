@@ -133,6 +133,14 @@ export function startWidgets(): void {
   for (const type of ['pointerdown', 'keydown', 'wheel', 'touchstart', 'scroll']) {
     addEventListener(type, engage, { once: true, passive: true, capture: true });
   }
+  // A reader who moves with Tab must meet live controls wherever they are (disabled ones are
+  // skipped by Tab): the first Tab brings every widget's core and controls, not only the near ones.
+  const startAll = (e: KeyboardEvent) => {
+    if (e.key !== 'Tab') return;
+    removeEventListener('keydown', startAll, true);
+    for (const h of hosts.values()) h.start().catch(() => {});
+  };
+  addEventListener('keydown', startAll, true);
 
   // near the viewport: the core, the controls, the drawing (and the 3D view if engaged)
   const nearObserver = new IntersectionObserver(

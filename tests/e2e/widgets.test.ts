@@ -496,3 +496,17 @@ describe('on a phone (390×844)', () => {
     await context.close();
   });
 });
+
+describe('a link for several figures, one of them on another page', () => {
+  it('applies the part for this page and says only the other part is ignored', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}/chapitre-2/slerp/#slerp.t=0.5&slerp.h1=-170&euler-conventions.h=45`, { waitUntil: 'networkidle' });
+    await waitLive(page, 'slerp');
+    await expect.poll(() => page.locator('#slerp-t-range').inputValue()).toBe('0.5');
+    const notice = await page.locator('.page-notice').textContent();
+    expect(notice).toContain('«\u00a0euler-conventions\u00a0»');
+    expect(notice).toContain('cette partie du lien est ignorée, le reste s’applique');
+    expect(notice).not.toContain('gardent leur état de départ');
+    await context.close();
+  });
+});

@@ -53,7 +53,11 @@ class Page {
     const missing = [...target.widgets.keys()].filter((id) => !this.hosts.has(id));
     if (missing.length) {
       const names = missing.map((id) => `«\u00a0${id.slice(0, 40)}\u00a0»`).join(', ');
-      pageNotice(`Le lien vise ${missing.length > 1 ? 'des figures' : 'une figure'} ${names} qui ${missing.length > 1 ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: les figures gardent leur état de départ.`);
+      const plural = missing.length > 1;
+      const found = target.widgets.size - missing.length;
+      // say what really happens: the parts for the figures of this page still apply
+      const rest = found === 0 ? 'les figures de cette page gardent leur état de départ' : `${plural ? 'ces parties du lien sont ignorées' : 'cette partie du lien est ignorée'}, le reste s’applique`;
+      pageNotice(`Le lien vise ${plural ? 'des figures' : 'une figure'} ${names} qui ${plural ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: ${rest}.`);
     }
     let first: Host | undefined;
     for (const [id, params] of target.widgets) {

@@ -4,6 +4,11 @@
 // and the .wasm carries no strings nor formatting code. It also reads the JS values the wasm
 // layer cannot see: arrays of numbers (readNumbers) and Float64Buffers (bufferHandle).
 //
+// Nothing here throws into the wasm module: a JS exception crossing it would skip its
+// destructors and its stack pointer, and leave the call's first error recorded (src/check.rs)
+// for the next, unrelated call. A value whose reading throws (a Proxy, a getter) is reported as
+// unreadable (code 30), with the exception's message.
+//
 // Typography: a no-break space (U+00A0) before « : ; ? ! » and inside « guillemets »; numbers
 // with a decimal comma; a narrow no-break space (U+202F) between groups of thousands.
 
@@ -32,11 +37,27 @@ export function frenchNumber(x) {
 
 const nonFinite = (x) => (Number.isNaN(x) ? 'NaN' : x > 0 ? '+∞' : '−∞');
 
-/** Whether `v` is an object made by wasm-bindgen (a Float64Buffer, the one class exported). */
-const isHandle = (v) => typeof v === 'object' && v !== null && typeof v.__wbg_ptr === 'number';
+/** The module's Float64Buffer class, told by the wasm layer at the first `new Float64Buffer`. */
+let BufferClass = null;
+
+/** Called by the wasm layer with a Float64Buffer it made (then freed): learns its class. */
+export function bufferClass(probe) {
+  BufferClass = probe.constructor;
+  probe.free();
+}
+
+/** Whether `v` is a Float64Buffer of this module (live or freed), not a look-alike. */
+const isHandle = (v) => BufferClass !== null && v instanceof BufferClass;
+
+/** A value whose reading threw (see readNumbers), for describe. */
+const UNREADABLE = {};
+
+/** The message of the last exception thrown while reading a value. */
+let thrown = '';
 
 /** What a JS value is, in French, for the messages (short: a long text is cut). */
 export function describe(v) {
+  if (v === UNREADABLE) return 'une valeur illisible';
   if (v === null) return 'null';
   if (v === undefined) return 'undefined (argument absent)';
   switch (typeof v) {
@@ -99,6 +120,7 @@ const REASONS = {
   25: (a, b, d, v) => `doit être un booléen (true ou false), pas ${describe(v)}`,
   26: (a, b) => `est trop long${NBSP}: ${frenchNumber(a)} caractères, au plus ${frenchNumber(b)}`,
   29: (a, b) => `doit être compris entre ${frenchNumber(a)} (inclus) et ${frenchNumber(b)} (exclu)`,
+  30: () => `ne peut pas être lu${NBSP}: sa lecture lève l’exception ${q(thrown)}`,
 };
 
 /** Why a result is refused (code 27): it has no argument to name. */
@@ -199,16 +221,36 @@ export function message(func, arg, code, a, b, detail, value) {
  * the kind of PARSE and the position, from 1) and `detail` (its text, '' when none).
  */
 export function error(func, arg, code, a, b, detail, value) {
-  const e = new Error(message(func, arg, code, a, b, detail, value));
+  let text;
+  try {
+    text = message(func, arg, code, a, b, detail, value);
+  } catch {
+    text = message(func, arg, code, a, b, detail, UNREADABLE); // describing `value` threw
+  }
+  const e = new Error(text);
   return Object.assign(e, { func, arg, code, a, b, detail });
 }
 
 /**
  * Called by the wasm layer: copies the array of numbers `v` (an Array or a typed array) into
  * `out` when it fits, and returns its length; NaN when `v` is not an array, −(i + 1) when its
- * entry i is not a JS number (a text, null, a BigInt… are not converted).
+ * entry i is not a JS number (a text, null, a BigInt… are not converted); −∞ when reading
+ * `v` throws (its message is kept for code 30).
  */
 export function readNumbers(v, out) {
+  try {
+    return read(v, out);
+  } catch (e) {
+    try {
+      thrown = String(e?.message ?? e);
+    } catch {
+      thrown = '?';
+    }
+    return -Infinity;
+  }
+}
+
+function read(v, out) {
   if (v instanceof Float64Array) {
     if (v.length <= out.length) out.set(v);
     return v.length;
@@ -231,5 +273,9 @@ export function numberOf(v) {
 
 /** Called by the wasm layer: the handle of a live Float64Buffer, 0 for any other value. */
 export function bufferHandle(v) {
-  return isHandle(v) ? v.__wbg_ptr : 0;
+  try {
+    return isHandle(v) ? v.__wbg_ptr : 0;
+  } catch {
+    return 0;
+  }
 }

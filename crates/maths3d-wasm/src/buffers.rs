@@ -13,16 +13,24 @@
 //! written. A result that is not finite is reported once `out` is written.
 
 use crate::check::{Arr, Buf, Call, Code, Flag, Num, Res};
+use core::sync::atomic::{AtomicBool, Ordering::Relaxed};
 use maths3d::batch;
 use wasm_bindgen::__rt::{Ref, RefMut, WasmRefCell};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(module = "/js/errors.js")]
 extern "C" {
-    /// The handle of a live `Float64Buffer` (its `__wbg_ptr`), 0 for any other value.
+    /// The handle of a live `Float64Buffer` of this module (its `__wbg_ptr`), 0 for any other
+    /// value: a look-alike `{ __wbg_ptr: 8 }` is not one (`instanceof` the module's class).
     #[wasm_bindgen(js_name = bufferHandle)]
     fn buffer_handle(value: &JsValue) -> u32;
+    /// Tells `js/errors.js` the module's `Float64Buffer` class, from an instance (it frees it).
+    #[wasm_bindgen(js_name = bufferClass)]
+    fn buffer_class(probe: JsValue);
 }
+
+/// Whether `js/errors.js` knows the class yet (single thread: see `check::Pending`).
+static KNOWN: AtomicBool = AtomicBool::new(false);
 
 /// A block of f64 owned by the wasm module.
 #[wasm_bindgen(js_name = Float64Buffer)]
@@ -38,6 +46,11 @@ impl Buffer {
         let c = Call("Float64Buffer");
         let n = c.count("length", length, 0, 1 << 24);
         c.done()?;
+        // before the first buffer exists, errors.js learns its class, so that no other object
+        // passes for one
+        if !KNOWN.swap(true, Relaxed) {
+            buffer_class(Buffer { data: Vec::new() }.into());
+        }
         let data = c.zeros(n as usize)?.into_vec();
         Ok(Buffer { data })
     }

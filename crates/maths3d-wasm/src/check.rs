@@ -34,7 +34,8 @@ extern "C" {
         value: &JsValue,
     ) -> JsValue;
     /// Copies an array of numbers into `out` if it fits; returns its length, NaN when `value`
-    /// is not an array, −(i + 1) when entry i is not a number.
+    /// is not an array, −(i + 1) when entry i is not a number, −∞ when reading it throws (it
+    /// never throws: see `js/errors.js`).
     #[wasm_bindgen(js_name = readNumbers)]
     fn read_numbers(value: &JsValue, out: &mut [f64]) -> f64;
     /// `value` if it is a JS number, NaN otherwise (one call, the result in a register).
@@ -99,10 +100,14 @@ pub enum Code {
     ResultNotFinite = 27,
     OutOfMemory = 28,
     HalfOpenRange = 29,
+    /// Reading the JS value threw (a Proxy, a getter): `js/errors.js` caught it.
+    Unreadable = 30,
 }
 
 /// The first error of the call in progress, kept until the call returns (the module runs on
-/// one thread, and no export is re-entered during a call).
+/// one thread, and no export is re-entered during a call). No JS exception crosses a call:
+/// the imports of `js/errors.js` catch what reading a value throws and report it (code 30), so
+/// every call that records an error reaches the `done` that takes it.
 struct Pending(UnsafeCell<Option<JsValue>>);
 
 // SAFETY: wasm32-unknown-unknown without the atomics feature runs on a single thread.
@@ -275,6 +280,8 @@ impl Call {
         let n = read_numbers(v, out);
         if n.is_nan() {
             self.refuse_soft(arg, Code::NotAnArray, 0.0, v);
+        } else if n == f64::NEG_INFINITY {
+            self.fail_soft(arg, Code::Unreadable, 0.0, 0.0, "");
         } else if n < 0.0 {
             self.refuse_soft(arg, Code::NotANumberEntry, -n - 1.0, v);
         } else if n > out.len() as f64 {

@@ -17,7 +17,11 @@
 //! one, any Unicode white space) is ignored: `2 π`, `1 + √ 2`. Inside a number a space only
 //! groups thousands, before exactly three digits, in the integer part: `1 000`, `12 345,5`,
 //! `1 000 000` are fine; `1 00`, `1 2 3`, `1000 000` and `1,5 2` are errors
-//! ([`ParseErrorKind::SpaceInNumber`]), never a silent product or concatenation.
+//! ([`ParseErrorKind::SpaceInNumber`]), never a silent product or concatenation. Between two
+//! digits, the only white space allowed is exactly one space character (any one of them) before
+//! exactly three digits: any other run of white space between two digits (`1  000`, `1 \u{a0}000`,
+//! `1  2`) is [`ParseErrorKind::SpaceInNumber`], at the run's first character. Between a digit
+//! and anything else (an operator, `π`, `√`, a parenthesis) spaces stay free: `2  π`, `1  + 2`.
 //!
 //! **Positions** count characters of the text as typed, from 0, spaces included. Any other
 //! invisible character (zero-width space U+200B, soft hyphen U+00AD, BOM U+FEFF, control
@@ -85,7 +89,8 @@ struct Parser {
     /// The character count of the text: the position of "the end".
     end: usize,
     depth: u32,
-    saw_degree: bool,
+    /// Where the first `°` was typed.
+    degree_at: Option<usize>,
     saw_pi: bool,
 }
 
@@ -149,7 +154,7 @@ impl Parser {
             pos: 0,
             end,
             depth: 0,
-            saw_degree: false,
+            degree_at: None,
             saw_pi: false,
         }
     }
@@ -263,8 +268,9 @@ impl Parser {
 
     fn postfix(&mut self) -> Result<f64, ParseError> {
         let v = self.power()?;
+        let at = self.here();
         if self.eat('°') {
-            self.saw_degree = true;
+            self.degree_at = self.degree_at.or(Some(at));
             return Ok(v.to_radians());
         }
         Ok(v)
@@ -369,8 +375,17 @@ impl Parser {
                     }
                     group += 1;
                 }
-                Some(' ') if self.digit_at(self.pos + 1).is_some() => {
-                    let three = (1..=3).all(|k| self.digit_at(self.pos + k).is_some())
+                Some(' ') => {
+                    // the run of spaces ends at j; it is in the number if a digit follows
+                    let mut j = self.pos;
+                    while self.tokens.get(j).is_some_and(|t| t.c == ' ') {
+                        j += 1;
+                    }
+                    if self.digit_at(j).is_none() {
+                        break;
+                    }
+                    let three = j == self.pos + 1
+                        && (1..=3).all(|k| self.digit_at(self.pos + k).is_some())
                         && self.digit_at(self.pos + 4).is_none();
                     if fractional || group > 3 || !three {
                         return self.space_error();
@@ -439,8 +454,8 @@ fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError>
 /// ```
 pub fn parse_number(text: &str) -> Result<f64, ParseError> {
     let (v, p, _) = parse(text, false)?;
-    if p.saw_degree {
-        return err(ParseErrorKind::DegreesNotExpected, 0);
+    if let Some(at) = p.degree_at {
+        return err(ParseErrorKind::DegreesNotExpected, at);
     }
     Ok(v)
 }
@@ -459,10 +474,10 @@ pub fn parse_number(text: &str) -> Result<f64, ParseError> {
 /// ```
 pub fn parse_angle(text: &str, default_unit: AngleUnit) -> Result<f64, ParseError> {
     let (v, p, explicit_rad) = parse(text, true)?;
-    if explicit_rad && p.saw_degree {
+    if explicit_rad && p.degree_at.is_some() {
         return err(ParseErrorKind::DegreesAndRadians, 0);
     }
-    if p.saw_degree || p.saw_pi || explicit_rad || default_unit == AngleUnit::Radians {
+    if p.degree_at.is_some() || p.saw_pi || explicit_rad || default_unit == AngleUnit::Radians {
         Ok(v)
     } else {
         Ok(v.to_radians())

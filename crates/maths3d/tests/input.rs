@@ -66,6 +66,36 @@ fn a_space_groups_thousands_only_before_exactly_three_digits() {
 }
 
 #[test]
+fn two_spaces_between_digits_are_an_error_not_a_product() {
+    use ParseErrorKind::SpaceInNumber;
+    // review: these read as juxtapositions (1 × 000 = 0, 2 × 500…) with no error
+    expect_error("1  000", SpaceInNumber, 1, Some(' '));
+    expect_error("2  500", SpaceInNumber, 1, Some(' '));
+    expect_error("12  345", SpaceInNumber, 2, Some(' '));
+    expect_error("1 000  000", SpaceInNumber, 5, Some(' '));
+    expect_error("1  2", SpaceInNumber, 1, Some(' '));
+    expect_error("1 \u{a0}000", SpaceInNumber, 1, Some(' '));
+    expect_error("1\u{202f}\u{202f}000", SpaceInNumber, 1, Some('\u{202f}'));
+    expect_error("1,5  2", SpaceInNumber, 3, Some(' '));
+    expect_error("1\t\t000", SpaceInNumber, 1, Some('\t'));
+    // around operators and symbols, any run of spaces is free
+    expect_value("2  π", 2.0 * PI);
+    expect_value("1  +  2", 3.0);
+    expect_value("1 000  ×  2", 2000.0);
+    expect_value("(1 000)  (2)", 2000.0);
+    expect_value("  1 000  ", 1000.0);
+}
+
+#[test]
+fn degrees_not_expected_points_at_the_degree_sign() {
+    use ParseErrorKind::DegreesNotExpected;
+    expect_error("45°", DegreesNotExpected, 2, None);
+    expect_error("10^2°", DegreesNotExpected, 4, None);
+    expect_error("1 + 2 °", DegreesNotExpected, 6, None);
+    expect_error("1 + 30° + 2°", DegreesNotExpected, 6, None); // the first one
+}
+
+#[test]
 fn the_degree_sign_applies_to_the_whole_power() {
     let a = parse_angle("10^2°", AngleUnit::Radians).unwrap();
     assert!(

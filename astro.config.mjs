@@ -18,7 +18,10 @@ const base = process.env.BASE_PATH ?? '/';
 // by the remark plugins): a test build from another content folder (MATHS3D_CONTENT) gets a
 // cache of its own, so parallel test builds and the real build never read each other's pages.
 const cacheDir = process.env.MATHS3D_CONTENT
-  ? path.join(os.tmpdir(), `maths3d-astro-cache-${crypto.createHash('sha256').update(path.resolve(process.env.MATHS3D_CONTENT)).digest('hex').slice(0, 12)}`)
+  ? path.join(
+      os.tmpdir(),
+      `maths3d-astro-cache-${crypto.createHash('sha256').update(path.resolve(process.env.MATHS3D_CONTENT)).digest('hex').slice(0, 12)}`,
+    )
   : undefined;
 
 export default defineConfig({

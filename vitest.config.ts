@@ -6,7 +6,13 @@ export default defineConfig({
       {
         test: {
           name: 'unit',
-          include: ['tests/wasm/**/*.test.ts', 'tests/content/**/*.test.ts', 'tests/size/**/*.test.ts', 'tests/server/**/*.test.ts', 'tests/widgets/**/*.test.ts'],
+          include: [
+            'tests/wasm/**/*.test.ts',
+            'tests/content/**/*.test.ts',
+            'tests/size/**/*.test.ts',
+            'tests/server/**/*.test.ts',
+            'tests/widgets/**/*.test.ts',
+          ],
           testTimeout: 180_000,
         },
       },

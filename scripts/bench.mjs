@@ -27,7 +27,8 @@ for (const r of runCoreBench()) {
   const N = 5000;
   const slerp = MODELS.slerp;
   const state = parseState(slerp.fields, {}).state;
-  const samples = new core.Float64Buffer(4 * 96), points = new core.Float64Buffer(3 * 96);
+  const samples = new core.Float64Buffer(4 * 96),
+    points = new core.Float64Buffer(3 * 96);
   const nose = new Float64Array(PLANE.nose);
   let t0 = performance.now();
   for (let i = 0; i < N; i++) {
@@ -47,7 +48,9 @@ for (const r of runCoreBench()) {
     for (let k = 0; k <= 24; k++) core.quatRotateVector(eulerParts.partial(es, core, 1, k / 24), nose);
   }
   const perEuler = ((performance.now() - t0) / N) * 1000;
-  console.log(`\n— Calcul par image d’animation (cible ≤ 1 ms) —\nslerp (valeurs affichées, pose, chemin de 96 points) : ${perSlerp.toFixed(0)} µs\neuler-conventions (valeurs affichées, arc de 25 points) : ${perEuler.toFixed(0)} µs`);
+  console.log(
+    `\n— Calcul par image d’animation (cible ≤ 1 ms) —\nslerp (valeurs affichées, pose, chemin de 96 points) : ${perSlerp.toFixed(0)} µs\neuler-conventions (valeurs affichées, arc de 25 points) : ${perEuler.toFixed(0)} µs`,
+  );
 }
 
 const wasm = path.join(root, 'crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm');
@@ -65,7 +68,16 @@ const chromeLauncher = await import('chrome-launcher');
 const { server, url } = await serve({ port: 0 });
 const chrome = await chromeLauncher.launch({
   chromePath: '/usr/bin/chromium',
-  chromeFlags: ['--headless=new', '--no-sandbox', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--no-first-run', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+  chromeFlags: [
+    '--headless=new',
+    '--no-sandbox',
+    '--disable-background-networking',
+    '--disable-component-update',
+    '--disable-sync',
+    '--no-first-run',
+    '--use-angle=swiftshader',
+    '--enable-unsafe-swiftshader',
+  ],
 });
 console.log('\n— Lighthouse (préréglage mobile) —');
 const pages = ['', 'chapitre-1/polaires-plan/', 'chapitre-2/angles-euler/', 'chapitre-2/slerp/'];

@@ -9,7 +9,15 @@ import { WASM_BINDGEN_VERSION } from './setup.mjs';
 const raw = path.join(root, 'target/wasm32-unknown-unknown/release/maths3d_wasm.wasm');
 export const pkg = path.join(root, 'crates/maths3d-wasm/pkg');
 const stamp = path.join(pkg, '.build-stamp');
-const OPT_FLAGS = ['-O3', '--enable-bulk-memory', '--enable-nontrapping-float-to-int', '--enable-sign-ext', '--enable-mutable-globals', '--enable-reference-types', '--enable-multivalue'];
+const OPT_FLAGS = [
+  '-O3',
+  '--enable-bulk-memory',
+  '--enable-nontrapping-float-to-int',
+  '--enable-sign-ext',
+  '--enable-mutable-globals',
+  '--enable-reference-types',
+  '--enable-multivalue',
+];
 
 export function buildWasm() {
   step('cargo build (wasm32, release)', () =>
@@ -26,13 +34,9 @@ export function buildWasm() {
     return;
   }
   fs.rmSync(path.join(pkg, 'snippets'), { recursive: true, force: true }); // stale hashes
-  step('wasm-bindgen --target web', () =>
-    run('wasm-bindgen', [raw, '--out-dir', pkg, '--target', 'web']),
-  );
+  step('wasm-bindgen --target web', () => run('wasm-bindgen', [raw, '--out-dir', pkg, '--target', 'web']));
   const wasm = path.join(pkg, 'maths3d_wasm_bg.wasm');
-  step('wasm-opt', () =>
-    run(path.join(root, 'node_modules/.bin/wasm-opt'), [wasm, ...OPT_FLAGS, '-o', wasm]),
-  );
+  step('wasm-opt', () => run(path.join(root, 'node_modules/.bin/wasm-opt'), [wasm, ...OPT_FLAGS, '-o', wasm]));
   fs.writeFileSync(stamp, digest);
   console.log(`  ${path.relative(root, wasm)}: ${fs.statSync(wasm).size} octets`);
 }

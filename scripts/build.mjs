@@ -10,9 +10,9 @@ import { root, run, step } from './lib.mjs';
 const dist = process.env.MATHS3D_OUT ? path.resolve(process.env.MATHS3D_OUT) : path.join(root, 'dist');
 
 function files(dir, prefix = '') {
-  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
-    e.isDirectory() ? files(path.join(dir, e.name), `${prefix}${e.name}/`) : [`${prefix}${e.name}`],
-  );
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? files(path.join(dir, e.name), `${prefix}${e.name}/`) : [`${prefix}${e.name}`]));
 }
 
 /**
@@ -23,7 +23,9 @@ function files(dir, prefix = '') {
  * in either gives a new worker and a new cache.
  */
 export function writeServiceWorker(base) {
-  const all = files(dist).filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f)).sort();
+  const all = files(dist)
+    .filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f))
+    .sort();
   const template = fs.readFileSync(path.join(root, 'web/offline/sw.template.js'), 'utf8');
   const hash = crypto.createHash('sha256').update(template);
   for (const f of all) hash.update(f).update(fs.readFileSync(path.join(dist, f)));
@@ -76,7 +78,8 @@ export async function buildSite() {
   step(`astro build (base ${base})`, () => run('npx', ['astro', 'build', '--silent']));
   // built outside the project, Astro leaves its content-layer files in the output: not site files
   if (process.env.MATHS3D_OUT) {
-    for (const f of ['collections', 'content-assets.mjs', 'content-modules.mjs']) fs.rmSync(path.join(dist, f), { recursive: true, force: true });
+    for (const f of ['collections', 'content-assets.mjs', 'content-modules.mjs'])
+      fs.rmSync(path.join(dist, f), { recursive: true, force: true });
   }
   const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
   console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);

@@ -31,9 +31,9 @@ export function decodeEntities(s) {
  */
 export function pageText(html) {
   const body = html.replace(/<!--[\s\S]*?-->/g, '').replace(/<(script|style|template)\b[^>]*>[\s\S]*?<\/\1\s*>/gi, '');
-  const attributes = [...body.matchAll(/\s(?:alt|title|aria-label|aria-valuetext|aria-description|placeholder)\s*=\s*("([^"]*)"|'([^']*)')/gi)].map(
-    (m) => decodeEntities(m[2] ?? m[3]),
-  );
+  const attributes = [
+    ...body.matchAll(/\s(?:alt|title|aria-label|aria-valuetext|aria-description|placeholder)\s*=\s*("([^"]*)"|'([^']*)')/gi),
+  ].map((m) => decodeEntities(m[2] ?? m[3]));
   const text = decodeEntities(body.replace(/<[^>]*>/g, ''));
   return [text, ...attributes].join('\n');
 }
@@ -46,15 +46,17 @@ export function lessonFor(page, contentDir) {
 
 function markdownFiles(dir) {
   if (!fs.existsSync(dir)) return [];
-  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
-    e.isDirectory() ? markdownFiles(path.join(dir, e.name)) : e.name.endsWith('.md') ? [path.join(dir, e.name)] : [],
-  );
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? markdownFiles(path.join(dir, e.name)) : e.name.endsWith('.md') ? [path.join(dir, e.name)] : []));
 }
 
 function htmlFiles(dir, prefix = '') {
-  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
-    e.isDirectory() ? htmlFiles(path.join(dir, e.name), `${prefix}${e.name}/`) : e.name.endsWith('.html') ? [`${prefix}${e.name}`] : [],
-  );
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) =>
+      e.isDirectory() ? htmlFiles(path.join(dir, e.name), `${prefix}${e.name}/`) : e.name.endsWith('.html') ? [`${prefix}${e.name}`] : [],
+    );
 }
 
 // KaTeX drops spaces and draws `|` as `∣`: compare expressions without either difference.
@@ -70,7 +72,10 @@ function sourceExpressions(source) {
 
 /** A short piece of `text` around `index`, on one line. */
 function around(text, index, length) {
-  return text.slice(Math.max(0, index - 30), index + length + 30).replace(/\s+/g, ' ').trim();
+  return text
+    .slice(Math.max(0, index - 30), index + length + 30)
+    .replace(/\s+/g, ' ')
+    .trim();
 }
 
 /**
@@ -91,7 +96,9 @@ export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
   for (let at = text.indexOf(OPEN); at >= 0; at = text.indexOf(OPEN, at + 1)) {
     const close = text.indexOf(']]', at);
     const shown = close >= 0 && close - at < 400 ? text.slice(at, close + 2) : text.slice(at, at + 80);
-    const match = sourceExpressions(source).find((e) => squash(e.text).startsWith(squash(shown)) || squash(shown).startsWith(squash(e.text)));
+    const match = sourceExpressions(source).find(
+      (e) => squash(e.text).startsWith(squash(shown)) || squash(shown).startsWith(squash(e.text)),
+    );
     const what = match ? `« ${match.text} » (ligne ${match.line})` : `« ${shown.replace(/\s+/g, ' ')} »`;
     if (seen.has(what)) continue;
     seen.add(what);
@@ -106,7 +113,10 @@ export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
 /** `chapitre-2/05-angles-euler.md` → `chapitre-2/angles-euler/index.html`, as web/lib/lessons.ts names it. */
 function pageOf(contentDir, file) {
   const rel = path.relative(contentDir, file).replace(/\\/g, '/').replace(/\.md$/, '');
-  return `${rel.split('/').map((p) => p.replace(/^\d+-/, '')).join('/')}/index.html`;
+  return `${rel
+    .split('/')
+    .map((p) => p.replace(/^\d+-/, ''))
+    .join('/')}/index.html`;
 }
 
 /**
@@ -118,7 +128,11 @@ export function checkBuiltText(dist, contentDir = path.join(root, 'content')) {
   const pages = htmlFiles(dist);
   const missing = markdownFiles(contentDir)
     .filter((file) => !pages.includes(pageOf(contentDir, file)))
-    .map((file) => ({ page: pageOf(contentDir, file), lesson: path.relative(root, file), what: 'la leçon n’a pas de page construite (erreur de rendu plus haut ?)' }));
+    .map((file) => ({
+      page: pageOf(contentDir, file),
+      lesson: path.relative(root, file),
+      what: 'la leçon n’a pas de page construite (erreur de rendu plus haut ?)',
+    }));
   return [...missing, ...pages.flatMap((page) => checkPage(dist, page, contentDir))];
 }
 

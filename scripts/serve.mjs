@@ -82,7 +82,9 @@ const SECURITY = {
 
 /** `cours`, `/cours`, `cours/`, `//cours//` → `/cours/`; `''` → `/`. */
 export function normalizeBase(base) {
-  const segments = String(base ?? '/').split('/').filter(Boolean);
+  const segments = String(base ?? '/')
+    .split('/')
+    .filter(Boolean);
   return segments.length ? `/${segments.join('/')}/` : '/';
 }
 
@@ -275,7 +277,9 @@ export function parseHttpDate(value, now = Date.now()) {
   if (m) {
     [, wday, day, mon, year, hh, mm, ss] = m;
     wday = DAYS.indexOf(wday);
-  } else if ((m = /^(Monday|Tuesday|Wednesday|Thursday|Friday|Saturday|Sunday), (\d{2})-(\w{3})-(\d{2}) (\d{2}):(\d{2}):(\d{2}) GMT$/.exec(value))) {
+  } else if (
+    (m = /^(Monday|Tuesday|Wednesday|Thursday|Friday|Saturday|Sunday), (\d{2})-(\w{3})-(\d{2}) (\d{2}):(\d{2}):(\d{2}) GMT$/.exec(value))
+  ) {
     [, wday, day, mon, year, hh, mm, ss] = m;
     wday = LONG_DAYS.indexOf(wday);
     // a two-digit year more than 50 years ahead is in the previous century
@@ -375,12 +379,23 @@ async function sendFile(root, req, res, found) {
       res.writeHead(304, { ...headers, ETag: wantsGzip ? gzTag : etag });
       return res.end();
     }
-    const range = req.method === 'GET' && req.headers.range && rangeStillValid(req, etag, stat.mtimeMs) ? parseRange(req.headers.range, stat.size) : null;
+    const range =
+      req.method === 'GET' && req.headers.range && rangeStillValid(req, etag, stat.mtimeMs)
+        ? parseRange(req.headers.range, stat.size)
+        : null;
     if (range === 'unsatisfiable') {
-      return sendText(req, res, 416, 'Plage demandée hors du fichier\n', { 'Content-Range': `bytes */${stat.size}`, 'Accept-Ranges': 'bytes' });
+      return sendText(req, res, 416, 'Plage demandée hors du fichier\n', {
+        'Content-Range': `bytes */${stat.size}`,
+        'Accept-Ranges': 'bytes',
+      });
     }
     if (range) {
-      res.writeHead(206, { ...headers, ETag: etag, 'Content-Range': `bytes ${range.start}-${range.end}/${stat.size}`, 'Content-Length': range.end - range.start + 1 });
+      res.writeHead(206, {
+        ...headers,
+        ETag: etag,
+        'Content-Range': `bytes ${range.start}-${range.end}/${stat.size}`,
+        'Content-Length': range.end - range.start + 1,
+      });
       streaming = true;
       return stream(res, file, fd, range.start, range.end);
     }
@@ -445,12 +460,19 @@ function fail(res, err) {
 function onClientError(err, socket) {
   try {
     const inFlight = socket._httpMessage;
-    if (err?.code !== 'ECONNRESET' && socket.writable && !(inFlight && inFlight.headersSent)) {
-      const status =
-        { HPE_HEADER_OVERFLOW: 431, HPE_CHUNK_EXTENSIONS_OVERFLOW: 413, ERR_HTTP_REQUEST_TIMEOUT: 408 }[err?.code] ?? 400;
+    if (err?.code !== 'ECONNRESET' && socket.writable && !inFlight?.headersSent) {
+      const status = { HPE_HEADER_OVERFLOW: 431, HPE_CHUNK_EXTENSIONS_OVERFLOW: 413, ERR_HTTP_REQUEST_TIMEOUT: 408 }[err?.code] ?? 400;
       const body = Buffer.from(status === 408 ? 'Délai dépassé\n' : 'Requête invalide\n', 'utf8');
-      const headers = { ...SECURITY, 'Content-Type': TEXT, 'Content-Length': body.length, 'Cache-Control': 'no-cache', Connection: 'close' };
-      const head = `HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n${Object.entries(headers).map(([k, v]) => `${k}: ${v}\r\n`).join('')}\r\n`;
+      const headers = {
+        ...SECURITY,
+        'Content-Type': TEXT,
+        'Content-Length': body.length,
+        'Cache-Control': 'no-cache',
+        Connection: 'close',
+      };
+      const head = `HTTP/1.1 ${status} ${http.STATUS_CODES[status]}\r\n${Object.entries(headers)
+        .map(([k, v]) => `${k}: ${v}\r\n`)
+        .join('')}\r\n`;
       socket.write(Buffer.concat([Buffer.from(head, 'latin1'), body]));
     }
   } catch {

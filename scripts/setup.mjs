@@ -34,9 +34,7 @@ function npmPackages() {
 function rustTarget() {
   const targets = read('rustup', ['target', 'list', '--installed']) ?? '';
   if (targets.split('\n').includes('wasm32-unknown-unknown')) return;
-  step('rustup target add wasm32-unknown-unknown', () =>
-    run('rustup', ['target', 'add', 'wasm32-unknown-unknown']),
-  );
+  step('rustup target add wasm32-unknown-unknown', () => run('rustup', ['target', 'add', 'wasm32-unknown-unknown']));
 }
 
 function wasmBindgen() {
@@ -61,8 +59,7 @@ function debianPackages() {
   if (missing.length === 0) return;
   if (process.getuid?.() !== 0) {
     console.error(
-      `Il manque des paquets Debian : ${missing.join(', ')}. ` +
-        `Installez-les avec : sudo apt-get install -y ${missing.join(' ')}`,
+      `Il manque des paquets Debian : ${missing.join(', ')}. ` + `Installez-les avec : sudo apt-get install -y ${missing.join(' ')}`,
     );
     process.exit(1);
   }

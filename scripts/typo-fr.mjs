@@ -7,7 +7,8 @@ import { root } from './lib.mjs';
 
 const NBSP = '\u00a0';
 // Spans left alone: display math, inline math, code, computed values, directive attributes.
-const PROTECTED = /\$\$[\s\S]*?\$\$|\$[^$\n]*\$|`[^`\n]*`|\[\[=[\s\S]*?\]\]|(?<=::widget\[[^\]]*\])\{[^}]*\}|\{#[a-z0-9-]+\}|https?:\/\/\S+/g;
+const PROTECTED =
+  /\$\$[\s\S]*?\$\$|\$[^$\n]*\$|`[^`\n]*`|\[\[=[\s\S]*?\]\]|(?<=::widget\[[^\]]*\])\{[^}]*\}|\{#[a-z0-9-]+\}|https?:\/\/\S+/g;
 
 export function fixText(text) {
   return text
@@ -40,9 +41,9 @@ export function fixMarkdown(source) {
 }
 
 function lessonFiles(dir = path.join(root, 'content')) {
-  return fs.readdirSync(dir, { withFileTypes: true }).flatMap((e) =>
-    e.isDirectory() ? lessonFiles(path.join(dir, e.name)) : e.name.endsWith('.md') ? [path.join(dir, e.name)] : [],
-  );
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? lessonFiles(path.join(dir, e.name)) : e.name.endsWith('.md') ? [path.join(dir, e.name)] : []));
 }
 
 if (import.meta.url === `file://${process.argv[1]}`) {

@@ -45,7 +45,10 @@ export function fr(x, digits = 4, { fixed = false } = {}) {
  * @param {{ fixed?: boolean }} [options]
  */
 export function frMath(x, digits = 4, options = {}) {
-  return fr(x, digits, options).replace('−', '-').replace(/\u202f/g, '\\,').replace(',', '{,}');
+  return fr(x, digits, options)
+    .replace('−', '-')
+    .replace(/\u202f/g, '\\,')
+    .replace(',', '{,}');
 }
 
 /**

@@ -16,7 +16,7 @@ const RUNS = Number(process.env.BENCH_RUNS ?? 11);
 
 // deterministic inputs
 let seed = 42;
-const rand = () => ((seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31);
+const rand = () => (seed = (seed * 1103515245 + 12345) % 2 ** 31) / 2 ** 31;
 function unitQuats(n) {
   const a = new Float64Array(4 * n);
   for (let i = 0; i < n; i++) {
@@ -36,7 +36,10 @@ const q1 = B.slice(0, 4);
 // once through views.
 const buffer = (n) => new core.Float64Buffer(n);
 const view = (b) => new Float64Array(memory.buffer, b.ptr, b.length);
-const bufA = buffer(4 * N), bufB = buffer(4 * N), bufE = buffer(3 * N), bufOut = buffer(4 * N);
+const bufA = buffer(4 * N),
+  bufB = buffer(4 * N),
+  bufE = buffer(3 * N),
+  bufOut = buffer(4 * N);
 view(bufA).set(A);
 view(bufB).set(B);
 view(bufE).set(E);
@@ -46,7 +49,9 @@ const cases = {
     wasm: () => (core.quatMultiplyInto(bufA, bufB, bufOut), view(bufOut)),
     three: () => {
       const out = new Float64Array(4 * N);
-      const qa = new THREE.Quaternion(), qb = new THREE.Quaternion(), r = new THREE.Quaternion();
+      const qa = new THREE.Quaternion(),
+        qb = new THREE.Quaternion(),
+        r = new THREE.Quaternion();
       for (let i = 0; i < N; i++) {
         qa.fromArray(A, 4 * i);
         qb.fromArray(B, 4 * i);
@@ -59,7 +64,8 @@ const cases = {
     wasm: () => (core.slerpSamplesInto(q0, q1, false, bufOut), view(bufOut)),
     three: () => {
       const out = new Float64Array(4 * N);
-      const qa = new THREE.Quaternion().fromArray(q0), qb = new THREE.Quaternion().fromArray(q1);
+      const qa = new THREE.Quaternion().fromArray(q0),
+        qb = new THREE.Quaternion().fromArray(q1);
       const r = new THREE.Quaternion();
       for (let i = 0; i < N; i++) r.slerpQuaternions(qa, qb, i / (N - 1)).toArray(out, 4 * i);
       return out;
@@ -69,7 +75,8 @@ const cases = {
     wasm: () => (core.eulerToQuaternionInto(bufE, bufOut), view(bufOut)),
     three: () => {
       const out = new Float64Array(4 * N);
-      const e = new THREE.Euler(), q = new THREE.Quaternion();
+      const e = new THREE.Euler(),
+        q = new THREE.Quaternion();
       for (let i = 0; i < N; i++) {
         e.set(E[3 * i + 1], E[3 * i], E[3 * i + 2], 'YXZ');
         q.setFromEuler(e).toArray(out, 4 * i);
@@ -91,13 +98,23 @@ function time(fn) {
 export function runCoreBench() {
   const results = [];
   for (const [name, { wasm, three }] of Object.entries(cases)) {
-    for (let i = 0; i < 3; i++) { wasm(); three(); } // warm up both JITs
-    const tw = [], tt = [];
+    for (let i = 0; i < 3; i++) {
+      wasm();
+      three();
+    } // warm up both JITs
+    const tw = [],
+      tt = [];
     for (let r = 0; r < RUNS; r++) {
-      if (r % 2) { tw.push(time(wasm)); tt.push(time(three)); }
-      else { tt.push(time(three)); tw.push(time(wasm)); }
+      if (r % 2) {
+        tw.push(time(wasm));
+        tt.push(time(three));
+      } else {
+        tt.push(time(three));
+        tw.push(time(wasm));
+      }
     }
-    const w = median(tw), t = median(tt);
+    const w = median(tw),
+      t = median(tt);
     results.push({ name, wasmMs: w, threeMs: t, ratio: w / t });
   }
   return results;

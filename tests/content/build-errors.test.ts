@@ -31,8 +31,16 @@ describe('the build refuses a broken lesson and names the file', () => {
     ['an unknown topic id', 'sujet-inconnu.md', `---\n${GOOD_FRONT.replace('[polaire-2d]', '[polaire-3d]')}\n---\n## A {#polaire-2d}\n`],
     ['an unknown widget id', 'widget-inconnu.md', `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n::widget{#horloge}\n`],
     ['an unknown section id', 'section-inconnue.md', `---\n${GOOD_FRONT}\n---\n## A {#polaire-3d}\n`],
-    ['a self-check without its question', 'verifiez-sans-question.md', `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n:::verifiez\nLa réponse.\n:::\n`],
-    ['a self-check without its answer', 'verifiez-sans-reponse.md', `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n:::verifiez[Combien vaut 1 rad en degrés ?]\n:::\n`],
+    [
+      'a self-check without its question',
+      'verifiez-sans-question.md',
+      `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n:::verifiez\nLa réponse.\n:::\n`,
+    ],
+    [
+      'a self-check without its answer',
+      'verifiez-sans-reponse.md',
+      `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n:::verifiez[Combien vaut 1 rad en degrés ?]\n:::\n`,
+    ],
     ['raw HTML', 'html-brut.md', `---\n${GOOD_FRONT}\n---\n## A {#polaire-2d}\n\n<script>alert(1)</script>\n`],
   ])('%s', (_, name, lesson) => {
     const r = buildWith(name, lesson);

@@ -14,7 +14,8 @@ import { checkPage, pageText } from '../../scripts/check-built-text.mjs';
 import { core } from '../helpers/core';
 import { buildEnv, root } from '../helpers/lessons';
 
-const FRONT = '---\ntitle: "Essai"\nchapter: 1\norder: 1\ntopics: [polaire-2d]\nsummary: "Une leçon d’essai, pour le test."\n---\n## A {#polaire-2d}\n\n';
+const FRONT =
+  '---\ntitle: "Essai"\nchapter: 1\norder: 1\ntopics: [polaire-2d]\nsummary: "Une leçon d’essai, pour le test."\n---\n## A {#polaire-2d}\n\n';
 
 interface Built {
   status: number | null;
@@ -74,7 +75,14 @@ const CASES: Case[] = [
     name: 'text, num: a call on an array literal and a nested call',
     where: 'text',
     template: 'le produit scalaire vaut {0}, donc',
-    values: [{ src: 'quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4', expected: () => core.quatDot(f64(1, 0, 0, 0), core.eulerToQuaternion(rad(90), 0, 0)), digits: 4, shape: NUM_TEXT }],
+    values: [
+      {
+        src: 'quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4',
+        expected: () => core.quatDot(f64(1, 0, 0, 0), core.eulerToQuaternion(rad(90), 0, 0)),
+        digits: 4,
+        shape: NUM_TEXT,
+      },
+    ],
   },
   {
     name: 'text, no format: num with 4 decimals',
@@ -86,7 +94,15 @@ const CASES: Case[] = [
     name: 'text, fixed decimals (3f)',
     where: 'text',
     template: 'sa norme vaut {0} exactement',
-    values: [{ src: 'quatNorm([0.6, 0.8, 0, 0]) | 3f', expected: () => core.quatNorm(f64(0.6, 0.8, 0, 0)), digits: 3, fixed: true, shape: /^\d,\d{3}$/ }],
+    values: [
+      {
+        src: 'quatNorm([0.6, 0.8, 0, 0]) | 3f',
+        expected: () => core.quatNorm(f64(0.6, 0.8, 0, 0)),
+        digits: 3,
+        fixed: true,
+        shape: /^\d,\d{3}$/,
+      },
+    ],
   },
   {
     name: 'text, negative angles and a negative result',
@@ -168,13 +184,27 @@ const CASES: Case[] = [
     name: 'inline math, mat',
     where: 'inline',
     template: 'M = {0}',
-    values: [{ src: 'eulerToMatrix(90°, 0, 0) | mat 0', expected: () => core.eulerToMatrix(rad(90), 0, 0), digits: 0, shape: /^\\begin\{bmatrix\}.*\\end\{bmatrix\}$/ }],
+    values: [
+      {
+        src: 'eulerToMatrix(90°, 0, 0) | mat 0',
+        expected: () => core.eulerToMatrix(rad(90), 0, 0),
+        digits: 0,
+        shape: /^\\begin\{bmatrix\}.*\\end\{bmatrix\}$/,
+      },
+    ],
   },
   {
     name: 'inline math, num of a nested call on an array',
     where: 'inline',
     template: '\\cos\\omega = {0}',
-    values: [{ src: 'quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4', expected: () => core.quatDot(f64(1, 0, 0, 0), core.eulerToQuaternion(rad(90), 0, 0)), digits: 4, shape: /^-?\d+(\{,\}\d+)?$/ }],
+    values: [
+      {
+        src: 'quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4',
+        expected: () => core.quatDot(f64(1, 0, 0, 0), core.eulerToQuaternion(rad(90), 0, 0)),
+        digits: 4,
+        shape: /^-?\d+(\{,\}\d+)?$/,
+      },
+    ],
   },
   {
     name: 'inline math, deg of an indexed call',
@@ -193,13 +223,27 @@ const CASES: Case[] = [
     name: 'inline math, tuple',
     where: 'inline',
     template: 'P = {0}',
-    values: [{ src: 'polarToCartesian(3, 135°) | tuple 3', expected: () => core.polarToCartesian(3, rad(135)), digits: 3, shape: /^\(.*;\\ .*\)$/ }],
+    values: [
+      {
+        src: 'polarToCartesian(3, 135°) | tuple 3',
+        expected: () => core.polarToCartesian(3, rad(135)),
+        digits: 3,
+        shape: /^\(.*;\\ .*\)$/,
+      },
+    ],
   },
   {
     name: 'display math, mat',
     where: 'display',
     template: 'M = {0}',
-    values: [{ src: 'eulerToMatrix(30°, 45°, 60°) | mat 4', expected: () => core.eulerToMatrix(rad(30), rad(45), rad(60)), digits: 4, shape: /^\\begin\{bmatrix\}.*\\end\{bmatrix\}$/ }],
+    values: [
+      {
+        src: 'eulerToMatrix(30°, 45°, 60°) | mat 4',
+        expected: () => core.eulerToMatrix(rad(30), rad(45), rad(60)),
+        digits: 4,
+        shape: /^\\begin\{bmatrix\}.*\\end\{bmatrix\}$/,
+      },
+    ],
   },
   {
     name: 'display math, quat of slerp on an array and a nested call',
@@ -243,7 +287,14 @@ const CASES: Case[] = [
     name: 'table cell, inline math: the separator written \\|',
     where: 'cell-math',
     template: '\\mathbf{q} = {0}',
-    values: [{ src: 'eulerToQuaternion(30°, 45°, 60°) | quat 4', expected: () => core.eulerToQuaternion(rad(30), rad(45), rad(60)), digits: 4, shape: /^\[.*\\ \(.*\)\]$/ }],
+    values: [
+      {
+        src: 'eulerToQuaternion(30°, 45°, 60°) | quat 4',
+        expected: () => core.eulerToQuaternion(rad(30), rad(45), rad(60)),
+        digits: 4,
+        shape: /^\[.*\\ \(.*\)\]$/,
+      },
+    ],
   },
 ];
 
@@ -280,7 +331,12 @@ const escapeRe = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 /** The pieces of `rendered` that stand where the template has {0}, {1}…, in order. */
 function slots(template: string, rendered: string): string[] | null {
   const norm = (s: string) => s.replace(/[ \t\r\n]+/g, ' ').trim();
-  const re = new RegExp(`^${norm(template).split(/\{\d+\}/).map(escapeRe).join('(.+?)')}$`);
+  const re = new RegExp(
+    `^${norm(template)
+      .split(/\{\d+\}/)
+      .map(escapeRe)
+      .join('(.+?)')}$`,
+  );
   const m = norm(rendered).match(re);
   return m ? m.slice(1) : null;
 }
@@ -289,7 +345,13 @@ function slots(template: string, rendered: string): string[] | null {
 function textNumbers(s: string): string[] {
   return [...s.matchAll(/[−-]?\d+(?:\u202f\d{3})*(?:,\d+)?/g)].map((m) => m[0]);
 }
-const parseFr = (s: string) => Number(s.replace('−', '-').replace(/\u202f/g, '').replace(',', '.'));
+const parseFr = (s: string) =>
+  Number(
+    s
+      .replace('−', '-')
+      .replace(/\u202f/g, '')
+      .replace(',', '.'),
+  );
 
 /** The numbers KaTeX wrote in its MathML output, with their signs: `<mo>−</mo><mn>0,7071</mn>`. */
 function mathmlNumbers(html: string): string[] {
@@ -340,7 +402,13 @@ describe('computed values in the built page equal the core’s', () => {
       expect(pieces, `the text around the values is the lesson’s: ${JSON.stringify(text)}`).not.toBeNull();
       pieces!.forEach((piece, k) => {
         expect(piece, `value ${k} shaped like ${c.values[k].shape}`).toMatch(c.values[k].shape);
-        expectNumbers(`${c.name}, value ${k} « ${piece} »`, textNumbers(piece), expected[k], c.values[k].digits, c.values[k].fixed ?? false);
+        expectNumbers(
+          `${c.name}, value ${k} « ${piece} »`,
+          textNumbers(piece),
+          expected[k],
+          c.values[k].digits,
+          c.values[k].fixed ?? false,
+        );
       });
       return;
     }
@@ -362,10 +430,30 @@ describe('computed values in the built page equal the core’s', () => {
 describe('a bad computed value fails the build, with the lesson file and the expression', () => {
   it.each([
     ['an unknown function', '01-fonction-inconnue.md', 'Le cap vaut [[= fooBar(30°) | 4 ]] ici.\n', 'fooBar(30°)'],
-    ['a missing argument (the core’s error)', '01-argument-manquant.md', '$$\nM = [[= eulerToMatrix(30°, 45°) | mat 4 ]]\n$$\n', 'eulerToMatrix(30°, 45°)'],
-    ['a matrix where a number is expected', '01-matrice-en-nombre.md', 'La matrice vaut [[= eulerToMatrix(30°, 45°, 60°) | 4 ]] ici.\n', 'eulerToMatrix(30°, 45°, 60°)'],
-    ['an index out of range', '01-indice-hors-limites.md', 'La dixième case vaut $[[= eulerToMatrix(0, 0, 0)[9] | 4 ]]$ ici.\n', 'eulerToMatrix(0, 0, 0)[9]'],
-    ['a [[= without its ]]', '01-non-ferme.md', 'Le quaternion [[= eulerToQuaternion(90°, 0, 0) | quat 4 reste ouvert.\n', 'eulerToQuaternion(90°, 0, 0)'],
+    [
+      'a missing argument (the core’s error)',
+      '01-argument-manquant.md',
+      '$$\nM = [[= eulerToMatrix(30°, 45°) | mat 4 ]]\n$$\n',
+      'eulerToMatrix(30°, 45°)',
+    ],
+    [
+      'a matrix where a number is expected',
+      '01-matrice-en-nombre.md',
+      'La matrice vaut [[= eulerToMatrix(30°, 45°, 60°) | 4 ]] ici.\n',
+      'eulerToMatrix(30°, 45°, 60°)',
+    ],
+    [
+      'an index out of range',
+      '01-indice-hors-limites.md',
+      'La dixième case vaut $[[= eulerToMatrix(0, 0, 0)[9] | 4 ]]$ ici.\n',
+      'eulerToMatrix(0, 0, 0)[9]',
+    ],
+    [
+      'a [[= without its ]]',
+      '01-non-ferme.md',
+      'Le quaternion [[= eulerToQuaternion(90°, 0, 0) | quat 4 reste ouvert.\n',
+      'eulerToQuaternion(90°, 0, 0)',
+    ],
   ])('%s', (_, name, body, expression) => {
     const r = buildLesson(name, body);
     const tail = r.output.slice(-3000);
@@ -418,7 +506,8 @@ describe('the post-build check reads what a reader sees', () => {
   });
 
   it('ignores scripts, styles and comments, and words that only contain the names', () => {
-    const html = '<script>let a = undefined; if (Number.isNaN(a)) a = Infinity;</script><style>/* NaN */</style><!-- [[= x ]] --><p>NaNa, Infinityx, undefinedness.</p>';
+    const html =
+      '<script>let a = undefined; if (Number.isNaN(a)) a = Infinity;</script><style>/* NaN */</style><!-- [[= x ]] --><p>NaNa, Infinityx, undefinedness.</p>';
     expect(check(html)).toEqual([]);
     expect(pageText(html)).not.toContain('let a');
   });

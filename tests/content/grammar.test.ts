@@ -36,7 +36,10 @@ function exceptions(): { rule: string; text: string }[] {
 function grammalecte(paragraphs: string[]): GrammarError[] {
   const file = path.join(fs.mkdtempSync(path.join(os.tmpdir(), 'grammalecte-')), 'page.txt');
   fs.writeFileSync(file, `${paragraphs.join('\n\n')}\n`);
-  const r = spawnSync('grammalecte-cli', ['-f', file, '-j', '-ctx', '-owe', '-roff', 'majuscule_début_paragraphe'], { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const r = spawnSync('grammalecte-cli', ['-f', file, '-j', '-ctx', '-owe', '-roff', 'majuscule_début_paragraphe'], {
+    encoding: 'utf8',
+    maxBuffer: 64 << 20,
+  });
   fs.rmSync(path.dirname(file), { recursive: true });
   expect(r.error, 'grammalecte-cli is installed (npm test installs it)').toBeUndefined();
   const data = JSON.parse(r.stdout).data as { lGrammarErrors: GrammarError[] }[];
@@ -53,7 +56,8 @@ describe('the French of the built pages', () => {
       (e) => !allowed.some((a) => a.rule === e.sRuleId && a.text === e.sUnderlined),
     );
     const report = errors.map(
-      (e) => `${e.sRuleId}: ${e.sMessage} « …${e.sBefore ?? ''}[${e.sUnderlined ?? ''}]${e.sAfter ?? ''}… » → ${(e.aSuggestions ?? []).join(' | ')}`,
+      (e) =>
+        `${e.sRuleId}: ${e.sMessage} « …${e.sBefore ?? ''}[${e.sUnderlined ?? ''}]${e.sAfter ?? ''}… » → ${(e.aSuggestions ?? []).join(' | ')}`,
     );
     expect(report, `grammalecte sur ${page} (le texte de la page construite)`).toEqual([]);
   });

@@ -9,7 +9,9 @@ import { builtPages, dist, root } from '../helpers/lessons';
 function sources(dir: string): string[] {
   return fs
     .readdirSync(dir, { withFileTypes: true })
-    .flatMap((e) => (e.isDirectory() ? sources(path.join(dir, e.name)) : /\.(ts|mjs|js|astro)$/.test(e.name) ? [path.join(dir, e.name)] : []));
+    .flatMap((e) =>
+      e.isDirectory() ? sources(path.join(dir, e.name)) : /\.(ts|mjs|js|astro)$/.test(e.name) ? [path.join(dir, e.name)] : [],
+    );
 }
 
 describe('security', () => {
@@ -21,12 +23,17 @@ describe('security', () => {
     expect(csp).not.toContain("'unsafe-eval'");
     expect(csp).not.toMatch(/script-src[^;]*'unsafe-inline'/);
     const inline = [...html.matchAll(/<script(?![^>]*\ssrc=)[^>]*>([\s\S]*?)<\/script>/g)].filter((m) => m[1].trim());
-    expect(inline.map((m) => m[0].slice(0, 80)), `script en ligne dans ${page}`).toEqual([]);
+    expect(
+      inline.map((m) => m[0].slice(0, 80)),
+      `script en ligne dans ${page}`,
+    ).toEqual([]);
     expect(html, 'no event handler attribute').not.toMatch(/\son(click|load|error|input)=/);
   });
 
   it('the site’s code never writes innerHTML or outerHTML, nor calls eval', () => {
-    const offenders = sources(path.join(root, 'web')).filter((f) => /\.(inner|outer)HTML\s*=|insertAdjacentHTML|\beval\(|new Function\(/.test(fs.readFileSync(f, 'utf8')));
+    const offenders = sources(path.join(root, 'web')).filter((f) =>
+      /\.(inner|outer)HTML\s*=|insertAdjacentHTML|\beval\(|new Function\(/.test(fs.readFileSync(f, 'utf8')),
+    );
     expect(offenders.map((f) => path.relative(root, f))).toEqual([]);
   });
 });

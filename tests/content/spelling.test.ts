@@ -35,10 +35,13 @@ describe('spelling', () => {
 });
 
 describe('French typography', () => {
-  it.each(lessonFiles().map((f) => [path.relative(root, f), f]))('%s has its no-break spaces (node scripts/typo-fr.mjs fixes it)', (_, file) => {
-    const src = fs.readFileSync(file, 'utf8');
-    expect(fixMarkdown(src) === src, `${path.relative(root, file)} : lancez node scripts/typo-fr.mjs`).toBe(true);
-  });
+  it.each(lessonFiles().map((f) => [path.relative(root, f), f]))(
+    '%s has its no-break spaces (node scripts/typo-fr.mjs fixes it)',
+    (_, file) => {
+      const src = fs.readFileSync(file, 'utf8');
+      expect(fixMarkdown(src) === src, `${path.relative(root, file)} : lancez node scripts/typo-fr.mjs`).toBe(true);
+    },
+  );
 
   it.each(builtPages().map((p) => [p]))('built page %s: no plain space before : ; ? ! outside math and code', (page) => {
     const html = fs.readFileSync(path.join(dist, page), 'utf8');

@@ -32,7 +32,11 @@ describe('typo-fr puts a no-break space before : ; ? ! and inside « », after m
     ['» after math, no spaces', '«$h$»', `«${NBSP}$h$${NBSP}»`],
     ['a list item that starts with math', '- $(2, 0°)$ : on ne tourne pas', `- $(2, 0°)$${NBSP}: on ne tourne pas`],
     ['after inline code', 'la fonction `slerp` : elle', `la fonction \`slerp\`${NBSP}: elle`],
-    ['after a computed value', 'vaut [[= quatDot([1, 0, 0, 0], [1, 0, 0, 0]) | 4 ]] ; donc', `vaut [[= quatDot([1, 0, 0, 0], [1, 0, 0, 0]) | 4 ]]${NBSP}; donc`],
+    [
+      'after a computed value',
+      'vaut [[= quatDot([1, 0, 0, 0], [1, 0, 0, 0]) | 4 ]] ; donc',
+      `vaut [[= quatDot([1, 0, 0, 0], [1, 0, 0, 0]) | 4 ]]${NBSP}; donc`,
+    ],
     ['after display math', '$$\nM = B\n$$ :', `$$\nM = B\n$$${NBSP}:`],
   ])('after math or code: %s', (_, input, expected) => expectFixed(input, expected));
 

@@ -81,7 +81,9 @@ export async function waitLive(page: Page, id: string): Promise<void> {
   const fig = page.locator(`figure[data-widget="${id}"]`);
   await fig.scrollIntoViewIfNeeded();
   await fig.locator('canvas').waitFor({ state: 'attached', timeout: 30_000 });
-  await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-widget="${id}"]`, { timeout: 30_000 });
+  await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-widget="${id}"]`, {
+    timeout: 30_000,
+  });
   await page.waitForTimeout(400);
 }
 

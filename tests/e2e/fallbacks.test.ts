@@ -63,7 +63,9 @@ describe('fallbacks', () => {
     await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
     const fig = page.locator('figure[data-widget="euler-conventions"]');
     await fig.scrollIntoViewIfNeeded();
-    await expect.poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('Le moteur de calcul n’a pas pu se charger');
+    await expect
+      .poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 })
+      .toContain('Le moteur de calcul n’a pas pu se charger');
     const m = core.eulerToMatrix(core.radians(30), core.radians(45), core.radians(60));
     expect(await fig.locator('table[data-key="M"] td').allTextContents()).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
     expect(await fig.locator('.widget-poster svg').isVisible()).toBe(true);

@@ -44,14 +44,18 @@ function consoleProblems(context: BrowserContext): string[] {
     if (!m.worker() && (m.type() === 'error' || m.type() === 'warning')) seen.push(`page ${m.type()}: ${m.text()}`);
   });
   context.on('weberror', (e) => seen.push(`weberror: ${e.error().message}`));
-  const inWorker = (w: Worker) => w.on('console', (m) => ['error', 'warning'].includes(m.type()) && seen.push(`worker ${m.type()}: ${m.text()}`));
+  const inWorker = (w: Worker) =>
+    w.on('console', (m) => ['error', 'warning'].includes(m.type()) && seen.push(`worker ${m.type()}: ${m.text()}`));
   context.serviceWorkers().forEach(inWorker);
   context.on('serviceworker', inWorker);
   return seen;
 }
 
 /** Counts the server's requests that `test` accepts, from now until `stop()`. */
-function countRequests(server: Server, test: (pathname: string, headers: Record<string, unknown>) => boolean): { count: number; stop(): void } {
+function countRequests(
+  server: Server,
+  test: (pathname: string, headers: Record<string, unknown>) => boolean,
+): { count: number; stop(): void } {
   const counter = {
     count: 0,
     stop: () => server.off('request', listener),
@@ -138,7 +142,10 @@ describe('offline', () => {
     const online = await page.goto(`${site.url}/pas-une-page/`);
     await context.setOffline(true);
     const offline = await page.goto(`${site.url}/pas-une-page/`);
-    expect({ online: online?.status(), offline: offline?.status() }, 'statuts en ligne / hors ligne').toEqual({ online: 404, offline: 404 });
+    expect({ online: online?.status(), offline: offline?.status() }, 'statuts en ligne / hors ligne').toEqual({
+      online: 404,
+      offline: 404,
+    });
     expect(await page.locator('h1').textContent()).toBe('Page introuvable');
     await context.close();
   });
@@ -153,8 +160,14 @@ describe('offline', () => {
     await context.setOffline(true);
     const offline = await page.goto(`${site.url}/chapitre-2/slerp?t=1`);
     const offlineTitle = await page.locator('h1').textContent();
-    expect({ status: online.status, title: onlineTitle }, 'en ligne').toMatchObject({ status: 200, title: expect.stringContaining('Slerp') });
-    expect({ status: offline?.status(), title: offlineTitle }, 'hors ligne').toMatchObject({ status: 200, title: expect.stringContaining('Slerp') });
+    expect({ status: online.status, title: onlineTitle }, 'en ligne').toMatchObject({
+      status: 200,
+      title: expect.stringContaining('Slerp'),
+    });
+    expect({ status: offline?.status(), title: offlineTitle }, 'hors ligne').toMatchObject({
+      status: 200,
+      title: expect.stringContaining('Slerp'),
+    });
     expect(new URL(page.url()).pathname, 'hors ligne, l’adresse devient celle de la leçon').toBe('/chapitre-2/slerp/');
     await context.close();
   });
@@ -168,7 +181,9 @@ describe('offline', () => {
     await page.evaluate(() => Promise.all([1, 2, 3].map((i) => fetch(`theme.js?v=${i}`))));
     await page.waitForTimeout(300); // a cache.put after the response would land now
     const after = await cacheContents(page);
-    const added = Object.values(after).flat().filter((u) => !Object.values(before).flat().includes(u));
+    const added = Object.values(after)
+      .flat()
+      .filter((u) => !Object.values(before).flat().includes(u));
     expect({ before: count(before), after: count(after), added }, 'entrées du cache avant / après 30 visites de /?utm=…').toEqual({
       before: count(before),
       after: count(before),
@@ -189,7 +204,10 @@ describe('offline', () => {
     try {
       await visitOnce(page, copy.url);
       const [oldCache] = Object.keys(await cacheContents(page));
-      expect(copy.rebuild(() => {}), 'sans changement, la version reste la même').toBe(oldCache);
+      expect(
+        copy.rebuild(() => {}),
+        'sans changement, la version reste la même',
+      ).toBe(oldCache);
       const marker = `build-${Date.now()}`;
       const version = copy.rebuild((dir) => {
         fs.appendFileSync(path.join(dir, 'theme.js'), `\n// ${marker}\n`);
@@ -257,7 +275,10 @@ describe('offline', () => {
           () => true,
           () => false,
         );
-      expect({ live, failed }, 'le widget de l’onglet ouvert avant la nouvelle version, et les requêtes en erreur').toEqual({ live: true, failed: [] });
+      expect({ live, failed }, 'le widget de l’onglet ouvert avant la nouvelle version, et les requêtes en erreur').toEqual({
+        live: true,
+        failed: [],
+      });
     } finally {
       await context.close();
       await copy.close();
@@ -278,7 +299,9 @@ describe('offline', () => {
       await waitInstalled(page, version);
       assets.stop();
       others.stop();
-      const named = fs.readdirSync(copy.dir, { recursive: true, withFileTypes: true }).filter((e) => e.isFile() && !e.parentPath.includes('assets') && e.name !== 'sw.js');
+      const named = fs
+        .readdirSync(copy.dir, { recursive: true, withFileTypes: true })
+        .filter((e) => e.isFile() && !e.parentPath.includes('assets') && e.name !== 'sw.js');
       expect({ assets: assets.count, others: others.count }, 'requêtes au serveur pendant l’installation de la nouvelle version').toEqual({
         assets: 0,
         others: named.length,
@@ -332,7 +355,10 @@ describe('offline', () => {
     await page.evaluate(() => history.back());
     await page.waitForTimeout(500);
     documents.stop();
-    expect({ server: documents.count, page: inPage }, 'requêtes de document après des changements du seul fragment').toEqual({ server: 0, page: [] });
+    expect({ server: documents.count, page: inPage }, 'requêtes de document après des changements du seul fragment').toEqual({
+      server: 0,
+      page: [],
+    });
     await context.close();
   });
 
@@ -344,7 +370,10 @@ describe('offline', () => {
     await page.goto(`${site.url}/chapitre-2/slerp/`, { waitUntil: 'load' });
     all.stop();
     preloaded.stop();
-    expect({ requests: all.count, preloaded: preloaded.count }, 'requêtes au serveur pour une navigation').toEqual({ requests: 1, preloaded: 1 });
+    expect({ requests: all.count, preloaded: preloaded.count }, 'requêtes au serveur pour une navigation').toEqual({
+      requests: 1,
+      preloaded: 1,
+    });
     expect(await page.locator('h1').textContent()).toContain('Slerp');
     await context.close();
   });

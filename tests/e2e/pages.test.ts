@@ -39,7 +39,13 @@ describe('every page', () => {
       const violations = await page.evaluate(async () => {
         // @ts-expect-error axe is global once injected
         const r = await axe.run(document, { resultTypes: ['violations'] });
-        return r.violations.map((v: { id: string; help: string; nodes: { target: string[] }[] }) => `${v.id}: ${v.help} → ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(' | ')}`);
+        return r.violations.map(
+          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
+            `${v.id}: ${v.help} → ${v.nodes
+              .map((n) => n.target.join(' '))
+              .slice(0, 3)
+              .join(' | ')}`,
+        );
       });
       expect(violations, `axe (${scheme}) sur ${url}`).toEqual([]);
       await context.close();

@@ -24,8 +24,7 @@ afterAll(async () => site?.close());
 
 const r = (deg: number) => core.radians(deg);
 const readout = (page: Page, id: string, key: string) => page.locator(`figure[data-widget="${id}"] [data-key="${key}"]`);
-const matrixCells = (page: Page, id: string) =>
-  page.locator(`figure[data-widget="${id}"] table[data-key="M"] td`).allTextContents();
+const matrixCells = (page: Page, id: string) => page.locator(`figure[data-widget="${id}"] table[data-key="M"] td`).allTextContents();
 const slider = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] input[type="range"]`).nth(n);
 const textField = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] .control input[type="text"]`).nth(n);
 /** A quaternion as the slerp widget shows it: exactly 4 decimals. */
@@ -124,7 +123,9 @@ describe('euler-conventions', () => {
     await page.keyboard.press('ArrowRight');
     const m = core.eulerToMatrix(r(31), r(45), r(60));
     await expect.poll(() => matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
-    expect(await readout(page, 'euler-conventions', 'q').textContent()).toBe(frQuat(core.eulerToQuaternion(r(31), r(45), r(60)), 4, { fixed: true }));
+    expect(await readout(page, 'euler-conventions', 'q').textContent()).toBe(
+      frQuat(core.eulerToQuaternion(r(31), r(45), r(60)), 4, { fixed: true }),
+    );
     await context.close();
   });
 
@@ -182,8 +183,14 @@ describe('slerp', () => {
     expect(await readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(core.degrees(half), 2, { fixed: true })}°`);
     expect(await readout(page, 'slerp', 'angle').textContent()).toBe(`${fr(core.degrees(2 * half), 2, { fixed: true })}°`);
     const labels = await page.locator('figure[data-widget="slerp"] .widget-readouts dt').allTextContents();
-    expect(labels.some((l) => l.includes('cos ω = ±q₀ · q₁')), labels.join(' | ')).toBe(true);
-    expect(labels.some((l) => l.includes('= 2ω')), labels.join(' | ')).toBe(true);
+    expect(
+      labels.some((l) => l.includes('cos ω = ±q₀ · q₁')),
+      labels.join(' | '),
+    ).toBe(true);
+    expect(
+      labels.some((l) => l.includes('= 2ω')),
+      labels.join(' | '),
+    ).toBe(true);
     // the long way: ω and the rotation are those of the arc taken
     await page.locator('figure[data-widget="slerp"] input[type="radio"][value="long"]').check();
     await expect.poll(() => readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(180 - core.degrees(half), 2, { fixed: true })}°`);
@@ -202,7 +209,9 @@ describe('slerp', () => {
     await page.waitForTimeout(500);
     expect(await status.textContent()).toContain('le chemin le plus long n’est pas défini');
     // in place of the figure, a drawing that says so: never the image of another state
-    expect(await page.locator('figure[data-widget="slerp"] .widget-poster svg title').textContent()).toBe('Cet état ne peut pas être dessiné');
+    expect(await page.locator('figure[data-widget="slerp"] .widget-poster svg title').textContent()).toBe(
+      'Cet état ne peut pas être dessiné',
+    );
     expect(await page.locator('figure[data-widget="slerp"] .widget-poster').isVisible()).toBe(true);
     await page.locator('figure[data-widget="slerp"] input[type="radio"][value="court"]').check();
     await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe('[1,0000 (0,0000 0,0000 0,0000)]');
@@ -212,7 +221,9 @@ describe('slerp', () => {
     const before = await page.locator('figure[data-widget="slerp"] canvas').screenshot();
     await textField(page, 'slerp', 3).fill('90');
     await textField(page, 'slerp', 3).press('Enter');
-    await expect.poll(async () => Buffer.compare(before, await page.locator('figure[data-widget="slerp"] canvas').screenshot())).not.toBe(0);
+    await expect
+      .poll(async () => Buffer.compare(before, await page.locator('figure[data-widget="slerp"] canvas').screenshot()))
+      .not.toBe(0);
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -222,9 +233,15 @@ describe('observable state', () => {
   it('every change carries its origin: user, remote, reset, link, animation; only user and reset go to the URL', async () => {
     const { context, page } = await open('/chapitre-2/angles-euler/', 'euler-conventions');
     await page.evaluate(() => {
-      const host = (window as unknown as { maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; action?: string; patch: object }) => void): void }> }).maths3dWidgets.get('euler-conventions')!;
+      const host = (
+        window as unknown as {
+          maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; action?: string; patch: object }) => void): void }>;
+        }
+      ).maths3dWidgets.get('euler-conventions')!;
       (window as unknown as { seen: string[] }).seen = [];
-      host.subscribe((c) => (window as unknown as { seen: string[] }).seen.push(`${c.origin}${c.action ? `:${c.action}` : ''} ${JSON.stringify(c.patch)}`));
+      host.subscribe((c) =>
+        (window as unknown as { seen: string[] }).seen.push(`${c.origin}${c.action ? `:${c.action}` : ''} ${JSON.stringify(c.patch)}`),
+      );
     });
     const seen = () => page.evaluate(() => (window as unknown as { seen: string[] }).seen);
     await slider(page, 'euler-conventions', 0).focus();
@@ -232,7 +249,11 @@ describe('observable state', () => {
     await expect.poll(seen).toEqual(['user {"h":31}']);
     await page.waitForTimeout(400);
     expect(new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60');
-    await page.evaluate(() => (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets.get('euler-conventions')!.set({ b: 10 }, 'remote'));
+    await page.evaluate(() =>
+      (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets
+        .get('euler-conventions')!
+        .set({ b: 10 }, 'remote'),
+    );
     await page.waitForTimeout(400);
     expect(await seen()).toEqual(['user {"h":31}', 'remote {"b":10}']);
     expect(new URL(page.url()).hash, 'a remote change is not written to the URL').toBe('#euler-conventions?h=31&p=45&b=60');
@@ -248,7 +269,10 @@ describe('observable state', () => {
   it('an animation of the state moves t with origin « animation », and leaves the URL alone', async () => {
     const { context, page } = await open('/chapitre-2/slerp/', 'slerp');
     await page.evaluate(() => {
-      const w = window as unknown as { seen: string[]; maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; patch: { t?: number } }) => void): void }> };
+      const w = window as unknown as {
+        seen: string[];
+        maths3dWidgets: Map<string, { subscribe(f: (c: { origin: string; patch: { t?: number } }) => void): void }>;
+      };
       w.seen = [];
       w.maths3dWidgets.get('slerp')!.subscribe((c) => c.patch.t !== undefined && w.seen.push(`${c.origin} ${c.patch.t}`));
     });
@@ -256,7 +280,10 @@ describe('observable state', () => {
     await expect.poll(() => readout(page, 'slerp', 't').textContent(), { timeout: 15_000 }).toBe('1,00');
     const seen = await page.evaluate(() => (window as unknown as { seen: string[] }).seen);
     expect(seen.length).toBeGreaterThan(3);
-    expect(seen.every((s) => s.startsWith('animation ')), seen.join(', ')).toBe(true);
+    expect(
+      seen.every((s) => s.startsWith('animation ')),
+      seen.join(', '),
+    ).toBe(true);
     expect(seen.at(-1)).toBe('animation 1');
     expect(new URL(page.url()).hash).toBe('');
     await context.close();
@@ -303,7 +330,9 @@ describe('the URL hash', () => {
     await slider(page, 'euler-conventions', 1).focus();
     await page.keyboard.press('ArrowRight');
     await page.waitForTimeout(500);
-    expect(new URL(page.url()).hash, 'the slide number stays').toBe('#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60');
+    expect(new URL(page.url()).hash, 'the slide number stays').toBe(
+      '#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60',
+    );
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -338,7 +367,9 @@ describe('the URL hash', () => {
     const { context, page, w } = await newPage(site);
     await page.goto(`${site.url}/chapitre-2/slerp/#slerp?t=%E0%A4%A`, { waitUntil: 'networkidle' });
     await waitLive(page, 'slerp');
-    await expect.poll(() => page.locator('figure[data-widget="slerp"] .widget-status').textContent()).toContain('état de départ est rétabli');
+    await expect
+      .poll(() => page.locator('figure[data-widget="slerp"] .widget-status').textContent())
+      .toContain('état de départ est rétabli');
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -373,7 +404,12 @@ describe('the same widget twice on one page', () => {
     fs.writeFileSync(path.join(content, 'chapitre-2', '01-deux-slerp.md'), LESSON);
     out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-deux-dist-'));
     // the project's own build (site and service worker) of a second content folder
-    const b = spawnSync('node', ['scripts/build.mjs'], { cwd: root, encoding: 'utf8', env: buildEnv({ MATHS3D_CONTENT: content, MATHS3D_OUT: out }), timeout: 170_000 });
+    const b = spawnSync('node', ['scripts/build.mjs'], {
+      cwd: root,
+      encoding: 'utf8',
+      env: buildEnv({ MATHS3D_CONTENT: content, MATHS3D_OUT: out }),
+      timeout: 170_000,
+    });
     fs.rmSync(content, { recursive: true, force: true });
     if (b.status !== 0) throw new Error(`fixture build failed:\n${b.stdout.slice(-1500)}\n${b.stderr.slice(-1500)}`);
     const page = fs.readdirSync(path.join(out, 'chapitre-2'))[0];
@@ -395,7 +431,9 @@ describe('the same widget twice on one page', () => {
     await page.goto(url + hash, { waitUntil: 'networkidle' });
     for (const i of ['slerp', 'slerp-2']) {
       await fig(page, i).scrollIntoViewIfNeeded();
-      await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-instance="${i}"]`, { timeout: 30_000 });
+      await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-instance="${i}"]`, {
+        timeout: 30_000,
+      });
     }
     return { context, page, w };
   }
@@ -411,7 +449,11 @@ describe('the same widget twice on one page', () => {
       return ids.filter((id, i) => ids.indexOf(id) !== i);
     });
     expect(dupes, 'ids used twice').toEqual([]);
-    const orphans = await page.evaluate(() => [...document.querySelectorAll('label[for]')].filter((l) => !document.getElementById((l as HTMLLabelElement).htmlFor)).map((l) => (l as HTMLLabelElement).htmlFor));
+    const orphans = await page.evaluate(() =>
+      [...document.querySelectorAll('label[for]')]
+        .filter((l) => !document.getElementById((l as HTMLLabelElement).htmlFor))
+        .map((l) => (l as HTMLLabelElement).htmlFor),
+    );
     expect(orphans).toEqual([]);
     expect(await fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,80');
     expect(w.errors).toEqual([]);

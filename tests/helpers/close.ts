@@ -18,8 +18,7 @@ export function expectClose(
   const d = maxDiff(a, e);
   if (!(d <= tolerance)) {
     throw new Error(
-      `${label}:\n  expected ${JSON.stringify(e)}\n  actual   ${JSON.stringify(a)}\n` +
-        `  difference ${d} > tolerance ${tolerance}`,
+      `${label}:\n  expected ${JSON.stringify(e)}\n  actual   ${JSON.stringify(a)}\n` + `  difference ${d} > tolerance ${tolerance}`,
     );
   }
 }

@@ -10,8 +10,40 @@ import { dist } from './lessons';
 /** What a formula becomes in the prose: a word the checkers accept in any grammatical role. */
 export const FORMULA = 'x';
 
-const BLOCKS = new Set(['p', 'li', 'h1', 'h2', 'h3', 'h4', 'h5', 'h6', 'td', 'th', 'figcaption', 'summary', 'dt', 'dd', 'blockquote', 'caption']);
-const SKIPPED = new Set(['script', 'style', 'svg', 'math', 'code', 'pre', 'nav', 'aside', 'template', 'noscript', 'button', 'input', 'select', 'output']);
+const BLOCKS = new Set([
+  'p',
+  'li',
+  'h1',
+  'h2',
+  'h3',
+  'h4',
+  'h5',
+  'h6',
+  'td',
+  'th',
+  'figcaption',
+  'summary',
+  'dt',
+  'dd',
+  'blockquote',
+  'caption',
+]);
+const SKIPPED = new Set([
+  'script',
+  'style',
+  'svg',
+  'math',
+  'code',
+  'pre',
+  'nav',
+  'aside',
+  'template',
+  'noscript',
+  'button',
+  'input',
+  'select',
+  'output',
+]);
 const SKIPPED_CLASSES = ['widget-body', 'widget-status', 'widget-note', 'toc', 'breadcrumbs', 'lesson-nav', 'skip-link'];
 
 function classes(e: Element): string[] {

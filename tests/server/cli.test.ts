@@ -23,8 +23,12 @@ async function hostileSession(c: Child, site: string): Promise<string[]> {
     if (r.status === null) wrong.push(`${what}: no response (${JSON.stringify(r.head)}); the server's output:\n${c.output()}`);
   };
   for (const target of MALFORMED) await check(`GET ${target}`, rawRequest(c.port, requestText(target)));
-  for (const method of ['POST', 'PUT', 'DELETE', 'OPTIONS']) await check(method, rawRequest(c.port, requestText(new URL(c.url).pathname, { method, body: 'x' })));
-  await check('GET, then end()', rawRequest(c.port, `GET ${new URL(c.url).pathname}assets/big.bin HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n`, { halfClose: true }));
+  for (const method of ['POST', 'PUT', 'DELETE', 'OPTIONS'])
+    await check(method, rawRequest(c.port, requestText(new URL(c.url).pathname, { method, body: 'x' })));
+  await check(
+    'GET, then end()',
+    rawRequest(c.port, `GET ${new URL(c.url).pathname}assets/big.bin HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n`, { halfClose: true }),
+  );
 
   // a rebuild while serving: the file is deleted right after each request leaves
   const file = path.join(site, 'assets/volatile.css');
@@ -40,7 +44,9 @@ async function hostileSession(c: Child, site: string): Promise<string[]> {
     fs.rmSync(file, { force: true });
     const r = await answer;
     if (!((r.status === 200 && r.body === content) || r.status === 404)) {
-      wrong.push(`request ${i} for a file being deleted: status ${r.status}, ${r.body.length} characters (expected 200 with ${content.length}, or 404)`);
+      wrong.push(
+        `request ${i} for a file being deleted: status ${r.status}, ${r.body.length} characters (expected 200 with ${content.length}, or 404)`,
+      );
       break;
     }
   }

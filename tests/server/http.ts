@@ -47,12 +47,19 @@ function parseResponse(all: Buffer): RawResponse {
     const i = line.indexOf(':');
     if (i > 0) headers[line.slice(0, i).trim().toLowerCase()] = line.slice(i + 1).trim();
   }
-  return { status: m ? Number(m[1]) : null, headers, body: split < 0 ? Buffer.alloc(0) : all.subarray(split + 4), head: all.subarray(0, 120).toString('latin1') };
+  return {
+    status: m ? Number(m[1]) : null,
+    headers,
+    body: split < 0 ? Buffer.alloc(0) : all.subarray(split + 4),
+    head: all.subarray(0, 120).toString('latin1'),
+  };
 }
 
 /** A GET (or another method) for `target`, with `Connection: close`. */
 export function requestText(target: string, { method = 'GET', headers = {} as Record<string, string>, body = '' } = {}): string {
-  const extra = Object.entries(headers).map(([k, v]) => `${k}: ${v}\r\n`).join('');
+  const extra = Object.entries(headers)
+    .map(([k, v]) => `${k}: ${v}\r\n`)
+    .join('');
   const length = body ? `Content-Length: ${Buffer.byteLength(body)}\r\n` : '';
   return `${method} ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n${extra}${length}\r\n${body}`;
 }

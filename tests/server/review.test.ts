@@ -93,7 +93,12 @@ function swapper(kind: 'file' | 'dir', site: string, outside: string): { stop():
 }
 
 /** `total` GETs of `target` (every other one with a Range), `concurrency` at a time → those that carried `secret`. */
-async function hammer(target: string, total: number, concurrency: number, secret: string): Promise<{ leaks: string[]; statuses: Record<string, number> }> {
+async function hammer(
+  target: string,
+  total: number,
+  concurrency: number,
+  secret: string,
+): Promise<{ leaks: string[]; statuses: Record<string, number> }> {
   const leaks: string[] = [];
   const statuses: Record<string, number> = {};
   let next = 0;
@@ -104,7 +109,8 @@ async function hammer(target: string, total: number, concurrency: number, secret
       const r = await rawRequest(port, requestText(target, { headers }), { timeoutMs: 5000 });
       statuses[String(r.status)] = (statuses[String(r.status)] ?? 0) + 1;
       const body = r.body.toString('latin1');
-      if (body.includes(secret) || body.includes(secret.slice(0, 6))) leaks.push(`#${i} ${headers.Range ? 'Range' : 'plain'}: ${r.status} ${JSON.stringify(body.slice(0, 40))}`);
+      if (body.includes(secret) || body.includes(secret.slice(0, 6)))
+        leaks.push(`#${i} ${headers.Range ? 'Range' : 'plain'}: ${r.status} ${JSON.stringify(body.slice(0, 40))}`);
     }
   };
   await Promise.all(Array.from({ length: concurrency }, lane));
@@ -119,15 +125,21 @@ describe('a symlink swapped in between the check and the open', () => {
     fs.writeFileSync(path.join(outside, 'r.txt'), secret);
     fs.writeFileSync(path.join(fx.site, 'r.txt'), 'inside r.txt');
     const swaps = swapper('file', fx.site, outside);
-    let result;
+    let result: Awaited<ReturnType<typeof hammer>> | undefined;
     try {
       result = await hammer('/r.txt', 2000, 16, secret);
     } finally {
       const n = await swaps.stop();
       expect(n, 'swaps done while the requests ran').toBeGreaterThan(100);
     }
-    expect(result.leaks, `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`).toEqual([]);
-    expect((result.statuses['200'] ?? 0) + (result.statuses['206'] ?? 0), `the inside file was still served sometimes (statuses ${JSON.stringify(result.statuses)})`).toBeGreaterThan(0);
+    expect(
+      result.leaks,
+      `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`,
+    ).toEqual([]);
+    expect(
+      (result.statuses['200'] ?? 0) + (result.statuses['206'] ?? 0),
+      `the inside file was still served sometimes (statuses ${JSON.stringify(result.statuses)})`,
+    ).toBeGreaterThan(0);
   }, 60_000);
 
   it('2,000 GETs through a folder swapped with a symlink to outside never return the outside content', async () => {
@@ -137,14 +149,17 @@ describe('a symlink swapped in between the check and the open', () => {
     fs.writeFileSync(path.join(fx.site, 'd/r.txt'), 'inside d/r.txt');
     fs.symlinkSync(outside, path.join(fx.site, '.d-other'));
     const swaps = swapper('dir', fx.site, outside);
-    let result;
+    let result: Awaited<ReturnType<typeof hammer>> | undefined;
     try {
       result = await hammer('/d/r.txt', 2000, 16, secret);
     } finally {
       const n = await swaps.stop();
       expect(n, 'swaps done while the requests ran').toBeGreaterThan(100);
     }
-    expect(result.leaks, `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`).toEqual([]);
+    expect(
+      result.leaks,
+      `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`,
+    ).toEqual([]);
   }, 60_000);
 });
 
@@ -162,7 +177,10 @@ describe('what Node itself rejects keeps the security headers', () => {
     expectStatus(ok, 200, 'GET /');
     const r = await rawRequest(port, request);
     expectStatus(r, status, what);
-    expect(securityOf(r), `${what}: the security headers; expected ${JSON.stringify(securityOf(ok))}, got ${JSON.stringify(securityOf(r))}`).toEqual(securityOf(ok));
+    expect(
+      securityOf(r),
+      `${what}: the security headers; expected ${JSON.stringify(securityOf(ok))}, got ${JSON.stringify(securityOf(r))}`,
+    ).toEqual(securityOf(ok));
     expectStatus(await get('/'), 200, `GET / after ${what}`);
   });
 });
@@ -220,7 +238,9 @@ describe('slow-header clients', () => {
       const t0 = Date.now();
       const outcome = await new Promise<{ closedBy: 'server' | 'client'; ms: number; data: string }>((resolve) => {
         const chunks: Buffer[] = [];
-        const socket = net.connect({ port: s.port, host: '127.0.0.1' }, () => socket.write('GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: a'));
+        const socket = net.connect({ port: s.port, host: '127.0.0.1' }, () =>
+          socket.write('GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: a'),
+        );
         let closedBy: 'server' | 'client' = 'server';
         const timer = setTimeout(() => {
           closedBy = 'client';
@@ -246,8 +266,18 @@ describe('slow-header clients', () => {
   it('the defaults: headersTimeout 10 s, requestTimeout 30 s, keepAliveTimeout 5 s, maxConnections 1024', async () => {
     const s = await start({ dir: fx.site });
     try {
-      const got = { headersTimeout: s.server.headersTimeout, requestTimeout: s.server.requestTimeout, keepAliveTimeout: s.server.keepAliveTimeout, maxConnections: s.server.maxConnections };
-      expect(got, 'the server’s limits').toEqual({ headersTimeout: 10_000, requestTimeout: 30_000, keepAliveTimeout: 5_000, maxConnections: 1024 });
+      const got = {
+        headersTimeout: s.server.headersTimeout,
+        requestTimeout: s.server.requestTimeout,
+        keepAliveTimeout: s.server.keepAliveTimeout,
+        maxConnections: s.server.maxConnections,
+      };
+      expect(got, 'the server’s limits').toEqual({
+        headersTimeout: 10_000,
+        requestTimeout: 30_000,
+        keepAliveTimeout: 5_000,
+        maxConnections: 1024,
+      });
     } finally {
       await stop(s.server);
     }

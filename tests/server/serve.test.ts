@@ -33,7 +33,8 @@ function expectStatus(r: RawResponse, expected: number, what: string): void {
 let fx: Fixture;
 let server: Server;
 let port: number;
-const get = (target: string, headers: Record<string, string> = {}, method = 'GET') => rawRequest(port, requestText(target, { method, headers }));
+const get = (target: string, headers: Record<string, string> = {}, method = 'GET') =>
+  rawRequest(port, requestText(target, { method, headers }));
 
 beforeAll(async () => {
   fx = makeSite();
@@ -48,12 +49,15 @@ describe('serve(): nothing a client sends ends the server', () => {
   // `//[` is a path that decodes (to a file named `[` that does not exist): 404, not 400
   const expected = (target: string) => (target === '//[' ? 404 : 400);
 
-  it.each(MALFORMED.map((t): [string] => [t]))('the target %s gets its 4xx, and the server answers the next request', async (target: string) => {
-    const r = await get(target);
-    expectStatus(r, expected(target), `GET ${target}`);
-    expect(r.headers['content-security-policy'], `GET ${target}: the security headers`).toBeTruthy();
-    expectStatus(await get('/'), 200, `GET / after GET ${target}`);
-  });
+  it.each(MALFORMED.map((t): [string] => [t]))(
+    'the target %s gets its 4xx, and the server answers the next request',
+    async (target: string) => {
+      const r = await get(target);
+      expectStatus(r, expected(target), `GET ${target}`);
+      expect(r.headers['content-security-policy'], `GET ${target}: the security headers`).toBeTruthy();
+      expectStatus(await get('/'), 200, `GET / after GET ${target}`);
+    },
+  );
 
   it('a file deleted while its request is being handled gets a 404 (or its whole body), and the server goes on', async () => {
     const file = path.join(fx.site, 'assets/volatile.css');
@@ -74,7 +78,10 @@ describe('serve(): nothing a client sends ends the server', () => {
         server.off('request', remove);
         const body = r.headers['content-encoding'] === 'gzip' && r.status === 200 ? zlib.gunzipSync(r.body).toString() : r.body.toString();
         const ok = (r.status === 200 && body === content) || (r.status === 404 && body.includes('Page introuvable'));
-        if (!ok) wrong.push(`deleted ${when} (${encoding}): status ${r.status}, ${body.length} bytes (expected 200 with ${content.length} bytes, or 404); ${JSON.stringify(r.head)}`);
+        if (!ok)
+          wrong.push(
+            `deleted ${when} (${encoding}): status ${r.status}, ${body.length} bytes (expected 200 with ${content.length} bytes, or 404); ${JSON.stringify(r.head)}`,
+          );
       }
     }
     expect(wrong, 'responses neither a whole 200 nor a 404').toEqual([]);
@@ -88,7 +95,9 @@ describe('serve(): nothing a client sends ends the server', () => {
       ['/assets/style.css', { 'Accept-Encoding': 'gzip' }, Buffer.from(fx.css)],
     ];
     for (const [target, headers, expected] of cases) {
-      const extra = Object.entries(headers).map(([k, v]) => `${k}: ${v}\r\n`).join('');
+      const extra = Object.entries(headers)
+        .map(([k, v]) => `${k}: ${v}\r\n`)
+        .join('');
       const r = await rawRequest(port, `GET ${target} HTTP/1.1\r\nHost: 127.0.0.1\r\n${extra}\r\n`, { halfClose: true });
       expectStatus(r, 200, `GET ${target}, then end()`);
       const body = r.headers['content-encoding'] === 'gzip' ? zlib.gunzipSync(r.body) : r.body;
@@ -125,7 +134,14 @@ describe('serve(): what any static server does', () => {
   });
 
   it('nothing outside the site is served: symlinks out, `..`, `%2e%2e` (a symlink inside is followed)', async () => {
-    for (const target of ['/fuite/secret.txt', '/fuite.txt', '/fuite/', '/../outside/secret.txt', '/%2e%2e/outside/secret.txt', '/assets/..%2f..%2foutside%2fsecret.txt']) {
+    for (const target of [
+      '/fuite/secret.txt',
+      '/fuite.txt',
+      '/fuite/',
+      '/../outside/secret.txt',
+      '/%2e%2e/outside/secret.txt',
+      '/assets/..%2f..%2foutside%2fsecret.txt',
+    ]) {
       const r = await get(target);
       expectStatus(r, 404, `GET ${target}`);
       expect(r.body.toString(), `GET ${target}`).not.toContain(fx.secret);
@@ -247,7 +263,12 @@ describe('serve(): what any static server does', () => {
   });
 
   it('HEAD: the status and headers of GET, no body', async () => {
-    for (const [target, headers] of [['/', {}], ['/assets/big.bin', {}], ['/assets/style.css', { 'Accept-Encoding': 'gzip' }], ['/nulle-part', {}]] as const) {
+    for (const [target, headers] of [
+      ['/', {}],
+      ['/assets/big.bin', {}],
+      ['/assets/style.css', { 'Accept-Encoding': 'gzip' }],
+      ['/nulle-part', {}],
+    ] as const) {
       const g = await get(target, headers);
       const h = await get(target, headers, 'HEAD');
       expectStatus(h, g.status!, `HEAD ${target}`);
@@ -288,7 +309,13 @@ describe('serve() on the built site (dist/)', () => {
   });
   afterAll(async () => site && stop(site.server));
 
-  const directives = (csp: string) => new Set(csp.split(';').map((d) => d.trim().replace(/\s+/g, ' ')).filter(Boolean));
+  const directives = (csp: string) =>
+    new Set(
+      csp
+        .split(';')
+        .map((d) => d.trim().replace(/\s+/g, ' '))
+        .filter(Boolean),
+    );
 
   it('every page’s CSP header is its <meta> CSP plus frame-ancestors, and a 404 has it too', async () => {
     const pages = builtPages();
@@ -297,7 +324,9 @@ describe('serve() on the built site (dist/)', () => {
       const target = file === '404.html' ? '/nulle-part/' : pageUrl(file);
       const r = await rawRequest(site.port, requestText(target));
       expectStatus(r, file === '404.html' ? 404 : 200, `GET ${target}`);
-      const meta = fs.readFileSync(path.join(dist, file), 'utf8').match(/<meta http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1];
+      const meta = fs
+        .readFileSync(path.join(dist, file), 'utf8')
+        .match(/<meta http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1];
       expect(meta, `${file}: its <meta> CSP`).toBeTruthy();
       const expected = [...directives(meta!), "frame-ancestors 'self'"].sort();
       expect([...directives(r.headers['content-security-policy'] ?? '')].sort(), `GET ${target}: the CSP header`).toEqual(expected);

@@ -42,14 +42,23 @@ describe('non-finite numbers', () => {
 
 describe('arrays of the wrong length', () => {
   it('a quaternion of 3 numbers', () => {
-    expectFrench(() => core.quatMultiply(new Float64Array(3), new Float64Array(4)), 'quatMultiply', 'a',
-      'doit contenir 4 nombres [w, x, y, z], il en contient 3');
+    expectFrench(
+      () => core.quatMultiply(new Float64Array(3), new Float64Array(4)),
+      'quatMultiply',
+      'a',
+      'doit contenir 4 nombres [w, x, y, z], il en contient 3',
+    );
   });
   it('a matrix of 8 numbers', () => {
     expectFrench(() => core.matrixToEuler(new Float64Array(8)), 'matrixToEuler', 'M', 'doit contenir 9 nombres');
   });
   it('a vector of 4 numbers', () => {
-    expectFrench(() => core.quatRotateVector(new Float64Array([1, 0, 0, 0]), new Float64Array(4)), 'quatRotateVector', 'v', '3 nombres [x, y, z]');
+    expectFrench(
+      () => core.quatRotateVector(new Float64Array([1, 0, 0, 0]), new Float64Array(4)),
+      'quatRotateVector',
+      'v',
+      '3 nombres [x, y, z]',
+    );
   });
 });
 
@@ -72,7 +81,13 @@ describe('a matrix that is not a rotation', () => {
     expectFrench(() => core.matrixToQuaternion(m), 'matrixToQuaternion', 'M', 'orthonormées', '3', 'tolérance');
   });
   it('reflected', () => {
-    expectFrench(() => core.matrixToEuler(new Float64Array([-1, 0, 0, 0, 1, 0, 0, 0, 1])), 'matrixToEuler', 'M', 'déterminant vaut −1', 'réflexion');
+    expectFrench(
+      () => core.matrixToEuler(new Float64Array([-1, 0, 0, 0, 1, 0, 0, 0, 1])),
+      'matrixToEuler',
+      'M',
+      'déterminant vaut −1',
+      'réflexion',
+    );
   });
   it('zero', () => {
     expectFrench(() => core.matrixToEuler(new Float64Array(9)), 'matrixToEuler', 'M', 'matrice nulle');
@@ -123,7 +138,8 @@ describe('counts and buffers', () => {
     expect(m).toContain('doit être un nombre entier entre 1 et 10\u202f000\u202f000');
   });
   it('an output buffer of the wrong size is refused', () => {
-    const a = new core.Float64Buffer(8), out = new core.Float64Buffer(4);
+    const a = new core.Float64Buffer(8),
+      out = new core.Float64Buffer(4);
     expectFrench(() => core.quatMultiplyInto(a, a, out), 'quatMultiplyInto', 'out', 'doit contenir 8 nombres');
   });
 });

@@ -10,12 +10,21 @@ describe('canonicalization step by step', () => {
     const steps = Array.from({ length: s.length / 6 }, (_, i) => Array.from(s.slice(6 * i, 6 * i + 6)));
     const gimbal = steps.find((st) => st[0] === 7)!;
     expect(gimbal[1], 'gimbal step applied').toBe(1);
-    expectClose('state after', gimbal.slice(3).map((x) => x / DEG), [50, -90, 0], 1e-12);
+    expectClose(
+      'state after',
+      gimbal.slice(3).map((x) => x / DEG),
+      [50, -90, 0],
+      1e-12,
+    );
   });
   it('polar (−5, −720°): negative radius then two turns', () => {
     const s = core.canonicalPolarSteps(-5, -720 * DEG);
     const steps = Array.from({ length: s.length / 5 }, (_, i) => Array.from(s.slice(5 * i, 5 * i + 5)));
-    expect(steps.map((st) => [st[0], st[1]])).toEqual([[1, 0], [2, 1], [3, 1]]);
+    expect(steps.map((st) => [st[0], st[1]])).toEqual([
+      [1, 0],
+      [2, 1],
+      [3, 1],
+    ]);
     expect(steps[2][2], 'turns added').toBe(2);
     expectClose('final', [steps[2][3], steps[2][4] / DEG], [5, 180], 1e-12);
   });
@@ -65,7 +74,10 @@ describe('zero-copy buffers', () => {
     core.quatMultiplyInto(q, q, qq);
     const pts = new core.Float64Buffer(3 * n);
     core.rotateVectorInto(q, new Float64Array([0, 0, 1]), pts);
-    const ev = view(e), qv = view(q), qqv = view(qq), pv = view(pts);
+    const ev = view(e),
+      qv = view(q),
+      qqv = view(qq),
+      pv = view(pts);
     for (let i = 0; i < n; i++) {
       const one = core.eulerToQuaternion(ev[3 * i], ev[3 * i + 1], ev[3 * i + 2]);
       expectClose(`q[${i}]`, qv.slice(4 * i, 4 * i + 4), one, 1e-15);
@@ -73,7 +85,8 @@ describe('zero-copy buffers', () => {
       expectClose(`v[${i}]`, pv.slice(3 * i, 3 * i + 3), core.quatRotateVector(one, new Float64Array([0, 0, 1])), 1e-15);
     }
     const s = new core.Float64Buffer(4 * 5);
-    const q0 = new Float64Array([1, 0, 0, 0]), q1 = core.eulerToQuaternion(1, 0, 0);
+    const q0 = new Float64Array([1, 0, 0, 0]),
+      q1 = core.eulerToQuaternion(1, 0, 0);
     core.slerpSamplesInto(q0, q1, false, s);
     for (let i = 0; i < 5; i++) expectClose(`sample ${i}`, view(s).slice(4 * i, 4 * i + 4), core.slerp(q0, q1, i / 4), 1e-15);
     for (const b of [e, q, qq, pts, s]) b.free();

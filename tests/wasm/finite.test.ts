@@ -27,8 +27,29 @@ function generator(seed: number) {
     return b;
   };
   const below = (n: number) => next() % n;
-  const SPECIAL = [0, -0, 1, -1, 0.5, Math.PI, -Math.PI / 2, 1e308, -1e308, Number.MAX_VALUE, -Number.MAX_VALUE,
-    Number.MIN_VALUE, -Number.MIN_VALUE, 2.2250738585072014e-308, 1e-310, 1e-300, 1e300, 1e200, 1e-200, 1e15, 1e-15];
+  const SPECIAL = [
+    0,
+    -0,
+    1,
+    -1,
+    0.5,
+    Math.PI,
+    -Math.PI / 2,
+    1e308,
+    -1e308,
+    Number.MAX_VALUE,
+    -Number.MAX_VALUE,
+    Number.MIN_VALUE,
+    -Number.MIN_VALUE,
+    2.2250738585072014e-308,
+    1e-310,
+    1e-300,
+    1e300,
+    1e200,
+    1e-200,
+    1e15,
+    1e-15,
+  ];
   /** A finite double: a special value, a small one, or any bit pattern of exponent −1074..1023. */
   const number = (): number => {
     switch (below(4)) {
@@ -89,14 +110,19 @@ describe('finite arguments give finite results or a French error', () => {
         r = core.fn(sig.name)(...args);
       } catch (e) {
         const m = e instanceof Error ? e.message : String(e);
-        expect(e instanceof Error && m.startsWith(`${sig.name}${NBSP}: `) && typeof (e as { code?: unknown }).code === 'number',
-          `seed ${SEED}, call ${n}: ${call} threw a non-French error: ${m}`).toBe(true);
+        expect(
+          e instanceof Error && m.startsWith(`${sig.name}${NBSP}: `) && typeof (e as { code?: unknown }).code === 'number',
+          `seed ${SEED}, call ${n}: ${call} threw a non-French error: ${m}`,
+        ).toBe(true);
         continue;
       }
       const out = args[args.length - 1] as { ptr: number; length: number };
-      const numbers = sig.returns === 'void'
-        ? Array.from(new Float64Array(core.memory.buffer, out.ptr, out.length))
-        : typeof r === 'number' ? [r] : Array.from(r as Float64Array);
+      const numbers =
+        sig.returns === 'void'
+          ? Array.from(new Float64Array(core.memory.buffer, out.ptr, out.length))
+          : typeof r === 'number'
+            ? [r]
+            : Array.from(r as Float64Array);
       const bad = numbers.findIndex((x) => !Number.isFinite(x));
       expect(bad, `seed ${SEED}, call ${n}: ${call} returned [${numbers}], entry ${bad} not finite`).toBe(-1);
     }

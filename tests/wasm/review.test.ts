@@ -17,7 +17,10 @@ function errorOf(f: () => unknown): Error & { code?: number; a?: number; b?: num
 }
 
 const closeTo = (actual: ArrayLike<number>, expected: number[]) =>
-  expect(Array.from(actual).map((x) => Math.round(x * 1e12) / 1e12), `expected ${expected}, got ${Array.from(actual)}`).toEqual(expected);
+  expect(
+    Array.from(actual).map((x) => Math.round(x * 1e12) / 1e12),
+    `expected ${expected}, got ${Array.from(actual)}`,
+  ).toEqual(expected);
 
 describe('two spaces between digits are an error, never a product', () => {
   it.each([
@@ -48,7 +51,14 @@ describe('a JS exception while reading an argument leaves no error behind', () =
       },
     });
   const next: [string, () => void][] = [
-    ['eulerToQuaternion', () => closeTo(core.eulerToQuaternion(Math.PI / 2, 0, 0), [Math.SQRT1_2, 0, Math.SQRT1_2, 0].map((x) => Math.round(x * 1e12) / 1e12))],
+    [
+      'eulerToQuaternion',
+      () =>
+        closeTo(
+          core.eulerToQuaternion(Math.PI / 2, 0, 0),
+          [Math.SQRT1_2, 0, Math.SQRT1_2, 0].map((x) => Math.round(x * 1e12) / 1e12),
+        ),
+    ],
     ['new Float64Buffer', () => new core.Float64Buffer(8).free()],
     ['degrees', () => expect(core.degrees(1)).toBeCloseTo(57.29577951308232, 12)],
   ];
@@ -63,7 +73,9 @@ describe('a JS exception while reading an argument leaves no error behind', () =
   });
   it('the unreadable argument gets a French error naming it and the exception', () => {
     const e = errorOf(() => core.quatMultiply([1, 0, 0, 0], throwsOn('length', [1, 2, 3, 4])));
-    expect(e.message).toBe(`quatMultiply${NBSP}: «${NBSP}b${NBSP}» ne peut pas être lu${NBSP}: sa lecture lève l’exception «${NBSP}x${NBSP}».`);
+    expect(e.message).toBe(
+      `quatMultiply${NBSP}: «${NBSP}b${NBSP}» ne peut pas être lu${NBSP}: sa lecture lève l’exception «${NBSP}x${NBSP}».`,
+    );
     const r = Proxy.revocable([1, 0, 0, 0], {});
     r.revoke();
     expect(errorOf(() => core.quatNorm(r.proxy)).message).toContain('«\u00a0q\u00a0» ne peut pas être lu');
@@ -74,7 +86,19 @@ describe('a JS exception while reading an argument leaves no error behind', () =
 describe('only real Float64Buffers pass', () => {
   it.each([
     ['{ __wbg_ptr: 8 }', () => ({ __wbg_ptr: 8 }), 'un objet'],
-    ['a Proxy that throws', () => new Proxy({}, { getPrototypeOf() { throw Error('x'); } }), 'une valeur illisible'],
+    [
+      'a Proxy that throws',
+      () =>
+        new Proxy(
+          {},
+          {
+            getPrototypeOf() {
+              throw Error('x');
+            },
+          },
+        ),
+      'une valeur illisible',
+    ],
   ])('%s is refused with the French error', (_, fake, shown) => {
     const out = new core.Float64Buffer(4);
     const e = errorOf(() => core.eulerToQuaternionInto(fake() as unknown as InstanceType<typeof core.Float64Buffer>, out));
@@ -87,7 +111,8 @@ describe('only real Float64Buffers pass', () => {
     out.free();
   });
   it('a freed buffer is still named as one', () => {
-    const b = new core.Float64Buffer(3), out = new core.Float64Buffer(4);
+    const b = new core.Float64Buffer(3),
+      out = new core.Float64Buffer(4);
     b.free();
     expect(errorOf(() => core.eulerToQuaternionInto(b, out)).message).toContain('déjà libéré par free()');
     out.free();

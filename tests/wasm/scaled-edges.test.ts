@@ -5,7 +5,10 @@ import { core } from '../helpers/core';
 
 const f64 = (...xs: number[]) => new Float64Array(xs);
 const close = (actual: number, expected: number, tol: number, what: string) =>
-  expect(Math.abs(actual - expected), `${what}: expected ${expected}, actual ${actual}, difference ${actual - expected}`).toBeLessThanOrEqual(tol);
+  expect(
+    Math.abs(actual - expected),
+    `${what}: expected ${expected}, actual ${actual}, difference ${actual - expected}`,
+  ).toBeLessThanOrEqual(tol);
 
 describe('matrixDeterminant scales its columns', () => {
   it('det(10²⁰⁰ · I) overflows for real, and the error says so in French', () => {

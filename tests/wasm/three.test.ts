@@ -9,7 +9,9 @@ const forward = () => new THREE.Vector3(0, 0, -1); // the course's +z, drawn at 
 
 function drawnForward(h: number, p: number, b: number) {
   const [x, y, z, w] = core.toThreeQuaternion(core.eulerToQuaternion(h * DEG, p * DEG, b * DEG));
-  return forward().applyQuaternion(new THREE.Quaternion(x, y, z, w)).toArray();
+  return forward()
+    .applyQuaternion(new THREE.Quaternion(x, y, z, w))
+    .toArray();
 }
 
 function drawnForwardByMatrix(h: number, p: number, b: number) {
@@ -33,7 +35,11 @@ describe('the course drawn by three.js', () => {
     expectClose('nose', drawnForward(0, 0, 90), [0, 0, -1], 1e-15);
   });
   it('every course point v·M is drawn where three.js puts the rotated point', () => {
-    for (const [h, p, b] of [[30, 45, 60], [-120, 10, 170], [5, -89, 33]]) {
+    for (const [h, p, b] of [
+      [30, 45, 60],
+      [-120, 10, 170],
+      [5, -89, 33],
+    ]) {
       const q = core.eulerToQuaternion(h * DEG, p * DEG, b * DEG);
       const v = new Float64Array([0.3, -0.7, 1.2]);
       const [cx, cy, cz] = core.quatRotateVector(q, v); // course frame

@@ -62,7 +62,13 @@ describe('every parameter of every export refuses values of the wrong kind', () 
     args[i] = value();
     const p = sig.params[i];
     const m = messageOf(() => core.fn(sig.name)(...args));
-    const kind = { number: 'un nombre', array: 'un tableau de nombres', boolean: 'un booléen', string: 'un texte', buffer: 'un Float64Buffer' }[p.kind];
+    const kind = {
+      number: 'un nombre',
+      array: 'un tableau de nombres',
+      boolean: 'un booléen',
+      string: 'un texte',
+      buffer: 'un Float64Buffer',
+    }[p.kind];
     expectNames(m, sig.name, shownName(sig.name, p.name), `doit être ${kind}`, shown);
   });
 });
@@ -74,7 +80,12 @@ describe('arrays hold JS numbers only', () => {
     ['a BigInt', [0, 0, 1n, 0], 'le BigInt 1n'],
   ])('quatNorm refuses %s inside q, at its index', (_, q, shown) => {
     const i = (q as unknown[]).findIndex((x) => typeof x !== 'number');
-    expectNames(messageOf(() => core.fn('quatNorm')(q)), 'quatNorm', 'q', `à l’indice ${i} il y a ${shown}`);
+    expectNames(
+      messageOf(() => core.fn('quatNorm')(q)),
+      'quatNorm',
+      'q',
+      `à l’indice ${i} il y a ${shown}`,
+    );
   });
   it('a Float32Array is read like an array', () => {
     expect(core.fn('quatNorm')(new Float32Array([0, 3, 0, 4]))).toBe(5);
@@ -107,7 +118,12 @@ describe('Float64Buffers', () => {
     expect(Array.from(new Float64Array(core.memory.buffer, out.ptr, 4))).toEqual([-1, 0, 0, 0]);
   });
   it('a buffer length must be a number', () => {
-    expectNames(messageOf(() => new core.mod.Float64Buffer('4')), 'Float64Buffer', 'length', `le texte «${NBSP}4${NBSP}»`);
+    expectNames(
+      messageOf(() => new core.mod.Float64Buffer('4')),
+      'Float64Buffer',
+      'length',
+      `le texte «${NBSP}4${NBSP}»`,
+    );
   });
 });
 
@@ -120,7 +136,13 @@ describe('the errors carry their reason as data', () => {
       e = x as Error & Record<string, unknown>;
     }
     expect(e?.message).toBe(`quatMultiply${NBSP}: «${NBSP}a${NBSP}» doit contenir 4 nombres [w, x, y, z], il en contient 3.`);
-    expect({ func: e?.func, arg: e?.arg, code: e?.code, a: e?.a, b: e?.b }).toEqual({ func: 'quatMultiply', arg: 'a', code: 2, a: 4, b: 3 });
+    expect({ func: e?.func, arg: e?.arg, code: e?.code, a: e?.a, b: e?.b }).toEqual({
+      func: 'quatMultiply',
+      arg: 'a',
+      code: 2,
+      a: 4,
+      b: 3,
+    });
   });
   it('a parse error gives its kind and position', () => {
     let e: (Error & Record<string, unknown>) | undefined;
@@ -129,6 +151,12 @@ describe('the errors carry their reason as data', () => {
     } catch (x) {
       e = x as Error & Record<string, unknown>;
     }
-    expect({ func: e?.func, code: e?.code, a: e?.a, b: e?.b, detail: e?.detail }).toEqual({ func: 'parseNumber', code: 16, a: 4, b: 2, detail: 'x' });
+    expect({ func: e?.func, code: e?.code, a: e?.a, b: e?.b, detail: e?.detail }).toEqual({
+      func: 'parseNumber',
+      code: 16,
+      a: 4,
+      b: 2,
+      detail: 'x',
+    });
   });
 });

@@ -49,27 +49,39 @@ describe('control ids', () => {
     expect(second).toContain('id="slerp-t-range-2"');
     expect(second).toContain('name="slerp-way-2"');
     const ids = (h: string) => [...h.matchAll(/ id="([^"]+)"/g)].map((m) => m[1]);
-    expect(ids(first).filter((i) => ids(second).includes(i)), 'ids shared by two instances').toEqual([]);
+    expect(
+      ids(first).filter((i) => ids(second).includes(i)),
+      'ids shared by two instances',
+    ).toEqual([]);
   });
 });
 
 describe('entryError', () => {
   it('agrees with the core’s sentence (a masculine subject): « Le texte saisi est trop long », not « Cette valeur est trop long »', () => {
-    const e = Object.assign(new Error('parseNumber\u00a0: «\u00a0texte\u00a0» est trop long\u00a0: 300 caractères, au plus 200.'), { func: 'parseNumber', arg: 'texte', code: 26 });
+    const e = Object.assign(new Error('parseNumber\u00a0: «\u00a0texte\u00a0» est trop long\u00a0: 300 caractères, au plus 200.'), {
+      func: 'parseNumber',
+      arg: 'texte',
+      code: 26,
+    });
     expect(entryError(e)).toBe('Le texte saisi est trop long\u00a0: 300 caractères, au plus 200.');
   });
 
-  const message = 'parseAngle\u00a0: «\u00a045 degrés\u00a0» ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).';
+  const message =
+    'parseAngle\u00a0: «\u00a045 degrés\u00a0» ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).';
   it('uses the core error’s func and arg, when it carries them, to drop the prefix', () => {
     const e = Object.assign(new Error(message), { func: 'parseAngle', arg: '45 degrés', code: 16 });
-    expect(entryError(e)).toBe('Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).');
+    expect(entryError(e)).toBe(
+      'Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0d\u00a0» n’a pas de sens ici (caractère 4).',
+    );
   });
 
   it('keeps an argument with « » inside it whole (the old sentence parsing cut it short)', () => {
     const arg = '1 » 2';
     const m = `parseNumber\u00a0: «\u00a0${arg}\u00a0» ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).`;
     const e = Object.assign(new Error(m), { func: 'parseNumber', arg, code: 16 });
-    expect(entryError(e)).toBe('Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).');
+    expect(entryError(e)).toBe(
+      'Le texte saisi ne se lit pas comme un nombre\u00a0: le caractère «\u00a0»\u00a0» n’a pas de sens ici (caractère 3).',
+    );
   });
 
   it('falls back to the message when the error has no code', () => {

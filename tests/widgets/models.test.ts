@@ -97,7 +97,12 @@ describe.each(rows)('%s', (id, model) => {
       const xs = typeof v === 'number' ? [v] : Array.from(v);
       expect(xs.every(Number.isFinite), `${k} = ${JSON.stringify(xs)}`).toBe(true);
     }
-    expect(model.readouts(defaults(model.fields), c).map((r) => r.text ?? r.cells!.join(' ')).join(' ')).not.toMatch(/NaN/);
+    expect(
+      model
+        .readouts(defaults(model.fields), c)
+        .map((r) => r.text ?? r.cells!.join(' '))
+        .join(' '),
+    ).not.toMatch(/NaN/);
   });
 
   it('its actions are a patch giving a valid state, or a timeline over known keys', () => {
@@ -108,7 +113,8 @@ describe.each(rows)('%s', (id, model) => {
         expect(parseState(model.fields, next).errors, a.id).toEqual([]);
       } else {
         expect(a.timeline.length, a.id).toBeGreaterThan(0);
-        for (const s of a.timeline) for (const k of Object.keys(s.state ?? {})) expect(model.fields[k]?.kind, `${a.id}: ${k}`).toBe('range');
+        for (const s of a.timeline)
+          for (const k of Object.keys(s.state ?? {})) expect(model.fields[k]?.kind, `${a.id}: ${k}`).toBe('range');
       }
     }
   });

@@ -78,7 +78,10 @@ describe('parseState', () => {
   });
 
   it('treats keys every JS object has (__proto__, constructor, toString, hasOwnProperty) as unknown parameters', () => {
-    const { state, errors } = parseState(MODELS['euler-conventions'].fields, JSON.parse('{"__proto__": "x", "constructor": "1", "toString": "1", "hasOwnProperty": "0"}'));
+    const { state, errors } = parseState(
+      MODELS['euler-conventions'].fields,
+      JSON.parse('{"__proto__": "x", "constructor": "1", "toString": "1", "hasOwnProperty": "0"}'),
+    );
     expect(state).toEqual({ h: 30, p: 45, b: 60 });
     expect(errors).toEqual(['__proto__', 'constructor', 'toString', 'hasOwnProperty'].map((k) => `paramètre inconnu «\u00a0${k}\u00a0»`));
   });

@@ -12,13 +12,17 @@ export const id = 'slerp-arc-plan';
  * @returns {string}
  */
 export function svg(core) {
-  const a0 = core.radians(15), a1 = core.radians(105), t = 0.35;
+  const a0 = core.radians(15),
+    a1 = core.radians(105),
+    t = 0.35;
   const omega = core.wrapPi(a1 - a0);
   const [k0, k1] = core.slerpWeights(omega, t);
-  const S = 150, C = [70, 240];
+  const S = 150,
+    C = [70, 240];
   const P = (/** @type {Float64Array | number[]} */ [x, y]) => [C[0] + S * x, C[1] - S * y];
   const at = (/** @type {number} */ r, /** @type {number} */ a) => P(core.polarToCartesian(r, a));
-  const arc = (/** @type {number} */ r, /** @type {number} */ from, /** @type {number} */ to, n = 40) => Array.from({ length: n + 1 }, (_, i) => at(r, core.lerp(from, to, i / n)));
+  const arc = (/** @type {number} */ r, /** @type {number} */ from, /** @type {number} */ to, n = 40) =>
+    Array.from({ length: n + 1 }, (_, i) => at(r, core.lerp(from, to, i / n)));
   const at_t = core.lerp(a0, a1, t);
   const o = P([0, 0]);
   const tip0 = at(k0, a0);

@@ -131,7 +131,7 @@ export function evaluate(src) {
   const list = (close) => {
     /** @type {Value[]} */
     const out = [];
-    if (tokens[i]?.punct === close) return i++, out;
+    if (tokens[i]?.punct === close) return (i++, out);
     for (;;) {
       out.push(value());
       if (tokens[i]?.punct === ',') i++;
@@ -166,7 +166,8 @@ export function evaluate(src) {
       const k = value();
       expect(']');
       if (!isArrayLike(v)) throw new Error(`indice [${k}] sur un nombre ${where()}`);
-      if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= v.length) throw new Error(`indice [${k}] hors de 0…${v.length - 1} ${where()}`);
+      if (typeof k !== 'number' || !Number.isInteger(k) || k < 0 || k >= v.length)
+        throw new Error(`indice [${k}] hors de 0…${v.length - 1} ${where()}`);
       v = v[k];
     }
     return v;
@@ -185,11 +186,14 @@ function checkShape(value, kind) {
   const wanted = /** @type {Record<string, number | undefined>} */ ({ num: 0, deg: 0, tuple: -1, quat: 4, mat: 9 })[kind];
   if (wanted === undefined) throw new Error(`format inconnu « ${kind} » (num, deg, tuple, quat, mat)`);
   if (wanted === 0 && typeof value !== 'number') {
-    throw new Error(`le format « ${kind} » attend un nombre, la valeur est un tableau de ${value.length} : indexez-la ([i]) ou choisissez tuple, quat, mat`);
+    throw new Error(
+      `le format « ${kind} » attend un nombre, la valeur est un tableau de ${value.length} : indexez-la ([i]) ou choisissez tuple, quat, mat`,
+    );
   }
   if (wanted !== 0 && !isArrayLike(value)) throw new Error(`le format « ${kind} » attend un tableau, la valeur est un nombre`);
   // wanted > 0: an array (checked above)
-  if (wanted > 0 && /** @type {Numbers} */ (value).length !== wanted) throw new Error(`le format « ${kind} » attend ${wanted} nombres, la valeur en a ${/** @type {Numbers} */ (value).length}`);
+  if (wanted > 0 && /** @type {Numbers} */ (value).length !== wanted)
+    throw new Error(`le format « ${kind} » attend ${wanted} nombres, la valeur en a ${/** @type {Numbers} */ (value).length}`);
   const numbers = typeof value === 'number' ? [value] : Array.from(value);
   if (!numbers.every(Number.isFinite)) throw new Error(`valeur non finie : ${numbers.join(', ')}`);
 }
@@ -219,7 +223,9 @@ export function format(value, spec = '', math = false) {
       return math ? `${one(degrees)}^\\circ` : `${one(degrees)}°`;
     }
     case 'tuple':
-      return math ? `(${Array.from(/** @type {Numbers} */ (value), one).join(';\\ ')})` : frTuple(/** @type {Numbers} */ (value), digits, { fixed });
+      return math
+        ? `(${Array.from(/** @type {Numbers} */ (value), one).join(';\\ ')})`
+        : frTuple(/** @type {Numbers} */ (value), digits, { fixed });
     case 'quat':
       return math
         ? `[${one(/** @type {Numbers} */ (value)[0])}\\ (${Array.from(/** @type {Numbers} */ (value).slice(1), one).join('\\ \\ ')})]`
@@ -303,7 +309,13 @@ export function remarkComputed() {
         span.type = 'computedText';
         span.data = { hName: 'span' };
         span.children = substituteParts(node.value, file).map((part) =>
-          typeof part === 'string' ? { type: 'text', value: part } : { type: 'computedValue', data: { hName: 'span', hProperties: { className: ['nobr'] } }, children: [{ type: 'text', value: part.value }] },
+          typeof part === 'string'
+            ? { type: 'text', value: part }
+            : {
+                type: 'computedValue',
+                data: { hName: 'span', hProperties: { className: ['nobr'] } },
+                children: [{ type: 'text', value: part.value }],
+              },
         );
         delete span.value;
         return SKIP;

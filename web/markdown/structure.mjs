@@ -73,7 +73,9 @@ export function remarkBlocks() {
     visit(tree, 'containerDirective', (node) => {
       if (node.name === 'figure') {
         // :::figure[Légende] around an image: a figure with its caption
-        const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel ? /** @type {Paragraph} */ (node.children.shift()) : null;
+        const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel
+          ? /** @type {Paragraph} */ (node.children.shift())
+          : null;
         node.data = { hName: 'figure', hProperties: { className: ['figure'] } };
         if (label) node.children.push({ type: 'paragraph', data: { hName: 'figcaption' }, children: label.children });
         return;
@@ -139,16 +141,16 @@ function bindMathPunctuation(tree) {
  * @param {ContainerDirective} node
  */
 function selfCheck(vfile, node) {
-  const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel ? /** @type {Paragraph} */ (node.children.shift()) : null;
-  if (!label || label.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa question entre crochets : « :::verifiez[Question ?] »');
+  const label = /** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel
+    ? /** @type {Paragraph} */ (node.children.shift())
+    : null;
+  if (!label || label.children.length === 0)
+    fail(vfile, node, 'un bloc « :::verifiez » demande sa question entre crochets : « :::verifiez[Question ?] »');
   if (node.children.length === 0) fail(vfile, node, 'un bloc « :::verifiez » demande sa réponse dans son corps');
   const answer = {
     type: 'selfCheckAnswer',
     data: { hName: 'details', hProperties: { className: ['verifiez-reponse'] } },
-    children: [
-      { type: 'paragraph', data: { hName: 'summary' }, children: [{ type: 'text', value: 'Voir la réponse' }] },
-      ...node.children,
-    ],
+    children: [{ type: 'paragraph', data: { hName: 'summary' }, children: [{ type: 'text', value: 'Voir la réponse' }] }, ...node.children],
   };
   node.data = { hName: 'aside', hProperties: { className: ['bloc', 'bloc-verifiez'] } };
   /** @type {Rewritten} */ (node).children = [

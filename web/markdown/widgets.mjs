@@ -31,7 +31,8 @@ export function remarkWidgets() {
     /** how many figures of each widget this page has so far */
     const seen = new Map();
     visit(tree, 'leafDirective', (/** @type {any} */ raw0, /** @type {number} */ index, /** @type {any} */ p) => {
-      const node = /** @type {Directive} */ (raw0), parent = /** @type {Parent} */ (p);
+      const node = /** @type {Directive} */ (raw0),
+        parent = /** @type {Parent} */ (p);
       if (node.name === 'figure') {
         parent.children.splice(index, 1, { type: 'html', value: figureHtml(node, `${vfile.path}:${node.position?.start?.line ?? '?'}`) });
         return;

@@ -35,5 +35,5 @@ export function controlsHtml(model, state, core, n = 1) {
   const buttons = [...(model.actions ?? []), { id: 'copier-lien', label: 'Copier le lien vers cet état' }]
     .map((a) => `<button type="button" data-action="${a.id}" disabled>${escapeHtml(a.label)}</button>`)
     .join('');
-  return html + `<div class="control-row">${buttons}</div>`;
+  return `${html}<div class="control-row">${buttons}</div>`;
 }

@@ -72,8 +72,19 @@ const model = {
   readouts(state, core) {
     const { M, q } = model.compute(state, core);
     return [
-      { key: 'angles', label: '(h\u00a0; p\u00a0; b)', kind: 'value', text: `(${deg(state.h)}\u00a0; ${deg(state.p)}\u00a0; ${deg(state.b)})` },
-      { key: 'M', label: 'M = B·P·H', kind: 'matrix', caption: 'Matrice objet vers monde, lignes = axes de l’objet', cells: Array.from(M, (v) => fr(v, 4, { fixed: true })) },
+      {
+        key: 'angles',
+        label: '(h\u00a0; p\u00a0; b)',
+        kind: 'value',
+        text: `(${deg(state.h)}\u00a0; ${deg(state.p)}\u00a0; ${deg(state.b)})`,
+      },
+      {
+        key: 'M',
+        label: 'M = B·P·H',
+        kind: 'matrix',
+        caption: 'Matrice objet vers monde, lignes = axes de l’objet',
+        cells: Array.from(M, (v) => fr(v, 4, { fixed: true })),
+      },
       { key: 'q', label: 'q = h·p·b', kind: 'value', text: frQuat(q, 4, { fixed: true }) },
     ];
   },

@@ -41,7 +41,8 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
         const ref = new Float64Array(pose.stage === 2 ? PLANE.rightWingTip : PLANE.nose);
         const n = 24;
         const pts = new Float64Array(3 * (n + 1));
-        for (let i = 0; i <= n; i++) pts.set(core.quatRotateVector(partial(state, core, pose.stage, core.lerp(0, pose.s, i / n)), ref), 3 * i);
+        for (let i = 0; i <= n; i++)
+          pts.set(core.quatRotateVector(partial(state, core, pose.stage, core.lerp(0, pose.s, i / n)), ref), 3 * i);
         marker = tube(markerColor, pts, 0.035);
         scene.add(marker);
       }

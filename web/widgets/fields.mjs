@@ -66,7 +66,12 @@ export function entryError(e) {
 }
 
 /** "30 degrés", "0,5236 radian", "2,5": what a screen reader says for a slider value. */
-export function spoken(/** @type {RangeField} */ field, /** @type {number} */ value, /** @type {EntryCore} */ core, /** @type {AngleUnit} */ unit) {
+export function spoken(
+  /** @type {RangeField} */ field,
+  /** @type {number} */ value,
+  /** @type {EntryCore} */ core,
+  /** @type {AngleUnit} */ unit,
+) {
   if (field.unit !== 'deg') return fr(value, 3);
   if (unit === 'rad') {
     const r = core.radians(value);
@@ -76,13 +81,22 @@ export function spoken(/** @type {RangeField} */ field, /** @type {number} */ va
 }
 
 /** The value as the text field shows it: `40°`, `0,6981 rad`, `2,5`. */
-export function shown(/** @type {RangeField} */ field, /** @type {number} */ value, /** @type {EntryCore} */ core, /** @type {AngleUnit} */ unit) {
+export function shown(
+  /** @type {RangeField} */ field,
+  /** @type {number} */ value,
+  /** @type {EntryCore} */ core,
+  /** @type {AngleUnit} */ unit,
+) {
   if (field.unit !== 'deg') return fr(value, 3);
   return unit === 'rad' ? `${fr(core.radians(value), 4)}${NBSP}rad` : `${fr(value, 2)}°`;
 }
 
 /** A text entry with its error line, bound: `read` turns the text into a value or throws. */
-function bindEntry(/** @type {HTMLInputElement} */ input, /** @type {HTMLElement | null} */ error, /** @type {(text: string) => void} */ read) {
+function bindEntry(
+  /** @type {HTMLInputElement} */ input,
+  /** @type {HTMLElement | null} */ error,
+  /** @type {(text: string) => void} */ read,
+) {
   const setError = (/** @type {string} */ m) => {
     if (error) error.textContent = m;
     input.setAttribute('aria-invalid', m ? 'true' : 'false');
@@ -101,9 +115,16 @@ function bindEntry(/** @type {HTMLInputElement} */ input, /** @type {HTMLElement
   return setError;
 }
 
-const entryInput = (/** @type {string} */ id, /** @type {string} */ key, /** @type {string} */ label, /** @type {string} */ value, /** @type {string} */ errId) =>
+const entryInput = (
+  /** @type {string} */ id,
+  /** @type {string} */ key,
+  /** @type {string} */ label,
+  /** @type {string} */ value,
+  /** @type {string} */ errId,
+) =>
   `<input type="text" id="${id}" data-field="${key}" inputmode="decimal" autocomplete="off" spellcheck="false" aria-label="${escapeHtml(label)}" aria-describedby="${errId}" value="${escapeHtml(value)}" disabled>`;
-const errorLine = (/** @type {string} */ id, /** @type {string} */ key) => `<p class="control-error" id="${id}" data-error="${key}" aria-live="polite"></p>`;
+const errorLine = (/** @type {string} */ id, /** @type {string} */ key) =>
+  `<p class="control-error" id="${id}" data-error="${key}" aria-live="polite"></p>`;
 
 /** @type {Kind} */
 const range = {

@@ -49,11 +49,13 @@ export class Host implements HostApi {
   visible = false;
   lastVisible = 0;
   readonly model: Model;
+  // biome-ignore lint/suspicious/noExplicitAny: a host serves every widget, whose state shapes differ; the model validates the state
   private module?: WidgetModule<any>;
   private scene?: typeof import('./scene');
   private controls?: Controls;
   private renderer?: WebGLRenderer;
   private canvas?: HTMLCanvasElement;
+  // biome-ignore lint/suspicious/noExplicitAny: as above: the view of whichever widget this host runs
   private view?: View<any>;
   private pose: Pose | null = null;
   private frame = 0;
@@ -167,7 +169,10 @@ export class Host implements HostApi {
   private fail(e: unknown, values = false): void {
     this.status(drawError(e), 'error');
     if (values) for (const el of this.readoutsEl.querySelectorAll<HTMLElement>('dd[data-key], td')) el.textContent = '—';
-    const doc = new DOMParser().parseFromString(svgDocument(340, 300, 'Cet état ne peut pas être dessiné', text([60, 155], 'Cet état ne peut pas être dessiné.')), 'image/svg+xml');
+    const doc = new DOMParser().parseFromString(
+      svgDocument(340, 300, 'Cet état ne peut pas être dessiné', text([60, 155], 'Cet état ne peut pas être dessiné.')),
+      'image/svg+xml',
+    );
     this.poster.replaceChildren(document.importNode(doc.documentElement, true));
     this.figure.classList.remove('is-live', 'has-snapshot');
     this.drawn = false;
@@ -336,7 +341,8 @@ export class Host implements HostApi {
 
   private observeSize(): void {
     this.resizeObserver = new ResizeObserver(() => {
-      const w = this.stage.clientWidth, h = this.stage.clientHeight;
+      const w = this.stage.clientWidth,
+        h = this.stage.clientHeight;
       if (!w || !h || !this.renderer || !this.view) return;
       this.renderer.setSize(w, h, false);
       this.view.resize(w, h);
@@ -425,7 +431,12 @@ export class Host implements HostApi {
     } catch {
       // a buffer the failed draw left borrowed cannot be freed: it is dropped with the view
     }
-    this.view = this.module!.createView({ core: this.core, renderer: this.renderer!, canvas: this.canvas!, palette: this.scene!.palette(this.figure) });
+    this.view = this.module!.createView({
+      core: this.core,
+      renderer: this.renderer!,
+      canvas: this.canvas!,
+      palette: this.scene!.palette(this.figure),
+    });
     this.view.resize(this.stage.clientWidth || 1, this.stage.clientHeight || 1);
     this.broken = false;
   }

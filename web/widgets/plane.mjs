@@ -53,9 +53,6 @@ export function planeOutline(core, q, project) {
 export function planeSvg(core, q, project, cls = 'plane') {
   const o = planeOutline(core, q, project);
   return (
-    polygon(o.wings, `${cls} wing`) +
-    line(o.tail, o.nose, `${cls} body`) +
-    polygon(o.fin, `${cls} fin`) +
-    circle(o.nose, 4, `${cls} nose`)
+    polygon(o.wings, `${cls} wing`) + line(o.tail, o.nose, `${cls} body`) + polygon(o.fin, `${cls} fin`) + circle(o.nose, 4, `${cls} nose`)
   );
 }

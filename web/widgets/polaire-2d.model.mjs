@@ -73,7 +73,8 @@ const model = {
   },
 
   poster(state, core) {
-    const S = 36, C = [170, 160];
+    const S = 36,
+      C = [170, 160];
     const P = (/** @type {ArrayLike<number>} */ p) => [C[0] + S * p[0], C[1] - S * p[1]];
     let body = '';
     for (let k = -4; k <= 4; k++) {

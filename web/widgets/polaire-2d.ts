@@ -41,7 +41,10 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
   const pole = new Mesh(new CircleGeometry(0.08, 20), new MeshBasicMaterial());
   const point = new Mesh(new CircleGeometry(0.14, 28), new MeshBasicMaterial());
   const radius = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineBasicMaterial());
-  const ray = new Line(new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]), new LineDashedMaterial({ dashSize: 0.15, gapSize: 0.1 }));
+  const ray = new Line(
+    new BufferGeometry().setFromPoints([new Vector3(), new Vector3()]),
+    new LineDashedMaterial({ dashSize: 0.15, gapSize: 0.1 }),
+  );
   const arc = new Line(new BufferGeometry(), new LineBasicMaterial());
   scene.add(grid, axis, head, pole, radius, ray, arc, point);
 
@@ -128,7 +131,8 @@ const widget: WidgetModule<PolarState> = {
   drag(host, e, view) {
     // the pointer on the plane, through the camera's extent
     const cam = (view as PolarView).camera;
-    const x = e.x * cam.right, y = e.y * cam.top;
+    const x = e.x * cam.right,
+      y = e.y * cam.top;
     const [r, theta] = host.core.cartesianToPolar(x, y);
     // rounding to 0,1° can leave the canonical range (−179,96° → −180°): the core brings the
     // rounded angle back into (−180°, 180°]

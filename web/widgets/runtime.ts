@@ -56,8 +56,13 @@ class Page {
       const plural = missing.length > 1;
       const found = target.widgets.size - missing.length;
       // say what really happens: the parts for the figures of this page still apply
-      const rest = found === 0 ? 'les figures de cette page gardent leur état de départ' : `${plural ? 'ces parties du lien sont ignorées' : 'cette partie du lien est ignorée'}, le reste s’applique`;
-      pageNotice(`Le lien vise ${plural ? 'des figures' : 'une figure'} ${names} qui ${plural ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: ${rest}.`);
+      const rest =
+        found === 0
+          ? 'les figures de cette page gardent leur état de départ'
+          : `${plural ? 'ces parties du lien sont ignorées' : 'cette partie du lien est ignorée'}, le reste s’applique`;
+      pageNotice(
+        `Le lien vise ${plural ? 'des figures' : 'une figure'} ${names} qui ${plural ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: ${rest}.`,
+      );
     }
     let first: Host | undefined;
     for (const [id, params] of target.widgets) {

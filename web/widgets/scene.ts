@@ -24,10 +24,10 @@ import {
   LineSegments,
   Mesh,
   MeshLambertMaterial,
-  Object3D,
+  type Object3D,
   PerspectiveCamera,
   Quaternion,
-  Scene,
+  type Scene,
   SphereGeometry,
   Sprite,
   SpriteMaterial,
@@ -38,7 +38,10 @@ import {
 import type { Core } from '../core/index';
 import { PLANE } from './plane.mjs';
 
-export type Palette = Record<'bg' | 'text' | 'muted' | 'axisX' | 'axisY' | 'axisZ' | 'plane' | 'planeFill' | 'accent' | 'accent2' | 'grid', Color>;
+export type Palette = Record<
+  'bg' | 'text' | 'muted' | 'axisX' | 'axisY' | 'axisZ' | 'plane' | 'planeFill' | 'accent' | 'accent2' | 'grid',
+  Color
+>;
 
 /** The theme's colours, read from the CSS variables of the figure. */
 export function palette(el: Element): Palette {
@@ -212,7 +215,8 @@ export function plane(p: Palette, { ghost = false } = {}): Group {
 export function tube(color: Color, flat: ArrayLike<number>, radius = 0.025): Mesh {
   const pts: Vector3[] = [];
   for (let i = 0; i + 2 < flat.length; i += 3) pts.push(at([flat[i], flat[i + 1], flat[i + 2]]));
-  const geometry = pts.length >= 2 ? new TubeGeometry(new CatmullRomCurve3(pts), Math.max(8, pts.length * 2), radius, 6) : new BufferGeometry();
+  const geometry =
+    pts.length >= 2 ? new TubeGeometry(new CatmullRomCurve3(pts), Math.max(8, pts.length * 2), radius, 6) : new BufferGeometry();
   return new Mesh(geometry, new MeshLambertMaterial({ color }));
 }
 
@@ -228,4 +232,3 @@ export function disposeScene(root: Object3D): void {
     }
   });
 }
-

@@ -32,7 +32,9 @@ const SAME = 1e-6;
 export function path(state, core) {
   const [q0, q1] = ends(state, core);
   if (state.way === 'long' && core.quatAngle(q0, q1) < SAME) {
-    throw new Error('le chemin le plus long n’est pas défini quand q₀ et q₁ donnent la même orientation\u00a0: choisissez deux orientations différentes, ou le chemin le plus court');
+    throw new Error(
+      'le chemin le plus long n’est pas défini quand q₀ et q₁ donnent la même orientation\u00a0: choisissez deux orientations différentes, ou le chemin le plus court',
+    );
   }
   return [q0, q1];
 }
@@ -78,13 +80,25 @@ const model = {
     p1: angle('p₁', -30, -90, 90),
     b1: angle('b₁', 60),
     t: { kind: 'range', label: 't', min: 0, max: 1, step: 0.01, default: 0.35, unit: '' },
-    way: { kind: 'choice', label: 'Chemin', values: ['court', 'long'], labels: { court: 'le plus court', long: 'le plus long' }, default: 'court' },
+    way: {
+      kind: 'choice',
+      label: 'Chemin',
+      values: ['court', 'long'],
+      labels: { court: 'le plus court', long: 'le plus long' },
+      default: 'court',
+    },
   },
   groups: [
     { legend: 'Orientation de départ q₀', keys: ['h0', 'p0', 'b0'] },
     { legend: 'Orientation d’arrivée q₁', keys: ['h1', 'p1', 'b1'] },
   ],
-  actions: [{ id: 'animer', label: 'Lancer l’animation (t de 0 à 1)', timeline: [{ ms: 3000, state: { t: [0, 1] }, steps: [0, 0.25, 0.5, 0.75, 1] }] }],
+  actions: [
+    {
+      id: 'animer',
+      label: 'Lancer l’animation (t de 0 à 1)',
+      timeline: [{ ms: 3000, state: { t: [0, 1] }, steps: [0, 0.25, 0.5, 0.75, 1] }],
+    },
+  ],
   layout: 'wide',
 
   /**

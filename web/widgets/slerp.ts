@@ -16,7 +16,12 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
   const points = new core.Float64Buffer(3 * SAMPLES);
   const nose = new Float64Array(PLANE.nose);
   let scene = new Scene();
-  let parts: { ghost0: ReturnType<typeof plane>; ghost1: ReturnType<typeof plane>; body: ReturnType<typeof plane>; trail: ReturnType<typeof tube> };
+  let parts: {
+    ghost0: ReturnType<typeof plane>;
+    ghost1: ReturnType<typeof plane>;
+    body: ReturnType<typeof plane>;
+    trail: ReturnType<typeof tube>;
+  };
   let trailColor = palette.accent2;
   let pathKey = '';
   const build = (p: Palette) => {

@@ -28,7 +28,6 @@ export function readoutsHtml(/** @type {import('./types').Readout[]} */ readouts
   return readouts.map(readoutHtml).join('');
 }
 
-
 /** The instance id of the n-th figure of a widget on a page: `slerp`, `slerp-2`… */
 export const instanceId = (/** @type {string} */ id, n = 1) => (n > 1 ? `${id}-${n}` : id);
 

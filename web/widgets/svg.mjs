@@ -23,9 +23,12 @@ const xy = (/** @type {Point} */ p) => `${p[0].toFixed(1)},${p[1].toFixed(1)}`;
 
 export const line = (/** @type {Point} */ a, /** @type {Point} */ b, /** @type {string} */ cls) =>
   `<line x1="${a[0].toFixed(1)}" y1="${a[1].toFixed(1)}" x2="${b[0].toFixed(1)}" y2="${b[1].toFixed(1)}" class="${cls}"/>`;
-export const polyline = (/** @type {Point[]} */ pts, /** @type {string} */ cls) => `<polyline points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
-export const polygon = (/** @type {Point[]} */ pts, /** @type {string} */ cls) => `<polygon points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
-export const circle = (/** @type {Point} */ c, /** @type {number} */ r, /** @type {string} */ cls) => `<circle cx="${c[0].toFixed(1)}" cy="${c[1].toFixed(1)}" r="${r}" class="${cls}"/>`;
+export const polyline = (/** @type {Point[]} */ pts, /** @type {string} */ cls) =>
+  `<polyline points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
+export const polygon = (/** @type {Point[]} */ pts, /** @type {string} */ cls) =>
+  `<polygon points="${pts.map(xy).join(' ')}" class="${cls}"/>`;
+export const circle = (/** @type {Point} */ c, /** @type {number} */ r, /** @type {string} */ cls) =>
+  `<circle cx="${c[0].toFixed(1)}" cy="${c[1].toFixed(1)}" r="${r}" class="${cls}"/>`;
 export const text = (/** @type {Point} */ p, /** @type {string} */ s, cls = 'label') =>
   `<text x="${p[0].toFixed(1)}" y="${p[1].toFixed(1)}" class="${cls}">${escapeHtml(s)}</text>`;
 
@@ -60,4 +63,3 @@ export function axes3d(/** @type {(v: ArrayLike<number>) => number[]} */ project
   }
   return out;
 }
-

@@ -126,6 +126,8 @@ export interface WidgetModule<S = State> {
 export interface Entry {
   id: string;
   /** Each model has its own state shape (validated by its fields). */
+  // biome-ignore lint/suspicious/noExplicitAny: the registry holds models of different state shapes
   model: Model<any, any>;
+  // biome-ignore lint/suspicious/noExplicitAny: as above, for the view modules
   load(): Promise<{ default: WidgetModule<any> }>;
 }

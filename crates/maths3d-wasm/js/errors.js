@@ -92,15 +92,12 @@ const REASONS = {
   5: () => `ne convient pas${NBSP}: c’est le vecteur nul${NBSP}; il n’a pas de direction`,
   6: () => `ne convient pas${NBSP}: c’est la matrice nulle${NBSP}; elle ne représente aucune rotation`,
   7: (a) =>
-    `ne convient pas${NBSP}: son déterminant vaut ${frenchNumber(a)}${NBSP}: ` +
-    `c’est une réflexion (repère retourné), pas une rotation`,
+    `ne convient pas${NBSP}: son déterminant vaut ${frenchNumber(a)}${NBSP}: c’est une réflexion (repère retourné), pas une rotation`,
   8: (a, b) =>
     `ne convient pas${NBSP}: ce n’est pas une matrice de rotation, ses lignes ne sont pas ` +
     `orthonormées (écart maximal de MᵀM à l’identité${NBSP}: ${frenchNumber(a)}, ` +
     `tolérance${NBSP}: ${frenchNumber(b)})`,
-  9: (a, b, d) =>
-    `doit contenir des groupes de ${a} nombres ${d}, mais sa longueur ${frenchNumber(b)} ` +
-    `n’est pas un multiple de ${a}`,
+  9: (a, b, d) => `doit contenir des groupes de ${a} nombres ${d}, mais sa longueur ${frenchNumber(b)} ` + `n’est pas un multiple de ${a}`,
   10: (a) => `contient le quaternion nul (groupe ${a}), qui ne représente aucune rotation`,
   11: (a, b) => `doit être un nombre entier entre ${frenchNumber(a)} et ${frenchNumber(b)}`,
   12: (a, b, d) => `doit contenir autant d’éléments que ${q(d)} (${frenchNumber(a)}), il en contient ${frenchNumber(b)}`,
@@ -111,11 +108,9 @@ const REASONS = {
   19: (a, b, d, v) => `doit être un nombre, pas ${describe(v)}`,
   20: (a, b, d, v) => `doit être un tableau de nombres (Array ou Float64Array), pas ${describe(v)}`,
   21: (a, b, d, v) => `doit contenir des nombres, mais à l’indice ${a} il y a ${entry(v, a)}`,
-  22: (a, b, d, v) =>
-    isHandle(v) ? 'est un Float64Buffer déjà libéré par free()' : `doit être un Float64Buffer, pas ${describe(v)}`,
+  22: (a, b, d, v) => (isHandle(v) ? 'est un Float64Buffer déjà libéré par free()' : `doit être un Float64Buffer, pas ${describe(v)}`),
   23: (a, b, d) =>
-    `est le même Float64Buffer que ${q(d)}${NBSP}: le résultat ne peut pas être écrit ` +
-    `dans une entrée, prenez un autre Float64Buffer`,
+    `est le même Float64Buffer que ${q(d)}${NBSP}: le résultat ne peut pas être écrit dans une entrée, prenez un autre Float64Buffer`,
   24: (a, b, d, v) => `doit être un texte, pas ${describe(v)}`,
   25: (a, b, d, v) => `doit être un booléen (true ou false), pas ${describe(v)}`,
   26: (a, b) => `est trop long${NBSP}: ${frenchNumber(a)} caractères, au plus ${frenchNumber(b)}`,
@@ -184,13 +179,13 @@ function shownSpace(c) {
 const PARSE = {
   1: () => 'la réponse est vide',
   2: () => 'il manque un nombre à la fin',
-  3: () => "une parenthèse ouverte n’est pas refermée",
+  3: () => 'une parenthèse ouverte n’est pas refermée',
   4: (c) => `${shown(c)} n’a pas de sens ici`,
   5: () => 'division par zéro',
-  6: () => "la racine carrée d’un nombre négatif n’existe pas",
+  6: () => 'la racine carrée d’un nombre négatif n’existe pas',
   7: () => 'il manque des chiffres après la virgule',
-  8: () => "un nombre ne peut avoir qu’une seule virgule",
-  9: () => "le résultat n’est pas un nombre fini",
+  8: () => 'un nombre ne peut avoir qu’une seule virgule',
+  9: () => 'le résultat n’est pas un nombre fini',
   10: () => 'un nombre est attendu ici, pas un angle en degrés',
   11: () => 'un angle ne peut pas être à la fois en degrés et en radians',
   12: () => 'seules les puissances entières (entre −64 et 64) sont acceptées',

@@ -12,7 +12,8 @@
     'error',
     (e) => {
       if (e instanceof ErrorEvent) probe.errors.push(`pageerror: ${e.message} (${e.filename}:${e.lineno})`);
-      else if (e.target && e.target !== window) probe.errors.push(`resource error: ${e.target.currentSrc || e.target.src || e.target.href || e.target.tagName}`);
+      else if (e.target && e.target !== window)
+        probe.errors.push(`resource error: ${e.target.currentSrc || e.target.src || e.target.href || e.target.tagName}`);
     },
     true,
   );

@@ -98,10 +98,14 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
  */
 export function readProbe(page: EnginePage): Promise<{ errors: string[]; external: string[] }> {
   return page.evaluate(() => {
-    const probe = (window as unknown as { __engineProbe?: { errors: string[]; blocked: { uri: string; directive: string }[] } }).__engineProbe;
+    const probe = (window as unknown as { __engineProbe?: { errors: string[]; blocked: { uri: string; directive: string }[] } })
+      .__engineProbe;
     if (!probe) return { errors: ['probe.js did not run in this page'], external: [] };
     const other = (u: string) => /^https?:/.test(u) && new URL(u).origin !== location.origin;
-    const timed = performance.getEntriesByType('resource').map((e) => e.name).filter(other);
+    const timed = performance
+      .getEntriesByType('resource')
+      .map((e) => e.name)
+      .filter(other);
     const blocked = probe.blocked.filter((b) => other(b.uri)).map((b) => b.uri);
     const refused = probe.blocked.filter((b) => !other(b.uri)).map((b) => `CSP ${b.directive}: ${b.uri}`);
     return { errors: [...probe.errors, ...refused], external: [...new Set([...blocked, ...timed])] };
@@ -139,7 +143,8 @@ function readouts(page: EnginePage, id: string, keys: string[]) {
       const out: Record<string, string | string[]> = {};
       for (const k of ks) {
         const el = document.querySelector(`${sel} [data-key="${k}"]`);
-        out[k] = el?.tagName === 'TABLE' ? [...el.querySelectorAll('td')].map((td) => td.textContent ?? '') : (el?.textContent ?? '(absent)');
+        out[k] =
+          el?.tagName === 'TABLE' ? [...el.querySelectorAll('td')].map((td) => td.textContent ?? '') : (el?.textContent ?? '(absent)');
       }
       return out;
     },
@@ -214,7 +219,11 @@ export function engineSuite(spec: EngineSpec): void {
         document.querySelector(sel)!.scrollIntoView({ block: 'center' });
         scrollTo(0, Math.round(scrollY));
       }, figure(id));
-      const live = await poll(() => liveness(page, id), (s) => s.live, 30_000);
+      const live = await poll(
+        () => liveness(page, id),
+        (s) => s.live,
+        30_000,
+      );
       expect(live.live, `${id} live`).toBe(true);
       const canvasBox = () =>
         page.evaluate((sel: string) => {
@@ -222,9 +231,15 @@ export function engineSuite(spec: EngineSpec): void {
           return { x: r.x, y: r.y, width: r.width, height: r.height, cy: r.y + r.height / 2 };
         }, figure(id));
       // where a pointer sent to a whole pixel lands in the page (Gecko: a fixed fraction off)
-      await page.evaluate(() => addEventListener('pointermove', (e) => ((window as unknown as { __pointer: number[] }).__pointer = [e.clientX, e.clientY]), true));
+      await page.evaluate(() =>
+        addEventListener('pointermove', (e) => ((window as unknown as { __pointer: number[] }).__pointer = [e.clientX, e.clientY]), true),
+      );
       await page.moveMouse([10, 10]);
-      const offset = (await poll(() => page.evaluate(() => (window as unknown as { __pointer?: number[] }).__pointer), (p) => !!p))![1] - 10;
+      const offset =
+        (await poll(
+          () => page.evaluate(() => (window as unknown as { __pointer?: number[] }).__pointer),
+          (p) => !!p,
+        ))![1] - 10;
       const before = await canvasBox();
       const gap = Math.ceil(before.cy - offset) + offset - before.cy;
       await page.evaluate((px: number) => (document.documentElement.style.paddingTop = `${px}px`), gap >= 0.03 ? gap - 0.03 : gap + 0.97);
@@ -260,62 +275,75 @@ export function engineSuite(spec: EngineSpec): void {
       site.clearLog();
       page = await engine.newPage(site.url);
       await page.goto(site.url + url);
-      const found = await page.evaluate(() => [...document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')].map((f) => f.dataset.widget!));
+      const found = await page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')].map((f) => f.dataset.widget!),
+      );
       expect(found, `the widgets of ${url}`).toEqual(widgets);
       // a scroll engages the reader: every widget near the viewport loads its WebGL view
       await page.evaluate(() => window.scrollBy(0, 1));
     });
     afterAll(async () => page?.close());
 
-    if (widgets.length > 0) it('runs every widget live: a WebGL canvas that draws, no fallback notice', async () => {
-      for (const id of widgets) {
-        await page.evaluate((sel: string) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), figure(id));
-        const state = await poll(
-          () => liveness(page, id),
-          (s) => (s.live && s.canvas) || FALLBACK.test(s.status),
-          30_000,
-        );
-        expect(state, `${id}: live with a canvas, no notice, the poster hidden`).toEqual({ live: true, canvas: true, posterShown: false, status: '' });
-        await new Promise((r) => setTimeout(r, 300));
-        const png = await page.screenshot(`${figure(id)} .widget-stage`);
-        fs.mkdirSync(ARTIFACTS, { recursive: true });
-        fs.writeFileSync(path.join(ARTIFACTS, `${spec.name.toLowerCase()}-${id}.png`), png);
-        const { ink, colors } = inkOf(decodePng(png));
-        expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
-        expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
-        expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
-      }
-    });
+    if (widgets.length > 0)
+      it('runs every widget live: a WebGL canvas that draws, no fallback notice', async () => {
+        for (const id of widgets) {
+          await page.evaluate((sel: string) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), figure(id));
+          const state = await poll(
+            () => liveness(page, id),
+            (s) => (s.live && s.canvas) || FALLBACK.test(s.status),
+            30_000,
+          );
+          expect(state, `${id}: live with a canvas, no notice, the poster hidden`).toEqual({
+            live: true,
+            canvas: true,
+            posterShown: false,
+            status: '',
+          });
+          await new Promise((r) => setTimeout(r, 300));
+          const png = await page.screenshot(`${figure(id)} .widget-stage`);
+          fs.mkdirSync(ARTIFACTS, { recursive: true });
+          fs.writeFileSync(path.join(ARTIFACTS, `${spec.name.toLowerCase()}-${id}.png`), png);
+          const { ink, colors } = inkOf(decodePng(png));
+          expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
+          expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
+          expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
+        }
+      });
 
-    if (widgets.length > 0) it('answers the keyboard: one key on a slider of each widget, and the readouts are the core’s', async () => {
-      for (const id of widgets) {
-        const k = KEYBOARD[id];
-        expect(k, `${id}: a keyboard interaction to test (KEYBOARD in tests/e2e/engines/suite.ts)`).toBeDefined();
-        const before = await sliders(page, id);
-        const s = before[k.field];
-        const want = k.key === 'End' ? s.max : Math.min(s.max, s.value + s.step);
-        expect(want, `${id}: ${k.key} on ${k.field} must change it (start ${s.value})`).not.toBe(s.value);
-        const input = `${figure(id)} input[type="range"][data-field="${k.field}"]`;
-        // the controls are enabled once the core has loaded
-        await poll(() => page.evaluate((sel: string) => document.querySelector<HTMLInputElement>(sel)!.disabled, input), (d) => !d, 20_000);
-        await page.press(input, k.key);
-        const after = await poll(
-          () => sliders(page, id),
-          (v) => Math.abs(v[k.field].value - want) < 1e-9,
-          5_000,
-        );
-        expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
-        const values = Object.fromEntries(Object.entries(after).map(([f, v]) => [f, v.value]));
-        const expected = k.expected(values);
-        const shown = await poll(
-          () => readouts(page, id, Object.keys(expected)),
-          // key by key: a driver may hand the object back with its keys in another order
-          (r) => Object.keys(expected).every((key) => JSON.stringify(r[key]) === JSON.stringify(expected[key])),
-          5_000,
-        );
-        expect(shown, `${id}: readouts after ${k.key} on ${k.field}, state ${JSON.stringify(values)}`).toEqual(expected);
-      }
-    });
+    if (widgets.length > 0)
+      it('answers the keyboard: one key on a slider of each widget, and the readouts are the core’s', async () => {
+        for (const id of widgets) {
+          const k = KEYBOARD[id];
+          expect(k, `${id}: a keyboard interaction to test (KEYBOARD in tests/e2e/engines/suite.ts)`).toBeDefined();
+          const before = await sliders(page, id);
+          const s = before[k.field];
+          const want = k.key === 'End' ? s.max : Math.min(s.max, s.value + s.step);
+          expect(want, `${id}: ${k.key} on ${k.field} must change it (start ${s.value})`).not.toBe(s.value);
+          const input = `${figure(id)} input[type="range"][data-field="${k.field}"]`;
+          // the controls are enabled once the core has loaded
+          await poll(
+            () => page.evaluate((sel: string) => document.querySelector<HTMLInputElement>(sel)!.disabled, input),
+            (d) => !d,
+            20_000,
+          );
+          await page.press(input, k.key);
+          const after = await poll(
+            () => sliders(page, id),
+            (v) => Math.abs(v[k.field].value - want) < 1e-9,
+            5_000,
+          );
+          expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
+          const values = Object.fromEntries(Object.entries(after).map(([f, v]) => [f, v.value]));
+          const expected = k.expected(values);
+          const shown = await poll(
+            () => readouts(page, id, Object.keys(expected)),
+            // key by key: a driver may hand the object back with its keys in another order
+            (r) => Object.keys(expected).every((key) => JSON.stringify(r[key]) === JSON.stringify(expected[key])),
+            5_000,
+          );
+          expect(shown, `${id}: readouts after ${k.key} on ${k.field}, state ${JSON.stringify(values)}`).toEqual(expected);
+        }
+      });
 
     it('logs no error, asks no other origin, and every request it makes succeeds', async () => {
       await new Promise((r) => setTimeout(r, 300));

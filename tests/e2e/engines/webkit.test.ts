@@ -34,7 +34,13 @@ function webkitPage(driver: WebDriver): EnginePage {
       await driver.actions().move(at(to)).perform();
     },
     async drag(from, to) {
-      await driver.actions().move(at(from)).press().move({ ...at(to), duration: 100 }).release().perform();
+      await driver
+        .actions()
+        .move(at(from))
+        .press()
+        .move({ ...at(to), duration: 100 })
+        .release()
+        .perform();
     },
     problems: () => readProbe(self),
     async close() {

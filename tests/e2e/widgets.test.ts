@@ -552,3 +552,19 @@ describe('a link for several figures, one of them on another page', () => {
     await context.close();
   });
 });
+
+describe('text fields show their whole value', () => {
+  it.each([
+    [1280, 900],
+    [390, 844],
+  ])('at %i px: θ in radians (« −2,3562 rad ») fits its field', async (width, height) => {
+    const { context, page } = await newPage(site, { viewport: { width, height } });
+    await page.goto(`${site.url}/chapitre-1/polaires-plan/#polaire-2d?r=4&theta=-135&unit=rad`, { waitUntil: 'networkidle' });
+    await waitLive(page, 'polaire-2d');
+    const field = page.locator('#polaire-2d-theta-text');
+    await expect.poll(() => field.inputValue()).toBe('−2,3562\u00a0rad');
+    const { scroll, client } = await field.evaluate((e) => ({ scroll: e.scrollWidth, client: e.clientWidth }));
+    expect(scroll, `the value needs ${scroll} px, the field shows ${client} px`).toBeLessThanOrEqual(client);
+    await context.close();
+  });
+});

@@ -42,6 +42,11 @@ export interface Engine {
 
 export interface EngineSpec {
   name: string;
+  /**
+   * Why the offline test is skipped in this engine, if it is: measured, never assumed (the
+   * test itself fails if a browser said to have service workers has none).
+   */
+  noServiceWorker?: string;
   /** Starts the browser on the X display given. */
   launch(display: string): Promise<Engine>;
 }
@@ -55,6 +60,14 @@ export const ENGINE_PAGES = builtPages().map((file) => ({
   url: file === '404.html' ? NOT_FOUND : pageUrl(file),
   widgets: [...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure[^>]*\bdata-widget="([^"]+)"/g)].map((m) => m[1]),
 }));
+
+/** What dist/sw.js precaches: its cache name and the URLs of its files. */
+function precacheList(): { version: string; urls: string[] } {
+  const sw = fs.readFileSync(path.join(dist, 'sw.js'), 'utf8');
+  const constant = (name: string) => JSON.parse(sw.match(new RegExp(`^const ${name} = (.*);$`, 'm'))![1]);
+  const base: string = constant('BASE');
+  return { version: constant('VERSION'), urls: [...constant('FILES'), ...constant('HASHED')].map((f: string) => base + f) };
+}
 
 const rad = (deg: number) => core.radians(deg);
 type Readouts = Record<string, string | string[]>;
@@ -203,6 +216,97 @@ export function engineSuite(spec: EngineSpec): void {
     expect(seen.errors.join('\n'), 'the uncaught exception').toContain('sonde-exception');
     await page.close();
   });
+
+  // After one visit the site works offline (web/offline/sw.template.js precaches it all): on a
+  // server of its own, so that the outage is real (connections refused) and the other tests
+  // keep theirs. The watcher probe.js is the test server's, not the site's: it is added to the
+  // worker's cache once the precache is checked, so that offline pages still report errors.
+  it.skipIf(!!spec.noServiceWorker)(
+    `${spec.name}: offline after one visit, a lesson never visited opens and its widget comes alive; an unknown address gets the 404 page`,
+    async () => {
+      const started = Date.now();
+      const own = await openTestSite();
+      const page = await engine.newPage(own.url);
+      try {
+        await page.goto(`${own.url}/`);
+        const { version, urls } = precacheList();
+        const state = () =>
+          page.evaluate(
+            async (name: string, lesson: string) => {
+              if (!('serviceWorker' in navigator))
+                return { serviceWorker: false, ready: false, controlled: false, caches: {}, lesson: false };
+              const ready = await Promise.race([
+                navigator.serviceWorker.ready.then((r) => r.active?.state === 'activated'),
+                new Promise<boolean>((r) => setTimeout(() => r(false), 500)),
+              ]);
+              const found: Record<string, number> = {};
+              for (const k of await caches.keys()) found[k] = (await (await caches.open(k)).keys()).length;
+              const hit = await (await caches.open(name)).match(lesson);
+              return { serviceWorker: true, ready, controlled: !!navigator.serviceWorker.controller, caches: found, lesson: !!hit };
+            },
+            version,
+            `${own.url}/chapitre-2/slerp/`,
+          );
+        const want = { serviceWorker: true, ready: true, controlled: true, caches: { [version]: urls.length }, lesson: true };
+        const sw = await poll(
+          state,
+          // key by key: a driver may hand the object back with its keys in another order
+          (s) => Object.entries(want).every(([k, v]) => JSON.stringify(s[k as keyof typeof s]) === JSON.stringify(v)),
+          30_000,
+        );
+        expect(sw, `${spec.name}: the worker active and in control, its precache (${version}) complete`).toEqual(want);
+        await page.evaluate((name: string) => caches.open(name).then((c) => c.add('/__engines/probe.js')), version);
+        console.log(`${spec.name}: precache complete (${urls.length} files) in ${Date.now() - started} ms`);
+
+        await own.close(); // the outage: from now on, connections are refused
+        const refused = await fetch(`${own.url}/`).then(
+          () => 'answered',
+          () => 'refused',
+        );
+        expect(refused, 'the server is down').toBe('refused');
+
+        // a navigation the worker does not answer ends on the browser's own error page
+        const navigation = await page.goto(`${own.url}/chapitre-2/slerp/`).then(
+          () => 'loaded',
+          (e: Error) => e.message.split('\n')[0],
+        );
+        expect(navigation, 'offline, the navigation to /chapitre-2/slerp/').toBe('loaded');
+        const h1 = await page.evaluate(() => document.querySelector('h1')?.textContent ?? '(no h1)');
+        expect(h1, 'offline, the h1 of /chapitre-2/slerp/').toContain('Slerp');
+        await page.evaluate((sel: string) => document.querySelector(sel)!.scrollIntoView({ block: 'center' }), figure('slerp'));
+        await page.evaluate(() => window.scrollBy(0, 1));
+        const live = await poll(
+          () => liveness(page, 'slerp'),
+          (s) => (s.live && s.canvas) || FALLBACK.test(s.status),
+          30_000,
+        );
+        expect(live, 'offline, slerp live with a canvas, no notice, the poster hidden').toEqual({
+          live: true,
+          canvas: true,
+          posterShown: false,
+          status: '',
+        });
+        await new Promise((r) => setTimeout(r, 300));
+        const { ink } = inkOf(decodePng(await page.screenshot(`${figure('slerp')} .widget-stage`)));
+        expect(ink, 'offline, slerp: share of drawn pixels').toBeGreaterThan(0.01);
+        const { errors, external } = await page.problems();
+        expect(errors, `${spec.name}: errors offline on /chapitre-2/slerp/`).toEqual([]);
+        expect(external, `${spec.name}: requests to other origins offline`).toEqual([]);
+
+        const unknown = await page.goto(`${own.url}/jamais-vue-hors-ligne/`).then(
+          () => 'loaded',
+          (e: Error) => e.message.split('\n')[0],
+        );
+        expect(unknown, 'offline, the navigation to an unknown address').toBe('loaded');
+        const notFound = await page.evaluate(() => document.querySelector('h1')?.textContent ?? '(no h1)');
+        expect(notFound, 'offline, an unknown address: the 404 page').toBe('Page introuvable');
+        console.log(`${spec.name}: offline after one visit, done in ${Date.now() - started} ms`);
+      } finally {
+        await page.close();
+        await own.close();
+      }
+    },
+  );
 
   // Found in Gecko: a drag that ends due west of the pole, a hair below the polar axis, gave
   // θ = −180°, outside the canonical (−180°, 180°]. The pointer lands on whole pixels; the page

@@ -362,7 +362,7 @@ describe('offline', () => {
     await context.close();
   });
 
-  it('a navigation online is one request, started by navigation preload', async () => {
+  it('a navigation online is one request, and navigation preload is off (Firefox fails offline navigations with it)', async () => {
     const { context, page } = await newPage(site);
     await visitOnce(page, `${site.url}/`);
     const all = countRequests(site.server, (p) => p === '/chapitre-2/slerp/');
@@ -372,8 +372,9 @@ describe('offline', () => {
     preloaded.stop();
     expect({ requests: all.count, preloaded: preloaded.count }, 'requêtes au serveur pour une navigation').toEqual({
       requests: 1,
-      preloaded: 1,
+      preloaded: 0,
     });
+    expect(await page.evaluate(async () => (await navigator.serviceWorker.ready).navigationPreload.getState()), 'préchargement').toMatchObject({ enabled: false });
     expect(await page.locator('h1').textContent()).toContain('Slerp');
     await context.close();
   });

@@ -39,7 +39,10 @@ worker.addEventListener('activate', (event) => {
   event.waitUntil(
     Promise.all([
       caches.keys().then((keys) => Promise.all(keys.filter((k) => k.startsWith('maths3d-') && k !== VERSION).map((k) => caches.delete(k)))),
-      worker.registration.navigationPreload?.enable(),
+      // No navigation preload: Firefox (ESR 153) fails an offline navigation outright, with its
+      // own error page, once a preload was started, whatever the worker answers (measured in the
+      // engines' test). Off also for the workers of earlier builds that turned it on.
+      worker.registration.navigationPreload?.disable(),
     ]).then(() => worker.clients.claim()),
   );
 });
@@ -75,14 +78,14 @@ async function cached(url) {
 }
 
 /**
- * A page: the navigation preload (or the network) first, this version's precache when offline.
+ * A page: the network first, this version's precache when offline.
  * @param {WorkerFetchEvent} event
  * @param {URL} url
  * @returns {Promise<Response>}
  */
 async function page(event, url) {
   try {
-    return (await event.preloadResponse) || (await fetch(event.request));
+    return await fetch(event.request);
   } catch {
     return offlinePage(url);
   }

@@ -374,7 +374,10 @@ describe('offline', () => {
       requests: 1,
       preloaded: 0,
     });
-    expect(await page.evaluate(async () => (await navigator.serviceWorker.ready).navigationPreload.getState()), 'préchargement').toMatchObject({ enabled: false });
+    expect(
+      await page.evaluate(async () => (await navigator.serviceWorker.ready).navigationPreload.getState()),
+      'préchargement',
+    ).toMatchObject({ enabled: false });
     expect(await page.locator('h1').textContent()).toContain('Slerp');
     await context.close();
   });

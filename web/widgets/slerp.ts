@@ -33,7 +33,10 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
     // the two ends named, not told apart by their place alone: q₀ and q₁ ride ahead of each
     // ghost's nose (the course's +z is drawn at three.js −z)
     const [nx, ny, nz] = PLANE.nose;
-    for (const [ghost, name] of [[parts.ghost0, 'q₀'], [parts.ghost1, 'q₁']] as const) {
+    for (const [ghost, name] of [
+      [parts.ghost0, 'q₀'],
+      [parts.ghost1, 'q₁'],
+    ] as const) {
       const tag = label(name, p.text, 0.32);
       tag.position.set(nx * 1.35, ny * 1.35 + 0.25, -nz * 1.35);
       ghost.add(tag);

@@ -568,3 +568,41 @@ describe('text fields show their whole value', () => {
     await context.close();
   });
 });
+
+describe('polaire-2d under a finger', () => {
+  it('a tap away from P leaves it; a finger that starts on P drags it', async () => {
+    const { context, page } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+    await page.goto(`${site.url}/chapitre-1/polaires-plan/#polaire-2d?r=2&theta=0`, { waitUntil: 'networkidle' });
+    await waitLive(page, 'polaire-2d');
+    const canvas = page.locator('figure[data-widget="polaire-2d"] canvas');
+    await canvas.scrollIntoViewIfNeeded();
+    const box = (await canvas.boundingBox())!;
+    const cdp = await context.newCDPSession(page);
+    const touch = async (points: [number, number][]) => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: points[0][0], y: points[0][1] }] });
+      for (const [x, y] of points.slice(1)) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    const r = () => readout(page, 'polaire-2d', 'r').textContent();
+    // a corner of the figure, far from P = (2 ; 0°)
+    await touch([[box.x + 12, box.y + 12]]);
+    await page.waitForTimeout(300);
+    expect(await r(), 'a tap in a corner does not move P').toBe('2');
+    const cx = box.x + box.width / 2,
+      cy = box.y + box.height / 2;
+    // P = (2 ; 0°) lies right of the pole on its row: a finger put down on it (scanning outward) drags it
+    let grabbed = false;
+    for (let f = 0.15; f <= 0.45 && !grabbed; f += 0.02) {
+      const x = cx + box.width * f;
+      await touch([
+        [x, cy],
+        [x + 10, cy - 20],
+        [x + 20, cy - 40],
+      ]);
+      await page.waitForTimeout(150);
+      grabbed = (await r()) !== '2';
+    }
+    expect(grabbed, 'a finger that starts on P drags it').toBe(true);
+    await context.close();
+  });
+});

@@ -527,6 +527,7 @@ export class Host implements HostApi {
         x: ((e.clientX - r.left) / r.width) * 2 - 1,
         y: 1 - ((e.clientY - r.top) / r.height) * 2,
         first,
+        pointerType: e.pointerType,
       };
       last = { x: e.clientX, y: e.clientY };
       return ev;
@@ -537,6 +538,12 @@ export class Host implements HostApi {
       this.stop();
       last = null;
       const patch = this.module.drag(this, toEvent(e, true), this.view);
+      if (patch === false) {
+        // the view declined this gesture (a touch away from what it drags)
+        last = null;
+        canvas.releasePointerCapture(e.pointerId);
+        return;
+      }
       if (patch) this.set(patch as State, 'user');
     });
     canvas.addEventListener('pointermove', (e) => {

@@ -126,6 +126,9 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
   };
 }
 
+/** How far from P (plane units: the grid's unit) a finger may land and still grab it. */
+const TOUCH_REACH = 0.8;
+
 const widget: WidgetModule<PolarState> = {
   createView,
   drag(host, e, view) {
@@ -133,6 +136,12 @@ const widget: WidgetModule<PolarState> = {
     const cam = (view as PolarView).camera;
     const x = e.x * cam.right,
       y = e.y * cam.top;
+    // a finger must start on P (within TOUCH_REACH plane units) to drag it: elsewhere on the
+    // figure a touch is a tap or a swipe, and P stays where it is
+    if (e.first && e.pointerType === 'touch') {
+      const [px, py] = host.core.polarToCartesian(host.state.r, host.core.radians(host.state.theta));
+      if (Math.hypot(x - px, y - py) > TOUCH_REACH) return false;
+    }
     const [r, theta] = host.core.cartesianToPolar(x, y);
     // rounding to 0,1° can leave the canonical range (−179,96° → −180°): the core brings the
     // rounded angle back into (−180°, 180°]

@@ -113,13 +113,19 @@ export interface DragEvent {
   x: number;
   y: number;
   first: boolean;
+  /** `mouse`, `pen` or `touch`: a finger is coarse, and a touch may be meant to scroll. */
+  pointerType: string;
 }
 
 /** A widget's 3D view (`<id>.ts`): loaded with three.js, when the reader engages. */
 export interface WidgetModule<S = State> {
   createView(ctx: ViewContext): View<S>;
   /** Pointer dragging in the view, a second way to change the state. */
-  drag?(host: HostApi<S>, e: DragEvent, view: View<S>): Partial<S> | null;
+  /**
+   * The patch for this pointer position, or null for none; `false` on the first event declines
+   * the whole gesture (the pointer is released and its moves ignored).
+   */
+  drag?(host: HostApi<S>, e: DragEvent, view: View<S>): Partial<S> | null | false;
 }
 
 /** One widget: its id (a topic id), its model, and the loader of its 3D view. */

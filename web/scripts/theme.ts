@@ -17,6 +17,11 @@ export function setupTheme(): void {
   };
   button.removeAttribute('data-pending');
   show();
+  // the system's preference may change while the page is open (a phone at dusk)
+  matchMedia('(prefers-color-scheme: dark)').addEventListener('change', () => {
+    show();
+    document.dispatchEvent(new CustomEvent('maths3d:theme', { detail: current() }));
+  });
   button.addEventListener('click', () => {
     const next = current() === 'sombre' ? 'clair' : 'sombre';
     document.documentElement.dataset.theme = next;

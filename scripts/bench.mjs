@@ -5,6 +5,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { root } from './lib.mjs';
+import { CHROMIUM_FLAGS } from './chromium.mjs';
 import { serve } from './serve.mjs';
 
 const { runCoreBench } = await import('../tests/bench/core-vs-three.mjs');
@@ -68,16 +69,7 @@ const chromeLauncher = await import('chrome-launcher');
 const { server, url } = await serve({ port: 0 });
 const chrome = await chromeLauncher.launch({
   chromePath: '/usr/bin/chromium',
-  chromeFlags: [
-    '--headless=new',
-    '--no-sandbox',
-    '--disable-background-networking',
-    '--disable-component-update',
-    '--disable-sync',
-    '--no-first-run',
-    '--use-angle=swiftshader',
-    '--enable-unsafe-swiftshader',
-  ],
+  chromeFlags: CHROMIUM_FLAGS,
 });
 console.log('\n— Lighthouse (préréglage mobile) —');
 const pages = ['', 'chapitre-1/polaires-plan/', 'chapitre-2/angles-euler/', 'chapitre-2/slerp/'];

@@ -84,28 +84,26 @@ function around(text, index, length) {
  */
 export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
   const html = fs.readFileSync(path.join(dist, page), 'utf8');
-  const text = pageText(html);
   // a lesson may name NaN, undefined or Infinity as code (`NaN` in the Markdown): that is
   // the word explained, not a broken value
-  const prose = pageText(html.replace(/<code\b[^>]*>\s*(?:NaN|undefined|[+-]?Infinity)\s*<\/code>/g, ''));
+  const text = pageText(html.replace(/<code\b[^>]*>\s*(?:NaN|undefined|[+-]?Infinity)\s*<\/code>/g, ''));
   const lesson = lessonFor(page, contentDir);
   const source = lesson ? fs.readFileSync(lesson, 'utf8') : '';
   const lessonName = lesson ? path.relative(root, lesson) : undefined;
   const problems = [];
   const seen = new Set();
+  const expressions = sourceExpressions(source);
   for (let at = text.indexOf(OPEN); at >= 0; at = text.indexOf(OPEN, at + 1)) {
     const close = text.indexOf(']]', at);
     const shown = close >= 0 && close - at < 400 ? text.slice(at, close + 2) : text.slice(at, at + 80);
-    const match = sourceExpressions(source).find(
-      (e) => squash(e.text).startsWith(squash(shown)) || squash(shown).startsWith(squash(e.text)),
-    );
+    const match = expressions.find((e) => squash(e.text).startsWith(squash(shown)) || squash(shown).startsWith(squash(e.text)));
     const what = match ? `« ${match.text} » (ligne ${match.line})` : `« ${shown.replace(/\s+/g, ' ')} »`;
     if (seen.has(what)) continue;
     seen.add(what);
     problems.push({ page, lesson: lessonName, what: `valeur calculée laissée telle quelle : ${what}` });
   }
-  for (const m of prose.matchAll(BROKEN)) {
-    problems.push({ page, lesson: lessonName, what: `« ${m[0]} » affiché : « ${around(prose, m.index, m[0].length)} »` });
+  for (const m of text.matchAll(BROKEN)) {
+    problems.push({ page, lesson: lessonName, what: `« ${m[0]} » affiché : « ${around(text, m.index, m[0].length)} »` });
   }
   return problems;
 }

@@ -56,9 +56,11 @@ const TYPES = {
 const TEXT = 'text/plain; charset=utf-8';
 const COMPRESSIBLE = /^(text\/|application\/(json|wasm|xml|manifest)|image\/svg|font\/ttf)/;
 
-// The pages' own policy (web/layouts/Base.astro's <meta>, kept equal by tests/server), plus
-// frame-ancestors, which only a header can carry. Sent with every response, errors included.
-const CSP = [
+/**
+ * The pages' Content-Security-Policy, one directive a line: web/layouts/Base.astro writes it
+ * in every page's <meta> (this file stays the one source, and a single file for the zip).
+ */
+export const PAGE_CSP = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
   "style-src 'self'",
@@ -71,8 +73,9 @@ const CSP = [
   "object-src 'none'",
   "base-uri 'self'",
   "form-action 'none'",
-  "frame-ancestors 'self'",
-].join('; ');
+];
+// plus frame-ancestors, which only a header can carry; sent with every response, errors included
+const CSP = [...PAGE_CSP, "frame-ancestors 'self'"].join('; ');
 const SECURITY = {
   'Content-Security-Policy': CSP,
   'X-Content-Type-Options': 'nosniff',

@@ -3,20 +3,10 @@
 // other origins, pixels of a widget).
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
 import type { Server } from 'node:http';
+import { CHROMIUM_FLAGS } from '../../scripts/chromium.mjs';
 import { serve } from '../../scripts/serve.mjs';
 
-export const CHROMIUM_FLAGS = [
-  '--headless=new',
-  '--no-sandbox',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--no-first-run',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  '--disable-renderer-backgrounding',
-  '--disable-background-timer-throttling',
-];
+export { CHROMIUM_FLAGS } from '../../scripts/chromium.mjs';
 
 export interface Site {
   server: Server;

@@ -5,6 +5,9 @@ import fs from 'node:fs';
 import net from 'node:net';
 import os from 'node:os';
 import path from 'node:path';
+import type { Server } from 'node:http';
+import { expect } from 'vitest';
+import { serve } from '../../scripts/serve.mjs';
 
 export interface RawResponse {
   /** null when no status line came before the connection closed or the time ran out */
@@ -161,4 +164,21 @@ export function startChild(script: string, args: string[], cwd: string, timeoutM
       reject(new Error(`${script} s’est arrêté (code ${code}, signal ${signal}) avant d’afficher une adresse ; sortie :\n${out}`));
     });
   });
+}
+
+/** `serve()` on a free loopback port, with its address and port. */
+export async function startServer(options: Record<string, unknown>): Promise<{ server: Server; url: string; port: number }> {
+  const { server, url } = (await serve({ ...options, port: 0 })) as { server: Server; url: string };
+  return { server, url, port: Number(new URL(url).port) };
+}
+
+/** Closes the server and every connection it still holds. */
+export function stopServer(server: Server): Promise<void> {
+  server.closeAllConnections();
+  return new Promise((r) => server.close(() => r()));
+}
+
+/** `status` and, when it differs, the first bytes that came instead. */
+export function expectStatus(r: RawResponse, expected: number, what: string): void {
+  expect(r.status, `${what}: expected ${expected}, got ${r.status}; the server sent: ${JSON.stringify(r.head)}`).toBe(expected);
 }

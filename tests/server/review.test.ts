@@ -7,25 +7,13 @@ import path from 'node:path';
 import { Worker } from 'node:worker_threads';
 import type { Server } from 'node:http';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { serve } from '../../scripts/serve.mjs';
-import { makeSite, rawRequest, requestText, type Fixture, type RawResponse } from './http';
+import { expectStatus, startServer, stopServer, makeSite, rawRequest, requestText, type Fixture, type RawResponse } from './http';
 
 const SECURITY = ['content-security-policy', 'x-content-type-options', 'referrer-policy', 'x-frame-options'];
 const securityOf = (r: RawResponse) => Object.fromEntries(SECURITY.map((h) => [h, r.headers[h]]));
 
-async function start(options: Record<string, unknown>): Promise<{ server: Server; port: number }> {
-  const { server, url } = (await serve({ ...options, port: 0 })) as { server: Server; url: string };
-  return { server, port: Number(new URL(url).port) };
-}
-
-function stop(server: Server): Promise<void> {
-  server.closeAllConnections();
-  return new Promise((r) => server.close(() => r()));
-}
-
-function expectStatus(r: RawResponse, expected: number, what: string): void {
-  expect(r.status, `${what}: expected ${expected}, got ${r.status}; the server sent: ${JSON.stringify(r.head)}`).toBe(expected);
-}
+const start = startServer;
+const stop = stopServer;
 
 let fx: Fixture;
 let server: Server;

@@ -8,27 +8,24 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import type { Server } from 'node:http';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { serve } from '../../scripts/serve.mjs';
 import { builtPages, dist, pageUrl } from '../helpers/lessons';
-import { MALFORMED, makeSite, rawRequest, requestText, type Fixture, type RawResponse } from './http';
+import {
+  expectStatus,
+  startServer,
+  stopServer,
+  MALFORMED,
+  makeSite,
+  rawRequest,
+  requestText,
+  type Fixture,
+  type RawResponse,
+} from './http';
 
 const SECURITY = ['content-security-policy', 'x-content-type-options', 'referrer-policy', 'x-frame-options'];
 const securityOf = (r: RawResponse) => Object.fromEntries(SECURITY.map((h) => [h, r.headers[h]]));
 
-async function start(options: { dir: string; base?: string }): Promise<{ server: Server; url: string; port: number }> {
-  const { server, url } = (await serve({ ...options, port: 0 })) as { server: Server; url: string };
-  return { server, url, port: Number(new URL(url).port) };
-}
-
-function stop(server: Server): Promise<void> {
-  server.closeAllConnections();
-  return new Promise((r) => server.close(() => r()));
-}
-
-/** `status` and, when it differs, the first bytes that came instead. */
-function expectStatus(r: RawResponse, expected: number, what: string): void {
-  expect(r.status, `${what}: expected ${expected}, got ${r.status}; the server sent: ${JSON.stringify(r.head)}`).toBe(expected);
-}
+const start = startServer;
+const stop = stopServer;
 
 let fx: Fixture;
 let server: Server;

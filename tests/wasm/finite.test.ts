@@ -68,11 +68,7 @@ function generator(seed: number) {
   return { number, below };
 }
 
-function buffer(values: number[]) {
-  const b = new core.mod.Float64Buffer(values.length);
-  new Float64Array(core.memory.buffer, b.ptr, b.length).set(values);
-  return b;
-}
+const buffer = (values: number[]) => core.buffer(values);
 
 /** Random arguments of the right kinds and lengths (buffers of the lengths the call needs). */
 function randomArgs(sig: Signature, g: ReturnType<typeof generator>): unknown[] {

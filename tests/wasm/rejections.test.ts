@@ -13,12 +13,7 @@ beforeAll(async () => {
   core = await loadCore();
 });
 
-/** A Float64Buffer holding `values`. */
-function buffer(values: number[]) {
-  const b = new core.mod.Float64Buffer(values.length);
-  new Float64Array(core.memory.buffer, b.ptr, b.length).set(values);
-  return b;
-}
+const buffer = (values: number[]) => core.buffer(values);
 
 /** The result of a call as plain data: numbers, or the contents of the `out` buffer. */
 function call(sig: Signature, args: unknown[]): number[] {

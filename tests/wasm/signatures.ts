@@ -20,7 +20,14 @@ export async function loadCore() {
   const mod = await import(path.join(pkg, 'maths3d_wasm.js'));
   const { memory } = mod.initSync({ module: fs.readFileSync(path.join(pkg, 'maths3d_wasm_bg.wasm')) });
   const fn = (name: string): Fn => mod[name];
-  return { mod, memory: memory as WebAssembly.Memory, fn };
+  const mem = memory as WebAssembly.Memory;
+  /** A Float64Buffer of this instance holding `values`. */
+  const buffer = (values: number[]) => {
+    const b = new mod.Float64Buffer(values.length);
+    new Float64Array(mem.buffer, b.ptr, b.length).set(values);
+    return b;
+  };
+  return { mod, memory: mem, fn, buffer };
 }
 
 const KINDS: Record<string, Kind> = {

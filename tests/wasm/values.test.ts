@@ -14,11 +14,7 @@ beforeAll(async () => {
   core = await loadCore();
 });
 
-function buffer(values: number[]) {
-  const b = new core.mod.Float64Buffer(values.length);
-  new Float64Array(core.memory.buffer, b.ptr, b.length).set(values);
-  return b;
-}
+const buffer = (values: number[]) => core.buffer(values);
 
 /** The message of the error `f` throws (fails if it returns). */
 function messageOf(f: () => unknown): string {

@@ -159,15 +159,12 @@ impl Call {
     #[cold]
     #[inline(never)]
     pub fn fail(self, arg: &str, code: Code, a: f64, b: f64, detail: &str) -> JsValue {
-        self.first(build(
-            self.0,
-            arg,
-            code as u32,
-            a,
-            b,
-            detail,
-            &JsValue::UNDEFINED,
-        ))
+        self.first(self.error(arg, code, a, b, detail))
+    }
+
+    /// The French `Error` object for this call (built by js/errors.js, not thrown).
+    fn error(self, arg: &str, code: Code, a: f64, b: f64, detail: &str) -> JsValue {
+        build(self.0, arg, code as u32, a, b, detail, &JsValue::UNDEFINED)
     }
 
     /// The French error for a JS value of the wrong kind (the message describes `value`).
@@ -188,15 +185,7 @@ impl Call {
     #[cold]
     #[inline(never)]
     fn fail_soft(self, arg: &str, code: Code, a: f64, b: f64, detail: &str) {
-        self.note(build(
-            self.0,
-            arg,
-            code as u32,
-            a,
-            b,
-            detail,
-            &JsValue::UNDEFINED,
-        ));
+        self.note(self.error(arg, code, a, b, detail));
     }
 
     /// The French error for a violated precondition of the core.

@@ -41,7 +41,7 @@ export function svg(core) {
   return svgDocument(
     320,
     290,
-    `Deux vecteurs unitaires v₀ et v₁ séparés d’un angle ω ; le vecteur vₜ, à la fraction t = ${fr(t, 2)} de l’arc, vaut k₀ v₀ + k₁ v₁ avec k₀ = ${fr(k0, 3)} et k₁ = ${fr(k1, 3)}.`,
+    `Deux vecteurs unitaires v₀ et v₁ séparés d’un angle ω\u00a0; le vecteur vₜ, à la fraction t = ${fr(t, 2)} de l’arc, vaut k₀ v₀ + k₁ v₁ avec k₀ = ${fr(k0, 3)} et k₁ = ${fr(k1, 3)}.`,
     body,
   );
 }

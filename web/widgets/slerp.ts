@@ -37,7 +37,9 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
       [parts.ghost0, 'q₀'],
       [parts.ghost1, 'q₁'],
     ] as const) {
-      const tag = label(name, p.text, 0.32);
+      const tag = label(name, p.text, 0.05);
+      // the same size on screen for both ends, however near the camera each one is
+      tag.material.sizeAttenuation = false;
       tag.position.set(nx * 1.35, ny * 1.35 + 0.25, -nz * 1.35);
       ghost.add(tag);
     }

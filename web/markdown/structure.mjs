@@ -3,6 +3,8 @@
 // - `## Titre {#topic-id}` gives a heading a stable id (the topic's), checked against the list;
 // - `:::piege`, `:::retenir`, `:::exemple[Titre]`, `:::definition`, `:::erratum` make the
 //   course's highlighted blocks;
+// - `:::notes` holds the instructor's speaker notes: hidden in reading mode, listed in the
+//   presenter window of the slides (web/slides/); `::diapo` forces a new slide there;
 // - `:::verifiez[Question]` is a self-check: the question shown, the answer (the block's body)
 //   folded in a <details> that the reader opens, and that prints open;
 // - punctuation right after inline math (« $x$, ») stays on the math's line;
@@ -81,6 +83,7 @@ export function remarkBlocks() {
         return;
       }
       if (node.name === 'verifiez') return selfCheck(vfile, node);
+      if (node.name === 'notes') return speakerNotes(vfile, node);
       const title = BLOCKS[node.name];
       if (!title) fail(vfile, node, `bloc inconnu « :::${node.name} » (blocs : ${Object.keys(BLOCKS).join(', ')})`);
       let label = title;
@@ -96,6 +99,12 @@ export function remarkBlocks() {
       });
     });
     bindMathPunctuation(tree);
+    visit(tree, 'leafDirective', (node) => {
+      if (node.name !== 'diapo') return;
+      if (node.children.length || Object.keys(node.attributes ?? {}).length)
+        fail(vfile, node, '« ::diapo » s’écrit seul sur sa ligne, sans texte ni attribut');
+      node.data = { hName: 'div', hProperties: { className: ['saut-diapo'], hidden: true } };
+    });
     visit(tree, 'textDirective', (node, index, parent) => {
       // a stray `:mot` in French text (« Note:x ») is text, not a directive
       const text = `:${node.name}${node.children.length ? `[${node.children.map((/** @type {Inline} */ c) => c.value ?? '').join('')}]` : ''}`;
@@ -158,6 +167,24 @@ function selfCheck(vfile, node) {
     { type: 'paragraph', data: { hProperties: { className: ['verifiez-question'] } }, children: label.children },
     answer,
   ];
+}
+
+/**
+ * `:::notes` → <aside class="notes-orateur" hidden>, titled « Notes pour l’enseignant »: the
+ * lesson page hides it (and does not print it); the slides give it to the presenter window.
+ * @param {VFile} vfile
+ * @param {ContainerDirective} node
+ */
+function speakerNotes(vfile, node) {
+  if (/** @type {Paragraph | undefined} */ (node.children[0])?.data?.directiveLabel)
+    fail(vfile, node, '« :::notes » n’a pas de titre entre crochets');
+  if (node.children.length === 0) fail(vfile, node, 'un bloc « :::notes » est vide');
+  node.data = { hName: 'aside', hProperties: { className: ['notes-orateur'], hidden: true } };
+  node.children.unshift({
+    type: 'paragraph',
+    data: { hProperties: { className: ['bloc-titre'] } },
+    children: [{ type: 'text', value: 'Notes pour l’enseignant' }],
+  });
 }
 
 /**

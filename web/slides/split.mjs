@@ -1,0 +1,229 @@
+// @ts-check
+// A lesson's slides, cut from the lesson's own rendered HTML (one source for reading and for
+// projecting). The rules, in order:
+// - slide 1 is the title slide (the lesson's title, chapter and summary);
+// - a new slide starts at every `##` and `###` heading, and at a `::diapo` marker;
+// - a widget is always alone on its slide (with its caption): a slide holds at most one;
+// - a `:::verifiez` question gets its own slide (a question put to the room);
+// - a slide whose estimated height would pass the stage's goes on in a continuation slide
+//   (« titre (suite) »): the estimate is deliberately coarse, the slide view shrinks the type
+//   of a slide that still overflows, so nothing is ever cut off;
+// - `:::notes` blocks leave the slide's body and become the notes of the slide they are on.
+// The cut depends only on the lesson's text, so slide numbers (the `#<n>` of a link) are the
+// same on every machine.
+import { fromHtml } from 'hast-util-from-html';
+import { toHtml } from 'hast-util-to-html';
+import { toText } from 'hast-util-to-text';
+
+/**
+ * @typedef {import('hast').Element} Element
+ * @typedef {import('hast').ElementContent} Node
+ * @typedef {'titre' | 'contenu' | 'figure' | 'question'} SlideKind
+ * @typedef {{
+ *   n: number,
+ *   kind: SlideKind,
+ *   title: string,
+ *   kicker: string,
+ *   anchor: string | null,
+ *   continued: boolean,
+ *   html: string,
+ *   notesHtml: string,
+ *   widget: string | null,
+ *   widgetId: string | null,
+ * }} Slide
+ */
+
+/** The stage's text budget, in lines of body text (24 px type on a 1280 × 720 stage). */
+export const LINES_PER_SLIDE = 13;
+/** Characters of body text per line across the full stage. */
+const CHARS_PER_LINE = 92;
+
+const classes = (/** @type {Node} */ n) => (n.type === 'element' ? /** @type {string[]} */ (n.properties?.className ?? []) : []);
+const isEl = (/** @type {Node} */ n, /** @type {string} */ tag) => n.type === 'element' && n.tagName === tag;
+const hasClass = (/** @type {Node} */ n, /** @type {string} */ c) => classes(n).includes(c);
+
+/**
+ * The text a reader sees in a node: KaTeX counted by its TeX source, shortened.
+ * @param {Node} node
+ * @returns {number}
+ */
+function visibleLength(node) {
+  if (node.type === 'text') return node.value.replace(/\s+/g, ' ').length;
+  if (node.type !== 'element') return 0;
+  if (hasClass(node, 'katex')) {
+    const tex = toText(node).length;
+    return Math.ceil(tex * 0.35);
+  }
+  return node.children.reduce((s, c) => s + visibleLength(/** @type {Node} */ (c)), 0);
+}
+
+/** Lines of a run of text across a given share of the stage's width. */
+const textLines = (/** @type {number} */ chars, width = 1) => Math.max(1, Math.ceil(chars / (CHARS_PER_LINE * width)));
+
+/**
+ * The estimated height of a block, in body lines.
+ * @param {Node} node
+ * @returns {number}
+ */
+export function blockLines(node) {
+  if (node.type === 'text') return node.value.trim() ? textLines(node.value.length) : 0;
+  if (node.type !== 'element') return 0;
+  if (hasClass(node, 'katex-display')) {
+    const tex = toText(node);
+    const tall = /\\frac|\\begin|\\sum|\\int|\\left|\\big/.test(tex);
+    const rows = (tex.match(/\\\\/g) ?? []).length;
+    return (tall ? 3 : 2) + rows * 1.4;
+  }
+  switch (node.tagName) {
+    case 'p':
+      return textLines(visibleLength(node)) + 0.5;
+    case 'ul':
+    case 'ol':
+      return node.children.filter((c) => isEl(c, 'li')).reduce((s, li) => s + textLines(visibleLength(li), 0.94) + 0.25, 0.5);
+    case 'table':
+      return 1.6 * toHtml(node).split('<tr').length;
+    case 'figure':
+      return 10;
+    case 'aside':
+    case 'div':
+    case 'details':
+    case 'blockquote':
+      return 1.8 + node.children.reduce((s, c) => s + blockLines(c) * 1.05, 0);
+    case 'summary':
+      return 1.2;
+    default:
+      return textLines(visibleLength(node));
+  }
+}
+
+/** Ids must stay unique in a page that shows slides twice (the presenter's preview): none here are touched. */
+function htmlOf(/** @type {Node[]} */ nodes) {
+  return toHtml({ type: 'root', children: nodes });
+}
+
+/**
+ * Cuts a lesson into slides.
+ * @param {{ html: string, title: string, summary: string, chapter: string }} lesson
+ *   html: the lesson's rendered HTML (`lesson.rendered.html`); chapter: « Chapitre 2 : … »
+ * @returns {Slide[]}
+ */
+export function splitLesson({ html, title, summary, chapter }) {
+  const root = fromHtml(html, { fragment: true });
+  const blocks = /** @type {Node[]} */ (root.children).filter((n) => n.type === 'element' || (n.type === 'text' && n.value.trim()));
+
+  /** @type {Slide[]} */
+  const slides = [];
+  /** @type {{ kind: SlideKind, title: string, kicker: string, anchor: string | null, continued: boolean, body: Node[], notes: Node[], lines: number, widget: string | null, widgetId: string | null }} */
+  let cur = {
+    kind: 'titre',
+    title,
+    kicker: chapter,
+    anchor: null,
+    continued: false,
+    body: [],
+    notes: [],
+    lines: 0,
+    widget: null,
+    widgetId: null,
+  };
+  if (summary)
+    cur.body.push({
+      type: 'element',
+      tagName: 'p',
+      properties: { className: ['slide-summary'] },
+      children: [{ type: 'text', value: summary }],
+    });
+  let section = { title, kicker: '', anchor: /** @type {string | null} */ (null) };
+  /** the title of the current `##` (the kicker of its `###` slides) */
+  let h2 = '';
+
+  const flush = () => {
+    if (cur.kind !== 'titre' && cur.body.length === 0) {
+      // notes with no body of their own (right after a heading, before a figure) stay on the slide they follow
+      if (cur.notes.length) {
+        if (slides.length) slides[slides.length - 1].notesHtml += htmlOf(cur.notes);
+        else pendingNotes.push(...cur.notes);
+      }
+      return;
+    }
+    slides.push({
+      n: slides.length + 1,
+      kind: cur.kind,
+      title: cur.title,
+      kicker: cur.kicker,
+      anchor: cur.anchor,
+      continued: cur.continued,
+      html: htmlOf(cur.body),
+      notesHtml: htmlOf(cur.notes),
+      widget: cur.widget,
+      widgetId: cur.widgetId,
+    });
+  };
+  /** @type {Node[]} notes met before any slide could take them */
+  const pendingNotes = [];
+  /** starts a new slide under the current section; `continued` when it goes on from the last one */
+  const open = (/** @type {SlideKind} */ kind, continued = false) => {
+    flush();
+    cur = {
+      kind,
+      title: section.title,
+      kicker: section.kicker,
+      anchor: continued ? null : section.anchor,
+      continued,
+      body: [],
+      notes: [],
+      lines: 0,
+      widget: null,
+      widgetId: null,
+    };
+  };
+
+  for (const node of blocks) {
+    if (node.type === 'element' && (node.tagName === 'h2' || node.tagName === 'h3')) {
+      const text = toText(node).trim();
+      if (node.tagName === 'h2') h2 = text;
+      section = {
+        title: text,
+        kicker: node.tagName === 'h3' ? h2 : '',
+        anchor: /** @type {string | undefined} */ (node.properties?.id) ?? null,
+      };
+      open('contenu');
+      continue;
+    }
+    if (hasClass(node, 'saut-diapo')) {
+      open('contenu', cur.body.length > 0);
+      continue;
+    }
+    if (hasClass(node, 'notes-orateur')) {
+      cur.notes.push(node);
+      continue;
+    }
+    if (isEl(node, 'figure') && hasClass(node, 'widget')) {
+      if (cur.body.length || cur.kind === 'titre') open('figure', cur.kind !== 'titre' && cur.body.length > 0);
+      else cur.kind = 'figure';
+      cur.body.push(node);
+      const props = /** @type {Element} */ (node).properties;
+      cur.widget = /** @type {string} */ (props.dataInstance ?? null);
+      cur.widgetId = /** @type {string} */ (props.dataWidget ?? null);
+      cur.lines = Infinity; // whatever follows goes on the next slide
+      continue;
+    }
+    if (hasClass(node, 'bloc-verifiez')) {
+      open('question');
+      cur.title = 'Vérifiez-vous';
+      cur.anchor = null;
+      cur.body.push(node);
+      cur.lines = Infinity;
+      continue;
+    }
+    const lines = blockLines(node);
+    if (cur.kind === 'titre' || cur.kind === 'question' || (cur.body.length > 0 && cur.lines + lines > LINES_PER_SLIDE)) {
+      open('contenu', cur.kind !== 'titre');
+    }
+    cur.body.push(node);
+    cur.lines += lines;
+  }
+  flush();
+  if (pendingNotes.length && slides.length) slides[0].notesHtml = htmlOf(pendingNotes) + slides[0].notesHtml;
+  return slides;
+}

@@ -1,11 +1,27 @@
-// Every lesson parses; its topics are known ids with a section each; its widgets exist; a
-// coverage report of the 41 topics (fails only on unknown ids for now).
+// Every lesson parses; its topics are known ids with a section each; its widgets exist; it has
+// speaker notes for its slides, in every `##` section; a coverage report of the 41 topics
+// (fails only on unknown ids for now).
 import { describe, expect, it } from 'vitest';
 import { TOPIC_IDS, TOPICS } from '../../web/topics.mjs';
 import { WIDGET_IDS } from '../../web/widgets/ids.mjs';
 import { lessonFiles, readLesson } from '../helpers/lessons';
 
 const lessons = lessonFiles().map(readLesson);
+
+/** A lesson body's `##` sections (title and text up to the next `##`), fenced code left out. */
+function h2Sections(body: string): { title: string; text: string }[] {
+  const lines = body.replace(/^(```|~~~)[\s\S]*?^\1/gm, '').split('\n');
+  const sections: { title: string; text: string }[] = [];
+  for (const line of lines) {
+    const h = line.match(/^## +(.*?)\s*(?:\{#[a-z0-9-]+\})?\s*$/);
+    if (h) sections.push({ title: h[1], text: '' });
+    else if (sections.length) sections[sections.length - 1].text += `${line}\n`;
+  }
+  return sections;
+}
+
+/** Whether a text holds a `:::notes` block (a container directive opening on its own line). */
+const hasNotes = (text: string) => /^ {0,3}:::notes\s*$/m.test(text);
 
 describe('lessons', () => {
   it('there are lessons, and the topic list has the 41 ids of ARCHITECTURE.md', () => {
@@ -36,6 +52,14 @@ describe('lessons', () => {
     for (const m of l.body.matchAll(/::widget(?:\[[^\]]*\])?\{#([a-z0-9-]+)/g)) {
       expect(WIDGET_IDS, `${l.file}: unknown widget « ${m[1]} »`).toContain(m[1]);
     }
+  });
+
+  it.each(lessons.map((l) => [l.file, l]))('%s: has speaker notes (:::notes), in every ## section', (_, l) => {
+    expect(hasNotes(l.body), `${l.file}: aucun bloc « :::notes » (notes pour l’enseignant, listées en mode présentateur)`).toBe(true);
+    const bare = h2Sections(l.body)
+      .filter((s) => !hasNotes(s.text))
+      .map((s) => `${l.file}: section « ${s.title} » sans bloc « :::notes »`);
+    expect(bare, `${l.file}: sections sans notes`).toEqual([]);
   });
 
   it('no topic is covered twice, and the coverage report is printed', () => {

@@ -1,6 +1,7 @@
 // The prose of a built page, as the French checkers (hunspell, grammalecte) should read it:
-// one paragraph per block element, each formula replaced by a neutral token, no code, no
-// figures, no widget internals (its caption stays), no navigation.
+// one paragraph per block element (the Piège, Exemple… blocks and the speaker notes included),
+// each formula replaced by a neutral token, no code, no figures, no widget internals (its
+// caption stays), no navigation.
 import fs from 'node:fs';
 import path from 'node:path';
 import { fromHtml } from 'hast-util-from-html';
@@ -36,7 +37,6 @@ const SKIPPED = new Set([
   'code',
   'pre',
   'nav',
-  'aside',
   'template',
   'noscript',
   'button',

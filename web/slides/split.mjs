@@ -96,6 +96,71 @@ export function blockLines(node) {
   }
 }
 
+/** The title of a highlighted block (its `.bloc-titre` paragraph), or null. */
+function blockLabel(/** @type {Node} */ node) {
+  if (node.type !== 'element') return null;
+  const t = node.children.find((c) => hasClass(/** @type {Node} */ (c), 'bloc-titre'));
+  return t ? toText(/** @type {Element} */ (t)).trim() : null;
+}
+
+/**
+ * A block too tall for one slide, cut where it can be: a list between its items (a numbered
+ * list goes on at the right number), a highlighted block between its paragraphs (each part
+ * keeps the block's frame and title, « (suite) » after the first). Other blocks stay whole.
+ * @param {Node} node
+ * @returns {Node[]}
+ */
+function pieces(node) {
+  if (node.type !== 'element' || blockLines(node) <= LINES_PER_SLIDE) return [node];
+  if (node.tagName === 'ul' || node.tagName === 'ol') {
+    const items = node.children.filter((c) => isEl(/** @type {Node} */ (c), 'li'));
+    const start = Number(node.properties?.start ?? 1);
+    let done = 0;
+    return chunks(items, LINES_PER_SLIDE - 0.5).map((part) => {
+      const el = { ...node, children: part, properties: { ...node.properties } };
+      if (node.tagName === 'ol' && done > 0) el.properties.start = start + done;
+      done += part.length;
+      return el;
+    });
+  }
+  if (node.tagName === 'aside' && hasClass(node, 'bloc') && !hasClass(node, 'bloc-verifiez')) {
+    const [title, ...rest] = node.children;
+    if (!hasClass(/** @type {Node} */ (title), 'bloc-titre')) return [node];
+    const label = toText(/** @type {Element} */ (title)).trim();
+    const body = rest.filter((c) => c.type === 'element');
+    return chunks(body, LINES_PER_SLIDE - 1.8).map((part, i) => ({
+      ...node,
+      children: [i === 0 ? title : { .../** @type {Element} */ (title), children: [{ type: 'text', value: `${label} (suite)` }] }, ...part],
+    }));
+  }
+  return [node];
+}
+
+/**
+ * Consecutive runs of nodes whose estimated heights stay within `budget` lines (a node taller
+ * than the budget is a run of its own).
+ * @param {import('hast').ElementContent[]} nodes
+ * @param {number} budget
+ */
+function chunks(nodes, budget) {
+  /** @type {import('hast').ElementContent[][]} */
+  const out = [];
+  let run = /** @type {import('hast').ElementContent[]} */ ([]);
+  let used = 0;
+  for (const n of nodes) {
+    const h = blockLines(/** @type {Node} */ (n));
+    if (run.length && used + h > budget) {
+      out.push(run);
+      run = [];
+      used = 0;
+    }
+    run.push(n);
+    used += h;
+  }
+  if (run.length) out.push(run);
+  return out;
+}
+
 /** Ids must stay unique in a page that shows slides twice (the presenter's preview): none here are touched. */
 function htmlOf(/** @type {Node[]} */ nodes) {
   return toHtml({ type: 'root', children: nodes });
@@ -216,12 +281,21 @@ export function splitLesson({ html, title, summary, chapter }) {
       cur.lines = Infinity;
       continue;
     }
-    const lines = blockLines(node);
-    if (cur.kind === 'titre' || cur.kind === 'question' || (cur.body.length > 0 && cur.lines + lines > LINES_PER_SLIDE)) {
-      open('contenu', cur.kind !== 'titre');
+    for (const piece of pieces(node)) {
+      const lines = blockLines(piece);
+      if (cur.kind === 'titre' || cur.kind === 'question' || (cur.body.length > 0 && cur.lines + lines > LINES_PER_SLIDE)) {
+        open('contenu', cur.kind !== 'titre');
+      }
+      // a highlighted block that opens a slide names it (« À retenir », « Piège »), under its section
+      const label = cur.body.length === 0 && hasClass(piece, 'bloc') ? blockLabel(piece) : null;
+      if (label) {
+        cur.kicker = section.title;
+        cur.title = label;
+        cur.continued = false;
+      }
+      cur.body.push(piece);
+      cur.lines += lines;
     }
-    cur.body.push(node);
-    cur.lines += lines;
   }
   flush();
   if (pendingNotes.length && slides.length) slides[0].notesHtml = htmlOf(pendingNotes) + slides[0].notesHtml;

@@ -13,8 +13,10 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
   let body: ReturnType<typeof plane>;
   let marker: ReturnType<typeof tube> | null = null;
   let markerColor = palette.accent;
+  let markerRadius = 0.035 * palette.weight;
   const build = (p: Palette) => {
     markerColor = p.accent;
+    markerRadius = 0.035 * p.weight;
     marker = null;
     disposeScene(scene);
     scene = new Scene();
@@ -43,7 +45,7 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
         const pts = new Float64Array(3 * (n + 1));
         for (let i = 0; i <= n; i++)
           pts.set(core.quatRotateVector(partial(state, core, pose.stage, core.lerp(0, pose.s, i / n)), ref), 3 * i);
-        marker = tube(markerColor, pts, 0.035);
+        marker = tube(markerColor, pts, markerRadius);
         scene.add(marker);
       }
       renderer.render(scene, camera);

@@ -16,7 +16,7 @@ import {
 } from 'three';
 import model, { arcPoints } from './polaire-2d.model.mjs';
 import type { S as PolarState } from './polaire-2d.model.mjs';
-import { disposeScene, label, type Palette } from './scene';
+import { disposeScene, label, ribbon, type Palette } from './scene';
 import type { Pose, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 4.7;
@@ -46,7 +46,14 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
     new LineDashedMaterial({ dashSize: 0.15, gapSize: 0.1 }),
   );
   const arc = new Line(new BufferGeometry(), new LineBasicMaterial());
-  scene.add(grid, axis, head, pole, radius, ray, arc, point);
+  // the projector theme's thick lines: flat bands (WebGL ignores a line's width), shown in place
+  // of the GL lines when the palette's weight is above 1
+  const band = () => new Mesh(new BufferGeometry(), new MeshBasicMaterial());
+  const thick = { axis: band(), radius: band(), ray: band(), arc: band() };
+  thick.axis.geometry = ribbon([new Vector3(0, 0, 0), new Vector3(4.35, 0, 0)], 0.02);
+  scene.add(grid, axis, head, pole, radius, ray, arc, thick.axis, thick.radius, thick.ray, thick.arc, point);
+  /** half the width of a thick line, in plane units */
+  const half = () => 0.018 * p.weight;
 
   let labels: ReturnType<typeof label>[] = [];
   const makeLabels = () => {
@@ -71,6 +78,16 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
     (radius.material as LineBasicMaterial).color.copy(p.accent2);
     (ray.material as LineDashedMaterial).color.copy(p.muted);
     (arc.material as LineBasicMaterial).color.copy(p.accent);
+    thick.axis.material.color.copy(p.axisX);
+    thick.radius.material.color.copy(p.accent2);
+    thick.ray.material.color.copy(p.muted);
+    thick.arc.material.color.copy(p.accent);
+    const heavy = p.weight > 1;
+    axis.visible = radius.visible = arc.visible = !heavy;
+    for (const m of Object.values(thick)) m.visible = heavy;
+    thick.axis.geometry.dispose();
+    thick.axis.geometry = ribbon([new Vector3(0, 0, 0), new Vector3(4.35, 0, 0)], half());
+    head.scale.setScalar(heavy ? 1.5 : 1);
     renderer.setClearColor(p.bg);
     makeLabels();
   };
@@ -99,6 +116,17 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
       const pts = arcPoints(shownTheta, core, 0.8).map(([x, y]: number[]) => new Vector3(x, y, 0));
       arc.geometry.dispose();
       arc.geometry = new BufferGeometry().setFromPoints(pts);
+      if (p.weight > 1) {
+        const set = (m: Mesh<BufferGeometry, MeshBasicMaterial>, g: BufferGeometry) => {
+          m.geometry.dispose();
+          m.geometry = g;
+        };
+        set(thick.radius, ribbon([new Vector3(), P], half()));
+        set(thick.arc, ribbon(pts, half()));
+        set(thick.ray, ribbon([new Vector3(), xy(4.3, shownTheta)], half() * 0.8, [0.22, 0.14]));
+        thick.ray.visible = !!pose;
+        ray.visible = false;
+      }
       const [axisLabel, o, pl, rl, tl] = labels;
       axisLabel.position.set(3.4, -0.35, 0);
       o.position.set(-0.3, -0.3, 0);

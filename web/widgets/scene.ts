@@ -23,6 +23,7 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
+  MeshBasicMaterial,
   MeshLambertMaterial,
   type Object3D,
   PerspectiveCamera,
@@ -41,13 +42,22 @@ import { PLANE } from './plane.mjs';
 export type Palette = Record<
   'bg' | 'text' | 'muted' | 'axisX' | 'axisY' | 'axisZ' | 'plane' | 'planeFill' | 'accent' | 'accent2' | 'grid',
   Color
->;
+> & {
+  /**
+   * How thick lines are drawn: 1 in the reading themes (thin GL lines), more in the projector
+   * theme (`--line-weight`, web/styles/projector.css), where every line becomes a mesh: WebGL
+   * ignores a line's width.
+   */
+  weight: number;
+};
 
-/** The theme's colours, read from the CSS variables of the figure. */
+/** The theme's colours and line weight, read from the CSS variables of the figure. */
 export function palette(el: Element): Palette {
   const cs = getComputedStyle(el);
   const c = (name: string) => new Color(cs.getPropertyValue(name).trim() || '#888');
+  const weight = Number.parseFloat(cs.getPropertyValue('--line-weight'));
   return {
+    weight: Number.isFinite(weight) ? Math.min(4, Math.max(1, weight)) : 1,
     bg: c('--bg'),
     text: c('--text'),
     muted: c('--muted'),
@@ -129,16 +139,62 @@ export function label(text: string, color: Color, height = 0.28): Sprite {
   return sprite;
 }
 
-/** An arrow from the origin along a course direction, with its name at the tip. */
-export function arrow(dir: ArrayLike<number>, length: number, color: Color, name?: string, labelColor?: Color): Group {
+/** How an axis is drawn besides its colour and name: x solid, y dashed, z dotted (as the posters, svg.mjs). */
+export type Dash = 'solid' | 'dashed' | 'dotted';
+
+const UP = new Vector3(0, 1, 0);
+
+/** A cylinder from a to b (three.js coordinates): a line that keeps its width on any screen. */
+export function segment(a: Vector3, b: Vector3, radius: number, material: MeshBasicMaterial | MeshLambertMaterial): Mesh {
+  const d = b.clone().sub(a);
+  const m = new Mesh(new CylinderGeometry(radius, radius, Math.max(d.length(), 1e-6), 8), material);
+  m.position.copy(a).add(b).multiplyScalar(0.5);
+  if (d.lengthSq() > 0) m.quaternion.setFromUnitVectors(UP, d.normalize());
+  return m;
+}
+
+/** The shaft of an arrow from the origin to `end`: solid, dashed (long pieces) or dotted (beads). */
+function shaft(end: Vector3, radius: number, material: MeshLambertMaterial, dash: Dash): Group {
+  const g = new Group();
+  const len = end.length();
+  const dir = end.clone().normalize();
+  const point = (s: number) => dir.clone().multiplyScalar(s);
+  if (dash === 'solid') {
+    g.add(segment(point(0), point(len), radius, material));
+    return g;
+  }
+  // pieces sized from the radius, so that the pattern reads at every thickness
+  const on = dash === 'dashed' ? Math.max(0.1, 9 * radius) : 0;
+  const period = dash === 'dashed' ? on * 1.6 : Math.max(0.07, 5 * radius);
+  const bead = new SphereGeometry(radius * 1.5, 10, 8);
+  for (let s = 0; s < len; s += period) {
+    if (dash === 'dashed') g.add(segment(point(s), point(Math.min(len, s + on)), radius, material));
+    else {
+      const m = new Mesh(bead, material);
+      m.position.copy(point(s + period / 2));
+      g.add(m);
+    }
+  }
+  return g;
+}
+
+/**
+ * An arrow from the origin along a course direction, with its name at the tip; `weight` (the
+ * palette's) thickens it, `dash` tells it apart from the others without colour.
+ */
+export function arrow(
+  dir: ArrayLike<number>,
+  length: number,
+  color: Color,
+  name?: string,
+  labelColor?: Color,
+  { weight = 1, dash = 'solid' as Dash } = {},
+): Group {
   const g = new Group();
   const end = at(dir).multiplyScalar(length);
   const material = new MeshLambertMaterial({ color });
-  const shaft = new Mesh(new CylinderGeometry(0.012 * length, 0.012 * length, 0.86 * length, 8), material);
-  shaft.position.copy(end.clone().multiplyScalar(0.43));
-  shaft.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
-  g.add(shaft);
-  const cone = new Mesh(new ConeGeometry(0.045 * length, 0.14 * length, 16), material);
+  g.add(shaft(end.clone().multiplyScalar(0.86), 0.012 * length * weight, material, dash));
+  const cone = new Mesh(new ConeGeometry(0.045 * length * Math.sqrt(weight), 0.14 * length, 16), material);
   cone.position.copy(end.clone().multiplyScalar(0.92));
   cone.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
   g.add(cone);
@@ -150,12 +206,13 @@ export function arrow(dir: ArrayLike<number>, length: number, color: Color, name
   return g;
 }
 
-/** The course's axes x, y, z, each coloured and named. */
+/** The course's axes x, y, z, each coloured, named, and drawn solid, dashed and dotted. */
 export function axes(p: Palette, length = 1.8, names = ['x', 'y', 'z']): Group {
   const g = new Group();
-  g.add(arrow([1, 0, 0], length, p.axisX, names[0]));
-  g.add(arrow([0, 1, 0], length, p.axisY, names[1]));
-  g.add(arrow([0, 0, 1], length, p.axisZ, names[2]));
+  const weight = p.weight;
+  g.add(arrow([1, 0, 0], length, p.axisX, names[0], undefined, { weight, dash: 'solid' }));
+  g.add(arrow([0, 1, 0], length, p.axisY, names[1], undefined, { weight, dash: 'dashed' }));
+  g.add(arrow([0, 0, 1], length, p.axisZ, names[2], undefined, { weight, dash: 'dotted' }));
   return g;
 }
 
@@ -190,11 +247,24 @@ export function plane(p: Palette, { ghost = false } = {}): Group {
     [3, 1, 2],
   ]);
   const fin = triangles(PLANE.fin, [[0, 1, 2]]);
+  // thin GL lines in the reading themes; cylinders in the projector theme (WebGL ignores lineWidth)
+  const thick = p.weight > 1;
+  const rim = new MeshBasicMaterial({ color: p.plane, transparent: ghost, opacity: ghost ? 0.5 : 1 });
+  const r = 0.011 * p.weight;
   for (const geo of [wings, fin]) {
     g.add(new Mesh(geo, fill));
-    g.add(new LineSegments(new EdgesGeometry(geo), edge));
+    const edges = new EdgesGeometry(geo);
+    if (!thick) g.add(new LineSegments(edges, edge));
+    else {
+      const pos = edges.getAttribute('position');
+      for (let i = 0; i + 1 < pos.count; i += 2) {
+        g.add(segment(new Vector3().fromBufferAttribute(pos, i), new Vector3().fromBufferAttribute(pos, i + 1), r, rim));
+      }
+      edges.dispose();
+    }
   }
-  g.add(new Line(new BufferGeometry().setFromPoints([at(PLANE.tail), at(PLANE.nose)]), edge));
+  if (thick) g.add(segment(at(PLANE.tail), at(PLANE.nose), r, rim));
+  else g.add(new Line(new BufferGeometry().setFromPoints([at(PLANE.tail), at(PLANE.nose)]), edge));
   const nose = new Mesh(
     new SphereGeometry(0.09, 16, 12),
     new MeshLambertMaterial({ color: p.accent2, transparent: ghost, opacity: ghost ? 0.4 : 1 }),
@@ -218,6 +288,46 @@ export function tube(color: Color, flat: ArrayLike<number>, radius = 0.025): Mes
   const geometry =
     pts.length >= 2 ? new TubeGeometry(new CatmullRomCurve3(pts), Math.max(8, pts.length * 2), radius, 6) : new BufferGeometry();
   return new Mesh(geometry, new MeshLambertMaterial({ color }));
+}
+
+/**
+ * A flat band of half-width `half` along a polyline of the z = 0 plane (three.js coordinates):
+ * a thick line for the 2D views' orthographic camera; `dash` = [on, off] lengths cuts it into
+ * pieces (a straight line only).
+ */
+export function ribbon(points: Vector3[], half: number, dash?: [number, number]): BufferGeometry {
+  let pts = points;
+  const pieces: Vector3[][] = [];
+  if (dash && pts.length === 2) {
+    const [a, b] = pts;
+    const len = a.distanceTo(b);
+    for (let s = 0; s < len; s += dash[0] + dash[1]) {
+      pieces.push([a.clone().lerp(b, s / len), a.clone().lerp(b, Math.min(len, s + dash[0]) / len)]);
+    }
+  } else pieces.push(pts);
+  const pos: number[] = [];
+  for (pts of pieces) {
+    for (let i = 0; i + 1 < pts.length; i++) {
+      const a = pts[i],
+        b = pts[i + 1];
+      const n = new Vector3(a.y - b.y, b.x - a.x, 0);
+      if (n.lengthSq() === 0) continue;
+      n.normalize().multiplyScalar(half);
+      // a little past each end, so that joints have no gap
+      const t = b
+        .clone()
+        .sub(a)
+        .normalize()
+        .multiplyScalar(half * 0.5);
+      const a0 = a.clone().sub(t),
+        b0 = b.clone().add(t);
+      const q = [a0.clone().add(n), a0.clone().sub(n), b0.clone().add(n), b0.clone().sub(n)];
+      for (const k of [0, 1, 2, 2, 1, 3]) pos.push(q[k].x, q[k].y, 0);
+    }
+  }
+  const g = new BufferGeometry();
+  g.setAttribute('position', new BufferAttribute(new Float32Array(pos), 3));
+  return g;
 }
 
 /** Frees every geometry, material and texture of a scene. */

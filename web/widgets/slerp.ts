@@ -23,12 +23,15 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
     trail: ReturnType<typeof tube>;
   };
   let trailColor = palette.accent2;
+  // thicker in the projector theme
+  let trailRadius = 0.025 * palette.weight;
   let pathKey = '';
   const build = (p: Palette) => {
     disposeScene(scene);
     scene = new Scene();
     lights(scene);
     trailColor = p.accent2;
+    trailRadius = 0.025 * p.weight;
     parts = { ghost0: plane(p, { ghost: true }), ghost1: plane(p, { ghost: true }), body: plane(p), trail: tube(p.accent2, []) };
     // the two ends named, not told apart by their place alone: q₀ and q₁ ride ahead of each
     // ghost's nose (the course's +z is drawn at three.js −z)
@@ -58,7 +61,7 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
         core.rotateVectorInto(samples, nose, points);
         scene.remove(parts.trail);
         disposeScene(parts.trail);
-        parts.trail = tube(trailColor, wasmView(core, points));
+        parts.trail = tube(trailColor, wasmView(core, points), trailRadius);
         scene.add(parts.trail);
         pathKey = key;
       }

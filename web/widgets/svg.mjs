@@ -48,17 +48,25 @@ export function view3d(core, { heading = -35, pitch = 22, scale = 60, cx = 160, 
   };
 }
 
-/** The course's axes, labelled (never colour alone). */
+/**
+ * How the axes differ besides their colour and their name: x solid, y dashed, z dotted (the
+ * same in the 3D views, scene.ts). SVG dash lengths, in drawing units; the projector theme
+ * lengthens them with its thicker strokes (web/styles/projector.css).
+ */
+export const AXIS_DASH = /** @type {const} */ ({ x: '', y: '7 4', z: '0.1 5' });
+
+/** The course's axes, labelled and dashed differently (never colour alone). */
 export function axes3d(/** @type {(v: ArrayLike<number>) => number[]} */ project, length = 1.6) {
   let out = '';
-  for (const [v, name] of /** @type {[number[], string][]} */ ([
+  for (const [v, name] of /** @type {[number[], 'x' | 'y' | 'z'][]} */ ([
     [[length, 0, 0], 'x'],
     [[0, length, 0], 'y'],
     [[0, 0, length], 'z'],
   ])) {
     const o = project([0, 0, 0]);
     const e = project(v);
-    out += line(o, e, `axis axis-${name}`);
+    const dash = AXIS_DASH[name] ? ` stroke-dasharray="${AXIS_DASH[name]}" stroke-linecap="round"` : '';
+    out += line(o, e, `axis axis-${name}`).replace('/>', `${dash}/>`);
     out += text([e[0] + 4, e[1] - 4], name, `label axis-label axis-${name}`);
   }
   return out;

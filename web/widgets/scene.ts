@@ -164,8 +164,8 @@ function shaft(end: Vector3, radius: number, material: MeshLambertMaterial, dash
     return g;
   }
   // pieces sized from the radius, so that the pattern reads at every thickness
-  const on = dash === 'dashed' ? Math.max(0.1, 9 * radius) : 0;
-  const period = dash === 'dashed' ? on * 1.6 : Math.max(0.07, 5 * radius);
+  const on = dash === 'dashed' ? Math.max(0.1, 5 * radius) : 0;
+  const period = dash === 'dashed' ? on * 1.7 : Math.max(0.07, 5 * radius);
   const bead = new SphereGeometry(radius * 1.5, 10, 8);
   for (let s = 0; s < len; s += period) {
     if (dash === 'dashed') g.add(segment(point(s), point(Math.min(len, s + on)), radius, material));

@@ -159,7 +159,10 @@ async function applyStates(root: HTMLElement): Promise<void> {
   await Promise.all(jobs);
   await frames();
   if (problems.length)
-    notice(root, `Le lien ne donne pas un état valide pour ${problems.join(', ')}\u00a0: ces figures sont imprimées dans leur état de départ.`);
+    notice(
+      root,
+      `Le lien ne donne pas un état valide pour ${problems.join(', ')}\u00a0: ces figures sont imprimées dans leur état de départ.`,
+    );
 }
 
 /** Brings the handout page alive: states from the hash, pages laid out, the « Imprimer » button. */
@@ -175,7 +178,8 @@ export async function setupHandout(): Promise<void> {
   try {
     await applyStates(root);
   } finally {
-    // the layout measures the posters and readouts in their final state
+    // the layout measures the posters, the readouts and the type (KaTeX's fonts) in their final state
+    await document.fonts.ready;
     buildSheets(sheets, root.dataset.title ?? document.title, Number(root.dataset.total));
     addEventListener('hashchange', () => location.reload());
     root.dataset.ready = '';

@@ -1,0 +1,119 @@
+// The handout of every lesson (`<lesson>/diapos/polycopie/`), printed by Chromium: as many
+// PDF pages as the layout rule of web/slides/handout.ts gives for its slides (a third of a
+// page each, a half or a whole page when the notes need it; pages filled in order up to six
+// sixths), each slide and its notes within one page, and the widgets printed in the state of
+// the URL hash.
+import type { Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { builtPages, pageUrl } from '../helpers/lessons';
+import { newPage, openSite, type Site } from './browser';
+
+let site: Site;
+beforeAll(async () => {
+  site = await openSite();
+});
+afterAll(async () => site?.close());
+
+const handouts = builtPages()
+  .filter((p) => p.endsWith('/diapos/polycopie/index.html'))
+  .map(pageUrl);
+const lessons = builtPages()
+  .filter((p) => /^chapitre-\d+\/[^/]+\/index\.html$/.test(p))
+  .map(pageUrl);
+
+/** The rule, written again here: sixths of a page by row kind, pages filled in order. */
+const UNITS: Record<string, number> = { tiers: 2, moitie: 3, page: 6 };
+function expectedPages(rows: string[]): number {
+  let pages = 0;
+  let used = 6;
+  for (const r of rows) {
+    const u = UNITS[r];
+    if (u === undefined) throw new Error(`type de rangée inconnu : ${r}`);
+    if (used + u > 6) {
+      pages++;
+      used = 0;
+    }
+    used += u;
+  }
+  return pages;
+}
+
+/** Pages of a PDF, counted from its bytes: its `/Type /Page` objects (not `/Pages`). */
+const pdfPages = (pdf: Buffer) => (pdf.toString('latin1').match(/\/Type\s*\/Page(?![A-Za-z])/g) ?? []).length;
+
+/** A4 less the @page margins (14 mm top, 16 mm bottom), in CSS pixels. */
+const PAGE_HEIGHT_PX = ((297 - 30) * 96) / 25.4;
+
+async function open(page: Page, url: string): Promise<void> {
+  await page.goto(site.url + url, { waitUntil: 'networkidle' });
+  await page.locator('[data-handout][data-ready]').waitFor({ timeout: 30_000 });
+}
+
+describe('handouts', () => {
+  it('exist for every lesson', () => {
+    expect(handouts.length, `polycopiés ${handouts.join(', ')} pour les leçons ${lessons.join(', ')}`).toBe(lessons.length);
+    for (const l of lessons) expect(handouts).toContain(`${l}diapos/polycopie/`);
+  });
+
+  it.each(handouts)('%s prints as many pages as its slides and the rule give, none cut', async (url) => {
+    const { context, page, w } = await newPage(site);
+    await open(page, url);
+    const layout = await page.evaluate(() => ({
+      total: Number(document.querySelector<HTMLElement>('[data-handout]')!.dataset.total),
+      rows: [...document.querySelectorAll<HTMLElement>('.handout-slide')].map((s) => s.dataset.row ?? ''),
+      sheets: document.querySelectorAll('.handout-sheet').length,
+    }));
+    expect(layout.rows.length, 'every slide is on the handout').toBe(layout.total);
+    const expected = expectedPages(layout.rows);
+    expect(layout.sheets, `pages laid out for rows ${layout.rows.join(',')}`).toBe(expected);
+
+    await page.emulateMedia({ media: 'print' });
+    const problems = await page.evaluate((pageHeight) => {
+      const out: string[] = [];
+      for (const [i, sheet] of [...document.querySelectorAll<HTMLElement>('.handout-sheet')].entries()) {
+        const r = sheet.getBoundingClientRect();
+        if (r.height > pageHeight) out.push(`page ${i + 1} : ${r.height.toFixed(1)} px > ${pageHeight.toFixed(1)} px`);
+        for (const slide of sheet.querySelectorAll<HTMLElement>('.handout-slide')) {
+          const s = slide.getBoundingClientRect();
+          const n = slide.dataset.n;
+          if (s.top < r.top - 0.5 || s.bottom > r.bottom + 0.5) out.push(`diapositive ${n} déborde de la page ${i + 1}`);
+          const notes = slide.querySelector<HTMLElement>('.handout-notes')!;
+          if (notes.scrollHeight > notes.clientHeight + 1) out.push(`notes de la diapositive ${n} coupées`);
+          const inner = slide.querySelector<HTMLElement>('.handout-stage-inner')!;
+          const scale = new DOMMatrix(getComputedStyle(inner).transform).a;
+          if (inner.scrollHeight * scale > 720.5) out.push(`diapositive ${n} coupée dans son cadre`);
+        }
+      }
+      return out;
+    }, PAGE_HEIGHT_PX);
+    expect(problems).toEqual([]);
+
+    const pdf = await page.pdf({ preferCSSPageSize: true, printBackground: true });
+    expect(pdfPages(pdf), `pages du PDF de ${url} (${layout.total} diapositives, rangées ${layout.rows.join(',')})`).toBe(expected);
+    expect(w.errors).toEqual([]);
+    expect(w.external).toEqual([]);
+    await context.close();
+  });
+
+  it('prints a widget in the state of the URL hash (multi-widget form), and says so when a part is bad', async () => {
+    const { context, page, w } = await newPage(site);
+    await open(page, '/chapitre-2/slerp/diapos/polycopie/#slerp.t=0.8&slerp.way=long');
+    await page.emulateMedia({ media: 'print' });
+    const fig = page.locator('figure[data-handout-widget="slerp"]');
+    expect(await fig.locator('[data-key="t"]').textContent(), 'the readout of t').toBe('0,80');
+    expect(await fig.locator('.widget-poster svg').getAttribute('aria-label'), 'the poster drawn for t = 0,8').toContain('t = 0,8 ');
+    expect(await fig.locator('.widget-poster').isVisible(), 'the poster prints').toBe(true);
+    expect(await fig.locator('.widget-controls').isVisible(), 'the controls do not').toBe(false);
+    expect(await page.locator('.handout-head').isVisible(), 'the screen chrome does not print').toBe(false);
+
+    await page.emulateMedia({ media: 'screen' });
+    await page.goto('about:blank');
+    await open(page, '/chapitre-2/slerp/diapos/polycopie/#slerp.t=7&inconnue.x=1');
+    const notice = page.locator('.handout-notice');
+    expect(await notice.isVisible()).toBe(true);
+    expect(await notice.textContent()).toMatch(/«\u00a0slerp\u00a0».*«\u00a0inconnue\u00a0»/);
+    expect(await page.locator('figure[data-handout-widget="slerp"] [data-key="t"]').textContent(), 'the starting state').toBe('0,35');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});

@@ -45,7 +45,7 @@ const pdfPages = (pdf: Buffer) => (pdf.toString('latin1').match(/\/Type\s*\/Page
 const PAGE_HEIGHT_PX = ((297 - 30) * 96) / 25.4;
 
 async function open(page: Page, url: string): Promise<void> {
-  await page.goto(site.url + url, { waitUntil: 'networkidle' });
+  await page.goto(site.url + url);
   await page.locator('[data-handout][data-ready]').waitFor({ timeout: 30_000 });
 }
 

@@ -3,7 +3,7 @@
 // before the first paint (by theme.js alone), every text at least 7:1 against its background
 // in light and dark (computed from the rendered colours), thicker lines in the 3D view, the
 // brightness and contrast sliders driven by the keyboard and remembered, corrupt storage
-// ignored, and no axe-core violation.
+// ignored, and no axe-core violation (light and dark).
 import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
@@ -50,7 +50,7 @@ const lin = (v: number) => {
 const luminance = ([r, g, b]: RGBA) => 0.2126 * lin(r) + 0.7152 * lin(g) + 0.0722 * lin(b);
 const over = (fg: RGBA, bg: RGBA): RGBA => [0, 1, 2].map((i) => fg[i] * fg[3] + bg[i] * (1 - fg[3])).concat(1) as RGBA;
 /** The contrast ratio of a text colour over an opaque background. */
-export function contrast(fg: RGBA, bg: RGBA): number {
+function contrast(fg: RGBA, bg: RGBA): number {
   const [a, b] = [luminance(over(fg, bg)), luminance(bg)];
   return (Math.max(a, b) + 0.05) / (Math.min(a, b) + 0.05);
 }
@@ -95,13 +95,13 @@ function behind(bgs: string[]): RGBA {
 describe('projector theme', () => {
   it('switches on from the keyboard, repaints, is remembered, and theme.js alone applies it before the first paint', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
+    await page.goto(site.url + LESSON, { waitUntil: 'load' });
     await openPanel(page);
     await page.locator('[data-projector-theme]').focus();
     await page.keyboard.press('Space');
     expect(await page.evaluate(() => document.documentElement.dataset.projector)).toBe('on');
     expect(await page.evaluate(() => getComputedStyle(document.body).color), 'text colour of the theme').toBe('rgb(0, 0, 0)');
-    await page.reload({ waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'load' });
     expect(await page.evaluate(() => document.documentElement.dataset.projector), 'after a reload').toBe('on');
     expect(await page.locator('[data-projector-theme]').isChecked(), 'the switch shows it').toBe(true);
     // with every module script blocked, only theme.js (a blocking script in <head>) can apply it
@@ -112,24 +112,40 @@ describe('projector theme', () => {
     await context.close();
   });
 
-  it.each(['light', 'dark'] as const)('every text is at least 7:1 against its background (%s system theme)', async (scheme) => {
-    const { context, page } = await newPage(site, { colorScheme: scheme });
-    await store(page, JSON.stringify({ on: true, brightness: 100, contrast: 100 }));
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
-    await openPanel(page);
-    const texts = await textColours(page);
-    expect(texts.length, 'texts measured').toBeGreaterThan(100);
-    const bad = texts
-      .map((t) => ({ ...t, ratio: contrast(parse(t.fg), behind(t.bgs)) }))
-      .filter((t) => t.ratio < 7)
-      .map((t) => `${t.where} « ${t.text} » ${t.fg} sur ${behind(t.bgs).join(',')} : ${t.ratio.toFixed(2)}`);
-    expect(bad, `textes sous 7:1 (${scheme})`).toEqual([]);
-    await context.close();
-  });
+  it.each(['light', 'dark'] as const)(
+    'every text is at least 7:1 against its background, and axe-core finds no violation (%s system theme)',
+    async (scheme) => {
+      const { context, page } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
+      await store(page, JSON.stringify({ on: true, brightness: 100, contrast: 100 }));
+      await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
+      await openPanel(page);
+      const texts = await textColours(page);
+      expect(texts.length, 'texts measured').toBeGreaterThan(100);
+      const bad = texts
+        .map((t) => ({ ...t, ratio: contrast(parse(t.fg), behind(t.bgs)) }))
+        .filter((t) => t.ratio < 7)
+        .map((t) => `${t.where} « ${t.text} » ${t.fg} sur ${behind(t.bgs).join(',')} : ${t.ratio.toFixed(2)}`);
+      expect(bad, `textes sous 7:1 (${scheme})`).toEqual([]);
+      await page.evaluate(axeSource);
+      const violations = await page.evaluate(async () => {
+        // @ts-expect-error axe is global once injected
+        const r = await axe.run(document, { resultTypes: ['violations'] });
+        return r.violations.map(
+          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
+            `${v.id}: ${v.help} → ${v.nodes
+              .map((n) => n.target.join(' '))
+              .slice(0, 3)
+              .join(' | ')}`,
+        );
+      });
+      expect(violations, `axe (${scheme}, projecteur)`).toEqual([]);
+      await context.close();
+    },
+  );
 
   it('draws the 3D view with thicker lines once switched on', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
+    await page.goto(site.url + LESSON, { waitUntil: 'load' });
     await waitLive(page, 'euler-conventions');
     const before = await stagePixels(page, 'euler-conventions');
     await openPanel(page);
@@ -147,7 +163,7 @@ describe('projector theme', () => {
 
   it('brightness and contrast follow the keyboard, say their value in French, are remembered, and reset', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
+    await page.goto(site.url + LESSON, { waitUntil: 'load' });
     await openPanel(page);
     const brightness = page.locator('[data-projector-brightness]');
     const contrastSlider = page.locator('[data-projector-contrast]');
@@ -166,7 +182,7 @@ describe('projector theme', () => {
       }));
     const expected = { b: '110', bText: '110\u00a0%', bOut: '110\u00a0%', c: '200', filter: 'brightness(1.1) contrast(2)' };
     expect(await state()).toEqual(expected);
-    await page.reload({ waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'load' });
     await openPanel(page);
     expect(await state(), 'after a reload').toEqual(expected);
     await contrastSlider.focus();
@@ -186,32 +202,11 @@ describe('projector theme', () => {
   it('ignores corrupt storage without an error', async () => {
     const { context, page, w } = await newPage(site);
     await store(page, '{"on": tr');
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
+    await page.goto(site.url + LESSON, { waitUntil: 'load' });
     await openPanel(page);
     expect(await page.evaluate(() => document.documentElement.dataset.projector)).toBeUndefined();
     expect(await page.locator('[data-projector-brightness]').inputValue()).toBe('100');
     expect(w.errors).toEqual([]);
-    await context.close();
-  });
-
-  it.each(['light', 'dark'] as const)('has no axe-core violation with the theme on (%s)', async (scheme) => {
-    const { context, page } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
-    await store(page, JSON.stringify({ on: true, brightness: 100, contrast: 100 }));
-    await page.goto(site.url + LESSON, { waitUntil: 'networkidle' });
-    await openPanel(page);
-    await page.evaluate(axeSource);
-    const violations = await page.evaluate(async () => {
-      // @ts-expect-error axe is global once injected
-      const r = await axe.run(document, { resultTypes: ['violations'] });
-      return r.violations.map(
-        (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
-          `${v.id}: ${v.help} → ${v.nodes
-            .map((n) => n.target.join(' '))
-            .slice(0, 3)
-            .join(' | ')}`,
-      );
-    });
-    expect(violations, `axe (${scheme}, projecteur)`).toEqual([]);
     await context.close();
   });
 });

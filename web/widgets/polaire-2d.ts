@@ -61,8 +61,10 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
       scene.remove(l);
       disposeScene(l);
     }
+    // larger names with the projector theme's thick lines
+    const grow = 1 + (p.weight - 1) * 0.3;
     const mk = (t: string, c = p.text, h = 0.36) => {
-      const l = label(t, c, h);
+      const l = label(t, c, h * grow);
       scene.add(l);
       return l;
     };

@@ -199,7 +199,7 @@ export function arrow(
   cone.quaternion.setFromUnitVectors(new Vector3(0, 1, 0), end.clone().normalize());
   g.add(cone);
   if (name) {
-    const l = label(name, labelColor ?? color);
+    const l = label(name, labelColor ?? color, 0.28 * (1 + (weight - 1) * 0.3));
     l.position.copy(end.clone().multiplyScalar(1.08));
     g.add(l);
   }

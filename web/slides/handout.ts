@@ -13,8 +13,7 @@
 //   new page. So a lesson without long notes prints three slides a page.
 // A slide is never cut: its row has a fixed height within one page, and its content is scaled
 // to its 16:9 frame when it is longer than the stage.
-import { Host, type Pool } from '../widgets/host';
-import { entry } from '../widgets/registry.mjs';
+import type { Pool } from '../widgets/host';
 import { decodeHash, parseState } from '../widgets/state.mjs';
 
 /** Sixths of a page, by row kind. */
@@ -124,6 +123,9 @@ function notice(root: HTMLElement, message: string): void {
  */
 async function applyStates(root: HTMLElement): Promise<void> {
   const target = decodeHash(location.hash);
+  if (!target?.widgets.size) return;
+  // the widget runtime only when a link gives a state (never three.js: there is no WebGL here)
+  const [{ Host }, { entry }] = await Promise.all([import('../widgets/host'), import('../widgets/registry.mjs')]);
   const problems: string[] = [];
   const jobs: Promise<void>[] = [];
   const ids = new Set<string>();
@@ -132,7 +134,7 @@ async function applyStates(root: HTMLElement): Promise<void> {
     if (!e) continue;
     const id = figure.dataset.instance ?? e.id;
     ids.add(id);
-    const params = target?.widgets.get(id);
+    const params = target.widgets.get(id);
     if (!params) continue;
     let initial: Record<string, unknown> = {};
     try {
@@ -143,8 +145,8 @@ async function applyStates(root: HTMLElement): Promise<void> {
     const start = parseState(e.model.fields, initial).state;
     const host = new Host(figure, id, e, start, NO_WEBGL);
     const { state, errors } = parseState(e.model.fields, params);
-    if (target!.malformed || errors.length) {
-      problems.push(`«\u00a0${id}\u00a0» (${target!.malformed ? 'lien mal formé' : errors.join('\u00a0; ')})`);
+    if (target.malformed || errors.length) {
+      problems.push(`«\u00a0${id}\u00a0» (${target.malformed ? 'lien mal formé' : errors.join('\u00a0; ')})`);
       continue;
     }
     const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
@@ -155,7 +157,7 @@ async function applyStates(root: HTMLElement): Promise<void> {
       ),
     );
   }
-  for (const id of target?.widgets.keys() ?? []) if (!ids.has(id)) problems.push(`«\u00a0${id.slice(0, 40)}\u00a0» (pas dans cette leçon)`);
+  for (const id of target.widgets.keys()) if (!ids.has(id)) problems.push(`«\u00a0${id.slice(0, 40)}\u00a0» (pas dans cette leçon)`);
   await Promise.all(jobs);
   await frames();
   if (problems.length)

@@ -7,7 +7,9 @@
 // - each slide takes the smallest row in which its notes fit whole: a third of the page
 //   (2 sixths: the slide 116 mm wide on the left, its notes on the right), else half a page
 //   (3 sixths, same columns), else a full page (the slide across the page, its notes under
-//   it); notes longer than a full page shrink their type until they fit (never below 60 %);
+//   it); notes longer than a full page shrink their type, down to 80 %, then go on over as
+//   many full pages as they need (« notes (suite) »), cut between paragraphs only; a single
+//   paragraph longer than a page (never met in a lesson) shrinks further, down to 60 %;
 // - slides fill the pages in order: a page takes the next slide while its rows add up to at
 //   most six sixths (three thirds, two halves, or a third and a half), else the slide opens a
 //   new page. So a lesson without long notes prints three slides a page.
@@ -17,9 +19,12 @@ import type { Pool } from '../widgets/host';
 import { decodeHash, parseState } from '../widgets/state.mjs';
 
 /** Sixths of a page, by row kind. */
-export const ROW_UNITS = { tiers: 2, moitie: 3, page: 6 } as const;
+export const ROW_UNITS = { tiers: 2, moitie: 3, page: 6, suite: 6 } as const;
 export type RowKind = keyof typeof ROW_UNITS;
 const KINDS: RowKind[] = ['tiers', 'moitie', 'page'];
+/** The smallest type, in percent, before notes go on over another page; and the last resort. */
+const SHRINK_TO = 80;
+const SHRINK_LAST = 60;
 const PAGE_UNITS = 6;
 /** The slide view's stage, in CSS pixels (the type of split.mjs's estimate: 24 px). */
 const STAGE = { w: 1280, h: 720 };
@@ -65,23 +70,69 @@ function scaleThumb(slide: HTMLElement): void {
 
 const fits = (notes: HTMLElement) => notes.scrollHeight <= notes.clientHeight + 1;
 
-/** The smallest row kind in which the slide's notes fit (shrinking them on a full page if needed). */
-function chooseRow(slide: HTMLElement): RowKind {
+/** Shrinks the type of notes that overflow, step by step, down to `min` percent. */
+function shrink(notes: HTMLElement, min: number): void {
+  for (let pct = 95; pct >= min && !fits(notes); pct -= 5) notes.style.fontSize = `${pct}%`;
+}
+
+/** The element whose children are the notes' paragraphs (inside the `:::notes` block). */
+const paragraphsOf = (notes: HTMLElement) => notes.querySelector<HTMLElement>('.notes-orateur') ?? notes;
+
+/**
+ * A full page for the rest of a slide's notes: the paragraphs that do not fit in `notes` move
+ * there, last first, until they do. Null when nothing has to move (or nothing can).
+ */
+function spill(slide: HTMLElement, notes: HTMLElement): HTMLElement | null {
+  const from = paragraphsOf(notes);
+  if (fits(notes) || from.children.length < 2) return null;
+  const page = document.createElement('article');
+  page.className = 'handout-slide handout-suite';
+  page.dataset.n = slide.dataset.n;
+  page.dataset.row = 'suite';
+  const title = document.createElement('p');
+  title.className = 'handout-suite-title';
+  title.textContent = `Notes de la diapositive ${slide.dataset.n} (suite)`;
+  const rest = document.createElement('div');
+  rest.className = 'handout-notes';
+  rest.style.fontSize = notes.style.fontSize;
+  const to = from === notes ? rest : rest.appendChild(from.cloneNode(false) as HTMLElement);
+  page.append(title, rest);
+  slide.after(page);
+  while (!fits(notes) && from.children.length > 1) to.prepend(from.lastElementChild!);
+  return page;
+}
+
+/**
+ * The smallest row kind in which the slide's notes fit; on a full page, notes that still
+ * overflow are set smaller, then go on over further pages. Returns the slide's row and those
+ * of its notes' pages.
+ */
+function chooseRow(slide: HTMLElement): RowKind[] {
   const notes = slide.querySelector<HTMLElement>('.handout-notes')!;
   for (const kind of KINDS) {
     slide.dataset.row = kind;
     scaleThumb(slide);
-    if (fits(notes)) return kind;
+    if (fits(notes)) return [kind];
   }
-  for (let pct = 95; pct >= 60 && !fits(notes); pct -= 5) notes.style.fontSize = `${pct}%`;
-  return 'page';
+  shrink(notes, SHRINK_TO);
+  const rows: RowKind[] = ['page'];
+  let last: HTMLElement = slide;
+  let box = notes;
+  for (let page = spill(last, box); page; page = spill(last, box)) {
+    rows.push('suite');
+    last = page;
+    box = page.querySelector<HTMLElement>('.handout-notes')!;
+  }
+  shrink(box, SHRINK_LAST);
+  return rows;
 }
 
 /** The sheets: one per printed page, each with its header, its rows in order. */
 function buildSheets(container: HTMLElement, title: string, total: number): void {
+  for (const s of container.querySelectorAll<HTMLElement>('.handout-stage-inner')) fitStage(s);
+  const kinds = [...container.querySelectorAll<HTMLElement>('.handout-slide')].flatMap(chooseRow);
+  // the slides and the pages their notes go on over, in order
   const slides = [...container.querySelectorAll<HTMLElement>('.handout-slide')];
-  for (const s of slides) fitStage(s.querySelector<HTMLElement>('.handout-stage-inner')!);
-  const kinds = slides.map(chooseRow);
   const pages = packPages(kinds.map((k) => ROW_UNITS[k]));
   const sheets = pages.map((rows, p) => {
     const sheet = document.createElement('section');

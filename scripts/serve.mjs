@@ -82,6 +82,10 @@ const SECURITY = {
   'Referrer-Policy': 'no-referrer',
   'X-Frame-Options': 'SAMEORIGIN',
 };
+// The figure pages (/figure/<id>/) are made to be put in an <iframe> of any site (Moodle, a
+// reveal.js deck): only they may be framed by any origin; every other page keeps 'self'.
+const FRAMABLE = { ...SECURITY, 'Content-Security-Policy': [...PAGE_CSP, 'frame-ancestors *'].join('; ') };
+delete FRAMABLE['X-Frame-Options'];
 
 /** `cours`, `/cours`, `cours/`, `//cours//` → `/cours/`; `''` → `/`. */
 export function normalizeBase(base) {
@@ -354,7 +358,7 @@ function stream(res, file, fd, start, end) {
  * Serves one regular file, `found` by locate; 404 if by the time it is opened it is gone or
  * is no longer that file (see openLocated).
  */
-async function sendFile(root, req, res, found) {
+async function sendFile(root, req, res, found, security = SECURITY) {
   const file = found.real;
   const opened = openLocated(found);
   if (!opened) return sendNotFound(root, req, res);
@@ -366,7 +370,7 @@ async function sendFile(root, req, res, found) {
     const etag = `"${stat.size.toString(36)}-${Math.floor(stat.mtimeMs).toString(36)}"`;
     const gzTag = etag.replace(/"$/, '-gz"');
     const headers = {
-      ...SECURITY,
+      ...security,
       'Content-Type': type,
       // Astro names what it puts in assets/ by content hash: cached for good. Everything else
       // (pages, sw.js, theme.js, the favicon, the manifest) keeps its name across builds, so the
@@ -439,7 +443,8 @@ async function respond(site, req, res) {
     found = null; // a file named as if it were a folder
   }
   if (!found?.stat.isFile()) return sendNotFound(site.root, req, res);
-  return sendFile(site.root, req, res, found);
+  const figurePage = sub[0] === 'figure' && found.real.endsWith('.html');
+  return sendFile(site.root, req, res, found, figurePage ? FRAMABLE : SECURITY);
 }
 
 /** The last resort: a response if none has started, else the connection is cut. */

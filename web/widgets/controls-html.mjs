@@ -32,7 +32,11 @@ export function controlsHtml(model, state, core, n = 1) {
     .filter((k) => !grouped.has(k))
     .map(one)
     .join('');
-  const buttons = [...(model.actions ?? []), { id: 'copier-lien', label: 'Copier le lien vers cet état' }]
+  const buttons = [
+    ...(model.actions ?? []),
+    { id: 'copier-lien', label: 'Copier le lien vers cet état' },
+    { id: 'copier-integration', label: 'Copier le code d’intégration' },
+  ]
     .map((a) => `<button type="button" data-action="${a.id}" disabled>${escapeHtml(a.label)}</button>`)
     .join('');
   return `${html}<div class="control-row">${buttons}</div>`;

@@ -12,6 +12,7 @@
 import type { WebGLRenderer } from 'three';
 import { loadCore, type Core } from '../core/index';
 import { bindControls, type Controls } from './controls';
+import { escapeHtml } from '../html.mjs';
 import { encodeHash, serialize } from './state.mjs';
 import { svgDocument, text } from './svg.mjs';
 import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Segment, State, View, WidgetModule } from './types';
@@ -141,7 +142,7 @@ export class Host implements HostApi {
       this.model.fields,
       this.core,
       (key, value) => this.set({ [key]: value }, 'user'),
-      (id) => (id === 'copier-lien' ? this.copyLink() : void this.run(id)),
+      (id) => (id === 'copier-lien' ? this.copyLink() : id === 'copier-integration' ? this.copyEmbed() : void this.run(id)),
       () => this.model.angleUnit?.(this.state) ?? 'deg',
     );
   }
@@ -571,4 +572,35 @@ export class Host implements HostApi {
       this.status(`Copiez ce lien pour rouvrir la figure dans cet état\u00a0: ${url}`);
     }
   }
+
+  /**
+   * Copies the HTML that puts this widget, in its current state, in another site's page: an
+   * <iframe> of its figure page (/figure/<id>/, base path included), with its state in the
+   * single-widget hash form. Without clipboard access, the status line shows the code to copy.
+   */
+  private async copyEmbed(): Promise<void> {
+    const code = embedCode(this.model, serialize(this.model.fields, this.state));
+    try {
+      await navigator.clipboard.writeText(code);
+      this.status(
+        'Code d’intégration copié\u00a0: collez-le dans une page web, un cours Moodle ou une présentation pour y montrer la figure dans cet état.',
+      );
+    } catch {
+      this.status(`Copiez ce code pour intégrer la figure dans cet état à une autre page\u00a0: ${code}`);
+    }
+  }
+}
+
+/** The size an embed asks for: room for the figure and its controls side by side. */
+const EMBED_SIZE = { normal: [800, 500], wide: [960, 600] } as const;
+
+/**
+ * The <iframe> code of a widget's figure page in a state (`params`: serialize()'s `k=v&…`).
+ * The figure page holds one instance, named after the widget: `#<id>?k=v&…`.
+ */
+export function embedCode(model: Model, params: string): string {
+  const base = document.body.dataset.base ?? '/';
+  const src = `${location.origin}${base}figure/${model.id}/${encodeHash({ widgets: new Map([[model.id, params]]) })}`;
+  const [width, height] = EMBED_SIZE[model.layout === 'wide' ? 'wide' : 'normal'];
+  return `<iframe src="${escapeHtml(src)}" title="${escapeHtml(model.title)}" width="${width}" height="${height}" loading="lazy" style="border:0"></iframe>`;
 }

@@ -82,7 +82,8 @@ class Page {
         this.linked.add(id);
       }
     }
-    first?.figure.scrollIntoView({ block: 'start' });
+    // a figure page is the figure: scrolling it into view would scroll the page that frames it
+    if (!document.body.classList.contains('figure-page')) first?.figure.scrollIntoView({ block: 'start' });
   }
 
   /** After a change by the reader: the hash, a moment later, holds every linked instance's state. */

@@ -314,7 +314,7 @@ describe('serve() on the built site (dist/)', () => {
         .filter(Boolean),
     );
 
-  it('every page’s CSP header is its <meta> CSP plus frame-ancestors, and a 404 has it too', async () => {
+  it('every page’s CSP header is its <meta> CSP plus frame-ancestors (* for figure pages), and a 404 has it too', async () => {
     const pages = builtPages();
     expect(pages.length, 'built pages in dist/').toBeGreaterThan(3);
     for (const file of pages) {
@@ -325,7 +325,9 @@ describe('serve() on the built site (dist/)', () => {
         .readFileSync(path.join(dist, file), 'utf8')
         .match(/<meta http-equiv="Content-Security-Policy" content="([^"]+)"/)?.[1];
       expect(meta, `${file}: its <meta> CSP`).toBeTruthy();
-      const expected = [...directives(meta!), "frame-ancestors 'self'"].sort();
+      // the figure pages are made to be framed by any site (tests/server/frames.test.ts)
+      const ancestors = file.startsWith('figure/') ? 'frame-ancestors *' : "frame-ancestors 'self'";
+      const expected = [...directives(meta!), ancestors].sort();
       expect([...directives(r.headers['content-security-policy'] ?? '')].sort(), `GET ${target}: the CSP header`).toEqual(expected);
     }
   });

@@ -1,11 +1,12 @@
 // What a student reads, in Chromium: the visible text (innerText) of every lesson's page, of
-// the home page and of the 404 page shows no build syntax (`[[=`), no broken value (NaN,
+// every widget's figure page, of the home page and of the 404 page shows no build syntax (`[[=`), no broken value (NaN,
 // undefined, Infinity, [object Object]) and no raw TeX (`\frac`, `\mathbf`, `\begin`, `$$`…),
 // once the widgets have come alive. KaTeX's TeX annotation is hidden (not visible text), so a
 // formula that rendered does not count; one that did not render does.
 import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { lessonFiles, root } from '../helpers/lessons';
+import { REGISTRY } from '../../web/widgets/registry.mjs';
 import { newPage, openSite, scrollThrough, type Site } from './browser';
 
 let site: Site;
@@ -25,6 +26,7 @@ const lessonUrl = (file: string) =>
 
 const PAGES: [string, string, number][] = [
   ...lessonFiles().map((f) => [path.relative(root, f), lessonUrl(f), 200] as [string, string, number]),
+  ...REGISTRY.map((e) => [`the figure page of ${e.id}`, `/figure/${e.id}/`, 200] as [string, string, number]),
   ['the home page', '/', 200],
   ['the 404 page', '/cette-page-nexiste-pas/', 404],
 ];

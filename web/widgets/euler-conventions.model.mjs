@@ -44,7 +44,7 @@ const rotation = (stage, text) => ({
 /** @type {import('./types').Model<S, { h: number, p: number, b: number, M: Float64Array, q: Float64Array }>} */
 const model = {
   id: 'euler-conventions',
-  title: 'Cap, tangage, roulis : les trois rotations d’Euler',
+  title: 'Cap, tangage, roulis\u00a0: les trois rotations d’Euler',
   fields: {
     h: { kind: 'range', label: 'h, cap (autour de y)', min: -180, max: 180, step: 1, default: 30, unit: 'deg' },
     p: { kind: 'range', label: 'p, tangage (autour de x)', min: -90, max: 90, step: 1, default: 45, unit: 'deg' },

@@ -602,5 +602,5 @@ export function embedCode(model: Model, params: string): string {
   const base = document.body.dataset.base ?? '/';
   const src = `${location.origin}${base}figure/${model.id}/${encodeHash({ widgets: new Map([[model.id, params]]) })}`;
   const [width, height] = EMBED_SIZE[model.layout === 'wide' ? 'wide' : 'normal'];
-  return `<iframe src="${escapeHtml(src)}" title="${escapeHtml(model.title)}" width="${width}" height="${height}" loading="lazy" style="border:0"></iframe>`;
+  return `<iframe src="${escapeHtml(src)}" title="${escapeHtml(model.title)}" width="${width}" height="${height}" loading="lazy" style="border:0;max-width:100%"></iframe>`;
 }

@@ -247,8 +247,8 @@ describe('observable state', () => {
     await slider(page, 'euler-conventions', 0).focus();
     await page.keyboard.press('ArrowRight');
     await expect.poll(seen).toEqual(['user {"h":31}']);
-    await page.waitForTimeout(400);
-    expect(new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60');
+    // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
+    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60');
     await page.evaluate(() =>
       (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets
         .get('euler-conventions')!
@@ -299,8 +299,8 @@ describe('the URL hash', () => {
     await expect.poll(() => matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
     await slider(page, 'euler-conventions', 2).focus();
     await page.keyboard.press('ArrowLeft');
-    await page.waitForTimeout(500);
-    expect(new URL(page.url()).hash).toBe('#euler-conventions?h=10&p=20&b=29');
+    // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
+    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=10&p=20&b=29');
     await page.reload({ waitUntil: 'networkidle' });
     await waitLive(page, 'euler-conventions');
     const m2 = core.eulerToMatrix(r(10), r(20), r(29));
@@ -329,8 +329,8 @@ describe('the URL hash', () => {
     await expect.poll(() => matrixCells(page, 'euler-conventions')).toEqual(Array.from(m, (v) => fr(v, 4, { fixed: true })));
     await slider(page, 'euler-conventions', 1).focus();
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(500);
-    expect(new URL(page.url()).hash, 'the slide number stays').toBe(
+    // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
+    await expect.poll(() => new URL(page.url()).hash, 'the slide number stays').toBe(
       '#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60',
     );
     expect(w.errors).toEqual([]);
@@ -468,12 +468,12 @@ describe('the same widget twice on one page', () => {
     const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
     await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="q"]').textContent()).toBe(quat4(core.slerpLong(q0, q1, 0.79)));
     expect(await fig(page, 'slerp').locator('[data-key="t"]').textContent(), 'the first figure did not move').toBe('0,35');
-    await page.waitForTimeout(400);
-    expect(new URL(page.url()).hash).toBe('#slerp-2?h0=0&p0=0&b0=0&h1=150&p1=-30&b1=60&t=0.79&way=long');
+    // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
+    await expect.poll(() => new URL(page.url()).hash).toBe('#slerp-2?h0=0&p0=0&b0=0&h1=150&p1=-30&b1=60&t=0.79&way=long');
     await page.locator('#slerp-t-range').focus();
     await page.keyboard.press('ArrowRight');
-    await page.waitForTimeout(400);
-    expect(new URL(page.url()).hash).toBe(
+    // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
+    await expect.poll(() => new URL(page.url()).hash).toBe(
       '#slerp.h0=0&slerp.p0=0&slerp.b0=0&slerp.h1=150&slerp.p1=-30&slerp.b1=60&slerp.t=0.36&slerp.way=court' +
         '&slerp-2.h0=0&slerp-2.p0=0&slerp-2.b0=0&slerp-2.h1=150&slerp-2.p1=-30&slerp-2.b1=60&slerp-2.t=0.79&slerp-2.way=long',
     );

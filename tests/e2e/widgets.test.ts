@@ -330,9 +330,9 @@ describe('the URL hash', () => {
     await slider(page, 'euler-conventions', 1).focus();
     await page.keyboard.press('ArrowRight');
     // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
-    await expect.poll(() => new URL(page.url()).hash, 'the slide number stays').toBe(
-      '#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60',
-    );
+    await expect
+      .poll(() => new URL(page.url()).hash, 'the slide number stays')
+      .toBe('#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60');
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -473,10 +473,12 @@ describe('the same widget twice on one page', () => {
     await page.locator('#slerp-t-range').focus();
     await page.keyboard.press('ArrowRight');
     // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
-    await expect.poll(() => new URL(page.url()).hash).toBe(
-      '#slerp.h0=0&slerp.p0=0&slerp.b0=0&slerp.h1=150&slerp.p1=-30&slerp.b1=60&slerp.t=0.36&slerp.way=court' +
-        '&slerp-2.h0=0&slerp-2.p0=0&slerp-2.b0=0&slerp-2.h1=150&slerp-2.p1=-30&slerp-2.b1=60&slerp-2.t=0.79&slerp-2.way=long',
-    );
+    await expect
+      .poll(() => new URL(page.url()).hash)
+      .toBe(
+        '#slerp.h0=0&slerp.p0=0&slerp.b0=0&slerp.h1=150&slerp.p1=-30&slerp.b1=60&slerp.t=0.36&slerp.way=court' +
+          '&slerp-2.h0=0&slerp-2.p0=0&slerp-2.b0=0&slerp-2.h1=150&slerp-2.p1=-30&slerp-2.b1=60&slerp-2.t=0.79&slerp-2.way=long',
+      );
     await page.reload({ waitUntil: 'networkidle' });
     await expect.poll(() => fig(page, 'slerp').locator('[data-key="t"]').textContent()).toBe('0,36');
     await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,79');

@@ -7,13 +7,14 @@ use crate::rotations::euler_args;
 use glam::DVec3;
 use maths3d::drift::{drift, DriftSetup};
 use maths3d::euler;
-use maths3d::input::{self, AngleUnit, ParseError};
+use maths3d::input::{self, AngleUnit, ParseError, Shape};
 use maths3d::polar::{self, Polar};
 use maths3d::spherical;
 use maths3d::steps::Step;
 use wasm_bindgen::prelude::*;
 
-/// The longest text `parseNumber` and `parseAngle` read, in characters: far more than any
+/// The longest text `parseNumber`, `parseAngle`, `parseList`, `parseQuaternion` and
+/// `parseMatrix` read, in characters: far more than any
 /// answer, and it bounds the parser's work and depth whatever the text.
 const MAX_TEXT: usize = 200;
 
@@ -139,4 +140,26 @@ pub fn parse_angle(text: &Text, default_degrees: &Flag) -> Res<f64> {
     };
     let x = input::parse_angle(&text, unit).map_err(|e| parse_error(c, &text, e))?;
     c.scalar(x)
+}
+
+/// Reads a list, a quaternion or a matrix written the French way (see `maths3d::input`), by
+/// `kind`: 0, a list `(1 ; 2,5 ; −3)` whose component i is an angle (returned in radians)
+/// when bit i of `angles` is set, a bare number there being in radians; 1, the same with bare
+/// numbers in degrees; 2, a quaternion `[w (x y z)]`, `[w ; x ; y ; z]` or
+/// `w + xi + yj + zk`, returned [w, x, y, z]; 3, a 3×3 matrix, rows on lines or separated by
+/// `|`, returned row-major. One export for the three keeps the wasm small.
+#[wasm_bindgen(js_name = parseValues)]
+pub fn parse_values(text: &Text, kind: &Num, angles: &Num) -> Res<Floats> {
+    let c = Call("parseValues");
+    let text = c.text("text", text, MAX_TEXT);
+    let (shape, unit) = match c.count("kind", kind, 0, 3) {
+        0 => (Shape::List, AngleUnit::Radians),
+        1 => (Shape::List, AngleUnit::Degrees),
+        2 => (Shape::Quaternion, AngleUnit::Radians),
+        _ => (Shape::Matrix, AngleUnit::Radians),
+    };
+    let angles = c.count("angles", angles, 0, u32::MAX);
+    let v =
+        input::parse_values(&text, shape, angles, unit).map_err(|e| parse_error(c, &text, e))?;
+    c.many(&v)
 }

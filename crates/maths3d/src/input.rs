@@ -55,6 +55,22 @@ pub enum ParseErrorKind {
     SpaceInNumber = 13,
     /// More than [`MAX_DEPTH`] nested parentheses, signs, square roots or exponents.
     TooDeep = 14,
+    /// A unit (`rad`, `deg`…) after a value that is a plain number.
+    UnitNotExpected = 15,
+    /// A comma where a separator was meant, in a list (`(1, 2, 3)`): `;` separates, the
+    /// comma is decimal. Never guessed.
+    AmbiguousComma = 16,
+    /// An empty component in a list, a quaternion or a matrix (`(1 ; ; 2)`), reported at the
+    /// separator that follows it.
+    MissingComponent = 17,
+    /// A quaternion with other than four components, at the first one too many (or the end).
+    QuaternionComponents = 18,
+    /// A matrix with other than three rows, at the first row too many (or the end).
+    RowCount = 19,
+    /// A matrix row with other than three entries, at the first one too many (or the row's end).
+    ColumnCount = 20,
+    /// A term of `w + xi + yj + zk` written twice, at the second one.
+    RepeatedTerm = 21,
 }
 
 /// Why a text is not a number: the kind, the position (in characters of the text as typed,
@@ -83,8 +99,8 @@ struct Token {
     at: usize,
 }
 
-struct Parser {
-    tokens: Vec<Token>,
+struct Parser<'a> {
+    tokens: &'a [Token],
     pos: usize,
     /// The character count of the text: the position of "the end".
     end: usize,
@@ -92,6 +108,13 @@ struct Parser {
     /// Where the first `°` was typed.
     degree_at: Option<usize>,
     saw_pi: bool,
+    /// In a list, a quaternion or a matrix: a comma that looks like a separator is an error.
+    list: bool,
+    /// Spaces separate values (a matrix row, a quaternion's vector part): no thousands groups,
+    /// no product by juxtaposition across a space, and ` −2` after a value starts the next one.
+    spaced: bool,
+    /// Where the first decimal comma was typed.
+    comma_at: Option<usize>,
 }
 
 fn err<T>(kind: ParseErrorKind, position: usize) -> Result<T, ParseError> {
@@ -110,55 +133,66 @@ fn unexpected<T>(t: Token) -> Result<T, ParseError> {
     })
 }
 
+/// The words read as a symbol: "pi" π, "sqrt" √; a word that starts with "deg" (`deg`,
+/// `degré`, `degrés`) is the sign °, one that starts with "rad" (`rad`, `radian`, `radians`)
+/// the radian sign.
+const WORDS: [(&[char], char); 4] = [
+    (&['p', 'i'], 'π'),
+    (&['s', 'q', 'r', 't'], '√'),
+    (&['r', 'a', 'd'], RAD),
+    (&['d', 'e', 'g'], '°'),
+];
+
+/// The symbol the radian words become.
+const RAD: char = '㎭';
+
 /// Spaces: every Unicode white space (U+0020, U+00A0, U+202F, U+2009, tabs…).
 fn is_space(c: char) -> bool {
     c.is_whitespace()
 }
 
-impl Parser {
-    fn new(text: &str) -> Parser {
-        let mut raw: Vec<Token> = Vec::with_capacity(text.len());
-        let mut end = 0;
-        for (at, typed) in text.chars().enumerate() {
-            end = at + 1;
-            let c = match typed {
-                c if is_space(c) => ' ',
-                '−' | '–' | '—' => '-',
-                'º' => '°',
-                'Π' => 'π',
-                '∙' | '⋅' => '·',
-                c => c.to_ascii_lowercase(),
-            };
-            raw.push(Token { c, typed, at });
-        }
-        // the words "pi" and "sqrt" become the symbols π and √, at the place of their first letter
-        let word = |i: usize, w: &[char]| {
-            raw.len() >= i + w.len() && raw[i..i + w.len()].iter().zip(w).all(|(t, c)| t.c == *c)
+/// The tokens of `text` and its length in characters.
+fn tokenize(text: &str) -> (Vec<Token>, usize) {
+    let mut raw: Vec<Token> = Vec::with_capacity(text.len());
+    let mut end = 0;
+    for (at, typed) in text.chars().enumerate() {
+        end = at + 1;
+        let c = match typed {
+            c if is_space(c) => ' ',
+            '−' | '–' | '—' => '-',
+            'º' => '°',
+            'Π' => 'π',
+            '∙' | '⋅' => '·',
+            c => c.to_ascii_lowercase(),
         };
-        let mut tokens = Vec::with_capacity(raw.len());
-        let mut i = 0;
-        while i < raw.len() {
-            if word(i, &['p', 'i']) {
-                tokens.push(Token { c: 'π', ..raw[i] });
-                i += 2;
-            } else if word(i, &['s', 'q', 'r', 't']) {
-                tokens.push(Token { c: '√', ..raw[i] });
-                i += 4;
-            } else {
-                tokens.push(raw[i]);
-                i += 1;
+        raw.push(Token { c, typed, at });
+    }
+    // words become symbols, at the place of their first letter: "pi" π, "sqrt" √, the degree
+    // words °, the radian words ㎭ (U+33AD)
+    let word = |i: usize, w: &[char]| {
+        raw.len() >= i + w.len() && raw[i..i + w.len()].iter().zip(w).all(|(t, c)| t.c == *c)
+    };
+    let mut tokens = Vec::with_capacity(raw.len());
+    let mut i = 0;
+    while i < raw.len() {
+        let found = WORDS.iter().find(|(w, _)| word(i, w));
+        let (c, mut n) = found.map_or((raw[i].c, 1), |&(w, c)| (c, w.len()));
+        if matches!(c, '°' | RAD) {
+            // the rest of the word: `degrés`, `radians`
+            while raw
+                .get(i + n)
+                .is_some_and(|t| t.c.is_ascii_lowercase() || t.c == 'é')
+            {
+                n += 1;
             }
         }
-        Parser {
-            tokens,
-            pos: 0,
-            end,
-            depth: 0,
-            degree_at: None,
-            saw_pi: false,
-        }
+        tokens.push(Token { c, ..raw[i] });
+        i += n;
     }
+    (tokens, end)
+}
 
+impl Parser<'_> {
     #[inline(never)] // called everywhere: one copy keeps the wasm small
     fn skip_spaces(&mut self) {
         while self.tokens.get(self.pos).is_some_and(|t| t.c == ' ') {
@@ -176,8 +210,11 @@ impl Parser {
     /// The position of the next character that is not a space (or the end).
     #[inline(never)]
     fn here(&mut self) -> usize {
+        let at = self.pos;
         self.skip_spaces();
-        self.tokens.get(self.pos).map_or(self.end, |t| t.at)
+        let here = self.cursor_at();
+        self.pos = at; // the cursor stays before the spaces: they may separate values
+        here
     }
 
     /// The character right at the cursor, spaces included.
@@ -191,10 +228,12 @@ impl Parser {
 
     #[inline(never)]
     fn eat(&mut self, c: char) -> bool {
+        let at = self.pos;
         if self.peek() == Some(c) {
             self.pos += 1;
             true
         } else {
+            self.pos = at; // as in `here`
             false
         }
     }
@@ -209,6 +248,30 @@ impl Parser {
         Ok(())
     }
 
+    /// With spaces separating values: a space, then `+` or `−` right before something, as in
+    /// `0,5 −0,5`: the sign of the next value, not a subtraction (`1 − 2` and `1−2` are).
+    fn sign_starts_value(&self) -> bool {
+        let mut j = self.pos;
+        while self.tokens.get(j).is_some_and(|t| t.c == ' ') {
+            j += 1;
+        }
+        j > self.pos
+            && self.tokens.get(j).is_some_and(|t| matches!(t.c, '+' | '-'))
+            && self.tokens.get(j + 1).is_some_and(|t| t.c != ' ')
+    }
+
+    /// A second comma in a number, or a comma before a space: in a list, a separator was meant
+    /// (see [`parse_list`]); elsewhere, `kind`.
+    #[cold]
+    fn comma_error<T>(&mut self, kind: ParseErrorKind) -> Result<T, ParseError> {
+        let kind = if self.list {
+            ParseErrorKind::AmbiguousComma
+        } else {
+            kind
+        };
+        err(kind, self.cursor_at())
+    }
+
     fn starts_atom(&mut self) -> bool {
         match self.peek() {
             Some(c) => c.is_ascii_digit() || matches!(c, 'π' | '√' | '('),
@@ -219,7 +282,9 @@ impl Parser {
     fn expr(&mut self) -> Result<f64, ParseError> {
         let mut v = self.term()?;
         loop {
-            if self.eat('+') {
+            if self.spaced && self.sign_starts_value() {
+                return Ok(v);
+            } else if self.eat('+') {
                 v += self.term()?;
             } else if self.eat('-') {
                 v -= self.term()?;
@@ -241,7 +306,7 @@ impl Parser {
                     return err(ParseErrorKind::DivisionByZero, at);
                 }
                 v /= d;
-            } else if self.starts_atom() {
+            } else if !(self.spaced && self.at_cursor() == Some(' ')) && self.starts_atom() {
                 v *= self.postfix()?;
             } else {
                 return Ok(v);
@@ -375,6 +440,7 @@ impl Parser {
                     }
                     group += 1;
                 }
+                Some(' ') if self.spaced => break,
                 Some(' ') => {
                     // the run of spaces ends at j; it is in the number if a digit follows
                     let mut j = self.pos;
@@ -393,11 +459,17 @@ impl Parser {
                     group = 0;
                 }
                 Some(',' | '.') if fractional => {
-                    return err(ParseErrorKind::TwoDecimalSeparators, self.here());
+                    return self.comma_error(ParseErrorKind::TwoDecimalSeparators);
                 }
-                Some(',' | '.') => {
+                Some(c @ (',' | '.')) => {
                     fractional = true;
+                    if c == ',' {
+                        self.comma_at = self.comma_at.or(Some(self.cursor_at()));
+                    }
                     if self.digit_at(self.pos + 1).is_none() {
+                        if self.list && self.tokens.get(self.pos + 1).is_some_and(|t| t.c == ' ') {
+                            return self.comma_error(ParseErrorKind::MissingDecimals);
+                        }
                         self.pos += 1;
                         return err(ParseErrorKind::MissingDecimals, self.here());
                     }
@@ -412,33 +484,201 @@ impl Parser {
     }
 }
 
-/// Parses the whole text; with `allow_rad`, a trailing `rad` is accepted and reported.
-fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError> {
-    let mut p = Parser::new(text);
-    while p.tokens.last().is_some_and(|t| t.c == ' ') {
-        p.tokens.pop();
+/// How one value is read: a plain number, or an angle whose bare numbers are in a unit.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Read {
+    Number,
+    Angle(AngleUnit),
+}
+
+/// `tokens` without its leading and trailing spaces.
+fn trim(mut t: &[Token]) -> &[Token] {
+    while let [first, rest @ ..] = t {
+        if first.c != ' ' {
+            break;
+        }
+        t = rest;
     }
-    if p.peek().is_none() {
-        return err(ParseErrorKind::Empty, 0);
+    while let [rest @ .., last] = t {
+        if last.c != ' ' {
+            break;
+        }
+        t = rest;
     }
-    let n = p.tokens.len();
-    let explicit_rad = allow_rad
-        && n > 3
-        && p.tokens[n - 3].c == 'r'
-        && p.tokens[n - 2].c == 'a'
-        && p.tokens[n - 1].c == 'd';
-    if explicit_rad {
-        p.tokens.truncate(n - 3);
-        p.end = p.tokens[n - 4].at + 1;
+    t
+}
+
+/// The inside of `t` when the whole of it is one pair `( … )` or `[ … ]`, with the position
+/// of the closing one.
+fn unwrap(t: &[Token]) -> Option<(&[Token], usize)> {
+    let close = match t.first()?.c {
+        '(' => ')',
+        '[' => ']',
+        _ => return None,
+    };
+    let mut depth = 0;
+    for (i, tok) in t.iter().enumerate() {
+        depth += match tok.c {
+            '(' | '[' => 1,
+            ')' | ']' => -1,
+            _ => 0,
+        };
+        if depth == 0 {
+            return (i == t.len() - 1 && tok.c == close).then(|| (&t[1..i], tok.at));
+        }
     }
-    let v = p.expr()?;
-    if p.peek().is_some() {
-        return unexpected(p.tokens[p.pos]);
+    None
+}
+
+impl<'a> Parser<'a> {
+    fn over(tokens: &'a [Token], end: usize, list: bool) -> Parser<'a> {
+        Parser {
+            tokens,
+            pos: 0,
+            end,
+            depth: 0,
+            degree_at: None,
+            saw_pi: false,
+            list,
+            spaced: false,
+            comma_at: None,
+        }
     }
-    if !v.is_finite() {
-        return err(ParseErrorKind::NotFinite, 0);
+
+    /// One value: an expression, maybe followed by a radian word, read as `how`.
+    #[inline(never)]
+    fn value(&mut self, how: Read) -> Result<f64, ParseError> {
+        let start = self.here();
+        if self.list && matches!(self.peek(), None | Some(';' | '|' | ')' | ']')) {
+            return err(ParseErrorKind::MissingComponent, start);
+        }
+        self.degree_at = None;
+        self.saw_pi = false;
+        let v = self.expr()?;
+        let rad_at = self.here();
+        let rad = self.eat(RAD);
+        if !v.is_finite() {
+            return err(ParseErrorKind::NotFinite, start);
+        }
+        match how {
+            Read::Number if rad => err(ParseErrorKind::UnitNotExpected, rad_at),
+            Read::Number => self.no_degrees(v),
+            Read::Angle(_) if rad && self.degree_at.is_some() => {
+                err(ParseErrorKind::DegreesAndRadians, start)
+            }
+            Read::Angle(unit) => {
+                let radians =
+                    rad || self.degree_at.is_some() || self.saw_pi || unit == AngleUnit::Radians;
+                Ok(if radians { v } else { v.to_radians() })
+            }
+        }
     }
-    Ok((v, p, explicit_rad))
+
+    /// `v`, unless a `°` was read in it.
+    fn no_degrees(&self, v: f64) -> Result<f64, ParseError> {
+        match self.degree_at {
+            Some(at) => err(ParseErrorKind::DegreesNotExpected, at),
+            None => Ok(v),
+        }
+    }
+
+    /// Nothing left but spaces, or the error at what is left.
+    #[inline(never)]
+    fn finish(&mut self) -> Result<(), ParseError> {
+        match self.peek() {
+            Some(_) => unexpected(self.tokens[self.pos]),
+            None => Ok(()),
+        }
+    }
+
+    /// The position right at the cursor (a space included), or the end.
+    fn cursor_at(&self) -> usize {
+        self.tokens.get(self.pos).map_or(self.end, |t| t.at)
+    }
+
+    /// After spaces, another value on the same line (spaces separating values).
+    #[inline(never)]
+    fn more_on_line(&self) -> bool {
+        let mut j = self.pos;
+        while let Some(t) = self.tokens.get(j).filter(|t| t.c == ' ') {
+            if t.typed == '\n' {
+                return false;
+            }
+            j += 1;
+        }
+        j > self.pos
+            && self
+                .tokens
+                .get(j)
+                .is_some_and(|t| !matches!(t.c, ';' | '|' | ')' | ']'))
+    }
+
+    /// A line break among the spaces at the cursor, and something after them.
+    #[inline(never)]
+    fn next_line(&mut self) -> bool {
+        let from = self.pos;
+        let more = self.peek().is_some();
+        more && self.tokens[from..self.pos].iter().any(|t| t.typed == '\n')
+    }
+
+    /// `n` numbers separated by `;` or by spaces, into `out`; another count is `kind`, at the
+    /// first number too many or where one is missing.
+    #[inline(never)]
+    fn numbers(&mut self, out: &mut [f64], kind: ParseErrorKind) -> Result<(), ParseError> {
+        self.spaced = true;
+        for (i, slot) in out.iter_mut().enumerate() {
+            if i > 0 && !self.eat(';') && !self.more_on_line() {
+                return err(kind, self.cursor_at());
+            }
+            *slot = self.value(Read::Number)?;
+        }
+        if self.eat(';') || self.more_on_line() {
+            return err(kind, self.here());
+        }
+        Ok(())
+    }
+
+    /// `w + xi + yj + zk`: terms in any order, each a product (`√2/2 i`) or a unit alone.
+    #[inline(never)]
+    fn algebraic(&mut self, q: &mut [f64]) -> Result<(), ParseError> {
+        let mut seen = [false; 4];
+        let mut first = true;
+        while self.peek().is_some() {
+            let at = self.here();
+            let negative = self.eat('-');
+            if !(negative || self.eat('+') || first) {
+                self.finish()?;
+            }
+            first = false;
+            self.degree_at = None;
+            let c = match self.peek() {
+                Some('i' | 'j' | 'k') => 1.0,
+                _ => self.term()?,
+            };
+            let slot = match self.peek() {
+                Some(u @ ('i' | 'j' | 'k')) => {
+                    self.pos += 1;
+                    u as usize - 'h' as usize
+                }
+                _ => 0,
+            };
+            if seen[slot] {
+                return err(ParseErrorKind::RepeatedTerm, at);
+            }
+            if !c.is_finite() {
+                return err(ParseErrorKind::NotFinite, at);
+            }
+            seen[slot] = true;
+            q[slot] = self.no_degrees(if negative { -c } else { c })?;
+        }
+        Ok(())
+    }
+}
+
+/// Reads the whole text as one value.
+fn whole(text: &str, how: Read) -> Result<f64, ParseError> {
+    let v = values(text, Shape::List, Some(how), 0, AngleUnit::Radians)?;
+    Ok(v.first().copied().unwrap_or(0.0))
 }
 
 /// Reads a number written the French way (see the module's grammar). A `°` is refused: use
@@ -453,33 +693,206 @@ fn parse(text: &str, allow_rad: bool) -> Result<(f64, Parser, bool), ParseError>
 /// assert!(parse_number("1 00").is_err()); // a space groups exactly three digits
 /// ```
 pub fn parse_number(text: &str) -> Result<f64, ParseError> {
-    let (v, p, _) = parse(text, false)?;
-    if let Some(at) = p.degree_at {
-        return err(ParseErrorKind::DegreesNotExpected, at);
-    }
-    Ok(v)
+    whole(text, Read::Number)
 }
 
-/// Reads an angle and returns it in radians. `45°` is in degrees, `π/4`, `0,785 rad` are in
-/// radians; a bare number is read in `default_unit`.
+/// Reads an angle and returns it in radians. `45°`, `45 deg`, `45 degrés` (also `degré`,
+/// `degre`, `degres`) are in degrees: the word is the sign `°`. `π/4`, `0,785 rad` (also
+/// `radian`, `radians`, after the expression) are in radians; a bare number is read in
+/// `default_unit`.
 ///
 /// ```
 /// use maths3d::input::{parse_angle, AngleUnit};
 /// use std::f64::consts::FRAC_PI_4;
-/// for text in ["45°", "π/4", "pi/4", "0,25π", "45"] {
+/// for text in ["45°", "π/4", "pi/4", "0,25π", "45", "45 deg", "45 degrés"] {
 ///     let a = parse_angle(text, AngleUnit::Degrees).unwrap();
 ///     assert!((a - FRAC_PI_4).abs() < 1e-15, "{text}");
 /// }
 /// assert_eq!(parse_angle("1,5 rad", AngleUnit::Degrees).unwrap(), 1.5);
 /// ```
 pub fn parse_angle(text: &str, default_unit: AngleUnit) -> Result<f64, ParseError> {
-    let (v, p, explicit_rad) = parse(text, true)?;
-    if explicit_rad && p.degree_at.is_some() {
-        return err(ParseErrorKind::DegreesAndRadians, 0);
+    whole(text, Read::Angle(default_unit))
+}
+
+/// Reads a list (a vector, a point, a pair or triple of coordinates) written the French way:
+/// the components are separated by `;`, since the comma is the decimal separator:
+/// `(1 ; 2,5 ; −3)`. Parentheses or brackets around the whole list are optional:
+/// `1 ; 2,5 ; −3` and `[1 ; 2,5 ; −3]` read the same. Each component is an expression of the
+/// module's grammar (thousands groups included: `(1 000 ; 2)`).
+///
+/// Component `i` is an angle when bit `i` of `angles` is set (returned in radians, with
+/// `45°`, `45 deg`, `π/4`, `0,5 rad`; a bare number in `default_unit`), a plain number
+/// otherwise (a `°` or `rad` there is an error).
+///
+/// **The comma rule.** A comma is never taken as a separator, and a list that looks like it
+/// uses one is refused with [`ParseErrorKind::AmbiguousComma`] at the comma, rather than
+/// guessed: a comma followed by a space (`(1, 2)`), a second comma in one component
+/// (`1,2,3`), or a comma in a bracketed list of one component (`(1,2)`). `(1,5 ; 2)` is fine,
+/// and so is `1,5` (the list of one number).
+///
+/// ```
+/// use maths3d::input::{parse_list, AngleUnit, ParseErrorKind};
+/// assert_eq!(parse_list("(1 ; 2,5 ; −3)", 0, AngleUnit::Radians).unwrap(), [1.0, 2.5, -3.0]);
+/// let polar = parse_list("(2 ; 90°)", 0b10, AngleUnit::Radians).unwrap();
+/// assert_eq!(polar, [2.0, std::f64::consts::FRAC_PI_2]);
+/// let e = parse_list("(1, 2, 3)", 0, AngleUnit::Radians).unwrap_err();
+/// assert_eq!((e.kind, e.position), (ParseErrorKind::AmbiguousComma, 2));
+/// ```
+pub fn parse_list(
+    text: &str,
+    angles: u32,
+    default_unit: AngleUnit,
+) -> Result<Vec<f64>, ParseError> {
+    parse_values(text, Shape::List, angles, default_unit)
+}
+
+/// Reads a quaternion, returned as `[w, x, y, z]`, in any of the course's three ways:
+/// - `[w (x y z)]`, as the course prints it: `[0,8224 (0,4397 0,0223 0,3604)]`;
+/// - `[w ; x ; y ; z]` (or `[w x y z]`);
+/// - `w + xi + yj + zk`: terms in any order, a missing term is 0, `i` alone is 1, `−i` is −1,
+///   a coefficient is a product written before its unit (`√2/2 i`, `0,5j`, `(1+√3)/4 k`).
+///
+/// The outer brackets are optional, and the comma rule of [`parse_list`] holds. Where spaces
+/// separate the components, a component has no space inside, except around an operator
+/// (`1 − 2`): `0,5 −0,5` is two components, `1 000` too. A term given twice is
+/// [`ParseErrorKind::RepeatedTerm`]; a count other than four is
+/// [`ParseErrorKind::QuaternionComponents`].
+///
+/// ```
+/// use maths3d::input::parse_quaternion;
+/// assert_eq!(parse_quaternion("[0,5 (0,5 −0,5 0,5)]").unwrap(), [0.5, 0.5, -0.5, 0.5]);
+/// assert_eq!(parse_quaternion("[1 ; 0 ; 0 ; 0]").unwrap(), [1.0, 0.0, 0.0, 0.0]);
+/// assert_eq!(parse_quaternion("k − 2 + i").unwrap(), [-2.0, 1.0, 0.0, 1.0]);
+/// ```
+pub fn parse_quaternion(text: &str) -> Result<[f64; 4], ParseError> {
+    let v = parse_values(text, Shape::Quaternion, 0, AngleUnit::Radians)?;
+    Ok([v[0], v[1], v[2], v[3]])
+}
+
+/// Reads a 3×3 matrix, returned row-major `[m11, m12, m13, m21, …, m33]`: three rows, on
+/// three lines or separated by `|`, each of three entries separated by `;` or by spaces
+/// (as in a quaternion, see [`parse_quaternion`]). Brackets around the whole are optional;
+/// empty lines are ignored. A count other than three is [`ParseErrorKind::RowCount`] or
+/// [`ParseErrorKind::ColumnCount`].
+///
+/// ```
+/// use maths3d::input::parse_matrix;
+/// let m = parse_matrix("0 0 −1\n0 1 0\n1 0 0").unwrap();
+/// assert_eq!(m, [0.0, 0.0, -1.0, 0.0, 1.0, 0.0, 1.0, 0.0, 0.0]);
+/// assert_eq!(parse_matrix("[1 ; 0 ; 0 | 0 ; 1 ; 0 | 0 ; 0 ; 1]").unwrap()[4], 1.0);
+/// ```
+pub fn parse_matrix(text: &str) -> Result<[f64; 9], ParseError> {
+    let v = parse_values(text, Shape::Matrix, 0, AngleUnit::Radians)?;
+    let mut m = [0.0; 9];
+    m.copy_from_slice(&v);
+    Ok(m)
+}
+
+/// What [`parse_values`] reads.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shape {
+    /// A list, as [`parse_list`] reads it.
+    List = 0,
+    /// A quaternion `[w, x, y, z]`, as [`parse_quaternion`] reads it.
+    Quaternion = 4,
+    /// A 3×3 matrix, row-major, as [`parse_matrix`] reads it.
+    Matrix = 9,
+}
+
+/// Reads a list, a quaternion or a matrix (one function for the three keeps the wasm small):
+/// [`parse_list`] with `angles` and `default_unit`, [`parse_quaternion`] (4 values) or
+/// [`parse_matrix`] (9 values, row-major); `angles` and `default_unit` are ignored for the
+/// last two.
+pub fn parse_values(
+    text: &str,
+    shape: Shape,
+    angles: u32,
+    default_unit: AngleUnit,
+) -> Result<Vec<f64>, ParseError> {
+    values(text, shape, None, angles, default_unit)
+}
+
+/// [`parse_values`], or with `one`, the whole text as one value read so.
+fn values(
+    text: &str,
+    shape: Shape,
+    one: Option<Read>,
+    angles: u32,
+    default_unit: AngleUnit,
+) -> Result<Vec<f64>, ParseError> {
+    let (tokens, end) = tokenize(text);
+    let all = trim(&tokens);
+    if all.is_empty() {
+        return err(ParseErrorKind::Empty, 0);
     }
-    if p.degree_at.is_some() || p.saw_pi || explicit_rad || default_unit == AngleUnit::Radians {
-        Ok(v)
-    } else {
-        Ok(v.to_radians())
+    let (inner, bracketed, end) = match unwrap(all).filter(|_| one.is_none()) {
+        Some((inner, close)) => (inner, true, close),
+        None => (all, false, end),
+    };
+    let mut p = Parser::over(inner, end, one.is_none());
+    let mut out = Vec::with_capacity(9);
+    out.resize(shape as usize, 0.0);
+    match shape {
+        Shape::List if one.is_some() => out.push(p.value(one.unwrap_or(Read::Number))?),
+        Shape::List => p.list(angles, default_unit, &mut out)?,
+        Shape::Quaternion if inner.iter().any(|t| matches!(t.c, 'i' | 'j' | 'k')) => {
+            p.algebraic(&mut out)?
+        }
+        Shape::Quaternion => p.quaternion(&mut out)?,
+        Shape::Matrix => p.matrix(&mut out)?,
+    }
+    p.finish()?;
+    match p.comma_at {
+        Some(at) if bracketed && out.len() == 1 => err(ParseErrorKind::AmbiguousComma, at),
+        _ => Ok(out),
+    }
+}
+
+impl Parser<'_> {
+    /// The components of a list, separated by `;`.
+    fn list(&mut self, angles: u32, unit: AngleUnit, out: &mut Vec<f64>) -> Result<(), ParseError> {
+        loop {
+            let i = out.len();
+            let angle = i < 32 && angles >> i & 1 == 1;
+            let how = if angle {
+                Read::Angle(unit)
+            } else {
+                Read::Number
+            };
+            out.push(self.value(how)?);
+            if !self.eat(';') {
+                return Ok(());
+            }
+        }
+    }
+
+    /// `w (x y z)`, `w ; x ; y ; z` or `w x y z` into `q`.
+    fn quaternion(&mut self, q: &mut [f64]) -> Result<(), ParseError> {
+        self.spaced = true;
+        q[0] = self.value(Read::Number)?;
+        let spaced = self.more_on_line();
+        let open = self.eat('(');
+        if !(open || spaced || self.eat(';')) {
+            return err(ParseErrorKind::QuaternionComponents, self.cursor_at());
+        }
+        self.numbers(&mut q[1..], ParseErrorKind::QuaternionComponents)?;
+        if open && !self.eat(')') {
+            return err(ParseErrorKind::UnclosedParenthesis, self.here());
+        }
+        Ok(())
+    }
+
+    /// Three rows of three entries into `m`.
+    fn matrix(&mut self, m: &mut [f64]) -> Result<(), ParseError> {
+        for (row, entries) in m.chunks_exact_mut(3).enumerate() {
+            if row > 0 && !(self.next_line() || self.eat('|')) {
+                return err(ParseErrorKind::RowCount, self.cursor_at());
+            }
+            self.numbers(entries, ParseErrorKind::ColumnCount)?;
+        }
+        if self.next_line() || self.eat('|') {
+            return err(ParseErrorKind::RowCount, self.here());
+        }
+        Ok(())
     }
 }

@@ -78,13 +78,13 @@ describe('polaire-2d', () => {
     await theta.fill('1,5 rad');
     await theta.press('Enter');
     await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe(`${fr(core.degrees(1.5), 1)}°`);
-    await theta.fill('45 degrés');
+    await theta.fill('45 tours');
     await theta.press('Enter');
     const error = page.locator('figure[data-widget="polaire-2d"] .control-error').nth(1);
     await expect.poll(() => error.textContent()).toContain('ne se lit pas comme un nombre');
     expect(await theta.getAttribute('aria-invalid')).toBe('true');
     expect(await readout(page, 'polaire-2d', 'theta').textContent(), 'unchanged').toBe(`${fr(core.degrees(1.5), 1)}°`);
-    expect(await theta.inputValue(), 'the entry stays, to be corrected').toBe('45 degrés');
+    expect(await theta.inputValue(), 'the entry stays, to be corrected').toBe('45 tours');
     await context.close();
   });
 

@@ -79,7 +79,8 @@ const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /** Arguments that make the call succeed (buffers are made by `buffer(length, fill)`). */
 export function goodArgs(sig: Signature, buffer: (values: number[]) => unknown): unknown[] {
-  const counts = ['steps', 'samples', 'frames', 'k', 'renormalize_every'];
+  // parseValues: kind 2 reads a quaternion, `angles` is a bit mask
+  const counts = ['steps', 'samples', 'frames', 'k', 'renormalize_every', 'kind', 'angles'];
   const into: Record<string, Record<string, number[]>> = {
     quatMultiplyInto: { a: [...Q, ...Q], b: [1, 0, 0, 0, ...Q], out: new Array(8).fill(0) },
     eulerToQuaternionInto: { eulers: [0.1, 0.2, 0.3, 1, 0, -1], out: new Array(8).fill(0) },
@@ -93,7 +94,7 @@ export function goodArgs(sig: Signature, buffer: (values: number[]) => unknown):
       case 'boolean':
         return true;
       case 'string':
-        return '√2/2';
+        return sig.name === 'parseValues' ? '[√2/2 (0 √2/2 0)]' : '√2/2';
       case 'buffer':
         return buffer(into[sig.name][p.name]);
       case 'array': {

@@ -92,7 +92,7 @@ describe('entryError', () => {
   it('reads a real error of the core', () => {
     let err: unknown;
     try {
-      c.parseAngle('45 degrés', true);
+      c.parseAngle('45 tours', true);
     } catch (e) {
       err = e;
     }

@@ -194,13 +194,25 @@ const PARSE = {
     `chiffres, comme dans 1\u202f000 ou 12\u202f345,5${NBSP}: écrivez le nombre sans espace ` +
     `ou regroupez ses chiffres par trois`,
   14: () => 'l’expression est trop imbriquée (plus de 64 parenthèses, signes ou racines emboîtés)',
+  15: () => 'un nombre sans unité est attendu ici, pas un angle en radians',
+  16: () =>
+    `la virgule est le séparateur décimal${NBSP}: séparez les composantes par ${q(';')}, ` +
+    `comme dans (1${NBSP}; 2,5${NBSP}; −3)`,
+  17: () => 'il manque une composante ici',
+  18: () => `un quaternion a quatre composantes${NBSP}: écrivez [w (x y z)], [w${NBSP}; x${NBSP}; y${NBSP}; z] ou w + xi + yj + zk`,
+  19: () => `une matrice 3${NBSP}×${NBSP}3 a trois lignes, écrites sur trois lignes ou séparées par ${q('|')}`,
+  20: () => `chaque ligne d’une matrice 3${NBSP}×${NBSP}3 a trois coefficients, séparés par ${q(';')} ou par des espaces`,
+  21: () => 'ce terme apparaît deux fois (un seul terme sans unité, un seul en i, en j et en k)',
 };
+
+/** What a text fails to read as, by export (parseValues reads several shapes: none named). */
+const READ_AS = { parseNumber: ' comme un nombre', parseAngle: ' comme un nombre' };
 
 /** The message of an error, without throwing it (also used by the site to show it). */
 export function message(func, arg, code, a, b, detail, value) {
   if (code === 16) {
     const why = (PARSE[a] ?? (() => 'erreur de lecture'))(detail);
-    return `${func}${NBSP}: ${q(arg)} ne se lit pas comme un nombre${NBSP}: ${why} (caractère ${b}).`;
+    return `${func}${NBSP}: ${q(arg)} ne se lit pas${READ_AS[func] ?? ''}${NBSP}: ${why} (caractère ${b}).`;
   }
   if (code === 27) return `${func}${NBSP}: ${result(a, b)}.`;
   if (code === 28) return `${func}${NBSP}: la mémoire du module est épuisée, le résultat demandé est trop grand.`;

@@ -29,6 +29,19 @@
 //! message can name it. Nesting (parentheses, signs, √, exponents) is limited to
 //! [`MAX_DEPTH`] levels ([`ParseErrorKind::TooDeep`]), so that no text overflows the stack.
 //! The wasm layer words the errors in French.
+//!
+//! **Units in words.** A word that starts with `deg` (`deg`, `degré`, `degrés`) is the sign
+//! `°`; one that starts with `rad` (`rad`, `radian`, `radians`), written after an angle, says
+//! it is in radians: `45 deg`, `45 degrés`, `0,5 rad`.
+//!
+//! **Answers with several numbers** ([`parse_list`], [`parse_quaternion`], [`parse_matrix`],
+//! all three through [`parse_values`]): since the comma is the decimal separator, **`;`
+//! separates the components**: `(1 ; 2,5 ; −3)`. A comma that looks like a separator
+//! (`(1, 2, 3)`, `(1,2)`, `1,2,3`) is [`ParseErrorKind::AmbiguousComma`], never a guess.
+//! Brackets `( )` or `[ ]` around the whole answer are optional. In a quaternion's vector part
+//! and a matrix row, spaces may separate the components too, as the course prints them:
+//! `[0,8224 (0,4397 0,0223 0,3604)]`; there a space always separates (no thousands groups), and
+//! ` −0,5` after a component starts the next one (`1 − 2` is still a difference).
 
 use core::f64::consts::PI;
 

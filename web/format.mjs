@@ -45,10 +45,11 @@ export function fr(x, digits = 4, { fixed = false } = {}) {
  * @param {{ fixed?: boolean }} [options]
  */
 export function frMath(x, digits = 4, options = {}) {
+  // the decimal comma first: the thousands' `\,` has a comma too
   return fr(x, digits, options)
     .replace('−', '-')
-    .replace(/\u202f/g, '\\,')
-    .replace(',', '{,}');
+    .replace(',', '{,}')
+    .replace(/\u202f/g, '\\,');
 }
 
 /**

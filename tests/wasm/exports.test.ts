@@ -104,3 +104,20 @@ describe('the stable names of CONVENTIONS.md §3', () => {
     expect(Array.from(core.quatNegate([1, 2, 3, 4] as unknown as Float64Array))).toEqual([-1, -2, -3, -4]);
   });
 });
+
+describe('parseValues, the one export that reads lists, quaternions and matrices', () => {
+  it.each([
+    [0, '(1 ; 2,5 ; −3)', 0, [1, 2.5, -3]],
+    [0, '(2 ; 0,5)', 0b10, [2, 0.5]],
+    [1, '(2 ; 90)', 0b10, [2, Math.PI / 2]],
+    [2, '[0,5 (0,5 −0,5 0,5)]', 0, [0.5, 0.5, -0.5, 0.5]],
+    [3, '1 0 0 | 0 1 0 | 0 0 1', 0, [1, 0, 0, 0, 1, 0, 0, 0, 1]],
+  ])('kind %d reads %j (angles %d) as %j', (kind, text, angles, expected) => {
+    const r = core.parseValues(text as string, kind as number, angles as number);
+    expect(r).toBeInstanceOf(Float64Array);
+    expect(Array.from(r).map((x) => Math.round(x * 1e12) / 1e12)).toEqual((expected as number[]).map((x) => Math.round(x * 1e12) / 1e12));
+  });
+  it('refuses a kind outside 0–3 with a French message', () => {
+    expect(() => core.parseValues('1', 4, 0)).toThrow(/«\u00a0kind\u00a0» doit être un nombre entier entre 0 et 3/);
+  });
+});

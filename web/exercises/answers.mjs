@@ -278,12 +278,32 @@ export function gradeAngle(rad, text, { modulo = false, unit = 'deg', tolRad } =
 }
 
 /**
+ * How far the coordinates `v` are from `expected`, both put in canonical form by the core
+ * (`canonicalForm`), in units of the tolerances: `tol` on r, `tolRad` on each angle (compared
+ * modulo 360°); at the origin the angles do not count, nor, with `poleFree`, the heading at a
+ * pole. At most 1: the same point.
+ * @param {Arr} v
+ * @param {Arr} expected
+ * @param {(v: Arr) => Arr} canonicalForm
+ * @param {boolean} poleFree
+ * @param {number} tol
+ * @param {number} tolRad
+ * @param {Core} core
+ */
+function pointError(v, expected, canonicalForm, poleFree, tol, tolRad, core) {
+  const [a, b] = [canonicalForm(v), canonicalForm(expected)];
+  let worst = Math.abs(a[0] - b[0]) / tol;
+  if (b[0] <= tol) return worst;
+  const atPole = poleFree && Math.abs(b[2]) >= Math.PI / 2 - tolRad;
+  for (let i = atPole ? 2 : 1; i < a.length; i++) worst = Math.max(worst, Math.abs(core.wrapPi(a[i] - b[i])) / tolRad);
+  return worst;
+}
+
+/**
  * What the polar and spherical graders share: the answer read as a list of `n` components,
- * compared as a point (`toPoint`, through the core) within `tol` on each Cartesian coordinate.
- * @param {{ kind: Kind, n: number, layout: string, canonicalRule: string,
- *   toPoint: (v: Arr) => Arr,
- *   canonicalForm: (v: Arr) => Arr,
- *   mistakes: [string, string, (v: Float64Array) => boolean][] }} how
+ * compared with `expected` by pointError; `mistakes` are tried in order on a wrong answer.
+ * @param {{ kind: Kind, n: number, layout: string, canonicalRule: string, poleFree: boolean,
+ *   canonicalForm: (v: Arr) => Arr, mistakes: [string, string, (v: Float64Array) => Arr][] }} how
  * @param {Arr} expected
  * @param {string} text
  * @param {{ canonical?: boolean, unit?: 'deg' | 'rad', tol?: number, tolRad?: number }} options
@@ -291,15 +311,15 @@ export function gradeAngle(rad, text, { modulo = false, unit = 'deg', tolRad } =
  * @returns {Verdict}
  */
 function gradePoint(how, expected, text, { canonical = false, unit = 'deg', tol = 1e-3, tolRad }, core) {
-  const tolerance = `${plusMinus(tol)} sur chaque coordonnée cartésienne du point`;
+  const aTol = tolRad ?? core.radians(0.1);
+  const tolerance = `${plusMinus(tol)} sur r, ±${degreesText(aTol, core)} sur les angles`;
   const v = parseAnswer(how.kind, text, core, { unit });
   if (!(v instanceof Float64Array)) return syntax(/** @type {ParseFailure} */ (v), tolerance);
   if (v.length !== how.n) return wrongCount(how.n, how.layout, v.length, tolerance);
   const extra = { value: v, echo: echoTeX(how.kind, v, core) };
-  const target = how.toPoint(expected);
-  const d = gap(how.toPoint(v), target);
-  if (d <= tol) {
-    const aTol = tolRad ?? core.radians(0.1);
+  const error = (/** @type {Arr} */ w) => pointError(w, expected, how.canonicalForm, how.poleFree, tol, aTol, core);
+  const e = error(v);
+  if (e <= 1) {
     const c = how.canonicalForm(v);
     const isCanonical = Math.abs(c[0] - v[0]) <= tol && gap(Array.from(c).slice(1), Array.from(v).slice(1)) <= aTol;
     if (canonical && !isCanonical) {
@@ -310,10 +330,10 @@ function gradePoint(how, expected, text, { canonical = false, unit = 'deg', tol 
         extra,
       );
     }
-    return verdict('juste', `Juste${NBSP}: c’est le point attendu, à ${plusMinus(tol)} près.`, tolerance, extra);
+    return verdict('juste', `Juste${NBSP}: c’est le point attendu (${tolerance}).`, tolerance, extra);
   }
   const otherUnit = parseAnswer(how.kind, text, core, { unit: unit === 'deg' ? 'rad' : 'deg' });
-  if (otherUnit instanceof Float64Array && gap(how.toPoint(otherUnit), target) <= tol) {
+  if (otherUnit instanceof Float64Array && error(otherUnit) <= 1) {
     return verdict(
       'unite',
       `Degrés et radians confondus${NBSP}: précisez l’unité des angles («${NBSP}°${NBSP}» ou «${NBSP}rad${NBSP}»).`,
@@ -321,16 +341,24 @@ function gradePoint(how, expected, text, { canonical = false, unit = 'deg', tol 
       extra,
     );
   }
-  for (const [reason, message, test] of how.mistakes) if (test(v)) return verdict(reason, message, tolerance, extra);
-  return closeOrWrong(d, tol, tolerance, extra);
+  for (const [reason, message, as] of how.mistakes) if (error(as(v)) <= 1) return verdict(reason, message, tolerance, extra);
+  if (e <= 10) {
+    return verdict(
+      'tolerance',
+      `Presque${NBSP}: votre réponse est proche, mais pas à ${tolerance} près. Gardez plus de décimales.`,
+      tolerance,
+      extra,
+    );
+  }
+  return verdict('faux', `Ce n’est pas le point attendu (tolérance${NBSP}: ${tolerance}).`, tolerance, extra);
 }
 
 /**
  * Grades a polar pair [r, θ] (θ in radians): any alias of the same point is right, unless
  * `canonical`, where an alias is 'non-canonique' (r ≥ 0, −180° < θ ≤ 180°, r = 0 ⇒ θ = 0,
- * checked with the core's canonicalPolar). Compared as points (the core's polarToCartesian),
- * within ±`tol` (0,001) on x and y; `unit` reads bare angles ('deg'); `tolRad` (0,1°) is the
- * margin of the canonical check. (r ; −θ) is 'signe'.
+ * checked with the core's canonicalPolar). Both pairs are put in canonical form by the core and
+ * compared within ±`tol` (0,001) on r and ±`tolRad` (0,1°) on θ, modulo 360°; `unit` reads bare
+ * angles ('deg'). (r ; −θ) is 'signe'.
  * @param {Arr} expected [r, θ]
  * @param {string} text
  * @param {{ canonical?: boolean, unit?: 'deg' | 'rad', tol?: number, tolRad?: number }} options
@@ -338,24 +366,15 @@ function gradePoint(how, expected, text, { canonical = false, unit = 'deg', tol 
  * @returns {Verdict}
  */
 export function gradePolar(expected, text, options = {}, core) {
-  const toPoint = (/** @type {Arr} */ v) => core.polarToCartesian(v[0], v[1]);
-  const target = toPoint(expected);
-  const tol = options.tol ?? 1e-3;
   return gradePoint(
     {
       kind: 'polar',
       n: 2,
       layout: '(r\u00a0; θ)',
-      canonicalRule: `r ≥ 0, −180° < θ ≤ 180°, θ = 0 si r = 0`,
-      toPoint,
+      canonicalRule: 'r ≥ 0, −180° < θ ≤ 180°, θ = 0 si r = 0',
+      poleFree: false,
       canonicalForm: (v) => core.canonicalPolar(v[0], v[1]),
-      mistakes: [
-        [
-          'signe',
-          `Erreur de signe sur θ${NBSP}: le sens trigonométrique est le sens positif.`,
-          (v) => gap(toPoint([v[0], -v[1]]), target) <= tol,
-        ],
-      ],
+      mistakes: [['signe', `Erreur de signe sur θ${NBSP}: le sens trigonométrique est le sens positif.`, (v) => [v[0], -v[1]]]],
     },
     expected,
     text,
@@ -366,11 +385,11 @@ export function gradePolar(expected, text, options = {}, core) {
 
 /**
  * Grades spherical coordinates [r, h, p] in the course's heading/pitch convention (angles in
- * radians; x = r cos p sin h, y = −r sin p, z = r cos p cos h: the core's
+ * radians; x = r cos p sin h, y = −r sin p, z = r cos p cos h, as the core's
  * sphericalHpToCartesian). Any alias is right unless `canonical` ('non-canonique': r ≥ 0,
  * −180° < h ≤ 180°, −90° ≤ p ≤ 90°, h = 0 at a pole, r = 0 ⇒ h = p = 0: the core's
- * canonicalSphericalHp). The math convention (r ; θ ; φ) of the same Cartesian point is
- * 'convention'. Tolerances as gradePolar.
+ * canonicalSphericalHp). The math convention (r ; θ ; φ) of the same Cartesian point
+ * (sphericalToCartesian) is 'convention'. Tolerances as gradePolar; at a pole h does not count.
  * @param {Arr} expected [r, h, p]
  * @param {string} text
  * @param {{ canonical?: boolean, unit?: 'deg' | 'rad', tol?: number, tolRad?: number }} options
@@ -378,24 +397,25 @@ export function gradePolar(expected, text, options = {}, core) {
  * @returns {Verdict}
  */
 export function gradeSpherical(expected, text, options = {}, core) {
-  const toPoint = (/** @type {Arr} */ v) => core.sphericalHpToCartesian(v[0], v[1], v[2]);
-  const target = toPoint(expected);
-  const tol = options.tol ?? 1e-3;
-  const math = (/** @type {Arr} */ v) => core.sphericalToCartesian(v[0], v[1], v[2]);
+  /** The course's (r, h, p) of the point whose math coordinates are `v`. */
+  const fromMath = (/** @type {Arr} */ v) => {
+    const [x, y, z] = core.sphericalToCartesian(v[0], v[1], v[2]);
+    return core.cartesianToSphericalHp(x, y, z);
+  };
   return gradePoint(
     {
       kind: 'spherical',
       n: 3,
       layout: '(r\u00a0; h\u00a0; p)',
-      canonicalRule: `r ≥ 0, −180° < h ≤ 180°, −90° ≤ p ≤ 90°, h = 0 si |p| = 90°, h = p = 0 si r = 0`,
-      toPoint,
+      canonicalRule: 'r ≥ 0, −180° < h ≤ 180°, −90° ≤ p ≤ 90°, h = 0 si |p| = 90°, h = p = 0 si r = 0',
+      poleFree: true,
       canonicalForm: (v) => core.canonicalSphericalHp(v[0], v[1], v[2]),
       mistakes: [
         [
           'convention',
           `Ce sont les coordonnées sphériques de la convention mathématique (r${NBSP}; θ${NBSP}; φ), axe z vertical${NBSP}: ` +
-            `le cours demande le cap h et le tangage p (repère main gauche, y vers le haut).`,
-          (v) => gap(math(v), target) <= tol,
+            'le cours demande le cap h et le tangage p (repère main gauche, y vers le haut).',
+          fromMath,
         ],
       ],
     },

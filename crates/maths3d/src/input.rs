@@ -126,8 +126,6 @@ struct Parser<'a> {
     /// Spaces separate values (a matrix row, a quaternion's vector part): no thousands groups,
     /// no product by juxtaposition across a space, and ` −2` after a value starts the next one.
     spaced: bool,
-    /// Where the first decimal comma was typed.
-    comma_at: Option<usize>,
 }
 
 fn err<T>(kind: ParseErrorKind, position: usize) -> Result<T, ParseError> {
@@ -183,7 +181,9 @@ fn tokenize(text: &str) -> (Vec<Token>, usize) {
     // words become symbols, at the place of their first letter: "pi" π, "sqrt" √, the degree
     // words °, the radian words ㎭ (U+33AD)
     let word = |i: usize, w: &[char]| {
-        raw.len() >= i + w.len() && raw[i..i + w.len()].iter().zip(w).all(|(t, c)| t.c == *c)
+        // `get`: no slice panic in the wasm
+        raw.get(i..i + w.len())
+            .is_some_and(|r| r.iter().zip(w).all(|(t, c)| t.c == *c))
     };
     let mut tokens = Vec::with_capacity(raw.len());
     let mut i = 0;
@@ -264,10 +264,7 @@ impl Parser<'_> {
     /// With spaces separating values: a space, then `+` or `−` right before something, as in
     /// `0,5 −0,5`: the sign of the next value, not a subtraction (`1 − 2` and `1−2` are).
     fn sign_starts_value(&self) -> bool {
-        let mut j = self.pos;
-        while self.tokens.get(j).is_some_and(|t| t.c == ' ') {
-            j += 1;
-        }
+        let (j, _) = self.spaces_ahead();
         j > self.pos
             && self.tokens.get(j).is_some_and(|t| matches!(t.c, '+' | '-'))
             && self.tokens.get(j + 1).is_some_and(|t| t.c != ' ')
@@ -283,6 +280,18 @@ impl Parser<'_> {
             kind
         };
         err(kind, self.cursor_at())
+    }
+
+    /// Where the spaces at the cursor end, and whether one of them is a line break.
+    #[inline(never)]
+    fn spaces_ahead(&self) -> (usize, bool) {
+        let mut j = self.pos;
+        let mut newline = false;
+        while let Some(t) = self.tokens.get(j).filter(|t| t.c == ' ') {
+            newline |= t.typed == '\n';
+            j += 1;
+        }
+        (j, newline)
     }
 
     fn starts_atom(&mut self) -> bool {
@@ -474,11 +483,8 @@ impl Parser<'_> {
                 Some(',' | '.') if fractional => {
                     return self.comma_error(ParseErrorKind::TwoDecimalSeparators);
                 }
-                Some(c @ (',' | '.')) => {
+                Some(',' | '.') => {
                     fractional = true;
-                    if c == ',' {
-                        self.comma_at = self.comma_at.or(Some(self.cursor_at()));
-                    }
                     if self.digit_at(self.pos + 1).is_none() {
                         if self.list && self.tokens.get(self.pos + 1).is_some_and(|t| t.c == ' ') {
                             return self.comma_error(ParseErrorKind::MissingDecimals);
@@ -537,7 +543,8 @@ fn unwrap(t: &[Token]) -> Option<(&[Token], usize)> {
             _ => 0,
         };
         if depth == 0 {
-            return (i == t.len() - 1 && tok.c == close).then(|| (&t[1..i], tok.at));
+            let inner = t.get(1..i).filter(|_| i == t.len() - 1 && tok.c == close);
+            return inner.map(|inner| (inner, tok.at));
         }
     }
     None
@@ -554,7 +561,6 @@ impl<'a> Parser<'a> {
             saw_pi: false,
             list,
             spaced: false,
-            comma_at: None,
         }
     }
 
@@ -612,14 +618,9 @@ impl<'a> Parser<'a> {
     /// After spaces, another value on the same line (spaces separating values).
     #[inline(never)]
     fn more_on_line(&self) -> bool {
-        let mut j = self.pos;
-        while let Some(t) = self.tokens.get(j).filter(|t| t.c == ' ') {
-            if t.typed == '\n' {
-                return false;
-            }
-            j += 1;
-        }
+        let (j, newline) = self.spaces_ahead();
         j > self.pos
+            && !newline
             && self
                 .tokens
                 .get(j)
@@ -628,10 +629,9 @@ impl<'a> Parser<'a> {
 
     /// A line break among the spaces at the cursor, and something after them.
     #[inline(never)]
-    fn next_line(&mut self) -> bool {
-        let from = self.pos;
-        let more = self.peek().is_some();
-        more && self.tokens[from..self.pos].iter().any(|t| t.typed == '\n')
+    fn next_line(&self) -> bool {
+        let (j, newline) = self.spaces_ahead();
+        newline && j < self.tokens.len()
     }
 
     /// `n` numbers separated by `;` or by spaces, into `out`; another count is `kind`, at the
@@ -654,15 +654,13 @@ impl<'a> Parser<'a> {
     /// `w + xi + yj + zk`: terms in any order, each a product (`√2/2 i`) or a unit alone.
     #[inline(never)]
     fn algebraic(&mut self, q: &mut [f64]) -> Result<(), ParseError> {
-        let mut seen = [false; 4];
-        let mut first = true;
+        let mut seen = 0u32; // bit k: the term of slot k is read; none before the first term
         while self.peek().is_some() {
             let at = self.here();
             let negative = self.eat('-');
-            if !(negative || self.eat('+') || first) {
+            if !(negative || self.eat('+') || seen == 0) {
                 self.finish()?;
             }
-            first = false;
             self.degree_at = None;
             let c = match self.peek() {
                 Some('i' | 'j' | 'k') => 1.0,
@@ -675,20 +673,24 @@ impl<'a> Parser<'a> {
                 }
                 _ => 0,
             };
-            if seen[slot] {
+            if seen >> slot & 1 == 1 {
                 return err(ParseErrorKind::RepeatedTerm, at);
             }
             if !c.is_finite() {
                 return err(ParseErrorKind::NotFinite, at);
             }
-            seen[slot] = true;
-            q[slot] = self.no_degrees(if negative { -c } else { c })?;
+            seen |= 1 << slot;
+            let v = self.no_degrees(if negative { -c } else { c })?;
+            if let Some(x) = q.get_mut(slot) {
+                *x = v;
+            }
         }
         Ok(())
     }
 }
 
 /// Reads the whole text as one value.
+#[inline(never)]
 fn whole(text: &str, how: Read) -> Result<f64, ParseError> {
     let v = values(text, Shape::List, Some(how), 0, AngleUnit::Radians)?;
     Ok(v.first().copied().unwrap_or(0.0))
@@ -855,8 +857,9 @@ fn values(
         Shape::Matrix => p.matrix(&mut out)?,
     }
     p.finish()?;
-    match p.comma_at {
-        Some(at) if bracketed && out.len() == 1 => err(ParseErrorKind::AmbiguousComma, at),
+    // `(1,5)`: a pair written with a comma, or one number in brackets? Not guessed.
+    match inner.iter().find(|t| t.c == ',') {
+        Some(comma) if bracketed && out.len() == 1 => err(ParseErrorKind::AmbiguousComma, comma.at),
         _ => Ok(out),
     }
 }
@@ -888,7 +891,8 @@ impl Parser<'_> {
         if !(open || spaced || self.eat(';')) {
             return err(ParseErrorKind::QuaternionComponents, self.cursor_at());
         }
-        self.numbers(&mut q[1..], ParseErrorKind::QuaternionComponents)?;
+        let vector = q.get_mut(1..).unwrap_or_default();
+        self.numbers(vector, ParseErrorKind::QuaternionComponents)?;
         if open && !self.eat(')') {
             return err(ParseErrorKind::UnclosedParenthesis, self.here());
         }

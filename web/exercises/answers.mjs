@@ -194,7 +194,7 @@ function wrongCount(/** @type {number} */ want, /** @type {string} */ layout, /*
   const n = got === 1 ? 'une seule' : fr(got);
   return verdict(
     'forme',
-    `La réponse attendue a ${fr(want)}${NBSP}composantes, ${layout}, séparées par «${NBSP};${NBSP}»${NBSP}: la vôtre en a ${n}.`,
+    `La réponse attendue a ${fr(want)}${NBSP}composantes ${layout}, séparées par «${NBSP};${NBSP}»${NBSP}: la vôtre en a ${n}.`,
     tolerance,
   );
 }

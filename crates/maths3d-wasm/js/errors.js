@@ -196,8 +196,7 @@ const PARSE = {
   14: () => 'l’expression est trop imbriquée (plus de 64 parenthèses, signes ou racines emboîtés)',
   15: () => 'un nombre sans unité est attendu ici, pas un angle en radians',
   16: () =>
-    `la virgule est le séparateur décimal${NBSP}: séparez les composantes par ${q(';')}, ` +
-    `comme dans (1${NBSP}; 2,5${NBSP}; −3)`,
+    `la virgule est le séparateur décimal${NBSP}: séparez les composantes par ${q(';')}, ` + `comme dans (1${NBSP}; 2,5${NBSP}; −3)`,
   17: () => 'il manque une composante ici',
   18: () => `un quaternion a quatre composantes${NBSP}: écrivez [w (x y z)], [w${NBSP}; x${NBSP}; y${NBSP}; z] ou w + xi + yj + zk`,
   19: () => `une matrice 3${NBSP}×${NBSP}3 a trois lignes, écrites sur trois lignes ou séparées par ${q('|')}`,

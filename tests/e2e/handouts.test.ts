@@ -117,23 +117,27 @@ describe('handouts', () => {
     const lengths: Record<number, number> = { 2: 7, 4: 15, 6: 60 };
     await page.route(`${site.url}${url}`, async (route) => {
       const res = await route.fetch();
-      let n = 0;
-      const html = (await res.text()).replace(/<p class="handout-no-notes">[^<]*<\/p>/g, (m) => {
-        n++;
-        return lengths[n] ? notes(lengths[n]) : m;
-      });
+      let html = await res.text();
+      // the notes of slides 2, 4 and 6 (written or not in the lesson) replaced by ours
+      for (const [n, count] of Object.entries(lengths)) {
+        html = html.replace(
+          new RegExp(`(<article class="handout-slide" data-n="${n}"[\\s\\S]*?<div class="handout-notes">)[\\s\\S]*?(</div>\\s*</article>)`),
+          (_m, open: string, close: string) => `${open}${notes(count)}${close}`,
+        );
+      }
       await route.fulfill({ response: res, body: html });
     });
     await open(page, url);
     const rows = await page.$$eval('.handout-slide', (s) =>
       s.map((e) => `${(e as HTMLElement).dataset.n}:${(e as HTMLElement).dataset.row}`),
     );
-    const long = rows.filter((r) => !r.endsWith(':tiers'));
-    expect(long.slice(0, 3), 'rows of the slides with notes').toEqual(['2:moitie', '4:page', '6:page']);
-    expect(long.slice(3).length, 'the longest notes go on over more pages').toBeGreaterThan(0);
+    const ours = rows.filter((r) => ['2', '4', '6'].includes(r.split(':')[0]));
+    expect(ours.slice(0, 3), 'rows of the slides given notes').toEqual(['2:moitie', '4:page', '6:page']);
+    const more = ours.slice(3);
+    expect(more.length, 'the longest notes go on over more pages').toBeGreaterThan(0);
     expect(
-      long.slice(3).every((r) => r === '6:suite'),
-      `pages of notes going on: ${long.slice(3)}`,
+      more.every((r) => r === '6:suite'),
+      `pages of notes going on: ${more}`,
     ).toBe(true);
     const shrunk = await page.$eval('.handout-slide[data-n="6"] .handout-notes', (n) => (n as HTMLElement).style.fontSize);
     expect(shrunk, 'the longest notes are set smaller before going on over a page').toBe('80%');

@@ -30,6 +30,24 @@ describe('decodeHash', () => {
     expect(obj(decodeHash('#polaire-2d.r=2&polaire-2d.theta=-45')?.widgets)).toEqual({ 'polaire-2d': { r: '2', theta: '-45' } });
   });
 
+  it('reads « #<slide>?k=v » as a slide of the slide view and its widget’s state, not as a widget id', () => {
+    const h = decodeHash('#5?t=0.5&way=long');
+    expect(h && { slide: h.slide, params: h.params, widgets: obj(h.widgets), malformed: h.malformed }).toEqual({
+      slide: 5,
+      params: { t: '0.5', way: 'long' },
+      widgets: {},
+      malformed: false,
+    });
+    // a number of any length reaches the slide view, which says there is no such slide
+    expect(decodeHash('#0?t=1')?.slide).toBe(0);
+    expect(decodeHash('#123456?t=1')?.slide).toBe(123456);
+    expect(decodeHash('#5?t=%E0%A4%A')?.malformed).toBe(true);
+    // a widget id that merely contains digits is still a widget
+    expect(obj(decodeHash('#slerp-2?t=0.5')?.widgets)).toEqual({ 'slerp-2': { t: '0.5' } });
+    expect(decodeHash('#slerp-2?t=0.5')?.params).toBeNull();
+    expect(decodeHash('#3&slerp.t=0.5')?.params).toBeNull();
+  });
+
   it('gives null for a plain anchor or an empty hash', () => {
     for (const h of ['', '#', '#polaire-2d', '#sommaire', '#a.b']) expect(decodeHash(h), h).toBeNull();
   });
@@ -55,6 +73,14 @@ describe('encodeHash', () => {
     expect(hash).toBe('#4&slerp.t=0.5&slerp.way=long&slerp-2.t=0.9');
     expect(obj(decodeHash(hash)!.widgets)).toEqual({ slerp: { t: '0.5', way: 'long' }, 'slerp-2': { t: '0.9' } });
     expect(encodeHash({ widgets: new Map() })).toBe('');
+  });
+
+  it('writes a slide and its widget’s state as « #<slide>?k=v », which reads back the same', () => {
+    const hash = encodeHash({ slide: 5, params: 't=0.5&way=long' });
+    expect(hash).toBe('#5?t=0.5&way=long');
+    expect(decodeHash(hash)?.params).toEqual({ t: '0.5', way: 'long' });
+    expect(encodeHash({ slide: 5 })).toBe('#5');
+    expect(encodeHash({ slide: 5, params: '' })).toBe('#5');
   });
 
   it('round-trips a whole state through the hash, percent-encoding included', () => {

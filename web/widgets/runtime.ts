@@ -34,6 +34,24 @@ function pageNotice(message: string): void {
   el.hidden = !message;
 }
 
+/**
+ * Gives a host the state a link asks for, validated: keys the link does not give keep the
+ * lesson's starting state; a bad link gets a French notice and the lesson's state. True if the
+ * link's state was applied.
+ */
+export function applyLink(host: Host, params: Record<string, string>, malformed: boolean): boolean {
+  const { state, errors } = parseState(host.model.fields, params);
+  if (malformed || errors.length) {
+    const why = malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
+    host.replace(host.initial, 'link');
+    host.status(`Le lien ne décrit pas un état valide de cette figure (${why})\u00a0: l’état de départ est rétabli.`, 'link');
+    return false;
+  }
+  const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
+  host.replace({ ...host.initial, ...given }, 'link');
+  return true;
+}
+
 /** The hosts of the page, by instance id, and what the URL hash says of them. */
 class Page {
   readonly hosts = new Map<string, Host>();
@@ -69,18 +87,8 @@ class Page {
       const host = this.hosts.get(id);
       if (!host) continue;
       first ??= host;
-      const { state, errors } = parseState(host.model.fields, params);
-      if (target.malformed || errors.length) {
-        const why = target.malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
-        host.replace(host.initial, 'link');
-        host.status(`Le lien ne décrit pas un état valide de cette figure (${why})\u00a0: l’état de départ est rétabli.`, 'link');
-        this.linked.delete(id);
-      } else {
-        // keys the link does not give keep the lesson's starting state
-        const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
-        host.replace({ ...host.initial, ...given }, 'link');
-        this.linked.add(id);
-      }
+      if (applyLink(host, params, target.malformed)) this.linked.add(id);
+      else this.linked.delete(id);
     }
     first?.figure.scrollIntoView({ block: 'start' });
   }
@@ -104,7 +112,16 @@ class Page {
 export const hosts = new Map<string, Host>();
 (globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets = hosts;
 
-export function startWidgets(): void {
+export interface RuntimeOptions {
+  /**
+   * false on the slide view: the deck owns the URL hash (`#<n>?…`), so the runtime neither
+   * reads it, nor scrolls to a figure, nor rewrites it.
+   */
+  hash?: boolean;
+}
+
+/** Starts every widget of the page; returns the hosts by instance id. */
+export function startWidgets({ hash = true }: RuntimeOptions = {}): Map<string, Host> {
   const pool = new ContextPool();
   const page = new Page();
   for (const figure of document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')) {
@@ -118,14 +135,17 @@ export function startWidgets(): void {
       /* the build wrote it; defaults if it was damaged */
     }
     const host = new Host(figure, id, e, parseState(e.model.fields, initial).state, pool);
-    host.subscribe((c) => {
-      if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
-    });
+    if (hash)
+      host.subscribe((c) => {
+        if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
+      });
     page.hosts.set(id, host);
     hosts.set(id, host);
   }
-  page.fromHash();
-  addEventListener('hashchange', () => page.fromHash());
+  if (hash) {
+    page.fromHash();
+    addEventListener('hashchange', () => page.fromHash());
+  }
 
   const byFigure = new Map([...page.hosts.values()].map((h) => [h.figure, h]));
   const near = new Set<Host>();
@@ -211,4 +231,5 @@ export function startWidgets(): void {
   addEventListener('beforeprint', () => {
     for (const h of hosts.values()) h.snapshot();
   });
+  return hosts;
 }

@@ -3,8 +3,10 @@
 // fields (fields.mjs). Every value coming from outside (a hash, a lesson's attributes, a
 // second window) is validated here: a bad one gets a French message and its default.
 //
-// The URL hash, read and written only here. Three forms:
+// The URL hash, read and written only here. Four forms:
 //   #section                              a plain anchor: no state
+//   #<slide>?k=v&k=v                      a slide of the slide view (an all-digit id before `?`)
+//                                         and the state of that slide's widget: `#5?t=0.5`
 //   #<instance>?k=v&k=v                   one widget (the historical form, still written when a
 //                                         single widget has state and there is no slide number):
 //                                         `#slerp?h0=0&p0=0&b0=0&h1=150&p1=-30&b1=60&t=0.5&way=court`
@@ -20,7 +22,12 @@ import { KINDS, readField } from './fields.mjs';
 /**
  * @typedef {import('./fields.mjs').Field} Field
  * @typedef {import('./fields.mjs').State} State
- * @typedef {{ slide: number | null, widgets: Map<string, Record<string, string>>, malformed: boolean }} HashState
+ * @typedef {{
+ *   slide: number | null,
+ *   widgets: Map<string, Record<string, string>>,
+ *   params: Record<string, string> | null,
+ *   malformed: boolean,
+ * }} HashState  `params`: the state of the slide's own widget (`#5?t=0.5`), else null
  */
 
 /**
@@ -80,7 +87,7 @@ export function decodeHash(hash) {
   const h = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!h) return null;
   /** @type {HashState} */
-  const out = { slide: null, widgets: new Map(), malformed: false };
+  const out = { slide: null, widgets: new Map(), params: null, malformed: false };
   const dec = (/** @type {string} */ s) => {
     try {
       return decodeURIComponent(s.replace(/\+/g, ' '));
@@ -101,7 +108,12 @@ export function decodeHash(hash) {
       if (k === null || v === null) continue;
       params[k] = v;
     }
-    out.widgets.set(single[1], params);
+    if (/^\d+$/.test(single[1])) {
+      // `#5?t=0.5`: slide 5 and its widget's state (a number of any length: the slide view says
+      // in French when there is no such slide)
+      out.slide = Number(single[1]);
+      out.params = params;
+    } else out.widgets.set(single[1], params);
     return out;
   }
   const parts = h.split('&');
@@ -124,15 +136,18 @@ export function decodeHash(hash) {
 }
 
 /**
- * Writes a hash: the single-widget form when there is one widget and no slide, else the
- * multi form. Params are already serialized (`serialize`) per instance.
- * @param {{ slide?: number | null, widgets: Map<string, string> }} s  instance → `k=v&k=v`
+ * Writes a hash: `#<slide>?k=v` for a slide and its widget's state (`params`), the
+ * single-widget form when there is one widget and no slide, else the multi form. Params are
+ * already serialized (`serialize`).
+ * @param {{ slide?: number | null, widgets?: Map<string, string>, params?: string | null }} s
+ *   widgets: instance → `k=v&k=v`; params: the slide's own widget, `k=v&k=v`
  * @returns {string}  with its leading `#`, or '' when there is nothing to say
  */
-export function encodeHash({ slide = null, widgets }) {
+export function encodeHash({ slide = null, widgets = new Map(), params = null }) {
+  if (slide !== null && params && widgets.size === 0) return `#${slide}?${params}`;
   if (slide === null && widgets.size === 1) {
-    const [[id, params]] = widgets;
-    return `#${id}?${params}`;
+    const [[id, kv]] = widgets;
+    return `#${id}?${kv}`;
   }
   const parts = slide === null ? [] : [String(slide)];
   for (const [id, params] of widgets) {

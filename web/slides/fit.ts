@@ -1,0 +1,56 @@
+// The stage: a fixed logical size (1280 × 720), scaled to its box and centred (letterboxed);
+// a slide whose content still overflows after the splitter's estimate gets its type shrunk, by
+// steps, down to a floor (CSS `zoom` on the slide's body, which shrinks the widgets' controls
+// with the text).
+export const STAGE_W = 1280;
+export const STAGE_H = 720;
+
+/** Scales the stage to fit its box; returns the scale. */
+export function scaleStage(box: HTMLElement, stage: HTMLElement): number {
+  const r = box.getBoundingClientRect();
+  const s = Math.max(0.05, Math.min(r.width / STAGE_W, r.height / STAGE_H));
+  const x = (r.width - STAGE_W * s) / 2;
+  const y = (r.height - STAGE_H * s) / 2;
+  stage.style.transform = `translate(${x}px, ${y}px) scale(${s})`;
+  return s;
+}
+
+/** Elements that scroll on their own in a lesson (wide formulas, tables). */
+const SCROLLERS = '.katex-display, .table-scroll, pre';
+
+/** True when something of the slide's body lies outside it, or scrolls. */
+export function overflows(body: HTMLElement): boolean {
+  if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1) return true;
+  const box = body.getBoundingClientRect();
+  const tol = 1;
+  for (const el of body.querySelectorAll<HTMLElement>('*')) {
+    const r = el.getBoundingClientRect();
+    if (r.width === 0 && r.height === 0) continue;
+    if (r.bottom > box.bottom + tol || r.right > box.right + tol || r.left < box.left - tol || r.top < box.top - tol) return true;
+  }
+  for (const el of body.querySelectorAll<HTMLElement>(SCROLLERS)) if (el.scrollWidth > el.clientWidth + 1) return true;
+  return false;
+}
+
+/** The zoom a slide starts from, and the smallest one it may get. */
+function zoomRange(slide: HTMLElement): [number, number] {
+  return slide.classList.contains('slide-figure') ? [1.05, 0.62] : [1.5, 0.8];
+}
+
+/**
+ * Gives a shown slide the largest zoom (from its kind's start, by steps of 6 %, down to the
+ * floor) at which its body fits the stage. Returns the zoom.
+ */
+export function fitSlide(slide: HTMLElement): number {
+  const body = slide.querySelector<HTMLElement>('.slide-body');
+  if (!body || slide.hidden) return 1;
+  const [start, floor] = zoomRange(slide);
+  let zoom = start;
+  body.style.setProperty('zoom', String(zoom));
+  while (zoom > floor && overflows(body)) {
+    zoom = Math.max(floor, Math.round(zoom * 0.94 * 1000) / 1000);
+    body.style.setProperty('zoom', String(zoom));
+  }
+  slide.dataset.zoom = String(zoom);
+  return zoom;
+}

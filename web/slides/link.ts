@@ -1,0 +1,111 @@
+// The slide view's URL: `#<n>` for slide n, `#<n>?clé=valeur&…` with the state of that slide's
+// widget (state.mjs writes and reads it). A link opens that slide in that state; a bad state
+// gets the French notice and the lesson's state, a slide that does not exist slide 1 and a
+// notice. Older forms still land somewhere sensible: a section's anchor opens its slide, a
+// widget's link (`#slerp?t=0.5`) opens the widget's slide.
+import { applyLink } from '../widgets/runtime';
+import type { Host } from '../widgets/host';
+import { decodeHash, encodeHash, serialize } from '../widgets/state.mjs';
+import { deckNotice, type Deck } from './deck';
+
+const WRITE_DELAY = 250;
+
+/** A short, safe echo of what a link said (shown as text, never as HTML). */
+const echo = (s: string) => `«\u00a0${s.slice(0, 40)}\u00a0»`;
+
+export class DeckLink {
+  private timer = 0;
+
+  constructor(
+    private readonly deck: Deck,
+    private readonly hosts: Map<string, Host>,
+  ) {
+    deck.onChange(() => this.write());
+    for (const host of hosts.values()) {
+      host.subscribe(() => {
+        if (host.id === this.instance(deck.current)) this.writeSoon();
+      });
+    }
+    addEventListener('hashchange', () => this.read());
+  }
+
+  private instance(n: number): string | undefined {
+    return this.deck.slide(n)?.dataset.instance;
+  }
+
+  /** Opens what the URL's hash says: a slide, and maybe a widget's state. */
+  read(): void {
+    deckNotice('');
+    for (const h of this.hosts.values()) h.clearNotice('link');
+    const raw = location.hash.slice(1);
+    const target = decodeHash(location.hash);
+    if (!raw) this.deck.go(1, 'link');
+    else if (!target) this.toAnchor(raw);
+    else if (target.slide !== null) {
+      const n = target.slide;
+      if (!Number.isInteger(n) || n < 1 || n > this.deck.total) {
+        this.missing(raw.split(/[?&]/)[0]);
+      } else {
+        this.deck.go(n, 'link');
+        if (target.params) this.applyToSlide(n, target.params, target.malformed);
+        for (const [id, params] of target.widgets) this.applyTo(id, params, target.malformed);
+      }
+    } else {
+      const ids = [...target.widgets.keys()];
+      const n = this.deck.slides.findIndex((s) => s.dataset.instance && ids.includes(s.dataset.instance)) + 1;
+      if (n) this.deck.go(n, 'link');
+      for (const [id, params] of target.widgets) this.applyTo(id, params, target.malformed);
+    }
+    this.write();
+  }
+
+  private toAnchor(raw: string): void {
+    let id = raw;
+    try {
+      id = decodeURIComponent(raw);
+    } catch {
+      /* shown as it came */
+    }
+    const n = this.deck.slides.findIndex((s) => s.dataset.href?.endsWith(`#${id}`)) + 1;
+    if (n) this.deck.go(n, 'link');
+    else this.missing(id);
+  }
+
+  private missing(what: string): void {
+    deckNotice(
+      `Il n’y a pas de diapositive ${echo(what)} dans cette leçon (diapositives 1 à ${this.deck.total})\u00a0: voici la première.`,
+    );
+    this.deck.go(1, 'link');
+  }
+
+  private applyToSlide(n: number, params: Record<string, string>, malformed: boolean): void {
+    const id = this.instance(n);
+    if (id && this.hosts.has(id)) applyLink(this.hosts.get(id)!, params, malformed);
+    else deckNotice(`La diapositive ${n} n’a pas de figure\u00a0: l’état donné par le lien est ignoré.`);
+  }
+
+  private applyTo(id: string, params: Record<string, string>, malformed: boolean): void {
+    const host = this.hosts.get(id);
+    if (host) applyLink(host, params, malformed);
+    else deckNotice(`Le lien vise une figure ${echo(id)} qui n’est pas dans cette leçon\u00a0: cette partie du lien est ignorée.`);
+  }
+
+  /** The hash now: the slide, and its widget's state when it differs from the lesson's. */
+  hash(): string {
+    const host = this.hosts.get(this.instance(this.deck.current) ?? '');
+    const changed = host && JSON.stringify(host.state) !== JSON.stringify({ ...host.state, ...host.initial });
+    return encodeHash({ slide: this.deck.current, params: changed ? serialize(host.model.fields, host.state) : null });
+  }
+
+  private write(): void {
+    clearTimeout(this.timer);
+    const hash = this.hash();
+    if (hash !== location.hash) history.replaceState(history.state, '', hash);
+    document.dispatchEvent(new CustomEvent('maths3d:deck-hash', { detail: hash }));
+  }
+
+  private writeSoon(): void {
+    clearTimeout(this.timer);
+    this.timer = window.setTimeout(() => this.write(), WRITE_DELAY);
+  }
+}

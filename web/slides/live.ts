@@ -1,0 +1,48 @@
+// The widgets of the slides: the runtime, told that the deck owns the URL hash; the current
+// slide's widget comes alive at once (core, controls, then the WebGL view), the others stay
+// hidden (display: none), so the runtime's observers give their WebGL contexts back and their
+// animations stand still; each keeps its state for when its slide comes back. A long caption is
+// folded to two lines, with a button that unfolds it.
+import type { Host } from '../widgets/host';
+import { startWidgets } from '../widgets/runtime';
+import type { Deck } from './deck';
+
+/** Captions longer than this are folded on a slide. */
+const LONG_CAPTION = 160;
+
+function foldCaptions(deck: Deck): void {
+  for (const cap of deck.root.querySelectorAll<HTMLElement>('.deck-stage > .slide figure.widget > figcaption')) {
+    if ((cap.textContent ?? '').length <= LONG_CAPTION || !cap.id) continue;
+    const figure = cap.parentElement!;
+    figure.classList.add('caption-folded');
+    const b = document.createElement('button');
+    b.type = 'button';
+    b.className = 'caption-toggle';
+    b.setAttribute('aria-controls', cap.id);
+    b.setAttribute('aria-expanded', 'false');
+    b.textContent = 'Lire toute la légende';
+    b.addEventListener('click', () => {
+      const open = figure.classList.toggle('caption-open');
+      b.setAttribute('aria-expanded', String(open));
+      b.textContent = open ? 'Replier la légende' : 'Lire toute la légende';
+      deck.refit();
+    });
+    cap.after(b);
+  }
+}
+
+/** Starts the slides' widgets; returns the hosts by instance id. */
+export function liveWidgets(deck: Deck): Map<string, Host> {
+  foldCaptions(deck);
+  const hosts = startWidgets({ hash: false });
+  const wake = (n: number) => {
+    const host = hosts.get(deck.slide(n)?.dataset.instance ?? '');
+    host?.start().then(
+      () => host.show3d(),
+      () => {},
+    );
+  };
+  deck.onChange(wake);
+  if (deck.current) wake(deck.current);
+  return hosts;
+}

@@ -12,8 +12,9 @@ beforeAll(async () => {
 });
 afterAll(async () => site?.close());
 
+// the slide pages show one slide, and one widget, at a time: tests/e2e/slides.test.ts covers them
 const pages = builtPages()
-  .filter((p) => p !== '404.html')
+  .filter((p) => p !== '404.html' && !p.includes('/diapos/'))
   .map(pageUrl);
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 

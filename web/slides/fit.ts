@@ -18,12 +18,21 @@ export function scaleStage(box: HTMLElement, stage: HTMLElement): number {
 /** Elements that scroll on their own in a lesson (wide formulas, tables). */
 const SCROLLERS = '.katex-display, .table-scroll, pre';
 
+/**
+ * Parts of a whole that is measured as one: a formula's inner struts (KaTeX positions them
+ * beyond the glyphs on purpose) and the shapes of an SVG drawing (clipped by its own box).
+ */
+export function insideWhole(el: Element): boolean {
+  return !!el.parentElement?.closest('.katex, svg');
+}
+
 /** True when something of the slide's body lies outside it, or scrolls. */
 export function overflows(body: HTMLElement): boolean {
   if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1) return true;
   const box = body.getBoundingClientRect();
   const tol = 1;
   for (const el of body.querySelectorAll<HTMLElement>('*')) {
+    if (insideWhole(el)) continue;
     const r = el.getBoundingClientRect();
     if (r.width === 0 && r.height === 0) continue;
     if (r.bottom > box.bottom + tol || r.right > box.right + tol || r.left < box.left - tol || r.top < box.top - tol) return true;

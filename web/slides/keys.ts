@@ -68,7 +68,7 @@ export function commandOf(e: KeyLike, letters: boolean): Command | null {
 }
 
 /** Elements whose own keys always win: a widget (its sliders keep their arrows), text fields. */
-const OWN_KEYS = 'figure.widget, input, select, textarea, [contenteditable]:not([contenteditable="false"]), dialog';
+const OWN_KEYS = 'figure.widget, input, select, textarea, [contenteditable]:not([contenteditable="false"]), dialog[open]';
 /** Elements that Space and Enter press or follow. */
 const PRESSABLE = 'button, a[href], summary, [role="button"], [role="switch"], [role="checkbox"]';
 

@@ -3,7 +3,6 @@
 // gets the French notice and the lesson's state, a slide that does not exist slide 1 and a
 // notice. Older forms still land somewhere sensible: a section's anchor opens its slide, a
 // widget's link (`#slerp?t=0.5`) opens the widget's slide.
-import { applyLink } from '../widgets/runtime';
 import type { Host } from '../widgets/host';
 import { decodeHash, encodeHash, serialize } from '../widgets/state.mjs';
 import { deckNotice, type Deck } from './deck';
@@ -13,20 +12,29 @@ const WRITE_DELAY = 250;
 /** A short, safe echo of what a link said (shown as text, never as HTML). */
 const echo = (s: string) => `«\u00a0${s.slice(0, 40)}\u00a0»`;
 
+/** The runtime's way of giving a host a link's state (web/widgets/runtime.ts, loaded on demand). */
+export type ApplyLink = (host: Host, params: Record<string, string>, malformed: boolean) => boolean;
+
 export class DeckLink {
   private timer = 0;
+  private hosts = new Map<string, Host>();
+  private apply: ApplyLink | null = null;
 
-  constructor(
-    private readonly deck: Deck,
-    private readonly hosts: Map<string, Host>,
-  ) {
+  constructor(private readonly deck: Deck) {
     deck.onChange(() => this.write());
+    addEventListener('hashchange', () => this.read());
+  }
+
+  /** Once the widgets run: the link's states apply, and their changes go to the URL. */
+  attach(hosts: Map<string, Host>, apply: ApplyLink): void {
+    this.hosts = hosts;
+    this.apply = apply;
     for (const host of hosts.values()) {
       host.subscribe(() => {
-        if (host.id === this.instance(deck.current)) this.writeSoon();
+        if (host.id === this.instance(this.deck.current)) this.writeSoon();
       });
     }
-    addEventListener('hashchange', () => this.read());
+    this.read();
   }
 
   private instance(n: number): string | undefined {
@@ -79,14 +87,16 @@ export class DeckLink {
   }
 
   private applyToSlide(n: number, params: Record<string, string>, malformed: boolean): void {
+    if (!this.apply) return; // the widgets are not running yet: attach() reads the link again
     const id = this.instance(n);
-    if (id && this.hosts.has(id)) applyLink(this.hosts.get(id)!, params, malformed);
+    if (id && this.hosts.has(id)) this.apply(this.hosts.get(id)!, params, malformed);
     else deckNotice(`La diapositive ${n} n’a pas de figure\u00a0: l’état donné par le lien est ignoré.`);
   }
 
   private applyTo(id: string, params: Record<string, string>, malformed: boolean): void {
+    if (!this.apply) return;
     const host = this.hosts.get(id);
-    if (host) applyLink(host, params, malformed);
+    if (host) this.apply(host, params, malformed);
     else deckNotice(`Le lien vise une figure ${echo(id)} qui n’est pas dans cette leçon\u00a0: cette partie du lien est ignorée.`);
   }
 
@@ -99,6 +109,8 @@ export class DeckLink {
 
   private write(): void {
     clearTimeout(this.timer);
+    // before the widgets run, a link's widget state stays in the URL until it is applied
+    if (!this.apply) return;
     const hash = this.hash();
     if (hash !== location.hash) history.replaceState(history.state, '', hash);
     document.dispatchEvent(new CustomEvent('maths3d:deck-hash', { detail: hash }));

@@ -4,8 +4,8 @@
 // animations stand still; each keeps its state for when its slide comes back. A long caption is
 // folded to two lines, with a button that unfolds it.
 import type { Host } from '../widgets/host';
-import { startWidgets } from '../widgets/runtime';
 import type { Deck } from './deck';
+import type { ApplyLink } from './link';
 
 /** Captions longer than this are folded on a slide. */
 const LONG_CAPTION = 160;
@@ -31,9 +31,13 @@ function foldCaptions(deck: Deck): void {
   }
 }
 
-/** Starts the slides' widgets; returns the hosts by instance id. */
-export function liveWidgets(deck: Deck): Map<string, Host> {
+/**
+ * Starts the slides' widgets (the runtime is loaded here, on demand, as on lesson pages);
+ * resolves to the hosts by instance id and the runtime's way to apply a link's state.
+ */
+export async function liveWidgets(deck: Deck): Promise<{ hosts: Map<string, Host>; applyLink: ApplyLink }> {
   foldCaptions(deck);
+  const { startWidgets, applyLink } = await import('../widgets/runtime');
   const hosts = startWidgets({ hash: false });
   const wake = (n: number) => {
     const host = hosts.get(deck.slide(n)?.dataset.instance ?? '');
@@ -44,5 +48,5 @@ export function liveWidgets(deck: Deck): Map<string, Host> {
   };
   deck.onChange(wake);
   if (deck.current) wake(deck.current);
-  return hosts;
+  return { hosts, applyLink };
 }

@@ -53,6 +53,8 @@ function setupOverview(deck: Deck): void {
     dialog.showModal();
     list.querySelector<HTMLElement>('[aria-current="true"]')?.focus();
   };
+  // the thumbnails go with the dialog: the page keeps one copy of each slide
+  dialog.addEventListener('close', () => list.replaceChildren());
   deck.handlers.set('overview', () => (dialog.open ? dialog.close() : open()));
 }
 
@@ -126,6 +128,11 @@ export function setupOverlays(deck: Deck): void {
   setupFullscreen(deck);
   for (const d of document.querySelectorAll<HTMLDialogElement>('dialog')) {
     d.querySelector('[data-close]')?.addEventListener('click', () => d.close());
+    // focus comes back to the deck, never stays on a closed dialog's button
+    d.addEventListener('close', () => {
+      const a = document.activeElement;
+      if (!a || a === document.body || d.contains(a)) deck.root.focus({ preventScroll: true });
+    });
     // a click on the backdrop closes too
     d.addEventListener('click', (e) => {
       if (e.target === d) d.close();

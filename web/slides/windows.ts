@@ -9,17 +9,30 @@ import { liveWidgets } from './live';
 import { setupOverlays } from './overlays';
 import { DeckSync } from './sync';
 
-/** Starts a deck window; `name` is the other window's (`window.open` target). */
-export function startDeckWindow(other: string): { deck: Deck; sync: DeckSync } {
+/** Starts a deck window; `other` names the other window (`window.open` target). */
+export function startDeckWindow(other: string): { deck: Deck; ready: Promise<DeckSync | null> } {
   registerServiceWorker();
   keyboardScrollableMath();
   const root = document.querySelector<HTMLElement>('main.deck')!;
   const deck = new Deck(root);
   setupOverlays(deck);
-  const hosts = liveWidgets(deck);
-  const link = new DeckLink(deck, hosts);
+  const link = new DeckLink(deck);
   link.read();
-  const sync = new DeckSync(document.body.dataset.lesson ?? '', deck, hosts, { quiet: document.body.dataset.view === 'audience' });
+  const lesson = document.body.dataset.lesson ?? '';
+  const quiet = document.body.dataset.view === 'audience';
+  let sync: DeckSync | null = null;
+  const ready = liveWidgets(deck).then(
+    ({ hosts, applyLink }) => {
+      link.attach(hosts, applyLink);
+      sync = new DeckSync(lesson, deck, hosts, { quiet });
+      return sync;
+    },
+    () => {
+      deckNotice('Les figures interactives n’ont pas pu se charger\u00a0: voici leur état de départ, calculé à la construction du site.');
+      sync = new DeckSync(lesson, deck, new Map(), { quiet });
+      return sync;
+    },
+  );
 
   const otherLink = root.querySelector<HTMLAnchorElement>('[data-deck="other"]')!;
   const base = otherLink.getAttribute('href')!;
@@ -27,7 +40,7 @@ export function startDeckWindow(other: string): { deck: Deck; sync: DeckSync } {
   deck.onChange(point);
   point();
   const open = () => {
-    if (!sync.available)
+    if (sync && !sync.available)
       deckNotice('Ce navigateur ne sait pas relier deux fenêtres (BroadcastChannel)\u00a0: l’autre fenêtre ne suivra pas celle-ci.');
     return window.open(otherLink.href, other, 'popup');
   };
@@ -39,5 +52,5 @@ export function startDeckWindow(other: string): { deck: Deck; sync: DeckSync } {
   });
   // for the tests and for an instructor's own tooling, as `window.maths3dWidgets`
   (globalThis as { maths3dDeck?: Deck }).maths3dDeck = deck;
-  return { deck, sync };
+  return { deck, ready };
 }

@@ -56,10 +56,13 @@ const FALLBACK = /n’est pas disponible|n’a pas pu se charger/;
 const NOT_FOUND = '/page-inexistante/';
 
 /** Home, every lesson and the 404 page (asked for at a path that does not exist), with the widgets each one has. */
-export const ENGINE_PAGES = builtPages().map((file) => ({
-  url: file === '404.html' ? NOT_FOUND : pageUrl(file),
-  widgets: [...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure[^>]*\bdata-widget="([^"]+)"/g)].map((m) => m[1]),
-}));
+// (the slide pages, which show one widget at a time, are covered in Chromium by tests/e2e/slides.test.ts)
+export const ENGINE_PAGES = builtPages()
+  .filter((file) => !file.includes('/diapos/'))
+  .map((file) => ({
+    url: file === '404.html' ? NOT_FOUND : pageUrl(file),
+    widgets: [...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure[^>]*\bdata-widget="([^"]+)"/g)].map((m) => m[1]),
+  }));
 
 /** What dist/sw.js precaches: its cache name and the URLs of its files. */
 function precacheList(): { version: string; urls: string[] } {

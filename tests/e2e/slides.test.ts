@@ -1,0 +1,390 @@
+// The slide view and the presenter window, against the built site: the keyboard moves through
+// the slides and the URL follows (`#n`, `#n?state`); two windows of one browser stay in step
+// (a slider both ways, a slide change, an animation, a window opened late) within 500 ms; a
+// slide link reopens the same slide and state, a bad one gets a French notice; the overview
+// lists every slide, blackout hides everything, a focused slider keeps its arrows, the
+// single-key switch works and is remembered; axe-core finds nothing in either window; every
+// slide of every lesson fits its stage at 1024×768 and 1920×1080.
+import fs from 'node:fs';
+import { createRequire } from 'node:module';
+import path from 'node:path';
+import type { BrowserContext, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { builtPages, dist, pageUrl } from '../helpers/lessons';
+import { newPage, openSite, type Site, type Watch } from './browser';
+
+let site: Site;
+beforeAll(async () => {
+  site = await openSite();
+});
+afterAll(async () => site?.close());
+
+const DECK = '/chapitre-2/slerp/diapos/';
+const PRESENTER = `${DECK}presentateur/`;
+/** The slerp widget's slide in its lesson's deck (read from the built page). */
+const slerpSlide = Number(
+  fs
+    .readFileSync(path.join(dist, 'chapitre-2/slerp/diapos/index.html'), 'utf8')
+    .match(/<section[^>]*data-n="(\d+)"[^>]*data-instance="slerp"/)?.[1],
+);
+const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+const shown = (page: Page) =>
+  page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-viewport > .deck-stage > .slide:not([hidden])')?.dataset.n));
+const hashOf = (page: Page) => page.evaluate(() => location.hash);
+const readT = (page: Page) =>
+  page.locator('.deck-viewport > .deck-stage > .slide:not([hidden]) figure.widget [data-key="t"]').textContent();
+
+/** Waits until the page's widgets run and the slerp slide's controls are enabled. */
+async function widgetsReady(page: Page): Promise<void> {
+  await page.waitForFunction(() => !!(window as { maths3dWidgets?: Map<string, unknown> }).maths3dWidgets?.get('slerp'));
+  await page.locator('#slerp-t-range:not([disabled])').waitFor({ state: 'attached', timeout: 20_000 });
+}
+
+/** Listens to a second page of the same context (console errors, page errors). */
+function listen(page: Page, w: Watch): void {
+  page.on('console', (m) => {
+    if (m.type() === 'error' || m.type() === 'warning') w.errors.push(`${m.type()}: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => w.errors.push(`pageerror: ${e.message}`));
+}
+
+/** Milliseconds from `start` until `check(arg)` holds in `page` (polled every frame); throws after 500 ms. */
+async function within500<A>(page: Page, start: number, check: (arg: A) => boolean, arg: A, what: string): Promise<number> {
+  await page.waitForFunction(check, arg, { polling: 'raf', timeout: 500 }).catch(() => {
+    throw new Error(`${what} : pas suivi en 500 ms`);
+  });
+  return Date.now() - start;
+}
+
+const readoutIs = (want: string) =>
+  document.querySelector('.deck-viewport > .deck-stage > .slide:not([hidden]) [data-key="t"]')?.textContent === want;
+const slideIs = (n: number) =>
+  document.querySelector<HTMLElement>('.deck-viewport > .deck-stage > .slide:not([hidden])')?.dataset.n === String(n);
+
+/** Pixels of the shown widget's stage, to tell that its drawing changed. */
+const stageShot = (page: Page) => page.locator('.deck-viewport > .deck-stage > .slide:not([hidden]) .widget-stage').screenshot();
+
+describe('slide view', () => {
+  it('the keyboard moves through the slides (arrows, Space, PageDown, Home/End, number + Enter) and the URL says #n', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(site.url + DECK, { waitUntil: 'networkidle' });
+    const total = await page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-stage')!.dataset.total));
+    expect(await page.evaluate(() => document.querySelector<HTMLElement>('.slide[data-instance="slerp"]')?.dataset.n)).toBe(
+      String(slerpSlide),
+    );
+    expect(total).toBeGreaterThan(5);
+    const steps: [string, number][] = [
+      ['ArrowRight', 2],
+      ['Space', 3],
+      ['PageDown', 4],
+      ['ArrowDown', 5],
+      ['Shift+Space', 4],
+      ['ArrowLeft', 3],
+      ['PageUp', 2],
+      ['ArrowUp', 1],
+      ['End', total],
+      ['Home', 1],
+      ['n', 2],
+      ['p', 1],
+    ];
+    for (const [key, n] of steps) {
+      await page.keyboard.press(key);
+      expect({ key, shown: await shown(page), hash: await hashOf(page) }).toEqual({ key, shown: n, hash: `#${n}` });
+    }
+    await page.keyboard.type('12');
+    await page.keyboard.press('Enter');
+    expect(await hashOf(page)).toBe('#12');
+    expect(await page.locator('.deck-announce').textContent()).toMatch(/^Diapositive 12 sur \d+\u00a0: /);
+    // the toolbar's buttons, by keyboard too
+    await page.locator('[data-deck="next"]').focus();
+    await page.keyboard.press('Enter');
+    expect(await shown(page)).toBe(13);
+    expect(w.errors).toEqual([]);
+    expect(w.external).toEqual([]);
+    await context.close();
+  });
+
+  it('a slide link #n?… reopens that slide in that state; a bad state or slide number gets a French notice', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url}${DECK}#${slerpSlide}?t=0.5`, { waitUntil: 'networkidle' });
+    await widgetsReady(page);
+    expect(await shown(page)).toBe(slerpSlide);
+    await expect.poll(() => readT(page)).toBe('0,50');
+    // the reader's change goes to the URL; a reload gives the same slide and state
+    await page.locator('#slerp-t-range').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => hashOf(page)).toMatch(new RegExp(`^#${slerpSlide}\\?.*t=0\\.51`));
+    await page.reload({ waitUntil: 'networkidle' });
+    await widgetsReady(page);
+    expect(await shown(page)).toBe(slerpSlide);
+    await expect.poll(() => readT(page)).toBe('0,51');
+    // a bad state: the notice, and the lesson's state
+    await page.evaluate((h) => (location.hash = h), `#${slerpSlide}?t=abc`);
+    await expect.poll(() => hashOf(page)).toBe(`#${slerpSlide}`);
+    expect(await shown(page)).toBe(slerpSlide);
+    await expect.poll(() => readT(page)).toBe('0,35');
+    expect(await page.locator('.slide:not([hidden]) .widget-status').textContent()).toMatch(/^Le lien ne décrit pas un état valide/);
+    // bad slide numbers: slide 1 and a notice
+    for (const bad of ['0', '99', 'texte']) {
+      await page.evaluate((h) => (location.hash = h), `#${bad}`);
+      await expect.poll(() => shown(page)).toBe(1);
+      expect(await page.locator('.deck-notice').textContent(), bad).toBe(
+        `Il n’y a pas de diapositive «\u00a0${bad}\u00a0» dans cette leçon (diapositives 1 à ${await page.locator('.deck-stage').getAttribute('data-total')})\u00a0: voici la première.`,
+      );
+    }
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the overview lists every slide and opens one; blackout hides everything; a focused slider keeps its arrows', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'networkidle' });
+    await widgetsReady(page);
+    const total = Number(await page.locator('.deck-stage').getAttribute('data-total'));
+    await page.keyboard.press('o');
+    const items = page.locator('.deck-overview[open] .deck-thumb');
+    expect(await items.count()).toBe(total);
+    expect(await items.nth(slerpSlide - 1).getAttribute('aria-current')).toBe('true');
+    const labels = await page.locator('.deck-thumb-label').allTextContents();
+    expect(labels[0]).toMatch(/^1\. /);
+    await page.keyboard.press('Escape');
+    expect(await page.locator('.deck-overview[open]').count()).toBe(0);
+    await page.keyboard.press('o');
+    await items.nth(2).focus();
+    await page.keyboard.press('Enter');
+    expect({ shown: await shown(page), open: await page.locator('dialog[open]').count() }).toEqual({ shown: 3, open: 0 });
+
+    // blackout: every point of the window is the black veil; a key brings the slide back
+    await page.keyboard.press('b');
+    const vp = page.viewportSize()!;
+    const covered = await page.evaluate(
+      ([wd, ht]) =>
+        [
+          [1, 1],
+          [wd / 2, ht / 2],
+          [wd - 2, ht - 2],
+          [wd / 2, ht - 20],
+        ].map(([x, y]) => document.elementFromPoint(x, y)?.className),
+      [vp.width, vp.height],
+    );
+    expect(covered).toEqual(['deck-blackout', 'deck-blackout', 'deck-blackout', 'deck-blackout']);
+    await page.keyboard.press('ArrowRight');
+    expect({ veil: await page.locator('.deck-blackout').isHidden(), shown: await shown(page) }).toEqual({ veil: true, shown: 3 });
+    await page.keyboard.press('.');
+    await page.mouse.click(vp.width / 2, vp.height / 2);
+    expect(await page.locator('.deck-blackout').isHidden()).toBe(true);
+
+    // a focused slider keeps its arrows: the value moves, the slide does not
+    await page.keyboard.press('Home');
+    await page.evaluate((n) => (location.hash = `#${n}`), slerpSlide);
+    await expect.poll(() => shown(page)).toBe(slerpSlide);
+    await page.locator('#slerp-t-range').focus();
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('ArrowRight');
+    await page.keyboard.press('n');
+    await expect.poll(() => readT(page)).toBe('0,37');
+    expect(await shown(page)).toBe(slerpSlide);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the switch turns single-key shortcuts off, remembered; corrupt storage is ignored', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}${DECK}#2`, { waitUntil: 'networkidle' });
+    await page.keyboard.press('?');
+    const toggle = page.locator('.deck-help[open] #deck-letters');
+    expect(await toggle.isChecked()).toBe(true);
+    await toggle.uncheck();
+    await page.keyboard.press('Escape');
+    for (const key of ['n', 'o', 'b', '?', '5']) await page.keyboard.press(key);
+    await page.keyboard.press('Enter');
+    expect({
+      shown: await shown(page),
+      dialogs: await page.locator('dialog[open]').count(),
+      veil: await page.locator('.deck-blackout').isHidden(),
+    }).toEqual({
+      shown: 2,
+      dialogs: 0,
+      veil: true,
+    });
+    // the arrows still work, and the choice survives a reload
+    await page.keyboard.press('ArrowRight');
+    expect(await shown(page)).toBe(3);
+    await page.reload({ waitUntil: 'networkidle' });
+    await page.keyboard.press('n');
+    expect(await shown(page)).toBe(3);
+    await page.evaluate(() => localStorage.setItem('maths3d:diapos-raccourcis', '{corrompu'));
+    await page.reload({ waitUntil: 'networkidle' });
+    await page.keyboard.press('n');
+    expect(await shown(page)).toBe(4);
+    await context.close();
+  });
+});
+
+describe('presenter and audience windows', () => {
+  let context: BrowserContext;
+  let audience: Page;
+  let presenter: Page;
+  let w: Watch;
+
+  beforeAll(async () => {
+    ({ context, page: audience, w } = await newPage(site));
+    await audience.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'networkidle' });
+    await widgetsReady(audience);
+    // opened late, on slide 1: it takes the audience's slide and widget states
+    presenter = await context.newPage();
+    listen(presenter, w);
+    await presenter.goto(`${site.url}${PRESENTER}#1`, { waitUntil: 'networkidle' });
+    await widgetsReady(presenter);
+  });
+  afterAll(async () => context?.close());
+
+  it('a window opened late gets the current slide; the next slide is a still, id-free preview; the notes follow', async () => {
+    await expect.poll(() => shown(presenter)).toBe(slerpSlide);
+    expect(await hashOf(presenter)).toBe(`#${slerpSlide}`);
+    const preview = await presenter.evaluate(() => {
+      const p = document.querySelector('.presenter-preview')!;
+      return {
+        ids: p.querySelectorAll('[id]').length,
+        canvases: p.querySelectorAll('canvas').length,
+        hidden: p.querySelector('.deck-still')?.getAttribute('aria-hidden'),
+        inert: (p.querySelector('.deck-still') as HTMLElement | null)?.inert,
+        n: (p.querySelector('.slide') as HTMLElement | null)?.dataset.n,
+      };
+    });
+    expect(preview).toEqual({ ids: 0, canvases: 0, hidden: 'true', inert: true, n: String(slerpSlide + 1) });
+    expect(await presenter.locator(`.presenter-note[data-n="${slerpSlide}"]`).isVisible()).toBe(true);
+    expect(await presenter.locator('.presenter-note:visible').count()).toBe(1);
+    expect(await presenter.locator('.presenter-clock').textContent()).toMatch(/^\d{1,2}\u00a0h\u00a0\d{2}$/);
+  });
+
+  it('a slider moved by keyboard in either window moves the other’s readout and drawing within 500 ms', async () => {
+    await audience.locator('.slide:not([hidden]) figure.widget.is-live canvas').waitFor({ timeout: 30_000 });
+    await presenter.locator('.slide:not([hidden]) figure.widget.is-live canvas').waitFor({ timeout: 30_000 });
+    await audience.waitForTimeout(300);
+    const before = await stageShot(audience);
+    await presenter.locator('#slerp-t-range').focus();
+    let start = Date.now();
+    for (let i = 0; i < 10; i++) await presenter.keyboard.press('ArrowRight');
+    const t1 = await within500(audience, start, readoutIs, '0,45', 'audience ← présentateur');
+    await audience.waitForTimeout(100);
+    expect(Buffer.compare(before, await stageShot(audience)), 'the audience’s drawing changed').not.toBe(0);
+    const beforeP = await stageShot(presenter);
+    await audience.locator('#slerp-t-range').focus();
+    start = Date.now();
+    await audience.keyboard.press('End');
+    const t2 = await within500(presenter, start, readoutIs, '1,00', 'présentateur ← audience');
+    await presenter.waitForTimeout(100);
+    expect(Buffer.compare(beforeP, await stageShot(presenter)), 'the presenter’s drawing changed').not.toBe(0);
+    console.log(`sync d’un curseur : ${t1} ms puis ${t2} ms (clavier compris)`);
+    // the state is the same on both sides, and neither echoed the other
+    const stateOf = (p: Page) =>
+      p.evaluate(() =>
+        JSON.stringify((window as { maths3dWidgets?: Map<string, { state: unknown }> }).maths3dWidgets!.get('slerp')!.state),
+      );
+    expect(await stateOf(presenter)).toBe(await stateOf(audience));
+  });
+
+  it('a change of slide in either window follows in the other', async () => {
+    await presenter.locator('main').focus();
+    let start = Date.now();
+    await presenter.keyboard.press('ArrowRight');
+    await within500(audience, start, slideIs, slerpSlide + 1, 'diapositive, audience ← présentateur');
+    expect(await hashOf(audience)).toBe(`#${slerpSlide + 1}`);
+    await audience.locator('main').focus();
+    start = Date.now();
+    await audience.keyboard.press('ArrowLeft');
+    await within500(presenter, start, slideIs, slerpSlide, 'diapositive, présentateur ← audience');
+    // the widget kept its state while its slide was away
+    expect(await readT(presenter)).toBe('1,00');
+  });
+
+  it('an animation started in one window plays in the other', async () => {
+    await presenter.locator('.slide:not([hidden]) button[data-action="animer"]').click();
+    // the audience's t leaves 1,00 (the animation runs t from 0 to 1), then comes back to 1,00
+    await audience.waitForFunction(() => document.querySelector('.slide:not([hidden]) [data-key="t"]')?.textContent !== '1,00', undefined, {
+      polling: 'raf',
+      timeout: 2000,
+    });
+    await audience.waitForFunction(() => document.querySelector('.slide:not([hidden]) [data-key="t"]')?.textContent === '1,00', undefined, {
+      timeout: 15_000,
+    });
+    expect(w.errors).toEqual([]);
+    expect(w.external).toEqual([]);
+  });
+
+  it('axe-core finds no violation in either window', async () => {
+    for (const [name, page] of [
+      ['audience', audience],
+      ['présentateur', presenter],
+    ] as const) {
+      await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
+      const violations = await page.evaluate(async () => {
+        // @ts-expect-error axe is global once injected
+        const r = await axe.run(document, { resultTypes: ['violations'] });
+        return r.violations.map(
+          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
+            `${v.id}: ${v.help} → ${v.nodes
+              .map((n) => n.target.join(' '))
+              .slice(0, 3)
+              .join(' | ')}`,
+        );
+      });
+      expect(violations, `axe sur la fenêtre ${name}`).toEqual([]);
+    }
+  });
+});
+
+describe('every slide fits its stage', () => {
+  const decks = builtPages()
+    .filter((p) => p.endsWith('/diapos/index.html'))
+    .map(pageUrl);
+
+  it.each(decks)('%s: at 1024×768 and 1920×1080, nothing of any slide lies outside the stage, nothing scrolls', async (url) => {
+    for (const viewport of [
+      { width: 1024, height: 768 },
+      { width: 1920, height: 1080 },
+    ]) {
+      const { context, page, w } = await newPage(site, { viewport });
+      await page.goto(site.url + url, { waitUntil: 'networkidle' });
+      await page.evaluate(() => document.fonts.ready);
+      const problems = await page.evaluate(() => {
+        const deck = (window as { maths3dDeck?: { go(n: number): void; total: number } }).maths3dDeck!;
+        const stage = document.querySelector<HTMLElement>('.deck-stage')!;
+        const out: string[] = [];
+        const box = stage.getBoundingClientRect();
+        if (box.left < -0.5 || box.top < -0.5 || box.right > innerWidth + 0.5 || box.bottom > innerHeight + 0.5)
+          out.push('la scène dépasse la fenêtre');
+        for (let n = 1; n <= deck.total; n++) {
+          deck.go(n);
+          const slide = document.querySelector<HTMLElement>(`.deck-viewport .slide[data-n="${n}"]`)!;
+          const body = slide.querySelector<HTMLElement>('.slide-body')!;
+          const b = body.getBoundingClientRect();
+          if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1)
+            out.push(`${n}: le corps défile (${body.scrollWidth}×${body.scrollHeight} pour ${body.clientWidth}×${body.clientHeight})`);
+          for (const el of slide.querySelectorAll<HTMLElement>('*')) {
+            // a formula and a drawing are measured whole (KaTeX's struts and an SVG's shapes go beyond on purpose)
+            if (el.parentElement?.closest('.katex, svg')) continue;
+            const r = el.getBoundingClientRect();
+            if (!r.width && !r.height) continue;
+            const inBody = body.contains(el);
+            const frame = inBody ? b : box;
+            if (r.left < frame.left - 1 || r.top < frame.top - 1 || r.right > frame.right + 1 || r.bottom > frame.bottom + 1)
+              out.push(
+                `${n}: <${el.tagName.toLowerCase()} class="${el.getAttribute('class')}"> hors ${inBody ? 'du corps' : 'de la scène'}`,
+              );
+          }
+          for (const el of body.querySelectorAll<HTMLElement>('.katex-display, table, pre')) {
+            if (el.scrollWidth > el.clientWidth + 1)
+              out.push(`${n}: <${el.tagName.toLowerCase()} class="${el.getAttribute('class')}"> défile`);
+          }
+        }
+        return out.slice(0, 12);
+      });
+      expect(problems, `${url} à ${viewport.width}×${viewport.height}`).toEqual([]);
+      expect(w.errors).toEqual([]);
+      await context.close();
+    }
+  });
+});

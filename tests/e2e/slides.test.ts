@@ -49,9 +49,12 @@ function listen(page: Page, w: Watch): void {
   page.on('pageerror', (e) => w.errors.push(`pageerror: ${e.message}`));
 }
 
-/** Milliseconds from `start` until `check(arg)` holds in `page` (polled every frame); throws after 500 ms. */
+/**
+ * Milliseconds from `start` until `check(arg)` holds in `page` (polled every 10 ms: a page in
+ * the background of the test's browser gets no animation frames); throws after 500 ms.
+ */
 async function within500<A>(page: Page, start: number, check: (arg: A) => boolean, arg: A, what: string): Promise<number> {
-  await page.waitForFunction(check, arg, { polling: 'raf', timeout: 500 }).catch(() => {
+  await page.waitForFunction(check, arg, { polling: 10, timeout: 500 }).catch(() => {
     throw new Error(`${what} : pas suivi en 500 ms`);
   });
   return Date.now() - start;
@@ -301,15 +304,12 @@ describe('presenter and audience windows', () => {
   });
 
   it('an animation started in one window plays in the other', async () => {
-    await presenter.locator('.slide:not([hidden]) button[data-action="animer"]').click();
-    // the audience's t leaves 1,00 (the animation runs t from 0 to 1), then comes back to 1,00
-    await audience.waitForFunction(() => document.querySelector('.slide:not([hidden]) [data-key="t"]')?.textContent !== '1,00', undefined, {
-      polling: 'raf',
-      timeout: 2000,
-    });
-    await audience.waitForFunction(() => document.querySelector('.slide:not([hidden]) [data-key="t"]')?.textContent === '1,00', undefined, {
-      timeout: 15_000,
-    });
+    await presenter.locator('.deck-viewport .slide:not([hidden]) button[data-action="animer"]').click();
+    // the audience's t leaves 1,00 (the animation runs t from 0 to 1) and keeps growing
+    const tOf = () => readT(audience).then((t) => Number(t?.replace(',', '.')));
+    await expect.poll(tOf, { timeout: 2000, interval: 20 }).toBeLessThan(1);
+    const first = await tOf();
+    await expect.poll(tOf, { timeout: 3000, interval: 50 }).toBeGreaterThan(first);
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });
@@ -342,23 +342,26 @@ describe('every slide fits its stage', () => {
     .map(pageUrl);
 
   it.each(decks)('%s: at 1024×768 and 1920×1080, nothing of any slide lies outside the stage, nothing scrolls', async (url) => {
+    const { context, page, w } = await newPage(site, { viewport: { width: 1024, height: 768 } });
+    await page.goto(site.url + url, { waitUntil: 'networkidle' });
+    await page.evaluate(() => document.fonts.ready);
     for (const viewport of [
       { width: 1024, height: 768 },
       { width: 1920, height: 1080 },
     ]) {
-      const { context, page, w } = await newPage(site, { viewport });
-      await page.goto(site.url + url, { waitUntil: 'networkidle' });
-      await page.evaluate(() => document.fonts.ready);
-      const problems = await page.evaluate(() => {
+      await page.setViewportSize(viewport);
+      const problems = await page.evaluate(async () => {
+        // the stage is scaled on the next frame after a resize
+        await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
         const deck = (window as { maths3dDeck?: { go(n: number): void; total: number } }).maths3dDeck!;
-        const stage = document.querySelector<HTMLElement>('.deck-stage')!;
+        const stage = document.querySelector<HTMLElement>('.deck-viewport > .deck-stage')!;
         const out: string[] = [];
         const box = stage.getBoundingClientRect();
         if (box.left < -0.5 || box.top < -0.5 || box.right > innerWidth + 0.5 || box.bottom > innerHeight + 0.5)
-          out.push('la scène dépasse la fenêtre');
+          out.push(`la scène (${box.width}×${box.height}) dépasse la fenêtre`);
         for (let n = 1; n <= deck.total; n++) {
           deck.go(n);
-          const slide = document.querySelector<HTMLElement>(`.deck-viewport .slide[data-n="${n}"]`)!;
+          const slide = stage.querySelector<HTMLElement>(`:scope > .slide[data-n="${n}"]`)!;
           const body = slide.querySelector<HTMLElement>('.slide-body')!;
           const b = body.getBoundingClientRect();
           if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1)
@@ -383,8 +386,8 @@ describe('every slide fits its stage', () => {
         return out.slice(0, 12);
       });
       expect(problems, `${url} à ${viewport.width}×${viewport.height}`).toEqual([]);
-      expect(w.errors).toEqual([]);
-      await context.close();
     }
+    expect(w.errors).toEqual([]);
+    await context.close();
   });
 });

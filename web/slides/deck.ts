@@ -36,7 +36,8 @@ export class Deck {
     this.total = this.slides.length;
     document.body.classList.add('deck-ready');
     new ResizeObserver(() => this.rescale()).observe(this.box);
-    document.fonts?.ready.then(() => this.refit());
+    // a slide measured before its fonts (KaTeX's) arrived is measured again
+    document.fonts?.addEventListener('loadingdone', () => this.refit());
     this.bindToolbar();
     this.bindSwipe();
     document.addEventListener('keydown', (e) => this.onKey(e));

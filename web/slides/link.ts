@@ -19,6 +19,10 @@ export class DeckLink {
   private timer = 0;
   private hosts = new Map<string, Host>();
   private apply: ApplyLink | null = null;
+  /** A link's widget states, read before the widgets run; applied by attach() if its slide is still shown. */
+  private pending: (() => void)[] = [];
+  /** The slide the last link opened. */
+  private linkSlide = 0;
 
   constructor(private readonly deck: Deck) {
     deck.onChange(() => this.write());
@@ -34,7 +38,16 @@ export class DeckLink {
         if (host.id === this.instance(this.deck.current)) this.writeSoon();
       });
     }
-    this.read();
+    const jobs = this.deck.current === this.linkSlide ? this.pending : [];
+    this.pending = [];
+    for (const job of jobs) job();
+    this.write();
+  }
+
+  /** Runs a link's state change now, or once the widgets run. */
+  private later(job: () => void): void {
+    if (this.apply) job();
+    else this.pending.push(job);
   }
 
   private instance(n: number): string | undefined {
@@ -43,6 +56,7 @@ export class DeckLink {
 
   /** Opens what the URL's hash says: a slide, and maybe a widget's state. */
   read(): void {
+    this.pending = [];
     deckNotice('');
     for (const h of this.hosts.values()) h.clearNotice('link');
     const raw = location.hash.slice(1);
@@ -64,6 +78,7 @@ export class DeckLink {
       if (n) this.deck.go(n, 'link');
       for (const [id, params] of target.widgets) this.applyTo(id, params, target.malformed);
     }
+    this.linkSlide = this.deck.current;
     this.write();
   }
 
@@ -87,17 +102,17 @@ export class DeckLink {
   }
 
   private applyToSlide(n: number, params: Record<string, string>, malformed: boolean): void {
-    if (!this.apply) return; // the widgets are not running yet: attach() reads the link again
     const id = this.instance(n);
-    if (id && this.hosts.has(id)) this.apply(this.hosts.get(id)!, params, malformed);
-    else deckNotice(`La diapositive ${n} n’a pas de figure\u00a0: l’état donné par le lien est ignoré.`);
+    if (!id) deckNotice(`La diapositive ${n} n’a pas de figure\u00a0: l’état donné par le lien est ignoré.`);
+    else this.applyTo(id, params, malformed);
   }
 
   private applyTo(id: string, params: Record<string, string>, malformed: boolean): void {
-    if (!this.apply) return;
-    const host = this.hosts.get(id);
-    if (host) this.apply(host, params, malformed);
-    else deckNotice(`Le lien vise une figure ${echo(id)} qui n’est pas dans cette leçon\u00a0: cette partie du lien est ignorée.`);
+    this.later(() => {
+      const host = this.hosts.get(id);
+      if (host) this.apply!(host, params, malformed);
+      else deckNotice(`Le lien vise une figure ${echo(id)} qui n’est pas dans cette leçon\u00a0: cette partie du lien est ignorée.`);
+    });
   }
 
   /** The hash now: the slide, and its widget's state when it differs from the lesson's. */
@@ -109,8 +124,15 @@ export class DeckLink {
 
   private write(): void {
     clearTimeout(this.timer);
-    // before the widgets run, a link's widget state stays in the URL until it is applied
-    if (!this.apply) return;
+    if (!this.apply) {
+      // before the widgets run, a link's widget state stays in the URL until it is applied,
+      // unless the reader has already moved to another slide
+      if (this.deck.current !== this.linkSlide) {
+        this.pending = [];
+        history.replaceState(history.state, '', `#${this.deck.current}`);
+      }
+      return;
+    }
     const hash = this.hash();
     if (hash !== location.hash) history.replaceState(history.state, '', hash);
     document.dispatchEvent(new CustomEvent('maths3d:deck-hash', { detail: hash }));

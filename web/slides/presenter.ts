@@ -9,7 +9,7 @@ const { deck } = startDeckWindow('maths3d-public');
 const timer = new Timer(document.querySelector<HTMLElement>('.presenter-time')!);
 const preview = document.querySelector<HTMLElement>('.presenter-preview')!;
 
-/** The next slide, still: fitted first (shown a moment off-screen) so it looks as it will. */
+/** The next slide, still: fitted first (shown, invisible, for a moment) so it looks as it will. */
 function showNext(n: number): void {
   const next = deck.slide(n + 1);
   if (!next) {
@@ -19,13 +19,11 @@ function showNext(n: number): void {
     preview.replaceChildren(end);
     return;
   }
-  if (!next.dataset.zoom) {
-    next.classList.add('slide-measure');
-    next.hidden = false;
-    fitSlide(next);
-    next.hidden = true;
-    next.classList.remove('slide-measure');
-  }
+  next.classList.add('slide-measure');
+  next.hidden = false;
+  fitSlide(next);
+  next.hidden = true;
+  next.classList.remove('slide-measure');
   const still = stillSlide(next);
   preview.replaceChildren(still);
   scaleStage(preview, still);
@@ -43,6 +41,7 @@ deck.onChange((n, origin) => {
 });
 showNext(deck.current);
 showNotes(deck.current);
+document.fonts?.addEventListener('loadingdone', () => showNext(deck.current));
 new ResizeObserver(() => {
   const still = preview.querySelector<HTMLElement>('.deck-still');
   if (still) scaleStage(preview, still);

@@ -50,14 +50,37 @@ function listen(page: Page, w: Watch): void {
 }
 
 /**
- * Milliseconds from `start` until `check(arg)` holds in `page` (polled every 10 ms: a page in
- * the background of the test's browser gets no animation frames); throws after 500 ms.
+ * Records in a page every change of slide and of widget state, with its origin and the time
+ * (one clock for every page of the browser), so that the sync's own delay is measured, not the
+ * test's round trips.
  */
-async function within500<A>(page: Page, start: number, check: (arg: A) => boolean, arg: A, what: string): Promise<number> {
-  await page.waitForFunction(check, arg, { polling: 10, timeout: 500 }).catch(() => {
-    throw new Error(`${what} : pas suivi en 500 ms`);
+async function record(page: Page): Promise<void> {
+  await page.evaluate(() => {
+    const w = window as unknown as {
+      __log: { kind: string; origin: string; t: number }[];
+      maths3dDeck: { onChange(fn: (n: number, origin: string) => void): void };
+      maths3dWidgets: Map<string, { subscribe(fn: (c: { origin: string }) => void): void }>;
+    };
+    w.__log = [];
+    const now = () => performance.timeOrigin + performance.now();
+    w.maths3dDeck.onChange((_n, origin) => w.__log.push({ kind: 'slide', origin, t: now() }));
+    for (const h of w.maths3dWidgets.values()) h.subscribe((c) => w.__log.push({ kind: 'widget', origin: c.origin, t: now() }));
   });
-  return Date.now() - start;
+}
+
+const clearLog = (...pages: Page[]) =>
+  Promise.all(pages.map((p) => p.evaluate(() => ((window as unknown as { __log: unknown[] }).__log.length = 0))));
+
+/** Milliseconds between the first change by the reader in `from` and the first one applied in `to`. */
+async function lag(from: Page, to: Page, kind: 'slide' | 'widget'): Promise<number> {
+  type Log = { kind: string; origin: string; t: number }[];
+  const first = (page: Page, origins: string[]) =>
+    page.evaluate(
+      ([k, o]) =>
+        (window as unknown as { __log: Log }).__log.find((e) => e.kind === k && (o as string[]).includes(e.origin))?.t ?? Number.NaN,
+      [kind, origins] as const,
+    );
+  return (await first(to, ['remote'])) - (await first(from, ['user', 'reset']));
 }
 
 const readoutIs = (want: string) =>
@@ -71,7 +94,7 @@ const stageShot = (page: Page) => page.locator('.deck-viewport > .deck-stage > .
 describe('slide view', () => {
   it('the keyboard moves through the slides (arrows, Space, PageDown, Home/End, number + Enter) and the URL says #n', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(site.url + DECK, { waitUntil: 'networkidle' });
+    await page.goto(site.url + DECK, { waitUntil: 'load' });
     const total = await page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-stage')!.dataset.total));
     expect(await page.evaluate(() => document.querySelector<HTMLElement>('.slide[data-instance="slerp"]')?.dataset.n)).toBe(
       String(slerpSlide),
@@ -110,7 +133,7 @@ describe('slide view', () => {
 
   it('a slide link #n?… reopens that slide in that state; a bad state or slide number gets a French notice', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(`${site.url}${DECK}#${slerpSlide}?t=0.5`, { waitUntil: 'networkidle' });
+    await page.goto(`${site.url}${DECK}#${slerpSlide}?t=0.5`, { waitUntil: 'load' });
     await widgetsReady(page);
     expect(await shown(page)).toBe(slerpSlide);
     await expect.poll(() => readT(page)).toBe('0,50');
@@ -118,7 +141,7 @@ describe('slide view', () => {
     await page.locator('#slerp-t-range').focus();
     await page.keyboard.press('ArrowRight');
     await expect.poll(() => hashOf(page)).toMatch(new RegExp(`^#${slerpSlide}\\?.*t=0\\.51`));
-    await page.reload({ waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'load' });
     await widgetsReady(page);
     expect(await shown(page)).toBe(slerpSlide);
     await expect.poll(() => readT(page)).toBe('0,51');
@@ -142,7 +165,7 @@ describe('slide view', () => {
 
   it('the overview lists every slide and opens one; blackout hides everything; a focused slider keeps its arrows', async () => {
     const { context, page, w } = await newPage(site);
-    await page.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'networkidle' });
+    await page.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'load' });
     await widgetsReady(page);
     const total = Number(await page.locator('.deck-stage').getAttribute('data-total'));
     await page.keyboard.press('o');
@@ -194,7 +217,7 @@ describe('slide view', () => {
 
   it('the switch turns single-key shortcuts off, remembered; corrupt storage is ignored', async () => {
     const { context, page } = await newPage(site);
-    await page.goto(`${site.url}${DECK}#2`, { waitUntil: 'networkidle' });
+    await page.goto(`${site.url}${DECK}#2`, { waitUntil: 'load' });
     await page.keyboard.press('?');
     const toggle = page.locator('.deck-help[open] #deck-letters');
     expect(await toggle.isChecked()).toBe(true);
@@ -214,11 +237,11 @@ describe('slide view', () => {
     // the arrows still work, and the choice survives a reload
     await page.keyboard.press('ArrowRight');
     expect(await shown(page)).toBe(3);
-    await page.reload({ waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'load' });
     await page.keyboard.press('n');
     expect(await shown(page)).toBe(3);
     await page.evaluate(() => localStorage.setItem('maths3d:diapos-raccourcis', '{corrompu'));
-    await page.reload({ waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'load' });
     await page.keyboard.press('n');
     expect(await shown(page)).toBe(4);
     await context.close();
@@ -233,12 +256,12 @@ describe('presenter and audience windows', () => {
 
   beforeAll(async () => {
     ({ context, page: audience, w } = await newPage(site));
-    await audience.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'networkidle' });
+    await audience.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'load' });
     await widgetsReady(audience);
     // opened late, on slide 1: it takes the audience's slide and widget states
     presenter = await context.newPage();
     listen(presenter, w);
-    await presenter.goto(`${site.url}${PRESENTER}#1`, { waitUntil: 'networkidle' });
+    await presenter.goto(`${site.url}${PRESENTER}#1`, { waitUntil: 'load' });
     await widgetsReady(presenter);
   });
   afterAll(async () => context?.close());
@@ -267,20 +290,25 @@ describe('presenter and audience windows', () => {
     await presenter.locator('.slide:not([hidden]) figure.widget.is-live canvas').waitFor({ timeout: 30_000 });
     await audience.waitForTimeout(300);
     const before = await stageShot(audience);
+    await record(audience);
+    await record(presenter);
     await presenter.locator('#slerp-t-range').focus();
-    let start = Date.now();
     for (let i = 0; i < 10; i++) await presenter.keyboard.press('ArrowRight');
-    const t1 = await within500(audience, start, readoutIs, '0,45', 'audience ← présentateur');
+    await expect.poll(() => readT(audience)).toBe('0,45');
+    const t1 = await lag(presenter, audience, 'widget');
     await audience.waitForTimeout(100);
     expect(Buffer.compare(before, await stageShot(audience)), 'the audience’s drawing changed').not.toBe(0);
     const beforeP = await stageShot(presenter);
+    await clearLog(audience, presenter);
     await audience.locator('#slerp-t-range').focus();
-    start = Date.now();
     await audience.keyboard.press('End');
-    const t2 = await within500(presenter, start, readoutIs, '1,00', 'présentateur ← audience');
+    await expect.poll(() => readT(presenter)).toBe('1,00');
+    const t2 = await lag(audience, presenter, 'widget');
     await presenter.waitForTimeout(100);
     expect(Buffer.compare(beforeP, await stageShot(presenter)), 'the presenter’s drawing changed').not.toBe(0);
-    console.log(`sync d’un curseur : ${t1} ms puis ${t2} ms (clavier compris)`);
+    console.log(`sync d’un curseur : ${t1.toFixed(1)} ms puis ${t2.toFixed(1)} ms`);
+    expect(t1, 'délai audience ← présentateur (ms)').toBeLessThan(500);
+    expect(t2, 'délai présentateur ← audience (ms)').toBeLessThan(500);
     // the state is the same on both sides, and neither echoed the other
     const stateOf = (p: Page) =>
       p.evaluate(() =>
@@ -289,16 +317,21 @@ describe('presenter and audience windows', () => {
     expect(await stateOf(presenter)).toBe(await stateOf(audience));
   });
 
-  it('a change of slide in either window follows in the other', async () => {
+  it('a change of slide in either window follows in the other within 500 ms', async () => {
+    await clearLog(audience, presenter);
     await presenter.locator('main').focus();
-    let start = Date.now();
     await presenter.keyboard.press('ArrowRight');
-    await within500(audience, start, slideIs, slerpSlide + 1, 'diapositive, audience ← présentateur');
+    await expect.poll(() => shown(audience)).toBe(slerpSlide + 1);
     expect(await hashOf(audience)).toBe(`#${slerpSlide + 1}`);
+    const t1 = await lag(presenter, audience, 'slide');
+    await clearLog(audience, presenter);
     await audience.locator('main').focus();
-    start = Date.now();
     await audience.keyboard.press('ArrowLeft');
-    await within500(presenter, start, slideIs, slerpSlide, 'diapositive, présentateur ← audience');
+    await expect.poll(() => shown(presenter)).toBe(slerpSlide);
+    const t2 = await lag(audience, presenter, 'slide');
+    console.log(`sync d’un changement de diapositive : ${t1.toFixed(1)} ms puis ${t2.toFixed(1)} ms`);
+    expect(t1, 'délai audience ← présentateur (ms)').toBeLessThan(500);
+    expect(t2, 'délai présentateur ← audience (ms)').toBeLessThan(500);
     // the widget kept its state while its slide was away
     expect(await readT(presenter)).toBe('1,00');
   });
@@ -322,7 +355,8 @@ describe('presenter and audience windows', () => {
       await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
       const violations = await page.evaluate(async () => {
         // @ts-expect-error axe is global once injected
-        const r = await axe.run(document, { resultTypes: ['violations'] });
+        // hidden slides and notes are out of every reader's way (display: none): axe skips them
+        const r = await axe.run({ exclude: [['.slide[hidden]'], ['.presenter-note[hidden]']] }, { resultTypes: ['violations'] });
         return r.violations.map(
           (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
             `${v.id}: ${v.help} → ${v.nodes
@@ -343,8 +377,13 @@ describe('every slide fits its stage', () => {
 
   it.each(decks)('%s: at 1024×768 and 1920×1080, nothing of any slide lies outside the stage, nothing scrolls', async (url) => {
     const { context, page, w } = await newPage(site, { viewport: { width: 1024, height: 768 } });
-    await page.goto(site.url + url, { waitUntil: 'networkidle' });
-    await page.evaluate(() => document.fonts.ready);
+    await page.goto(site.url + url, { waitUntil: 'load' });
+    // every slide shown once, so that every font it uses has arrived before measuring
+    await page.evaluate(async () => {
+      const deck = (window as { maths3dDeck?: { go(n: number): void; total: number } }).maths3dDeck!;
+      for (let n = 1; n <= deck.total; n++) deck.go(n);
+      await document.fonts.ready;
+    });
     for (const viewport of [
       { width: 1024, height: 768 },
       { width: 1920, height: 1080 },

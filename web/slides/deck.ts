@@ -37,7 +37,10 @@ export class Deck {
     document.body.classList.add('deck-ready');
     new ResizeObserver(() => this.rescale()).observe(this.box);
     // a slide measured before its fonts (KaTeX's) arrived is measured again
-    document.fonts?.addEventListener('loadingdone', () => this.refit());
+    document.fonts?.addEventListener('loadingdone', () => {
+      for (const s of this.slides) delete s.dataset.zoom;
+      this.refit();
+    });
     this.bindToolbar();
     this.bindSwipe();
     document.addEventListener('keydown', (e) => this.onKey(e));
@@ -82,7 +85,7 @@ export class Deck {
   /** Fits the current slide again (its content changed size: fonts, a folded caption). */
   refit(): void {
     const s = this.slide(this.current);
-    if (s) fitSlide(s);
+    if (s) fitSlide(s, true);
   }
 
   private rescale(): void {

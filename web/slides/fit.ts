@@ -19,23 +19,26 @@ export function scaleStage(box: HTMLElement, stage: HTMLElement): number {
 const SCROLLERS = '.katex-display, .table-scroll, pre';
 
 /**
- * Parts of a whole that is measured as one: a formula's inner struts (KaTeX positions them
- * beyond the glyphs on purpose) and the shapes of an SVG drawing (clipped by its own box).
+ * True when something of the slide's body lies outside it, or scrolls. A formula and a drawing
+ * count as wholes: KaTeX positions its inner struts beyond the glyphs on purpose, and an SVG
+ * clips its own shapes.
  */
-export function insideWhole(el: Element): boolean {
-  return !!el.parentElement?.closest('.katex, svg');
-}
-
-/** True when something of the slide's body lies outside it, or scrolls. */
 export function overflows(body: HTMLElement): boolean {
   if (body.scrollHeight > body.clientHeight + 1 || body.scrollWidth > body.clientWidth + 1) return true;
   const box = body.getBoundingClientRect();
-  const tol = 1;
-  for (const el of body.querySelectorAll<HTMLElement>('*')) {
-    if (insideWhole(el)) continue;
+  // strict: the stage may be shown larger than where it was measured (a fit is kept across sizes)
+  const tol = 0;
+  // depth first, a formula or a drawing measured whole (their insides are not visited)
+  const stack = [...body.children];
+  while (stack.length) {
+    const el = stack.pop()!;
     const r = el.getBoundingClientRect();
-    if (r.width === 0 && r.height === 0) continue;
-    if (r.bottom > box.bottom + tol || r.right > box.right + tol || r.left < box.left - tol || r.top < box.top - tol) return true;
+    if (
+      (r.width || r.height) &&
+      (r.bottom > box.bottom + tol || r.right > box.right + tol || r.left < box.left - tol || r.top < box.top - tol)
+    )
+      return true;
+    if (!el.matches('.katex, svg')) stack.push(...el.children);
   }
   for (const el of body.querySelectorAll<HTMLElement>(SCROLLERS)) if (el.scrollWidth > el.clientWidth + 1) return true;
   return false;
@@ -48,11 +51,14 @@ function zoomRange(slide: HTMLElement): [number, number] {
 
 /**
  * Gives a shown slide the largest zoom (from its kind's start, by steps of 6 %, down to the
- * floor) at which its body fits the stage. Returns the zoom.
+ * floor) at which its body fits the stage. The stage's logical size never changes, so the zoom
+ * found is kept (`data-zoom`) and reused, unless `force` (new fonts, a caption unfolded).
+ * Returns the zoom.
  */
-export function fitSlide(slide: HTMLElement): number {
+export function fitSlide(slide: HTMLElement, force = false): number {
   const body = slide.querySelector<HTMLElement>('.slide-body');
   if (!body || slide.hidden) return 1;
+  if (!force && slide.dataset.zoom) return Number(slide.dataset.zoom);
   const [start, floor] = zoomRange(slide);
   let zoom = start;
   body.style.setProperty('zoom', String(zoom));

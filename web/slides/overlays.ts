@@ -54,7 +54,10 @@ function setupOverview(deck: Deck): void {
     list.querySelector<HTMLElement>('[aria-current="true"]')?.focus();
   };
   // the thumbnails go with the dialog: the page keeps one copy of each slide
-  dialog.addEventListener('close', () => list.replaceChildren());
+  dialog.addEventListener('close', () => {
+    // (the event comes a moment after close(): the overview may have been opened again since)
+    if (!dialog.open) list.replaceChildren();
+  });
   deck.handlers.set('overview', () => (dialog.open ? dialog.close() : open()));
 }
 

@@ -33,8 +33,11 @@ function showNotes(n: number): void {
   for (const note of document.querySelectorAll<HTMLElement>('.presenter-note')) note.hidden = note.dataset.n !== String(n);
 }
 
+let pendingPreview = 0;
 deck.onChange((n, origin) => {
-  showNext(n);
+  // the preview waits for the current slide to be shown (and the other window told)
+  clearTimeout(pendingPreview);
+  pendingPreview = window.setTimeout(() => showNext(deck.current), 0);
   showNotes(n);
   // the talk starts with the first move away from the title slide
   if (origin !== 'link' && !timer.started) timer.start();

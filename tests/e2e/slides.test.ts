@@ -163,7 +163,7 @@ describe('slide view', () => {
     await context.close();
   });
 
-  it('the overview lists every slide and opens one; blackout hides everything; a focused slider keeps its arrows', async () => {
+  it('the overview lists every slide and opens one; blackout hides everything; a focused slider keeps its arrows; a slide left gives its WebGL context back', async () => {
     const { context, page, w } = await newPage(site);
     await page.goto(`${site.url}${DECK}#${slerpSlide}`, { waitUntil: 'load' });
     await widgetsReady(page);
@@ -211,6 +211,19 @@ describe('slide view', () => {
     await page.keyboard.press('n');
     await expect.poll(() => readT(page)).toBe('0,37');
     expect(await shown(page)).toBe(slerpSlide);
+
+    // leaving the slide gives its WebGL context back (a still image stays); coming back brings
+    // the view back live, in the state it had
+    const live = page.locator('.deck-viewport > .deck-stage > .slide:not([hidden]) figure.widget.is-live canvas');
+    await live.waitFor({ timeout: 30_000 });
+    await page.locator('main').focus();
+    await page.keyboard.press('ArrowRight');
+    const canvases = () => page.evaluate(() => document.querySelectorAll('figure[data-widget="slerp"] canvas').length);
+    await expect.poll(canvases, { timeout: 5000 }).toBe(0);
+    expect(await page.locator('figure[data-widget="slerp"]').getAttribute('class')).toContain('has-snapshot');
+    await page.keyboard.press('ArrowLeft');
+    await live.waitFor({ timeout: 30_000 });
+    expect(await readT(page)).toBe('0,37');
     expect(w.errors).toEqual([]);
     await context.close();
   });

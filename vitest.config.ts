@@ -13,6 +13,7 @@ export default defineConfig({
             'tests/server/**/*.test.ts',
             'tests/widgets/**/*.test.ts',
             'tests/exercises/**/*.test.ts',
+            'tests/slides/**/*.test.ts',
           ],
           testTimeout: 180_000,
         },

@@ -3,6 +3,8 @@
 // with its origin (`user`: this window's reader; `remote`: the other window; `link`: the URL).
 import { fitSlide, scaleStage } from './fit';
 import { commandOf, leavesKey, type Command } from './keys';
+import { encodeHash, serialize } from '../widgets/state.mjs';
+import type { Host } from '../widgets/host';
 
 export type SlideOrigin = 'user' | 'remote' | 'link';
 export type SlideListener = (n: number, origin: SlideOrigin) => void;
@@ -152,6 +154,21 @@ export class Deck {
     for (const b of document.querySelectorAll<HTMLElement>('.deck-toolbar [data-deck]')) {
       const cmd = b.dataset.deck as Exclude<Command, { digit: string }>;
       if (b instanceof HTMLButtonElement) b.addEventListener('click', () => this.run(cmd));
+    }
+    // the handout prints the widgets as they are now: their changed states go in its link
+    for (const a of document.querySelectorAll<HTMLAnchorElement>('a[data-deck-handout]')) {
+      const base = a.getAttribute('href')!.split('#')[0];
+      const point = () => {
+        const hosts = (globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets ?? new Map<string, Host>();
+        const widgets = new Map<string, string>();
+        for (const [id, h] of hosts) {
+          if (JSON.stringify(h.state) !== JSON.stringify(h.initial)) widgets.set(id, serialize(h.model.fields, h.state));
+        }
+        a.href = base + encodeHash({ widgets });
+      };
+      a.addEventListener('pointerdown', point);
+      a.addEventListener('focus', point);
+      a.addEventListener('click', point);
     }
     // on a projector the toolbar hides until the mouse moves (Tab reaches it all the same)
     let timer = 0;

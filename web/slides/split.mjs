@@ -96,6 +96,11 @@ export function blockLines(node) {
   }
 }
 
+/** A highlighted block without its title paragraph. */
+function withoutTitle(/** @type {Element} */ block) {
+  return { ...block, children: block.children.filter((c) => !hasClass(/** @type {Node} */ (c), 'bloc-titre')) };
+}
+
 /** The title of a highlighted block (its `.bloc-titre` paragraph), or null. */
 function blockLabel(/** @type {Node} */ node) {
   if (node.type !== 'element') return null;
@@ -292,8 +297,10 @@ export function splitLesson({ html, title, summary, chapter }) {
         cur.kicker = section.title;
         cur.title = label;
         cur.continued = false;
+        cur.anchor = section.anchor;
       }
-      cur.body.push(piece);
+      // the slide's title says the block's: the block keeps its frame, not a second title
+      cur.body.push(label ? withoutTitle(/** @type {Element} */ (piece)) : piece);
       cur.lines += lines;
     }
   }

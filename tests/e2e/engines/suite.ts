@@ -56,7 +56,8 @@ const FALLBACK = /n’est pas disponible|n’a pas pu se charger/;
 const NOT_FOUND = '/page-inexistante/';
 
 /** Home, every lesson and the 404 page (asked for at a path that does not exist), with the widgets each one has. */
-// (the slide pages, which show one widget at a time, are covered in Chromium by tests/e2e/slides.test.ts)
+// (the slide pages, which show one widget at a time, have a test of their own below, and the
+// whole of tests/e2e/slides.test.ts in Chromium)
 export const ENGINE_PAGES = builtPages()
   .filter((file) => !file.includes('/diapos/'))
   .map((file) => ({
@@ -310,6 +311,45 @@ export function engineSuite(spec: EngineSpec): void {
       }
     },
   );
+
+  // The slide view: a key moves to the widget's slide, the widget comes alive there, a key on
+  // its slider gives the core's value, and the URL says the slide and the state.
+  it(`${spec.name}: the slide view moves with the keyboard, its widget lives on its slide, and the URL says #n?state`, async () => {
+    const page = await engine.newPage(site.url);
+    try {
+      const deck = '/chapitre-2/slerp/diapos/';
+      const html = fs.readFileSync(path.join(dist, 'chapitre-2/slerp/diapos/index.html'), 'utf8');
+      const n = Number(html.match(/<section[^>]*class="slide slide-figure"[^>]*data-n="(\d+)"/)![1]);
+      await page.goto(`${site.url}${deck}#${n - 1}`);
+      const shown = () => page.evaluate(() => document.querySelector<HTMLElement>('.slide:not([hidden])')?.dataset.n ?? '(none)');
+      expect(await poll(shown, (v) => v === String(n - 1)), 'the slide of the link').toBe(String(n - 1));
+      await page.press('main.deck', 'ArrowRight');
+      expect(await poll(shown, (v) => v === String(n)), 'ArrowRight: the next slide').toBe(String(n));
+      const live = await poll(
+        () => liveness(page, 'slerp'),
+        (l) => l.live,
+        30_000,
+      );
+      expect(live.live, `slerp live on slide ${n}: ${live.status}`).toBe(true);
+      await page.press('#slerp-t-range', 'ArrowRight');
+      const t = await poll(
+        () => readouts(page, 'slerp', ['t']).then((r) => r.t as string),
+        (v) => v === fr(0.36, 2),
+        5_000,
+      );
+      expect(t, 'ArrowRight on the t slider: t = 0,36').toBe(fr(0.36, 2));
+      expect(await shown(), 'a focused slider keeps its arrow keys: the slide stays').toBe(String(n));
+      const hash = await poll(
+        () => page.evaluate(() => location.hash),
+        (h) => h.includes('t=0.36'),
+        5_000,
+      );
+      expect(hash.startsWith(`#${n}?`) && hash.includes('t=0.36'), `the URL: ${hash}`).toBe(true);
+      expect(await page.problems()).toEqual({ errors: [], external: [] });
+    } finally {
+      await page.close();
+    }
+  });
 
   // Found in Gecko: a drag that ends due west of the pole, a hair below the polar axis, gave
   // θ = −180°, outside the canonical (−180°, 180°]. The pointer lands on whole pixels; the page

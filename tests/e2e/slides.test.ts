@@ -116,7 +116,9 @@ describe('slide view', () => {
     ];
     for (const [key, n] of steps) {
       await page.keyboard.press(key);
-      expect({ key, shown: await shown(page), hash: await hashOf(page) }).toEqual({ key, shown: n, hash: `#${n}` });
+      await expect
+        .poll(async () => ({ key, shown: await shown(page), hash: await hashOf(page) }))
+        .toEqual({ key, shown: n, hash: `#${n}` });
     }
     await page.keyboard.type('12');
     await page.keyboard.press('Enter');
@@ -128,6 +130,42 @@ describe('slide view', () => {
     expect(await shown(page)).toBe(13);
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
+    await context.close();
+  });
+
+  it('a horizontal swipe with a finger moves to the next and previous slides; a swipe on the widget moves the widget, not the slide', async () => {
+    const { context, page, w } = await newPage(site, { hasTouch: true, isMobile: true, viewport: { width: 844, height: 390 } });
+    await page.goto(`${site.url + DECK}#${slerpSlide - 1}`, { waitUntil: 'load' });
+    const cdp = await context.newCDPSession(page);
+    const swipe = async (from: [number, number], to: [number, number]) => {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: from[0], y: from[1] }] });
+      for (let i = 1; i <= 5; i++) {
+        const x = from[0] + ((to[0] - from[0]) * i) / 5;
+        const y = from[1] + ((to[1] - from[1]) * i) / 5;
+        await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y }] });
+      }
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    };
+    await expect.poll(() => shown(page)).toBe(slerpSlide - 1);
+    await swipe([600, 30], [250, 36]);
+    await expect.poll(() => shown(page), 'a swipe to the left: the next slide').toBe(slerpSlide);
+    await swipe([250, 30], [600, 34]);
+    await expect.poll(() => shown(page), 'a swipe to the right: the previous slide').toBe(slerpSlide - 1);
+    await swipe([600, 30], [250, 36]);
+    await expect.poll(() => shown(page)).toBe(slerpSlide);
+    // hidden, the toolbar lets a finger through; a tap on the slide brings it
+    const toolbarShown = () => page.evaluate(() => getComputedStyle(document.querySelector('.deck-toolbar')!).pointerEvents !== 'none');
+    expect(await toolbarShown(), 'the toolbar starts hidden and lets touches through').toBe(false);
+    await page.touchscreen.tap(420, 120);
+    await expect.poll(toolbarShown, 'a tap shows the toolbar').toBe(true);
+    await page.touchscreen.tap(420, 120);
+    await expect.poll(toolbarShown, 'a second tap hides it').toBe(false);
+    // a swipe that starts on the widget's view is the widget's gesture
+    const box = (await page.locator('.slide:not([hidden]) .widget-stage').boundingBox())!;
+    await swipe([box.x + box.width * 0.7, box.y + box.height / 2], [box.x + box.width * 0.2, box.y + box.height / 2]);
+    await page.waitForTimeout(300);
+    expect(await shown(page), 'a swipe on the widget leaves the slide').toBe(slerpSlide);
+    expect(w.errors).toEqual([]);
     await context.close();
   });
 

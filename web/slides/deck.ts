@@ -172,7 +172,8 @@ export class Deck {
     }
     // on a projector the toolbar hides until the mouse moves (Tab reaches it all the same)
     let timer = 0;
-    addEventListener('pointermove', () => {
+    addEventListener('pointermove', (e) => {
+      if (e.pointerType === 'touch') return; // a finger shows it by a tap (bindSwipe)
       document.body.classList.add('deck-pointer');
       clearTimeout(timer);
       timer = window.setTimeout(() => document.body.classList.remove('deck-pointer'), 2500);
@@ -194,6 +195,11 @@ export class Deck {
       const dx = e.clientX - start.x;
       const dy = e.clientY - start.y;
       start = null;
+      // a tap on the slide shows or hides the toolbar (a phone has no mouse to bring it)
+      if (Math.abs(dx) < 10 && Math.abs(dy) < 10) {
+        document.body.classList.toggle('deck-pointer');
+        return;
+      }
       if (Math.abs(dx) < 50 || Math.abs(dx) < 1.5 * Math.abs(dy)) return;
       if (dx < 0) this.next();
       else this.previous();

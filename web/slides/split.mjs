@@ -34,7 +34,7 @@ import { toText } from 'hast-util-to-text';
  */
 
 /** The stage's text budget, in lines of body text (24 px type on a 1280 × 720 stage). */
-export const LINES_PER_SLIDE = 13;
+export const LINES_PER_SLIDE = 12;
 /** Characters of body text per line across the full stage. */
 const CHARS_PER_LINE = 92;
 
@@ -96,6 +96,38 @@ export function blockLines(node) {
   }
 }
 
+/** A block of running text (not a heading, a marker, notes, a widget or a question). */
+const isText = (/** @type {Node} */ n) =>
+  !(
+    (n.type === 'element' && (n.tagName === 'h2' || n.tagName === 'h3')) ||
+    hasClass(n, 'saut-diapo') ||
+    hasClass(n, 'notes-orateur') ||
+    (isEl(n, 'figure') && hasClass(n, 'widget')) ||
+    hasClass(n, 'bloc-verifiez')
+  );
+
+/**
+ * Whether `b` must stay on the slide of `a`, just before it: a paragraph that announces what
+ * follows (ends with « : » or a comma, or with no final point), a formula after a paragraph, a
+ * sentence that goes on (starts in lower case: « où… », « et… »).
+ * @param {Node} a
+ * @param {Node} b
+ */
+function bound(a, b) {
+  if (!isText(a) || !isText(b)) return false;
+  const end = a.type === 'element' && !hasClass(a, 'katex-display') ? toText(a).trim() : '';
+  if (end && !/[.!?…»)\]]$/.test(end)) return true;
+  if (hasClass(b, 'katex-display') && isEl(a, 'p')) return true;
+  return isEl(b, 'p') && /^[a-zà-ÿœ]/.test(toText(/** @type {Element} */ (b)).trim());
+}
+
+/** The height of block i and of the blocks bound to it, in body lines. */
+function groupLines(/** @type {Node[]} */ blocks, /** @type {number} */ i) {
+  let lines = blockLines(blocks[i]);
+  for (let j = i; j + 1 < blocks.length && bound(blocks[j], blocks[j + 1]); j++) lines += blockLines(blocks[j + 1]);
+  return lines;
+}
+
 /** A highlighted block without its title paragraph. */
 function withoutTitle(/** @type {Element} */ block) {
   return { ...block, children: block.children.filter((c) => !hasClass(/** @type {Node} */ (c), 'bloc-titre')) };
@@ -142,18 +174,25 @@ function pieces(node) {
 }
 
 /**
- * Consecutive runs of nodes whose estimated heights stay within `budget` lines (a node taller
- * than the budget is a run of its own).
+ * Consecutive runs of nodes whose estimated heights stay within `budget` lines, packed by
+ * groups of bound nodes (a lead-in with its formula, see `bound`); a group taller than the
+ * budget is packed node by node, and a node taller than it is a run of its own.
  * @param {import('hast').ElementContent[]} nodes
  * @param {number} budget
  */
 function chunks(nodes, budget) {
   /** @type {import('hast').ElementContent[][]} */
+  const groups = [];
+  for (const [k, n] of nodes.entries()) {
+    if (k > 0 && bound(/** @type {Node} */ (nodes[k - 1]), /** @type {Node} */ (n))) groups[groups.length - 1].push(n);
+    else groups.push([n]);
+  }
+  const height = (/** @type {import('hast').ElementContent[]} */ g) => g.reduce((s, n) => s + blockLines(/** @type {Node} */ (n)), 0);
+  /** @type {import('hast').ElementContent[][]} */
   const out = [];
   let run = /** @type {import('hast').ElementContent[]} */ ([]);
   let used = 0;
-  for (const n of nodes) {
-    const h = blockLines(/** @type {Node} */ (n));
+  const push = (/** @type {import('hast').ElementContent} */ n, /** @type {number} */ h) => {
     if (run.length && used + h > budget) {
       out.push(run);
       run = [];
@@ -161,6 +200,15 @@ function chunks(nodes, budget) {
     }
     run.push(n);
     used += h;
+  };
+  for (const g of groups) {
+    const h = height(g);
+    if (h <= budget && run.length && used + h > budget) {
+      out.push(run);
+      run = [];
+      used = 0;
+    }
+    for (const n of g) push(n, blockLines(/** @type {Node} */ (n)));
   }
   if (run.length) out.push(run);
   return out;
@@ -248,7 +296,8 @@ export function splitLesson({ html, title, summary, chapter }) {
     };
   };
 
-  for (const node of blocks) {
+  for (let i = 0; i < blocks.length; i++) {
+    const node = blocks[i];
     if (node.type === 'element' && (node.tagName === 'h2' || node.tagName === 'h3')) {
       const text = toText(node).trim();
       if (node.tagName === 'h2') h2 = text;
@@ -285,6 +334,11 @@ export function splitLesson({ html, title, summary, chapter }) {
       cur.body.push(node);
       cur.lines = Infinity;
       continue;
+    }
+    // a lead-in, its formula and the sentence that explains it go on one slide when they fit
+    if (cur.body.length > 0 && cur.kind === 'contenu' && !(i > 0 && bound(blocks[i - 1], node))) {
+      const together = groupLines(blocks, i);
+      if (together <= LINES_PER_SLIDE && cur.lines + together > LINES_PER_SLIDE) open('contenu', true);
     }
     for (const piece of pieces(node)) {
       const lines = blockLines(piece);

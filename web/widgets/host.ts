@@ -512,8 +512,11 @@ export class Host implements HostApi {
     });
   }
 
+  /** Stops a running animation; the step it was announcing is no longer true: its status goes. */
   stop(): void {
-    this.animation?.cancel();
+    if (!this.animation) return;
+    this.animation.cancel();
+    this.clearNotice('info');
   }
 
   // ——— pointer ———

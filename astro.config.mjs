@@ -9,6 +9,7 @@ import rehypeKatex from 'rehype-katex';
 import { remarkBaseLinks, remarkBlocks, remarkHeadingIds, remarkRestrictHtml } from './web/markdown/structure.mjs';
 import { remarkComputed } from './web/markdown/computed.mjs';
 import { remarkWidgets } from './web/markdown/widgets.mjs';
+import { remarkQuiz } from './web/markdown/quiz.mjs';
 import { checkBuiltTextIntegration } from './scripts/check-built-text.mjs';
 
 // BASE_PATH=/cours/ npm run build serves the site under a sub-path.
@@ -45,6 +46,8 @@ export default defineConfig({
       remarkHeadingIds,
       remarkBlocks,
       remarkComputed,
+      // before remarkWidgets: the quiz's figures are numbered after the lesson's own
+      remarkQuiz,
       remarkWidgets,
       [remarkBaseLinks, { base }],
     ],

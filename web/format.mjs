@@ -45,10 +45,11 @@ export function fr(x, digits = 4, { fixed = false } = {}) {
  * @param {{ fixed?: boolean }} [options]
  */
 export function frMath(x, digits = 4, options = {}) {
+  // the decimal comma first: the thousands' `\,` must not be taken for it (1 050 → 1\,050)
   return fr(x, digits, options)
     .replace('−', '-')
-    .replace(/\u202f/g, '\\,')
-    .replace(',', '{,}');
+    .replace(',', '{,}')
+    .replace(/\u202f/g, '\\,');
 }
 
 /**

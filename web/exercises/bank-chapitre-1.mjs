@@ -1,0 +1,422 @@
+// @ts-check
+// The exercises of chapter 1 (polar, cylindrical and spherical coordinates). Every number of a
+// statement, an expected answer, a hint or a solution comes from the core; the parameters are
+// drawn from the seed so that no case is degenerate (no point on an axis where the exercise is
+// about quadrants, no cos/sin swap that gives the same point).
+import { rng } from './rng.mjs';
+import { deg, num, tuple, txt, txtDeg, txtTuple } from './tex.mjs';
+
+/** @typedef {import('./engine.mjs').Generator} Generator */
+/** @typedef {import('./engine.mjs').Core} Core */
+
+const R = [1, 1.5, 2, 2.5, 3, 3.5, 4];
+// angles whose cosine and sine differ in absolute value (no 45° + k·90°) and are not 0
+const THETAS = [20, 30, 60, 70, 110, 120, 150, 160, 200, 210, 240, 250, 290, 300, 330, -20, -30, -60, -110, -120, -150, -160];
+
+/** The pair (x, y) as the polaire-2d widget shows it: r ≥ 0 and θ in degrees. */
+const polarState = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ rTheta) => {
+  const [r, t] = core.canonicalPolar(rTheta[0], rTheta[1]);
+  return { r, theta: core.degrees(t), unit: 'deg' };
+};
+
+/** @type {Generator} */
+export const polaireEnCartesien = {
+  id: 'polaire-en-cartesien',
+  topic: 'polaire-vers-cartesien',
+  chapter: 1,
+  title: 'Des coordonnées polaires aux cartésiennes',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.pick(R);
+    const t = g.pick(THETAS);
+    const th = core.radians(t);
+    const [x, y] = core.polarToCartesian(r, th);
+    // cos and sin swapped: the point at 90° − θ
+    const swapped = Array.from(core.polarToCartesian(r, core.radians(90 - t)));
+    // θ read as radians by a calculator in radian mode
+    const wrongUnit = core.polarToCartesian(r, t);
+    return {
+      statement: `Le point $P$ a pour coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$. Donnez ses coordonnées cartésiennes $(x\\ ;\\ y)$.`,
+      expected: [x, y],
+      options: { tol: 0.01 },
+      format: '(x ; y), par exemple (1,25 ; −0,5)',
+      answer: txtTuple([x, y]),
+      hints: [
+        'Tournez d’abord de θ depuis l’axe polaire, puis avancez de r : $x = r\\cos\\theta$ et $y = r\\sin\\theta$.',
+        `Ici $\\cos ${deg(t, 0)} = ${num(core.polarToCartesian(1, th)[0])}$.`,
+      ],
+      solution: `$x = r\\cos\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[0])} = ${num(x)}$ et $y = r\\sin\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[1])} = ${num(y)}$, donc $P = ${tuple([x, y])}$.`,
+      mistakes: [
+        { value: swapped, reason: 'cos-sin', message: 'Vous avez échangé le cosinus et le sinus : x = r cos θ, y = r sin θ.' },
+        { value: Array.from(wrongUnit), reason: 'unite', message: 'Ces valeurs sont celles d’un angle lu en radians : θ est en degrés ici.' },
+      ],
+      compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, core.cartesianToPolar(v[0], v[1])) },
+      checks: {
+        accepted: [txtTuple([x, y], 3)],
+        rejected: [txtTuple([x + 0.05, y]), txtTuple([x, -y])],
+        mistakes: [
+          { text: txtTuple(swapped), reason: 'cos-sin' },
+          { text: txtTuple(Array.from(wrongUnit)), reason: 'unite' },
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const cartesienEnPolaire = {
+  id: 'cartesien-en-polaire',
+  topic: 'atan2',
+  chapter: 1,
+  title: 'Des coordonnées cartésiennes aux polaires canoniques',
+  kind: 'polar',
+  make(seed, core) {
+    const g = rng(seed);
+    let x = 0,
+      y = 0;
+    // x < 0 (where arctan(y/x) is wrong) three times out of four; never on an axis; r ≤ 4
+    do {
+      x = g.next() < 0.75 ? -g.int(1, 3) : g.int(1, 3);
+      y = g.sign() * g.int(1, 3);
+    } while (core.cartesianToPolar(x, y)[0] > 4);
+    const [r, th] = core.cartesianToPolar(x, y);
+    const arctan = core.atan2(y / x, 1);
+    const mistakes = [];
+    if (x < 0)
+      mistakes.push({
+        value: [r, arctan],
+        reason: 'quadrant',
+        message: 'C’est arctan(y/x), qui ignore le quadrant : le point est à gauche de l’axe vertical, il faut atan2(y, x).',
+      });
+    return {
+      statement: `Donnez la forme polaire canonique $(r\\ ;\\ \\theta)$ du point de coordonnées cartésiennes $(x\\ ;\\ y) = ${tuple([x, y], 0)}$, avec $r \\geq 0$ et $-180^\\circ < \\theta \\leq 180^\\circ$.`,
+      expected: [r, th],
+      options: { canonical: true, unit: 'deg' },
+      format: '(r ; θ), θ en degrés, par exemple (2,5 ; −120°)',
+      answer: txtTuple([r, txtDeg(core.degrees(th))]),
+      hints: [
+        '$r = \\sqrt{x^2 + y^2}$, et l’angle est $\\operatorname{atan2}(y, x)$, pas $\\arctan(y/x)$.',
+        `Le point est dans le quadrant où $x ${x < 0 ? '<' : '>'} 0$ et $y ${y < 0 ? '<' : '>'} 0$.`,
+      ],
+      solution: `$r = \\sqrt{(${num(x, 0)})^2 + (${num(y, 0)})^2} = ${num(r)}$ et $\\theta = \\operatorname{atan2}(${num(y, 0)}, ${num(x, 0)}) = ${deg(core.degrees(th))}$${x < 0 ? `, alors que $\\arctan(y/x) = ${deg(core.degrees(arctan))}$ désignerait le point opposé` : ''}. Forme canonique : $${tuple([num(r), deg(core.degrees(th))])}$.`,
+      mistakes,
+      compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
+      checks: {
+        accepted: [txtTuple([r, `${txt(th)} rad`]), txtTuple([r, txtDeg(core.degrees(th), 1)])],
+        rejected: [txtTuple([r, txtDeg(core.degrees(th) + 5)]), txtTuple([r + 0.3, txtDeg(core.degrees(th))])],
+        mistakes: [
+          { text: txtTuple([-r, txtDeg(core.degrees(core.wrapPi(th + Math.PI)))]), reason: 'non-canonique' },
+          ...mistakes.map((m) => ({ text: txtTuple([r, txtDeg(core.degrees(m.value[1]))]), reason: m.reason })),
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const canoniquePolaire = {
+  id: 'canonique-polaire',
+  topic: 'forme-canonique-polaire',
+  chapter: 1,
+  title: 'La forme polaire canonique',
+  kind: 'polar',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.sign() * g.pick(R);
+    // an angle outside (−180°, 180°] or a negative r: never already canonical
+    let t = 0;
+    do t = g.pick([10, 20, 30, 40, 50, 60, 70, 80, 100, 110, 120, 130, 140, 150, 160, 170]) * g.sign() + 360 * g.int(-2, 2);
+    while (r > 0 && t > -180 && t <= 180);
+    const [cr, ct] = core.canonicalPolar(r, core.radians(t));
+    const steps = [];
+    if (r < 0) steps.push(`$r < 0$ : on prend $-r = ${num(-r)}$ et on ajoute $180^\\circ$ à $\\theta$, ce qui donne $${deg(core.degrees(core.polarAlias(r, core.radians(t), 1)[1]), 0)}$ ;`);
+    steps.push(`on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(core.degrees(ct))}$.`);
+    return {
+      statement: `Donnez la forme canonique du couple de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$.`,
+      expected: [cr, ct],
+      options: { canonical: true, unit: 'deg' },
+      format: '(r ; θ), θ en degrés',
+      answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
+      hints: [
+        'Forme canonique : $r \\geq 0$ et $-180^\\circ < \\theta \\leq 180^\\circ$.',
+        'Un $r$ négatif se corrige en changeant son signe et en ajoutant $180^\\circ$ à l’angle.',
+      ],
+      solution: `${steps.join(' ')} La forme canonique est $${tuple([num(cr), deg(core.degrees(ct))])}$.`,
+      mistakes:
+        r < 0
+          ? [
+              {
+                value: core.canonicalPolar(-r, core.radians(t)),
+                reason: 'signe-r',
+                message: 'Changer le signe de r ne suffit pas : il faut aussi ajouter 180° à l’angle.',
+              },
+            ]
+          : [],
+      compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
+      checks: {
+        accepted: [txtTuple([cr, `${txt(ct)} rad`])],
+        rejected: [txtTuple([cr, txtDeg(core.degrees(ct) + 10)])],
+        mistakes: [
+          { text: txtTuple([r, txtDeg(t)]), reason: 'non-canonique' },
+          ...(r < 0 ? [{ text: txtTuple([-r, txtDeg(core.degrees(core.canonicalPolar(-r, core.radians(t))[1]))]), reason: 'signe-r' }] : []),
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const quadrantAtan2 = {
+  id: 'quadrant-atan2',
+  topic: 'atan2',
+  chapter: 1,
+  title: 'atan2 et les quadrants',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    let x = 0,
+      y = 0;
+    do {
+      // half of the seeds on the left of the vertical axis; the axes themselves sometimes
+      x = g.next() < 0.5 ? -g.int(0, 4) : g.int(0, 4);
+      y = g.int(-4, 4);
+    } while (x === 0 && y === 0);
+    const a = core.atan2(y, x);
+    const arctan = x !== 0 ? core.atan2(y / x, 1) : null;
+    const mistakes =
+      arctan !== null && x < 0
+        ? [{ value: arctan, reason: 'quadrant', message: 'C’est arctan(y/x) : pour x < 0, atan2 ajoute ou retranche 180°.' }]
+        : [];
+    return {
+      statement: `Calculez $\\operatorname{atan2}(y, x)$ pour $x = ${num(x, 0)}$ et $y = ${num(y, 0)}$, en degrés, dans $]-180^\\circ, 180^\\circ]$.`,
+      expected: a,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle, par exemple −135° (un nombre seul est lu en degrés)',
+      answer: txtDeg(core.degrees(a)),
+      hints: [
+        'atan2 regarde les signes de $x$ et de $y$ séparément : le point $(x\\ ;\\ y)$ dit le quadrant.',
+        x === 0 ? 'Sur l’axe vertical, l’angle est $\\pm 90^\\circ$ selon le signe de $y$.' : x < 0 ? 'Pour $x < 0$, partez de $\\arctan(y/x)$ et corrigez de $180^\\circ$.' : 'Pour $x > 0$, atan2 et $\\arctan(y/x)$ coïncident.',
+      ],
+      solution: `Le point $${tuple([x, y], 0)}$ ${x === 0 ? 'est sur l’axe vertical' : y === 0 ? 'est sur l’axe horizontal' : `est dans le quadrant où $x ${x < 0 ? '<' : '>'} 0$, $y ${y < 0 ? '<' : '>'} 0$`}${arctan !== null ? ` ; $\\arctan(y/x) = ${deg(core.degrees(arctan))}$` : ''}. D’où $\\operatorname{atan2}(${num(y, 0)}, ${num(x, 0)}) = ${deg(core.degrees(a))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(a)} rad`, txtDeg(core.degrees(a), 1)],
+        rejected: [txtDeg(core.degrees(a) + 2), txtDeg(core.degrees(a) + 360)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const cylindriqueEnCartesien = {
+  id: 'cylindrique-en-cartesien',
+  topic: 'cylindriques',
+  chapter: 1,
+  title: 'Des coordonnées cylindriques aux cartésiennes',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.pick(R);
+    const t = g.pick(THETAS);
+    const z = g.sign() * g.pick([0.5, 1, 1.5, 2, 3]);
+    const v = core.cylindricalToCartesian(r, core.radians(t), z);
+    const swapped = core.cylindricalToCartesian(r, core.radians(90 - t), z);
+    return {
+      statement: `Un point a pour coordonnées cylindriques $(r\\ ;\\ \\theta\\ ;\\ z) = ${tuple([num(r), deg(t, 0), num(z)])}$ (l’axe $z$ est l’axe du cylindre). Donnez ses coordonnées cartésiennes $(x\\ ;\\ y\\ ;\\ z)$.`,
+      expected: Array.from(v),
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(v),
+      hints: ['Les cylindriques sont les polaires du plan $(x, y)$, plus la hauteur $z$, inchangée.', '$x = r\\cos\\theta$, $y = r\\sin\\theta$.'],
+      solution: `$x = ${num(r)}\\cos ${deg(t, 0)} = ${num(v[0])}$, $y = ${num(r)}\\sin ${deg(t, 0)} = ${num(v[1])}$ et $z = ${num(z)}$ : le point $${tuple(v)}$.`,
+      mistakes: [{ value: Array.from(swapped), reason: 'cos-sin', message: 'Cosinus et sinus échangés : x = r cos θ et y = r sin θ.' }],
+      checks: {
+        accepted: [txtTuple(v, 3)],
+        rejected: [txtTuple([v[0], v[1], -v[2]]), txtTuple([v[0] + 0.1, v[1], v[2]])],
+        mistakes: [{ text: txtTuple(swapped), reason: 'cos-sin' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const spheriqueEnCartesien = {
+  id: 'spherique-en-cartesien',
+  topic: 'spheriques-jeu',
+  chapter: 1,
+  title: 'Des coordonnées sphériques (cap, tangage) aux cartésiennes',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.pick([1, 2, 3, 4, 5]);
+    const h = g.pick([30, 60, 120, 150, -30, -60, -120, -150, 20, -70]);
+    const p = g.pick([30, 60, -30, -60, 20, -40]);
+    const [hr, pr] = [core.radians(h), core.radians(p)];
+    const v = core.sphericalHpToCartesian(r, hr, pr);
+    const upward = [v[0], -v[1], v[2]];
+    const math = core.sphericalToCartesian(r, hr, pr);
+    return {
+      statement: `Dans le repère main gauche du cours ($y$ vers le haut), un point a pour coordonnées sphériques $(r\\ ;\\ h\\ ;\\ p) = ${tuple([num(r), deg(h, 0), deg(p, 0)])}$ : cap $h$, tangage $p$ (positif vers le bas). Donnez $(x\\ ;\\ y\\ ;\\ z)$.`,
+      expected: Array.from(v),
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(v),
+      hints: ['$x = r\\cos p\\sin h$, $y = -r\\sin p$, $z = r\\cos p\\cos h$.', `Un tangage positif regarde vers le bas : ici $y$ est ${p > 0 ? 'négatif' : 'positif'}.`],
+      solution: `$x = ${num(r)}\\cos ${deg(p, 0)}\\sin ${deg(h, 0)} = ${num(v[0])}$, $y = -${num(r)}\\sin ${deg(p, 0)} = ${num(v[1])}$, $z = ${num(r)}\\cos ${deg(p, 0)}\\cos ${deg(h, 0)} = ${num(v[2])}$.`,
+      mistakes: [
+        { value: upward, reason: 'signe-tangage', message: 'Le signe de y est faux : un tangage positif regarde vers le bas, y = −r sin p.' },
+        { value: Array.from(math), reason: 'convention', message: 'C’est la convention des mathématiciens (z vers le haut, φ depuis le pôle), pas celle du cours.' },
+      ],
+      checks: {
+        accepted: [txtTuple(v, 3)],
+        rejected: [txtTuple([v[0] + 0.1, v[1], v[2]]), txtTuple([v[2], v[1], v[0]])],
+        mistakes: [
+          { text: txtTuple(upward), reason: 'signe-tangage' },
+          { text: txtTuple(math), reason: 'convention' },
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const cartesienEnSpherique = {
+  id: 'cartesien-en-spherique',
+  topic: 'alias-spheriques',
+  chapter: 1,
+  title: 'Des coordonnées cartésiennes aux sphériques canoniques',
+  kind: 'spherical',
+  make(seed, core) {
+    const g = rng(seed);
+    let v = [0, 0, 0];
+    // never on the vertical axis (there h is 0 by convention: a case of its own)
+    do v = [g.int(-3, 3), g.int(-3, 3), g.int(-3, 3)];
+    while (v[0] === 0 && v[2] === 0);
+    const [r, h, p] = core.cartesianToSphericalHp(v[0], v[1], v[2]);
+    return {
+      statement: `Donnez la forme canonique $(r\\ ;\\ h\\ ;\\ p)$, cap et tangage en degrés, du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
+      expected: [r, h, p],
+      options: { canonical: true, unit: 'deg' },
+      format: '(r ; h ; p), angles en degrés',
+      answer: txtTuple([r, txtDeg(core.degrees(h)), txtDeg(core.degrees(p))]),
+      hints: [
+        '$r = \\sqrt{x^2 + y^2 + z^2}$, $h = \\operatorname{atan2}(x, z)$, $p = \\arcsin(-y/r)$.',
+        'Canonique : $-180^\\circ < h \\leq 180^\\circ$ et $-90^\\circ \\leq p \\leq 90^\\circ$.',
+      ],
+      solution: `$r = ${num(r)}$, $h = \\operatorname{atan2}(${num(v[0], 0)}, ${num(v[2], 0)}) = ${deg(core.degrees(h))}$, $p = ${deg(core.degrees(p))}$ : $${tuple([num(r), deg(core.degrees(h)), deg(core.degrees(p))])}$.`,
+      mistakes: [],
+      checks: {
+        accepted: [txtTuple([r, `${txt(h)} rad`, `${txt(p)} rad`])],
+        rejected: [txtTuple([r, txtDeg(core.degrees(h) + 5), txtDeg(core.degrees(p))])],
+        mistakes: [
+          {
+            text: txtTuple(Array.from(core.sphericalHpAlias(r, h, p)).map((x, i) => (i ? txtDeg(core.degrees(x)) : x))),
+            reason: 'non-canonique',
+          },
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const latitudeLongitude = {
+  id: 'latitude-longitude',
+  topic: 'spheriques',
+  chapter: 1,
+  title: 'Latitude et longitude',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const theta = g.int(5, 175) * g.sign();
+    let phi = 0;
+    do phi = g.int(5, 175);
+    while (phi === 90);
+    const m = core.sphericalToCartesian(1, core.radians(theta), core.radians(phi));
+    // latitude and longitude read by the core: the math frame (x, y, z up) seen as the
+    // course's (y up): x_c = y, y_c = z, z_c = x, so h is the longitude and −p the latitude
+    const [, lon, down] = core.cartesianToSphericalHp(m[1], m[2], m[0]);
+    const latitude = -down;
+    const askLat = g.next() < 0.5;
+    const expected = askLat ? latitude : lon;
+    const wrong = askLat ? core.radians(phi) : latitude;
+    return {
+      statement: `Un point de la sphère terrestre a pour coordonnées sphériques des mathématiciens $\\theta = ${deg(theta, 0)}$ (azimut, compté depuis le méridien origine vers l’est) et $\\varphi = ${deg(phi, 0)}$ (angle depuis le pôle Nord). Quelle est sa ${askLat ? 'latitude' : 'longitude'}, en degrés (positive au nord, à l’est) ?`,
+      expected,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, par exemple 48,85°',
+      answer: txtDeg(core.degrees(expected)),
+      hints: [
+        'L’azimut joue le rôle de la longitude ; la latitude se compte depuis l’équateur, pas depuis le pôle.',
+        'Latitude $= 90^\\circ - \\varphi$.',
+      ],
+      solution: `La longitude est l’azimut, $${deg(core.degrees(lon))}$ ; la latitude est $90^\\circ - \\varphi = ${deg(core.degrees(latitude))}$. La réponse est donc $${deg(core.degrees(expected))}$.`,
+      mistakes: [
+        {
+          value: wrong,
+          reason: 'inversion',
+          message: askLat ? 'φ se compte depuis le pôle : la latitude est 90° − φ.' : 'C’est la latitude : la longitude est l’azimut θ.',
+        },
+      ],
+      checks: {
+        accepted: [`${txt(expected)} rad`],
+        rejected: [txtDeg(core.degrees(expected) + 3)],
+        mistakes: [{ text: txtDeg(core.degrees(wrong)), reason: 'inversion' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const placerPoint = {
+  id: 'placer-point',
+  topic: 'polaire-2d',
+  chapter: 1,
+  title: 'Placer un point donné en polaires',
+  kind: 'polar',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.pick([1, 1.5, 2, 2.5, 3, 3.5]) * (g.next() < 0.4 ? -1 : 1);
+    const t = g.pick(THETAS) + (g.next() < 0.3 ? 360 : 0);
+    const [cr, ct] = core.canonicalPolar(r, core.radians(t));
+    return {
+      statement: `Placez sur la figure le point de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$, en le faisant glisser ou avec les réglages $r$ et $\\theta$, puis vérifiez.`,
+      expected: [r, core.radians(t)],
+      options: { canonical: false, unit: 'deg' },
+      format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
+      answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
+      hints: ['D’abord tourner de θ depuis l’axe polaire, ensuite avancer de r.', r < 0 ? 'Avec $r < 0$, on avance à reculons : le point est à l’opposé, à $\\theta + 180^\\circ$.' : 'Les réglages de la figure acceptent aussi une valeur tapée.'],
+      solution: `Le point $${tuple([num(r), deg(t, 0)])}$ est aussi $${tuple([num(cr), deg(core.degrees(ct))])}$ (forme canonique) : à la distance $${num(cr)}$ du pôle, dans la direction $${deg(core.degrees(ct))}$, soit $(x\\ ;\\ y) = ${tuple(core.polarToCartesian(r, core.radians(t)))}$.`,
+      mistakes:
+        r < 0
+          ? [{ value: [-r, core.radians(t)], reason: 'signe-r', message: 'Avec r < 0, le point est à l’opposé : tournez de θ + 180°.' }]
+          : [],
+      interactive: {
+        widget: 'polaire-2d',
+        initial: { r: 1, theta: 0, unit: 'deg' },
+        text: (/** @type {Record<string, number>} */ s) => txtTuple([s.r, txtDeg(s.theta, 1)]),
+      },
+      compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
+      checks: {
+        accepted: [txtTuple([cr, txtDeg(core.degrees(ct), 1)]), txtTuple([-cr, txtDeg(core.degrees(ct) + 180)])],
+        rejected: [txtTuple([cr, txtDeg(core.degrees(ct) + 15)])],
+        mistakes: r < 0 ? [{ text: txtTuple([-r, txtDeg(t)]), reason: 'signe-r' }] : [],
+      },
+    };
+  },
+};
+
+/** The bank of chapter 1, in the order of the course. */
+export const CHAPITRE_1 = [
+  placerPoint,
+  polaireEnCartesien,
+  canoniquePolaire,
+  quadrantAtan2,
+  cartesienEnPolaire,
+  latitudeLongitude,
+  cylindriqueEnCartesien,
+  spheriqueEnCartesien,
+  cartesienEnSpherique,
+];

@@ -1,0 +1,759 @@
+// @ts-check
+// The exercises of chapter 2 (Euler angles, matrices, quaternions, interpolation). The
+// expected orientation of every orientation exercise is a unit quaternion [w, x, y, z] from the
+// core, graded by the orientation it gives (q and −q alike); every number shown comes from the
+// core. Parameters are drawn so that each typical mistake gives another orientation than the
+// right one (two rotations about different axes do not commute, no half-turn where q* = −q).
+import { rng } from './rng.mjs';
+import { deg, mat, num, quat, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
+
+/** @typedef {import('./engine.mjs').Generator} Generator */
+/** @typedef {import('./engine.mjs').Core} Core */
+/** @typedef {import('./rng.mjs').Rng} Rng */
+
+/** q = h·p·b for angles in degrees. */
+const euler = (/** @type {Core} */ core, /** @type {number[]} */ [h, p, b]) => core.eulerToQuaternion(core.radians(h), core.radians(p), core.radians(b));
+/** The canonical Euler angles of q, in degrees. */
+const eulerOf = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ q) => Array.from(core.quaternionToEuler(q), (x) => core.degrees(x));
+/** Euler angles in degrees as typed: `(30° ; −45° ; 0°)`. */
+const eulerTxt = (/** @type {number[]} */ e, digits = 2) => txtTuple(e.map((x) => txtDeg(x, digits)));
+/** Euler angles in degrees in TeX. */
+const eulerTex = (/** @type {number[]} */ e, digits = 2) => tuple(e.map((x) => deg(x, digits)));
+/** The euler-conventions widget showing the orientation q. */
+const eulerView = (/** @type {Core} */ core) => ({
+  widget: 'euler-conventions',
+  of: (/** @type {ArrayLike<number>} */ q) => {
+    const [h, p, b] = eulerOf(core, q);
+    return { h, p, b };
+  },
+});
+/** The orientation applied in the reverse order, b then p then h: q = b·p·h. */
+const reversed = (/** @type {Core} */ core, /** @type {number[]} */ [h, p, b]) =>
+  core.quatMultiply(core.quatMultiply(euler(core, [0, 0, b]), euler(core, [0, p, 0])), euler(core, [h, 0, 0]));
+/** Angles of a nice orientation: two or three non-zero, never a gimbal case unless asked. */
+function niceEuler(/** @type {Rng} */ g, { gimbal = false } = {}) {
+  const A = [30, 45, 60, 90, 120, 135, 150, -30, -45, -60, -90, -120, -135, -150];
+  const P = [30, 45, 60, -30, -45, -60];
+  return [g.pick(A), gimbal ? g.sign() * 90 : g.pick(P), g.pick(A)];
+}
+/** Unit axes the students can read: the frame's axes and a few diagonals, with their TeX. */
+const AXES = [
+  { n: [1, 0, 0], tex: '(1\\ ;\\ 0\\ ;\\ 0)' },
+  { n: [0, 1, 0], tex: '(0\\ ;\\ 1\\ ;\\ 0)' },
+  { n: [0, 0, 1], tex: '(0\\ ;\\ 0\\ ;\\ 1)' },
+  { n: [0, -1, 0], tex: '(0\\ ;\\ -1\\ ;\\ 0)' },
+];
+const quatChecks = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ q) => ({
+  accepted: [txtQuat(core.quatNegate(q)), txtQuat(q, 3)],
+  rejected: [txtQuat(core.quatNormalize([q[0] + 0.2, q[1], q[2] - 0.1, q[3]]))],
+});
+
+/** @type {Generator} */
+export const orienterAvion = {
+  id: 'orienter-avion',
+  topic: 'euler-conventions',
+  chapter: 2,
+  title: 'Orienter l’avion par ses angles d’Euler',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = [g.int(-17, 18) * 10, g.int(-8, 8) * 10, g.int(-17, 18) * 10];
+    const q = euler(core, e);
+    const flipped = euler(core, [e[0], -e[1], e[2]]);
+    const mistakes = e[1] !== 0 ? [{ value: flipped, reason: 'signe-tangage', message: 'Le tangage est de signe contraire : un tangage positif baisse le nez.' }] : [];
+    return {
+      statement: `Orientez l’avion de la figure au cap $h = ${deg(e[0], 0)}$, au tangage $p = ${deg(e[1], 0)}$ et au roulis $b = ${deg(e[2], 0)}$, avec ses réglages (au clavier : les flèches sur chaque curseur), puis vérifiez.`,
+      expected: q,
+      options: { form: 'euler', tolRad: core.radians(2) },
+      format: 'l’orientation de la figure (ou un triplet (h ; p ; b) tapé, en degrés)',
+      answer: eulerTxt(e, 0),
+      hints: [
+        'Cap autour de l’axe vertical $y$, tangage autour de l’axe $x$ de l’avion, roulis autour de son axe $z$, dans cet ordre.',
+        'Règle de la main gauche : un tangage positif baisse le nez, un cap positif le tourne vers la droite.',
+      ],
+      solution: `Les réglages $h = ${deg(e[0], 0)}$, $p = ${deg(e[1], 0)}$, $b = ${deg(e[2], 0)}$ donnent le quaternion $\\mathbf{q} = ${quat(q)}$ ; tout triplet qui donne la même orientation est accepté (à $2^\\circ$ près, l’angle entre les deux orientations).`,
+      mistakes,
+      interactive: {
+        widget: 'euler-conventions',
+        initial: { h: 0, p: 0, b: 0 },
+        text: (/** @type {Record<string, number>} */ s) => eulerTxt([s.h, s.p, s.b], 0),
+      },
+      compare: eulerView(core),
+      checks: {
+        accepted: [eulerTxt(Array.from(core.canonicalEuler(core.radians(e[0] + 180), core.radians(180 - e[1]), core.radians(e[2] + 180)), (x) => core.degrees(x))), eulerTxt([e[0] + 1, e[1], e[2]])],
+        rejected: [eulerTxt([e[0] + 10, e[1], e[2]])],
+        mistakes: e[1] !== 0 ? [{ text: eulerTxt([e[0], -e[1], e[2]], 0), reason: 'signe-tangage' }] : [],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const eulerEnMatrice = {
+  id: 'euler-en-matrice',
+  topic: 'euler-vers-matrice',
+  chapter: 2,
+  title: 'Des angles d’Euler à la matrice',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const [h, p, b] = e.map((x) => core.radians(x));
+    const M = core.eulerToMatrix(h, p, b);
+    const q = euler(core, e);
+    const H = core.eulerToMatrix(h, 0, 0),
+      P = core.eulerToMatrix(0, p, 0),
+      B = core.eulerToMatrix(0, 0, b);
+    const wrongOrder = core.matrixMultiply(core.matrixMultiply(H, P), B);
+    const T = core.matrixTranspose(M);
+    return {
+      statement: `Donnez la matrice $M$ (objet vers monde, vecteurs-lignes : $\\mathbf{v}' = \\mathbf{v}\\,M$) de l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$.`,
+      expected: q,
+      options: { form: 'matrix', tolRad: core.radians(1) },
+      format: 'trois lignes séparées par « | », par exemple 1 ; 0 ; 0 | 0 ; 1 ; 0 | 0 ; 0 ; 1',
+      answer: txtMat(M),
+      hints: [
+        'Avec les vecteurs-lignes, $M = B \\cdot P \\cdot H$ : la première rotation appliquée est à droite.',
+        `Ici $H = ${mat(H)}$.`,
+      ],
+      solution: `$H = ${mat(H)}$, $P = ${mat(P)}$, $B = ${mat(B)}$, et $M = B\\,P\\,H = ${mat(M)}$. Ses lignes sont les axes de l’avion exprimés dans le monde.`,
+      mistakes: [
+        { value: core.matrixToQuaternion(wrongOrder), reason: 'ordre', message: 'C’est H·P·B : avec les vecteurs-lignes, M = B·P·H.' },
+        { value: core.matrixToQuaternion(T), reason: 'transposee', message: 'C’est la transposée de M (la matrice monde vers objet).' },
+      ],
+      compare: eulerView(core),
+      checks: {
+        accepted: [txtMat(M, 3)],
+        rejected: [txtMat(core.eulerToMatrix(h + core.radians(10), p, b))],
+        mistakes: [
+          { text: txtMat(wrongOrder), reason: 'ordre' },
+          { text: txtMat(T), reason: 'transposee' },
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const nezAvion = {
+  id: 'nez-de-l-avion',
+  topic: 'matrices',
+  chapter: 2,
+  title: 'Où pointe le nez ? Une ligne de la matrice',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const row = [M[6], M[7], M[8]];
+    const column = [M[2], M[5], M[8]];
+    return {
+      statement: `L’avion a l’orientation de matrice $M = ${mat(M)}$ (objet vers monde, vecteurs-lignes). Son nez pointe vers son axe $+z$. Donnez cette direction dans le repère du monde.`,
+      expected: row,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(row),
+      hints: ['Avec $\\mathbf{v}\' = \\mathbf{v}\\,M$, l’image de $(0\\ ;\\ 0\\ ;\\ 1)$ est une ligne de $M$.', 'La $i$-ème ligne de $M$ est le $i$-ème axe de l’objet.'],
+      solution: `$(0\\ ;\\ 0\\ ;\\ 1)\\,M$ est la troisième ligne de $M$ : le nez pointe vers $${tuple(row)}$.`,
+      mistakes: [{ value: column, reason: 'transposee', message: 'C’est la troisième colonne : avec les vecteurs-lignes, les axes de l’objet sont les lignes de M.' }],
+      checks: {
+        accepted: [txtTuple(row, 3)],
+        rejected: [txtTuple([row[0] + 0.1, row[1], row[2]])],
+        mistakes: [{ text: txtTuple(column), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const matriceEnEuler = {
+  id: 'matrice-en-euler',
+  topic: 'matrice-vers-euler',
+  chapter: 2,
+  title: 'De la matrice aux angles d’Euler',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    // one seed in four: the gimbal case, p = ±90°, where only h + b or h − b is determined
+    const gimbal = g.next() < 0.25;
+    const e = niceEuler(g, { gimbal });
+    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const q = core.matrixToQuaternion(M);
+    const canon = Array.from(core.matrixToEuler(M), (x) => core.degrees(x));
+    const T = core.matrixTranspose(M);
+    return {
+      statement: `Donnez les angles d’Euler canoniques $(h\\ ;\\ p\\ ;\\ b)$, en degrés, de l’orientation de matrice $M = ${mat(M)}$ (objet vers monde, $M = B\\,P\\,H$).${gimbal ? ' Attention : regardez $m_{32}$.' : ''}`,
+      expected: q,
+      options: { form: 'euler', tolRad: core.radians(1), canonical: true },
+      format: '(h ; p ; b) en degrés, forme canonique',
+      answer: eulerTxt(canon),
+      hints: [
+        '$\\sin p = -m_{32}$ ; puis $h = \\operatorname{atan2}(m_{31}, m_{33})$ et $b = \\operatorname{atan2}(m_{12}, m_{22})$.',
+        'Forme canonique : $-180^\\circ < h, b \\leq 180^\\circ$, $-90^\\circ \\leq p \\leq 90^\\circ$, et $b = 0$ quand $p = \\pm 90^\\circ$.',
+      ],
+      solution: gimbal
+        ? `$m_{32} = ${num(M[7])}$, donc $p = ${deg(canon[1])}$ : blocage de cardan. Le cap et le roulis tournent alors autour du même axe ; la forme canonique met $b = 0$ et tout dans $h = \\operatorname{atan2}(-m_{13}, m_{11}) = ${deg(canon[0])}$ : $${eulerTex(canon)}$.`
+        : `$p = \\arcsin(-m_{32}) = ${deg(canon[1])}$, $h = \\operatorname{atan2}(m_{31}, m_{33}) = ${deg(canon[0])}$, $b = \\operatorname{atan2}(m_{12}, m_{22}) = ${deg(canon[2])}$ : $${eulerTex(canon)}$.`,
+      mistakes: [{ value: core.matrixToQuaternion(T), reason: 'transposee', message: 'Ce sont les angles de la transposée de M : lisez M comme objet vers monde.' }],
+      compare: eulerView(core),
+      checks: {
+        accepted: [eulerTxt(canon, 1)],
+        rejected: [eulerTxt([canon[0] + 10, canon[1], canon[2]])],
+        mistakes: [
+          { text: eulerTxt(Array.from(core.matrixToEuler(T), (x) => core.degrees(x))), reason: 'transposee' },
+          ...(gimbal ? [{ text: eulerTxt([canon[0] + 30 * Math.sign(canon[1]), canon[1], 30]), reason: 'non-canonique' }] : []),
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const canoniqueEuler = {
+  id: 'canonique-euler',
+  topic: 'alias-euler',
+  chapter: 2,
+  title: 'La forme canonique des angles d’Euler',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const kind = g.int(0, 2);
+    /** @type {number[]} */
+    let e;
+    if (kind === 0) e = [g.pick([20, 30, 40, 60, -30, -50]), g.pick([100, 110, 120, 135, -100, -120, -135]), g.pick([20, 40, 60, -20, -45])];
+    else if (kind === 1) e = [g.pick([200, 270, 300, -200, -250, 390]), g.pick([20, 45, -30, -60]), g.pick([190, 240, -190, -270])];
+    else e = [g.pick([30, 60, -45, 120]), 90 * g.sign(), g.pick([20, 30, 45, -60])];
+    const r = e.map((x) => core.radians(x));
+    const canon = Array.from(core.canonicalEuler(r[0], r[1], r[2]), (x) => core.degrees(x));
+    const q = euler(core, e);
+    return {
+      statement: `Donnez la forme canonique du triplet d’angles d’Euler $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ : la même orientation, avec $-180^\\circ < h \\leq 180^\\circ$, $-90^\\circ \\leq p \\leq 90^\\circ$, $-180^\\circ < b \\leq 180^\\circ$, et $b = 0$ si $p = \\pm 90^\\circ$.`,
+      expected: q,
+      options: { form: 'euler', tolRad: core.radians(1), canonical: true },
+      format: '(h ; p ; b) en degrés',
+      answer: eulerTxt(canon),
+      hints: [
+        'Un tangage hors de $[-90^\\circ, 90^\\circ]$ : $(h\\ ;\\ p\\ ;\\ b) \\equiv (h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$.',
+        'Au blocage de cardan, le roulis passe dans le cap.',
+      ],
+      solution: `${kind === 0 ? `Le tangage dépasse $90^\\circ$ : on passe à $(h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$, puis on ramène chaque angle dans son intervalle. ` : kind === 1 ? 'On ramène le cap et le roulis dans $]-180^\\circ, 180^\\circ]$ en ajoutant des multiples de $360^\\circ$. ' : `Avec $p = ${deg(e[1], 0)}$, le roulis se reporte sur le cap et devient nul. `}Forme canonique : $${eulerTex(canon)}$.`,
+      mistakes: [],
+      compare: eulerView(core),
+      checks: {
+        accepted: [eulerTxt(canon, 1)],
+        rejected: [eulerTxt([canon[0] + 20, canon[1], canon[2]])],
+        mistakes: [{ text: eulerTxt(e, 0), reason: 'non-canonique' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const quaternionAxeAngle = {
+  id: 'quaternion-d-axe-angle',
+  topic: 'quaternion-axe-angle',
+  chapter: 2,
+  title: 'Le quaternion d’un axe et d’un angle',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    // no 120° (its double is its opposite) nor 180° (q* = −q): each mistake is another orientation
+    const t = g.pick([30, 45, 60, 90, 135, 150, -45, -60, -90]);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const full = core.quatFromAxisAngle(axis.n, core.radians(2 * t));
+    return {
+      statement: `Donnez le quaternion unitaire de la rotation d’angle $\\theta = ${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$.`,
+      expected: q,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z] ou [w (x y z)]',
+      answer: txtQuat(q),
+      hints: ['$\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]$ : c’est le demi-angle.', `Ici $\\theta/2 = ${deg(t, 0)}/2$.`],
+      solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0])}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]])}$, donc $\\mathbf{q} = ${quat(q)}$ ($-\\mathbf{q}$ donne la même orientation).`,
+      mistakes: [{ value: full, reason: 'demi-angle', message: 'Vous avez pris l’angle entier : le quaternion utilise θ/2.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(full), reason: 'demi-angle' }] },
+    };
+  },
+};
+
+/** Two rotations about different axes of the frame (they do not commute). */
+function twoRotations(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  const [i, j] = g.shuffle([0, 1, 2]);
+  const axis = (/** @type {number} */ k) => [0, 1, 2].map((c) => (c === k ? 1 : 0));
+  const a = g.pick([60, 90, -90, 120]),
+    b = g.pick([60, 90, -90, 45]);
+  return { A: core.quatFromAxisAngle(axis(i), core.radians(a)), B: core.quatFromAxisAngle(axis(j), core.radians(b)) };
+}
+
+/** @type {Generator} */
+export const produitQuaternions = {
+  id: 'produit-de-quaternions',
+  topic: 'quaternion-produit',
+  chapter: 2,
+  title: 'Le produit de deux quaternions, et son ordre',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B } = twoRotations(g, core);
+    const ab = core.quatMultiply(A, B),
+      ba = core.quatMultiply(B, A);
+    return {
+      statement: `Calculez le produit de Hamilton $\\mathbf{a}\\,\\mathbf{b}$ pour $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(B)}$.`,
+      expected: ab,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(ab),
+      hints: [
+        '$[w_1\\ \\mathbf{v}_1][w_2\\ \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2\\ ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]$.',
+        'Le produit vectoriel ne commute pas : l’ordre compte.',
+      ],
+      solution: `Partie réelle et partie vectorielle selon la formule : $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, alors que $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
+      mistakes: [{ value: ba, reason: 'ordre', message: 'C’est b·a : le produit de Hamilton ne commute pas.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, ab), mistakes: [{ text: txtQuat(ba), reason: 'ordre' }] },
+    };
+  },
+};
+
+// quaternions of integer components and integer norm (not unit: the inverse is not the conjugate)
+const NON_UNIT = [
+  [1, 2, 2, 0],
+  [2, 1, 0, 2],
+  [1, 1, 1, 1],
+  [2, 3, 6, 0],
+  [1, 2, 2, 4],
+  [0, 2, 1, 2],
+  [3, 0, 4, 0],
+];
+
+/** @type {Generator} */
+export const inverseQuaternion = {
+  id: 'inverse-d-un-quaternion',
+  topic: 'quaternion-norme-conjugue',
+  chapter: 2,
+  title: 'Conjugué et inverse d’un quaternion',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = g.shuffle(g.pick(NON_UNIT)).map((x) => x * g.sign());
+    const n = core.quatNorm(q);
+    const conj = core.quatConjugate(q);
+    const inv = core.quatInverse(q);
+    const byNorm = core.quatNormalize(conj);
+    return {
+      statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$ ; il n’est pas unitaire).`,
+      expected: Array.from(inv),
+      options: { tol: 0.005 },
+      format: '(w ; x ; y ; z)',
+      answer: txtTuple(inv),
+      hints: ['$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.', `Ici $\\lVert\\mathbf{q}\\rVert = ${num(n)}$.`],
+      solution: `$\\mathbf{q}^* = ${tuple(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${tuple(inv)}$.`,
+      mistakes: [
+        { value: Array.from(conj), reason: 'conjugue', message: 'C’est le conjugué : q n’est pas unitaire, il faut encore diviser par ‖q‖².' },
+        { value: Array.from(byNorm), reason: 'norme', message: 'Vous avez divisé par ‖q‖ : l’inverse est q*/‖q‖².' },
+      ],
+      checks: {
+        accepted: [txtTuple(inv, 3)],
+        rejected: [txtTuple(q)],
+        mistakes: [
+          { text: txtTuple(conj), reason: 'conjugue' },
+          { text: txtTuple(byNorm), reason: 'norme' },
+        ],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const rotationVecteur = {
+  id: 'rotation-d-un-vecteur',
+  topic: 'quaternion-rotation-vecteur',
+  chapter: 2,
+  title: 'Faire tourner un vecteur par un quaternion',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick([60, 90, -90, 120, 30, -60]);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    let v = [0, 0, 0];
+    // not along the axis (it would not move)
+    do v = [g.int(-3, 3), g.int(-3, 3), g.int(-3, 3)];
+    while (core.quatRotateVector(q, v).every((x, i) => Math.abs(x - v[i]) < 0.1));
+    const w = core.quatRotateVector(q, v);
+    const back = core.quatRotateVector(core.quatConjugate(q), v);
+    return {
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par le quaternion $\\mathbf{q} = ${quat(q)}$ : donnez $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1}$.`,
+      expected: Array.from(w),
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(w),
+      hints: [`$\\mathbf{q}$ est la rotation de $${deg(t, 0)}$ autour de $${axis.tex}$.`, 'Dans le repère main gauche, une rotation positive suit la règle de la main gauche.'],
+      solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = [0\\ ${tuple(w)}]$.`,
+      mistakes: [{ value: Array.from(back), reason: 'conjugue', message: 'C’est q⁻¹ v q : la rotation dans l’autre sens.' }],
+      checks: {
+        accepted: [txtTuple(w, 3)],
+        rejected: [txtTuple(v, 0)],
+        mistakes: [{ text: txtTuple(back), reason: 'conjugue' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const differenceOrientations = {
+  id: 'difference-d-orientations',
+  topic: 'quaternion-difference',
+  chapter: 2,
+  title: 'La « différence » de deux orientations',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B } = twoRotations(g, core);
+    const d = core.quatDifference(A, B);
+    const left = core.quatMultiply(core.quatInverse(A), B);
+    return {
+      statement: `Donnez le déplacement angulaire $\\mathbf{d}$ tel que $\\mathbf{d}\\,\\mathbf{a} = \\mathbf{b}$, pour $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(B)}$.`,
+      expected: d,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(d),
+      hints: ['Multipliez $\\mathbf{d}\\,\\mathbf{a} = \\mathbf{b}$ à droite par $\\mathbf{a}^{-1}$.', 'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$.'],
+      solution: `$\\mathbf{d} = \\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ ; $\\mathbf{a}^{-1}\\mathbf{b} = ${quat(left)}$ est une autre rotation, car le produit ne commute pas.`,
+      mistakes: [{ value: left, reason: 'ordre', message: 'C’est a⁻¹·b : pour d·a = b, il faut d = b·a⁻¹.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, d), mistakes: [{ text: txtQuat(left), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const angleEntreOrientations = {
+  id: 'angle-entre-orientations',
+  topic: 'quaternion-produit-scalaire',
+  chapter: 2,
+  title: 'Produit scalaire et angle entre deux orientations',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const q0 = euler(core, [g.pick([0, 30, -30, 60]), 0, 0]);
+    let q1 = euler(core, [g.pick([90, 120, 150, -90, -120]), g.pick([30, -30, 45, 60]), 0]);
+    // half the seeds give q1 with a negative dot product (the same orientation as −q1)
+    if (core.quatDot(q0, q1) > 0 === g.next() < 0.5) q1 = core.quatNegate(q1);
+    const dot = core.quatDot(q0, q1);
+    const angle = core.quatAngle(q0, q1);
+    const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est ω, l’angle entre les quaternions : la rotation vaut 2ω.' }];
+    // without |…|: 2·arccos of a negative dot product, the long way round (2π − angle)
+    if (dot < 0) mistakes.push({ value: 2 * Math.PI - angle, reason: 'signe', message: 'Le produit scalaire est négatif : prenez sa valeur absolue (−q₁ est la même orientation).' });
+    return {
+      statement: `Deux orientations ont pour quaternions $\\mathbf{q}_0 = ${quat(q0)}$ et $\\mathbf{q}_1 = ${quat(q1)}$. De quel angle faut-il tourner pour passer de l’une à l’autre (en degrés) ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés',
+      answer: txtDeg(core.degrees(angle)),
+      hints: ['$\\cos\\omega = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne l’angle $\\omega$ entre les quaternions.', 'La rotation vaut le double : $2\\omega$.'],
+      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\omega = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $2\\omega = ${deg(core.degrees(angle))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 3)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const puissanceQuaternion = {
+  id: 'puissance-d-un-quaternion',
+  topic: 'quaternion-log-exp-puissance',
+  chapter: 2,
+  title: 'La puissance qᵗ',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t0 = g.pick([60, 90, 120, 150, -90]);
+    const tt = g.pick([
+      { t: 0.5, tex: '\\tfrac{1}{2}' },
+      { t: 1 / 3, tex: '\\tfrac{1}{3}' },
+      { t: 0.25, tex: '\\tfrac{1}{4}' },
+      { t: 1.5, tex: '\\tfrac{3}{2}' },
+    ]);
+    const positive = core.quatFromAxisAngle(axis.n, core.radians(t0));
+    // a third of the seeds write the orientation as −q: qᵗ depends on the sign of q
+    const negative = g.next() < 1 / 3;
+    const q = negative ? core.quatNegate(positive) : positive;
+    const qt = core.quatPow(q, tt.t);
+    const full = core.quatFromAxisAngle(axis.n, core.radians(2 * tt.t * t0));
+    const mistakes = [{ value: full, reason: 'demi-angle', message: 'Le demi-angle est compté deux fois : qᵗ tourne de t·θ, pas de 2t·θ.' }];
+    if (negative) mistakes.push({ value: core.quatPow(positive, tt.t), reason: 'signe', message: 'C’est la puissance de −q : qᵗ dépend du signe de q (ici w < 0).' });
+    const [, , , alpha2] = core.quatToAxisAngle(q);
+    return {
+      statement: `Calculez $\\mathbf{q}^t$ pour $\\mathbf{q} = ${quat(q)}$ et $t = ${tt.tex}$.`,
+      expected: qt,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(qt),
+      hints: ['$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ et $\\mathbf{q}^t = [\\cos(t\\alpha)\\ ;\\ \\sin(t\\alpha)\\,\\hat{\\mathbf{n}}]$.', 'Lisez $\\alpha$ sur $w = \\cos\\alpha$ : si $w < 0$, $\\alpha > 90^\\circ$.'],
+      solution: `$\\mathbf{q}$ est la rotation de $${deg(core.degrees(alpha2))}$ (donc $\\alpha$ en est la moitié) autour de son axe ; $\\mathbf{q}^t = \\exp(t\\log\\mathbf{q}) = ${quat(qt)}$.`,
+      mistakes,
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, qt), mistakes: mistakes.map((m) => ({ text: txtQuat(m.value), reason: m.reason })) },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const slerpEnT = {
+  id: 'slerp-en-t',
+  topic: 'slerp',
+  chapter: 2,
+  title: 'Slerp en t',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const q0 = euler(core, [g.pick([0, 30, -30]), g.pick([0, 20, -20]), 0]);
+    const target = euler(core, [g.pick([120, 150, -120, -150, 90]), g.pick([30, -30, 45]), g.pick([0, 30, 60])]);
+    // the second end written with a negative dot product half the time: the short way needs −q₁
+    const q1 = (core.quatDot(q0, target) < 0) === g.next() < 0.5 ? target : core.quatNegate(target);
+    const tt = g.pick([
+      { t: 0.25, tex: '0{,}25' },
+      { t: 0.5, tex: '0{,}5' },
+      { t: 0.75, tex: '0{,}75' },
+    ]);
+    const q = core.slerp(q0, q1, tt.t);
+    const dot = core.quatDot(q0, q1);
+    const long = core.slerpLong(q0, q1, tt.t);
+    const mistakes = dot < 0 ? [{ value: long, reason: 'chemin-long', message: 'C’est le chemin le plus long : q₀ · q₁ < 0, il faut interpoler vers −q₁.' }] : [];
+    const omega = core.quatAngle(q0, q1) / 2;
+    return {
+      statement: `Calculez $\\operatorname{slerp}(\\mathbf{q}_0, \\mathbf{q}_1, t)$ par le chemin le plus court, pour $\\mathbf{q}_0 = ${quat(q0)}$, $\\mathbf{q}_1 = ${quat(q1)}$ et $t = ${tt.tex}$.`,
+      expected: q,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(q),
+      hints: ['Regardez d’abord le signe de $\\mathbf{q}_0\\cdot\\mathbf{q}_1$ : s’il est négatif, remplacez $\\mathbf{q}_1$ par $-\\mathbf{q}_1$.', '$\\operatorname{slerp} = \\frac{\\sin((1-t)\\omega)}{\\sin\\omega}\\mathbf{q}_0 + \\frac{\\sin(t\\omega)}{\\sin\\omega}\\mathbf{q}_1$, avec $\\cos\\omega = \\mathbf{q}_0\\cdot\\mathbf{q}_1$.'],
+      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$${dot < 0 ? ' est négatif : on interpole vers $-\\mathbf{q}_1$' : ''} ; $\\omega = ${deg(core.degrees(omega))}$, et $\\operatorname{slerp}(\\mathbf{q}_0, \\mathbf{q}_1, ${tt.tex}) = ${quat(q)}$.`,
+      mistakes,
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, q), mistakes: mistakes.map((m) => ({ text: txtQuat(m.value), reason: m.reason })) },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const nlerpVitesse = {
+  id: 'nlerp-ou-slerp',
+  topic: 'nlerp',
+  chapter: 2,
+  title: 'Nlerp contre slerp : la vitesse',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const total = g.pick([120, 140, 160]);
+    const tt = g.pick([
+      { t: 0.25, tex: '0{,}25' },
+      { t: 0.75, tex: '0{,}75' },
+    ]);
+    const q0 = core.quatFromAxisAngle([1, 0, 0], 0);
+    const q1 = core.quatFromAxisAngle(axis.n, core.radians(total));
+    const n = core.nlerp(q0, q1, tt.t);
+    const angle = core.quatAngle(q0, n);
+    const uniform = core.quatAngle(q0, core.slerp(q0, q1, tt.t));
+    return {
+      statement: `Entre $\\mathbf{q}_0 = ${quat(q0)}$ (l’identité) et $\\mathbf{q}_1 = ${quat(q1)}$, une rotation de $${deg(total, 0)}$, de quel angle (en degrés) a tourné l’objet orienté par $\\operatorname{nlerp}(\\mathbf{q}_0, \\mathbf{q}_1, ${tt.tex})$ ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés',
+      answer: txtDeg(core.degrees(angle)),
+      hints: ['nlerp normalise la moyenne pondérée $(1-t)\\mathbf{q}_0 + t\\,\\mathbf{q}_1$ : la corde, pas l’arc.', 'L’angle de rotation est $2\\arccos w$ pour le quaternion unitaire obtenu.'],
+      solution: `$\\operatorname{nlerp}(\\mathbf{q}_0, \\mathbf{q}_1, ${tt.tex}) = ${quat(n)}$, soit une rotation de $${deg(core.degrees(angle))}$, et non $${deg(core.degrees(uniform))}$ comme slerp : nlerp ne tourne pas à vitesse constante.`,
+      mistakes: [{ value: uniform, reason: 'vitesse-constante', message: 'C’est la réponse de slerp : nlerp suit la corde, sa vitesse n’est pas constante.' }],
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 2)],
+        mistakes: [{ text: txtDeg(core.degrees(uniform)), reason: 'vitesse-constante' }],
+      },
+    };
+  },
+};
+
+const TASKS = [
+  { task: 'interpoler en douceur, à vitesse constante, entre deux orientations d’une caméra', answer: 'quaternion', why: 'slerp donne le plus court chemin à vitesse constante, sans blocage de cardan.' },
+  { task: 'faire tourner dix mille sommets d’un maillage par la même rotation', answer: 'matrice', why: 'une matrice applique la rotation à chaque sommet en neuf multiplications, sans conversion.' },
+  { task: 'laisser un animateur taper une orientation à la main dans un éditeur', answer: 'euler', why: 'trois angles nommés (cap, tangage, roulis) se lisent et se tapent directement.' },
+  { task: 'stocker une orientation avec le moins de nombres possible', answer: 'euler', why: 'trois nombres suffisent, contre quatre pour un quaternion et neuf pour une matrice.' },
+  { task: 'composer mille petites rotations successives sans que la dérive numérique ne s’installe', answer: 'quaternion', why: 'renormaliser un quaternion est une simple division par sa norme ; une matrice demande une réorthonormalisation.' },
+  { task: 'savoir directement où pointent les axes de l’objet dans le monde', answer: 'matrice', why: 'les lignes de M sont les axes de l’objet exprimés dans le monde.' },
+];
+const NAMES = /** @type {Record<string, string>} */ ({ euler: 'les angles d’Euler', matrice: 'une matrice de rotation', quaternion: 'un quaternion' });
+
+/** @type {Generator} */
+export const quelleRepresentation = {
+  id: 'quelle-representation',
+  topic: 'comparaison',
+  chapter: 2,
+  title: 'Quelle représentation pour quelle tâche ?',
+  kind: 'choice',
+  make(seed) {
+    const g = rng(seed);
+    const t = g.pick(TASKS);
+    const values = g.shuffle(['euler', 'matrice', 'quaternion']);
+    return {
+      statement: `Quelle représentation d’une orientation choisir pour ${t.task} ?`,
+      expected: t.answer,
+      options: {},
+      choices: values.map((v) => ({ value: v, label: NAMES[v] })),
+      format: 'un choix parmi trois',
+      answer: NAMES[t.answer],
+      hints: ['Pensez au coût de chaque opération et au nombre de valeurs à manipuler.'],
+      solution: `${NAMES[t.answer][0].toUpperCase()}${NAMES[t.answer].slice(1)} : ${t.why}`,
+      mistakes: [],
+      checks: { accepted: [t.answer], rejected: values.filter((v) => v !== t.answer), mistakes: [] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const eulerEnQuaternion = {
+  id: 'euler-en-quaternion',
+  topic: 'euler-vers-quaternion',
+  chapter: 2,
+  title: 'Des angles d’Euler au quaternion',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const q = euler(core, e);
+    const [h, p, b] = [euler(core, [e[0], 0, 0]), euler(core, [0, e[1], 0]), euler(core, [0, 0, e[2]])];
+    const wrong = reversed(core, e);
+    return {
+      statement: `Donnez le quaternion $\\mathbf{q} = \\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$ de l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$.`,
+      expected: q,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(q),
+      hints: ['$\\mathbf{h} = [\\cos(h/2)\\ ;\\ (0\\ ;\\ \\sin(h/2)\\ ;\\ 0)]$, de même $\\mathbf{p}$ autour de $x$ et $\\mathbf{b}$ autour de $z$.', 'L’ordre du produit est $\\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$.'],
+      solution: `$\\mathbf{h} = ${quat(h)}$, $\\mathbf{p} = ${quat(p)}$, $\\mathbf{b} = ${quat(b)}$, et $\\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b} = ${quat(q)}$.`,
+      mistakes: [{ value: wrong, reason: 'ordre', message: 'C’est b·p·h : le quaternion du cours est q = h·p·b.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(wrong), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const quaternionEnEuler = {
+  id: 'quaternion-en-euler',
+  topic: 'quaternion-vers-euler',
+  chapter: 2,
+  title: 'Du quaternion aux angles d’Euler',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = euler(core, niceEuler(g));
+    const canon = eulerOf(core, q);
+    const conj = core.quatConjugate(q);
+    return {
+      statement: `Donnez les angles d’Euler canoniques $(h\\ ;\\ p\\ ;\\ b)$, en degrés, de l’orientation $\\mathbf{q} = ${quat(q)}$.`,
+      expected: q,
+      options: { form: 'euler', tolRad: core.radians(1), canonical: true },
+      format: '(h ; p ; b) en degrés',
+      answer: eulerTxt(canon),
+      hints: ['$\\sin p = -2(yz - wx)$.', 'Puis $h = \\operatorname{atan2}(xz + wy,\\ 1/2 - x^2 - y^2)$ et $b = \\operatorname{atan2}(xy + wz,\\ 1/2 - x^2 - z^2)$.'],
+      solution: `$p = ${deg(canon[1])}$, $h = ${deg(canon[0])}$, $b = ${deg(canon[2])}$ : $${eulerTex(canon)}$.`,
+      mistakes: [{ value: conj, reason: 'conjugue', message: 'Ce sont les angles de q* (monde vers objet).' }],
+      compare: eulerView(core),
+      checks: {
+        accepted: [eulerTxt(canon, 1)],
+        rejected: [eulerTxt([canon[0], canon[1] + 10, canon[2]])],
+        mistakes: [{ text: eulerTxt(eulerOf(core, conj)), reason: 'conjugue' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const quaternionEnMatrice = {
+  id: 'quaternion-en-matrice',
+  topic: 'quaternion-vers-matrice',
+  chapter: 2,
+  title: 'Du quaternion à la matrice',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = euler(core, niceEuler(g));
+    const M = core.quaternionToMatrix(q);
+    const T = core.matrixTranspose(M);
+    return {
+      statement: `Donnez la matrice $M$ (objet vers monde, vecteurs-lignes) de l’orientation $\\mathbf{q} = ${quat(q)}$.`,
+      expected: q,
+      options: { form: 'matrix', tolRad: core.radians(1) },
+      format: 'trois lignes séparées par « | »',
+      answer: txtMat(M),
+      hints: ['$m_{11} = 1 - 2y^2 - 2z^2$, $m_{12} = 2xy + 2wz$, $m_{13} = 2xz - 2wy$.', 'La transposée échange le signe de tous les termes en $w$.'],
+      solution: `$M = ${mat(M)}$.`,
+      mistakes: [{ value: core.matrixToQuaternion(T), reason: 'transposee', message: 'C’est la transposée : la matrice monde vers objet.' }],
+      compare: eulerView(core),
+      checks: {
+        accepted: [txtMat(M, 3)],
+        rejected: [txtMat(core.quaternionToMatrix(euler(core, [10, 0, 0])))],
+        mistakes: [{ text: txtMat(T), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const matriceEnQuaternion = {
+  id: 'matrice-en-quaternion',
+  topic: 'matrice-vers-quaternion',
+  chapter: 2,
+  title: 'De la matrice au quaternion',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const q = core.matrixToQuaternion(M);
+    const conj = core.quatConjugate(q);
+    return {
+      statement: `Donnez un quaternion unitaire de l’orientation de matrice $M = ${mat(M)}$ (objet vers monde, vecteurs-lignes).`,
+      expected: q,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(q),
+      hints: ['$4w^2 = 1 + m_{11} + m_{22} + m_{33}$ : commencez par la plus grande composante.', 'Puis $x = (m_{23} - m_{32})/(4w)$, $y = (m_{31} - m_{13})/(4w)$, $z = (m_{12} - m_{21})/(4w)$.'],
+      solution: `La méthode de la plus grande composante donne $\\mathbf{q} = ${quat(q)}$ (ou $-\\mathbf{q}$).`,
+      mistakes: [{ value: conj, reason: 'conjugue', message: 'C’est le conjugué : les différences m₂₃ − m₃₂… sont prises dans le mauvais sens.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(conj), reason: 'conjugue' }] },
+    };
+  },
+};
+
+/** The bank of chapter 2, in the order of the course. */
+export const CHAPITRE_2 = [
+  nezAvion,
+  orienterAvion,
+  canoniqueEuler,
+  matriceEnEuler,
+  quaternionAxeAngle,
+  inverseQuaternion,
+  produitQuaternions,
+  rotationVecteur,
+  differenceOrientations,
+  angleEntreOrientations,
+  puissanceQuaternion,
+  slerpEnT,
+  nlerpVitesse,
+  quelleRepresentation,
+  eulerEnMatrice,
+  eulerEnQuaternion,
+  quaternionEnEuler,
+  quaternionEnMatrice,
+  matriceEnQuaternion,
+];

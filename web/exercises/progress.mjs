@@ -1,0 +1,152 @@
+// @ts-check
+// The student's progress, in localStorage under one versioned key (`maths3d:progres:v1`): per
+// generator, the attempts, the successes, and the last four results. Data that cannot be read
+// (corrupt JSON, a wrong shape, another version) is never overwritten: it is moved aside, under
+// `maths3d:progres:ecarte:<date>`, reported in French, and kept for export. Pure functions over
+// a Storage-like object, so that the tests run them in Node.
+
+export const KEY = 'maths3d:progres:v1';
+export const ASIDE_PREFIX = 'maths3d:progres:ecarte:';
+/** How many of the last results count, and how many of them must be successes. */
+export const MASTERY = { window: 4, successes: 3 };
+/** The rule, as the pages state it. */
+export const MASTERY_RULE = `Un type d’exercice est maîtrisé après ${MASTERY.successes} réussites sur les ${MASTERY.window} derniers essais.`;
+
+/**
+ * @typedef {{ attempts: number, successes: number, last: boolean[] }} Entry
+ * @typedef {{ version: 1, generators: Record<string, Entry> }} Progress
+ * @typedef {Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>} Store
+ */
+
+/** A fresh, empty progress. */
+export const empty = () => /** @type {Progress} */ ({ version: 1, generators: {} });
+
+/** Whether a value has the shape of a progress of version 1 (every count a non-negative integer). */
+export function isProgress(/** @type {unknown} */ v) {
+  const p = /** @type {Progress} */ (v);
+  if (!p || typeof p !== 'object' || p.version !== 1 || !p.generators || typeof p.generators !== 'object' || Array.isArray(p.generators)) return false;
+  return Object.values(p.generators).every(
+    (e) =>
+      e &&
+      Number.isInteger(e.attempts) &&
+      Number.isInteger(e.successes) &&
+      e.attempts >= 0 &&
+      e.successes >= 0 &&
+      e.successes <= e.attempts &&
+      Array.isArray(e.last) &&
+      e.last.length <= MASTERY.window &&
+      e.last.every((x) => typeof x === 'boolean'),
+  );
+}
+
+/**
+ * Reads the progress. Unreadable data is moved aside (never lost) and a French notice says so.
+ * @param {Store} store
+ * @returns {{ progress: Progress, notice: string, aside: string | null }}
+ */
+export function load(store) {
+  let raw;
+  try {
+    raw = store.getItem(KEY);
+  } catch {
+    return { progress: empty(), notice: 'Ce navigateur ne permet pas d’enregistrer la progression (stockage local indisponible).', aside: null };
+  }
+  if (raw === null) return { progress: empty(), notice: '', aside: null };
+  /** @type {unknown} */
+  let value;
+  try {
+    value = JSON.parse(raw);
+  } catch {
+    value = undefined;
+  }
+  if (isProgress(value)) return { progress: /** @type {Progress} */ (value), notice: '', aside: null };
+  const aside = `${ASIDE_PREFIX}${new Date().toISOString()}`;
+  store.setItem(aside, raw);
+  store.removeItem(KEY);
+  const old = value && typeof value === 'object' && 'version' in value && value.version !== 1;
+  return {
+    progress: empty(),
+    notice: `${old ? 'Votre progression enregistrée date d’une autre version du cours' : 'Votre progression enregistrée était illisible'} : elle est mise de côté, intacte (elle figure dans l’export), et une progression neuve commence.`,
+    aside,
+  };
+}
+
+/**
+ * Records one graded answer and saves. Returns the new progress.
+ * @param {Store} store
+ * @param {Progress} progress
+ * @param {string} id  the generator
+ * @param {boolean} correct
+ */
+export function record(store, progress, id, correct) {
+  const e = progress.generators[id] ?? { attempts: 0, successes: 0, last: [] };
+  const next = {
+    attempts: e.attempts + 1,
+    successes: e.successes + (correct ? 1 : 0),
+    last: [...e.last, correct].slice(-MASTERY.window),
+  };
+  const out = /** @type {Progress} */ ({ version: 1, generators: { ...progress.generators, [id]: next } });
+  try {
+    store.setItem(KEY, JSON.stringify(out));
+  } catch {
+    // a full or refused storage: the progress lives on in the page
+  }
+  return out;
+}
+
+/** Whether a generator is mastered (the rule of MASTERY). */
+export function mastered(/** @type {Entry | undefined} */ e) {
+  return !!e && e.last.filter(Boolean).length >= MASTERY.successes;
+}
+
+/**
+ * The French status of a generator: « maîtrisé », « en cours (2 réussites sur 3 essais) »…
+ * @param {Entry | undefined} e
+ */
+export function status(e) {
+  if (!e || e.attempts === 0) return 'pas encore essayé';
+  const counts = `${e.successes} réussite${e.successes > 1 ? 's' : ''} sur ${e.attempts} essai${e.attempts > 1 ? 's' : ''}`;
+  return mastered(e) ? `maîtrisé (${counts})` : `en cours (${counts})`;
+}
+
+/** The entries set aside, by key, as they were stored. */
+export function asideEntries(/** @type {Store} */ store) {
+  /** @type {Record<string, string>} */
+  const out = {};
+  for (let i = 0; i < store.length; i++) {
+    const k = store.key(i);
+    if (k?.startsWith(ASIDE_PREFIX)) out[k] = /** @type {string} */ (store.getItem(k));
+  }
+  return out;
+}
+
+/**
+ * The export file's text: the progress, and whatever was set aside.
+ * @param {Store} store
+ * @param {Progress} progress
+ */
+export function exportText(store, progress) {
+  return JSON.stringify({ format: 'maths3d-progres', exporte: new Date().toISOString(), progres: progress, ecarte: asideEntries(store) }, null, 2);
+}
+
+/**
+ * Reads an exported file. The current progress is set aside before it is replaced.
+ * @param {Store} store
+ * @param {string} text
+ * @returns {{ progress: Progress } | { error: string }}
+ */
+export function importText(store, text) {
+  /** @type {any} */
+  let v;
+  try {
+    v = JSON.parse(text);
+  } catch {
+    return { error: 'Ce fichier n’est pas un export de progression lisible (JSON mal formé) : rien n’a changé.' };
+  }
+  const progress = v?.format === 'maths3d-progres' ? v.progres : v;
+  if (!isProgress(progress)) return { error: 'Ce fichier ne contient pas une progression du cours (version 1) : rien n’a changé.' };
+  const current = store.getItem(KEY);
+  if (current !== null) store.setItem(`${ASIDE_PREFIX}${new Date().toISOString()}`, current);
+  store.setItem(KEY, JSON.stringify(progress));
+  return { progress };
+}

@@ -1,0 +1,41 @@
+// @ts-check
+// How the exercises write numbers: in TeX for statements and solutions (decimal comma, `\ ;\ `
+// between components, as the lessons do), and as plain French text for the answers written
+// out (what a student would type). Display only: every number comes from the core.
+import { fr, frMath, frMatrixTex } from '../format.mjs';
+
+/** A number in TeX: `-0{,}7071`. */
+export const num = (/** @type {number} */ x, digits = 4) => frMath(x, digits);
+
+/** An angle given in degrees, in TeX: `30^\circ`. */
+export const deg = (/** @type {number} */ x, digits = 2) => `${frMath(x, digits)}^\\circ`;
+
+/** Components in TeX: `(1{,}5\ ;\ -2)`. */
+export const tuple = (/** @type {ArrayLike<number | string>} */ values, digits = 4) =>
+  `(${Array.from(values, (v) => (typeof v === 'string' ? v : frMath(v, digits))).join('\\ ;\\ ')})`;
+
+/** A quaternion in TeX as the course writes it: `[0{,}7071\ (0\ \ 0{,}7071\ \ 0)]`. */
+export const quat = (/** @type {ArrayLike<number>} */ q, digits = 4) => {
+  const [w, x, y, z] = Array.from(q, (v) => frMath(v, digits));
+  return `[${w}\\ (${x}\\ \\ ${y}\\ \\ ${z})]`;
+};
+
+/** A 3×3 row-major matrix in TeX. */
+export const mat = (/** @type {ArrayLike<number>} */ m, digits = 4) => frMatrixTex(m, digits);
+
+/** A number as a student types it: `−0,7071`. */
+export const txt = (/** @type {number} */ x, digits = 4) => fr(x, digits).replace(/\u202f/g, '');
+
+/** An angle in degrees as typed: `−30°`. */
+export const txtDeg = (/** @type {number} */ x, digits = 2) => `${txt(x, digits)}°`;
+
+/** Components as typed: `(1,5 ; −2)`; strings are kept (`30°`). */
+export const txtTuple = (/** @type {ArrayLike<number | string>} */ values, digits = 4) =>
+  `(${Array.from(values, (v) => (typeof v === 'string' ? v : txt(v, digits))).join(' ; ')})`;
+
+/** A quaternion as typed: `[0,7071 ; 0 ; 0,7071 ; 0]`. */
+export const txtQuat = (/** @type {ArrayLike<number>} */ q, digits = 4) => `[${Array.from(q, (v) => txt(v, digits)).join(' ; ')}]`;
+
+/** A matrix as typed: rows separated by `|`, entries by `;`. */
+export const txtMat = (/** @type {ArrayLike<number>} */ m, digits = 4) =>
+  [0, 1, 2].map((i) => [0, 1, 2].map((j) => txt(m[3 * i + j], digits)).join(' ; ')).join(' | ');

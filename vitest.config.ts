@@ -12,6 +12,7 @@ export default defineConfig({
             'tests/size/**/*.test.ts',
             'tests/server/**/*.test.ts',
             'tests/widgets/**/*.test.ts',
+            'tests/exercises/**/*.test.ts',
           ],
           testTimeout: 180_000,
         },

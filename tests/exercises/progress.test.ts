@@ -1,0 +1,77 @@
+// The progress in localStorage: recorded per generator, mastered by the stated rule, and
+// never silently lost: corrupt or old data is set aside (and exported), a bad import changes
+// nothing, a good one sets the previous progress aside.
+import { describe, expect, it } from 'vitest';
+import { ASIDE_PREFIX, KEY, asideEntries, empty, exportText, importText, load, mastered, record, status } from '../../web/exercises/progress.mjs';
+
+/** A Storage over a Map, as localStorage behaves. */
+function store(init: Record<string, string> = {}) {
+  const m = new Map(Object.entries(init));
+  return {
+    getItem: (k: string) => m.get(k) ?? null,
+    setItem: (k: string, v: string) => void m.set(k, String(v)),
+    removeItem: (k: string) => void m.delete(k),
+    key: (i: number) => [...m.keys()][i] ?? null,
+    get length() {
+      return m.size;
+    },
+    map: m,
+  };
+}
+
+describe('progress', () => {
+  it('records attempts and successes per generator, and saves them under the versioned key', () => {
+    const s = store();
+    let p = load(s).progress;
+    p = record(s, p, 'slerp-en-t', true);
+    p = record(s, p, 'slerp-en-t', false);
+    expect(p.generators['slerp-en-t']).toEqual({ attempts: 2, successes: 1, last: [true, false] });
+    expect(JSON.parse(s.getItem(KEY)!)).toEqual(p);
+    expect(load(s)).toEqual({ progress: p, notice: '', aside: null });
+  });
+
+  it('calls a type mastered after 3 successes among the last 4 attempts, not before', () => {
+    const s = store();
+    let p = empty();
+    for (const r of [true, false, true]) p = record(s, p, 'g', r);
+    expect(mastered(p.generators.g)).toBe(false);
+    p = record(s, p, 'g', true);
+    expect(mastered(p.generators.g)).toBe(true);
+    expect(status(p.generators.g)).toBe('maîtrisé (3 réussites sur 4 essais)');
+    for (const r of [false, false]) p = record(s, p, 'g', r);
+    expect(p.generators.g.last).toEqual([true, true, false, false]);
+    expect(mastered(p.generators.g)).toBe(false);
+    expect(status(undefined)).toBe('pas encore essayé');
+  });
+
+  it.each([
+    ['corrupt JSON', '{"version":1,"generators":{', 'illisible'],
+    ['a wrong shape', '{"version":1,"generators":{"g":{"attempts":-1,"successes":0,"last":[]}}}', 'illisible'],
+    ['another version', '{"version":0,"generators":{}}', 'une autre version'],
+  ])('sets %s aside, intact, says so in French, and starts afresh', (_what, raw, words) => {
+    const s = store({ [KEY]: raw });
+    const r = load(s);
+    expect(r.progress).toEqual(empty());
+    expect(r.notice).toContain(words);
+    expect(r.notice).toContain('mise de côté');
+    expect(r.aside?.startsWith(ASIDE_PREFIX)).toBe(true);
+    expect(s.getItem(r.aside!)).toBe(raw);
+    expect(s.getItem(KEY)).toBeNull();
+    // the set-aside data is in the export
+    expect(JSON.parse(exportText(s, r.progress)).ecarte).toEqual({ [r.aside!]: raw });
+  });
+
+  it('imports an export, setting the current progress aside; refuses a bad file and changes nothing', () => {
+    const s = store();
+    let p = record(s, empty(), 'a', true);
+    const file = exportText(s, record(store(), empty(), 'b', false));
+    expect(importText(s, 'pas du JSON')).toEqual({ error: expect.stringContaining('rien n’a changé') });
+    expect(importText(s, '{"format":"maths3d-progres","progres":{"version":2}}')).toEqual({ error: expect.stringContaining('rien n’a changé') });
+    expect(JSON.parse(s.getItem(KEY)!)).toEqual(p);
+    const r = importText(s, file);
+    expect('progress' in r && r.progress.generators).toEqual({ b: { attempts: 1, successes: 0, last: [false] } });
+    p = load(s).progress;
+    expect(Object.keys(p.generators)).toEqual(['b']);
+    expect(Object.values(asideEntries(s)).map((v) => JSON.parse(v).generators)).toEqual([{ a: { attempts: 1, successes: 1, last: [true] } }]);
+  });
+});

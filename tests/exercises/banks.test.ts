@@ -15,7 +15,10 @@ const SEEDS = 1000;
 
 /** The French text around the math, checked for TeX left outside `$…$`. */
 function rawTex(source: string): string | null {
-  const text = source.split('$').filter((_, i) => i % 2 === 0).join(' ');
+  const text = source
+    .split('$')
+    .filter((_, i) => i % 2 === 0)
+    .join(' ');
   const m = text.match(/\\[a-zA-Z]+|\^|_\{|\{,\}/);
   return m ? m[0] : null;
 }
@@ -79,7 +82,8 @@ describe.each(GENERATORS.map((g) => [g.id, g] as const))('%s', (_id, gen) => {
 
   it('gives the same exercise for the same seed, and different ones across seeds', () => {
     const strip = (ex: Exercise) => JSON.stringify({ ...ex, compare: undefined, interactive: undefined });
-    for (const seed of [0, 1, 12345, 2 ** 32 - 1]) expect(strip(exercise(gen, seed, core as never))).toBe(strip(exercise(gen, seed, core as never)));
+    for (const seed of [0, 1, 12345, 2 ** 32 - 1])
+      expect(strip(exercise(gen, seed, core as never))).toBe(strip(exercise(gen, seed, core as never)));
     const statements = new Set(Array.from({ length: 50 }, (_, s) => exercise(gen, s, core as never).statement));
     expect(statements.size, `${gen.id} : 50 graines, ${statements.size} énoncés différents`).toBeGreaterThan(1);
   });
@@ -105,10 +109,30 @@ describe('the bank', () => {
   it('covers the issue’s list of notions', () => {
     const topics = new Set(GENERATORS.map((g) => g.topic));
     const wanted = [
-      'polaire-vers-cartesien', 'forme-canonique-polaire', 'atan2', 'cylindriques', 'spheriques', 'spheriques-jeu', 'alias-spheriques',
-      'alias-euler', 'euler-vers-matrice', 'matrice-vers-euler', 'quaternion-axe-angle', 'quaternion-produit', 'quaternion-norme-conjugue',
-      'quaternion-rotation-vecteur', 'quaternion-difference', 'quaternion-produit-scalaire', 'quaternion-log-exp-puissance', 'slerp', 'nlerp',
-      'comparaison', 'euler-vers-quaternion', 'quaternion-vers-euler', 'quaternion-vers-matrice', 'matrice-vers-quaternion',
+      'polaire-vers-cartesien',
+      'forme-canonique-polaire',
+      'atan2',
+      'cylindriques',
+      'spheriques',
+      'spheriques-jeu',
+      'alias-spheriques',
+      'alias-euler',
+      'euler-vers-matrice',
+      'matrice-vers-euler',
+      'quaternion-axe-angle',
+      'quaternion-produit',
+      'quaternion-norme-conjugue',
+      'quaternion-rotation-vecteur',
+      'quaternion-difference',
+      'quaternion-produit-scalaire',
+      'quaternion-log-exp-puissance',
+      'slerp',
+      'nlerp',
+      'comparaison',
+      'euler-vers-quaternion',
+      'quaternion-vers-euler',
+      'quaternion-vers-matrice',
+      'matrice-vers-quaternion',
     ];
     expect(wanted.filter((t) => !topics.has(t))).toEqual([]);
   });

@@ -2,7 +2,18 @@
 // never silently lost: corrupt or old data is set aside (and exported), a bad import changes
 // nothing, a good one sets the previous progress aside.
 import { describe, expect, it } from 'vitest';
-import { ASIDE_PREFIX, KEY, asideEntries, empty, exportText, importText, load, mastered, record, status } from '../../web/exercises/progress.mjs';
+import {
+  ASIDE_PREFIX,
+  KEY,
+  asideEntries,
+  empty,
+  exportText,
+  importText,
+  load,
+  mastered,
+  record,
+  status,
+} from '../../web/exercises/progress.mjs';
 
 /** A Storage over a Map, as localStorage behaves. */
 function store(init: Record<string, string> = {}) {
@@ -66,12 +77,16 @@ describe('progress', () => {
     let p = record(s, empty(), 'a', true);
     const file = exportText(s, record(store(), empty(), 'b', false));
     expect(importText(s, 'pas du JSON')).toEqual({ error: expect.stringContaining('rien n’a changé') });
-    expect(importText(s, '{"format":"maths3d-progres","progres":{"version":2}}')).toEqual({ error: expect.stringContaining('rien n’a changé') });
+    expect(importText(s, '{"format":"maths3d-progres","progres":{"version":2}}')).toEqual({
+      error: expect.stringContaining('rien n’a changé'),
+    });
     expect(JSON.parse(s.getItem(KEY)!)).toEqual(p);
     const r = importText(s, file);
     expect('progress' in r && r.progress.generators).toEqual({ b: { attempts: 1, successes: 0, last: [false] } });
     p = load(s).progress;
     expect(Object.keys(p.generators)).toEqual(['b']);
-    expect(Object.values(asideEntries(s)).map((v) => JSON.parse(v).generators)).toEqual([{ a: { attempts: 1, successes: 1, last: [true] } }]);
+    expect(Object.values(asideEntries(s)).map((v) => JSON.parse(v).generators)).toEqual([
+      { a: { attempts: 1, successes: 1, last: [true] } },
+    ]);
   });
 });

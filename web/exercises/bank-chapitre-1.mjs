@@ -49,7 +49,11 @@ export const polaireEnCartesien = {
       solution: `$x = r\\cos\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[0])} = ${num(x)}$ et $y = r\\sin\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[1])} = ${num(y)}$, donc $P = ${tuple([x, y])}$.`,
       mistakes: [
         { value: swapped, reason: 'cos-sin', message: 'Vous avez échangé le cosinus et le sinus : x = r cos θ, y = r sin θ.' },
-        { value: Array.from(wrongUnit), reason: 'unite', message: 'Ces valeurs sont celles d’un angle lu en radians : θ est en degrés ici.' },
+        {
+          value: Array.from(wrongUnit),
+          reason: 'unite',
+          message: 'Ces valeurs sont celles d’un angle lu en radians : θ est en degrés ici.',
+        },
       ],
       compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, core.cartesianToPolar(v[0], v[1])) },
       checks: {
@@ -130,8 +134,13 @@ export const canoniquePolaire = {
     while (r > 0 && t > -180 && t <= 180);
     const [cr, ct] = core.canonicalPolar(r, core.radians(t));
     const steps = [];
-    if (r < 0) steps.push(`$r < 0$ : on prend $-r = ${num(-r)}$ et on ajoute $180^\\circ$ à $\\theta$, ce qui donne $${deg(core.degrees(core.polarAlias(r, core.radians(t), 1)[1]), 0)}$ ;`);
-    steps.push(`on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(core.degrees(ct))}$.`);
+    if (r < 0)
+      steps.push(
+        `$r < 0$ : on prend $-r = ${num(-r)}$ et on ajoute $180^\\circ$ à $\\theta$, ce qui donne $${deg(core.degrees(core.polarAlias(r, core.radians(t), 1)[1]), 0)}$ ;`,
+      );
+    steps.push(
+      `on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(core.degrees(ct))}$.`,
+    );
     return {
       statement: `Donnez la forme canonique du couple de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$.`,
       expected: [cr, ct],
@@ -159,7 +168,9 @@ export const canoniquePolaire = {
         rejected: [txtTuple([cr, txtDeg(core.degrees(ct) + 10)])],
         mistakes: [
           { text: txtTuple([r, txtDeg(t)]), reason: 'non-canonique' },
-          ...(r < 0 ? [{ text: txtTuple([-r, txtDeg(core.degrees(core.canonicalPolar(-r, core.radians(t))[1]))]), reason: 'signe-r' }] : []),
+          ...(r < 0
+            ? [{ text: txtTuple([-r, txtDeg(core.degrees(core.canonicalPolar(-r, core.radians(t))[1]))]), reason: 'signe-r' }]
+            : []),
         ],
       },
     };
@@ -196,7 +207,11 @@ export const quadrantAtan2 = {
       answer: txtDeg(core.degrees(a)),
       hints: [
         'atan2 regarde les signes de $x$ et de $y$ séparément : le point $(x\\ ;\\ y)$ dit le quadrant.',
-        x === 0 ? 'Sur l’axe vertical, l’angle est $\\pm 90^\\circ$ selon le signe de $y$.' : x < 0 ? 'Pour $x < 0$, partez de $\\arctan(y/x)$ et corrigez de $180^\\circ$.' : 'Pour $x > 0$, atan2 et $\\arctan(y/x)$ coïncident.',
+        x === 0
+          ? 'Sur l’axe vertical, l’angle est $\\pm 90^\\circ$ selon le signe de $y$.'
+          : x < 0
+            ? 'Pour $x < 0$, partez de $\\arctan(y/x)$ et corrigez de $180^\\circ$.'
+            : 'Pour $x > 0$, atan2 et $\\arctan(y/x)$ coïncident.',
       ],
       solution: `Le point $${tuple([x, y], 0)}$ ${x === 0 ? 'est sur l’axe vertical' : y === 0 ? 'est sur l’axe horizontal' : `est dans le quadrant où $x ${x < 0 ? '<' : '>'} 0$, $y ${y < 0 ? '<' : '>'} 0$`}${arctan !== null ? ` ; $\\arctan(y/x) = ${deg(core.degrees(arctan))}$` : ''}. D’où $\\operatorname{atan2}(${num(y, 0)}, ${num(x, 0)}) = ${deg(core.degrees(a))}$.`,
       mistakes,
@@ -229,7 +244,10 @@ export const cylindriqueEnCartesien = {
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
       answer: txtTuple(v),
-      hints: ['Les cylindriques sont les polaires du plan $(x, y)$, plus la hauteur $z$, inchangée.', '$x = r\\cos\\theta$, $y = r\\sin\\theta$.'],
+      hints: [
+        'Les cylindriques sont les polaires du plan $(x, y)$, plus la hauteur $z$, inchangée.',
+        '$x = r\\cos\\theta$, $y = r\\sin\\theta$.',
+      ],
       solution: `$x = ${num(r)}\\cos ${deg(t, 0)} = ${num(v[0])}$, $y = ${num(r)}\\sin ${deg(t, 0)} = ${num(v[1])}$ et $z = ${num(z)}$ : le point $${tuple(v)}$.`,
       mistakes: [{ value: Array.from(swapped), reason: 'cos-sin', message: 'Cosinus et sinus échangés : x = r cos θ et y = r sin θ.' }],
       checks: {
@@ -263,11 +281,22 @@ export const spheriqueEnCartesien = {
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
       answer: txtTuple(v),
-      hints: ['$x = r\\cos p\\sin h$, $y = -r\\sin p$, $z = r\\cos p\\cos h$.', `Un tangage positif regarde vers le bas : ici $y$ est ${p > 0 ? 'négatif' : 'positif'}.`],
+      hints: [
+        '$x = r\\cos p\\sin h$, $y = -r\\sin p$, $z = r\\cos p\\cos h$.',
+        `Un tangage positif regarde vers le bas : ici $y$ est ${p > 0 ? 'négatif' : 'positif'}.`,
+      ],
       solution: `$x = ${num(r)}\\cos ${deg(p, 0)}\\sin ${deg(h, 0)} = ${num(v[0])}$, $y = -${num(r)}\\sin ${deg(p, 0)} = ${num(v[1])}$, $z = ${num(r)}\\cos ${deg(p, 0)}\\cos ${deg(h, 0)} = ${num(v[2])}$.`,
       mistakes: [
-        { value: upward, reason: 'signe-tangage', message: 'Le signe de y est faux : un tangage positif regarde vers le bas, y = −r sin p.' },
-        { value: Array.from(math), reason: 'convention', message: 'C’est la convention des mathématiciens (z vers le haut, φ depuis le pôle), pas celle du cours.' },
+        {
+          value: upward,
+          reason: 'signe-tangage',
+          message: 'Le signe de y est faux : un tangage positif regarde vers le bas, y = −r sin p.',
+        },
+        {
+          value: Array.from(math),
+          reason: 'convention',
+          message: 'C’est la convention des mathématiciens (z vers le haut, φ depuis le pôle), pas celle du cours.',
+        },
       ],
       checks: {
         accepted: [txtTuple(v, 3)],
@@ -387,7 +416,12 @@ export const placerPoint = {
       options: { canonical: false, unit: 'deg' },
       format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
       answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
-      hints: ['D’abord tourner de θ depuis l’axe polaire, ensuite avancer de r.', r < 0 ? 'Avec $r < 0$, on avance à reculons : le point est à l’opposé, à $\\theta + 180^\\circ$.' : 'Les réglages de la figure acceptent aussi une valeur tapée.'],
+      hints: [
+        'D’abord tourner de θ depuis l’axe polaire, ensuite avancer de r.',
+        r < 0
+          ? 'Avec $r < 0$, on avance à reculons : le point est à l’opposé, à $\\theta + 180^\\circ$.'
+          : 'Les réglages de la figure acceptent aussi une valeur tapée.',
+      ],
       solution: `Le point $${tuple([num(r), deg(t, 0)])}$ est aussi $${tuple([num(cr), deg(core.degrees(ct))])}$ (forme canonique) : à la distance $${num(cr)}$ du pôle, dans la direction $${deg(core.degrees(ct))}$, soit $(x\\ ;\\ y) = ${tuple(core.polarToCartesian(r, core.radians(t)))}$.`,
       mistakes:
         r < 0

@@ -12,9 +12,11 @@ import { deg, mat, num, quat, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } fr
 /** @typedef {import('./rng.mjs').Rng} Rng */
 
 /** q = h·p·b for angles in degrees. */
-const euler = (/** @type {Core} */ core, /** @type {number[]} */ [h, p, b]) => core.eulerToQuaternion(core.radians(h), core.radians(p), core.radians(b));
+const euler = (/** @type {Core} */ core, /** @type {number[]} */ [h, p, b]) =>
+  core.eulerToQuaternion(core.radians(h), core.radians(p), core.radians(b));
 /** The canonical Euler angles of q, in degrees. */
-const eulerOf = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ q) => Array.from(core.quaternionToEuler(q), (x) => core.degrees(x));
+const eulerOf = (/** @type {Core} */ core, /** @type {Float64Array | number[]} */ q) =>
+  Array.from(core.quaternionToEuler(q), (x) => core.degrees(x));
 /** Euler angles in degrees as typed: `(30° ; −45° ; 0°)`. */
 const eulerTxt = (/** @type {number[]} */ e, digits = 2) => txtTuple(e.map((x) => txtDeg(x, digits)));
 /** Euler angles in degrees in TeX. */
@@ -22,7 +24,7 @@ const eulerTex = (/** @type {number[]} */ e, digits = 2) => tuple(e.map((x) => d
 /** The euler-conventions widget showing the orientation q. */
 const eulerView = (/** @type {Core} */ core) => ({
   widget: 'euler-conventions',
-  of: (/** @type {ArrayLike<number>} */ q) => {
+  of: (/** @type {Float64Array | number[]} */ q) => {
     const [h, p, b] = eulerOf(core, q);
     return { h, p, b };
   },
@@ -43,9 +45,10 @@ const AXES = [
   { n: [0, 0, 1], tex: '(0\\ ;\\ 0\\ ;\\ 1)' },
   { n: [0, -1, 0], tex: '(0\\ ;\\ -1\\ ;\\ 0)' },
 ];
-const quatChecks = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ q) => ({
+const quatChecks = (/** @type {Core} */ core, /** @type {Float64Array | number[]} */ q) => ({
   accepted: [txtQuat(core.quatNegate(q)), txtQuat(q, 3)],
-  rejected: [txtQuat(core.quatNormalize([q[0] + 0.2, q[1], q[2] - 0.1, q[3]]))],
+  // 8° away from q (about x), well beyond the 1° tolerance
+  rejected: [txtQuat(core.quatMultiply(q, core.quatFromAxisAngle([1, 0, 0], core.radians(8))))],
 });
 
 /** @type {Generator} */
@@ -60,7 +63,10 @@ export const orienterAvion = {
     const e = [g.int(-17, 18) * 10, g.int(-8, 8) * 10, g.int(-17, 18) * 10];
     const q = euler(core, e);
     const flipped = euler(core, [e[0], -e[1], e[2]]);
-    const mistakes = e[1] !== 0 ? [{ value: flipped, reason: 'signe-tangage', message: 'Le tangage est de signe contraire : un tangage positif baisse le nez.' }] : [];
+    const mistakes =
+      e[1] !== 0
+        ? [{ value: flipped, reason: 'signe-tangage', message: 'Le tangage est de signe contraire : un tangage positif baisse le nez.' }]
+        : [];
     return {
       statement: `Orientez l’avion de la figure au cap $h = ${deg(e[0], 0)}$, au tangage $p = ${deg(e[1], 0)}$ et au roulis $b = ${deg(e[2], 0)}$, avec ses réglages (au clavier : les flèches sur chaque curseur), puis vérifiez.`,
       expected: q,
@@ -80,7 +86,8 @@ export const orienterAvion = {
       },
       compare: eulerView(core),
       checks: {
-        accepted: [eulerTxt(Array.from(core.canonicalEuler(core.radians(e[0] + 180), core.radians(180 - e[1]), core.radians(e[2] + 180)), (x) => core.degrees(x))), eulerTxt([e[0] + 1, e[1], e[2]])],
+        // an alias, (h + 180°, 180° − p, b + 180°), and an answer within the 2° tolerance
+        accepted: [eulerTxt([e[0] + 180, 180 - e[1], e[2] + 180]), eulerTxt([e[0] + 1, e[1], e[2]])],
         rejected: [eulerTxt([e[0] + 10, e[1], e[2]])],
         mistakes: e[1] !== 0 ? [{ text: eulerTxt([e[0], -e[1], e[2]], 0), reason: 'signe-tangage' }] : [],
       },
@@ -112,10 +119,7 @@ export const eulerEnMatrice = {
       options: { form: 'matrix', tolRad: core.radians(1) },
       format: 'trois lignes séparées par « | », par exemple 1 ; 0 ; 0 | 0 ; 1 ; 0 | 0 ; 0 ; 1',
       answer: txtMat(M),
-      hints: [
-        'Avec les vecteurs-lignes, $M = B \\cdot P \\cdot H$ : la première rotation appliquée est à droite.',
-        `Ici $H = ${mat(H)}$.`,
-      ],
+      hints: ['Avec les vecteurs-lignes, $M = B \\cdot P \\cdot H$ : la première rotation appliquée est à droite.', `Ici $H = ${mat(H)}$.`],
       solution: `$H = ${mat(H)}$, $P = ${mat(P)}$, $B = ${mat(B)}$, et $M = B\\,P\\,H = ${mat(M)}$. Ses lignes sont les axes de l’avion exprimés dans le monde.`,
       mistakes: [
         { value: core.matrixToQuaternion(wrongOrder), reason: 'ordre', message: 'C’est H·P·B : avec les vecteurs-lignes, M = B·P·H.' },
@@ -144,7 +148,7 @@ export const nezAvion = {
   make(seed, core) {
     const g = rng(seed);
     const e = niceEuler(g);
-    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
     const row = [M[6], M[7], M[8]];
     const column = [M[2], M[5], M[8]];
     return {
@@ -153,9 +157,18 @@ export const nezAvion = {
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
       answer: txtTuple(row),
-      hints: ['Avec $\\mathbf{v}\' = \\mathbf{v}\\,M$, l’image de $(0\\ ;\\ 0\\ ;\\ 1)$ est une ligne de $M$.', 'La $i$-ème ligne de $M$ est le $i$-ème axe de l’objet.'],
+      hints: [
+        "Avec $\\mathbf{v}' = \\mathbf{v}\\,M$, l’image de $(0\\ ;\\ 0\\ ;\\ 1)$ est une ligne de $M$.",
+        'La $i$-ème ligne de $M$ est le $i$-ème axe de l’objet.',
+      ],
       solution: `$(0\\ ;\\ 0\\ ;\\ 1)\\,M$ est la troisième ligne de $M$ : le nez pointe vers $${tuple(row)}$.`,
-      mistakes: [{ value: column, reason: 'transposee', message: 'C’est la troisième colonne : avec les vecteurs-lignes, les axes de l’objet sont les lignes de M.' }],
+      mistakes: [
+        {
+          value: column,
+          reason: 'transposee',
+          message: 'C’est la troisième colonne : avec les vecteurs-lignes, les axes de l’objet sont les lignes de M.',
+        },
+      ],
       checks: {
         accepted: [txtTuple(row, 3)],
         rejected: [txtTuple([row[0] + 0.1, row[1], row[2]])],
@@ -177,7 +190,7 @@ export const matriceEnEuler = {
     // one seed in four: the gimbal case, p = ±90°, where only h + b or h − b is determined
     const gimbal = g.next() < 0.25;
     const e = niceEuler(g, { gimbal });
-    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
     const q = core.matrixToQuaternion(M);
     const canon = Array.from(core.matrixToEuler(M), (x) => core.degrees(x));
     const T = core.matrixTranspose(M);
@@ -194,7 +207,13 @@ export const matriceEnEuler = {
       solution: gimbal
         ? `$m_{32} = ${num(M[7])}$, donc $p = ${deg(canon[1])}$ : blocage de cardan. Le cap et le roulis tournent alors autour du même axe ; la forme canonique met $b = 0$ et tout dans $h = \\operatorname{atan2}(-m_{13}, m_{11}) = ${deg(canon[0])}$ : $${eulerTex(canon)}$.`
         : `$p = \\arcsin(-m_{32}) = ${deg(canon[1])}$, $h = \\operatorname{atan2}(m_{31}, m_{33}) = ${deg(canon[0])}$, $b = \\operatorname{atan2}(m_{12}, m_{22}) = ${deg(canon[2])}$ : $${eulerTex(canon)}$.`,
-      mistakes: [{ value: core.matrixToQuaternion(T), reason: 'transposee', message: 'Ce sont les angles de la transposée de M : lisez M comme objet vers monde.' }],
+      mistakes: [
+        {
+          value: core.matrixToQuaternion(T),
+          reason: 'transposee',
+          message: 'Ce sont les angles de la transposée de M : lisez M comme objet vers monde.',
+        },
+      ],
       compare: eulerView(core),
       checks: {
         accepted: [eulerTxt(canon, 1)],
@@ -220,7 +239,8 @@ export const canoniqueEuler = {
     const kind = g.int(0, 2);
     /** @type {number[]} */
     let e;
-    if (kind === 0) e = [g.pick([20, 30, 40, 60, -30, -50]), g.pick([100, 110, 120, 135, -100, -120, -135]), g.pick([20, 40, 60, -20, -45])];
+    if (kind === 0)
+      e = [g.pick([20, 30, 40, 60, -30, -50]), g.pick([100, 110, 120, 135, -100, -120, -135]), g.pick([20, 40, 60, -20, -45])];
     else if (kind === 1) e = [g.pick([200, 270, 300, -200, -250, 390]), g.pick([20, 45, -30, -60]), g.pick([190, 240, -190, -270])];
     else e = [g.pick([30, 60, -45, 120]), 90 * g.sign(), g.pick([20, 30, 45, -60])];
     const r = e.map((x) => core.radians(x));
@@ -268,7 +288,10 @@ export const quaternionAxeAngle = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z] ou [w (x y z)]',
       answer: txtQuat(q),
-      hints: ['$\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]$ : c’est le demi-angle.', `Ici $\\theta/2 = ${deg(t, 0)}/2$.`],
+      hints: [
+        '$\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]$ : c’est le demi-angle.',
+        `Ici $\\theta/2 = ${deg(t, 0)}/2$.`,
+      ],
       solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0])}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]])}$, donc $\\mathbf{q} = ${quat(q)}$ ($-\\mathbf{q}$ donne la même orientation).`,
       mistakes: [{ value: full, reason: 'demi-angle', message: 'Vous avez pris l’angle entier : le quaternion utilise θ/2.' }],
       compare: eulerView(core),
@@ -347,10 +370,17 @@ export const inverseQuaternion = {
       options: { tol: 0.005 },
       format: '(w ; x ; y ; z)',
       answer: txtTuple(inv),
-      hints: ['$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.', `Ici $\\lVert\\mathbf{q}\\rVert = ${num(n)}$.`],
+      hints: [
+        '$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.',
+        `Ici $\\lVert\\mathbf{q}\\rVert = ${num(n)}$.`,
+      ],
       solution: `$\\mathbf{q}^* = ${tuple(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${tuple(inv)}$.`,
       mistakes: [
-        { value: Array.from(conj), reason: 'conjugue', message: 'C’est le conjugué : q n’est pas unitaire, il faut encore diviser par ‖q‖².' },
+        {
+          value: Array.from(conj),
+          reason: 'conjugue',
+          message: 'C’est le conjugué : q n’est pas unitaire, il faut encore diviser par ‖q‖².',
+        },
         { value: Array.from(byNorm), reason: 'norme', message: 'Vous avez divisé par ‖q‖ : l’inverse est q*/‖q‖².' },
       ],
       checks: {
@@ -389,7 +419,10 @@ export const rotationVecteur = {
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
       answer: txtTuple(w),
-      hints: [`$\\mathbf{q}$ est la rotation de $${deg(t, 0)}$ autour de $${axis.tex}$.`, 'Dans le repère main gauche, une rotation positive suit la règle de la main gauche.'],
+      hints: [
+        `$\\mathbf{q}$ est la rotation de $${deg(t, 0)}$ autour de $${axis.tex}$.`,
+        'Dans le repère main gauche, une rotation positive suit la règle de la main gauche.',
+      ],
       solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = [0\\ ${tuple(w)}]$.`,
       mistakes: [{ value: Array.from(back), reason: 'conjugue', message: 'C’est q⁻¹ v q : la rotation dans l’autre sens.' }],
       checks: {
@@ -419,7 +452,10 @@ export const differenceOrientations = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',
       answer: txtQuat(d),
-      hints: ['Multipliez $\\mathbf{d}\\,\\mathbf{a} = \\mathbf{b}$ à droite par $\\mathbf{a}^{-1}$.', 'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$.'],
+      hints: [
+        'Multipliez $\\mathbf{d}\\,\\mathbf{a} = \\mathbf{b}$ à droite par $\\mathbf{a}^{-1}$.',
+        'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$.',
+      ],
       solution: `$\\mathbf{d} = \\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ ; $\\mathbf{a}^{-1}\\mathbf{b} = ${quat(left)}$ est une autre rotation, car le produit ne commute pas.`,
       mistakes: [{ value: left, reason: 'ordre', message: 'C’est a⁻¹·b : pour d·a = b, il faut d = b·a⁻¹.' }],
       compare: eulerView(core),
@@ -445,14 +481,22 @@ export const angleEntreOrientations = {
     const angle = core.quatAngle(q0, q1);
     const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est ω, l’angle entre les quaternions : la rotation vaut 2ω.' }];
     // without |…|: 2·arccos of a negative dot product, the long way round (2π − angle)
-    if (dot < 0) mistakes.push({ value: 2 * Math.PI - angle, reason: 'signe', message: 'Le produit scalaire est négatif : prenez sa valeur absolue (−q₁ est la même orientation).' });
+    if (dot < 0)
+      mistakes.push({
+        value: 2 * Math.PI - angle,
+        reason: 'signe',
+        message: 'Le produit scalaire est négatif : prenez sa valeur absolue (−q₁ est la même orientation).',
+      });
     return {
       statement: `Deux orientations ont pour quaternions $\\mathbf{q}_0 = ${quat(q0)}$ et $\\mathbf{q}_1 = ${quat(q1)}$. De quel angle faut-il tourner pour passer de l’une à l’autre (en degrés) ?`,
       expected: angle,
       options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
       format: 'un angle en degrés',
       answer: txtDeg(core.degrees(angle)),
-      hints: ['$\\cos\\omega = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne l’angle $\\omega$ entre les quaternions.', 'La rotation vaut le double : $2\\omega$.'],
+      hints: [
+        '$\\cos\\omega = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne l’angle $\\omega$ entre les quaternions.',
+        'La rotation vaut le double : $2\\omega$.',
+      ],
       solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\omega = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $2\\omega = ${deg(core.degrees(angle))}$.`,
       mistakes,
       checks: {
@@ -487,8 +531,15 @@ export const puissanceQuaternion = {
     const q = negative ? core.quatNegate(positive) : positive;
     const qt = core.quatPow(q, tt.t);
     const full = core.quatFromAxisAngle(axis.n, core.radians(2 * tt.t * t0));
-    const mistakes = [{ value: full, reason: 'demi-angle', message: 'Le demi-angle est compté deux fois : qᵗ tourne de t·θ, pas de 2t·θ.' }];
-    if (negative) mistakes.push({ value: core.quatPow(positive, tt.t), reason: 'signe', message: 'C’est la puissance de −q : qᵗ dépend du signe de q (ici w < 0).' });
+    const mistakes = [
+      { value: full, reason: 'demi-angle', message: 'Le demi-angle est compté deux fois : qᵗ tourne de t·θ, pas de 2t·θ.' },
+    ];
+    if (negative)
+      mistakes.push({
+        value: core.quatPow(positive, tt.t),
+        reason: 'signe',
+        message: 'C’est la puissance de −q : qᵗ dépend du signe de q (ici w < 0).',
+      });
     const [, , , alpha2] = core.quatToAxisAngle(q);
     return {
       statement: `Calculez $\\mathbf{q}^t$ pour $\\mathbf{q} = ${quat(q)}$ et $t = ${tt.tex}$.`,
@@ -496,7 +547,10 @@ export const puissanceQuaternion = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',
       answer: txtQuat(qt),
-      hints: ['$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ et $\\mathbf{q}^t = [\\cos(t\\alpha)\\ ;\\ \\sin(t\\alpha)\\,\\hat{\\mathbf{n}}]$.', 'Lisez $\\alpha$ sur $w = \\cos\\alpha$ : si $w < 0$, $\\alpha > 90^\\circ$.'],
+      hints: [
+        '$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ et $\\mathbf{q}^t = [\\cos(t\\alpha)\\ ;\\ \\sin(t\\alpha)\\,\\hat{\\mathbf{n}}]$.',
+        'Lisez $\\alpha$ sur $w = \\cos\\alpha$ : si $w < 0$, $\\alpha > 90^\\circ$.',
+      ],
       solution: `$\\mathbf{q}$ est la rotation de $${deg(core.degrees(alpha2))}$ (donc $\\alpha$ en est la moitié) autour de son axe ; $\\mathbf{q}^t = \\exp(t\\log\\mathbf{q}) = ${quat(qt)}$.`,
       mistakes,
       compare: eulerView(core),
@@ -517,7 +571,7 @@ export const slerpEnT = {
     const q0 = euler(core, [g.pick([0, 30, -30]), g.pick([0, 20, -20]), 0]);
     const target = euler(core, [g.pick([120, 150, -120, -150, 90]), g.pick([30, -30, 45]), g.pick([0, 30, 60])]);
     // the second end written with a negative dot product half the time: the short way needs −q₁
-    const q1 = (core.quatDot(q0, target) < 0) === g.next() < 0.5 ? target : core.quatNegate(target);
+    const q1 = core.quatDot(q0, target) < 0 === g.next() < 0.5 ? target : core.quatNegate(target);
     const tt = g.pick([
       { t: 0.25, tex: '0{,}25' },
       { t: 0.5, tex: '0{,}5' },
@@ -526,7 +580,10 @@ export const slerpEnT = {
     const q = core.slerp(q0, q1, tt.t);
     const dot = core.quatDot(q0, q1);
     const long = core.slerpLong(q0, q1, tt.t);
-    const mistakes = dot < 0 ? [{ value: long, reason: 'chemin-long', message: 'C’est le chemin le plus long : q₀ · q₁ < 0, il faut interpoler vers −q₁.' }] : [];
+    const mistakes =
+      dot < 0
+        ? [{ value: long, reason: 'chemin-long', message: 'C’est le chemin le plus long : q₀ · q₁ < 0, il faut interpoler vers −q₁.' }]
+        : [];
     const omega = core.quatAngle(q0, q1) / 2;
     return {
       statement: `Calculez $\\operatorname{slerp}(\\mathbf{q}_0, \\mathbf{q}_1, t)$ par le chemin le plus court, pour $\\mathbf{q}_0 = ${quat(q0)}$, $\\mathbf{q}_1 = ${quat(q1)}$ et $t = ${tt.tex}$.`,
@@ -534,7 +591,10 @@ export const slerpEnT = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',
       answer: txtQuat(q),
-      hints: ['Regardez d’abord le signe de $\\mathbf{q}_0\\cdot\\mathbf{q}_1$ : s’il est négatif, remplacez $\\mathbf{q}_1$ par $-\\mathbf{q}_1$.', '$\\operatorname{slerp} = \\frac{\\sin((1-t)\\omega)}{\\sin\\omega}\\mathbf{q}_0 + \\frac{\\sin(t\\omega)}{\\sin\\omega}\\mathbf{q}_1$, avec $\\cos\\omega = \\mathbf{q}_0\\cdot\\mathbf{q}_1$.'],
+      hints: [
+        'Regardez d’abord le signe de $\\mathbf{q}_0\\cdot\\mathbf{q}_1$ : s’il est négatif, remplacez $\\mathbf{q}_1$ par $-\\mathbf{q}_1$.',
+        '$\\operatorname{slerp} = \\frac{\\sin((1-t)\\omega)}{\\sin\\omega}\\mathbf{q}_0 + \\frac{\\sin(t\\omega)}{\\sin\\omega}\\mathbf{q}_1$, avec $\\cos\\omega = \\mathbf{q}_0\\cdot\\mathbf{q}_1$.',
+      ],
       solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$${dot < 0 ? ' est négatif : on interpole vers $-\\mathbf{q}_1$' : ''} ; $\\omega = ${deg(core.degrees(omega))}$, et $\\operatorname{slerp}(\\mathbf{q}_0, \\mathbf{q}_1, ${tt.tex}) = ${quat(q)}$.`,
       mistakes,
       compare: eulerView(core),
@@ -569,9 +629,18 @@ export const nlerpVitesse = {
       options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
       format: 'un angle en degrés',
       answer: txtDeg(core.degrees(angle)),
-      hints: ['nlerp normalise la moyenne pondérée $(1-t)\\mathbf{q}_0 + t\\,\\mathbf{q}_1$ : la corde, pas l’arc.', 'L’angle de rotation est $2\\arccos w$ pour le quaternion unitaire obtenu.'],
+      hints: [
+        'nlerp normalise la moyenne pondérée $(1-t)\\mathbf{q}_0 + t\\,\\mathbf{q}_1$ : la corde, pas l’arc.',
+        'L’angle de rotation est $2\\arccos w$ pour le quaternion unitaire obtenu.',
+      ],
       solution: `$\\operatorname{nlerp}(\\mathbf{q}_0, \\mathbf{q}_1, ${tt.tex}) = ${quat(n)}$, soit une rotation de $${deg(core.degrees(angle))}$, et non $${deg(core.degrees(uniform))}$ comme slerp : nlerp ne tourne pas à vitesse constante.`,
-      mistakes: [{ value: uniform, reason: 'vitesse-constante', message: 'C’est la réponse de slerp : nlerp suit la corde, sa vitesse n’est pas constante.' }],
+      mistakes: [
+        {
+          value: uniform,
+          reason: 'vitesse-constante',
+          message: 'C’est la réponse de slerp : nlerp suit la corde, sa vitesse n’est pas constante.',
+        },
+      ],
       checks: {
         accepted: [`${txt(angle)} rad`],
         rejected: [txtDeg(core.degrees(angle) + 2)],
@@ -582,14 +651,42 @@ export const nlerpVitesse = {
 };
 
 const TASKS = [
-  { task: 'interpoler en douceur, à vitesse constante, entre deux orientations d’une caméra', answer: 'quaternion', why: 'slerp donne le plus court chemin à vitesse constante, sans blocage de cardan.' },
-  { task: 'faire tourner dix mille sommets d’un maillage par la même rotation', answer: 'matrice', why: 'une matrice applique la rotation à chaque sommet en neuf multiplications, sans conversion.' },
-  { task: 'laisser un animateur taper une orientation à la main dans un éditeur', answer: 'euler', why: 'trois angles nommés (cap, tangage, roulis) se lisent et se tapent directement.' },
-  { task: 'stocker une orientation avec le moins de nombres possible', answer: 'euler', why: 'trois nombres suffisent, contre quatre pour un quaternion et neuf pour une matrice.' },
-  { task: 'composer mille petites rotations successives sans que la dérive numérique ne s’installe', answer: 'quaternion', why: 'renormaliser un quaternion est une simple division par sa norme ; une matrice demande une réorthonormalisation.' },
-  { task: 'savoir directement où pointent les axes de l’objet dans le monde', answer: 'matrice', why: 'les lignes de M sont les axes de l’objet exprimés dans le monde.' },
+  {
+    task: 'interpoler en douceur, à vitesse constante, entre deux orientations d’une caméra',
+    answer: 'quaternion',
+    why: 'slerp donne le plus court chemin à vitesse constante, sans blocage de cardan.',
+  },
+  {
+    task: 'faire tourner dix mille sommets d’un maillage par la même rotation',
+    answer: 'matrice',
+    why: 'une matrice applique la rotation à chaque sommet en neuf multiplications, sans conversion.',
+  },
+  {
+    task: 'laisser un animateur taper une orientation à la main dans un éditeur',
+    answer: 'euler',
+    why: 'trois angles nommés (cap, tangage, roulis) se lisent et se tapent directement.',
+  },
+  {
+    task: 'stocker une orientation avec le moins de nombres possible',
+    answer: 'euler',
+    why: 'trois nombres suffisent, contre quatre pour un quaternion et neuf pour une matrice.',
+  },
+  {
+    task: 'composer mille petites rotations successives sans que la dérive numérique ne s’installe',
+    answer: 'quaternion',
+    why: 'renormaliser un quaternion est une simple division par sa norme ; une matrice demande une réorthonormalisation.',
+  },
+  {
+    task: 'savoir directement où pointent les axes de l’objet dans le monde',
+    answer: 'matrice',
+    why: 'les lignes de M sont les axes de l’objet exprimés dans le monde.',
+  },
 ];
-const NAMES = /** @type {Record<string, string>} */ ({ euler: 'les angles d’Euler', matrice: 'une matrice de rotation', quaternion: 'un quaternion' });
+const NAMES = /** @type {Record<string, string>} */ ({
+  euler: 'les angles d’Euler',
+  matrice: 'une matrice de rotation',
+  quaternion: 'un quaternion',
+});
 
 /** @type {Generator} */
 export const quelleRepresentation = {
@@ -636,7 +733,10 @@ export const eulerEnQuaternion = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',
       answer: txtQuat(q),
-      hints: ['$\\mathbf{h} = [\\cos(h/2)\\ ;\\ (0\\ ;\\ \\sin(h/2)\\ ;\\ 0)]$, de même $\\mathbf{p}$ autour de $x$ et $\\mathbf{b}$ autour de $z$.', 'L’ordre du produit est $\\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$.'],
+      hints: [
+        '$\\mathbf{h} = [\\cos(h/2)\\ ;\\ (0\\ ;\\ \\sin(h/2)\\ ;\\ 0)]$, de même $\\mathbf{p}$ autour de $x$ et $\\mathbf{b}$ autour de $z$.',
+        'L’ordre du produit est $\\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$.',
+      ],
       solution: `$\\mathbf{h} = ${quat(h)}$, $\\mathbf{p} = ${quat(p)}$, $\\mathbf{b} = ${quat(b)}$, et $\\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b} = ${quat(q)}$.`,
       mistakes: [{ value: wrong, reason: 'ordre', message: 'C’est b·p·h : le quaternion du cours est q = h·p·b.' }],
       compare: eulerView(core),
@@ -663,7 +763,10 @@ export const quaternionEnEuler = {
       options: { form: 'euler', tolRad: core.radians(1), canonical: true },
       format: '(h ; p ; b) en degrés',
       answer: eulerTxt(canon),
-      hints: ['$\\sin p = -2(yz - wx)$.', 'Puis $h = \\operatorname{atan2}(xz + wy,\\ 1/2 - x^2 - y^2)$ et $b = \\operatorname{atan2}(xy + wz,\\ 1/2 - x^2 - z^2)$.'],
+      hints: [
+        '$\\sin p = -2(yz - wx)$.',
+        'Puis $h = \\operatorname{atan2}(xz + wy,\\ 1/2 - x^2 - y^2)$ et $b = \\operatorname{atan2}(xy + wz,\\ 1/2 - x^2 - z^2)$.',
+      ],
       solution: `$p = ${deg(canon[1])}$, $h = ${deg(canon[0])}$, $b = ${deg(canon[2])}$ : $${eulerTex(canon)}$.`,
       mistakes: [{ value: conj, reason: 'conjugue', message: 'Ce sont les angles de q* (monde vers objet).' }],
       compare: eulerView(core),
@@ -694,9 +797,14 @@ export const quaternionEnMatrice = {
       options: { form: 'matrix', tolRad: core.radians(1) },
       format: 'trois lignes séparées par « | »',
       answer: txtMat(M),
-      hints: ['$m_{11} = 1 - 2y^2 - 2z^2$, $m_{12} = 2xy + 2wz$, $m_{13} = 2xz - 2wy$.', 'La transposée échange le signe de tous les termes en $w$.'],
+      hints: [
+        '$m_{11} = 1 - 2y^2 - 2z^2$, $m_{12} = 2xy + 2wz$, $m_{13} = 2xz - 2wy$.',
+        'La transposée échange le signe de tous les termes en $w$.',
+      ],
       solution: `$M = ${mat(M)}$.`,
-      mistakes: [{ value: core.matrixToQuaternion(T), reason: 'transposee', message: 'C’est la transposée : la matrice monde vers objet.' }],
+      mistakes: [
+        { value: core.matrixToQuaternion(T), reason: 'transposee', message: 'C’est la transposée : la matrice monde vers objet.' },
+      ],
       compare: eulerView(core),
       checks: {
         accepted: [txtMat(M, 3)],
@@ -717,7 +825,7 @@ export const matriceEnQuaternion = {
   make(seed, core) {
     const g = rng(seed);
     const e = niceEuler(g);
-    const M = core.eulerToMatrix(...(/** @type {[number, number, number]} */ (e.map((x) => core.radians(x)))));
+    const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
     const q = core.matrixToQuaternion(M);
     const conj = core.quatConjugate(q);
     return {
@@ -726,9 +834,14 @@ export const matriceEnQuaternion = {
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',
       answer: txtQuat(q),
-      hints: ['$4w^2 = 1 + m_{11} + m_{22} + m_{33}$ : commencez par la plus grande composante.', 'Puis $x = (m_{23} - m_{32})/(4w)$, $y = (m_{31} - m_{13})/(4w)$, $z = (m_{12} - m_{21})/(4w)$.'],
+      hints: [
+        '$4w^2 = 1 + m_{11} + m_{22} + m_{33}$ : commencez par la plus grande composante.',
+        'Puis $x = (m_{23} - m_{32})/(4w)$, $y = (m_{31} - m_{13})/(4w)$, $z = (m_{12} - m_{21})/(4w)$.',
+      ],
       solution: `La méthode de la plus grande composante donne $\\mathbf{q} = ${quat(q)}$ (ou $-\\mathbf{q}$).`,
-      mistakes: [{ value: conj, reason: 'conjugue', message: 'C’est le conjugué : les différences m₂₃ − m₃₂… sont prises dans le mauvais sens.' }],
+      mistakes: [
+        { value: conj, reason: 'conjugue', message: 'C’est le conjugué : les différences m₂₃ − m₃₂… sont prises dans le mauvais sens.' },
+      ],
       compare: eulerView(core),
       checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(conj), reason: 'conjugue' }] },
     };

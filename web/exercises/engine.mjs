@@ -17,8 +17,8 @@ import { fr } from '../format.mjs';
  * @typedef {import('../widgets/types').Core} Core
  * @typedef {'number' | 'angle' | 'polar' | 'spherical' | 'vector' | 'orientation' | 'choice'} Kind
  * @typedef {{ value: any, reason: string, message: string }} Mistake
- * @typedef {{ widget: 'polaire-2d' | 'euler-conventions', of(value: any): Record<string, number | string> }} Compare
- * @typedef {{ widget: 'polaire-2d' | 'euler-conventions', initial: Record<string, number | string>, text(state: Record<string, number>): string }} Interactive
+ * @typedef {{ widget: string, of(value: any): Record<string, number | string> }} Compare
+ * @typedef {{ widget: string, initial: Record<string, number | string>, text(state: Record<string, number>): string }} Interactive
  * @typedef {{
  *   statement: string, expected: any, options: Record<string, any>, format: string, answer: string,
  *   hints: string[], solution: string, mistakes: Mistake[],
@@ -47,7 +47,56 @@ export const ofChapter = (/** @type {number} */ n) => GENERATORS.filter((g) => g
  * @returns {Exercise}
  */
 export function exercise(gen, seed, core) {
-  return { ...gen.make(seed >>> 0, core), id: gen.id, seed: seed >>> 0, kind: gen.kind, title: gen.title, topic: gen.topic, chapter: gen.chapter };
+  const made = gen.make(seed >>> 0, core);
+  // a mistake that lands on the right answer for this seed (q* = −q for a half-turn, a symmetric
+  // matrix's row and column…) is no mistake here: it is left out, and so is its check
+  const same = made.mistakes.filter((m) => !apart(gen.kind, m.value, made.expected, made.options, core)).map((m) => m.reason);
+  const mistakes = made.mistakes.filter((m) => !same.includes(m.reason));
+  const checks = { ...made.checks, mistakes: made.checks.mistakes.filter((m) => !same.includes(m.reason)) };
+  return {
+    ...made,
+    mistakes,
+    checks,
+    id: gen.id,
+    seed: seed >>> 0,
+    kind: gen.kind,
+    title: gen.title,
+    topic: gen.topic,
+    chapter: gen.chapter,
+  };
+}
+
+/**
+ * Whether two values of a kind are clearly apart: more than three times the tolerance (the
+ * orientations by the angle between them, points by their Cartesian distance, from the core).
+ * @param {Kind} kind
+ * @param {any} a
+ * @param {any} b
+ * @param {Record<string, any>} o  the grader's options
+ * @param {Core} core
+ */
+export function apart(kind, a, b, o, core) {
+  const far = (/** @type {number[]} */ u, /** @type {number[]} */ v, /** @type {number} */ tol) =>
+    u.length !== v.length || u.some((x, i) => Math.abs(x - v[i]) > 3 * tol);
+  switch (kind) {
+    case 'orientation':
+      return core.quatAngle(a, b) > 3 * o.tolRad;
+    case 'angle':
+      return Math.abs(o.modulo ? core.wrapPi(a - b) : a - b) > 3 * o.tolRad;
+    case 'polar':
+      return far(Array.from(core.polarToCartesian(a[0], a[1])), Array.from(core.polarToCartesian(b[0], b[1])), 0.01);
+    case 'spherical':
+      return far(
+        Array.from(core.sphericalHpToCartesian(a[0], a[1], a[2])),
+        Array.from(core.sphericalHpToCartesian(b[0], b[1], b[2])),
+        0.01,
+      );
+    case 'vector':
+    case 'number':
+      return far([a].flat(), [b].flat(), o.tol);
+    default:
+      return a !== b;
+  }
 }
 
 /** The grader of each kind of answer (web/exercises/answers.mjs). */
@@ -78,7 +127,8 @@ export function grade(ex, text, core) {
   const result = grader(ex.expected, text, ex.options, core);
   if (result.correct || !PLAIN_WRONG.has(result.reason)) return result;
   for (const m of ex.mistakes) {
-    if (grader(m.value, text, { ...ex.options, canonical: false }, core).correct) return { ...result, reason: m.reason, message: m.message };
+    if (grader(m.value, text, { ...ex.options, canonical: false }, core).correct)
+      return { ...result, reason: m.reason, message: m.message };
   }
   return result;
 }
@@ -110,7 +160,9 @@ export function toleranceText(ex, core) {
       return `Tolérance : ${degrees(o.tolRad)} d’angle entre votre orientation et celle attendue${o.canonical ? ' ; la forme canonique est exigée' : ' ; toute écriture de la même orientation est acceptée'}.`;
     case 'polar':
     case 'spherical':
-      return o.canonical ? 'La forme canonique est exigée ; écart toléré : 0,01 sur r, 0,5° sur les angles.' : 'Tout couple désignant le même point est accepté ; écart toléré : 0,01 sur r, 0,5° sur les angles.';
+      return o.canonical
+        ? 'La forme canonique est exigée ; écart toléré : 0,01 sur r, 0,5° sur les angles.'
+        : 'Tout couple désignant le même point est accepté ; écart toléré : 0,01 sur r, 0,5° sur les angles.';
     default:
       return '';
   }
@@ -135,6 +187,6 @@ export function select({ ids, topics }) {
 /** The seed the build uses for a generator: a hash of its id (FNV-1a), the same every build. */
 export function buildSeed(/** @type {string} */ id) {
   let h = 0x811c9dc5;
-  for (const c of id) h = Math.imul(h ^ c.codePointAt(0), 0x01000193) >>> 0;
+  for (const c of id) h = Math.imul(h ^ (c.codePointAt(0) ?? 0), 0x01000193) >>> 0;
   return h;
 }

@@ -24,7 +24,8 @@ export const empty = () => /** @type {Progress} */ ({ version: 1, generators: {}
 /** Whether a value has the shape of a progress of version 1 (every count a non-negative integer). */
 export function isProgress(/** @type {unknown} */ v) {
   const p = /** @type {Progress} */ (v);
-  if (!p || typeof p !== 'object' || p.version !== 1 || !p.generators || typeof p.generators !== 'object' || Array.isArray(p.generators)) return false;
+  if (!p || typeof p !== 'object' || p.version !== 1 || !p.generators || typeof p.generators !== 'object' || Array.isArray(p.generators))
+    return false;
   return Object.values(p.generators).every(
     (e) =>
       e &&
@@ -49,7 +50,11 @@ export function load(store) {
   try {
     raw = store.getItem(KEY);
   } catch {
-    return { progress: empty(), notice: 'Ce navigateur ne permet pas d’enregistrer la progression (stockage local indisponible).', aside: null };
+    return {
+      progress: empty(),
+      notice: 'Ce navigateur ne permet pas d’enregistrer la progression (stockage local indisponible).',
+      aside: null,
+    };
   }
   if (raw === null) return { progress: empty(), notice: '', aside: null };
   /** @type {unknown} */
@@ -126,7 +131,11 @@ export function asideEntries(/** @type {Store} */ store) {
  * @param {Progress} progress
  */
 export function exportText(store, progress) {
-  return JSON.stringify({ format: 'maths3d-progres', exporte: new Date().toISOString(), progres: progress, ecarte: asideEntries(store) }, null, 2);
+  return JSON.stringify(
+    { format: 'maths3d-progres', exporte: new Date().toISOString(), progres: progress, ecarte: asideEntries(store) },
+    null,
+    2,
+  );
 }
 
 /**

@@ -80,7 +80,9 @@ export function cardParts(ex, core, katex) {
     statement: `<p>${richText(ex.statement, katex)}</p>`,
     format: escapeHtml(typo(`Format : ${ex.format}.`)),
     tolerance: escapeHtml(typo(toleranceText(ex, core))),
-    hints: ex.hints.map((h, i) => `<details class="exercise-hint"><summary>Indice ${i + 1}</summary><p>${richText(h, katex)}</p></details>`).join(''),
+    hints: ex.hints
+      .map((h, i) => `<details class="exercise-hint"><summary>Indice ${i + 1}</summary><p>${richText(h, katex)}</p></details>`)
+      .join(''),
     solution: `<p>${richText(ex.solution, katex)}</p>`,
     choices: (ex.choices ?? [])
       .map(
@@ -198,8 +200,35 @@ export function quizHtml(gens, c) {
     `<section class="quiz" aria-labelledby="${c.headingId}">` +
     `<h${h} id="${c.headingId}">${escapeHtml(typo(c.title))}</h${h}>` +
     (c.intro ? `<p class="quiz-intro">${escapeHtml(typo(c.intro))}</p>` : '') +
+    `<p class="quiz-notice" role="status" hidden></p>` +
     cards +
     compareHtml(list, c.core, c.number) +
+    `</section>`
+  );
+}
+
+/**
+ * The progress panel of a chapter's self-test: the mastery rule, each exercise type and its
+ * status (filled in by the browser), export and import.
+ * @param {Generator[]} gens
+ * @param {string} rule
+ */
+export function progressHtml(gens, rule) {
+  const items = gens
+    .map(
+      (g) =>
+        `<li data-generateur="${g.id}"><a href="#exercice-${g.id}">${escapeHtml(typo(g.title))}</a>${NBSP}: <span class="progress-status">pas encore essayé</span></li>`,
+    )
+    .join('');
+  return (
+    `<section class="progress" data-progress aria-labelledby="progression">` +
+    `<h2 id="progression">Votre progression</h2>` +
+    `<p class="progress-rule">${escapeHtml(typo(rule))} Elle est enregistrée dans ce navigateur seulement.</p>` +
+    `<p class="progress-notice" role="status" hidden></p>` +
+    `<ul class="progress-list">${items}</ul>` +
+    `<div class="progress-actions"><button type="button" data-progress-action="exporter" disabled>Exporter la progression (fichier JSON)</button>` +
+    `<label class="progress-import">Importer une progression <input type="file" accept="application/json,.json" disabled></label></div>` +
+    `<noscript><p>La progression s’enregistre avec JavaScript activé.</p></noscript>` +
     `</section>`
   );
 }

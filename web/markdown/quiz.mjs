@@ -45,13 +45,16 @@ export function remarkQuiz() {
         throw new Error(`${where} : ${/** @type {Error} */ (e).message}`);
       }
       if (gens.length < 2 || gens.length > 4) {
-        throw new Error(`${where} : un quiz de fin de leçon compte de 2 à 4 exercices (ici ${gens.length}) ; écrivez ::quiz{generateurs="id1 id2"}`);
+        throw new Error(
+          `${where} : un quiz de fin de leçon compte de 2 à 4 exercices (ici ${gens.length}) ; écrivez ::quiz{generateurs="id1 id2"}`,
+        );
       }
       const html = quizHtml(gens, {
         core,
         katex,
         title: 'Testez-vous',
-        intro: 'Des exercices tirés au hasard, corrigés selon le sens de la réponse ; « Un autre exercice du même type » en tire un nouveau.',
+        intro:
+          'Des exercices tirés au hasard, corrigés selon le sens de la réponse ; « Un autre exercice du même type » en tire un nouveau.',
         headingId: 'testez-vous',
         seedOf: (g) => buildSeed(g.id),
         number,

@@ -19,3 +19,17 @@ if (document.querySelector('figure.widget[data-widget]')) {
     },
   );
 }
+
+// the exercises (and the progress they record), only on pages that have them
+if (document.querySelector('article.exercise[data-generateur]')) {
+  import('../exercises/quiz').then(
+    (m) => m.startQuiz(),
+    () => {
+      for (const f of document.querySelectorAll<HTMLElement>('.exercise-feedback')) {
+        f.textContent = 'Les exercices n’ont pas pu se charger\u00a0: l’énoncé, les indices et la solution restent lisibles.';
+      }
+    },
+  );
+} else if (document.querySelector('[data-progress-summary]')) {
+  import('../exercises/progress-ui').then((m) => m.startProgress());
+}

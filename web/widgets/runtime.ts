@@ -49,6 +49,10 @@ class Page {
     pageNotice('');
     for (const h of this.hosts.values()) h.clearNotice('link');
     if (!target) return;
+    // `#<generateur>?graine=<n>` names an exercise of the page (web/exercises/quiz.ts), not a figure
+    for (const id of target.widgets.keys())
+      if (document.querySelector(`article.exercise[data-generateur="${CSS.escape(id)}"]`)) target.widgets.delete(id);
+    if (!target.widgets.size && target.slide === null) return;
     this.slide = target.slide;
     const missing = [...target.widgets.keys()].filter((id) => !this.hosts.has(id));
     if (missing.length) {
@@ -118,9 +122,12 @@ export function startWidgets(): void {
       /* the build wrote it; defaults if it was damaged */
     }
     const host = new Host(figure, id, e, parseState(e.model.fields, initial).state, pool);
-    host.subscribe((c) => {
-      if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
-    });
+    // an exercise's figures (data-hash="off": an answer, a comparison) stay out of the URL
+    if (figure.dataset.hash !== 'off') {
+      host.subscribe((c) => {
+        if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
+      });
+    }
     page.hosts.set(id, host);
     hosts.set(id, host);
   }

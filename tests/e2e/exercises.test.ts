@@ -1,0 +1,138 @@
+// The exercises in a real page: a student answers right, wrong (a typical mistake, named) and
+// malformed (a French message pointing at the character; the text kept); the answer and the
+// expected one are drawn side by side; the orientation exercise is done with the keyboard only;
+// the progress survives a reload; a corrupt localStorage entry gives a notice and a fresh start,
+// the old data kept and exported.
+import fs from 'node:fs';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { core } from '../helpers/core';
+import { exercise, generator } from '../../web/exercises/engine.mjs';
+import { KEY } from '../../web/exercises/progress.mjs';
+import { newPage, openSite, type Site } from './browser';
+
+let site: Site;
+beforeAll(async () => {
+  site = await openSite();
+});
+afterAll(async () => site?.close());
+
+const made = (id: string, seed: number) => exercise(generator(id)!, seed, core as never);
+const card = (page: Page, id: string) => page.locator(`#exercice-${id}`);
+const feedback = (page: Page, id: string) => card(page, id).locator('.exercise-feedback');
+
+async function answer(page: Page, id: string, text: string) {
+  const input = card(page, id).locator('.exercise-input');
+  await input.fill(text);
+  await card(page, id).locator('.exercise-check').click();
+}
+
+async function ready(page: Page) {
+  await page.waitForFunction(() => document.documentElement.dataset.quiz === 'pret', null, { timeout: 30_000 });
+}
+
+describe('exercises', () => {
+  it('grades a right, a wrong and a malformed answer, and draws the answer beside the expected one', async () => {
+    const { context, page, w } = await newPage(site);
+    const ex = made('polaire-en-cartesien', 5);
+    await page.goto(`${site.url}/chapitre-1/polaires-plan/#polaire-en-cartesien?graine=5`, { waitUntil: 'networkidle' });
+    await ready(page);
+    // the seed of the link, not the build's: its statement
+    await expect.poll(() => card(page, ex.id).getAttribute('data-graine')).toBe('5');
+    expect(w.errors).toEqual([]);
+
+    await answer(page, ex.id, ex.answer);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    // the 3D comparison comes under the card, both figures live
+    const pair = card(page, ex.id).locator('.exercise-compare');
+    await expect.poll(() => pair.isVisible()).toBe(true);
+    await page.mouse.wheel(0, 10);
+    await page.waitForFunction(
+      (sel) => [...document.querySelectorAll(sel)].every((f) => f.classList.contains('is-live')),
+      `#exercice-${ex.id} .exercise-compare figure`,
+      {
+        timeout: 30_000,
+      },
+    );
+
+    const mistake = ex.checks.mistakes.find((m) => m.reason === 'cos-sin')!;
+    await answer(page, ex.id, mistake.text);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('faux');
+    expect(await feedback(page, ex.id).getAttribute('data-reason')).toBe('cos-sin');
+    expect(await feedback(page, ex.id).textContent()).toContain('cosinus');
+
+    const bad = '(1,2 ; 3x)';
+    await answer(page, ex.id, bad);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('illisible');
+    const echo = card(page, ex.id).locator('.exercise-echo');
+    await expect.poll(() => echo.getAttribute('data-state')).toBe('erreur');
+    expect(await echo.locator('mark').textContent()).toBe('x');
+    // the typed answer is kept, to be corrected
+    expect(await card(page, ex.id).locator('.exercise-input').inputValue()).toBe(bad);
+    expect(w.errors).toEqual([]);
+    expect(w.external).toEqual([]);
+    await context.close();
+  });
+
+  it('completes the orientation exercise with the keyboard only', async () => {
+    const { context, page, w } = await newPage(site);
+    const ex = made('orienter-avion', 3);
+    await page.goto(`${site.url}/chapitre-2/angles-euler/#orienter-avion?graine=3`, { waitUntil: 'networkidle' });
+    await ready(page);
+    const target = ex.answer.replace(/[()°]/g, '').split(' ; ');
+    const text = (k: string) => card(page, ex.id).locator(`.exercise-interactive input[type="text"][data-field="${k}"]`);
+    await expect.poll(() => text('h').isEnabled(), { timeout: 30_000 }).toBe(true);
+    await text('h').focus();
+    for (const [i, v] of target.entries()) {
+      await page.keyboard.press('Control+A');
+      await page.keyboard.type(v);
+      await page.keyboard.press('Enter');
+      // Tab: from the text field to the next slider, then to its text field
+      if (i < 2) {
+        await page.keyboard.press('Tab');
+        await page.keyboard.press('Tab');
+      }
+    }
+    await card(page, ex.id).locator('.exercise-check').focus();
+    await page.keyboard.press('Enter');
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('keeps the progress across a reload, and shows it on the chapter’s self-test', async () => {
+    const { context, page } = await newPage(site);
+    const ex = made('slerp-en-t', 9);
+    await page.goto(`${site.url}/chapitre-2/slerp/#slerp-en-t?graine=9`, { waitUntil: 'networkidle' });
+    await ready(page);
+    await answer(page, ex.id, ex.answer);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    await page.goto(`${site.url}/chapitre-2/auto-evaluation/`, { waitUntil: 'networkidle' });
+    await page.reload({ waitUntil: 'networkidle' });
+    await ready(page);
+    const status = page.locator(`[data-progress] li[data-generateur="${ex.id}"] .progress-status`);
+    await expect.poll(() => status.textContent()).toBe('en cours (1 réussite sur 1 essai)');
+    await context.close();
+  });
+
+  it('sets a corrupt progress aside with a French notice, starts afresh, and exports the old data', async () => {
+    const { context, page, w } = await newPage(site, { acceptDownloads: true });
+    await page.goto(`${site.url}/chapitre-1/auto-evaluation/`, { waitUntil: 'networkidle' });
+    await page.evaluate((k) => localStorage.setItem(k, '{"version":1,"generators":{"placer-point":'), KEY);
+    await page.reload({ waitUntil: 'networkidle' });
+    await ready(page);
+    const notice = page.locator('.progress-notice');
+    await expect.poll(() => notice.isVisible()).toBe(true);
+    expect(await notice.textContent()).toContain('illisible');
+    expect(await page.locator('[data-progress] li[data-generateur="placer-point"] .progress-status').textContent()).toBe(
+      'pas encore essayé',
+    );
+    const stored = await page.evaluate(() => Object.fromEntries(Object.entries(localStorage)));
+    expect(Object.values(stored)).toContain('{"version":1,"generators":{"placer-point":');
+    const [download] = await Promise.all([page.waitForEvent('download'), page.locator('[data-progress-action="exporter"]').click()]);
+    const file = JSON.parse(fs.readFileSync((await download.path())!, 'utf8'));
+    expect(Object.values(file.ecarte)).toEqual(['{"version":1,"generators":{"placer-point":']);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});

@@ -1,0 +1,66 @@
+// The progress on the page: each panel (`[data-progress]`, on a chapter's self-test) lists the
+// chapter's exercise types with their status, states the mastery rule, and exports or imports
+// the progress as a JSON file; each summary (`[data-progress-summary]`, on the home page) says
+// how many types are mastered. Notices (data set aside, a bad import) are in French.
+import { exportText, importText, load, mastered, status, type Progress } from './progress.mjs';
+
+let current: Progress | null = null;
+
+/** Shows a notice in every progress panel and quiz of the page (an empty one hides them). */
+function notify(message: string): void {
+  for (const el of document.querySelectorAll<HTMLElement>('.progress-notice, .quiz-notice')) {
+    el.textContent = message;
+    el.hidden = !message;
+  }
+}
+
+function bind(panel: HTMLElement): void {
+  if (panel.dataset.bound) return;
+  panel.dataset.bound = '1';
+  panel.querySelector('[data-progress-action="exporter"]')?.addEventListener('click', () => {
+    const blob = new Blob([exportText(localStorage, current!)], { type: 'application/json' });
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = 'maths3d-progression.json';
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  });
+  const file = panel.querySelector<HTMLInputElement>('input[type="file"]');
+  file?.addEventListener('change', async () => {
+    const f = file.files?.[0];
+    if (!f) return;
+    const r = importText(localStorage, await f.text());
+    if ('error' in r) notify(r.error);
+    else {
+      showProgress(r.progress, 'Progression importée ; la précédente est mise de côté et reste dans l’export.');
+    }
+    file.value = '';
+  });
+  for (const c of panel.querySelectorAll<HTMLButtonElement | HTMLInputElement>('button, input')) c.disabled = false;
+}
+
+/** Shows a progress in every panel and summary of the page, and a notice if there is one. */
+export function showProgress(progress: Progress, notice: string): void {
+  current = progress;
+  for (const panel of document.querySelectorAll<HTMLElement>('[data-progress]')) {
+    bind(panel);
+    for (const li of panel.querySelectorAll<HTMLElement>('li[data-generateur]')) {
+      const e = progress.generators[li.dataset.generateur!];
+      li.querySelector('.progress-status')!.textContent = status(e);
+      li.dataset.status = mastered(e) ? 'maitrise' : e?.attempts ? 'en-cours' : 'nouveau';
+    }
+  }
+  for (const s of document.querySelectorAll<HTMLElement>('[data-progress-summary]')) {
+    const ids = (s.dataset.ids ?? '').split(' ').filter(Boolean);
+    const n = ids.filter((id) => mastered(progress.generators[id])).length;
+    const tried = ids.filter((id) => progress.generators[id]?.attempts).length;
+    s.textContent = `Votre progression\u00a0: ${n} type${n > 1 ? 's' : ''} d’exercice maîtrisé${n > 1 ? 's' : ''} sur ${ids.length}, ${tried} essayé${tried > 1 ? 's' : ''}.`;
+  }
+  if (notice) notify(notice);
+}
+
+/** On a page without exercises (the home page): reads the progress and shows it. */
+export function startProgress(): void {
+  const { progress, notice } = load(localStorage);
+  showProgress(progress, notice);
+}

@@ -1,0 +1,348 @@
+// The exercises in the browser: each card written by the build comes alive once the core is
+// loaded. The student types an answer (or sets a widget), sees it read back typeset before
+// grading, checks it, gets right or wrong with the reason and the tolerance, hints and the
+// worked solution on demand, and the answer and the expected one drawn side by side in the
+// matching widget's 3D view. « Un autre exercice du même type » draws a new seed (KaTeX's
+// JavaScript is then loaded, once, from the site itself); the seed is in the URL,
+// `#<generateur>?graine=<n>`. Every graded answer is recorded in the progress (localStorage).
+import { loadCore, type Core } from '../core/index';
+import type { Host } from '../widgets/host';
+import { echoTeX, parseAnswer } from './answers.mjs';
+import { type Exercise, exercise, generator, grade } from './engine.mjs';
+import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
+import { freshSeed } from './rng.mjs';
+import { load, record, type Progress } from './progress.mjs';
+import { showProgress } from './progress-ui';
+
+let katexLoading: Promise<Katex> | null = null;
+/** KaTeX's JavaScript, loaded on the first need (a new exercise, an answer to read back). */
+const katex = () => (katexLoading ??= import('katex').then((m) => m.default as unknown as Katex));
+
+/** The French names of the reasons a wrong answer is given. */
+const REASONS: Record<string, string> = {
+  ordre: 'ordre des rotations ou des facteurs',
+  transposee: 'transposée',
+  conjugue: 'conjugué, la rotation inverse',
+  unite: 'degrés et radians confondus',
+  'non-canonique': 'forme non canonique',
+  convention: 'convention des mathématiciens',
+  quadrant: 'quadrant',
+  'cos-sin': 'cosinus et sinus échangés',
+  'signe-r': 'signe de r',
+  'signe-tangage': 'signe du tangage',
+  'demi-angle': 'demi-angle',
+  signe: 'signe',
+  norme: 'norme',
+  inversion: 'latitude et angle polaire confondus',
+  'chemin-long': 'chemin le plus long',
+  'vitesse-constante': 'vitesse de nlerp',
+  choix: 'mauvais choix',
+};
+
+/** The parse failures: not an answer, so not an attempt. */
+const UNREAD = new Set(['syntaxe', 'vide', 'ambigu', 'format', 'lecture']);
+
+const widgets = () => (globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets;
+
+/** The host of a quiz figure, once the widget runtime has made it (it starts with the page). */
+async function hostOf(figure: Element | null): Promise<Host | undefined> {
+  const id = (figure as HTMLElement | null)?.dataset.instance;
+  if (!id) return undefined;
+  for (let i = 0; i < 100; i++) {
+    const h = widgets()?.get(id);
+    if (h) return h;
+    await new Promise((r) => setTimeout(r, 100));
+  }
+  return undefined;
+}
+
+/** The student's parsed answer, or the parser's French message and where it stopped. */
+function readAnswer(ex: Exercise, text: string, core: Core): { value: unknown } | { error: string; at?: number } {
+  const kind = ex.kind === 'orientation' ? (ex.options.form as string) : ex.kind;
+  try {
+    const r = parseAnswer(kind, text, core) as {
+      ok?: boolean;
+      value?: unknown;
+      error?: string;
+      message?: string;
+      at?: number;
+      index?: number;
+    };
+    if (r && typeof r === 'object' && (r.ok === false || 'error' in r)) return { error: String(r.message ?? r.error), at: r.at ?? r.index };
+    return { value: r && typeof r === 'object' && 'value' in r ? r.value : r };
+  } catch (e) {
+    const err = e as { message?: string; at?: number; index?: number; position?: number };
+    return { error: String(err.message ?? e), at: err.at ?? err.index ?? err.position };
+  }
+}
+
+/** The orientation of a parsed answer as a quaternion [w, x, y, z]. */
+function asQuaternion(ex: Exercise, value: unknown, core: Core): ArrayLike<number> | null {
+  const v = (value as { q?: number[]; value?: number[] })?.q ?? (value as number[]);
+  if (!v || typeof (v as ArrayLike<number>).length !== 'number') return null;
+  const a = Array.from(v as ArrayLike<number>);
+  try {
+    if (a.length === 4) return core.quatNormalize(a);
+    if (a.length === 9) return core.matrixToQuaternion(a);
+    // Euler angles: the parser gives radians
+    if (a.length === 3) return core.eulerToQuaternion(a[0], a[1], a[2]);
+  } catch {
+    return null;
+  }
+  return null;
+}
+
+class Card {
+  ex!: Exercise;
+  private readonly form: HTMLFormElement;
+  private readonly input: HTMLInputElement | null;
+  private readonly echo: HTMLElement | null;
+  private readonly feedback: HTMLElement;
+  private readonly slot: HTMLElement;
+  private interactive?: Host;
+  private echoTimer = 0;
+
+  constructor(
+    readonly el: HTMLElement,
+    readonly core: Core,
+    private readonly quiz: Quiz,
+  ) {
+    const ids = cardIds(el.dataset.generateur!);
+    this.form = el.querySelector('form')!;
+    this.input = el.querySelector<HTMLInputElement>(`#${ids.input}`);
+    this.echo = el.querySelector<HTMLElement>(`#${ids.echo}`);
+    this.feedback = el.querySelector('.exercise-feedback')!;
+    this.slot = el.querySelector('.exercise-compare-slot')!;
+    this.ex = exercise(generator(el.dataset.generateur!)!, Number(el.dataset.graine), core);
+    this.bind();
+  }
+
+  private bind(): void {
+    this.form.addEventListener('submit', (e) => {
+      e.preventDefault();
+      void this.check();
+    });
+    this.el.querySelector('.exercise-next')!.addEventListener('click', () => void this.another());
+    this.input?.addEventListener('input', () => {
+      clearTimeout(this.echoTimer);
+      this.echoTimer = window.setTimeout(() => void this.readBack(), 150);
+    });
+    for (const key of this.el.querySelectorAll<HTMLButtonElement>('[data-insert]')) {
+      key.addEventListener('click', () => this.insert(key.dataset.insert!));
+    }
+    const fig = this.el.querySelector('.exercise-interactive figure');
+    if (fig) {
+      void hostOf(fig).then((h) => {
+        this.interactive = h;
+        h?.subscribe(() => void this.readBack());
+        void this.readBack();
+      });
+    }
+    for (const c of this.el.querySelectorAll<HTMLInputElement | HTMLButtonElement>('input, button')) c.disabled = false;
+  }
+
+  /** Inserts a symbol of the key row at the caret (replacing a selection), and keeps the focus. */
+  private insert(symbol: string): void {
+    if (!this.input) return;
+    const start = this.input.selectionStart ?? this.input.value.length;
+    const end = this.input.selectionEnd ?? start;
+    this.input.setRangeText(symbol, start, end, 'end');
+    this.input.focus();
+    this.input.dispatchEvent(new Event('input'));
+  }
+
+  /** The answer as it stands: the text typed, the widget's state, or the option chosen. */
+  private answerText(): string {
+    if (this.ex.kind === 'choice') return this.el.querySelector<HTMLInputElement>('input[type="radio"]:checked')?.value ?? '';
+    if (this.ex.interactive && this.interactive) return this.ex.interactive.text(this.interactive.state as Record<string, number>);
+    return this.input?.value ?? '';
+  }
+
+  /** Shows the answer read back, typeset, before any grading; or where it cannot be read. */
+  private async readBack(): Promise<void> {
+    if (!this.echo) return;
+    const text = this.answerText();
+    if (!text.trim()) {
+      this.echo.replaceChildren();
+      return;
+    }
+    const read = readAnswer(this.ex, text, this.core);
+    if ('error' in read) {
+      this.echo.replaceChildren(this.pointAt(text, read.at), document.createTextNode(` ${typo(read.error)}`));
+      this.echo.dataset.state = 'erreur';
+      return;
+    }
+    const k = await katex();
+    const kind = this.ex.kind === 'orientation' ? (this.ex.options.form as string) : this.ex.kind;
+    const label = document.createElement('span');
+    label.textContent = typo('Lu : ');
+    const math = document.createElement('span');
+    try {
+      // KaTeX's output for the core's numbers (escaped by KaTeX), never the student's raw text
+      math.innerHTML = k.renderToString(echoTeX(kind, read.value), KATEX_OPTIONS);
+    } catch {
+      math.textContent = text;
+    }
+    this.echo.replaceChildren(label, math);
+    this.echo.dataset.state = 'lu';
+  }
+
+  /** The typed text with the character where reading stopped marked (and said, for screen readers). */
+  private pointAt(text: string, at: number | undefined): Node {
+    const code = document.createElement('code');
+    if (at === undefined || at < 0 || at > text.length) {
+      code.textContent = text;
+      return code;
+    }
+    const mark = document.createElement('mark');
+    mark.textContent = text.slice(at, at + 1) || '␣';
+    code.append(text.slice(0, at), mark, text.slice(at + 1));
+    const where = document.createElement('span');
+    where.className = 'visually-hidden';
+    where.textContent = ` (caractère ${at + 1})`;
+    const frag = document.createDocumentFragment();
+    frag.append(code, where);
+    return frag;
+  }
+
+  private async check(): Promise<void> {
+    const text = this.answerText();
+    if (!text.trim()) {
+      this.say('vide', 'Écrivez d’abord une réponse.', null);
+      this.input?.focus();
+      return;
+    }
+    const result = grade(this.ex, text, this.core);
+    const unread = !result.correct && UNREAD.has(result.reason);
+    if (unread) {
+      await this.readBack();
+      this.say(result.reason, `Réponse illisible : ${result.message}`, null);
+      this.input?.focus();
+      return;
+    }
+    const why = result.correct ? '' : REASONS[result.reason] ? ` (erreur reconnue : ${REASONS[result.reason]})` : '';
+    this.say(
+      result.reason,
+      `${result.correct ? 'Juste' : 'Pas juste'}${why}. ${result.message} Réponse attendue : ${this.ex.answer}.`,
+      result.correct,
+    );
+    this.quiz.recorded(this.ex.id, result.correct);
+    await this.compare(text);
+  }
+
+  private say(reason: string, message: string, correct: boolean | null): void {
+    this.feedback.textContent = typo(message);
+    this.feedback.dataset.reason = reason;
+    this.feedback.dataset.result = correct === null ? 'illisible' : correct ? 'juste' : 'faux';
+  }
+
+  /** The answer and the expected one, side by side in the widget's view (when there is one). */
+  private async compare(text: string): Promise<void> {
+    const c = this.ex.compare;
+    if (!c) return;
+    const read = readAnswer(this.ex, text, this.core);
+    if ('error' in read) return;
+    const value = this.ex.kind === 'orientation' ? asQuaternion(this.ex, read.value, this.core) : read.value;
+    if (!value) return;
+    const block = this.quiz.compareBlock(c.widget);
+    if (!block) return;
+    this.slot.append(block);
+    block.hidden = false;
+    const [mine, expected] = block.querySelectorAll('figure');
+    const [h1, h2] = await Promise.all([hostOf(mine), hostOf(expected)]);
+    try {
+      h1?.replace({ ...h1.initial, ...c.of(value) }, 'remote');
+      h2?.replace({ ...h2.initial, ...c.of(this.ex.expected) }, 'remote');
+    } catch {
+      block.hidden = true;
+    }
+  }
+
+  /** Shows the exercise of another seed (new statement, hints, solution; the answer cleared). */
+  async show(seed: number): Promise<void> {
+    this.ex = exercise(generator(this.el.dataset.generateur!)!, seed, this.core);
+    this.el.dataset.graine = String(seed);
+    const parts = cardParts(this.ex, this.core, await katex());
+    const slot = (name: string) => this.el.querySelector<HTMLElement>(`[data-slot="${name}"]`);
+    // the build's own markup, from the core's numbers through KaTeX: never the student's text
+    for (const name of ['statement', 'hints', 'solution', 'format', 'tolerance', 'choices'] as const) {
+      const el = slot(name);
+      if (!el) continue;
+      if (name === 'choices') el.innerHTML = `<legend>Votre réponse</legend>${parts.choices}`;
+      else el.innerHTML = parts[name];
+    }
+    for (const r of this.el.querySelectorAll<HTMLInputElement>('input[type="radio"]')) r.disabled = false;
+    this.el.querySelector<HTMLDetailsElement>('.exercise-solution')!.open = false;
+    if (this.input) this.input.value = '';
+    this.echo?.replaceChildren();
+    this.feedback.textContent = '';
+    delete this.feedback.dataset.result;
+    const block = this.slot.querySelector<HTMLElement>('.exercise-compare');
+    if (block) block.hidden = true;
+    if (this.interactive && this.ex.interactive)
+      this.interactive.replace({ ...this.interactive.initial, ...this.ex.interactive.initial }, 'remote');
+  }
+
+  private async another(): Promise<void> {
+    const seed = freshSeed(this.ex.seed);
+    await this.show(seed);
+    history.replaceState(history.state, '', `#${this.ex.id}?graine=${seed}`);
+    this.el.querySelector<HTMLElement>('.exercise-title')!.tabIndex = -1;
+    this.el.querySelector<HTMLElement>('.exercise-title')!.focus();
+  }
+}
+
+class Quiz {
+  private progress: Progress;
+  readonly cards: Card[] = [];
+
+  constructor(readonly core: Core) {
+    const { progress, notice } = load(localStorage);
+    this.progress = progress;
+    showProgress(this.progress, notice);
+  }
+
+  /** The comparison figures of a widget, from the card's own quiz section. */
+  compareBlock(widget: string): HTMLElement | null {
+    return document.querySelector<HTMLElement>(`.exercise-compare[data-compare="${widget}"]`);
+  }
+
+  recorded(id: string, correct: boolean): void {
+    this.progress = record(localStorage, this.progress, id, correct);
+    showProgress(this.progress, '');
+  }
+}
+
+/** `#placer-point?graine=12` → the generator and the seed; null for any other hash. */
+export function seedFromHash(hash: string): { id: string; seed: number } | null {
+  const m = hash.match(/^#([a-z0-9-]+)\?graine=(\d{1,10})$/);
+  if (!m || Number(m[2]) >= 2 ** 32) return null;
+  return { id: m[1], seed: Number(m[2]) };
+}
+
+/** Brings the page's exercise cards alive. */
+export async function startQuiz(): Promise<void> {
+  const els = [...document.querySelectorAll<HTMLElement>('article.exercise[data-generateur]')];
+  let core: Core;
+  try {
+    core = await loadCore();
+  } catch (e) {
+    for (const el of els) {
+      el.querySelector('.exercise-feedback')!.textContent =
+        `Le moteur de calcul n’a pas pu se charger (${(e as Error).message})\u00a0: l’énoncé, les indices et la solution restent lisibles.`;
+    }
+    return;
+  }
+  const quiz = new Quiz(core);
+  for (const el of els) quiz.cards.push(new Card(el, core, quiz));
+  const fromHash = async () => {
+    const target = seedFromHash(location.hash);
+    const card = target && quiz.cards.find((c) => c.ex.id === target.id);
+    if (!card || !target) return;
+    if (card.ex.seed !== target.seed) await card.show(target.seed);
+    card.el.scrollIntoView({ block: 'start' });
+  };
+  await fromHash();
+  addEventListener('hashchange', () => void fromHash());
+  document.documentElement.dataset.quiz = 'pret';
+}

@@ -96,7 +96,7 @@ export const cartesienEnPolaire = {
     return {
       statement: `Donnez la forme polaire canonique $(r\\ ;\\ \\theta)$ du point de coordonnées cartésiennes $(x\\ ;\\ y) = ${tuple([x, y], 0)}$, avec $r \\geq 0$ et $-180^\\circ < \\theta \\leq 180^\\circ$.`,
       expected: [r, th],
-      options: { canonical: true, unit: 'deg' },
+      options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; θ), θ en degrés, par exemple (2,5 ; −120°)',
       answer: txtTuple([r, txtDeg(core.degrees(th))]),
       hints: [
@@ -144,7 +144,7 @@ export const canoniquePolaire = {
     return {
       statement: `Donnez la forme canonique du couple de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$.`,
       expected: [cr, ct],
-      options: { canonical: true, unit: 'deg' },
+      options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; θ), θ en degrés',
       answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
       hints: [
@@ -327,7 +327,7 @@ export const cartesienEnSpherique = {
     return {
       statement: `Donnez la forme canonique $(r\\ ;\\ h\\ ;\\ p)$, cap et tangage en degrés, du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
       expected: [r, h, p],
-      options: { canonical: true, unit: 'deg' },
+      options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; h ; p), angles en degrés',
       answer: txtTuple([r, txtDeg(core.degrees(h)), txtDeg(core.degrees(p))]),
       hints: [
@@ -413,7 +413,7 @@ export const placerPoint = {
     return {
       statement: `Placez sur la figure le point de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$, en le faisant glisser ou avec les réglages $r$ et $\\theta$, puis vérifiez.`,
       expected: [r, core.radians(t)],
-      options: { canonical: false, unit: 'deg' },
+      options: { canonical: false, unit: 'deg', tol: 0.05 },
       format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
       answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
       hints: [

@@ -11,7 +11,6 @@
 import * as answers from './answers.mjs';
 import { CHAPITRE_1 } from './bank-chapitre-1.mjs';
 import { CHAPITRE_2 } from './bank-chapitre-2.mjs';
-import { fr } from '../format.mjs';
 
 /**
  * @typedef {import('../widgets/types').Core} Core
@@ -84,7 +83,7 @@ export function apart(kind, a, b, o, core) {
     case 'angle':
       return Math.abs(o.modulo ? core.wrapPi(a - b) : a - b) > 3 * o.tolRad;
     case 'polar':
-      return far(Array.from(core.polarToCartesian(a[0], a[1])), Array.from(core.polarToCartesian(b[0], b[1])), 0.01);
+      return far(Array.from(core.polarToCartesian(a[0], a[1])), Array.from(core.polarToCartesian(b[0], b[1])), o.tol ?? 1e-3);
     case 'spherical':
       return far(
         Array.from(core.sphericalHpToCartesian(a[0], a[1], a[2])),
@@ -109,13 +108,14 @@ const GRADERS = /** @type {Record<Exclude<Kind, 'choice'>, (expected: any, text:
   orientation: answers.gradeOrientation,
 });
 
-/** Reasons of a wrong answer that say nothing more than "wrong": a typical mistake may name it better. */
-const PLAIN_WRONG = new Set(['faux', 'incorrect', 'inexact', 'hors-tolerance', 'ecart']);
+/** What a typical mistake of the exercise never overrides: an answer that does not read, or the right one in another form. */
+const FINAL = new Set(['syntaxe', 'forme', 'norme', 'non-canonique']);
 
 /**
- * Grades a student's text: the kind's grader, then, for a plainly wrong answer, the exercise's
- * typical mistakes (each one graded by the same grader against the mistaken value): the first
- * one that matches names the reason.
+ * Grades a student's text: the kind's grader (web/exercises/answers.mjs); then, for a wrong
+ * answer that reads, the exercise's own typical mistakes, each graded by the same grader
+ * against the mistaken value: the first that matches names the reason (it knows the exercise,
+ * where the grader's 'signe' or 'faux' only knows the answer's kind).
  * @param {Exercise} ex
  * @param {string} text
  * @param {Core} core
@@ -125,7 +125,7 @@ export function grade(ex, text, core) {
   if (ex.kind === 'choice') return gradeChoice(ex, text);
   const grader = GRADERS[ex.kind];
   const result = grader(ex.expected, text, ex.options, core);
-  if (result.correct || !PLAIN_WRONG.has(result.reason)) return result;
+  if (result.correct || FINAL.has(result.reason)) return result;
   for (const m of ex.mistakes) {
     if (grader(m.value, text, { ...ex.options, canonical: false }, core).correct)
       return { ...result, reason: m.reason, message: m.message };
@@ -142,30 +142,15 @@ function gradeChoice(/** @type {Exercise} */ ex, /** @type {string} */ text) {
 }
 
 /**
- * The tolerance, in French, as the page states it.
+ * The tolerance, in French, as the page states it: the grader's own words (it gives them with
+ * every verdict, an empty answer's included).
  * @param {Exercise} ex
  * @param {Core} core
  */
 export function toleranceText(ex, core) {
-  const o = ex.options;
-  const degrees = (/** @type {number} */ rad) => `${fr(core.degrees(rad), 2)}°`;
-  switch (ex.kind) {
-    case 'vector':
-      return `Tolérance : ${fr(o.tol, 4)} sur chaque composante.`;
-    case 'number':
-      return `Tolérance : ${fr(o.tol, 4)}.`;
-    case 'angle':
-      return `Tolérance : ${degrees(o.tolRad)}${o.modulo ? ', à un multiple de 360° près' : ''}.`;
-    case 'orientation':
-      return `Tolérance : ${degrees(o.tolRad)} d’angle entre votre orientation et celle attendue${o.canonical ? ' ; la forme canonique est exigée' : ' ; toute écriture de la même orientation est acceptée'}.`;
-    case 'polar':
-    case 'spherical':
-      return o.canonical
-        ? 'La forme canonique est exigée ; écart toléré : 0,01 sur r, 0,5° sur les angles.'
-        : 'Tout couple désignant le même point est accepté ; écart toléré : 0,01 sur r, 0,5° sur les angles.';
-    default:
-      return '';
-  }
+  if (ex.kind === 'choice') return '';
+  const { tolerance } = GRADERS[ex.kind](ex.expected, '', ex.options, core);
+  return `Tolérance : ${tolerance}${ex.options.canonical ? ' ; la forme canonique est exigée' : ''}.`;
 }
 
 /**

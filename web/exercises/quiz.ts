@@ -7,7 +7,7 @@
 // `#<generateur>?graine=<n>`. Every graded answer is recorded in the progress (localStorage).
 import { loadCore, type Core } from '../core/index';
 import type { Host } from '../widgets/host';
-import { echoTeX, parseAnswer } from './answers.mjs';
+import { echoTeX, isParseFailure, parseAnswer } from './answers.mjs';
 import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
@@ -40,7 +40,7 @@ const REASONS: Record<string, string> = {
 };
 
 /** The parse failures: not an answer, so not an attempt. */
-const UNREAD = new Set(['syntaxe', 'vide', 'ambigu', 'format', 'lecture']);
+const UNREAD = new Set(['syntaxe', 'forme']);
 
 const widgets = () => (globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets;
 
@@ -56,40 +56,36 @@ async function hostOf(figure: Element | null): Promise<Host | undefined> {
   return undefined;
 }
 
-/** The student's parsed answer, or the parser's French message and where it stopped. */
-function readAnswer(ex: Exercise, text: string, core: Core): { value: unknown } | { error: string; at?: number } {
-  const kind = ex.kind === 'orientation' ? (ex.options.form as string) : ex.kind;
-  try {
-    const r = parseAnswer(kind, text, core) as {
-      ok?: boolean;
-      value?: unknown;
-      error?: string;
-      message?: string;
-      at?: number;
-      index?: number;
-    };
-    if (r && typeof r === 'object' && (r.ok === false || 'error' in r)) return { error: String(r.message ?? r.error), at: r.at ?? r.index };
-    return { value: r && typeof r === 'object' && 'value' in r ? r.value : r };
-  } catch (e) {
-    const err = e as { message?: string; at?: number; index?: number; position?: number };
-    return { error: String(err.message ?? e), at: err.at ?? err.index ?? err.position };
+/** The kind of answer the parser reads for an exercise (an orientation: its form). */
+const parseKind = (ex: Exercise) =>
+  (ex.kind === 'orientation' ? (ex.options.form as string) : ex.kind) as Parameters<typeof parseAnswer>[0];
+
+/** The student's parsed answer, or the parser's French message and the character it stopped at. */
+function readAnswer(ex: Exercise, text: string, core: Core): { value: number | Float64Array } | { error: string; at?: number } {
+  const v = parseAnswer(parseKind(ex), text, core, { unit: ex.options.unit ?? 'deg' });
+  if (isParseFailure(v)) {
+    const f = v as { error: string; position: number };
+    return { error: f.error, at: f.position };
   }
+  return { value: v as number | Float64Array };
 }
 
-/** The orientation of a parsed answer as a quaternion [w, x, y, z]. */
-function asQuaternion(ex: Exercise, value: unknown, core: Core): ArrayLike<number> | null {
-  const v = (value as { q?: number[]; value?: number[] })?.q ?? (value as number[]);
-  if (!v || typeof (v as ArrayLike<number>).length !== 'number') return null;
-  const a = Array.from(v as ArrayLike<number>);
+/** The orientation of a parsed answer as a unit quaternion [w, x, y, z], through the core; null if it is none. */
+function asQuaternion(ex: Exercise, value: number | Float64Array, core: Core): Float64Array | null {
+  if (typeof value === 'number') return null;
   try {
-    if (a.length === 4) return core.quatNormalize(a);
-    if (a.length === 9) return core.matrixToQuaternion(a);
-    // Euler angles: the parser gives radians
-    if (a.length === 3) return core.eulerToQuaternion(a[0], a[1], a[2]);
+    switch (ex.options.form) {
+      case 'euler':
+        return value.length === 3 ? core.eulerToQuaternion(value[0], value[1], value[2]) : null;
+      case 'matrix':
+        // typed entries are rounded: the nearest rotation (the core's orthonormalization)
+        return value.length === 9 ? core.matrixToQuaternion(core.orthonormalize(value)) : null;
+      default:
+        return value.length === 4 ? core.quatNormalize(value) : null;
+    }
   } catch {
     return null;
   }
-  return null;
 }
 
 class Card {
@@ -173,13 +169,12 @@ class Card {
       return;
     }
     const k = await katex();
-    const kind = this.ex.kind === 'orientation' ? (this.ex.options.form as string) : this.ex.kind;
     const label = document.createElement('span');
     label.textContent = typo('Lu : ');
     const math = document.createElement('span');
     try {
       // KaTeX's output for the core's numbers (escaped by KaTeX), never the student's raw text
-      math.innerHTML = k.renderToString(echoTeX(kind, read.value), KATEX_OPTIONS);
+      math.innerHTML = k.renderToString(echoTeX(parseKind(this.ex), read.value, this.core), KATEX_OPTIONS);
     } catch {
       math.textContent = text;
     }
@@ -190,13 +185,15 @@ class Card {
   /** The typed text with the character where reading stopped marked (and said, for screen readers). */
   private pointAt(text: string, at: number | undefined): Node {
     const code = document.createElement('code');
-    if (at === undefined || at < 0 || at > text.length) {
+    // the parser counts code points
+    const chars = [...text];
+    if (at === undefined || at < 0 || at > chars.length) {
       code.textContent = text;
       return code;
     }
     const mark = document.createElement('mark');
-    mark.textContent = text.slice(at, at + 1) || '␣';
-    code.append(text.slice(0, at), mark, text.slice(at + 1));
+    mark.textContent = chars[at] ?? '␣';
+    code.append(chars.slice(0, at).join(''), mark, chars.slice(at + 1).join(''));
     const where = document.createElement('span');
     where.className = 'visually-hidden';
     where.textContent = ` (caractère ${at + 1})`;
@@ -242,7 +239,7 @@ class Card {
     if (!c) return;
     const read = readAnswer(this.ex, text, this.core);
     if ('error' in read) return;
-    const value = this.ex.kind === 'orientation' ? asQuaternion(this.ex, read.value, this.core) : read.value;
+    const value = this.ex.kind === 'orientation' ? asQuaternion(this.ex, read.value, this.core) : Array.from(read.value as Float64Array);
     if (!value) return;
     const block = this.quiz.compareBlock(c.widget);
     if (!block) return;

@@ -45,7 +45,7 @@ export function fr(x, digits = 4, { fixed = false } = {}) {
  * @param {{ fixed?: boolean }} [options]
  */
 export function frMath(x, digits = 4, options = {}) {
-  // the decimal comma first: the thousands' `\,` must not be taken for it (1 050 → 1\,050)
+  // the decimal comma first: the thousands' `\,` has a comma too
   return fr(x, digits, options)
     .replace('−', '-')
     .replace(',', '{,}')

@@ -4,7 +4,7 @@
 // drawn from the seed so that no case is degenerate (no point on an axis where the exercise is
 // about quadrants, no cos/sin swap that gives the same point).
 import { rng } from './rng.mjs';
-import { deg, num, tuple, txt, txtDeg, txtTuple } from './tex.mjs';
+import { deg, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
 
 /** @typedef {import('./engine.mjs').Generator} Generator */
 /** @typedef {import('./engine.mjs').Core} Core */
@@ -85,6 +85,7 @@ export const cartesienEnPolaire = {
       y = g.sign() * g.int(1, 3);
     } while (core.cartesianToPolar(x, y)[0] > 4);
     const [r, th] = core.cartesianToPolar(x, y);
+    const thDeg = shownCanonical(core, core.degrees(th));
     const arctan = core.atan2(y / x, 1);
     const mistakes = [];
     if (x < 0)
@@ -98,16 +99,16 @@ export const cartesienEnPolaire = {
       expected: [r, th],
       options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; θ), θ en degrés, par exemple (2,5 ; −120°)',
-      answer: txtTuple([r, txtDeg(core.degrees(th))]),
+      answer: txtTuple([r, txtDeg(thDeg)]),
       hints: [
         '$r = \\sqrt{x^2 + y^2}$, et l’angle est $\\operatorname{atan2}(y, x)$, pas $\\arctan(y/x)$.',
         `Le point est dans le quadrant où $x ${x < 0 ? '<' : '>'} 0$ et $y ${y < 0 ? '<' : '>'} 0$.`,
       ],
-      solution: `$r = \\sqrt{(${num(x, 0)})^2 + (${num(y, 0)})^2} = ${num(r)}$ et $\\theta = \\operatorname{atan2}(${num(y, 0)}, ${num(x, 0)}) = ${deg(core.degrees(th))}$${x < 0 ? `, alors que $\\arctan(y/x) = ${deg(core.degrees(arctan))}$ désignerait le point opposé` : ''}. Forme canonique : $${tuple([num(r), deg(core.degrees(th))])}$.`,
+      solution: `$r = \\sqrt{(${num(x, 0)})^2 + (${num(y, 0)})^2} = ${num(r)}$ et $\\theta = \\operatorname{atan2}(${num(y, 0)}, ${num(x, 0)}) = ${deg(thDeg)}$${x < 0 ? `, alors que $\\arctan(y/x) = ${deg(core.degrees(arctan))}$ désignerait le point opposé` : ''}. Forme canonique : $${tuple([num(r), deg(thDeg)])}$.`,
       mistakes,
       compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
       checks: {
-        accepted: [txtTuple([r, `${txt(th)} rad`]), txtTuple([r, txtDeg(core.degrees(th), 1)])],
+        accepted: [txtTuple([r, txtRad(th)]), txtTuple([r, txtDeg(shownCanonical(core, core.degrees(th), 1), 1)])],
         rejected: [txtTuple([r, txtDeg(core.degrees(th) + 5)]), txtTuple([r + 0.3, txtDeg(core.degrees(th))])],
         mistakes: [
           { text: txtTuple([-r, txtDeg(core.degrees(core.wrapPi(th + Math.PI)))]), reason: 'non-canonique' },
@@ -133,25 +134,24 @@ export const canoniquePolaire = {
     do t = g.pick([10, 20, 30, 40, 50, 60, 70, 80, 100, 110, 120, 130, 140, 150, 160, 170]) * g.sign() + 360 * g.int(-2, 2);
     while (r > 0 && t > -180 && t <= 180);
     const [cr, ct] = core.canonicalPolar(r, core.radians(t));
+    const ctDeg = shownCanonical(core, core.degrees(ct));
     const steps = [];
     if (r < 0)
       steps.push(
         `$r < 0$ : on prend $-r = ${num(-r)}$ et on ajoute $180^\\circ$ à $\\theta$, ce qui donne $${deg(core.degrees(core.polarAlias(r, core.radians(t), 1)[1]), 0)}$ ;`,
       );
-    steps.push(
-      `on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(core.degrees(ct))}$.`,
-    );
+    steps.push(`on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(ctDeg)}$.`);
     return {
       statement: `Donnez la forme canonique du couple de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$.`,
       expected: [cr, ct],
       options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; θ), θ en degrés',
-      answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
+      answer: txtTuple([cr, txtDeg(ctDeg)]),
       hints: [
         'Forme canonique : $r \\geq 0$ et $-180^\\circ < \\theta \\leq 180^\\circ$.',
         'Un $r$ négatif se corrige en changeant son signe et en ajoutant $180^\\circ$ à l’angle.',
       ],
-      solution: `${steps.join(' ')} La forme canonique est $${tuple([num(cr), deg(core.degrees(ct))])}$.`,
+      solution: `${steps.join(' ')} La forme canonique est $${tuple([num(cr), deg(ctDeg)])}$.`,
       mistakes:
         r < 0
           ? [
@@ -164,8 +164,8 @@ export const canoniquePolaire = {
           : [],
       compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
       checks: {
-        accepted: [txtTuple([cr, `${txt(ct)} rad`])],
-        rejected: [txtTuple([cr, txtDeg(core.degrees(ct) + 10)])],
+        accepted: [txtTuple([cr, txtRad(ct)])],
+        rejected: [txtTuple([cr, txtDeg(ctDeg + 10)])],
         mistakes: [
           { text: txtTuple([r, txtDeg(t)]), reason: 'non-canonique' },
           ...(r < 0
@@ -324,21 +324,22 @@ export const cartesienEnSpherique = {
     do v = [g.int(-3, 3), g.int(-3, 3), g.int(-3, 3)];
     while (v[0] === 0 && v[2] === 0);
     const [r, h, p] = core.cartesianToSphericalHp(v[0], v[1], v[2]);
+    const hDeg = shownCanonical(core, core.degrees(h));
     return {
       statement: `Donnez la forme canonique $(r\\ ;\\ h\\ ;\\ p)$, cap et tangage en degrés, du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
       expected: [r, h, p],
       options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; h ; p), angles en degrés',
-      answer: txtTuple([r, txtDeg(core.degrees(h)), txtDeg(core.degrees(p))]),
+      answer: txtTuple([r, txtDeg(hDeg), txtDeg(core.degrees(p))]),
       hints: [
         '$r = \\sqrt{x^2 + y^2 + z^2}$, $h = \\operatorname{atan2}(x, z)$, $p = \\arcsin(-y/r)$.',
         'Canonique : $-180^\\circ < h \\leq 180^\\circ$ et $-90^\\circ \\leq p \\leq 90^\\circ$.',
       ],
-      solution: `$r = ${num(r)}$, $h = \\operatorname{atan2}(${num(v[0], 0)}, ${num(v[2], 0)}) = ${deg(core.degrees(h))}$, $p = ${deg(core.degrees(p))}$ : $${tuple([num(r), deg(core.degrees(h)), deg(core.degrees(p))])}$.`,
+      solution: `$r = ${num(r)}$, $h = \\operatorname{atan2}(${num(v[0], 0)}, ${num(v[2], 0)}) = ${deg(hDeg)}$, $p = ${deg(core.degrees(p))}$ : $${tuple([num(r), deg(hDeg), deg(core.degrees(p))])}$.`,
       mistakes: [],
       checks: {
-        accepted: [txtTuple([r, `${txt(h)} rad`, `${txt(p)} rad`])],
-        rejected: [txtTuple([r, txtDeg(core.degrees(h) + 5), txtDeg(core.degrees(p))])],
+        accepted: [txtTuple([r, txtRad(h), txtRad(p)])],
+        rejected: [txtTuple([r, txtDeg(hDeg + 5), txtDeg(core.degrees(p))])],
         mistakes: [
           {
             text: txtTuple(Array.from(core.sphericalHpAlias(r, h, p)).map((x, i) => (i ? txtDeg(core.degrees(x)) : x))),
@@ -410,19 +411,20 @@ export const placerPoint = {
     const r = g.pick([1, 1.5, 2, 2.5, 3, 3.5]) * (g.next() < 0.4 ? -1 : 1);
     const t = g.pick(THETAS) + (g.next() < 0.3 ? 360 : 0);
     const [cr, ct] = core.canonicalPolar(r, core.radians(t));
+    const ctDeg = shownCanonical(core, core.degrees(ct));
     return {
       statement: `Placez sur la figure le point de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$, en le faisant glisser ou avec les réglages $r$ et $\\theta$, puis vérifiez.`,
       expected: [r, core.radians(t)],
       options: { canonical: false, unit: 'deg', tol: 0.05 },
       format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
-      answer: txtTuple([cr, txtDeg(core.degrees(ct))]),
+      answer: txtTuple([cr, txtDeg(ctDeg)]),
       hints: [
         'D’abord tourner de θ depuis l’axe polaire, ensuite avancer de r.',
         r < 0
           ? 'Avec $r < 0$, on avance à reculons : le point est à l’opposé, à $\\theta + 180^\\circ$.'
           : 'Les réglages de la figure acceptent aussi une valeur tapée.',
       ],
-      solution: `Le point $${tuple([num(r), deg(t, 0)])}$ est aussi $${tuple([num(cr), deg(core.degrees(ct))])}$ (forme canonique) : à la distance $${num(cr)}$ du pôle, dans la direction $${deg(core.degrees(ct))}$, soit $(x\\ ;\\ y) = ${tuple(core.polarToCartesian(r, core.radians(t)))}$.`,
+      solution: `Le point $${tuple([num(r), deg(t, 0)])}$ est aussi $${tuple([num(cr), deg(ctDeg)])}$ (forme canonique) : à la distance $${num(cr)}$ du pôle, dans la direction $${deg(ctDeg)}$, soit $(x\\ ;\\ y) = ${tuple(core.polarToCartesian(r, core.radians(t)))}$.`,
       mistakes:
         r < 0
           ? [{ value: [-r, core.radians(t)], reason: 'signe-r', message: 'Avec r < 0, le point est à l’opposé : tournez de θ + 180°.' }]
@@ -434,8 +436,8 @@ export const placerPoint = {
       },
       compare: { widget: 'polaire-2d', of: (/** @type {number[]} */ v) => polarState(core, v) },
       checks: {
-        accepted: [txtTuple([cr, txtDeg(core.degrees(ct), 1)]), txtTuple([-cr, txtDeg(core.degrees(ct) + 180)])],
-        rejected: [txtTuple([cr, txtDeg(core.degrees(ct) + 15)])],
+        accepted: [txtTuple([cr, txtDeg(shownCanonical(core, core.degrees(ct), 1), 1)]), txtTuple([-cr, txtDeg(ctDeg + 180)])],
+        rejected: [txtTuple([cr, txtDeg(ctDeg + 15)])],
         mistakes: r < 0 ? [{ text: txtTuple([-r, txtDeg(t)]), reason: 'signe-r' }] : [],
       },
     };

@@ -5,7 +5,7 @@
 // core. Parameters are drawn so that each typical mistake gives another orientation than the
 // right one (two rotations about different axes do not commute, no half-turn where q* = −q).
 import { rng } from './rng.mjs';
-import { deg, mat, num, quat, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
+import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
 
 /** @typedef {import('./engine.mjs').Generator} Generator */
 /** @typedef {import('./engine.mjs').Core} Core */
@@ -15,8 +15,10 @@ import { deg, mat, num, quat, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } fr
 const euler = (/** @type {Core} */ core, /** @type {number[]} */ [h, p, b]) =>
   core.eulerToQuaternion(core.radians(h), core.radians(p), core.radians(b));
 /** The canonical Euler angles of q, in degrees. */
-const eulerOf = (/** @type {Core} */ core, /** @type {Float64Array | number[]} */ q) =>
-  Array.from(core.quaternionToEuler(q), (x) => core.degrees(x));
+const eulerOf = (/** @type {Core} */ core, /** @type {Float64Array | number[]} */ q) => canonDeg(core, core.quaternionToEuler(q));
+/** Canonical Euler angles (radians) in degrees as shown: h and b kept in (−180°, 180°] once rounded. */
+const canonDeg = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ e) =>
+  Array.from(e, (x, i) => (i === 1 ? core.degrees(x) : shownCanonical(core, core.degrees(x))));
 /** Euler angles in degrees as typed: `(30° ; −45° ; 0°)`. */
 const eulerTxt = (/** @type {number[]} */ e, digits = 2) => txtTuple(e.map((x) => txtDeg(x, digits)));
 /** Euler angles in degrees in TeX. */
@@ -192,7 +194,7 @@ export const matriceEnEuler = {
     const e = niceEuler(g, { gimbal });
     const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
     const q = core.matrixToQuaternion(M);
-    const canon = Array.from(core.matrixToEuler(M), (x) => core.degrees(x));
+    const canon = canonDeg(core, core.matrixToEuler(M));
     const T = core.matrixTranspose(M);
     return {
       statement: `Donnez les angles d’Euler canoniques $(h\\ ;\\ p\\ ;\\ b)$, en degrés, de l’orientation de matrice $M = ${mat(M)}$ (objet vers monde, $M = B\\,P\\,H$).${gimbal ? ' Attention : regardez $m_{32}$.' : ''}`,
@@ -219,7 +221,7 @@ export const matriceEnEuler = {
         accepted: [eulerTxt(canon, 1)],
         rejected: [eulerTxt([canon[0] + 10, canon[1], canon[2]])],
         mistakes: [
-          { text: eulerTxt(Array.from(core.matrixToEuler(T), (x) => core.degrees(x))), reason: 'transposee' },
+          { text: eulerTxt(canonDeg(core, core.matrixToEuler(T))), reason: 'transposee' },
           ...(gimbal ? [{ text: eulerTxt([canon[0] + 30 * Math.sign(canon[1]), canon[1], 30]), reason: 'non-canonique' }] : []),
         ],
       },
@@ -244,7 +246,7 @@ export const canoniqueEuler = {
     else if (kind === 1) e = [g.pick([200, 270, 300, -200, -250, 390]), g.pick([20, 45, -30, -60]), g.pick([190, 240, -190, -270])];
     else e = [g.pick([30, 60, -45, 120]), 90 * g.sign(), g.pick([20, 30, 45, -60])];
     const r = e.map((x) => core.radians(x));
-    const canon = Array.from(core.canonicalEuler(r[0], r[1], r[2]), (x) => core.degrees(x));
+    const canon = canonDeg(core, core.canonicalEuler(r[0], r[1], r[2]));
     const q = euler(core, e);
     return {
       statement: `Donnez la forme canonique du triplet d’angles d’Euler $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ : la même orientation, avec $-180^\\circ < h \\leq 180^\\circ$, $-90^\\circ \\leq p \\leq 90^\\circ$, $-180^\\circ < b \\leq 180^\\circ$, et $b = 0$ si $p = \\pm 90^\\circ$.`,

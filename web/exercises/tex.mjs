@@ -39,3 +39,14 @@ export const txtQuat = (/** @type {ArrayLike<number>} */ q, digits = 4) => `[${A
 /** A matrix as typed: rows separated by `|`, entries by `;`. */
 export const txtMat = (/** @type {ArrayLike<number>} */ m, digits = 4) =>
   [0, 1, 2].map((i) => [0, 1, 2].map((j) => txt(m[3 * i + j], digits)).join(' ; ')).join(' | ');
+
+/**
+ * An angle in degrees rounded as shown (`digits` decimals), kept in (−180°, 180°]: −179,999°
+ * shows as 180°, not as −180°, which is outside the canonical range (the core's wrapPi).
+ * @param {{ degrees(x: number): number, radians(x: number): number, wrapPi(x: number): number }} core
+ * @param {number} x
+ */
+export const shownCanonical = (core, x, digits = 2) => core.degrees(core.wrapPi(core.radians(Number(x.toFixed(digits)))));
+
+/** A radian value as typed, cut (not rounded) to 4 decimals: π stays below π, inside (−π, π]. */
+export const txtRad = (/** @type {number} */ x) => `${txt(Math.trunc(x * 1e4) / 1e4)} rad`;

@@ -32,7 +32,7 @@ function pageBudget(page: string) {
   const classic = [...html.matchAll(/<script(?![^>]*type="module")[^>]*src="([^"]+)"/g)].map((m) => asset(m[1]));
   const js = new Set<string>(classic);
   for (const e of entries) staticGraph(e, js);
-  const hasWidgets = html.includes('class="widget"');
+  const hasWidgets = /class="widget[ "]/.test(html);
   if (hasWidgets) {
     // the runtime comes at once on a page with widgets; the widgets' modules and three.js
     // come only when a widget nears the viewport

@@ -7,7 +7,7 @@
 // `#<generateur>?graine=<n>`. Every graded answer is recorded in the progress (localStorage).
 import { loadCore, type Core } from '../core/index';
 import type { Host } from '../widgets/host';
-import { echoTeX, isParseFailure, parseAnswer } from './answers.mjs';
+import { echoTeX, REASONS as GRADER_REASONS, isParseFailure, parseAnswer } from './answers.mjs';
 import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
@@ -217,12 +217,10 @@ class Card {
       this.input?.focus();
       return;
     }
-    const why = result.correct ? '' : REASONS[result.reason] ? ` (erreur reconnue : ${REASONS[result.reason]})` : '';
-    this.say(
-      result.reason,
-      `${result.correct ? 'Juste' : 'Pas juste'}${why}. ${result.message} Réponse attendue : ${this.ex.answer}.`,
-      result.correct,
-    );
+    const name = REASONS[result.reason] ?? (result.reason === 'faux' ? '' : (GRADER_REASONS as Record<string, string>)[result.reason]);
+    // the grader's right message starts with « Juste »; a wrong one gets the verdict and the reason first
+    const verdict = result.correct ? '' : `Pas juste${name ? ` (erreur reconnue : ${name})` : ''}. `;
+    this.say(result.reason, `${verdict}${result.message} Réponse attendue : ${this.ex.answer}.`, result.correct);
     this.quiz.recorded(this.ex.id, result.correct);
     await this.compare(text);
   }

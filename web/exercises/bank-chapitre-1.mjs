@@ -37,7 +37,7 @@ export const polaireEnCartesien = {
     // θ read as radians by a calculator in radian mode
     const wrongUnit = core.polarToCartesian(r, t);
     return {
-      statement: `Le point $P$ a pour coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$. Donnez ses coordonnées cartésiennes $(x\\ ;\\ y)$.`,
+      statement: `Le point $P$ a pour coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$. Donnez le couple $(x\\ ;\\ y)$ de ses coordonnées cartésiennes.`,
       expected: [x, y],
       options: { tol: 0.01 },
       format: '(x ; y), par exemple (1,25 ; −0,5)',
@@ -239,7 +239,7 @@ export const cylindriqueEnCartesien = {
     const v = core.cylindricalToCartesian(r, core.radians(t), z);
     const swapped = core.cylindricalToCartesian(r, core.radians(90 - t), z);
     return {
-      statement: `Un point a pour coordonnées cylindriques $(r\\ ;\\ \\theta\\ ;\\ z) = ${tuple([num(r), deg(t, 0), num(z)])}$ (l’axe $z$ est l’axe du cylindre). Donnez ses coordonnées cartésiennes $(x\\ ;\\ y\\ ;\\ z)$.`,
+      statement: `Un point a pour coordonnées cylindriques $(r\\ ;\\ \\theta\\ ;\\ z) = ${tuple([num(r), deg(t, 0), num(z)])}$ (l’axe $z$ est l’axe du cylindre). Donnez le triplet $(x\\ ;\\ y\\ ;\\ z)$ de ses coordonnées cartésiennes.`,
       expected: Array.from(v),
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
@@ -326,7 +326,7 @@ export const cartesienEnSpherique = {
     const [r, h, p] = core.cartesianToSphericalHp(v[0], v[1], v[2]);
     const hDeg = shownCanonical(core, core.degrees(h));
     return {
-      statement: `Donnez la forme canonique $(r\\ ;\\ h\\ ;\\ p)$, cap et tangage en degrés, du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
+      statement: `Donnez, sous sa forme canonique, le triplet $(r\\ ;\\ h\\ ;\\ p)$ (cap et tangage en degrés) du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
       expected: [r, h, p],
       options: { canonical: true, unit: 'deg', tol: 0.01 },
       format: '(r ; h ; p), angles en degrés',

@@ -161,7 +161,7 @@ export const nezAvion = {
       answer: txtTuple(row),
       hints: [
         "Avec $\\mathbf{v}' = \\mathbf{v}\\,M$, l’image de $(0\\ ;\\ 0\\ ;\\ 1)$ est une ligne de $M$.",
-        'La $i$-ème ligne de $M$ est le $i$-ème axe de l’objet.',
+        'La ligne numéro $i$ de $M$ est l’axe numéro $i$ de l’objet.',
       ],
       solution: `$(0\\ ;\\ 0\\ ;\\ 1)\\,M$ est la troisième ligne de $M$ : le nez pointe vers $${tuple(row)}$.`,
       mistakes: [
@@ -515,7 +515,7 @@ export const puissanceQuaternion = {
   id: 'puissance-d-un-quaternion',
   topic: 'quaternion-log-exp-puissance',
   chapter: 2,
-  title: 'La puissance qᵗ',
+  title: 'La puissance d’un quaternion',
   kind: 'orientation',
   make(seed, core) {
     const g = rng(seed);

@@ -42,6 +42,15 @@ const REASONS: Record<string, string> = {
 /** The parse failures: not an answer, so not an attempt. */
 const UNREAD = new Set(['syntaxe', 'forme']);
 
+/**
+ * Markup built by the site (render.mjs, KaTeX's output for the core's numbers), as nodes:
+ * parsed, never assigned through innerHTML; the student's text never goes through it.
+ */
+function nodesOf(html: string): Node[] {
+  const doc = new DOMParser().parseFromString(`<body>${html}</body>`, 'text/html');
+  return [...doc.body.childNodes].map((n) => document.importNode(n, true));
+}
+
 const widgets = () => (globalThis as { maths3dWidgets?: Map<string, Host> }).maths3dWidgets;
 
 /** The host of a quiz figure, once the widget runtime has made it (it starts with the page). */
@@ -174,7 +183,7 @@ class Card {
     const math = document.createElement('span');
     try {
       // KaTeX's output for the core's numbers (escaped by KaTeX), never the student's raw text
-      math.innerHTML = k.renderToString(echoTeX(parseKind(this.ex), read.value, this.core), KATEX_OPTIONS);
+      math.replaceChildren(...nodesOf(k.renderToString(echoTeX(parseKind(this.ex), read.value, this.core), KATEX_OPTIONS)));
     } catch {
       math.textContent = text;
     }
@@ -263,8 +272,7 @@ class Card {
     for (const name of ['statement', 'hints', 'solution', 'format', 'tolerance', 'choices'] as const) {
       const el = slot(name);
       if (!el) continue;
-      if (name === 'choices') el.innerHTML = `<legend>Votre réponse</legend>${parts.choices}`;
-      else el.innerHTML = parts[name];
+      el.replaceChildren(...nodesOf(name === 'choices' ? `<legend>Votre réponse</legend>${parts.choices}` : parts[name]));
     }
     for (const r of this.el.querySelectorAll<HTMLInputElement>('input[type="radio"]')) r.disabled = false;
     this.el.querySelector<HTMLDetailsElement>('.exercise-solution')!.open = false;

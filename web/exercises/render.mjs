@@ -119,7 +119,7 @@ export function cardHtml(ex, c) {
   const parts = cardParts(ex, c.core, c.katex);
   const h = `h${c.heading ?? 3}`;
   const topic = c.topicTitle
-    ? `<p class="exercise-topic">Notion${NBSP}: ${c.lessonUrl ? `<a href="${escapeHtml(c.lessonUrl)}">${escapeHtml(c.topicTitle)}</a>` : `${escapeHtml(c.topicTitle)} (leçon à venir)`}</p>`
+    ? `<p class="exercise-topic">Notion${NBSP}: ${c.lessonUrl ? `<a href="${escapeHtml(c.lessonUrl)}">${escapeHtml(typo(c.topicTitle))}</a>` : `${escapeHtml(typo(c.topicTitle))} (leçon à venir)`}</p>`
     : '';
   const interactive = ex.interactive
     ? `<div class="exercise-interactive">${quizFigure(ex.interactive.widget, ex.interactive.initial, c.core, 'Votre réponse, à régler sur la figure', c.number(ex.interactive.widget))}</div>`

@@ -68,10 +68,10 @@ export async function scrollThrough(page: Page): Promise<void> {
 
 /** Waits until the widget draws with WebGL. */
 export async function waitLive(page: Page, id: string): Promise<void> {
-  const fig = page.locator(`figure[data-widget="${id}"]`);
+  const fig = page.locator(`figure[data-instance="${id}"]`);
   await fig.scrollIntoViewIfNeeded();
   await fig.locator('canvas').waitFor({ state: 'attached', timeout: 30_000 });
-  await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-widget="${id}"]`, {
+  await page.waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), `figure[data-instance="${id}"]`, {
     timeout: 30_000,
   });
   await page.waitForTimeout(400);
@@ -79,7 +79,7 @@ export async function waitLive(page: Page, id: string): Promise<void> {
 
 /** Statistics of a screenshot of the widget's stage: share of pixels unlike the background, colours. */
 export async function stagePixels(page: Page, id: string): Promise<{ ink: number; colors: number }> {
-  const png = await page.locator(`figure[data-widget="${id}"] .widget-stage`).screenshot();
+  const png = await page.locator(`figure[data-instance="${id}"] .widget-stage`).screenshot();
   return page.evaluate(async (b64) => {
     const img = new Image();
     img.src = `data:image/png;base64,${b64}`;

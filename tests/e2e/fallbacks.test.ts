@@ -24,7 +24,7 @@ describe('fallbacks', () => {
     const { context, page, w } = await newPage(site);
     await context.addInitScript(NO_WEBGL);
     await page.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
-    const fig = page.locator('figure[data-widget="polaire-2d"]');
+    const fig = page.locator('figure[data-instance="polaire-2d"]');
     await fig.scrollIntoViewIfNeeded();
     await expect.poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('La vue 3D n’est pas disponible');
     expect(await fig.locator('.widget-poster svg').isVisible()).toBe(true);
@@ -40,7 +40,7 @@ describe('fallbacks', () => {
     const { context, page, w } = await newPage(site);
     await context.addInitScript(NO_WEBGL);
     await page.goto(`${site.url}/chapitre-2/slerp/`, { waitUntil: 'networkidle' });
-    const fig = page.locator('figure[data-widget="slerp"]');
+    const fig = page.locator('figure[data-instance="slerp"]');
     await fig.scrollIntoViewIfNeeded();
     await expect.poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('La vue 3D n’est pas disponible');
     await page.getByRole('button', { name: /Lancer l’animation/ }).click();
@@ -48,7 +48,7 @@ describe('fallbacks', () => {
     // the drawing followed: the poster shows the final t
     await expect.poll(() => fig.locator('.widget-poster svg title').textContent()).toContain('t = 1 ');
     await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
-    const euler = page.locator('figure[data-widget="euler-conventions"]');
+    const euler = page.locator('figure[data-instance="euler-conventions"]');
     await euler.scrollIntoViewIfNeeded();
     await expect.poll(() => euler.locator('.widget-status').textContent(), { timeout: 20_000 }).toContain('La vue 3D n’est pas disponible');
     await page.getByRole('button', { name: 'Remettre à zéro' }).click();
@@ -61,7 +61,7 @@ describe('fallbacks', () => {
     const { context, page, w } = await newPage(site);
     await context.route('**/*.wasm', (route) => route.abort());
     await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
-    const fig = page.locator('figure[data-widget="euler-conventions"]');
+    const fig = page.locator('figure[data-instance="euler-conventions"]');
     await fig.scrollIntoViewIfNeeded();
     await expect
       .poll(() => fig.locator('.widget-status').textContent(), { timeout: 20_000 })
@@ -77,7 +77,7 @@ describe('fallbacks', () => {
     const { context, page } = await newPage(site, { javaScriptEnabled: false });
     await page.goto(`${site.url}/chapitre-2/slerp/`, { waitUntil: 'networkidle' });
     expect(await page.locator('h1').textContent()).toContain('Slerp');
-    const fig = page.locator('figure[data-widget="slerp"]');
+    const fig = page.locator('figure[data-instance="slerp"]');
     expect(await fig.locator('.widget-poster svg').isVisible()).toBe(true);
     expect(await fig.locator('[data-key="q"]').textContent()).toMatch(/^\[0,\d+ \(/);
     expect(await page.locator('.katex').count()).toBeGreaterThan(5);
@@ -108,7 +108,7 @@ describe('fallbacks', () => {
     await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
     await waitLive(page, 'euler-conventions');
     await page.getByRole('button', { name: 'Jouer les trois rotations' }).click();
-    const status = page.locator('figure[data-widget="euler-conventions"] .widget-status');
+    const status = page.locator('figure[data-instance="euler-conventions"] .widget-status');
     await expect.poll(() => status.textContent()).toContain('Étape 1 sur 3');
     await expect.poll(() => status.textContent(), { timeout: 15_000 }).toContain('Les trois rotations sont faites');
     await context.close();
@@ -120,7 +120,7 @@ describe('fallbacks', () => {
     await waitLive(page, 'euler-conventions');
     await page.evaluate(() => dispatchEvent(new Event('beforeprint')));
     await page.emulateMedia({ media: 'print' });
-    const fig = page.locator('figure[data-widget="euler-conventions"]');
+    const fig = page.locator('figure[data-instance="euler-conventions"]');
     expect(await fig.locator('.widget-controls').isVisible()).toBe(false);
     expect(await fig.locator('.widget-snapshot img').isVisible()).toBe(true);
     expect(await fig.locator('table[data-key="M"]').isVisible()).toBe(true);

@@ -267,7 +267,7 @@ describe('offline', () => {
         fs.appendFileSync(path.join(dir, 'theme.js'), '\n// next build\n');
       });
       await waitInstalled(page, version);
-      const figure = 'figure[data-widget="polaire-2d"]';
+      const figure = 'figure[data-instance="polaire-2d"]';
       await page.locator(figure).scrollIntoViewIfNeeded();
       const live = await page
         .waitForFunction((sel) => document.querySelector(sel)?.classList.contains('is-live'), figure, { timeout: 15_000 })

@@ -22,7 +22,10 @@ describe('every page', () => {
     const { context, page, w } = await newPage(site);
     await page.goto(site.url + url, { waitUntil: 'networkidle' });
     await scrollThrough(page);
-    const ids = await page.$$eval('figure.widget[data-widget]', (fs) => fs.map((f) => (f as HTMLElement).dataset.widget!));
+    // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts)
+    const ids = await page.$$eval('figure.widget[data-widget]:not([data-hash="off"])', (fs) =>
+      fs.map((f) => (f as HTMLElement).dataset.instance!),
+    );
     for (const id of ids) await waitLive(page, id);
     await page.waitForTimeout(300);
     expect(w.errors, `erreurs de console sur ${url}`).toEqual([]);
@@ -64,12 +67,12 @@ describe('every widget draws', () => {
     await page.goto(site.url + url, { waitUntil: 'networkidle' });
     await waitLive(page, id);
     // the poster is hidden once live: these pixels are WebGL's
-    expect(await page.locator(`figure[data-widget="${id}"] .widget-poster`).isVisible()).toBe(false);
+    expect(await page.locator(`figure[data-instance="${id}"] .widget-poster`).isVisible()).toBe(false);
     const { ink, colors } = await stagePixels(page, id);
     expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
     expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
     expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
-    await page.locator(`figure[data-widget="${id}"]`).screenshot({ path: `tests/.artifacts/${id}.png` });
+    await page.locator(`figure[data-instance="${id}"]`).screenshot({ path: `tests/.artifacts/${id}.png` });
     await context.close();
   });
 });

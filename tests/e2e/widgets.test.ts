@@ -23,10 +23,10 @@ beforeAll(async () => {
 afterAll(async () => site?.close());
 
 const r = (deg: number) => core.radians(deg);
-const readout = (page: Page, id: string, key: string) => page.locator(`figure[data-widget="${id}"] [data-key="${key}"]`);
-const matrixCells = (page: Page, id: string) => page.locator(`figure[data-widget="${id}"] table[data-key="M"] td`).allTextContents();
-const slider = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] input[type="range"]`).nth(n);
-const textField = (page: Page, id: string, n: number) => page.locator(`figure[data-widget="${id}"] .control input[type="text"]`).nth(n);
+const readout = (page: Page, id: string, key: string) => page.locator(`figure[data-instance="${id}"] [data-key="${key}"]`);
+const matrixCells = (page: Page, id: string) => page.locator(`figure[data-instance="${id}"] table[data-key="M"] td`).allTextContents();
+const slider = (page: Page, id: string, n: number) => page.locator(`figure[data-instance="${id}"] input[type="range"]`).nth(n);
+const textField = (page: Page, id: string, n: number) => page.locator(`figure[data-instance="${id}"] .control input[type="text"]`).nth(n);
 /** A quaternion as the slerp widget shows it: exactly 4 decimals. */
 const quat4 = (q: ArrayLike<number>) => {
   const [w, x, y, z] = Array.from(q, (v) => fr(v, 4, { fixed: true }));
@@ -80,7 +80,7 @@ describe('polaire-2d', () => {
     await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe(`${fr(core.degrees(1.5), 1)}°`);
     await theta.fill('45 tours');
     await theta.press('Enter');
-    const error = page.locator('figure[data-widget="polaire-2d"] .control-error').nth(1);
+    const error = page.locator('figure[data-instance="polaire-2d"] .control-error').nth(1);
     await expect.poll(() => error.textContent()).toContain('ne se lit pas comme un nombre');
     expect(await theta.getAttribute('aria-invalid')).toBe('true');
     expect(await readout(page, 'polaire-2d', 'theta').textContent(), 'unchanged').toBe(`${fr(core.degrees(1.5), 1)}°`);
@@ -90,7 +90,7 @@ describe('polaire-2d', () => {
 
   it('dragging the point in the view sets r and θ (a second way)', async () => {
     const { context, page } = await open('/chapitre-1/polaires-plan/', 'polaire-2d');
-    const box = (await page.locator('figure[data-widget="polaire-2d"] canvas').boundingBox())!;
+    const box = (await page.locator('figure[data-instance="polaire-2d"] canvas').boundingBox())!;
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
     await page.mouse.move(box.x + box.width * 0.25, box.y + box.height / 2, { steps: 4 });
@@ -106,7 +106,7 @@ describe('polaire-2d, its timeline', () => {
   it('“Tourner puis avancer” says each move, then clears its status; the state is unchanged', async () => {
     const { context, page, w } = await open('/chapitre-1/polaires-plan/', 'polaire-2d');
     await page.getByRole('button', { name: 'Tourner puis avancer' }).click();
-    const status = page.locator('figure[data-widget="polaire-2d"] .widget-status');
+    const status = page.locator('figure[data-instance="polaire-2d"] .widget-status');
     await expect.poll(() => status.textContent()).toBe('D’abord tourner de θ…');
     await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('… ensuite avancer de r.');
     await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('');
@@ -146,7 +146,7 @@ describe('euler-conventions', () => {
   it('“Jouer les trois rotations” plays three stages and ends on the state', async () => {
     const { context, page } = await open('/chapitre-2/angles-euler/', 'euler-conventions');
     await page.getByRole('button', { name: 'Jouer les trois rotations' }).click();
-    const status = page.locator('figure[data-widget="euler-conventions"] .widget-status');
+    const status = page.locator('figure[data-instance="euler-conventions"] .widget-status');
     await expect.poll(() => status.textContent()).toContain('Étape 1 sur 3');
     await expect.poll(() => status.textContent(), { timeout: 15_000 }).toContain('Les trois rotations sont faites');
     await context.close();
@@ -167,7 +167,7 @@ describe('slerp', () => {
 
   it('the long way gives slerpLong', async () => {
     const { context, page } = await open('/chapitre-2/slerp/', 'slerp');
-    await page.locator('figure[data-widget="slerp"] input[type="radio"][value="long"]').check();
+    await page.locator('figure[data-instance="slerp"] input[type="radio"][value="long"]').check();
     const q0 = core.eulerToQuaternion(0, 0, 0);
     const q1 = core.eulerToQuaternion(r(150), r(-30), r(60));
     await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe(quat4(core.slerpLong(q0, q1, 0.35)));
@@ -182,7 +182,7 @@ describe('slerp', () => {
     expect(await readout(page, 'slerp', 'dot').textContent()).toBe(fr(core.quatDot(q0, q1), 4, { fixed: true }));
     expect(await readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(core.degrees(half), 2, { fixed: true })}°`);
     expect(await readout(page, 'slerp', 'angle').textContent()).toBe(`${fr(core.degrees(2 * half), 2, { fixed: true })}°`);
-    const labels = await page.locator('figure[data-widget="slerp"] .widget-readouts dt').allTextContents();
+    const labels = await page.locator('figure[data-instance="slerp"] .widget-readouts dt').allTextContents();
     expect(
       labels.some((l) => l.includes('cos ω = ±q₀ · q₁')),
       labels.join(' | '),
@@ -192,7 +192,7 @@ describe('slerp', () => {
       labels.join(' | '),
     ).toBe(true);
     // the long way: ω and the rotation are those of the arc taken
-    await page.locator('figure[data-widget="slerp"] input[type="radio"][value="long"]').check();
+    await page.locator('figure[data-instance="slerp"] input[type="radio"][value="long"]').check();
     await expect.poll(() => readout(page, 'slerp', 'omega').textContent()).toBe(`${fr(180 - core.degrees(half), 2, { fixed: true })}°`);
     expect(await readout(page, 'slerp', 'angle').textContent()).toBe(`${fr(360 - core.degrees(2 * half), 2, { fixed: true })}°`);
     await context.close();
@@ -201,28 +201,28 @@ describe('slerp', () => {
   it('two equal orientations the long way: a French notice, no NaN; the next good state draws again', async () => {
     const { context, page, w } = await newPage(site);
     await page.goto(`${site.url}/chapitre-2/slerp/#slerp?h0=0&p0=0&b0=0&h1=0&p1=0&b1=0&t=0.35&way=long`, { waitUntil: 'networkidle' });
-    const status = page.locator('figure[data-widget="slerp"] .widget-status');
+    const status = page.locator('figure[data-instance="slerp"] .widget-status');
     await expect.poll(() => status.textContent()).toContain('le chemin le plus long n’est pas défini');
     expect(await readout(page, 'slerp', 'q').textContent()).not.toContain('NaN');
     // the 3D view comes (after a moment on screen), fails to draw this state, and says so
-    await page.locator('figure[data-widget="slerp"] canvas').waitFor({ state: 'attached', timeout: 30_000 });
+    await page.locator('figure[data-instance="slerp"] canvas').waitFor({ state: 'attached', timeout: 30_000 });
     await page.waitForTimeout(500);
     expect(await status.textContent()).toContain('le chemin le plus long n’est pas défini');
     // in place of the figure, a drawing that says so: never the image of another state
-    expect(await page.locator('figure[data-widget="slerp"] .widget-poster svg title').textContent()).toBe(
+    expect(await page.locator('figure[data-instance="slerp"] .widget-poster svg title').textContent()).toBe(
       'Cet état ne peut pas être dessiné',
     );
-    expect(await page.locator('figure[data-widget="slerp"] .widget-poster').isVisible()).toBe(true);
-    await page.locator('figure[data-widget="slerp"] input[type="radio"][value="court"]').check();
+    expect(await page.locator('figure[data-instance="slerp"] .widget-poster').isVisible()).toBe(true);
+    await page.locator('figure[data-instance="slerp"] input[type="radio"][value="court"]').check();
     await expect.poll(() => readout(page, 'slerp', 'q').textContent()).toBe('[1,0000 (0,0000 0,0000 0,0000)]');
     expect(await status.textContent()).toBe('');
     await waitLive(page, 'slerp');
     // and it keeps drawing: a new state changes the pixels of the canvas
-    const before = await page.locator('figure[data-widget="slerp"] canvas').screenshot();
+    const before = await page.locator('figure[data-instance="slerp"] canvas').screenshot();
     await textField(page, 'slerp', 3).fill('90');
     await textField(page, 'slerp', 3).press('Enter');
     await expect
-      .poll(async () => Buffer.compare(before, await page.locator('figure[data-widget="slerp"] canvas').screenshot()))
+      .poll(async () => Buffer.compare(before, await page.locator('figure[data-instance="slerp"] canvas').screenshot()))
       .not.toBe(0);
     expect(w.errors).toEqual([]);
     await context.close();
@@ -312,7 +312,7 @@ describe('the URL hash', () => {
     const { context, page, w } = await newPage(site);
     await page.goto(`${site.url}/chapitre-2/angles-euler/#euler-conventions?h=abc&p=500`, { waitUntil: 'networkidle' });
     await waitLive(page, 'euler-conventions');
-    const status = page.locator('figure[data-widget="euler-conventions"] .widget-status');
+    const status = page.locator('figure[data-instance="euler-conventions"] .widget-status');
     await expect.poll(() => status.textContent()).toContain('Le lien ne décrit pas un état valide');
     expect(await status.textContent()).toContain('doit être un nombre');
     const m = core.eulerToMatrix(r(30), r(45), r(60));
@@ -341,7 +341,7 @@ describe('the URL hash', () => {
     const { context, page } = await newPage(site);
     await page.goto(`${site.url}/chapitre-2/angles-euler/#euler-conventions?h=abc`, { waitUntil: 'networkidle' });
     await waitLive(page, 'euler-conventions');
-    const status = page.locator('figure[data-widget="euler-conventions"] .widget-status');
+    const status = page.locator('figure[data-instance="euler-conventions"] .widget-status');
     await expect.poll(() => status.textContent()).toContain('Le lien ne décrit pas un état valide');
     await page.evaluate(() => (location.hash = '#euler-conventions?h=10&p=20&b=30'));
     await expect.poll(() => status.textContent()).toBe('');
@@ -368,7 +368,7 @@ describe('the URL hash', () => {
     await page.goto(`${site.url}/chapitre-2/slerp/#slerp?t=%E0%A4%A`, { waitUntil: 'networkidle' });
     await waitLive(page, 'slerp');
     await expect
-      .poll(() => page.locator('figure[data-widget="slerp"] .widget-status').textContent())
+      .poll(() => page.locator('figure[data-instance="slerp"] .widget-status').textContent())
       .toContain('état de départ est rétabli');
     expect(w.errors).toEqual([]);
     await context.close();
@@ -529,7 +529,7 @@ describe('on a phone (390×844)', () => {
       scrollBy(0, r.bottom - (innerHeight - 100));
     }, control);
     await page.waitForTimeout(200);
-    const stage = await page.locator(`figure[data-widget="${id}"] .widget-stage`).boundingBox();
+    const stage = await page.locator(`figure[data-instance="${id}"] .widget-stage`).boundingBox();
     const slider = await page.locator(`#${control}`).boundingBox();
     expect(slider!.y + slider!.height, 'the control is near the bottom of the screen').toBeGreaterThan(844 - 160);
     expect(stage!.y, `top of the figure on screen (stage ${JSON.stringify(stage)})`).toBeGreaterThanOrEqual(0);
@@ -574,7 +574,7 @@ describe('polaire-2d under a finger', () => {
     const { context, page } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
     await page.goto(`${site.url}/chapitre-1/polaires-plan/#polaire-2d?r=2&theta=0`, { waitUntil: 'networkidle' });
     await waitLive(page, 'polaire-2d');
-    const canvas = page.locator('figure[data-widget="polaire-2d"] canvas');
+    const canvas = page.locator('figure[data-instance="polaire-2d"] canvas');
     await canvas.scrollIntoViewIfNeeded();
     const box = (await canvas.boundingBox())!;
     const cdp = await context.newCDPSession(page);

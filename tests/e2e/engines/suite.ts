@@ -58,7 +58,9 @@ const NOT_FOUND = '/page-inexistante/';
 /** Home, every lesson and the 404 page (asked for at a path that does not exist), with the widgets each one has. */
 export const ENGINE_PAGES = builtPages().map((file) => ({
   url: file === '404.html' ? NOT_FOUND : pageUrl(file),
-  widgets: [...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure[^>]*\bdata-widget="([^"]+)"/g)].map((m) => m[1]),
+  widgets: [
+    ...fs.readFileSync(path.join(dist, file), 'utf8').matchAll(/<figure(?![^>]*data-hash="off")[^>]*\bdata-instance="([^"]+)"/g),
+  ].map((m) => m[1]),
 }));
 
 /** What dist/sw.js precaches: its cache name and the URLs of its files. */
@@ -125,7 +127,7 @@ export function readProbe(page: EnginePage): Promise<{ errors: string[]; externa
   });
 }
 
-const figure = (id: string) => `figure[data-widget="${id}"]`;
+const figure = (id: string) => `figure[data-instance="${id}"]`;
 
 /** Polls `read` until `done` holds (or the time runs out); returns the last value read. */
 async function poll<T>(read: () => Promise<T>, done: (v: T) => boolean, ms = 10_000): Promise<T> {
@@ -380,7 +382,7 @@ export function engineSuite(spec: EngineSpec): void {
       page = await engine.newPage(site.url);
       await page.goto(site.url + url);
       const found = await page.evaluate(() =>
-        [...document.querySelectorAll<HTMLElement>('figure.widget[data-widget]')].map((f) => f.dataset.widget!),
+        [...document.querySelectorAll<HTMLElement>('figure.widget[data-widget]:not([data-hash="off"])')].map((f) => f.dataset.instance!),
       );
       expect(found, `the widgets of ${url}`).toEqual(widgets);
       // a scroll engages the reader: every widget near the viewport loads its WebGL view

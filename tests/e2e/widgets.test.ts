@@ -412,7 +412,8 @@ describe('the same widget twice on one page', () => {
     });
     fs.rmSync(content, { recursive: true, force: true });
     if (b.status !== 0) throw new Error(`fixture build failed:\n${b.stdout.slice(-1500)}\n${b.stderr.slice(-1500)}`);
-    const page = fs.readdirSync(path.join(out, 'chapitre-2'))[0];
+    // the fixture's lesson (the chapter's self-test page is built beside it)
+    const page = fs.readdirSync(path.join(out, 'chapitre-2')).find((d) => d !== 'auto-evaluation');
     ({ server, url } = (await serve({ dir: out, port: 0 })) as { server: Server; url: string });
     url = `${url.replace(/\/$/, '')}/chapitre-2/${page}/`;
     browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_FLAGS });

@@ -128,13 +128,14 @@ export function startWidgets(): void {
         if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
       });
     }
-    page.hosts.set(id, host);
+    // an exercise's figures are the quiz's: no link sets them
+    if (figure.dataset.hash !== 'off') page.hosts.set(id, host);
     hosts.set(id, host);
   }
   page.fromHash();
   addEventListener('hashchange', () => page.fromHash());
 
-  const byFigure = new Map([...page.hosts.values()].map((h) => [h.figure, h]));
+  const byFigure = new Map([...hosts.values()].map((h) => [h.figure, h]));
   const near = new Set<Host>();
 
   // The WebGL view comes when the reader engages with the page (a touch, a key, a scroll),

@@ -100,18 +100,31 @@ describe('exercises', () => {
     await context.close();
   });
 
-  it('keeps the progress across a reload, and shows it on the chapter’s self-test', async () => {
-    const { context, page } = await newPage(site);
+  it('draws another exercise of the same kind; keeps the progress across a reload, and shows it on the self-test', async () => {
+    const { context, page, w } = await newPage(site);
     const ex = made('slerp-en-t', 9);
     await page.goto(`${site.url}/chapitre-2/slerp/#slerp-en-t?graine=9`, { waitUntil: 'networkidle' });
     await ready(page);
     await answer(page, ex.id, ex.answer);
     await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    // another exercise of the same kind: a new seed in the URL, its statement typeset by KaTeX in the browser
+    const before = await card(page, ex.id).locator('.exercise-statement').innerHTML();
+    await card(page, ex.id).locator('.exercise-next').click();
+    await expect.poll(() => page.evaluate(() => location.hash)).toMatch(/^#slerp-en-t\?graine=\d+$/);
+    const seed = Number(await card(page, ex.id).getAttribute('data-graine'));
+    expect(page.url()).toContain(`graine=${seed}`);
+    const next = made(ex.id, seed);
+    await expect.poll(() => card(page, ex.id).locator('.exercise-statement .katex').count()).toBeGreaterThan(0);
+    expect(await card(page, ex.id).locator('.exercise-statement').innerHTML()).not.toBe(before);
+    expect(await card(page, ex.id).locator('.exercise-input').inputValue()).toBe('');
+    await answer(page, ex.id, next.answer);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
     await page.goto(`${site.url}/chapitre-2/auto-evaluation/`, { waitUntil: 'networkidle' });
     await page.reload({ waitUntil: 'networkidle' });
     await ready(page);
     const status = page.locator(`[data-progress] li[data-generateur="${ex.id}"] .progress-status`);
-    await expect.poll(() => status.textContent()).toBe('en cours (1 réussite sur 1 essai)');
+    await expect.poll(() => status.textContent()).toBe('en cours (2 réussites sur 2 essais)');
+    expect(w.errors).toEqual([]);
     await context.close();
   });
 

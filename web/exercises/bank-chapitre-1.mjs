@@ -415,7 +415,7 @@ export const placerPoint = {
     return {
       statement: `Placez sur la figure le point de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$, en le faisant glisser ou avec les réglages $r$ et $\\theta$, puis vérifiez.`,
       expected: [r, core.radians(t)],
-      options: { canonical: false, unit: 'deg', tol: 0.05 },
+      options: { canonical: false, unit: 'deg', tol: 0.05, tolRad: core.radians(1) },
       format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
       answer: txtTuple([cr, txtDeg(ctDeg)]),
       hints: [

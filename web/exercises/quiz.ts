@@ -36,7 +36,6 @@ const REASONS: Record<string, string> = {
   inversion: 'latitude et angle polaire confondus',
   'chemin-long': 'chemin le plus long',
   'vitesse-constante': 'vitesse de nlerp',
-  choix: 'mauvais choix',
 };
 
 /** The parse failures: not an answer, so not an attempt. */
@@ -222,7 +221,7 @@ class Card {
     const unread = !result.correct && UNREAD.has(result.reason);
     if (unread) {
       await this.readBack();
-      this.say(result.reason, `Réponse illisible : ${result.message}`, null);
+      this.say(result.reason, `Réponse illisible, non comptée : ${result.message}`, null);
       this.input?.focus();
       return;
     }

@@ -54,8 +54,8 @@ export function showProgress(progress: Progress, notice: string): void {
     const ids = (s.dataset.ids ?? '').split(' ').filter(Boolean);
     const n = ids.filter((id) => mastered(progress.generators[id])).length;
     const tried = ids.filter((id) => progress.generators[id]?.attempts).length;
-    const mastered = n === 0 ? 'aucun type d’exercice maîtrisé' : `${n} type${n > 1 ? 's' : ''} d’exercice maîtrisé${n > 1 ? 's' : ''}`;
-    s.textContent = `Votre progression\u00a0: ${mastered} sur ${ids.length}, ${tried === 0 ? 'aucun' : tried} essayé${tried > 1 ? 's' : ''}.`;
+    const done = n === 0 ? 'aucun type d’exercice maîtrisé' : `${n} type${n > 1 ? 's' : ''} d’exercice maîtrisé${n > 1 ? 's' : ''}`;
+    s.textContent = `Votre progression\u00a0: ${done} sur ${ids.length}, ${tried === 0 ? 'aucun' : tried} essayé${tried > 1 ? 's' : ''}.`;
   }
   if (notice) notify(notice);
 }

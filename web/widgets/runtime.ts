@@ -67,6 +67,10 @@ class Page {
     pageNotice('');
     for (const h of this.hosts.values()) h.clearNotice('link');
     if (!target) return;
+    // `#<generateur>?graine=<n>` names an exercise of the page (web/exercises/quiz.ts), not a figure
+    for (const id of target.widgets.keys())
+      if (document.querySelector(`article.exercise[data-generateur="${CSS.escape(id)}"]`)) target.widgets.delete(id);
+    if (!target.widgets.size && target.slide === null) return;
     this.slide = target.slide;
     const missing = [...target.widgets.keys()].filter((id) => !this.hosts.has(id));
     if (missing.length) {
@@ -136,11 +140,14 @@ export function startWidgets({ hash = true }: RuntimeOptions = {}): Map<string, 
       /* the build wrote it; defaults if it was damaged */
     }
     const host = new Host(figure, id, e, parseState(e.model.fields, initial).state, pool);
-    if (hash)
+    // an exercise's figures (data-hash="off": an answer, a comparison) stay out of the URL,
+    // and no link sets them; on a slide page (hash: false) the deck owns the URL
+    if (hash && figure.dataset.hash !== 'off') {
       host.subscribe((c) => {
         if ((c.origin === 'user' || c.origin === 'reset') && Object.keys(c.patch).length) page.changed(id);
       });
-    page.hosts.set(id, host);
+    }
+    if (figure.dataset.hash !== 'off') page.hosts.set(id, host);
     hosts.set(id, host);
   }
   if (hash) {
@@ -148,7 +155,7 @@ export function startWidgets({ hash = true }: RuntimeOptions = {}): Map<string, 
     addEventListener('hashchange', () => page.fromHash());
   }
 
-  const byFigure = new Map([...page.hosts.values()].map((h) => [h.figure, h]));
+  const byFigure = new Map([...hosts.values()].map((h) => [h.figure, h]));
   const near = new Set<Host>();
 
   // The WebGL view comes when the reader engages with the page (a touch, a key, a scroll),

@@ -108,4 +108,25 @@ describe('splitLesson', () => {
     expect(a.map((x) => x.n)).toEqual(a.map((_, i) => i + 1));
     expect(splitLesson(lesson(html))).toEqual(a);
   });
+
+  it('a lead-in ending with « : » stays with its formula on the next slide rather than end a slide', () => {
+    const filler = para(`${'x'.repeat(92 * (LINES_PER_SLIDE - 3))}.`);
+    const lead = para('Le produit vaut\u00a0:');
+    const formula = '<span class="katex-display"><span class="katex">M = HPB</span></span>';
+    const s = splitLesson(lesson(`<h2 id="a">A</h2>${filler}${lead}${formula}<p>où H tourne autour de y.</p>`));
+    const withLead = s.find((x) => x.html.includes('Le produit vaut'))!;
+    expect(withLead.html, 'the lead-in, its formula and the « où… » sentence on one slide').toContain('M = HPB');
+    expect(withLead.html).toContain('où H tourne');
+    expect(withLead.html, 'the filler stayed behind').not.toContain('xxxx');
+  });
+
+  it('the lesson’s quiz becomes one « Testez-vous » slide listing its exercises, linked to the lesson, with no figure', () => {
+    const quiz = `<section class="quiz"><h2 id="testez-vous">Testez-vous</h2><article class="exercise" id="exercice-a"><h3 class="exercise-title">Slerp en t</h3>${widget('slerp')}</article><article class="exercise" id="exercice-b"><div><h3 class="exercise-title">Nlerp contre slerp</h3></div></article></section>`;
+    const s = splitLesson(lesson(`<h2 id="a">A</h2><p>texte</p>${quiz}`));
+    const last = s[s.length - 1];
+    expect([last.kind, last.title, last.anchor, last.widget]).toEqual(['question', 'Testez-vous', 'testez-vous', null]);
+    expect(last.html).toContain('<a href="../#exercice-a">Slerp en t</a>');
+    expect(last.html).toContain('<a href="../#exercice-b">Nlerp contre slerp</a>');
+    expect(last.html).not.toContain('<figure');
+  });
 });

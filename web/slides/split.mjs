@@ -96,6 +96,25 @@ export function blockLines(node) {
   }
 }
 
+/** Calls `fn` on every element under `node`, in document order. */
+function visitElements(/** @type {Element} */ node, /** @type {(el: Element) => void} */ fn) {
+  for (const c of node.children) {
+    if (c.type !== 'element') continue;
+    fn(c);
+    visitElements(c, fn);
+  }
+}
+
+/** The first element under `node` with the class `name`, or undefined. */
+function findClass(/** @type {Element} */ node, /** @type {string} */ name) {
+  /** @type {Element | undefined} */
+  let found;
+  visitElements(node, (el) => {
+    if (!found && hasClass(el, name)) found = el;
+  });
+  return found;
+}
+
 /** A block of running text (not a heading, a marker, notes, a widget or a question). */
 const isText = (/** @type {Node} */ n) =>
   !(
@@ -296,6 +315,43 @@ export function splitLesson({ html, title, summary, chapter }) {
     };
   };
 
+  /** A « Testez-vous » slide: the quiz's exercises by title, each linked to the lesson's page. */
+  const flushQuiz = (/** @type {Element} */ quiz) => {
+    const h2 = quiz.children.find((c) => isEl(/** @type {Node} */ (c), 'h2'));
+    section = {
+      title: h2 ? toText(/** @type {Element} */ (h2)).trim() : 'Testez-vous',
+      kicker: '',
+      anchor: /** @type {string | undefined} */ (/** @type {Element | undefined} */ (h2)?.properties?.id) ?? null,
+    };
+    open('question');
+    /** @type {import('hast').ElementContent[]} */
+    const items = [];
+    visitElements(quiz, (el) => {
+      if (el.tagName !== 'article' || !hasClass(el, 'exercise')) return;
+      const title = el.children.find((c) => hasClass(/** @type {Node} */ (c), 'exercise-title')) ?? findClass(el, 'exercise-title');
+      const text = title ? toText(/** @type {Element} */ (title)).trim() : '';
+      if (!text) return;
+      items.push({
+        type: 'element',
+        tagName: 'li',
+        properties: {},
+        children: [
+          { type: 'element', tagName: 'a', properties: { href: `../#${el.properties.id}` }, children: [{ type: 'text', value: text }] },
+        ],
+      });
+    });
+    cur.body.push(
+      {
+        type: 'element',
+        tagName: 'p',
+        properties: {},
+        children: [{ type: 'text', value: 'Chacun les fait sur la page de la leçon, à son rythme\u00a0:' }],
+      },
+      { type: 'element', tagName: 'ul', properties: {}, children: items },
+    );
+    cur.lines = Infinity;
+  };
+
   for (let i = 0; i < blocks.length; i++) {
     const node = blocks[i];
     if (node.type === 'element' && (node.tagName === 'h2' || node.tagName === 'h3')) {
@@ -325,6 +381,11 @@ export function splitLesson({ html, title, summary, chapter }) {
       cur.widget = /** @type {string} */ (props.dataInstance ?? null);
       cur.widgetId = /** @type {string} */ (props.dataWidget ?? null);
       cur.lines = Infinity; // whatever follows goes on the next slide
+      continue;
+    }
+    if (isEl(node, 'section') && hasClass(node, 'quiz')) {
+      // the lesson's quiz is answered on the lesson's page, by each student: the slide lists it
+      flushQuiz(/** @type {Element} */ (node));
       continue;
     }
     if (hasClass(node, 'bloc-verifiez')) {

@@ -246,7 +246,7 @@ describe('inside an <iframe> of another site', () => {
 
 describe('« Copier le code d’intégration »', () => {
   const expected = (t: string) =>
-    `<iframe src="${site.url}/figure/slerp/#slerp?h0=0&amp;p0=0&amp;b0=0&amp;h1=150&amp;p1=-30&amp;b1=60&amp;t=${t}&amp;way=court" title="Slerp entre deux orientations" width="960" height="600" loading="lazy" style="border:0;max-width:100%"></iframe>`;
+    `<iframe src="${site.url}/figure/slerp/#slerp?h0=0&amp;p0=0&amp;b0=0&amp;h1=150&amp;p1=-30&amp;b1=60&amp;t=${t}&amp;way=court" title="Slerp entre deux orientations" width="960" height="760" loading="lazy" style="border:0;max-width:100%"></iframe>`;
 
   it('on a lesson page copies the <iframe> of the current state; pasted into another site’s page, it shows that state', async () => {
     const w = await open();

@@ -156,15 +156,65 @@ describe('slide view', () => {
     // hidden, the toolbar lets a finger through; a tap on the slide brings it
     const toolbarShown = () => page.evaluate(() => getComputedStyle(document.querySelector('.deck-toolbar')!).pointerEvents !== 'none');
     expect(await toolbarShown(), 'the toolbar starts hidden and lets touches through').toBe(false);
-    await page.touchscreen.tap(420, 120);
+    await page.touchscreen.tap(420, 30);
     await expect.poll(toolbarShown, 'a tap shows the toolbar').toBe(true);
-    await page.touchscreen.tap(420, 120);
+    await page.touchscreen.tap(420, 30);
     await expect.poll(toolbarShown, 'a second tap hides it').toBe(false);
     // a swipe that starts on the widget's view is the widget's gesture
     const box = (await page.locator('.slide:not([hidden]) .widget-stage').boundingBox())!;
     await swipe([box.x + box.width * 0.7, box.y + box.height / 2], [box.x + box.width * 0.2, box.y + box.height / 2]);
     await page.waitForTimeout(300);
     expect(await shown(page), 'a swipe on the widget leaves the slide').toBe(slerpSlide);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('a remote’s PageDown moves the slides after a figure’s button or slider was used; the slider keeps its arrows, and no letter fires from it', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url + DECK}#${slerpSlide}`, { waitUntil: 'load' });
+    await widgetsReady(page);
+    await page.locator('.slide:not([hidden]) figure.widget button[data-action]').first().focus();
+    await page.keyboard.press('PageDown');
+    await expect.poll(() => shown(page), 'PageDown with a figure’s button focused: the next slide').toBe(slerpSlide + 1);
+    await page.keyboard.press('PageUp');
+    await expect.poll(() => shown(page)).toBe(slerpSlide);
+    await page.locator('#slerp-t-range').focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => readT(page), 'the slider keeps its arrows').toBe('0,36');
+    expect(await shown(page)).toBe(slerpSlide);
+    await page.keyboard.press('b');
+    await page.waitForTimeout(200);
+    expect(await page.locator('.deck-blackout').isVisible(), 'no letter shortcut while a widget control has focus').toBe(false);
+    await page.keyboard.press('PageDown');
+    await expect.poll(() => shown(page), 'PageDown with the slider focused: the next slide').toBe(slerpSlide + 1);
+    await page.keyboard.press('PageUp');
+    await expect.poll(() => readT(page), 'the slider did not take PageDown').toBe('0,36');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('the overview moves by arrows between thumbnails; a link to a figure not in the lesson opens slide 1', async () => {
+    const { context, page, w } = await newPage(site);
+    await page.goto(`${site.url + DECK}#3`, { waitUntil: 'load' });
+    await page.keyboard.press('o');
+    const focused = () =>
+      page.evaluate(() => document.activeElement?.querySelector('.deck-thumb-label')?.textContent?.match(/^(\d+)\./)?.[1]);
+    await expect.poll(focused).toBe('3');
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(focused, 'ArrowRight: the next thumbnail').toBe('4');
+    await page.keyboard.press('ArrowLeft');
+    await page.keyboard.press('ArrowLeft');
+    await expect.poll(focused).toBe('2');
+    await page.keyboard.press('End');
+    await page.keyboard.press('Enter');
+    const total = await page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-stage')!.dataset.total));
+    await expect.poll(() => shown(page), 'Enter on the last thumbnail').toBe(total);
+    await page.goto(`${site.url + DECK}#absente?t=0.5`);
+    await expect.poll(() => shown(page)).toBe(1);
+    expect(await page.locator('[data-deck="previous"]').first().isDisabled(), 'on slide 1, « Précédente » is off').toBe(true);
+    await expect.poll(() => page.locator('.deck-notice').textContent()).toContain('absente');
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => shown(page), 'the first ArrowRight goes to slide 2').toBe(2);
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -398,11 +448,45 @@ describe('presenter and audience windows', () => {
     expect(w.external).toEqual([]);
   });
 
+  it('a window opened on a link with a state (#n?t=…) keeps that state, and the other window follows it', async () => {
+    await audience.evaluate(() => (window as unknown as { maths3dDeck: { go(n: number): void } }).maths3dDeck.go(1));
+    // the presenter's window closed, then opened again on a link that gives a state
+    await presenter.close();
+    presenter = await context.newPage();
+    listen(presenter, w);
+    await presenter.goto(`${site.url}${PRESENTER}#${slerpSlide}?t=0.8`, { waitUntil: 'load' });
+    await widgetsReady(presenter);
+    await expect.poll(() => readT(presenter), 'the link’s state in the window opened on it').toBe('0,80');
+    await expect.poll(() => shown(audience), 'the other window goes to the link’s slide').toBe(slerpSlide);
+    await expect.poll(() => readT(audience), 'and takes its state').toBe('0,80');
+  });
+
+  it('a flood of 20,000 messages on the channel costs one update: the windows answer at once and end in the last state', async () => {
+    const third = await context.newPage();
+    listen(third, w);
+    await third.goto(`${site.url}/`, { waitUntil: 'load' });
+    const started = Date.now();
+    await third.evaluate((slide) => {
+      const c = new BroadcastChannel('maths3d-diapos:chapitre-2/slerp');
+      for (let i = 0; i < 10_000; i++) c.postMessage({ type: 'slide', n: 1 + (i % 20) });
+      for (let i = 0; i < 10_000; i++) c.postMessage({ type: 'widget', id: 'slerp', patch: { t: (i % 100) / 100, way: ['long'] } });
+      c.postMessage({ type: 'slide', n: slide });
+    }, slerpSlide);
+    await expect.poll(() => shown(audience), 'the last slide of the flood').toBe(slerpSlide);
+    await expect.poll(() => readT(audience), 'the last state of the flood').toBe('0,99');
+    const took = Date.now() - started;
+    expect(took, `the flood was applied in ${took} ms`).toBeLessThan(5_000);
+    expect(await audience.locator('.slide:not([hidden]) input[value="long"]').isChecked(), 'a list is not a choice: way stays').toBe(false);
+    await third.close();
+  });
+
   it('axe-core finds no violation in either window', async () => {
     for (const [name, page] of [
       ['audience', audience],
       ['présentateur', presenter],
     ] as const) {
+      // a slide's entrance (a fade) finished: axe measures the colours at rest
+      await page.waitForFunction(() => document.getAnimations().every((a) => a.playState !== 'running'));
       await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
       const violations = await page.evaluate(async () => {
         // @ts-expect-error axe is global once injected

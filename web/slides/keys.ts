@@ -67,19 +67,30 @@ export function commandOf(e: KeyLike, letters: boolean): Command | null {
   return SINGLE[e.key.toLowerCase()] ?? null;
 }
 
-/** Elements whose own keys always win: a widget (its sliders keep their arrows), text fields. */
-const OWN_KEYS = 'figure.widget, input, select, textarea, [contenteditable]:not([contenteditable="false"]), dialog[open]';
+/** Elements whose own keys always win, whatever the key: text fields, an open dialog. */
+const OWN_KEYS =
+  'input:not([type="range"]):not([type="radio"]):not([type="checkbox"]), select, textarea, [contenteditable]:not([contenteditable="false"]), dialog[open]';
+/** Controls that keep the arrows, Home and End (APG: slider, radio group). */
+const ARROW_KEYS = 'input[type="range"], input[type="radio"], [role="slider"], [role="radiogroup"]';
+const ARROWS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'Home', 'End']);
+/** Inside a widget, single characters are the control's (the help says so): none is a shortcut there. */
+const WIDGET = 'figure.widget';
 /** Elements that Space and Enter press or follow. */
-const PRESSABLE = 'button, a[href], summary, [role="button"], [role="switch"], [role="checkbox"]';
+const PRESSABLE = 'button, a[href], summary, input, [role="button"], [role="switch"], [role="checkbox"], [role="radio"]';
 
 /**
- * True when the deck must leave this key to the focused element: every key in a widget (its
- * controls, its buttons, its view), a text field or an open dialog; Space and Enter on a button
- * or a link (which press or follow it). Outside widgets, a button or a link has no use for the
- * arrows, so a presenter who clicked « Suivante » goes on with the keyboard.
+ * True when the deck must leave this key to the focused element: every key in a text field or
+ * an open dialog; the arrows, Home and End on a slider or a radio button (a slider keeps its
+ * arrows); Space and Enter on a button, a link or a box (which press or follow it); single
+ * characters anywhere in a widget (no letter shortcut fires while a widget's control has
+ * focus). PageUp and PageDown (what a presentation remote sends) always move
+ * the slides outside text fields: an instructor who has just moved a slider or pressed
+ * « Lancer l’animation » goes on with the remote.
  */
 export function leavesKey(target: EventTarget | null, key: string): boolean {
   if (!(target instanceof Element)) return false;
   if (target.closest(OWN_KEYS)) return true;
-  return (key === ' ' || key === 'Enter') && !!target.closest(PRESSABLE);
+  if (ARROWS.has(key) && target.closest(ARROW_KEYS)) return true;
+  if ((key === ' ' || key === 'Enter') && target.closest(PRESSABLE)) return true;
+  return key.length === 1 && !!target.closest(WIDGET);
 }

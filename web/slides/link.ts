@@ -75,7 +75,8 @@ export class DeckLink {
     } else {
       const ids = [...target.widgets.keys()];
       const n = this.deck.slides.findIndex((s) => s.dataset.instance && ids.includes(s.dataset.instance)) + 1;
-      if (n) this.deck.go(n, 'link');
+      // a figure not in this lesson: slide 1 (applyTo says which part of the link is ignored)
+      this.deck.go(n || 1, 'link');
       for (const [id, params] of target.widgets) this.applyTo(id, params, target.malformed);
     }
     this.linkSlide = this.deck.current;
@@ -108,6 +109,11 @@ export class DeckLink {
   }
 
   private applyTo(id: string, params: Record<string, string>, malformed: boolean): void {
+    if (!this.deck.slides.some((s) => s.dataset.instance === id)) {
+      // no slide shows it: say so now, not once the widgets run (they may never, on a text slide)
+      deckNotice(`Le lien vise une figure ${echo(id)} qui n’est pas dans cette leçon : cette partie du lien est ignorée.`);
+      return;
+    }
     this.later(() => {
       const host = this.hosts.get(id);
       if (host) this.apply!(host, params, malformed);

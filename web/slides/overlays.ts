@@ -58,6 +58,23 @@ function setupOverview(deck: Deck): void {
     // (the event comes a moment after close(): the overview may have been opened again since)
     if (!dialog.open) list.replaceChildren();
   });
+  // arrows move between thumbnails (up and down by a row of the grid), Home and End to the ends
+  list.addEventListener('keydown', (e) => {
+    const thumbs = [...list.querySelectorAll<HTMLElement>('.deck-thumb')];
+    const i = thumbs.indexOf(document.activeElement as HTMLElement);
+    if (i < 0 || e.ctrlKey || e.altKey || e.metaKey) return;
+    const top = thumbs[0].offsetTop;
+    const columns = Math.max(1, thumbs.filter((t) => t.offsetTop === top).length);
+    const step: Record<string, number> = { ArrowRight: 1, ArrowLeft: -1, ArrowDown: columns, ArrowUp: -columns };
+    let j: number | null = null;
+    if (e.key in step) j = Math.min(thumbs.length - 1, Math.max(0, i + step[e.key]));
+    else if (e.key === 'Home') j = 0;
+    else if (e.key === 'End') j = thumbs.length - 1;
+    if (j === null) return;
+    e.preventDefault();
+    e.stopPropagation();
+    thumbs[j].focus();
+  });
   deck.handlers.set('overview', () => (dialog.open ? dialog.close() : open()));
 }
 

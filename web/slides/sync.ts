@@ -19,10 +19,23 @@ type Message =
 /** The channel's name for a lesson (`chapitre-2/slerp`). */
 export const channelName = (lesson: string) => `maths3d-diapos:${lesson}`;
 
-/** Only the keys of `patch` that are valid values of the host's fields (another window is outside input too). */
-function validPatch(host: Host, patch: Record<string, unknown>): State {
+/** A value another window may send for a field: a number, a string, a boolean, or numbers for a field whose value is a list. */
+function plain(v: unknown, listField: boolean): boolean {
+  if (typeof v === 'number' || typeof v === 'string' || typeof v === 'boolean') return true;
+  return listField && Array.isArray(v) && v.length <= 16 && v.every((x) => typeof x === 'number');
+}
+
+/**
+ * Only the keys of `patch` that are the host's fields with valid values (another window is
+ * outside input too): read field by field, so a huge patch costs no more than a small one.
+ */
+function validPatch(host: Host, patch: unknown): State {
   const out: State = {};
-  for (const [k, v] of Object.entries(patch ?? {})) {
+  if (!patch || typeof patch !== 'object') return out;
+  for (const [k, f] of Object.entries(host.model.fields)) {
+    if (!Object.hasOwn(patch, k)) continue;
+    const v = (patch as Record<string, unknown>)[k];
+    if (!plain(v, Array.isArray(f.default))) continue;
     const { state, errors } = parseState(host.model.fields, { [k]: v });
     if (!errors.length) out[k] = state[k];
   }
@@ -31,12 +44,20 @@ function validPatch(host: Host, patch: Record<string, unknown>): State {
 
 export class DeckSync {
   private readonly channel: BroadcastChannel | null;
+  private queue: Message[] = [];
 
   constructor(
     lesson: string,
     private readonly deck: Deck,
     private readonly hosts: Map<string, Host>,
-    { quiet = false } = {},
+    {
+      quiet = false,
+      linked = null,
+    }: {
+      quiet?: boolean;
+      /** what this window's link set (its slide, its widgets): it wins over the other window's state */
+      linked?: { ids: string[] } | null;
+    } = {},
   ) {
     if (typeof BroadcastChannel !== 'function') {
       this.channel = null;
@@ -47,7 +68,7 @@ export class DeckSync {
       return;
     }
     this.channel = new BroadcastChannel(channelName(lesson));
-    this.channel.onmessage = (e) => this.receive(e.data as Message);
+    this.channel.onmessage = (e) => this.enqueue(e.data as Message);
     deck.onChange((n, origin) => {
       if (origin !== 'remote') this.send({ type: 'slide', n });
     });
@@ -59,7 +80,22 @@ export class DeckSync {
       });
     }
     this.send({ type: 'hello' });
+    if (linked) {
+      // opened on a link (`#7?t=0.8`): the link is what the instructor asked for; the other
+      // window's answer to hello gives the rest, not these
+      this.linked = new Set(linked.ids);
+      this.keepSlide = true;
+      this.send({ type: 'slide', n: deck.current });
+      for (const id of linked.ids) {
+        const h = hosts.get(id);
+        if (h) this.send({ type: 'widget', id, patch: { ...h.state } });
+      }
+    }
   }
+
+  /** The widgets (and the slide) this window's link set: the first answer to hello leaves them. */
+  private linked = new Set<string>();
+  private keepSlide = false;
 
   /** False when the browser cannot link windows. */
   get available(): boolean {
@@ -70,6 +106,41 @@ export class DeckSync {
     this.channel?.postMessage(m);
   }
 
+  /**
+   * Messages wait a moment and are applied together: of a burst, the last slide and each
+   * widget's merged patch only (a flood of messages costs one update, not one each).
+   */
+  private enqueue(m: Message): void {
+    if (!m || typeof m !== 'object') return;
+    this.queue.push(m);
+    if (this.queue.length === 1) setTimeout(() => this.flush(), 0);
+  }
+
+  private flush(): void {
+    const batch = this.queue;
+    this.queue = [];
+    let slide: unknown;
+    const patches = new Map<string, Record<string, unknown>>();
+    const flushPatches = () => {
+      for (const [id, patch] of patches) this.applyState(id, patch);
+      patches.clear();
+    };
+    for (const m of batch) {
+      if (m.type === 'slide') slide = m.n;
+      else if (m.type === 'widget' && typeof m.id === 'string' && m.patch && typeof m.patch === 'object') {
+        if (this.hosts.has(m.id)) patches.set(m.id, { ...patches.get(m.id), ...validPatch(this.hosts.get(m.id)!, m.patch) });
+      } else {
+        // a hello, a whole state or an action: in order, after the changes before it
+        flushPatches();
+        if (slide !== undefined) this.slide(slide);
+        slide = undefined;
+        this.receive(m);
+      }
+    }
+    flushPatches();
+    if (slide !== undefined) this.slide(slide);
+  }
+
   private receive(m: Message): void {
     if (!m || typeof m !== 'object') return;
     if (m.type === 'hello') {
@@ -77,8 +148,15 @@ export class DeckSync {
       for (const [id, h] of this.hosts) widgets[id] = { ...h.state };
       this.send({ type: 'state', slide: this.deck.current, widgets });
     } else if (m.type === 'state') {
-      for (const [id, state] of Object.entries(m.widgets ?? {})) this.applyState(id, state);
-      this.slide(m.slide);
+      const widgets: unknown = m.widgets;
+      if (widgets && typeof widgets === 'object') {
+        for (const id of this.hosts.keys()) {
+          if (Object.hasOwn(widgets, id) && !this.linked.has(id)) this.applyState(id, (widgets as Record<string, unknown>)[id]);
+        }
+      }
+      if (!this.keepSlide) this.slide(m.slide);
+      this.linked.clear();
+      this.keepSlide = false;
     } else if (m.type === 'slide') this.slide(m.n);
     else if (m.type === 'widget') this.applyState(m.id, m.patch);
     else if (m.type === 'action') {
@@ -91,7 +169,7 @@ export class DeckSync {
     if (typeof n === 'number' && Number.isInteger(n) && n >= 1 && n <= this.deck.total) this.deck.go(n, 'remote');
   }
 
-  private applyState(id: string, patch: State): void {
+  private applyState(id: string, patch: unknown): void {
     const host = this.hosts.get(id);
     if (host) host.set(validPatch(host, patch), 'remote');
   }

@@ -8,6 +8,7 @@ import { DeckLink } from './link';
 import { liveWidgets } from './live';
 import { setupOverlays } from './overlays';
 import { DeckSync } from './sync';
+import { decodeHash } from '../widgets/state.mjs';
 
 /** Starts a deck window; `other` names the other window (`window.open` target). */
 export function startDeckWindow(other: string): { deck: Deck; ready: Promise<DeckSync | null> } {
@@ -17,14 +18,20 @@ export function startDeckWindow(other: string): { deck: Deck; ready: Promise<Dec
   const deck = new Deck(root);
   setupOverlays(deck);
   const link = new DeckLink(deck);
+  // what the link at opening sets (a slide and a widget's state) wins over the other window's
+  const opened = decodeHash(location.hash);
+  const linkedIds = opened ? [...opened.widgets.keys()] : [];
   link.read();
+  const slideWidget = opened?.params ? deck.slide(deck.current)?.dataset.instance : undefined;
+  if (slideWidget) linkedIds.push(slideWidget);
+  const linked = linkedIds.length ? { ids: linkedIds } : null;
   const lesson = document.body.dataset.lesson ?? '';
   const quiet = document.body.dataset.view === 'audience';
   let sync: DeckSync | null = null;
   const ready = liveWidgets(deck).then(
     ({ hosts, applyLink }) => {
       link.attach(hosts, applyLink);
-      sync = new DeckSync(lesson, deck, hosts, { quiet });
+      sync = new DeckSync(lesson, deck, hosts, { quiet, linked });
       return sync;
     },
     () => {

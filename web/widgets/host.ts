@@ -595,7 +595,7 @@ export class Host implements HostApi {
 }
 
 /** The size an embed asks for: room for the figure and its controls side by side. */
-const EMBED_SIZE = { normal: [800, 500], wide: [960, 600] } as const;
+const EMBED_SIZE = { normal: [800, 500], wide: [960, 760] } as const;
 
 /**
  * The <iframe> code of a widget's figure page in a state (`params`: serialize()'s `k=v&…`).

@@ -99,7 +99,7 @@ export function decodeHash(hash) {
   const single = h.match(SINGLE);
   if (single) {
     /** @type {Record<string, string>} */
-    const params = {};
+    const params = Object.create(null);
     for (const part of single[2].split('&')) {
       if (!part) continue;
       const i = part.indexOf('=');
@@ -128,7 +128,7 @@ export function decodeHash(hash) {
     }
     const v = dec(m[3]);
     if (v === null) continue;
-    const params = out.widgets.get(m[1]) ?? {};
+    const params = out.widgets.get(m[1]) ?? Object.create(null);
     params[m[2]] = v;
     out.widgets.set(m[1], params);
   }

@@ -83,7 +83,6 @@ async function lag(from: Page, to: Page, kind: 'slide' | 'widget'): Promise<numb
   return (await first(to, ['remote'])) - (await first(from, ['user', 'reset']));
 }
 
-
 /** Pixels of the shown widget's stage, to tell that its drawing changed. */
 const stageShot = (page: Page) => page.locator('.deck-viewport > .deck-stage > .slide:not([hidden]) .widget-stage').screenshot();
 

@@ -2,7 +2,9 @@
 // Debian's Chromium driven by playwright-core, and a few probes (console errors, requests to
 // other origins, pixels of a widget).
 import { chromium, type Browser, type BrowserContext, type BrowserContextOptions, type Page } from 'playwright-core';
+import fs from 'node:fs';
 import type { Server } from 'node:http';
+import { createRequire } from 'node:module';
 import { CHROMIUM_FLAGS } from '../../scripts/chromium.mjs';
 import { serve } from '../../scripts/serve.mjs';
 
@@ -102,3 +104,24 @@ export async function stagePixels(page: Page, id: string): Promise<{ ink: number
 }
 
 export const PAGES = ['/', '/chapitre-1/polaires-plan/', '/chapitre-2/angles-euler/', '/chapitre-2/slerp/'];
+
+const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
+
+/**
+ * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
+ * lists selectors left out (hidden slides). The page is left with axe injected.
+ */
+export async function axeViolations(page: Page, exclude: string[] = []): Promise<string[]> {
+  await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
+  return page.evaluate(async (ex) => {
+    // @ts-expect-error axe is global once injected
+    const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, { resultTypes: ['violations'] });
+    return r.violations.map(
+      (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
+        `${v.id}: ${v.help} → ${v.nodes
+          .map((n) => n.target.join(' '))
+          .slice(0, 3)
+          .join(' | ')}`,
+    );
+  }, exclude);
+}

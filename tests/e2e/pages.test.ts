@@ -1,10 +1,6 @@
-// Every page loads with no console error and no request to another origin; every widget
-// draws pixels that are not blank; axe-core finds no violation, in both themes.
-import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { builtPages, pageUrl } from '../helpers/lessons';
-import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site } from './browser';
+import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, axeViolations } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -16,7 +12,6 @@ afterAll(async () => site?.close());
 const pages = builtPages()
   .filter((p) => p !== '404.html' && !p.includes('/diapos/'))
   .map(pageUrl);
-const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 describe('every page', () => {
   it.each(pages)('%s loads, runs its widgets, logs no error, asks no other origin', async (url) => {
@@ -39,18 +34,7 @@ describe('every page', () => {
       const { context, page } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
       await page.goto(site.url + url, { waitUntil: 'networkidle' });
       await scrollThrough(page);
-      await page.evaluate(axeSource);
-      const violations = await page.evaluate(async () => {
-        // @ts-expect-error axe is global once injected
-        const r = await axe.run(document, { resultTypes: ['violations'] });
-        return r.violations.map(
-          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
-            `${v.id}: ${v.help} → ${v.nodes
-              .map((n) => n.target.join(' '))
-              .slice(0, 3)
-              .join(' | ')}`,
-        );
-      });
+      const violations = await axeViolations(page);
       expect(violations, `axe (${scheme}) sur ${url}`).toEqual([]);
       await context.close();
     }

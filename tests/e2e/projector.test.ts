@@ -1,14 +1,6 @@
-// The projector theme on a lesson page (its settings block, web/slides/ProjectorSettings.astro,
-// is the one the slide view holds): switched on with the keyboard and remembered, applied
-// before the first paint (by theme.js alone), every text at least 7:1 against its background
-// in light and dark (computed from the rendered colours), thicker lines in the 3D view, the
-// brightness and contrast sliders driven by the keyboard and remembered, corrupt storage
-// ignored, and no axe-core violation (light and dark).
-import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { newPage, openSite, stagePixels, waitLive, type Site } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, axeViolations } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -18,7 +10,6 @@ afterAll(async () => site?.close());
 
 const LESSON = '/chapitre-2/angles-euler/';
 const KEY = 'maths3d:projecteur';
-const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 /** Stores projector settings for the site's origin, before any page of it loads. */
 async function store(page: Page, value: string): Promise<void> {
@@ -126,18 +117,7 @@ describe('projector theme', () => {
         .filter((t) => t.ratio < 7)
         .map((t) => `${t.where} « ${t.text} » ${t.fg} sur ${behind(t.bgs).join(',')} : ${t.ratio.toFixed(2)}`);
       expect(bad, `textes sous 7:1 (${scheme})`).toEqual([]);
-      await page.evaluate(axeSource);
-      const violations = await page.evaluate(async () => {
-        // @ts-expect-error axe is global once injected
-        const r = await axe.run(document, { resultTypes: ['violations'] });
-        return r.violations.map(
-          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
-            `${v.id}: ${v.help} → ${v.nodes
-              .map((n) => n.target.join(' '))
-              .slice(0, 3)
-              .join(' | ')}`,
-        );
-      });
+      const violations = await axeViolations(page);
       expect(violations, `axe (${scheme}, projecteur)`).toEqual([]);
       await context.close();
     },

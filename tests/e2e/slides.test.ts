@@ -6,12 +6,11 @@
 // single-key switch works and is remembered; axe-core finds nothing in either window; every
 // slide of every lesson fits its stage at 1024×768 and 1920×1080.
 import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import path from 'node:path';
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { builtPages, dist, pageUrl } from '../helpers/lessons';
-import { newPage, openSite, type Site, type Watch } from './browser';
+import { newPage, openSite, type Site, type Watch, axeViolations } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -27,7 +26,6 @@ const slerpSlide = Number(
     .readFileSync(path.join(dist, 'chapitre-2/slerp/diapos/index.html'), 'utf8')
     .match(/<section[^>]*data-n="(\d+)"[^>]*data-instance="slerp"/)?.[1],
 );
-const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
 const shown = (page: Page) =>
   page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-viewport > .deck-stage > .slide:not([hidden])')?.dataset.n));
@@ -482,19 +480,8 @@ describe('presenter and audience windows', () => {
     ] as const) {
       // a slide's entrance (a fade) finished: axe measures the colours at rest
       await page.waitForFunction(() => document.getAnimations().every((a) => a.playState !== 'running'));
-      await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
-      const violations = await page.evaluate(async () => {
-        // @ts-expect-error axe is global once injected
-        // hidden slides and notes are out of every reader's way (display: none): axe skips them
-        const r = await axe.run({ exclude: [['.slide[hidden]'], ['.presenter-note[hidden]']] }, { resultTypes: ['violations'] });
-        return r.violations.map(
-          (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
-            `${v.id}: ${v.help} → ${v.nodes
-              .map((n) => n.target.join(' '))
-              .slice(0, 3)
-              .join(' | ')}`,
-        );
-      });
+      // hidden slides and notes are out of every reader's way (display: none): axe skips them
+      const violations = await axeViolations(page, ['.slide[hidden]', '.presenter-note[hidden]']);
       expect(violations, `axe sur la fenêtre ${name}`).toEqual([]);
     }
   });

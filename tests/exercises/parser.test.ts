@@ -1,6 +1,7 @@
 // The answer parser through the wasm core and parseAnswer: a table of French inputs and their
 // values, the errors with the character they point at, and a fuzz run of 100,000 random texts
 // that never throws anything but a French parse error and never takes 5 ms.
+import { mulberry32 } from '../../web/exercises/rng.mjs';
 import { describe, expect, it } from 'vitest';
 import { isParseFailure, parseAnswer } from '../../web/exercises/answers.mjs';
 import { core } from '../helpers/core';
@@ -104,17 +105,7 @@ describe('a malformed answer gets a French message that points at the character'
   });
 });
 
-/** A small seeded PRNG (mulberry32): the same 100,000 texts on every run. */
-function mulberry32(seed: number) {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
+// the engine's seeded PRNG (web/exercises/rng.mjs): the same 100,000 texts on every run
 
 const ALPHABET = [
   ...'0123456789',

@@ -1,6 +1,6 @@
 // A lesson's slides (web/slides/split.mjs), from the same rendered HTML as its page.
 import { splitLesson, type Slide } from '../slides/split.mjs';
-import { chapterTitle, type Lesson } from './lessons';
+import { chapterTitle, lessonUrl, type Lesson } from './lessons';
 
 export type { Slide };
 
@@ -12,5 +12,6 @@ export function slidesOf(lesson: Lesson): Slide[] {
     title: lesson.data.title,
     summary: lesson.data.summary,
     chapter: `Chapitre ${lesson.data.chapter}\u00a0: ${chapterTitle(lesson.data.chapter)}`,
+    lessonHref: lessonUrl(lesson),
   });
 }

@@ -240,11 +240,12 @@ function htmlOf(/** @type {Node[]} */ nodes) {
 
 /**
  * Cuts a lesson into slides.
- * @param {{ html: string, title: string, summary: string, chapter: string }} lesson
- *   html: the lesson's rendered HTML (`lesson.rendered.html`); chapter: « Chapitre 2 : … »
+ * @param {{ html: string, title: string, summary: string, chapter: string, lessonHref?: string }} lesson
+ *   html: the lesson's rendered HTML (`lesson.rendered.html`); chapter: « Chapitre 2 : … »;
+ *   lessonHref: the lesson page's URL (the quiz slide links to its exercises there)
  * @returns {Slide[]}
  */
-export function splitLesson({ html, title, summary, chapter }) {
+export function splitLesson({ html, title, summary, chapter, lessonHref = '../' }) {
   const root = fromHtml(html, { fragment: true });
   const blocks = /** @type {Node[]} */ (root.children).filter((n) => n.type === 'element' || (n.type === 'text' && n.value.trim()));
 
@@ -336,7 +337,12 @@ export function splitLesson({ html, title, summary, chapter }) {
         tagName: 'li',
         properties: {},
         children: [
-          { type: 'element', tagName: 'a', properties: { href: `../#${el.properties.id}` }, children: [{ type: 'text', value: text }] },
+          {
+            type: 'element',
+            tagName: 'a',
+            properties: { href: `${lessonHref}#${el.properties.id}` },
+            children: [{ type: 'text', value: text }],
+          },
         ],
       });
     });

@@ -17,8 +17,9 @@ afterAll(async () => site?.close());
 const handouts = builtPages()
   .filter((p) => p.endsWith('/diapos/polycopie/index.html'))
   .map(pageUrl);
+// the lessons (a chapter's self-test page has no slides)
 const lessons = builtPages()
-  .filter((p) => /^chapitre-\d+\/[^/]+\/index\.html$/.test(p))
+  .filter((p) => /^chapitre-\d+\/[^/]+\/index\.html$/.test(p) && !p.includes('/auto-evaluation/'))
   .map(pageUrl);
 
 /** The rule, written again here: sixths of a page by row kind, pages filled in order. */

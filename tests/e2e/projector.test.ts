@@ -130,13 +130,13 @@ describe('projector theme', () => {
     const before = await stagePixels(page, 'euler-conventions');
     await openPanel(page);
     await page.locator('[data-projector-theme]').check();
-    await page.locator('figure[data-widget="euler-conventions"]').scrollIntoViewIfNeeded();
+    await page.locator('figure[data-instance="euler-conventions"]').scrollIntoViewIfNeeded();
     await page.waitForTimeout(500);
     const after = await stagePixels(page, 'euler-conventions');
     expect(after.ink, `share of drawn pixels: before ${before.ink.toFixed(4)}, after ${after.ink.toFixed(4)}`).toBeGreaterThan(
       before.ink * 1.3,
     );
-    await page.locator('figure[data-widget="euler-conventions"]').screenshot({ path: 'tests/.artifacts/projector-euler.png' });
+    await page.locator('figure[data-instance="euler-conventions"]').screenshot({ path: 'tests/.artifacts/projector-euler.png' });
     expect(w.errors).toEqual([]);
     await context.close();
   });

@@ -84,9 +84,9 @@ function around(text, index, length) {
  */
 export function checkPage(dist, page, contentDir = path.join(root, 'content')) {
   const html = fs.readFileSync(path.join(dist, page), 'utf8');
-  // a lesson may name NaN, undefined or Infinity as code (`NaN` in the Markdown): that is
-  // the word explained, not a broken value
-  const text = pageText(html.replace(/<code\b[^>]*>\s*(?:NaN|undefined|[+-]?Infinity)\s*<\/code>/g, ''));
+  // no exception, not even as code: a reader cannot tell a word explained from a value gone
+  // wrong; a lesson says « pas un nombre » instead
+  const text = pageText(html);
   const lesson = lessonFor(page, contentDir);
   const source = lesson ? fs.readFileSync(lesson, 'utf8') : '';
   const lessonName = lesson ? path.relative(root, lesson) : undefined;

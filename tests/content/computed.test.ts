@@ -485,8 +485,8 @@ describe('the post-build check reads what a reader sees', () => {
     return checkPage(dir, 'page.html', path.join(dir, 'aucun-contenu')).map((p: { what: string }) => p.what);
   };
 
-  it('accepts NaN, undefined and Infinity written as code (the word explained), not as prose', () => {
-    expect(check('<p>Le résultat n’est pas un nombre (<code>NaN</code>), ni <code>Infinity</code>.</p>')).toEqual([]);
+  it('refuses NaN, undefined and Infinity in prose and as code alike (a reader cannot tell them apart)', () => {
+    expect(check('<p>Le résultat n’est pas un nombre (<code>NaN</code>), ni <code>Infinity</code>.</p>').length, 'as code').toBe(2);
     expect(check('<p>Le résultat vaut NaN.</p>').length, 'NaN in prose').toBe(1);
     expect(check('<p>Le résultat vaut <code>NaN + 1</code>.</p>').length, 'NaN inside a longer piece of code').toBe(1);
   });

@@ -108,14 +108,12 @@ async function hammer(
 describe('a symlink swapped in between the check and the open', () => {
   const secret = 'SECRET r.txt hors du site';
 
-  it('2,000 GETs of a file swapped with a symlink to outside never return the outside content', async () => {
-    const outside = path.join(fx.top, 'outside');
-    fs.writeFileSync(path.join(outside, 'r.txt'), secret);
-    fs.writeFileSync(path.join(fx.site, 'r.txt'), 'inside r.txt');
-    const swaps = swapper('file', fx.site, outside);
+  /** 2,000 GETs of `url` while a `kind` is swapped with a symlink to outside: enough swaps ran, none leaked. */
+  async function raceWithoutLeak(kind: 'file' | 'dir', url: string) {
+    const swaps = swapper(kind, fx.site, path.join(fx.top, 'outside'));
     let result: Awaited<ReturnType<typeof hammer>> | undefined;
     try {
-      result = await hammer('/r.txt', 2000, 16, secret);
+      result = await hammer(url, 2000, 16, secret);
     } finally {
       const n = await swaps.stop();
       expect(n, 'swaps done while the requests ran').toBeGreaterThan(100);
@@ -124,6 +122,14 @@ describe('a symlink swapped in between the check and the open', () => {
       result.leaks,
       `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`,
     ).toEqual([]);
+    return result;
+  }
+
+  it('2,000 GETs of a file swapped with a symlink to outside never return the outside content', async () => {
+    const outside = path.join(fx.top, 'outside');
+    fs.writeFileSync(path.join(outside, 'r.txt'), secret);
+    fs.writeFileSync(path.join(fx.site, 'r.txt'), 'inside r.txt');
+    const result = await raceWithoutLeak('file', '/r.txt');
     expect(
       (result.statuses['200'] ?? 0) + (result.statuses['206'] ?? 0),
       `the inside file was still served sometimes (statuses ${JSON.stringify(result.statuses)})`,
@@ -136,18 +142,7 @@ describe('a symlink swapped in between the check and the open', () => {
     fs.mkdirSync(path.join(fx.site, 'd'));
     fs.writeFileSync(path.join(fx.site, 'd/r.txt'), 'inside d/r.txt');
     fs.symlinkSync(outside, path.join(fx.site, '.d-other'));
-    const swaps = swapper('dir', fx.site, outside);
-    let result: Awaited<ReturnType<typeof hammer>> | undefined;
-    try {
-      result = await hammer('/d/r.txt', 2000, 16, secret);
-    } finally {
-      const n = await swaps.stop();
-      expect(n, 'swaps done while the requests ran').toBeGreaterThan(100);
-    }
-    expect(
-      result.leaks,
-      `responses with the outside content: expected none, got ${result.leaks.length} (${result.leaks.slice(0, 5).join('; ')}); statuses ${JSON.stringify(result.statuses)}`,
-    ).toEqual([]);
+    await raceWithoutLeak('dir', '/d/r.txt');
   }, 60_000);
 });
 

@@ -202,7 +202,9 @@ describe('slide view', () => {
     await page.keyboard.press('Enter');
     const total = await page.evaluate(() => Number(document.querySelector<HTMLElement>('.deck-stage')!.dataset.total));
     await expect.poll(() => shown(page), 'Enter on the last thumbnail').toBe(total);
-    await page.goto(`${site.url + DECK}#absente?t=0.5`);
+    // a link opened afresh (not a change of hash in the open deck)
+    await page.goto('about:blank');
+    await page.goto(`${site.url + DECK}#absente?t=0.5`, { waitUntil: 'load' });
     await expect.poll(() => shown(page)).toBe(1);
     expect(await page.locator('[data-deck="previous"]').first().isDisabled(), 'on slide 1, « Précédente » is off').toBe(true);
     await expect.poll(() => page.locator('.deck-notice').textContent()).toContain('absente');

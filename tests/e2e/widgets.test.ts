@@ -229,6 +229,31 @@ describe('slerp', () => {
   });
 });
 
+describe('a WebGL context given back and taken again', () => {
+  it('the released canvas’s late « context lost » leaves the new view live (it once hid a live view for good)', async () => {
+    const { context, page, w } = await open('/chapitre-2/slerp/', 'slerp');
+    const result = await page.evaluate(async () => {
+      type H = { figure: HTMLElement; show3d(): Promise<void>; pool: { release(h: unknown): void } };
+      const host = (globalThis as unknown as { maths3dWidgets: Map<string, H> }).maths3dWidgets.get('slerp')!;
+      const old = host.figure.querySelector('canvas')!;
+      host.pool.release(host);
+      const released = !host.figure.classList.contains('is-live') && !old.isConnected;
+      await host.show3d();
+      const frames = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      await frames();
+      const drawn = host.figure.classList.contains('is-live');
+      // the loss the forced release queued, arriving after the new view has drawn
+      old.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
+      old.dispatchEvent(new Event('webglcontextrestored'));
+      await frames();
+      return { released, drawn, liveAfter: host.figure.classList.contains('is-live'), canvases: host.figure.querySelectorAll('canvas').length };
+    });
+    expect(result).toEqual({ released: true, drawn: true, liveAfter: true, canvases: 1 });
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});
+
 describe('observable state', () => {
   it('every change carries its origin: user, remote, reset, link, animation; only user and reset go to the URL', async () => {
     const { context, page } = await open('/chapitre-2/angles-euler/', 'euler-conventions');

@@ -317,11 +317,14 @@ export class Host implements HostApi {
     }
     this.canvas = canvas;
     this.renderer = renderer;
+    // a released canvas reports its (forced) loss later, maybe after a new canvas has drawn:
+    // only the current canvas speaks for the figure
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
-      this.figure.classList.remove('is-live');
+      if (canvas === this.canvas) this.figure.classList.remove('is-live');
     });
     canvas.addEventListener('webglcontextrestored', () => {
+      if (canvas !== this.canvas) return;
       this.figure.classList.add('is-live');
       this.invalidate();
     });
@@ -357,6 +360,8 @@ export class Host implements HostApi {
     if (!this.view || !this.renderer || !this.canvas) return;
     this.snapshot();
     this.stopLoop();
+    cancelAnimationFrame(this.frame);
+    this.frame = 0;
     this.resizeObserver?.disconnect();
     this.view.dispose();
     this.renderer.dispose();

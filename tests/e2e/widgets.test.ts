@@ -246,7 +246,12 @@ describe('a WebGL context given back and taken again', () => {
       old.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
       old.dispatchEvent(new Event('webglcontextrestored'));
       await frames();
-      return { released, drawn, liveAfter: host.figure.classList.contains('is-live'), canvases: host.figure.querySelectorAll('canvas').length };
+      return {
+        released,
+        drawn,
+        liveAfter: host.figure.classList.contains('is-live'),
+        canvases: host.figure.querySelectorAll('canvas').length,
+      };
     });
     expect(result).toEqual({ released: true, drawn: true, liveAfter: true, canvases: 1 });
     expect(w.errors).toEqual([]);

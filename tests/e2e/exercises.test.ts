@@ -67,6 +67,9 @@ describe('exercises', () => {
     const echo = card(page, ex.id).locator('.exercise-echo');
     await expect.poll(() => echo.getAttribute('data-state')).toBe('erreur');
     expect(await echo.locator('mark').textContent()).toBe('x');
+    // said once, under the field; the verdict only points there
+    expect(await feedback(page, ex.id).textContent()).toBe('Réponse illisible, non comptée (la raison est indiquée sous le champ).');
+    expect((await echo.textContent())?.match(/ne se lit pas/g)?.length).toBe(1);
     // the typed answer is kept, to be corrected
     expect(await card(page, ex.id).locator('.exercise-input').inputValue()).toBe(bad);
     expect(w.errors).toEqual([]);
@@ -124,6 +127,80 @@ describe('exercises', () => {
     await ready(page);
     const status = page.locator(`[data-progress] li[data-generateur="${ex.id}"] .progress-status`);
     await expect.poll(() => status.textContent()).toBe('en cours (2 réussites sur 2 essais)');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('counts an exercise once (a second answer is practice, and says so); a second tab adds up instead of overwriting', async () => {
+    const { context, page, w } = await newPage(site);
+    const ex = made('slerp-en-t', 9);
+    const other = made('canonique-euler', 4);
+    // tab B: the self-test, open before tab A answers
+    const tabB = await context.newPage();
+    await tabB.goto(`${site.url}/chapitre-2/auto-evaluation/#canonique-euler?graine=4`, { waitUntil: 'networkidle' });
+    await ready(tabB);
+    await page.goto(`${site.url}/chapitre-2/slerp/#slerp-en-t?graine=9`, { waitUntil: 'networkidle' });
+    await ready(page);
+    await answer(page, ex.id, ex.checks.rejected[0]);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('faux');
+    expect(await feedback(page, ex.id).textContent()).not.toContain('déjà compté');
+    await answer(page, ex.id, ex.answer);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    expect(await feedback(page, ex.id).textContent()).toContain('déjà compté dans votre progression');
+    const stored = async (p: Page) => JSON.parse((await p.evaluate((k) => localStorage.getItem(k), KEY)) ?? '{}').generators;
+    expect((await stored(page))[ex.id]).toMatchObject({ attempts: 1, successes: 0 });
+    // tab B shows tab A's answer without a reload, then records its own: both are kept
+    const statusB = (id: string) => tabB.locator(`[data-progress] li[data-generateur="${id}"] .progress-status`);
+    await expect.poll(() => statusB(ex.id).textContent()).toBe('en cours (0 réussite sur 1 essai)');
+    await answer(tabB, other.id, other.answer);
+    await expect.poll(() => feedback(tabB, other.id).getAttribute('data-result')).toBe('juste');
+    expect(Object.keys(await stored(tabB)).sort()).toEqual([other.id, ex.id].sort());
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('takes a matrix on three lines in a text area; Ctrl+Entrée checks it', async () => {
+    const { context, page, w } = await newPage(site);
+    const ex = made('euler-en-matrice', 4);
+    await page.goto(`${site.url}/chapitre-2/angles-euler/#euler-en-matrice?graine=4`, { waitUntil: 'networkidle' });
+    await ready(page);
+    const field = card(page, ex.id).locator('textarea.exercise-input');
+    await field.focus();
+    const rows = ex.answer.split(' | ');
+    for (const [i, row] of rows.entries()) {
+      await page.keyboard.type(row);
+      if (i < rows.length - 1) await page.keyboard.press('Enter');
+    }
+    expect(await field.inputValue()).toBe(rows.join('\n'));
+    await page.keyboard.press('Control+Enter');
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+
+  it('says in French when a link’s seed is not one, or names an exercise that is not on the page', async () => {
+    const { context, page, w } = await newPage(site);
+    const ex = made('slerp-en-t', 9);
+    await page.goto(`${site.url}/chapitre-2/slerp/#slerp-en-t?graine=abc`, { waitUntil: 'networkidle' });
+    await ready(page);
+    const notice = card(page, ex.id).locator('.exercise-notice');
+    await expect.poll(() => notice.isVisible()).toBe(true);
+    expect(await notice.textContent()).toBe(
+      'Le lien donne la graine «\u00a0abc\u00a0», qui n’est pas un entier de 0 à 4\u202f294\u202f967\u202f295\u00a0: l’exercice affiché est gardé.',
+    );
+    // the card still works
+    const seed = Number(await card(page, ex.id).getAttribute('data-graine'));
+    await answer(page, ex.id, made(ex.id, seed).answer);
+    await expect.poll(() => feedback(page, ex.id).getAttribute('data-result')).toBe('juste');
+    // a good link afterwards clears the notice
+    await page.evaluate(() => (location.hash = '#slerp-en-t?graine=12'));
+    await expect.poll(() => card(page, ex.id).getAttribute('data-graine')).toBe('12');
+    expect(await notice.isHidden()).toBe(true);
+    await page.evaluate(() => (location.hash = '#inconnu?graine=3'));
+    const pageNotice = page.locator('.page-notice');
+    await expect
+      .poll(() => pageNotice.textContent())
+      .toBe('Le lien vise un exercice «\u00a0inconnu\u00a0» qui n’est pas sur cette page\u00a0: la page garde ses exercices.');
     expect(w.errors).toEqual([]);
     await context.close();
   });

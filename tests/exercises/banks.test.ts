@@ -23,6 +23,24 @@ function rawTex(source: string): string | null {
   return m ? m[0] : null;
 }
 
+/**
+ * The French math typography of a text's TeX: a negative factor in parentheses (3 × (−0,342),
+ * not 3 × −0,342), and an interval with a semicolon (]−180° ; 180°], not ]−180°, 180°]: with
+ * decimal commas, the comma would read as one). Returns the offending piece, or null.
+ */
+const BOUND = String.raw`-?(?:\d+(?:\{,\}\d+)?|\\pi|\\frac\{[^}]*\}\{[^}]*\})(?:\^\\circ|\^\{\\circ\})?`;
+const INTERVAL = new RegExp(String.raw`[\[\]]\s*${BOUND}\s*,\s*${BOUND}\s*[\[\]]`);
+function badMathTypography(source: string): string | null {
+  const math = source.split('$').filter((_, i) => i % 2 === 1);
+  for (const m of math) {
+    const product = m.match(/\\(?:times|cdot)\s*-/);
+    if (product) return product[0];
+    const interval = m.match(INTERVAL);
+    if (interval) return interval[0];
+  }
+  return null;
+}
+
 /** Runs `check` for every seed; the failures, the first five written out. */
 function overSeeds(check: (ex: Exercise, seed: number) => string[]) {
   const failures: string[] = [];
@@ -32,7 +50,7 @@ function overSeeds(check: (ex: Exercise, seed: number) => string[]) {
 let gen0 = GENERATORS[0];
 
 describe.each(GENERATORS.map((g) => [g.id, g] as const))('%s', (_id, gen) => {
-  it(`renders its statement, hints and solution for ${SEEDS} seeds, with no raw TeX`, () => {
+  it(`renders its statement, hints and solution for ${SEEDS} seeds, with no raw TeX and French math typography`, () => {
     gen0 = gen;
     const failures = overSeeds((ex, seed) => {
       const out: string[] = [];
@@ -44,6 +62,8 @@ describe.each(GENERATORS.map((g) => [g.id, g] as const))('%s', (_id, gen) => {
         }
         const raw = rawTex(text);
         if (raw) out.push(`graine ${seed}, ${part} : TeX hors des $ (${raw}) dans ${text.slice(0, 100)}`);
+        const typo = badMathTypography(text);
+        if (typo) out.push(`graine ${seed}, ${part} : typographie (${typo}) dans ${text.slice(0, 120)}`);
       }
       return out;
     });

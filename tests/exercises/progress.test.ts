@@ -12,6 +12,7 @@ import {
   load,
   mastered,
   record,
+  SEEDS_KEPT,
   status,
 } from '../../web/exercises/progress.mjs';
 
@@ -34,9 +35,9 @@ describe('progress', () => {
   it('records attempts and successes per generator, and saves them under the versioned key', () => {
     const s = store();
     let p = load(s).progress;
-    p = record(s, p, 'slerp-en-t', true);
-    p = record(s, p, 'slerp-en-t', false);
-    expect(p.generators['slerp-en-t']).toEqual({ attempts: 2, successes: 1, last: [true, false] });
+    p = record(s, p, 'slerp-en-t', 11, true).progress;
+    p = record(s, p, 'slerp-en-t', 12, false).progress;
+    expect(p.generators['slerp-en-t']).toEqual({ attempts: 2, successes: 1, last: [true, false], seeds: [11, 12] });
     expect(JSON.parse(s.getItem(KEY)!)).toEqual(p);
     expect(load(s)).toEqual({ progress: p, notice: '', aside: null });
   });
@@ -44,15 +45,53 @@ describe('progress', () => {
   it('calls a type mastered after 3 successes among the last 4 attempts, not before', () => {
     const s = store();
     let p = empty();
-    for (const r of [true, false, true]) p = record(s, p, 'g', r);
+    let seed = 0;
+    for (const r of [true, false, true]) p = record(s, p, 'g', seed++, r).progress;
     expect(mastered(p.generators.g)).toBe(false);
-    p = record(s, p, 'g', true);
+    p = record(s, p, 'g', seed++, true).progress;
     expect(mastered(p.generators.g)).toBe(true);
     expect(status(p.generators.g)).toBe('maîtrisé (3 réussites sur 4 essais)');
-    for (const r of [false, false]) p = record(s, p, 'g', r);
+    for (const r of [false, false]) p = record(s, p, 'g', seed++, r).progress;
     expect(p.generators.g.last).toEqual([true, true, false, false]);
     expect(mastered(p.generators.g)).toBe(false);
     expect(status(undefined)).toBe('pas encore essayé');
+  });
+
+  it('counts an exercise once, at its first graded answer: answering the same seed again is practice', () => {
+    const s = store();
+    let r = record(s, empty(), 'g', 7, false);
+    expect(r.counted).toBe(true);
+    r = record(s, r.progress, 'g', 7, true);
+    expect({ counted: r.counted, entry: r.progress.generators.g }).toEqual({
+      counted: false,
+      entry: { attempts: 1, successes: 0, last: [false], seeds: [7] },
+    });
+    // only the last SEEDS_KEPT seeds are kept
+    let p = r.progress;
+    for (let k = 100; k < 100 + SEEDS_KEPT + 5; k++) p = record(s, p, 'g', k, true).progress;
+    expect(p.generators.g.seeds?.length).toBe(SEEDS_KEPT);
+    expect(p.generators.g.attempts).toBe(1 + SEEDS_KEPT + 5);
+  });
+
+  it('two tabs add up: a write re-reads what the other tab saved instead of overwriting it', () => {
+    const s = store();
+    const tabA = load(s).progress;
+    const tabB = load(s).progress;
+    const a = record(s, tabA, 'a', 1, true);
+    // tab B still holds the progress it loaded (empty), and answers another type
+    const b = record(s, tabB, 'b', 1, false);
+    expect(Object.keys(b.progress.generators).sort()).toEqual(['a', 'b']);
+    expect(JSON.parse(s.getItem(KEY)!)).toEqual(b.progress);
+    // and a seed counted in tab A is not counted again in tab B
+    expect(record(s, tabB, 'a', 1, true).counted).toBe(false);
+    expect(a.progress.generators.a.attempts).toBe(1);
+  });
+
+  it('reads old entries without seeds, and refuses seeds that are not counts', () => {
+    const old = { version: 1, generators: { g: { attempts: 2, successes: 1, last: [true, false] } } };
+    expect(load(store({ [KEY]: JSON.stringify(old) })).progress).toEqual(old);
+    const bad = { version: 1, generators: { g: { attempts: 1, successes: 1, last: [true], seeds: ['x'] } } };
+    expect(load(store({ [KEY]: JSON.stringify(bad) })).notice).toContain('illisible');
   });
 
   it.each([
@@ -74,19 +113,19 @@ describe('progress', () => {
 
   it('imports an export, setting the current progress aside; refuses a bad file and changes nothing', () => {
     const s = store();
-    let p = record(s, empty(), 'a', true);
-    const file = exportText(s, record(store(), empty(), 'b', false));
+    let p = record(s, empty(), 'a', 1, true).progress;
+    const file = exportText(s, record(store(), empty(), 'b', 2, false).progress);
     expect(importText(s, 'pas du JSON')).toEqual({ error: expect.stringContaining('rien n’a changé') });
     expect(importText(s, '{"format":"maths3d-progres","progres":{"version":2}}')).toEqual({
       error: expect.stringContaining('rien n’a changé'),
     });
     expect(JSON.parse(s.getItem(KEY)!)).toEqual(p);
     const r = importText(s, file);
-    expect('progress' in r && r.progress.generators).toEqual({ b: { attempts: 1, successes: 0, last: [false] } });
+    expect('progress' in r && r.progress.generators).toEqual({ b: { attempts: 1, successes: 0, last: [false], seeds: [2] } });
     p = load(s).progress;
     expect(Object.keys(p.generators)).toEqual(['b']);
     expect(Object.values(asideEntries(s)).map((v) => JSON.parse(v).generators)).toEqual([
-      { a: { attempts: 1, successes: 1, last: [true] } },
+      { a: { attempts: 1, successes: 1, last: [true], seeds: [1] } },
     ]);
   });
 });

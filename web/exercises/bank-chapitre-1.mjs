@@ -4,7 +4,7 @@
 // drawn from the seed so that no case is degenerate (no point on an axis where the exercise is
 // about quadrants, no cos/sin swap that gives the same point).
 import { rng } from './rng.mjs';
-import { deg, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
+import { deg, factor, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
 
 /** @typedef {import('./engine.mjs').Generator} Generator */
 /** @typedef {import('./engine.mjs').Core} Core */
@@ -18,6 +18,16 @@ const polarState = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ r
   const [r, t] = core.canonicalPolar(rTheta[0], rTheta[1]);
   return { r, theta: core.degrees(t), unit: 'deg' };
 };
+
+/**
+ * Spherical coordinates drawn in 3D: the euler-conventions plane, its nose towards the point
+ * (heading h, pitch p, no bank); r is not drawn. `of` takes [r, h, p] in radians.
+ */
+const directionView = (/** @type {Core} */ core) => ({
+  widget: 'euler-conventions',
+  of: (/** @type {ArrayLike<number>} */ rhp) => ({ h: core.degrees(rhp[1]), p: core.degrees(rhp[2]), b: 0 }),
+  note: 'Chaque figure pointe le nez de l’avion vers le point (cap h, tangage p, roulis nul) ; la distance r n’est pas dessinée.',
+});
 
 /** @type {Generator} */
 export const polaireEnCartesien = {
@@ -46,7 +56,7 @@ export const polaireEnCartesien = {
         'Tournez d’abord de θ depuis l’axe polaire, puis avancez de r : $x = r\\cos\\theta$ et $y = r\\sin\\theta$.',
         `Ici $\\cos ${deg(t, 0)} = ${num(core.polarToCartesian(1, th)[0])}$.`,
       ],
-      solution: `$x = r\\cos\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[0])} = ${num(x)}$ et $y = r\\sin\\theta = ${num(r)} \\times ${num(core.polarToCartesian(1, th)[1])} = ${num(y)}$, donc $P = ${tuple([x, y])}$.`,
+      solution: `$x = r\\cos\\theta = ${num(r)} \\times ${factor(core.polarToCartesian(1, th)[0])} = ${num(x)}$ et $y = r\\sin\\theta = ${num(r)} \\times ${factor(core.polarToCartesian(1, th)[1])} = ${num(y)}$, donc $P = ${tuple([x, y])}$.`,
       mistakes: [
         { value: swapped, reason: 'cos-sin', message: 'Vous avez échangé le cosinus et le sinus : x = r cos θ, y = r sin θ.' },
         {
@@ -140,7 +150,9 @@ export const canoniquePolaire = {
       steps.push(
         `$r < 0$ : on prend $-r = ${num(-r)}$ et on ajoute $180^\\circ$ à $\\theta$, ce qui donne $${deg(core.degrees(core.polarAlias(r, core.radians(t), 1)[1]), 0)}$ ;`,
       );
-    steps.push(`on ramène l’angle dans $]-180^\\circ, 180^\\circ]$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(ctDeg)}$.`);
+    steps.push(
+      `on ramène l’angle dans l’intervalle $-180^\\circ < \\theta \\leq 180^\\circ$ en ajoutant un multiple de $360^\\circ$ : $\\theta = ${deg(ctDeg)}$.`,
+    );
     return {
       statement: `Donnez la forme canonique du couple de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$.`,
       expected: [cr, ct],
@@ -200,7 +212,7 @@ export const quadrantAtan2 = {
         ? [{ value: arctan, reason: 'quadrant', message: 'C’est arctan(y/x) : pour x < 0, atan2 ajoute ou retranche 180°.' }]
         : [];
     return {
-      statement: `Calculez $\\operatorname{atan2}(y, x)$ pour $x = ${num(x, 0)}$ et $y = ${num(y, 0)}$, en degrés, dans $]-180^\\circ, 180^\\circ]$.`,
+      statement: `Calculez $\\operatorname{atan2}(y, x)$ pour $x = ${num(x, 0)}$ et $y = ${num(y, 0)}$, en degrés, avec un résultat $\\alpha$ tel que $-180^\\circ < \\alpha \\leq 180^\\circ$.`,
       expected: a,
       options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
       format: 'un angle, par exemple −135° (un nombre seul est lu en degrés)',
@@ -298,6 +310,10 @@ export const spheriqueEnCartesien = {
           message: 'C’est la convention des mathématiciens (z vers le haut, φ depuis le pôle), pas celle du cours.',
         },
       ],
+      compare: {
+        ...directionView(core),
+        of: (/** @type {number[]} */ xyz) => directionView(core).of(core.cartesianToSphericalHp(xyz[0], xyz[1], xyz[2])),
+      },
       checks: {
         accepted: [txtTuple(v, 3)],
         rejected: [txtTuple([v[0] + 0.1, v[1], v[2]]), txtTuple([v[2], v[1], v[0]])],
@@ -325,6 +341,25 @@ export const cartesienEnSpherique = {
     while (v[0] === 0 && v[2] === 0);
     const [r, h, p] = core.cartesianToSphericalHp(v[0], v[1], v[2]);
     const hDeg = shownCanonical(core, core.degrees(h));
+    // the two usual slips: p = arcsin(y/r) (the sign of the course's downward pitch), and
+    // h = atan2(z, x) (the arguments of atan2 swapped); each named when it changes the answer
+    const flippedPitch =
+      v[1] !== 0
+        ? {
+            value: [r, h, -p],
+            reason: 'signe-tangage',
+            message: 'Le tangage est de signe contraire : un tangage positif regarde vers le bas, p = arcsin(−y/r).',
+          }
+        : null;
+    const hSwapped = core.atan2(v[2], v[0]);
+    const swapped =
+      Math.abs(core.wrapPi(hSwapped - h)) > core.radians(1)
+        ? {
+            value: [r, hSwapped, p],
+            reason: 'atan2-arguments',
+            message: 'Les arguments d’atan2 sont échangés : le cap se mesure depuis l’axe z vers l’axe x, h = atan2(x, z).',
+          }
+        : null;
     return {
       statement: `Donnez, sous sa forme canonique, le triplet $(r\\ ;\\ h\\ ;\\ p)$ (cap et tangage en degrés) du point $(x\\ ;\\ y\\ ;\\ z) = ${tuple(v, 0)}$ du repère du cours ($y$ vers le haut, tangage positif vers le bas).`,
       expected: [r, h, p],
@@ -336,7 +371,8 @@ export const cartesienEnSpherique = {
         'Canonique : $-180^\\circ < h \\leq 180^\\circ$ et $-90^\\circ \\leq p \\leq 90^\\circ$.',
       ],
       solution: `$r = ${num(r)}$, $h = \\operatorname{atan2}(${num(v[0], 0)}, ${num(v[2], 0)}) = ${deg(hDeg)}$, $p = ${deg(core.degrees(p))}$ : $${tuple([num(r), deg(hDeg), deg(core.degrees(p))])}$.`,
-      mistakes: [],
+      mistakes: [...(flippedPitch ? [flippedPitch] : []), ...(swapped ? [swapped] : [])],
+      compare: directionView(core),
       checks: {
         accepted: [txtTuple([r, txtRad(h), txtRad(p)])],
         rejected: [txtTuple([r, txtDeg(hDeg + 5), txtDeg(core.degrees(p))])],
@@ -345,6 +381,16 @@ export const cartesienEnSpherique = {
             text: txtTuple(Array.from(core.sphericalHpAlias(r, h, p)).map((x, i) => (i ? txtDeg(core.degrees(x)) : x))),
             reason: 'non-canonique',
           },
+          ...[flippedPitch, swapped].flatMap((m) =>
+            m
+              ? [
+                  {
+                    text: txtTuple([r, txtDeg(shownCanonical(core, core.degrees(m.value[1]))), txtDeg(core.degrees(m.value[2]))]),
+                    reason: m.reason,
+                  },
+                ]
+              : [],
+          ),
         ],
       },
     };
@@ -416,7 +462,7 @@ export const placerPoint = {
       statement: `Placez sur la figure le point de coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(r), deg(t, 0)])}$, en le faisant glisser ou avec les réglages $r$ et $\\theta$, puis vérifiez.`,
       expected: [r, core.radians(t)],
       options: { canonical: false, unit: 'deg', tol: 0.05, tolRad: core.radians(1) },
-      format: 'le point placé sur la figure (ou un couple (r ; θ) tapé)',
+      format: 'le point placé sur la figure (les réglages r et θ acceptent aussi une valeur tapée)',
       answer: txtTuple([cr, txtDeg(ctDeg)]),
       hints: [
         'D’abord tourner de θ depuis l’axe polaire, ensuite avancer de r.',

@@ -7,6 +7,10 @@
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
 
+/** How a matrix is typed (the field is a three-line text area). */
+const MATRIX_FORMAT =
+  'une rangée par ligne, ses trois coefficients séparés par « ; » (ou les rangées sur une ligne, séparées par « | »), par exemple 1 ; 0 ; 0 | 0 ; 1 ; 0 | 0 ; 0 ; 1 (Ctrl+Entrée vérifie)';
+
 /** @typedef {import('./engine.mjs').Generator} Generator */
 /** @typedef {import('./engine.mjs').Core} Core */
 /** @typedef {import('./rng.mjs').Rng} Rng */
@@ -73,7 +77,7 @@ export const orienterAvion = {
       statement: `Orientez l’avion de la figure au cap $h = ${deg(e[0], 0)}$, au tangage $p = ${deg(e[1], 0)}$ et au roulis $b = ${deg(e[2], 0)}$, avec ses réglages (au clavier : les flèches sur chaque curseur), puis vérifiez.`,
       expected: q,
       options: { form: 'euler', tolRad: core.radians(2) },
-      format: 'l’orientation de la figure (ou un triplet (h ; p ; b) tapé, en degrés)',
+      format: 'l’orientation réglée sur la figure (chaque réglage accepte aussi une valeur tapée, en degrés)',
       answer: eulerTxt(e, 0),
       hints: [
         'Cap autour de l’axe vertical $y$, tangage autour de l’axe $x$ de l’avion, roulis autour de son axe $z$, dans cet ordre.',
@@ -119,7 +123,7 @@ export const eulerEnMatrice = {
       statement: `Donnez la matrice $M$ (objet vers monde, vecteurs-lignes : $\\mathbf{v}' = \\mathbf{v}\\,M$) de l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$.`,
       expected: q,
       options: { form: 'matrix', tolRad: core.radians(1) },
-      format: 'trois lignes séparées par « | », par exemple 1 ; 0 ; 0 | 0 ; 1 ; 0 | 0 ; 0 ; 1',
+      format: MATRIX_FORMAT,
       answer: txtMat(M),
       hints: ['Avec les vecteurs-lignes, $M = B \\cdot P \\cdot H$ : la première rotation appliquée est à droite.', `Ici $H = ${mat(H)}$.`],
       solution: `$H = ${mat(H)}$, $P = ${mat(P)}$, $B = ${mat(B)}$, et $M = B\\,P\\,H = ${mat(M)}$. Ses lignes sont les axes de l’avion exprimés dans le monde.`,
@@ -255,10 +259,10 @@ export const canoniqueEuler = {
       format: '(h ; p ; b) en degrés',
       answer: eulerTxt(canon),
       hints: [
-        'Un tangage hors de $[-90^\\circ, 90^\\circ]$ : $(h\\ ;\\ p\\ ;\\ b) \\equiv (h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$.',
+        'Un tangage hors de $[-90^\\circ\\ ;\\ 90^\\circ]$ : $(h\\ ;\\ p\\ ;\\ b) \\equiv (h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$.',
         'Au blocage de cardan, le roulis passe dans le cap.',
       ],
-      solution: `${kind === 0 ? `Le tangage dépasse $90^\\circ$ : on passe à $(h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$, puis on ramène chaque angle dans son intervalle. ` : kind === 1 ? 'On ramène le cap et le roulis dans $]-180^\\circ, 180^\\circ]$ en ajoutant des multiples de $360^\\circ$. ' : `Avec $p = ${deg(e[1], 0)}$, le roulis se reporte sur le cap et devient nul. `}Forme canonique : $${eulerTex(canon)}$.`,
+      solution: `${kind === 0 ? `Le tangage dépasse $90^\\circ$ : on passe à $(h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$, puis on ramène chaque angle dans son intervalle. ` : kind === 1 ? 'On ramène le cap et le roulis dans l’intervalle $]-180^\\circ\\ ;\\ 180^\\circ]$ en ajoutant des multiples de $360^\\circ$. ' : `Avec $p = ${deg(e[1], 0)}$, le roulis se reporte sur le cap et devient nul. `}Forme canonique : $${eulerTex(canon)}$.`,
       mistakes: [],
       compare: eulerView(core),
       checks: {
@@ -797,7 +801,7 @@ export const quaternionEnMatrice = {
       statement: `Donnez la matrice $M$ (objet vers monde, vecteurs-lignes) de l’orientation $\\mathbf{q} = ${quat(q)}$.`,
       expected: q,
       options: { form: 'matrix', tolRad: core.radians(1) },
-      format: 'trois lignes séparées par « | »',
+      format: MATRIX_FORMAT,
       answer: txtMat(M),
       hints: [
         '$m_{11} = 1 - 2y^2 - 2z^2$, $m_{12} = 2xy + 2wz$, $m_{13} = 2xz - 2wy$.',

@@ -16,7 +16,7 @@ import { CHAPITRE_2 } from './bank-chapitre-2.mjs';
  * @typedef {import('../widgets/types').Core} Core
  * @typedef {'number' | 'angle' | 'polar' | 'spherical' | 'vector' | 'orientation' | 'choice'} Kind
  * @typedef {{ value: any, reason: string, message: string }} Mistake
- * @typedef {{ widget: string, of(value: any): Record<string, number | string> }} Compare
+ * @typedef {{ widget: string, of(value: any): Record<string, number | string>, note?: string }} Compare
  * @typedef {{ widget: string, initial: Record<string, number | string>, text(state: Record<string, number>): string }} Interactive
  * @typedef {{
  *   statement: string, expected: any, options: Record<string, any>, format: string, answer: string,

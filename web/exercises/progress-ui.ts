@@ -2,7 +2,7 @@
 // chapter's exercise types with their status, states the mastery rule, and exports or imports
 // the progress as a JSON file; each summary (`[data-progress-summary]`, on the home page) says
 // how many types are mastered. Notices (data set aside, a bad import) are in French.
-import { exportText, importText, load, mastered, status, type Progress } from './progress.mjs';
+import { KEY, exportText, importText, load, mastered, status, type Progress } from './progress.mjs';
 
 let current: Progress | null = null;
 
@@ -60,8 +60,18 @@ export function showProgress(progress: Progress, notice: string): void {
   if (notice) notify(notice);
 }
 
-/** On a page without exercises (the home page): reads the progress and shows it. */
+/** Calls `then` with the progress read again each time another tab saves it. */
+export function onSavedElsewhere(then: (progress: Progress, notice: string) => void): void {
+  addEventListener('storage', (e) => {
+    if (e.key !== KEY && e.key !== null) return;
+    const { progress, notice } = load(localStorage);
+    then(progress, notice);
+  });
+}
+
+/** On a page without exercises (the home page): reads the progress and shows it, and keeps it current. */
 export function startProgress(): void {
   const { progress, notice } = load(localStorage);
   showProgress(progress, notice);
+  onSavedElsewhere(showProgress);
 }

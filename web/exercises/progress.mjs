@@ -1,6 +1,9 @@
 // @ts-check
 // The student's progress, in localStorage under one versioned key (`maths3d:progres:v1`): per
-// generator, the attempts, the successes, and the last four results. Data that cannot be read
+// generator, the attempts, the successes, the last four results, and the seeds already counted
+// (an exercise counts once: its first graded answer; answering it again is practice). Every
+// write re-reads the storage first, so that two tabs add up instead of overwriting each other.
+// Data that cannot be read
 // (corrupt JSON, a wrong shape, another version) is never overwritten: it is moved aside, under
 // `maths3d:progres:ecarte:<date>`, reported in French, and kept for export. Pure functions over
 // a Storage-like object, so that the tests run them in Node.
@@ -10,10 +13,12 @@ export const ASIDE_PREFIX = 'maths3d:progres:ecarte:';
 /** How many of the last results count, and how many of them must be successes. */
 export const MASTERY = { window: 4, successes: 3 };
 /** The rule, as the pages state it. */
-export const MASTERY_RULE = `Un type d’exercice est maîtrisé après ${MASTERY.successes} réussites sur les ${MASTERY.window} derniers essais.`;
+export const MASTERY_RULE = `Un type d’exercice est maîtrisé après ${MASTERY.successes} réussites sur les ${MASTERY.window} derniers essais. Chaque exercice compte une fois, à sa première réponse lisible.`;
+/** How many counted seeds are kept per generator (older ones may count again: a new draw is unlikely to meet them). */
+export const SEEDS_KEPT = 64;
 
 /**
- * @typedef {{ attempts: number, successes: number, last: boolean[] }} Entry
+ * @typedef {{ attempts: number, successes: number, last: boolean[], seeds?: number[] }} Entry
  * @typedef {{ version: 1, generators: Record<string, Entry> }} Progress
  * @typedef {Pick<Storage, 'getItem' | 'setItem' | 'removeItem' | 'key' | 'length'>} Store
  */
@@ -36,7 +41,9 @@ export function isProgress(/** @type {unknown} */ v) {
       e.successes <= e.attempts &&
       Array.isArray(e.last) &&
       e.last.length <= MASTERY.window &&
-      e.last.every((x) => typeof x === 'boolean'),
+      e.last.every((x) => typeof x === 'boolean') &&
+      (e.seeds === undefined ||
+        (Array.isArray(e.seeds) && e.seeds.length <= SEEDS_KEPT && e.seeds.every((x) => Number.isInteger(x) && x >= 0))),
   );
 }
 
@@ -77,26 +84,35 @@ export function load(store) {
 }
 
 /**
- * Records one graded answer and saves. Returns the new progress.
+ * Records the first graded answer to an exercise (a generator and a seed) and saves; a seed
+ * already counted changes nothing. The storage is read again first (another tab may have
+ * written since this page loaded); if it has become unreadable, the page's own progress is the
+ * base, and the unreadable data is set aside as `load` does.
  * @param {Store} store
- * @param {Progress} progress
+ * @param {Progress} progress  the page's progress (used when the storage cannot be read)
  * @param {string} id  the generator
+ * @param {number} seed
  * @param {boolean} correct
+ * @returns {{ progress: Progress, counted: boolean, notice: string }}
  */
-export function record(store, progress, id, correct) {
-  const e = progress.generators[id] ?? { attempts: 0, successes: 0, last: [] };
+export function record(store, progress, id, seed, correct) {
+  const fresh = load(store);
+  const base = fresh.notice ? progress : fresh.progress;
+  const e = base.generators[id] ?? { attempts: 0, successes: 0, last: [] };
+  if (e.seeds?.includes(seed)) return { progress: base, counted: false, notice: fresh.notice };
   const next = {
     attempts: e.attempts + 1,
     successes: e.successes + (correct ? 1 : 0),
     last: [...e.last, correct].slice(-MASTERY.window),
+    seeds: [...(e.seeds ?? []), seed].slice(-SEEDS_KEPT),
   };
-  const out = /** @type {Progress} */ ({ version: 1, generators: { ...progress.generators, [id]: next } });
+  const out = /** @type {Progress} */ ({ version: 1, generators: { ...base.generators, [id]: next } });
   try {
     store.setItem(KEY, JSON.stringify(out));
   } catch {
     // a full or refused storage: the progress lives on in the page
   }
-  return out;
+  return { progress: out, counted: true, notice: fresh.notice };
 }
 
 /** Whether a generator is mastered (the rule of MASTERY). */

@@ -12,7 +12,7 @@ import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
 import { load, record, type Progress } from './progress.mjs';
-import { showProgress } from './progress-ui';
+import { onSavedElsewhere, showProgress } from './progress-ui';
 
 let katexLoading: Promise<Katex> | null = null;
 /** KaTeX's JavaScript, loaded on the first need (a new exercise, an answer to read back). */
@@ -36,6 +36,7 @@ const REASONS: Record<string, string> = {
   inversion: 'latitude et angle polaire confondus',
   'chemin-long': 'chemin le plus long',
   'vitesse-constante': 'vitesse de nlerp',
+  'atan2-arguments': 'arguments d’atan2 échangés',
 };
 
 /** The parse failures: not an answer, so not an attempt. */
@@ -99,7 +100,7 @@ function asQuaternion(ex: Exercise, value: number | Float64Array, core: Core): F
 class Card {
   ex!: Exercise;
   private readonly form: HTMLFormElement;
-  private readonly input: HTMLInputElement | null;
+  private readonly input: HTMLInputElement | HTMLTextAreaElement | null;
   private readonly echo: HTMLElement | null;
   private readonly feedback: HTMLElement;
   private readonly slot: HTMLElement;
@@ -113,7 +114,7 @@ class Card {
   ) {
     const ids = cardIds(el.dataset.generateur!);
     this.form = el.querySelector('form')!;
-    this.input = el.querySelector<HTMLInputElement>(`#${ids.input}`);
+    this.input = el.querySelector<HTMLInputElement | HTMLTextAreaElement>(`#${ids.input}`);
     this.echo = el.querySelector<HTMLElement>(`#${ids.echo}`);
     this.feedback = el.querySelector('.exercise-feedback')!;
     this.slot = el.querySelector('.exercise-compare-slot')!;
@@ -127,6 +128,14 @@ class Card {
       void this.check();
     });
     this.el.querySelector('.exercise-next')!.addEventListener('click', () => void this.another());
+    // a matrix's text area: Entrée starts a new row, Ctrl+Entrée (or ⌘+Entrée) checks
+    this.input?.addEventListener('keydown', (e: Event) => {
+      if (!(e instanceof KeyboardEvent)) return;
+      if (this.input instanceof HTMLTextAreaElement && e.key === 'Enter' && (e.ctrlKey || e.metaKey)) {
+        e.preventDefault();
+        this.form.requestSubmit();
+      }
+    });
     this.input?.addEventListener('input', () => {
       clearTimeout(this.echoTimer);
       this.echoTimer = window.setTimeout(() => void this.readBack(), 150);
@@ -138,11 +147,15 @@ class Card {
     if (fig) {
       void hostOf(fig).then((h) => {
         this.interactive = h;
-        h?.subscribe(() => void this.readBack());
-        void this.readBack();
+        // read back what the student sets (not the starting state: KaTeX loads on a first need)
+        h?.subscribe((c) => {
+          if (c.origin === 'user' || c.origin === 'reset') void this.readBack();
+          else this.echo?.replaceChildren();
+        });
       });
     }
-    for (const c of this.el.querySelectorAll<HTMLInputElement | HTMLButtonElement>('input, button')) c.disabled = false;
+    for (const c of this.el.querySelectorAll<HTMLInputElement | HTMLButtonElement | HTMLTextAreaElement>('input, button, textarea'))
+      c.disabled = false;
   }
 
   /** Inserts a symbol of the key row at the caret (replacing a selection), and keeps the focus. */
@@ -221,15 +234,24 @@ class Card {
     const unread = !result.correct && UNREAD.has(result.reason);
     if (unread) {
       await this.readBack();
-      this.say(result.reason, `Réponse illisible, non comptée : ${result.message}`, null);
+      // a text that does not read: the read-back under the field already says why and where
+      const shown = result.reason === 'syntaxe' && this.echo?.dataset.state === 'erreur';
+      this.say(
+        result.reason,
+        shown ? 'Réponse illisible, non comptée (la raison est indiquée sous le champ).' : `Réponse non comptée. ${result.message}`,
+        null,
+      );
       this.input?.focus();
       return;
     }
     const name = REASONS[result.reason] ?? (result.reason === 'faux' ? '' : (GRADER_REASONS as Record<string, string>)[result.reason]);
     // the grader's right message starts with « Juste »; a wrong one gets the verdict and the reason first
     const verdict = result.correct ? '' : `Pas juste${name ? ` (erreur reconnue : ${name})` : ''}. `;
-    this.say(result.reason, `${verdict}${result.message} Réponse attendue : ${this.ex.answer}.`, result.correct);
-    this.quiz.recorded(this.ex.id, result.correct);
+    const counted = this.quiz.recorded(this.ex.id, this.ex.seed, result.correct);
+    const practice = counted
+      ? ''
+      : ' Cet exercice est déjà compté dans votre progression (sa première réponse)\u00a0: tirez-en un autre pour un nouvel essai.';
+    this.say(result.reason, `${verdict}${result.message} Réponse attendue : ${this.ex.answer}.${practice}`, result.correct);
     await this.compare(text);
   }
 
@@ -250,6 +272,11 @@ class Card {
     const block = this.quiz.compareBlock(c.widget);
     if (!block) return;
     this.slot.append(block);
+    const note = block.querySelector<HTMLElement>('.exercise-compare-note');
+    if (note) {
+      note.textContent = typo(c.note ?? '');
+      note.hidden = !c.note;
+    }
     block.hidden = false;
     const [mine, expected] = block.querySelectorAll('figure');
     const [h1, h2] = await Promise.all([hostOf(mine), hostOf(expected)]);
@@ -259,6 +286,23 @@ class Card {
     } catch {
       block.hidden = true;
     }
+  }
+
+  /** A French notice on the card (a link it could not follow); an empty one hides it. */
+  notice(message: string): void {
+    let el = this.el.querySelector<HTMLElement>('.exercise-notice');
+    if (!message) {
+      if (el) el.hidden = true;
+      return;
+    }
+    if (!el) {
+      el = document.createElement('p');
+      el.className = 'exercise-notice';
+      el.setAttribute('role', 'status');
+      this.el.querySelector('.exercise-statement')!.before(el);
+    }
+    el.textContent = message;
+    el.hidden = false;
   }
 
   /** Shows the exercise of another seed (new statement, hints, solution; the answer cleared). */
@@ -302,6 +346,11 @@ class Quiz {
     const { progress, notice } = load(localStorage);
     this.progress = progress;
     showProgress(this.progress, notice);
+    // another tab recorded an answer: show the sum
+    onSavedElsewhere((p, n) => {
+      this.progress = p;
+      showProgress(p, n);
+    });
   }
 
   /** The comparison figures of a widget, from the card's own quiz section. */
@@ -309,17 +358,40 @@ class Quiz {
     return document.querySelector<HTMLElement>(`.exercise-compare[data-compare="${widget}"]`);
   }
 
-  recorded(id: string, correct: boolean): void {
-    this.progress = record(localStorage, this.progress, id, correct);
-    showProgress(this.progress, '');
+  /** Records a graded answer; false if this exercise (generator and seed) was already counted. */
+  recorded(id: string, seed: number, correct: boolean): boolean {
+    const r = record(localStorage, this.progress, id, seed, correct);
+    this.progress = r.progress;
+    showProgress(this.progress, r.notice);
+    return r.counted;
   }
 }
 
-/** `#placer-point?graine=12` → the generator and the seed; null for any other hash. */
-export function seedFromHash(hash: string): { id: string; seed: number } | null {
-  const m = hash.match(/^#([a-z0-9-]+)\?graine=(\d{1,10})$/);
-  if (!m || Number(m[2]) >= 2 ** 32) return null;
-  return { id: m[1], seed: Number(m[2]) };
+/** The largest seed a link may give (seeds are 32-bit unsigned integers). */
+const MAX_SEED = 2 ** 32 - 1;
+
+/**
+ * `#placer-point?graine=12` → the generator and the seed; `{ id, error }` when the hash names a
+ * generator (`#<id>?graine=…`) with a seed that is not one (French, for the card's notice);
+ * null for any other hash.
+ */
+export function seedFromHash(hash: string): { id: string; seed: number } | { id: string; error: string } | null {
+  const m = hash.match(/^#([a-z0-9-]+)\?(.*)$/);
+  if (!m || !/(^|&)graine=/.test(m[2])) return null;
+  const raw = m[2].match(/(?:^|&)graine=([^&]*)/)![1];
+  let text = raw;
+  try {
+    text = decodeURIComponent(raw);
+  } catch {
+    // shown as written
+  }
+  const shown = `«\u00a0${text.slice(0, 24)}${text.length > 24 ? '…' : ''}\u00a0»`;
+  if (!/^\d{1,10}$/.test(text) || Number(text) > MAX_SEED)
+    return {
+      id: m[1],
+      error: `Le lien donne la graine ${shown}, qui n’est pas un entier de 0 à 4\u202f294\u202f967\u202f295\u00a0: l’exercice affiché est gardé.`,
+    };
+  return { id: m[1], seed: Number(text) };
 }
 
 /** Brings the page's exercise cards alive. */
@@ -338,10 +410,12 @@ export async function startQuiz(): Promise<void> {
   const quiz = new Quiz(core);
   for (const el of els) quiz.cards.push(new Card(el, core, quiz));
   const fromHash = async () => {
+    for (const c of quiz.cards) c.notice('');
     const target = seedFromHash(location.hash);
     const card = target && quiz.cards.find((c) => c.ex.id === target.id);
     if (!card || !target) return;
-    if (card.ex.seed !== target.seed) await card.show(target.seed);
+    if ('error' in target) card.notice(target.error);
+    else if (card.ex.seed !== target.seed) await card.show(target.seed);
     card.el.scrollIntoView({ block: 'start' });
   };
   await fromHash();

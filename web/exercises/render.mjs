@@ -110,6 +110,19 @@ function quizFigure(id, state, core, caption, n) {
 }
 
 /**
+ * The answer's text field: a one-line input, or for a matrix a three-line text area (a row per
+ * line; Ctrl+Entrée checks it, as Entrée checks a one-line answer).
+ * @param {Exercise} ex
+ * @param {ReturnType<typeof cardIds>} ids
+ */
+function answerField(ex, ids) {
+  const common = `class="exercise-input" id="${ids.input}" aria-describedby="${ids.format} ${ids.echo}" autocomplete="off" autocapitalize="off" spellcheck="false" disabled`;
+  return ex.kind === 'orientation' && ex.options.form === 'matrix'
+    ? `<textarea ${common} rows="3" data-multiline></textarea>`
+    : `<input type="text" ${common}>`;
+}
+
+/**
  * A whole card, as the build writes it.
  * @param {Exercise} ex
  * @param {{ core: Core, katex: Katex, heading?: number, number: (widget: string) => number, lessonUrl?: string | null, topicTitle?: string }} c
@@ -128,10 +141,10 @@ export function cardHtml(ex, c) {
     ex.kind === 'choice'
       ? `<fieldset class="exercise-choices" data-slot="choices"><legend>Votre réponse</legend>${parts.choices}</fieldset>`
       : ex.interactive
-        ? `<p class="exercise-echo" id="${ids.echo}" aria-live="polite"></p>`
+        ? `<p class="exercise-format" id="${ids.format}" data-slot="format">${parts.format}</p><p class="exercise-echo" id="${ids.echo}" aria-live="polite"></p>`
         : `<label class="exercise-label" for="${ids.input}">Votre réponse</label>` +
           `<p class="exercise-format" id="${ids.format}" data-slot="format">${parts.format}</p>` +
-          `<input class="exercise-input" type="text" id="${ids.input}" aria-describedby="${ids.format} ${ids.echo}" autocomplete="off" autocapitalize="off" spellcheck="false" disabled>` +
+          answerField(ex, ids) +
           `<div class="exercise-keys" role="group" aria-label="Symboles à insérer dans la réponse">${KEYS.map(([k, name]) => `<button type="button" data-insert="${k}" aria-label="Insérer ${name}" disabled>${k}</button>`).join('')}</div>` +
           `<p class="exercise-echo" id="${ids.echo}" aria-live="polite"></p>`;
   return (
@@ -170,11 +183,15 @@ export function compareHtml(list, core, number) {
       return (
         `<div class="exercise-compare" data-compare="${w}" hidden>` +
         `<p class="exercise-compare-title">Votre réponse et la réponse attendue, côte à côte</p>` +
+        `<p class="exercise-compare-note" hidden></p>` +
         `<div class="exercise-compare-pair">${quizFigure(w, state, core, 'Votre réponse', number(w))}${quizFigure(w, state, core, 'Réponse attendue', number(w))}</div></div>`
       );
     })
     .join('');
 }
+
+/** How many cards a group of a long quiz holds. */
+const QUIZ_GROUP = 4;
 
 /**
  * A quiz: its heading, one card per generator (seeded by `seedOf`), the 3D comparison.
@@ -184,18 +201,28 @@ export function compareHtml(list, core, number) {
 export function quizHtml(gens, c) {
   const list = gens.map((g) => exercise(g, c.seedOf(g), c.core));
   const h = c.heading ?? 2;
-  const cards = list
-    .map((ex) =>
-      cardHtml(ex, {
-        core: c.core,
-        katex: c.katex,
-        heading: h + 1,
-        number: c.number,
-        lessonUrl: c.lessonUrl?.(ex.topic),
-        topicTitle: c.topicTitle?.(ex.topic),
-      }),
-    )
-    .join('');
+  const cardsOf = (/** @type {Exercise[]} */ part) =>
+    part
+      .map((ex) =>
+        cardHtml(ex, {
+          core: c.core,
+          katex: c.katex,
+          heading: h + 1,
+          number: c.number,
+          lessonUrl: c.lessonUrl?.(ex.topic),
+          topicTitle: c.topicTitle?.(ex.topic),
+        }),
+      )
+      .join('');
+  // a long quiz (a self-test) in groups of cards: the browser lays out only the groups near the
+  // screen (exercises.css); one group per card would cost one layout of the page per card
+  const cards =
+    list.length <= QUIZ_GROUP
+      ? cardsOf(list)
+      : Array.from(
+          { length: Math.ceil(list.length / QUIZ_GROUP) },
+          (_, i) => `<div class="quiz-group">${cardsOf(list.slice(i * QUIZ_GROUP, (i + 1) * QUIZ_GROUP))}</div>`,
+        ).join('');
   return (
     `<section class="quiz" aria-labelledby="${c.headingId}">` +
     `<h${h} id="${c.headingId}">${escapeHtml(typo(c.title))}</h${h}>` +

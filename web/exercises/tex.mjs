@@ -7,6 +7,9 @@ import { fr, frMath, frMatrixTex } from '../format.mjs';
 /** A number in TeX: `-0{,}7071`. */
 export const num = (/** @type {number} */ x, digits = 4) => frMath(x, digits);
 
+/** A factor in TeX, in parentheses when negative: `3 \times (-0{,}342)`, never `3 \times -0{,}342`. */
+export const factor = (/** @type {number} */ x, digits = 4) => (num(x, digits).startsWith('-') ? `(${num(x, digits)})` : num(x, digits));
+
 /** An angle given in degrees, in TeX: `30^\circ`. */
 export const deg = (/** @type {number} */ x, digits = 2) => `${frMath(x, digits)}^\\circ`;
 

@@ -77,14 +77,17 @@ class Page {
       const names = missing.map((id) => `«\u00a0${id.slice(0, 40)}\u00a0»`).join(', ');
       const plural = missing.length > 1;
       const found = target.widgets.size - missing.length;
+      // `#<id>?graine=…` names an exercise (web/exercises/quiz.ts), not a figure
+      const exercise = missing.every((id) => 'graine' in (target.widgets.get(id) ?? {}));
+      const what = exercise ? (plural ? 'des exercices' : 'un exercice') : plural ? 'des figures' : 'une figure';
       // say what really happens: the parts for the figures of this page still apply
       const rest =
         found === 0
-          ? 'les figures de cette page gardent leur état de départ'
+          ? exercise
+            ? 'la page garde ses exercices'
+            : 'les figures de cette page gardent leur état de départ'
           : `${plural ? 'ces parties du lien sont ignorées' : 'cette partie du lien est ignorée'}, le reste s’applique`;
-      pageNotice(
-        `Le lien vise ${plural ? 'des figures' : 'une figure'} ${names} qui ${plural ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: ${rest}.`,
-      );
+      pageNotice(`Le lien vise ${what} ${names} qui ${plural ? 'ne sont' : 'n’est'} pas sur cette page\u00a0: ${rest}.`);
     }
     let first: Host | undefined;
     for (const [id, params] of target.widgets) {

@@ -169,9 +169,9 @@ function shown(c) {
   return name === null ? `le caractère ${q(c)}` : `${name} (${codePoint(c.codePointAt(0))}, invisible)`;
 }
 
-/** A space as a message shows it: l’espace insécable (U+00A0). */
+/** A space as a message shows it: une espace (the one of the space bar), l’espace insécable (U+00A0). */
 function shownSpace(c) {
-  const name = c ? invisibleName(c) : null;
+  const name = c && c !== ' ' ? invisibleName(c) : null;
   return name === null ? 'une espace' : `${name} (${codePoint(c.codePointAt(0))})`;
 }
 
@@ -191,14 +191,14 @@ const PARSE = {
   12: () => 'seules les puissances entières (entre −64 et 64) sont acceptées',
   13: (c) =>
     `${shownSpace(c)} ne peut séparer que des groupes de trois ` +
-    `chiffres, comme dans 1\u202f000 ou 12\u202f345,5${NBSP}: écrivez le nombre sans espace ` +
-    `ou regroupez ses chiffres par trois`,
+    `chiffres, comme dans 1\u202f000 ou 12\u202f345,5${NBSP}; écrivez le nombre sans espace, ` +
+    `regroupez ses chiffres par trois, ou séparez les composantes par ${q(';')}`,
   14: () => 'l’expression est trop imbriquée (plus de 64 parenthèses, signes ou racines emboîtés)',
   15: () => 'un nombre sans unité est attendu ici, pas un angle en radians',
   16: () =>
-    `la virgule est le séparateur décimal${NBSP}: séparez les composantes par ${q(';')}, ` + `comme dans (1${NBSP}; 2,5${NBSP}; −3)`,
+    `la virgule est le séparateur décimal${NBSP}; séparez les composantes par ${q(';')}, ` + `comme dans (1${NBSP}; 2,5${NBSP}; −3)`,
   17: () => 'il manque une composante ici',
-  18: () => `un quaternion a quatre composantes${NBSP}: écrivez [w (x y z)], [w${NBSP}; x${NBSP}; y${NBSP}; z] ou w + xi + yj + zk`,
+  18: () => `un quaternion a quatre composantes, écrites [w (x y z)], [w${NBSP}; x${NBSP}; y${NBSP}; z] ou w + xi + yj + zk`,
   19: () => `une matrice 3${NBSP}×${NBSP}3 a trois lignes, écrites sur trois lignes ou séparées par ${q('|')}`,
   20: () => `chaque ligne d’une matrice 3${NBSP}×${NBSP}3 a trois coefficients, séparés par ${q(';')} ou par des espaces`,
   21: () => 'ce terme apparaît deux fois (un seul terme sans unité, un seul en i, en j et en k)',

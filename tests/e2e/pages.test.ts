@@ -84,3 +84,42 @@ describe('self-checks (« Vérifiez-vous »)', () => {
     await context.close();
   });
 });
+
+describe('formulas wider than a phone', () => {
+  it('are keyboard-reachable (a tab stop, named) once shown, and only those; a wider window takes the stop back', async () => {
+    const { context, page, w } = await newPage(site, { viewport: { width: 320, height: 640 } });
+    await page.goto(`${site.url}/chapitre-2/angles-euler/`, { waitUntil: 'networkidle' });
+    // a formula is measured when the reader gets near it (the sections far down are not even laid out)
+    const visit = async () => {
+      const n = await page.locator('.lesson .katex-display').count();
+      for (let i = 0; i < n; i++) {
+        await page
+          .locator('.lesson .katex-display')
+          .nth(i)
+          .evaluate((el) => el.scrollIntoView({ block: 'center' }));
+        await page.waitForTimeout(80);
+      }
+      await page.waitForTimeout(400);
+    };
+    await visit();
+    const read = () =>
+      page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('.lesson .katex-display')]
+          .filter((el) => el.getClientRects().length > 0)
+          .map((el) => ({
+            wide: el.scrollWidth > el.clientWidth + 1,
+            stop: el.tabIndex === 0 && el.getAttribute('role') === 'group' && !!el.getAttribute('aria-label'),
+          })),
+      );
+    const narrow = await read();
+    expect(narrow.filter((f) => f.wide).length, 'some formulas overflow at 320 px').toBeGreaterThan(0);
+    expect(narrow.filter((f) => f.wide !== f.stop)).toEqual([]);
+    await page.setViewportSize({ width: 1600, height: 900 });
+    await visit();
+    const wide = await read();
+    expect(wide.filter((f) => f.wide !== f.stop)).toEqual([]);
+    expect(wide.filter((f) => f.stop).length).toBeLessThan(narrow.filter((f) => f.stop).length);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
+});

@@ -114,6 +114,11 @@ describe('gradePolar', () => {
     expectReason(gradePolar([1, Math.PI], '(1 ; 180°)', { canonical: true }, c), 'juste', '(1 ; 180°)');
     expectReason(gradePolar([1, Math.PI], '(1 ; −180°)', { canonical: true }, c), 'non-canonique', '(1 ; −180°)');
   });
+  it('a right answer rounded past a bound is still canonical (π typed as 3,1416 rad, 180,05° within 0,1°)', () => {
+    expectReason(gradePolar([1, Math.PI], '(1 ; 3,1416 rad)', { canonical: true }, c), 'juste', '(1 ; 3,1416 rad)');
+    expectReason(gradePolar([1, Math.PI], '(1 ; 180,05°)', { canonical: true }, c), 'juste', '(1 ; 180,05°)');
+    expectReason(gradePolar([1, Math.PI], '(1 ; 180,5°)', { canonical: true }, c), 'tolerance', '(1 ; 180,5°)');
+  });
   it('a malformed answer points at the character', () => {
     const v = gradePolar(expected, '(2 ; 3x)', {}, c);
     expectReason(v, 'syntaxe', '(2 ; 3x)');
@@ -201,6 +206,13 @@ describe('gradeOrientation', () => {
     expectReason(gradeOrientation(q, '(−150 ; 135 ; −120)', { form: 'euler', canonical: true }, c), 'non-canonique', 'alias');
     expectReason(gradeOrientation(q, '(390 ; 45 ; −300)', { form: 'euler', canonical: true }, c), 'non-canonique', '+360°');
     expectReason(gradeOrientation(q, '(30 ; 45 ; 60)', { form: 'euler', canonical: true }, c), 'juste', 'canonical');
+  });
+  it('Euler angles rounded past ±90° of pitch, within the tolerance, are still canonical', () => {
+    const g = core.eulerToQuaternion(deg(90), deg(90), 0);
+    for (const text of ['(1,5708 rad ; 1,5708 rad ; 0 rad)', '(90 ; 90,2 ; 0)'])
+      expectReason(gradeOrientation(g, text, { form: 'euler', canonical: true, tolRad: deg(1) }, c), 'juste', text);
+    const n = core.eulerToQuaternion(deg(105), deg(-90), 0);
+    expectReason(gradeOrientation(n, '(105 ; −90,3 ; 0)', { form: 'euler', canonical: true, tolRad: deg(1) }, c), 'juste', 'p = −90,3°');
   });
   it('Euler angles: (180°, 45°, 180°) ≡ (0°, 135°, 0°), and gimbal lock', () => {
     const a = core.eulerToQuaternion(Math.PI, deg(45), Math.PI);

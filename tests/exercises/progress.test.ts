@@ -14,6 +14,7 @@ import {
   record,
   SEEDS_KEPT,
   status,
+  UNSAVED,
 } from '../../web/exercises/progress.mjs';
 
 /** A Storage over a Map, as localStorage behaves. */
@@ -92,6 +93,44 @@ describe('progress', () => {
     expect(load(store({ [KEY]: JSON.stringify(old) })).progress).toEqual(old);
     const bad = { version: 1, generators: { g: { attempts: 1, successes: 1, last: [true], seeds: ['x'] } } };
     expect(load(store({ [KEY]: JSON.stringify(bad) })).notice).toContain('illisible');
+  });
+
+  it('a full storage: unreadable data that cannot be set aside stays untouched, and saving says it failed', () => {
+    const s = store({ [KEY]: '{bad' });
+    const full = {
+      ...s,
+      setItem: () => {
+        throw new DOMException('quota', 'QuotaExceededError');
+      },
+    };
+    const r = load(full);
+    expect({ readOnly: r.readOnly, kept: s.getItem(KEY) }).toEqual({ readOnly: true, kept: '{bad' });
+    expect(r.notice).toContain('n’a pas pu être mise de côté');
+    const after = record(full, r.progress, 'g', 1, true);
+    expect({ counted: after.counted, kept: s.getItem(KEY) }).toEqual({ counted: true, kept: '{bad' });
+    // readable data, full storage: the answer lives in the page, and a notice says so
+    const t = store();
+    const fullT = {
+      ...t,
+      setItem: () => {
+        throw new DOMException('quota', 'QuotaExceededError');
+      },
+    };
+    expect(record(fullT, empty(), 'g', 1, true).notice).toBe(UNSAVED);
+    // an import that does not fit changes nothing
+    t.setItem(KEY, JSON.stringify(record(t, empty(), 'a', 1, true).progress));
+    const before = t.getItem(KEY);
+    let writes = 0;
+    const tight = {
+      ...t,
+      setItem: (k: string, v: string) => {
+        if (++writes > 1) throw new DOMException('quota', 'QuotaExceededError');
+        t.setItem(k, v);
+      },
+    };
+    const file = exportText(store(), record(store(), empty(), 'b', 2, false).progress);
+    expect(importText(tight, file)).toEqual({ error: expect.stringContaining('rien n’a changé') });
+    expect({ current: t.getItem(KEY), asides: Object.keys(asideEntries(t)) }).toEqual({ current: before, asides: [] });
   });
 
   it.each([

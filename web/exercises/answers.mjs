@@ -166,6 +166,32 @@ function gap(/** @type {Arr} */ a, /** @type {Arr} */ b) {
   return m;
 }
 
+/**
+ * Whether `v` is in canonical form up to the tolerances: an angle that passes a bound of its
+ * interval by less than `tolA` counts as on the bound (π + 10⁻⁵ is π, a pitch of 90,2° with a
+ * tolerance of 1° is 90°: a right answer rounded is still canonical; −180° stays the excluded
+ * bound of (−180°, 180°]), then the core's canonical
+ * form of that is compared with it, component by component. `kinds` says, per component, 'r' (a
+ * length, within `tolR`), 'wrap' (an angle of (−π, π]) or 'pitch' (an angle of [−π/2, π/2]).
+ * @param {Arr} v
+ * @param {('r' | 'wrap' | 'pitch')[]} kinds
+ * @param {(v: Arr) => Arr} canonicalForm
+ * @param {number} tolR
+ * @param {number} tolA
+ */
+function canonicalWithin(v, kinds, canonicalForm, tolR, tolA) {
+  const snapped = Array.from(v, (x, i) => {
+    if (kinds[i] === 'pitch')
+      return Math.max(-Math.PI / 2, Math.min(Math.PI / 2, x)) === x || Math.abs(x) - Math.PI / 2 > tolA ? x : Math.sign(x) * (Math.PI / 2);
+    // past π, by a rounding: π; at or below −π it is the excluded bound (write 180°, not −180°)
+    if (kinds[i] === 'wrap' && x > Math.PI && x - Math.PI <= tolA) return Math.PI;
+    return x;
+  });
+  const c = canonicalForm(Float64Array.from(snapped));
+  // not modulo a turn: 390° is the same direction as 30°, but not its canonical form
+  return snapped.every((x, i) => Math.abs(c[i] - x) <= (kinds[i] === 'r' ? tolR : tolA));
+}
+
 /** `±0,001`: a tolerance on numbers, as the UI shows it. */
 const plusMinus = (/** @type {number} */ tol) => `±${fr(tol, 6)}`;
 
@@ -302,7 +328,7 @@ function pointError(v, expected, canonicalForm, poleFree, tol, tolRad, core) {
 /**
  * What the polar and spherical graders share: the answer read as a list of `n` components,
  * compared with `expected` by pointError; `mistakes` are tried in order on a wrong answer.
- * @param {{ kind: Kind, n: number, layout: string, canonicalRule: string, poleFree: boolean,
+ * @param {{ kind: Kind, n: number, layout: string, canonicalRule: string, poleFree: boolean, kinds: ('r' | 'wrap' | 'pitch')[],
  *   canonicalForm: (v: Arr) => Arr, mistakes: [string, string, (v: Float64Array) => Arr][] }} how
  * @param {Arr} expected
  * @param {string} text
@@ -320,9 +346,7 @@ function gradePoint(how, expected, text, { canonical = false, unit = 'deg', tol 
   const error = (/** @type {Arr} */ w) => pointError(w, expected, how.canonicalForm, how.poleFree, tol, aTol, core);
   const e = error(v);
   if (e <= 1) {
-    const c = how.canonicalForm(v);
-    const isCanonical = Math.abs(c[0] - v[0]) <= tol && gap(Array.from(c).slice(1), Array.from(v).slice(1)) <= aTol;
-    if (canonical && !isCanonical) {
+    if (canonical && !canonicalWithin(v, how.kinds, how.canonicalForm, tol, aTol)) {
       return verdict(
         'non-canonique',
         `C’est bien le même point, mais pas sous la forme canonique demandée (${how.canonicalRule}).`,
@@ -372,6 +396,7 @@ export function gradePolar(expected, text, options = {}, core) {
       n: 2,
       layout: '(r\u00a0; θ)',
       canonicalRule: 'r ≥ 0, −180° < θ ≤ 180°, θ = 0 si r = 0',
+      kinds: ['r', 'wrap'],
       poleFree: false,
       canonicalForm: (v) => core.canonicalPolar(v[0], v[1]),
       mistakes: [['signe', `Erreur de signe sur θ${NBSP}: le sens trigonométrique est le sens positif.`, (v) => [v[0], -v[1]]]],
@@ -408,6 +433,7 @@ export function gradeSpherical(expected, text, options = {}, core) {
       n: 3,
       layout: '(r\u00a0; h\u00a0; p)',
       canonicalRule: 'r ≥ 0, −180° < h ≤ 180°, −90° ≤ p ≤ 90°, h = 0 si |p| = 90°, h = p = 0 si r = 0',
+      kinds: ['r', 'wrap', 'pitch'],
       poleFree: true,
       canonicalForm: (v) => core.canonicalSphericalHp(v[0], v[1], v[2]),
       mistakes: [
@@ -428,15 +454,18 @@ export function gradeSpherical(expected, text, options = {}, core) {
 
 /**
  * Grades a vector (any length) component by component within ±`tol` (0,001); −v is 'signe'.
+ * With `quaternion`, the text is read as a quaternion (four components, in the course's forms).
  * @param {Arr} expected
  * @param {string} text
- * @param {{ tol?: number }} options
+ * @param {{ tol?: number, quaternion?: boolean }} options
  * @param {Core} core
  * @returns {Verdict}
  */
-export function gradeVector(expected, text, { tol = 1e-3 } = {}, core) {
+export function gradeVector(expected, text, { tol = 1e-3, quaternion = false } = {}, core) {
   const tolerance = `${plusMinus(tol)} sur chaque composante`;
-  const v = parseAnswer('vector', text, core);
+  // a quaternion that need not be unit (an inverse, a product): read in every form the course
+  // writes, [w (x y z)] and w + xi + yj + zk included, then compared entry by entry
+  const v = parseAnswer(quaternion ? 'quaternion' : 'vector', text, core);
   if (!(v instanceof Float64Array)) return syntax(/** @type {ParseFailure} */ (v), tolerance);
   if (v.length !== expected.length) return wrongCount(expected.length, 'entre parenthèses', v.length, tolerance);
   const extra = { value: v, echo: echoTeX('vector', v) };
@@ -589,7 +618,7 @@ function gradeEuler(expected, text, options, core) {
   const toQ = (/** @type {Arr} */ a) => core.eulerToQuaternion(a[0], a[1], a[2]);
   const angle = core.quatAngle(toQ(e), expected);
   if (angle <= tol) {
-    if (canonical && gap(core.canonicalEuler(e[0], e[1], e[2]), e) > tol) {
+    if (canonical && !canonicalWithin(e, ['wrap', 'pitch', 'wrap'], (v) => core.canonicalEuler(v[0], v[1], v[2]), tol, tol)) {
       return verdict(
         'non-canonique',
         `C’est la bonne orientation, mais pas sous la forme canonique (−180° < h ≤ 180°, −90° ≤ p ≤ 90°, −180° < b ≤ 180°, b = 0 si |p| = 90°).`,

@@ -6,6 +6,25 @@ import { KEY, exportText, importText, load, mastered, status, type Progress } fr
 
 let current: Progress | null = null;
 
+/**
+ * The page's localStorage, reached at each call: a browser that refuses site data throws on
+ * the mere `localStorage` (SecurityError); `load` then reports the storage as unavailable and
+ * the exercises still work.
+ */
+export const browserStore = {
+  getItem: (k: string) => localStorage.getItem(k),
+  setItem: (k: string, v: string) => localStorage.setItem(k, v),
+  removeItem: (k: string) => localStorage.removeItem(k),
+  key: (i: number) => localStorage.key(i),
+  get length() {
+    try {
+      return localStorage.length;
+    } catch {
+      return 0;
+    }
+  },
+};
+
 /** Shows a notice in every progress panel and quiz of the page (an empty one hides them). */
 function notify(message: string): void {
   for (const el of document.querySelectorAll<HTMLElement>('.progress-notice, .quiz-notice')) {
@@ -18,7 +37,7 @@ function bind(panel: HTMLElement): void {
   if (panel.dataset.bound) return;
   panel.dataset.bound = '1';
   panel.querySelector('[data-progress-action="exporter"]')?.addEventListener('click', () => {
-    const blob = new Blob([exportText(localStorage, current!)], { type: 'application/json' });
+    const blob = new Blob([exportText(browserStore, current!)], { type: 'application/json' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
     a.download = 'maths3d-progression.json';
@@ -29,10 +48,10 @@ function bind(panel: HTMLElement): void {
   file?.addEventListener('change', async () => {
     const f = file.files?.[0];
     if (!f) return;
-    const r = importText(localStorage, await f.text());
+    const r = importText(browserStore, await f.text());
     if ('error' in r) notify(r.error);
     else {
-      showProgress(r.progress, 'Progression importée ; la précédente est mise de côté et reste dans l’export.');
+      showProgress(r.progress, 'Progression importée\u00a0; la précédente est mise de côté et reste dans l’export.');
     }
     file.value = '';
   });
@@ -64,14 +83,14 @@ export function showProgress(progress: Progress, notice: string): void {
 export function onSavedElsewhere(then: (progress: Progress, notice: string) => void): void {
   addEventListener('storage', (e) => {
     if (e.key !== KEY && e.key !== null) return;
-    const { progress, notice } = load(localStorage);
+    const { progress, notice } = load(browserStore);
     then(progress, notice);
   });
 }
 
 /** On a page without exercises (the home page): reads the progress and shows it, and keeps it current. */
 export function startProgress(): void {
-  const { progress, notice } = load(localStorage);
+  const { progress, notice } = load(browserStore);
   showProgress(progress, notice);
   onSavedElsewhere(showProgress);
 }

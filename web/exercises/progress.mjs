@@ -9,6 +9,7 @@
 // a Storage-like object, so that the tests run them in Node.
 
 export const KEY = 'maths3d:progres:v1';
+const NBSP = '\u00a0';
 export const ASIDE_PREFIX = 'maths3d:progres:ecarte:';
 /** How many of the last results count, and how many of them must be successes. */
 export const MASTERY = { window: 4, successes: 3 };
@@ -50,7 +51,7 @@ export function isProgress(/** @type {unknown} */ v) {
 /**
  * Reads the progress. Unreadable data is moved aside (never lost) and a French notice says so.
  * @param {Store} store
- * @returns {{ progress: Progress, notice: string, aside: string | null }}
+ * @returns {{ progress: Progress, notice: string, aside: string | null, readOnly?: boolean }}
  */
 export function load(store) {
   let raw;
@@ -72,13 +73,29 @@ export function load(store) {
     value = undefined;
   }
   if (isProgress(value)) return { progress: /** @type {Progress} */ (value), notice: '', aside: null };
-  const aside = `${ASIDE_PREFIX}${new Date().toISOString()}`;
-  store.setItem(aside, raw);
-  store.removeItem(KEY);
   const old = value && typeof value === 'object' && 'version' in value && value.version !== 1;
+  const what = old ? 'Votre progression enregistrée date d’une autre version du cours' : 'Votre progression enregistrée était illisible';
+  const aside = `${ASIDE_PREFIX}${new Date().toISOString()}`;
+  try {
+    store.setItem(aside, raw);
+    store.removeItem(KEY);
+  } catch {
+    // no room to copy it: it stays where it is, untouched, and nothing is saved over it
+    try {
+      store.removeItem(aside);
+    } catch {
+      // nothing was written
+    }
+    return {
+      progress: empty(),
+      notice: `${what} et n’a pas pu être mise de côté (stockage plein)${NBSP}: elle reste en place, intacte, et les réponses de cette page ne seront pas enregistrées.`,
+      aside: null,
+      readOnly: true,
+    };
+  }
   return {
     progress: empty(),
-    notice: `${old ? 'Votre progression enregistrée date d’une autre version du cours' : 'Votre progression enregistrée était illisible'} : elle est mise de côté, intacte (elle figure dans l’export), et une progression neuve commence.`,
+    notice: `${what}${NBSP}: elle est mise de côté, intacte (elle figure dans l’export), et une progression neuve commence.`,
     aside,
   };
 }
@@ -107,13 +124,19 @@ export function record(store, progress, id, seed, correct) {
     seeds: [...(e.seeds ?? []), seed].slice(-SEEDS_KEPT),
   };
   const out = /** @type {Progress} */ ({ version: 1, generators: { ...base.generators, [id]: next } });
+  // unreadable data that could not be set aside is never written over
+  if (fresh.readOnly) return { progress: out, counted: true, notice: fresh.notice };
   try {
     store.setItem(KEY, JSON.stringify(out));
   } catch {
-    // a full or refused storage: the progress lives on in the page
+    // a full or refused storage: the progress lives on in the page, and the student is told
+    return { progress: out, counted: true, notice: UNSAVED };
   }
   return { progress: out, counted: true, notice: fresh.notice };
 }
+
+/** The notice when a progress cannot be saved. */
+export const UNSAVED = `Votre progression n’a pas pu être enregistrée (stockage plein ou refusé par le navigateur)${NBSP}: elle vaut pour cette page seulement. Exportez-la pour la garder.`;
 
 /** Whether a generator is mastered (the rule of MASTERY). */
 export function mastered(/** @type {Entry | undefined} */ e) {
@@ -166,12 +189,24 @@ export function importText(store, text) {
   try {
     v = JSON.parse(text);
   } catch {
-    return { error: 'Ce fichier n’est pas un export de progression lisible (JSON mal formé) : rien n’a changé.' };
+    return { error: 'Ce fichier n’est pas un export de progression lisible (JSON mal formé) : rien n’a changé.' };
   }
   const progress = v?.format === 'maths3d-progres' ? v.progres : v;
-  if (!isProgress(progress)) return { error: 'Ce fichier ne contient pas une progression du cours (version 1) : rien n’a changé.' };
+  if (!isProgress(progress)) return { error: 'Ce fichier ne contient pas une progression du cours (version 1) : rien n’a changé.' };
   const current = store.getItem(KEY);
-  if (current !== null) store.setItem(`${ASIDE_PREFIX}${new Date().toISOString()}`, current);
-  store.setItem(KEY, JSON.stringify(progress));
+  const aside = `${ASIDE_PREFIX}${new Date().toISOString()}`;
+  try {
+    if (current !== null) store.setItem(aside, current);
+    store.setItem(KEY, JSON.stringify(progress));
+  } catch {
+    // no room: everything as it was
+    try {
+      store.removeItem(aside);
+      if (current !== null) store.setItem(KEY, current);
+    } catch {
+      // the current progress was never removed
+    }
+    return { error: `Ce fichier n’a pas pu être importé (stockage plein ou refusé par le navigateur)${NBSP}: rien n’a changé.` };
+  }
   return { progress };
 }

@@ -12,7 +12,7 @@ import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
 import { load, record, type Progress } from './progress.mjs';
-import { onSavedElsewhere, showProgress } from './progress-ui';
+import { browserStore, onSavedElsewhere, showProgress } from './progress-ui';
 
 let katexLoading: Promise<Katex> | null = null;
 /** KaTeX's JavaScript, loaded on the first need (a new exercise, an answer to read back). */
@@ -67,7 +67,9 @@ async function hostOf(figure: Element | null): Promise<Host | undefined> {
 
 /** The kind of answer the parser reads for an exercise (an orientation: its form). */
 const parseKind = (ex: Exercise) =>
-  (ex.kind === 'orientation' ? (ex.options.form as string) : ex.kind) as Parameters<typeof parseAnswer>[0];
+  (ex.kind === 'orientation' ? (ex.options.form as string) : ex.options.quaternion ? 'quaternion' : ex.kind) as Parameters<
+    typeof parseAnswer
+  >[0];
 
 /** The student's parsed answer, or the parser's French message and the character it stopped at. */
 function readAnswer(ex: Exercise, text: string, core: Core): { value: number | Float64Array } | { error: string; at?: number } {
@@ -307,9 +309,11 @@ class Card {
 
   /** Shows the exercise of another seed (new statement, hints, solution; the answer cleared). */
   async show(seed: number): Promise<void> {
-    this.ex = exercise(generator(this.el.dataset.generateur!)!, seed, this.core);
+    // graded against the exercise on screen until the new one is drawn (KaTeX may still load)
+    const next = exercise(generator(this.el.dataset.generateur!)!, seed, this.core);
+    const parts = cardParts(next, this.core, await katex());
+    this.ex = next;
     this.el.dataset.graine = String(seed);
-    const parts = cardParts(this.ex, this.core, await katex());
     const slot = (name: string) => this.el.querySelector<HTMLElement>(`[data-slot="${name}"]`);
     // the build's own markup, from the core's numbers through KaTeX: never the student's text
     for (const name of ['statement', 'hints', 'solution', 'format', 'tolerance', 'choices'] as const) {
@@ -343,7 +347,7 @@ class Quiz {
   readonly cards: Card[] = [];
 
   constructor(readonly core: Core) {
-    const { progress, notice } = load(localStorage);
+    const { progress, notice } = load(browserStore);
     this.progress = progress;
     showProgress(this.progress, notice);
     // another tab recorded an answer: show the sum
@@ -360,7 +364,7 @@ class Quiz {
 
   /** Records a graded answer; false if this exercise (generator and seed) was already counted. */
   recorded(id: string, seed: number, correct: boolean): boolean {
-    const r = record(localStorage, this.progress, id, seed, correct);
+    const r = record(browserStore, this.progress, id, seed, correct);
     this.progress = r.progress;
     showProgress(this.progress, r.notice);
     return r.counted;

@@ -374,7 +374,7 @@ export const inverseQuaternion = {
       statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$ ; il n’est pas unitaire).`,
       expected: Array.from(inv),
       options: { tol: 0.005, quaternion: true },
-      format: '[w (x y z)], [w ; x ; y ; z] ou w + xi + yj + zk',
+      format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
       answer: txtTuple(inv),
       hints: [
         '$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.',

@@ -181,8 +181,8 @@ function gap(/** @type {Arr} */ a, /** @type {Arr} */ b) {
  */
 function canonicalWithin(v, kinds, canonicalForm, tolR, tolA) {
   const snapped = Array.from(v, (x, i) => {
-    if (kinds[i] === 'pitch')
-      return Math.max(-Math.PI / 2, Math.min(Math.PI / 2, x)) === x || Math.abs(x) - Math.PI / 2 > tolA ? x : Math.sign(x) * (Math.PI / 2);
+    // a pitch past ±90° by less than the tolerance: ±90°
+    if (kinds[i] === 'pitch' && Math.abs(x) > Math.PI / 2 && Math.abs(x) - Math.PI / 2 <= tolA) return Math.sign(x) * (Math.PI / 2);
     // past π, by a rounding: π; at or below −π it is the excluded bound (write 180°, not −180°)
     if (kinds[i] === 'wrap' && x > Math.PI && x - Math.PI <= tolA) return Math.PI;
     return x;

@@ -286,6 +286,7 @@ export const spheriqueEnCartesien = {
     const [hr, pr] = [core.radians(h), core.radians(p)];
     const v = core.sphericalHpToCartesian(r, hr, pr);
     const upward = [v[0], -v[1], v[2]];
+    const view = directionView(core);
     const math = core.sphericalToCartesian(r, hr, pr);
     return {
       statement: `Dans le repère main gauche du cours ($y$ vers le haut), un point a pour coordonnées sphériques $(r\\ ;\\ h\\ ;\\ p) = ${tuple([num(r), deg(h, 0), deg(p, 0)])}$ : cap $h$, tangage $p$ (positif vers le bas). Donnez $(x\\ ;\\ y\\ ;\\ z)$.`,
@@ -311,8 +312,8 @@ export const spheriqueEnCartesien = {
         },
       ],
       compare: {
-        ...directionView(core),
-        of: (/** @type {number[]} */ xyz) => directionView(core).of(core.cartesianToSphericalHp(xyz[0], xyz[1], xyz[2])),
+        ...view,
+        of: (/** @type {number[]} */ xyz) => view.of(core.cartesianToSphericalHp(xyz[0], xyz[1], xyz[2])),
       },
       checks: {
         accepted: [txtTuple(v, 3)],

@@ -11,6 +11,7 @@ import { echoTeX, REASONS as GRADER_REASONS, isParseFailure, parseAnswer } from 
 import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
+import { watchFormulas } from '../scripts/scrollable';
 import { load, record, type Progress } from './progress.mjs';
 import { browserStore, onSavedElsewhere, showProgress } from './progress-ui';
 
@@ -321,6 +322,8 @@ class Card {
       if (!el) continue;
       el.replaceChildren(...nodesOf(name === 'choices' ? `<legend>Votre réponse</legend>${parts.choices}` : parts[name]));
     }
+    // its wide formulas, if any, become tab stops as those of the page do
+    watchFormulas(this.el);
     for (const r of this.el.querySelectorAll<HTMLInputElement>('input[type="radio"]')) r.disabled = false;
     this.el.querySelector<HTMLDetailsElement>('.exercise-solution')!.open = false;
     if (this.input) this.input.value = '';

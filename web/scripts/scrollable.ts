@@ -3,7 +3,9 @@
 //
 // A formula is measured when it comes near the screen (an IntersectionObserver: a long lesson
 // lays out only the sections near the screen, and a folded hint is not laid out at all), again
-// after a resize and when fonts have loaded. Every measure of a batch is read before any
+// after a resize and when fonts have loaded; formulas drawn later (a new exercise) are given by
+// their code (watchFormulas): no MutationObserver on the page, which animated readouts change
+// every frame. Every measure of a batch is read before any
 // attribute is written: a read after a write would force a layout per formula (on a self-test
 // page, half a second of blocked main thread). No ResizeObserver: in WebKit, a section coming
 // into view (content-visibility) then ends a ResizeObserver loop with an error.
@@ -28,7 +30,17 @@ function mark(els: Iterable<HTMLElement>): void {
   });
 }
 
-/** Watches every formula of the page (and those added later, e.g. a new exercise). */
+let watcher: { observe(scope: ParentNode): void } | null = null;
+
+/**
+ * Watches the formulas under `scope` too (new ones: an exercise drawn anew). A no-op before
+ * keyboardScrollableMath has run.
+ */
+export function watchFormulas(scope: ParentNode): void {
+  watcher?.observe(scope);
+}
+
+/** Watches every formula of the page, and any added later through watchFormulas. */
 export function keyboardScrollableMath(): void {
   // the formulas that have come near the screen (the others are not measured: reading them
   // would force their layout)
@@ -50,19 +62,12 @@ export function keyboardScrollableMath(): void {
     },
     { rootMargin: '200px 0px' },
   );
-  const watch = (scope: ParentNode) => {
-    for (const el of scope.querySelectorAll<HTMLElement>(FORMULAS)) near.observe(el);
+  watcher = {
+    observe: (scope) => {
+      for (const el of scope.querySelectorAll<HTMLElement>(FORMULAS)) near.observe(el);
+    },
   };
-  watch(document);
-  // new formulas (an exercise drawn anew): observed as they come
-  new MutationObserver((records) => {
-    for (const r of records)
-      for (const n of r.addedNodes) {
-        if (!(n instanceof HTMLElement)) continue;
-        if (n.matches(FORMULAS)) near.observe(n);
-        else watch(n);
-      }
-  }).observe(document.body, { childList: true, subtree: true });
+  watcher.observe(document);
   // a new width, or KaTeX's fonts in (they change a formula's width, not its box's): the
   // formulas met so far, again (reading `document.fonts.ready` at load would force a layout)
   let timer = 0;

@@ -24,8 +24,8 @@ function rawTex(source: string): string | null {
 }
 
 /**
- * The French math typography of a text's TeX: a negative factor in parentheses (3 × (−0,342),
- * not 3 × −0,342), and an interval with a semicolon (]−180° ; 180°], not ]−180°, 180°]: with
+ * The French math typography of a text's TeX: a negative factor or argument in parentheses
+ * (3 × (−0,342), cos(−60°), not 3 × −0,342 or cos −60°), and an interval with a semicolon (]−180° ; 180°], not ]−180°, 180°]: with
  * decimal commas, the comma would read as one). Returns the offending piece, or null.
  */
 const BOUND = String.raw`-?(?:\d+(?:\{,\}\d+)?|\\pi|\\frac\{[^}]*\}\{[^}]*\})(?:\^\\circ|\^\{\\circ\})?`;
@@ -33,7 +33,7 @@ const INTERVAL = new RegExp(String.raw`[\[\]]\s*${BOUND}\s*,\s*${BOUND}\s*[\[\]]
 function badMathTypography(source: string): string | null {
   const math = source.split('$').filter((_, i) => i % 2 === 1);
   for (const m of math) {
-    const product = m.match(/\\(?:times|cdot)\s*-/);
+    const product = m.match(/\\(?:times|cdot|cos|sin|tan)\s*-/);
     if (product) return product[0];
     const interval = m.match(INTERVAL);
     if (interval) return interval[0];

@@ -4,7 +4,7 @@
 // drawn from the seed so that no case is degenerate (no point on an axis where the exercise is
 // about quadrants, no cos/sin swap that gives the same point).
 import { rng } from './rng.mjs';
-import { deg, factor, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
+import { deg, degArg, factor, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
 
 /** @typedef {import('./engine.mjs').Generator} Generator */
 /** @typedef {import('./engine.mjs').Core} Core */
@@ -54,7 +54,7 @@ export const polaireEnCartesien = {
       answer: txtTuple([x, y]),
       hints: [
         'Tournez d’abord de θ depuis l’axe polaire, puis avancez de r : $x = r\\cos\\theta$ et $y = r\\sin\\theta$.',
-        `Ici $\\cos ${deg(t, 0)} = ${num(core.polarToCartesian(1, th)[0])}$.`,
+        `Ici $\\cos ${degArg(t, 0)} = ${num(core.polarToCartesian(1, th)[0])}$.`,
       ],
       solution: `$x = r\\cos\\theta = ${num(r)} \\times ${factor(core.polarToCartesian(1, th)[0])} = ${num(x)}$ et $y = r\\sin\\theta = ${num(r)} \\times ${factor(core.polarToCartesian(1, th)[1])} = ${num(y)}$, donc $P = ${tuple([x, y])}$.`,
       mistakes: [
@@ -260,7 +260,7 @@ export const cylindriqueEnCartesien = {
         'Les cylindriques sont les polaires du plan $(x, y)$, plus la hauteur $z$, inchangée.',
         '$x = r\\cos\\theta$, $y = r\\sin\\theta$.',
       ],
-      solution: `$x = ${num(r)}\\cos ${deg(t, 0)} = ${num(v[0])}$, $y = ${num(r)}\\sin ${deg(t, 0)} = ${num(v[1])}$ et $z = ${num(z)}$ : le point $${tuple(v)}$.`,
+      solution: `$x = ${num(r)}\\cos ${degArg(t, 0)} = ${num(v[0])}$, $y = ${num(r)}\\sin ${degArg(t, 0)} = ${num(v[1])}$ et $z = ${num(z)}$ : le point $${tuple(v)}$.`,
       mistakes: [{ value: Array.from(swapped), reason: 'cos-sin', message: 'Cosinus et sinus échangés : x = r cos θ et y = r sin θ.' }],
       checks: {
         accepted: [txtTuple(v, 3)],
@@ -298,7 +298,7 @@ export const spheriqueEnCartesien = {
         '$x = r\\cos p\\sin h$, $y = -r\\sin p$, $z = r\\cos p\\cos h$.',
         `Un tangage positif regarde vers le bas : ici $y$ est ${p > 0 ? 'négatif' : 'positif'}.`,
       ],
-      solution: `$x = ${num(r)}\\cos ${deg(p, 0)}\\sin ${deg(h, 0)} = ${num(v[0])}$, $y = -${num(r)}\\sin ${deg(p, 0)} = ${num(v[1])}$, $z = ${num(r)}\\cos ${deg(p, 0)}\\cos ${deg(h, 0)} = ${num(v[2])}$.`,
+      solution: `$x = ${num(r)}\\cos ${degArg(p, 0)}\\sin ${degArg(h, 0)} = ${num(v[0])}$, $y = -${num(r)}\\sin ${degArg(p, 0)} = ${num(v[1])}$, $z = ${num(r)}\\cos ${degArg(p, 0)}\\cos ${degArg(h, 0)} = ${num(v[2])}$.`,
       mistakes: [
         {
           value: upward,

@@ -7,11 +7,17 @@ import { fr, frMath, frMatrixTex } from '../format.mjs';
 /** A number in TeX: `-0{,}7071`. */
 export const num = (/** @type {number} */ x, digits = 4) => frMath(x, digits);
 
+/** TeX in parentheses when it starts with a minus sign. */
+const signed = (/** @type {string} */ tex) => (tex.startsWith('-') ? `(${tex})` : tex);
+
 /** A factor in TeX, in parentheses when negative: `3 \times (-0{,}342)`, never `3 \times -0{,}342`. */
-export const factor = (/** @type {number} */ x, digits = 4) => (num(x, digits).startsWith('-') ? `(${num(x, digits)})` : num(x, digits));
+export const factor = (/** @type {number} */ x, digits = 4) => signed(num(x, digits));
 
 /** An angle given in degrees, in TeX: `30^\circ`. */
 export const deg = (/** @type {number} */ x, digits = 2) => `${frMath(x, digits)}^\\circ`;
+
+/** An angle in degrees as the argument of cos or sin, in parentheses when negative: `\cos(-60^\circ)`. */
+export const degArg = (/** @type {number} */ x, digits = 2) => signed(deg(x, digits));
 
 /** Components in TeX: `(1{,}5\ ;\ -2)`. */
 export const tuple = (/** @type {ArrayLike<number | string>} */ values, digits = 4) =>

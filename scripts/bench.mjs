@@ -1,6 +1,6 @@
 // `npm run bench` (not pass/fail): the core's batch forms against the same loops in three.js
-// math, the sizes of the .wasm, and Lighthouse (mobile preset) on the home page and the lessons
-// with the reference widgets, against the built site.
+// math, the sizes of the .wasm, and Lighthouse (mobile preset) on the home page, every lesson
+// and every chapter's self-test, against the built site.
 import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
@@ -72,22 +72,45 @@ const chrome = await chromeLauncher.launch({
   chromeFlags: CHROMIUM_FLAGS,
 });
 console.log('\n— Lighthouse (préréglage mobile) —');
-const pages = ['', 'chapitre-1/polaires-plan/', 'chapitre-2/angles-euler/', 'chapitre-2/slerp/'];
+// the home page, then every lesson and self-test (`chapitre-N/<slug>/`; their slides left out)
+const pages = [
+  '',
+  ...fs
+    .readdirSync(path.join(root, 'dist'))
+    .filter((d) => /^chapitre-\d+$/.test(d))
+    .sort()
+    .flatMap((d) =>
+      fs
+        .readdirSync(path.join(root, 'dist', d))
+        .filter((s) => fs.existsSync(path.join(root, 'dist', d, s, 'index.html')))
+        .sort()
+        .map((s) => `${d}/${s}/`),
+    ),
+];
+// Lighthouse varies from run to run on a shared CPU: each page runs BENCH_RUNS times (3 by
+// default) and the median is printed, with the range of the performance score.
+const runs = Math.max(1, Number(process.env.BENCH_RUNS) || 3);
+const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const p of pages) {
-  const result = await lighthouse(url + p, {
-    port: chrome.port,
-    output: 'json',
-    logLevel: 'error',
-    onlyCategories: ['performance', 'accessibility', 'best-practices'],
-  });
-  const c = result.lhr.categories;
-  const score = (k) => Math.round((c[k]?.score ?? 0) * 100);
-  const failed = Object.values(result.lhr.audits)
-    .filter((a) => a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary')
-    .map((a) => a.id);
+  const scores = { performance: [], accessibility: [], 'best-practices': [] };
+  const failed = new Set();
+  for (let i = 0; i < runs; i++) {
+    const result = await lighthouse(url + p, {
+      port: chrome.port,
+      output: 'json',
+      logLevel: 'error',
+      onlyCategories: ['performance', 'accessibility', 'best-practices'],
+    });
+    const c = result.lhr.categories;
+    for (const k of Object.keys(scores)) scores[k].push(Math.round((c[k]?.score ?? 0) * 100));
+    for (const a of Object.values(result.lhr.audits))
+      if (a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary') failed.add(a.id);
+  }
+  const perf = scores.performance;
+  const range = runs > 1 ? ` (${Math.min(...perf)}–${Math.max(...perf)} sur ${runs})` : '';
   console.log(
-    `/${p.padEnd(28)} performance ${score('performance')} · accessibilité ${score('accessibility')} · bonnes pratiques ${score('best-practices')}` +
-      (failed.length ? `  (audits à revoir : ${failed.join(', ')})` : ''),
+    `/${p.padEnd(28)} performance ${median(perf)}${range} · accessibilité ${median(scores.accessibility)} · bonnes pratiques ${median(scores['best-practices'])}` +
+      (failed.size ? `  (audits à revoir : ${[...failed].join(', ')})` : ''),
   );
 }
 await chrome.kill();

@@ -491,6 +491,55 @@ export const placerPoint = {
   },
 };
 
+// alias-polaires: the angle of the alias with the opposite r, θ brought into (−180°, 180°]
+/** @type {Generator} */
+export const aliasPolaire = {
+  id: 'alias-polaire',
+  topic: 'alias-polaires',
+  chapter: 1,
+  title: 'Un alias d’un point en polaires',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const r = g.pick(R);
+    // due west (180°) and the axes included; an angle beyond a half-turn three times out of ten
+    const base = g.pick([180, 150, 135, 120, 90, 60, 45, 30, 0, -30, -45, -60, -90, -120, -135, -150]);
+    const t = base + (g.next() < 0.3 ? 360 * g.sign() : 0);
+    const given = g.next() < 0.5 ? -r : r;
+    const th = core.radians(t);
+    // the alias k = 1 has the opposite r; the core brings its angle into (−180°, 180°]
+    const [, a1] = core.polarAlias(given, th, 1);
+    const expected = core.wrapPi(a1);
+    const shown = shownCanonical(core, core.degrees(expected));
+    const same = core.wrapPi(th);
+    const xy = core.polarToCartesian(given, th);
+    return {
+      statement: `Le point $P$ a pour coordonnées polaires $(r\\ ;\\ \\theta) = ${tuple([num(given), deg(t, 0)])}$. On veut l’écrire avec $r = ${num(-given)}$ : quel angle $\\theta$ faut-il alors, avec $-180^\\circ < \\theta \\leq 180^\\circ$ ?`,
+      expected,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle, par exemple −135° (un nombre seul est lu en degrés)',
+      answer: txtDeg(shown),
+      hints: [
+        'Changer le signe de $r$, c’est reculer au lieu d’avancer : pour arriver au même point, il faut faire face à la direction opposée.',
+        'Les alias de $(r\\ ;\\ \\theta)$ sont les couples $((-1)^k r\\ ;\\ \\theta + k \\cdot 180^\\circ)$ ; ici $k = 1$, puis un nombre entier de tours ramène l’angle dans l’intervalle demandé.',
+      ],
+      solution: `Avec $k = 1$, l’alias est $${tuple([num(-given), deg(core.degrees(a1), 0)])}$ : on tourne d’un demi-tour de plus et l’on ${given > 0 ? 'recule' : 'avance'} de $${num(r)}$. Dans l’intervalle $-180^\\circ < \\theta \\leq 180^\\circ$, l’angle est $${deg(shown)}$ : $P = ${tuple([num(-given), deg(shown)])}$, le même point $(x\\ ;\\ y) = ${tuple(xy)}$.`,
+      mistakes: [
+        {
+          value: same,
+          reason: 'signe-r',
+          message: 'Changer le signe de r sans changer l’angle donne le point symétrique par rapport au pôle : il faut aussi tourner de 180°.',
+        },
+      ],
+      checks: {
+        accepted: [`${txt(expected)} rad`, txtDeg(shown, 1)],
+        rejected: [txtDeg(shown + 5), txtDeg(shown === 180 ? -170 : shown + 360)],
+        mistakes: [{ text: txtDeg(shownCanonical(core, core.degrees(same))), reason: 'signe-r' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 1, in the order of the course. */
 export const CHAPITRE_1 = [
   placerPoint,
@@ -502,4 +551,5 @@ export const CHAPITRE_1 = [
   cylindriqueEnCartesien,
   spheriqueEnCartesien,
   cartesienEnSpherique,
+  aliasPolaire,
 ];

@@ -185,6 +185,9 @@ export class Host implements HostApi {
       if (!target) continue;
       if (r.kind === 'matrix') target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
       else if (target.textContent !== r.text) target.textContent = r.text!;
+      // the step on view of an algorithm shown step by step: marked for everyone, not by colour alone
+      if (r.current === true) target.parentElement?.setAttribute('aria-current', 'step');
+      else if (r.current === false) target.parentElement?.removeAttribute('aria-current');
     }
   }
 

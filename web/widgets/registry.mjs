@@ -5,12 +5,16 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import aliasPolaires from './alias-polaires.model.mjs';
+import formeCanoniquePolaire from './forme-canonique-polaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
   { id: 'polaire-2d', model: polaire2d, load: () => import('./polaire-2d') },
   { id: 'euler-conventions', model: eulerConventions, load: () => import('./euler-conventions') },
   { id: 'slerp', model: slerp, load: () => import('./slerp') },
+  { id: 'alias-polaires', model: aliasPolaires, load: () => import('./alias-polaires') },
+  { id: 'forme-canonique-polaire', model: formeCanoniquePolaire, load: () => import('./forme-canonique-polaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

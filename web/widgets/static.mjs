@@ -21,7 +21,8 @@ export function readoutHtml(/** @type {import('./types').Readout} */ r) {
       .join('');
     return `<div class="readout readout-matrix">${label}<dd><table class="matrix" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption>${head}<tbody>${rows}</tbody></table></dd></div>`;
   }
-  return `<div class="readout">${label}<dd data-key="${r.key}">${escapeHtml(r.text ?? '')}</dd></div>`;
+  const current = r.current ? ' aria-current="step"' : '';
+  return `<div class="readout"${current}>${label}<dd data-key="${r.key}">${escapeHtml(r.text ?? '')}</dd></div>`;
 }
 
 export function readoutsHtml(/** @type {import('./types').Readout[]} */ readouts) {

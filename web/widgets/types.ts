@@ -56,6 +56,8 @@ export interface Readout {
   text?: string;
   cells?: string[];
   caption?: string;
+  /** A step of an algorithm shown one at a time: true for the step on view (marked `aria-current="step"`). */
+  current?: boolean;
 }
 
 /**

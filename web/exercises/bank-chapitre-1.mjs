@@ -528,7 +528,8 @@ export const aliasPolaire = {
         {
           value: same,
           reason: 'signe-r',
-          message: 'Changer le signe de r sans changer l’angle donne le point symétrique par rapport au pôle : il faut aussi tourner de 180°.',
+          message:
+            'Changer le signe de r sans changer l’angle donne le point symétrique par rapport au pôle : il faut aussi tourner de 180°.',
         },
       ],
       checks: {

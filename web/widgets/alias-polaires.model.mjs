@@ -173,7 +173,12 @@ const model = {
       },
       { key: 'focusXY', label: 'cet alias en (x\u00a0; y)', kind: 'value', text: frTuple(fxy, 3, { fixed: true }) },
       { key: 'canonique', label: 'forme canonique', kind: 'value', text: pair(cr, core.degrees(ct)) },
-      { key: 'liste', label: `les alias, de k = ${fr(Math.min(state.kmin, state.kmax))} à ${fr(Math.max(state.kmin, state.kmax))}`, kind: 'value', text: list },
+      {
+        key: 'liste',
+        label: `les alias, de k = ${fr(Math.min(state.kmin, state.kmax))} à ${fr(Math.max(state.kmin, state.kmax))}`,
+        kind: 'value',
+        text: list,
+      },
     ];
   },
 

@@ -34,7 +34,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
       // the alias on view, named at the end of its ray (inside the figure)
       const [ux, uy] = c.unit;
       sketch.text(`k = ${fr(f.k)}`, [3.7 * ux + 0.25 * uy, 3.7 * uy - 0.25 * ux + 0.2], colour(f.k), 0.32 * grow);
-      sketch.text(pair(f.r, f.theta), [0, -EXTENT + 0.35 * grow], p.text, 0.34 * grow);
+      sketch.text(pair(f.r, f.theta), [EXTENT * 0.45, -EXTENT + 0.35 * grow], p.text, 0.34 * grow);
       renderer.render(sketch.scene, sketch.camera);
     },
     resize: (w, h) => sketch.resize(w, h),

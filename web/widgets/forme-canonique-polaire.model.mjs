@@ -140,7 +140,12 @@ const model = {
     const right = c.point[0] > 0;
     body += text([px + (right ? -10 : 10), py - 10], 'P', right ? 'label label-end' : 'label');
     body += text([12, 20], `Étape ${fr(state.etape)}${'\u00a0'}: ${pair(now.r, now.theta)}`);
-    return svgDocument(320, 320, `Étape ${fr(state.etape)} de la forme canonique${'\u00a0'}: ${pair(now.r, now.theta)}, toujours le point P`, body);
+    return svgDocument(
+      320,
+      320,
+      `Étape ${fr(state.etape)} de la forme canonique${'\u00a0'}: ${pair(now.r, now.theta)}, toujours le point P`,
+      body,
+    );
   },
 };
 

@@ -30,7 +30,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
       sketch.disc(c.point, 0.14 * scale, p.accent2);
       const right = c.point[0] > 0;
       sketch.text('P', [c.point[0] + (right ? 0.3 : -0.3) * scale, c.point[1] + 0.32 * scale], p.accent2, 0.42 * grow);
-      sketch.text(`étape ${fr(state.etape)}\u00a0: ${pair(now.r, now.theta)}`, [0, -E + 0.35 * grow], p.text, 0.34 * grow);
+      sketch.text(`étape ${fr(state.etape)}\u00a0: ${pair(now.r, now.theta)}`, [E * 0.45, -E + 0.35 * grow], p.text, 0.34 * grow);
       renderer.render(sketch.scene, sketch.camera);
     },
     resize: (w, h) => sketch.resize(w, h),

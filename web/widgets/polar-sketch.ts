@@ -4,7 +4,19 @@
 // the walk of r, dashed when it goes backwards, with its arrowhead). Every stroke is a flat band
 // (scene.ts's ribbon) whose width follows the palette's weight, so the projector theme's thick
 // lines need nothing more. The geometry comes from the models (the core); this only draws.
-import { BufferAttribute, BufferGeometry, CircleGeometry, type Color, DoubleSide, Group, Mesh, MeshBasicMaterial, OrthographicCamera, Scene, Vector3 } from 'three';
+import {
+  BufferAttribute,
+  BufferGeometry,
+  CircleGeometry,
+  type Color,
+  DoubleSide,
+  Group,
+  Mesh,
+  MeshBasicMaterial,
+  OrthographicCamera,
+  Scene,
+  Vector3,
+} from 'three';
 import type { construction } from './alias-polaires.model.mjs';
 import { disposeScene, label, ribbon, type Palette } from './scene';
 
@@ -42,6 +54,8 @@ export function createSketch(): Sketch {
   let extent = 5;
   let aspect = 1;
   let order = 0;
+  /** Labels grow on a small canvas (a phone), so that they stay readable: 1 from 520 px wide, at most 1,7. */
+  let zoom = 1;
 
   const material = (color: Color, opacity = 1) => {
     const key = `${color.getHexString()}/${opacity}`;
@@ -82,11 +96,40 @@ export function createSketch(): Sketch {
       // the grid, then the axes: y up (dashed, as everywhere in the course), the polar axis (x) to the right
       const g = Math.floor(e - 0.3);
       for (let k = -g; k <= g; k++) {
-        sketch.stroke([[k, -g], [k, g]], p.grid, 1);
-        sketch.stroke([[-g, k], [g, k]], p.grid, 1);
+        sketch.stroke(
+          [
+            [k, -g],
+            [k, g],
+          ],
+          p.grid,
+          1,
+        );
+        sketch.stroke(
+          [
+            [-g, k],
+            [g, k],
+          ],
+          p.grid,
+          1,
+        );
       }
-      sketch.stroke([[0, -e + 0.3], [0, e - 0.3]], p.axisY, 2, { dash: [0.22, 0.14] });
-      sketch.stroke([[-e + 0.3, 0], [e - 0.35, 0]], p.axisX, 2.4);
+      sketch.stroke(
+        [
+          [0, -e + 0.3],
+          [0, e - 0.3],
+        ],
+        p.axisY,
+        2,
+        { dash: [0.22, 0.14] },
+      );
+      sketch.stroke(
+        [
+          [-e + 0.3, 0],
+          [e - 0.35, 0],
+        ],
+        p.axisX,
+        2.4,
+      );
       const tip = e - 0.15;
       const s = 0.18 * (1 + (p.weight - 1) * 0.3) * (e / 4.7);
       add(triangle([tip, 0], [tip - 2 * s, s], [tip - 2 * s, -s]), material(p.axisX));
@@ -94,7 +137,7 @@ export function createSketch(): Sketch {
       const grow = (1 + (p.weight - 1) * 0.3) * (e / 4.7);
       sketch.text('axe polaire (x)', [e - 1.5 * grow, -0.35 * grow], p.axisX, 0.3 * grow);
       sketch.text('y', [0.3 * grow, e - 0.4 * grow], p.axisY, 0.36 * grow);
-      sketch.text('O', [-0.3 * grow, -0.3 * grow], p.text, 0.36 * grow);
+      sketch.text('O', [-0.3 * grow, -0.32 * grow], p.text, 0.36 * grow);
     },
     stroke(pts, color, width, { dash, opacity = 1 } = {}) {
       add(ribbon(pts.map(v3), half(width), dash), material(color, opacity));
@@ -105,10 +148,11 @@ export function createSketch(): Sketch {
       add(g, material(color, opacity));
     },
     text(s, at, color, height = 0.36) {
-      const key = `${s}/${color.getHexString()}/${height.toFixed(3)}`;
+      const h = height * zoom;
+      const key = `${s}/${color.getHexString()}/${h.toFixed(3)}`;
       let l = labels.get(key);
       if (!l) {
-        l = label(s, color, height);
+        l = label(s, color, h);
         labels.set(key, l);
         scene.add(l);
       }
@@ -133,6 +177,7 @@ export function createSketch(): Sketch {
     },
     resize(w, h) {
       aspect = w / h;
+      zoom = Math.min(1.7, Math.max(1, 520 / w));
       frame();
     },
     dispose() {

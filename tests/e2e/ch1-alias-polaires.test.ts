@@ -65,7 +65,7 @@ describe('alias-polaires', () => {
     const [r4, t4] = core.polarAlias(2.6, rad(40), 4);
     await expect
       .poll(() => readout(A, 'focus').textContent())
-      .toBe(`${pair(r4, core.degrees(t4))}\u00a0: tourner de ${frDeg(core.degrees(t4), 2)}, puis avancer de 2,6`);
+      .toBe(`k = 4\u00a0: ${pair(r4, core.degrees(t4))}, tourner de ${frDeg(core.degrees(t4), 2)}, puis avancer de 2,6`);
     expect(await readout(A, 'focusXY').textContent()).toBe(xy3(core.polarToCartesian(r4, t4)));
     expect(await readout(A, 'focusXY').textContent()).toBe(xy3(P));
     expect(await slider(A, 'k').getAttribute('aria-valuetext')).toBe('4');
@@ -84,7 +84,7 @@ describe('alias-polaires', () => {
     const [r2, t2] = core.polarAlias(2.6, (3 * Math.PI) / 4, 2);
     await expect
       .poll(() => readout(A, 'focus').textContent())
-      .toBe(`${pair(r2, core.degrees(t2))}\u00a0: tourner de ${frDeg(core.degrees(t2), 2)}, puis avancer de 2,6`);
+      .toBe(`k = 2\u00a0: ${pair(r2, core.degrees(t2))}, tourner de ${frDeg(core.degrees(t2), 2)}, puis avancer de 2,6`);
     const list = [-1, 0, 1, 2].map((k) => {
       const [r, t] = core.polarAlias(2.6, (3 * Math.PI) / 4, k);
       return `k = ${fr(k)}\u00a0: ${pair(r, core.degrees(t))}`;
@@ -114,12 +114,12 @@ describe('forme-canonique-polaire', () => {
     const steps = core.canonicalPolarSteps(-5, rad(-720));
     const P = xy3(core.polarToCartesian(-5, rad(-720)));
     const next = page.locator(`figure[data-instance="${F}"] button[data-action="suivante"]`);
-    expect(await readout(F, 'etat').textContent()).toBe(pair(-5, -720));
+    expect(await readout(F, 'etat').textContent()).toBe(`étape 0\u00a0: ${pair(-5, -720)}`);
     expect(await readout(F, 's0').locator('..').getAttribute('aria-current')).toBe('step');
     for (let i = 1; i <= 3; i++) {
       await next.click();
       const [r, t] = [steps[5 * (i - 1) + 3], steps[5 * (i - 1) + 4]];
-      await expect.poll(() => readout(F, 'etat').textContent()).toBe(pair(r, core.degrees(t)));
+      await expect.poll(() => readout(F, 'etat').textContent()).toBe(`étape ${i}\u00a0: ${pair(r, core.degrees(t))}`);
       expect(await readout(F, 'xy').textContent(), `the point after step ${i}`).toBe(P);
       // the step on view is marked (aria-current, ▶ and bold), the others are not
       expect(await readout(F, `s${i}`).locator('..').getAttribute('aria-current')).toBe('step');
@@ -143,11 +143,11 @@ describe('forme-canonique-polaire', () => {
     await expect.poll(() => readout(F, 'canonique').textContent()).toBe(pair(cr, core.degrees(ct)));
     await slider(F, 'etape').focus();
     await page.keyboard.press('Home');
-    await expect.poll(() => readout(F, 'etat').textContent()).toBe(pair(-2, core.degrees(7.5)));
+    await expect.poll(() => readout(F, 'etat').textContent()).toBe(`étape 0\u00a0: ${pair(-2, core.degrees(7.5))}`);
     await page.keyboard.press('ArrowRight');
     await page.keyboard.press('ArrowRight');
     const s = core.canonicalPolarSteps(-2, 7.5);
-    await expect.poll(() => readout(F, 'etat').textContent()).toBe(pair(s[8], core.degrees(s[9])));
+    await expect.poll(() => readout(F, 'etat').textContent()).toBe(`étape 2\u00a0: ${pair(s[8], core.degrees(s[9]))}`);
     expect(await slider(F, 'etape').getAttribute('aria-valuetext')).toBe('2');
     expect(await readout(F, 'xy').textContent()).toBe(xy3(core.polarToCartesian(-2, 7.5)));
     expect(watch.errors).toEqual([]);
@@ -165,10 +165,10 @@ describe('the lesson page', () => {
     const at = (id: string, key: string) => p.locator(`figure[data-instance="${id}"] [data-key="${key}"]`).textContent();
     await expect
       .poll(() => at(A, 'focus'))
-      .toBe(`${pair(r3, core.degrees(t3))}\u00a0: tourner de ${frDeg(core.degrees(t3), 2)}, puis avancer de 2`);
+      .toBe(`k = 3\u00a0: ${pair(r3, core.degrees(t3))}, tourner de ${frDeg(core.degrees(t3), 2)}, puis avancer de 2`);
     const [cr, ct] = core.canonicalPolar(3, -Math.PI);
-    await expect.poll(() => at(F, 'etat')).toBe(pair(cr, core.degrees(ct)));
-    expect(await at(F, 'etat')).toBe('(3\u00a0; 180°)');
+    await expect.poll(() => at(F, 'etat')).toBe(`étape 3\u00a0: ${pair(cr, core.degrees(ct))}`);
+    expect(await at(F, 'etat')).toBe('étape 3\u00a0: (3\u00a0; 180°)');
     await c.close();
   });
 

@@ -147,7 +147,7 @@ const model = {
   },
   groups: [
     { legend: 'Le point (r\u00a0; θ)', keys: ['r', 'theta'] },
-    { legend: 'Les alias ((−1)ᵏ r\u00a0; θ + k·180°)', keys: ['kmin', 'kmax', 'k'] },
+    { legend: 'Les alias (k entier)', keys: ['kmin', 'kmax', 'k'] },
   ],
 
   compute(state, core) {
@@ -167,15 +167,15 @@ const model = {
       { key: 'P', label: 'P en cartésiennes (x\u00a0; y)', kind: 'value', text: frTuple([x, y], 3, { fixed: true }) },
       {
         key: 'focus',
-        label: `alias k = ${fr(state.k)}`,
+        label: 'alias mis en avant',
         kind: 'value',
-        text: `${pair(f.r, f.theta)}${NBSP}: tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
+        text: `k = ${fr(state.k)}${NBSP}: ${pair(f.r, f.theta)}, tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
       },
       { key: 'focusXY', label: 'cet alias en (x\u00a0; y)', kind: 'value', text: frTuple(fxy, 3, { fixed: true }) },
       { key: 'canonique', label: 'forme canonique', kind: 'value', text: pair(cr, core.degrees(ct)) },
       {
         key: 'liste',
-        label: `les alias, de k = ${fr(Math.min(state.kmin, state.kmax))} à ${fr(Math.max(state.kmin, state.kmax))}`,
+        label: 'les alias de la plage choisie',
         kind: 'value',
         text: list,
       },

@@ -110,7 +110,12 @@ const model = {
         text: `${marker(i + 1)}${stepText(s, i)}`,
         current: state.etape === i + 1,
       })),
-      { key: 'etat', label: `(r\u00a0; θ) après l’étape ${fr(state.etape)}`, kind: 'value', text: pair(now.r, now.theta) },
+      {
+        key: 'etat',
+        label: '(r\u00a0; θ) après l’étape affichée',
+        kind: 'value',
+        text: `étape ${fr(state.etape)}\u00a0: ${pair(now.r, now.theta)}`,
+      },
       { key: 'xy', label: 'le point (x\u00a0; y), à chaque étape', kind: 'value', text: frTuple([x, y], 3, { fixed: true }) },
       { key: 'canonique', label: 'forme canonique', kind: 'value', text: pair(last.r, last.theta) },
     ];

@@ -2,7 +2,8 @@
 // its own construction (turn, then walk, backwards when negative): they all land on P. The
 // alias the reader puts forward is drawn in full, the others as ghosts.
 import { fr } from '../format.mjs';
-import { alias, aliases, construction, pair } from './alias-polaires.model.mjs';
+import { alias, aliases } from './alias-polaires.model.mjs';
+import { construction, pair } from './polar-construction.mjs';
 import type { S } from './alias-polaires.model.mjs';
 import { createSketch } from './polar-sketch';
 import type { Palette } from './scene';

@@ -4,7 +4,7 @@
 // (canonicalPolarSteps): the list shows the algorithm's text with the step on view marked,
 // and the figure draws the pair after that step, which is always the same point.
 import { fr, frDeg, frTuple } from '../format.mjs';
-import { construction, constructionSvg, pair, planeSvg, walkText } from './alias-polaires.model.mjs';
+import { construction, constructionSvg, pair, planeSvg, walkText } from './polar-construction.mjs';
 import { circle, svgDocument, text } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */

@@ -2,7 +2,7 @@
 // core's canonicalPolarSteps), drawn as its construction, the pair before that step as a
 // ghost: the point P never moves, only the way to reach it changes.
 import { fr } from '../format.mjs';
-import { construction, pair } from './alias-polaires.model.mjs';
+import { construction, pair } from './polar-construction.mjs';
 import { after, extent } from './forme-canonique-polaire.model.mjs';
 import type { S } from './forme-canonique-polaire.model.mjs';
 import { createSketch } from './polar-sketch';

@@ -17,7 +17,7 @@ import {
   Scene,
   Vector3,
 } from 'three';
-import type { construction } from './alias-polaires.model.mjs';
+import type { construction } from './polar-construction.mjs';
 import { disposeScene, label, ribbon, type Palette } from './scene';
 
 type XY = ArrayLike<number>;

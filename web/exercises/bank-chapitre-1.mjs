@@ -491,6 +491,63 @@ export const placerPoint = {
   },
 };
 
+// topic usages-polaires: the orbit camera (lesson 04, polaires-3d)
+/** @type {Generator} */
+export const cameraOrbite = {
+  id: 'camera-orbite',
+  topic: 'usages-polaires',
+  chapter: 1,
+  title: 'Où est la caméra orbitale ?',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    // never the origin: there T + d·u would be −C, a sign slip rather than the camera put in front
+    let T = [0, 0, 0];
+    do T = [g.int(-3, 3), g.int(0, 2), g.int(-3, 3)];
+    while (T[0] === 0 && T[1] === 0 && T[2] === 0);
+    const d = g.pick([2, 3, 4, 5, 6, 8]);
+    const h = g.pick([30, 60, 120, 150, -30, -60, -120, -150, 20, -70, 110, -160]);
+    const p = g.pick([10, 20, 30, 40, 50, 60]);
+    const u = core.sphericalHpToCartesian(d, core.radians(h), core.radians(p));
+    // the camera looks at T along u: it stands d behind its gaze (vector arithmetic on the core's u)
+    const C = T.map((t, i) => t - u[i]);
+    const ahead = T.map((t, i) => t + u[i]);
+    const below = T.map((t, i) => t - (i === 1 ? -u[i] : u[i]));
+    return {
+      statement: `Dans le repère du cours (main gauche, $y$ vers le haut, $z$ vers l’avant), une caméra orbitale suit la cible $T = ${tuple(T, 0)}$ à la distance $d = ${num(d)}$. Elle regarde la cible avec le cap $h = ${deg(h, 0)}$ et le tangage $p = ${deg(p, 0)}$ (un tangage positif regarde vers le bas), c’est-à-dire dans la direction $\\mathbf{u}(h\\ ;\\ p) = (\\cos p \\sin h\\ ;\\ -\\sin p\\ ;\\ \\cos p \\cos h)$. Donnez la position $C = (x\\ ;\\ y\\ ;\\ z)$ de la caméra.`,
+      expected: C,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(C),
+      hints: [
+        'La caméra regarde $T$ : elle se tient à la distance $d$ en arrière de son regard, $C = T - d\\,\\mathbf{u}(h\\ ;\\ p)$.',
+        'Son tangage est positif, elle regarde vers le bas : elle est donc au-dessus de la cible, $y_C > y_T$.',
+      ],
+      solution: `$d\\,\\mathbf{u} = (${num(d)}\\cos ${degArg(p, 0)}\\sin ${degArg(h, 0)}\\ ;\\ -${num(d)}\\sin ${degArg(p, 0)}\\ ;\\ ${num(d)}\\cos ${degArg(p, 0)}\\cos ${degArg(h, 0)}) = ${tuple(u)}$, donc $C = T - d\\,\\mathbf{u} = ${tuple(C)}$.`,
+      mistakes: [
+        {
+          value: ahead,
+          reason: 'devant',
+          message: 'C’est le point que la caméra regarderait à la distance d au-delà de T : elle se tient en arrière de son regard, C = T − d·u.',
+        },
+        {
+          value: below,
+          reason: 'signe-tangage',
+          message: 'Le signe de y est faux : un tangage positif regarde vers le bas, donc la caméra est au-dessus de la cible.',
+        },
+      ],
+      checks: {
+        accepted: [txtTuple(C, 3)],
+        rejected: [txtTuple([C[0] + 0.1, C[1], C[2]]), txtTuple([C[2], C[1], C[0]])],
+        mistakes: [
+          { text: txtTuple(ahead), reason: 'devant' },
+          { text: txtTuple(below), reason: 'signe-tangage' },
+        ],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 1, in the order of the course. */
 export const CHAPITRE_1 = [
   placerPoint,
@@ -502,4 +559,5 @@ export const CHAPITRE_1 = [
   cylindriqueEnCartesien,
   spheriqueEnCartesien,
   cartesienEnSpherique,
+  cameraOrbite,
 ];

@@ -5,12 +5,18 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import usagesPolaires from './usages-polaires.model.mjs';
+import cylindriques from './cylindriques.model.mjs';
+import spheriques from './spheriques.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
   { id: 'polaire-2d', model: polaire2d, load: () => import('./polaire-2d') },
   { id: 'euler-conventions', model: eulerConventions, load: () => import('./euler-conventions') },
   { id: 'slerp', model: slerp, load: () => import('./slerp') },
+  { id: 'usages-polaires', model: usagesPolaires, load: () => import('./usages-polaires') },
+  { id: 'cylindriques', model: cylindriques, load: () => import('./cylindriques') },
+  { id: 'spheriques', model: spheriques, load: () => import('./spheriques') },
 ];
 
 /** The entry of a widget id, or undefined. */

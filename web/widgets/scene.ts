@@ -85,6 +85,18 @@ export function at(v: ArrayLike<number>): Vector3 {
   return new Vector3(v[0], v[1], -v[2]);
 }
 
+/**
+ * A point of a right-handed frame with z up (the mathematicians' convention of the cylindrical
+ * and spherical coordinates: x = r sin φ cos θ, y = r sin φ sin θ, z = r cos φ) at its three.js
+ * position. three.js is right-handed too, but with y up: the same hand, other axes, so the
+ * change is a rotation of the axes for display only, (x, y, z) → (x, z, −y): z up becomes
+ * three.js's up, and y goes into the screen. No mirror: a counterclockwise turn about z seen
+ * from above stays counterclockwise. (The course's left-handed frame goes through `at()`.)
+ */
+export function atZUp(v: ArrayLike<number>): Vector3 {
+  return new Vector3(v[0], v[2], -v[1]);
+}
+
 /** Sets an object's orientation from a course quaternion [w, x, y, z], through the core. */
 export function orient(core: Core, object: Object3D, q: Float64Array): void {
   const [x, y, z, w] = core.toThreeQuaternion(q);

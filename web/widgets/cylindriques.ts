@@ -1,0 +1,118 @@
+// cylindriques: the point P = (r ; θ ; z) on its cylinder r = const (translucent, with its two
+// rims), and the construction: the polar point (r ; θ) of the xy plane, then up by z (dashed).
+// The mathematicians' frame, right-handed, z up, drawn through atZUp; drag to turn the view.
+import { CylinderGeometry, DoubleSide, GridHelper, Group, Mesh, MeshLambertMaterial, Scene, SphereGeometry } from 'three';
+import model from './cylindriques.model.mjs';
+import type { S as CylState } from './cylindriques.model.mjs';
+import { disposeScene, lights, type Palette } from './scene';
+import type { View, ViewContext, WidgetModule } from './types';
+import { FRAME, VIEW, arc } from './zup.mjs';
+import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
+
+type CylView = View<CylState> & { turn(dx: number, dy: number): void };
+
+function createView({ core, renderer, palette }: ViewContext): CylView {
+  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 10.5, [0, 0, 0.4]);
+  let p: Palette = palette;
+  let scene = new Scene();
+  let dynamic = new Group();
+  let caption = new Caption([FRAME], p.text);
+  let last: CylState | null = null;
+  let size = { w: 1, h: 1 };
+  const dot = new SphereGeometry(1, 20, 14);
+
+  const build = (next: Palette) => {
+    p = next;
+    disposeScene(scene);
+    scene = new Scene();
+    lights(scene);
+    // the xy plane's grid: three.js's horizontal plane is the z-up frame's xy plane
+    const grid = new GridHelper(6, 6, p.grid, p.grid);
+    scene.add(grid, axesZUp(p));
+    dynamic = new Group();
+    scene.add(dynamic);
+    caption.dispose();
+    caption = new Caption([FRAME], p.text);
+    renderer.setClearColor(p.bg);
+  };
+  build(palette);
+
+  const draw = (state: CylState) => {
+    const { r, theta, z } = model.compute(state, core);
+    scene.remove(dynamic);
+    disposeScene(dynamic);
+    dynamic = new Group();
+    const w = p.weight;
+    // the cylinder r = const, from the xy plane to the point's height
+    if (r > 0.02 && Math.abs(z) > 0.02) {
+      const shell = new Mesh(
+        new CylinderGeometry(r, r, Math.abs(z), 48, 1, true),
+        new MeshLambertMaterial({ color: p.accent, transparent: true, opacity: 0.16, side: DoubleSide, depthWrite: false }),
+      );
+      shell.position.set(0, z / 2, 0);
+      dynamic.add(shell);
+    }
+    if (r > 0.02) {
+      const ring = (h: number) => arc(core, (s: number) => core.cylindricalToCartesian(r, s, h), -Math.PI, Math.PI, 64);
+      dynamic.add(zTube(ring(0), p.muted, 0.012 * w), zTube(ring(z), p.accent, 0.014 * w));
+    }
+    const foot = core.cylindricalToCartesian(r, theta, 0);
+    const P = core.cylindricalToCartesian(r, theta, z);
+    dynamic.add(zDashed([0, 0, 0], foot, p.accent2, 0.018 * w), zDashed(foot, P, p.accent2, 0.018 * w));
+    if (r > 0.3 && Math.abs(theta) > 0.05) {
+      dynamic.add(zTube(arc(core, (s: number) => core.cylindricalToCartesian(0.7, s, 0), 0, theta, 24), p.accent, 0.016 * w));
+      dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.95, theta / 2, 0), p.accent, 0.34));
+    }
+    dynamic.add(zMarker(foot, p.muted, 0.06, dot), zMarker(P, p.accent2, 0.12, dot));
+    dynamic.add(zLabel('P', core.cylindricalToCartesian(r + 0.35, theta, z + 0.25), p.accent2, 0.4));
+    if (r > 0.4) dynamic.add(zLabel('r', core.cylindricalToCartesian(r / 2, theta - 0.35, 0), p.accent2, 0.32));
+    if (Math.abs(z) > 0.4) dynamic.add(zLabel('z', core.cylindricalToCartesian(r + 0.3, theta, z / 2), p.accent2, 0.32));
+    scene.add(dynamic);
+  };
+
+  const frame = () => {
+    renderer.setScissorTest(true);
+    renderer.autoClear = false;
+    renderer.setViewport(0, 0, size.w, size.h);
+    renderer.setScissor(0, 0, size.w, size.h);
+    renderer.clear();
+    renderer.render(scene, view.camera);
+    caption.render(renderer, 0, 0, size.w, size.h);
+  };
+
+  return {
+    render(state) {
+      last = state;
+      draw(state);
+      frame();
+    },
+    resize(w, h) {
+      size = { w, h };
+      view.setAspect(w / h);
+    },
+    repaint(next) {
+      build(next);
+      if (last) draw(last);
+    },
+    turn(dx, dy) {
+      view.turn(dx, dy);
+      frame();
+    },
+    dispose() {
+      disposeScene(scene);
+      caption.dispose();
+      dot.dispose();
+    },
+  };
+}
+
+const widget: WidgetModule<CylState> = {
+  createView,
+  // dragging turns the view (the state does not change: it is the same point, seen otherwise)
+  drag(_host, e, view) {
+    if (!e.first) (view as CylView).turn(e.dx, e.pointerType === 'touch' ? 0 : e.dy);
+    return null;
+  },
+};
+
+export default widget;

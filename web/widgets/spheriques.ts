@@ -1,0 +1,123 @@
+// spheriques: the point P = (r ; θ ; φ) on its sphere (translucent), with the meridian through
+// P (θ constant) and its parallel (φ constant), the equator, the angles θ (in the xy plane) and
+// φ (from the z axis), and P's shadow on the xy plane. Right-handed, z up, drawn through atZUp;
+// drag to turn the view.
+import { DoubleSide, GridHelper, Group, Mesh, MeshLambertMaterial, Scene, SphereGeometry } from 'three';
+import model from './spheriques.model.mjs';
+import type { S as SphState } from './spheriques.model.mjs';
+import { atZUp, disposeScene, lights, type Palette } from './scene';
+import type { View, ViewContext, WidgetModule } from './types';
+import { FRAME, VIEW, arc } from './zup.mjs';
+import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
+
+type SphView = View<SphState> & { turn(dx: number, dy: number): void };
+
+const HALF_PI = Math.PI / 2;
+
+function createView({ core, renderer, palette }: ViewContext): SphView {
+  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 11, [0, 0, 0.2]);
+  let p: Palette = palette;
+  let scene = new Scene();
+  let dynamic = new Group();
+  let caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text);
+  let last: SphState | null = null;
+  let size = { w: 1, h: 1 };
+  const dot = new SphereGeometry(1, 20, 14);
+
+  const build = (next: Palette) => {
+    p = next;
+    disposeScene(scene);
+    scene = new Scene();
+    lights(scene);
+    scene.add(new GridHelper(6, 6, p.grid, p.grid), axesZUp(p, 3));
+    dynamic = new Group();
+    scene.add(dynamic);
+    caption.dispose();
+    caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text);
+    renderer.setClearColor(p.bg);
+  };
+  build(palette);
+
+  const draw = (state: SphState) => {
+    const c = model.compute(state, core);
+    scene.remove(dynamic);
+    disposeScene(dynamic);
+    dynamic = new Group();
+    const w = p.weight;
+    const on = (r: number, t: number, f: number) => core.sphericalToCartesian(r, t, f);
+    if (c.r > 0.05) {
+      const ball = new Mesh(
+        new SphereGeometry(c.r, 48, 32),
+        new MeshLambertMaterial({ color: p.accent, transparent: true, opacity: 0.12, side: DoubleSide, depthWrite: false }),
+      );
+      dynamic.add(ball);
+      dynamic.add(zTube(arc(core, (s: number) => on(c.r, s, HALF_PI), -Math.PI, Math.PI, 72), p.muted, 0.01 * w));
+      // the meridian through P, from pole to pole, and the parallel of P
+      dynamic.add(zTube(arc(core, (s: number) => on(c.r, c.theta, s), 0, Math.PI, 48), p.accent2, 0.016 * w));
+      if (c.phi > 0.02 && c.phi < Math.PI - 0.02) dynamic.add(zTube(arc(core, (s: number) => on(c.r, s, c.phi), -Math.PI, Math.PI, 72), p.accent, 0.016 * w));
+    }
+    const P = [c.x, c.y, c.z];
+    const shadow = [c.x, c.y, 0];
+    dynamic.add(zTube([[0, 0, 0], P], p.accent2, 0.02 * w));
+    dynamic.add(zDashed(P, shadow, p.muted, 0.012 * w), zDashed([0, 0, 0], shadow, p.muted, 0.012 * w));
+    if (Math.abs(c.theta) > 0.05) {
+      dynamic.add(zTube(arc(core, (s: number) => on(0.8, s, HALF_PI), 0, c.theta, 24), p.accent, 0.018 * w));
+      dynamic.add(zLabel('θ', on(1.1, c.theta / 2, HALF_PI), p.accent, 0.36));
+    }
+    if (c.phi > 0.05 && c.r > 0.05) {
+      dynamic.add(zTube(arc(core, (s: number) => on(1, c.theta, s), 0, c.phi, 24), p.accent, 0.018 * w));
+      dynamic.add(zLabel('φ', on(1.3, c.theta, c.phi / 2), p.accent, 0.36));
+    }
+    dynamic.add(zMarker(P, p.accent2, 0.12, dot));
+    const tag = zLabel('P', P, p.accent2, 0.42);
+    tag.position.add(atZUp(on(0.35, c.theta, c.phi)));
+    dynamic.add(tag);
+    scene.add(dynamic);
+  };
+
+  const frame = () => {
+    renderer.setScissorTest(true);
+    renderer.autoClear = false;
+    renderer.setViewport(0, 0, size.w, size.h);
+    renderer.setScissor(0, 0, size.w, size.h);
+    renderer.clear();
+    renderer.render(scene, view.camera);
+    caption.render(renderer, 0, 0, size.w, size.h);
+  };
+
+  return {
+    render(state) {
+      last = state;
+      draw(state);
+      frame();
+    },
+    resize(w, h) {
+      size = { w, h };
+      view.setAspect(w / h);
+    },
+    repaint(next) {
+      build(next);
+      if (last) draw(last);
+    },
+    turn(dx, dy) {
+      view.turn(dx, dy);
+      frame();
+    },
+    dispose() {
+      disposeScene(scene);
+      caption.dispose();
+      dot.dispose();
+    },
+  };
+}
+
+const widget: WidgetModule<SphState> = {
+  createView,
+  // dragging turns the view (the state does not change: it is the same point, seen otherwise)
+  drag(_host, e, view) {
+    if (!e.first) (view as SphView).turn(e.dx, e.pointerType === 'touch' ? 0 : e.dy);
+    return null;
+  },
+};
+
+export default widget;

@@ -25,17 +25,12 @@ const model = {
       labels: { aller: 'cylindriques → cartésiennes', retour: 'cartésiennes → cylindriques' },
       default: 'aller',
     },
-    r: { kind: 'range', label: 'r (distance à l’axe z)', min: 0, max: 3, step: 0.1, default: 2, unit: '' },
-    theta: { kind: 'range', label: 'θ (angle depuis l’axe x)', min: -180, max: 180, step: 1, default: 50, unit: 'deg' },
-    x: { kind: 'range', label: 'x', min: -3, max: 3, step: 0.1, default: -1.5, unit: '' },
-    y: { kind: 'range', label: 'y', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
-    z: { kind: 'range', label: 'z (hauteur)', min: -2, max: 2, step: 0.1, default: 1.5, unit: '' },
+    r: { kind: 'range', label: 'Aller\u00a0: r (distance à l’axe z)', min: 0, max: 3, step: 0.1, default: 2, unit: '' },
+    theta: { kind: 'range', label: 'Aller\u00a0: θ (angle depuis l’axe x)', min: -180, max: 180, step: 1, default: 50, unit: 'deg' },
+    x: { kind: 'range', label: 'Retour\u00a0: x', min: -3, max: 3, step: 0.1, default: -1.5, unit: '' },
+    y: { kind: 'range', label: 'Retour\u00a0: y', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
+    z: { kind: 'range', label: 'z (hauteur, dans les deux sens)', min: -2, max: 2, step: 0.1, default: 1.5, unit: '' },
   },
-  groups: [
-    { legend: 'Aller\u00a0: r et θ donnent le point', keys: ['r', 'theta'] },
-    { legend: 'Retour\u00a0: x et y donnent le point', keys: ['x', 'y'] },
-    { legend: 'Hauteur, commune aux deux sens', keys: ['z'] },
-  ],
 
   compute(state, core) {
     if (state.sens === 'retour') {

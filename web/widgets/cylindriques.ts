@@ -12,7 +12,7 @@ import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } fro
 type CylView = View<CylState> & { turn(dx: number, dy: number): void };
 
 function createView({ core, renderer, palette }: ViewContext): CylView {
-  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 10.5, [0, 0, 0.4]);
+  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 8.6, [0, 0, 0.5]);
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();
@@ -61,11 +61,11 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     dynamic.add(zDashed([0, 0, 0], foot, p.accent2, 0.018 * w), zDashed(foot, P, p.accent2, 0.018 * w));
     if (r > 0.3 && Math.abs(theta) > 0.05) {
       dynamic.add(zTube(arc(core, (s: number) => core.cylindricalToCartesian(0.7, s, 0), 0, theta, 24), p.accent, 0.016 * w));
-      dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.95, theta / 2, 0), p.accent, 0.34));
+      dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.45, theta / 2, 0), p.accent, 0.3));
     }
     dynamic.add(zMarker(foot, p.muted, 0.06, dot), zMarker(P, p.accent2, 0.12, dot));
     dynamic.add(zLabel('P', core.cylindricalToCartesian(r + 0.35, theta, z + 0.25), p.accent2, 0.4));
-    if (r > 0.4) dynamic.add(zLabel('r', core.cylindricalToCartesian(r / 2, theta - 0.35, 0), p.accent2, 0.32));
+    if (r > 0.4) dynamic.add(zLabel('r', core.cylindricalToCartesian(r * 0.65, theta + 0.3, 0), p.accent2, 0.32));
     if (Math.abs(z) > 0.4) dynamic.add(zLabel('z', core.cylindricalToCartesian(r + 0.3, theta, z / 2), p.accent2, 0.32));
     scene.add(dynamic);
   };

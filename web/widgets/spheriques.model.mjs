@@ -38,17 +38,13 @@ const model = {
       labels: { aller: 'sphériques → cartésiennes', retour: 'cartésiennes → sphériques' },
       default: 'aller',
     },
-    r: { kind: 'range', label: 'r (distance à l’origine)', min: 0, max: 3, step: 0.1, default: 2, unit: '' },
-    theta: { kind: 'range', label: 'θ, azimut (depuis l’axe x)', min: -180, max: 180, step: 1, default: 40, unit: 'deg' },
-    phi: { kind: 'range', label: 'φ, angle zénithal (depuis l’axe z)', min: 0, max: 180, step: 1, default: 60, unit: 'deg' },
-    x: { kind: 'range', label: 'x', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
-    y: { kind: 'range', label: 'y', min: -3, max: 3, step: 0.1, default: -1.2, unit: '' },
-    z: { kind: 'range', label: 'z', min: -3, max: 3, step: 0.1, default: 1.5, unit: '' },
+    r: { kind: 'range', label: 'Aller\u00a0: r (distance à l’origine)', min: 0, max: 3, step: 0.1, default: 2, unit: '' },
+    theta: { kind: 'range', label: 'Aller\u00a0: θ, azimut (depuis l’axe x)', min: -180, max: 180, step: 1, default: -50, unit: 'deg' },
+    phi: { kind: 'range', label: 'Aller\u00a0: φ, angle zénithal (depuis l’axe z)', min: 0, max: 180, step: 1, default: 60, unit: 'deg' },
+    x: { kind: 'range', label: 'Retour\u00a0: x', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
+    y: { kind: 'range', label: 'Retour\u00a0: y', min: -3, max: 3, step: 0.1, default: -1.2, unit: '' },
+    z: { kind: 'range', label: 'Retour\u00a0: z', min: -3, max: 3, step: 0.1, default: 1.5, unit: '' },
   },
-  groups: [
-    { legend: 'Aller\u00a0: r, θ et φ donnent le point', keys: ['r', 'theta', 'phi'] },
-    { legend: 'Retour\u00a0: x, y et z donnent le point', keys: ['x', 'y', 'z'] },
-  ],
 
   compute(state, core) {
     let r, theta, phi, v;

@@ -15,7 +15,7 @@ type SphView = View<SphState> & { turn(dx: number, dy: number): void };
 const HALF_PI = Math.PI / 2;
 
 function createView({ core, renderer, palette }: ViewContext): SphView {
-  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 11, [0, 0, 0.2]);
+  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 9.6, [0, 0, 0.2]);
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();

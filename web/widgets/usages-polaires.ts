@@ -79,7 +79,7 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
   let captions: Caption[] = [];
   let last: UsageState | null = null;
   let size = { w: 1, h: 1 };
-  const overview = courseCamera(core, -40, 32, 15, [0.2, 0.2, 0]);
+  let overview: PerspectiveCamera = courseCamera(core, -40, 30, 17, [0, 0.5, 0]);
   let eye: PerspectiveCamera = courseCamera(core, 0, 0, 5);
   let globeCam: PerspectiveCamera = courseCamera(core, 0, 0, 6);
   const dot = new SphereGeometry(1, 20, 14);
@@ -135,7 +135,7 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     marks = new Group();
     earth.add(marks);
     captions = [
-      new Caption(['Caméra orbitale autour de T', 'repère du cours : main gauche, y vers le haut'], p.text, 12),
+      new Caption(['Caméra orbitale autour de T', 'main gauche, y vers le haut'], p.text, 12),
       new Caption(['Ce que voit la caméra'], p.text, 12),
       new Caption(['Globe : main droite,', 'z vers le pôle Nord'], p.text, 12),
     ];
@@ -147,6 +147,7 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     const [h, pitch] = [c.radians(state.h), c.radians(state.p)];
     const { C } = orbit(state, core);
     glyph.position.copy(at(C));
+    glyph.scale.setScalar(0.9 + 0.12 * state.d);
     orient(core, glyph, core.eulerToQuaternion(h, pitch, 0));
     world.remove(moving);
     disposeScene(moving);
@@ -159,6 +160,8 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     moving.add(tube(p.muted, ring, 0.012 * p.weight), dashedCourse(C, TARGET, p.accent2, 0.016 * p.weight));
     world.add(moving);
     eye = courseCamera(core, state.h, state.p, state.d, [...TARGET], 50);
+    // far enough aside to hold the whole orbit, however long the distance
+    overview = courseCamera(core, -40, 30, 7 + 1.7 * state.d, [0, 0.5, 0]);
 
     earth.remove(marks);
     disposeScene(marks);
@@ -191,6 +194,7 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
   };
 
   const draw = (r: WebGLRenderer) => {
+    if (size.w < 8 || size.h < 8) return;
     r.autoClear = false;
     r.setScissorTest(true);
     r.setViewport(0, 0, size.w, size.h);

@@ -113,6 +113,8 @@ export class Caption {
   private scene = new Scene();
   private camera = new OrthographicCamera(0, 1, 1, 0, -1, 1);
   private sprites: ReturnType<typeof label>[] = [];
+  /** Each line's width over its height, as drawn. */
+  private ratios: number[] = [];
   constructor(
     private lines: string[],
     color: Color,
@@ -124,15 +126,17 @@ export class Caption {
     disposeScene(this.scene);
     this.scene = new Scene();
     this.sprites = this.lines.map((t) => label(t, color, this.px));
+    this.ratios = this.sprites.map((s) => s.scale.x / s.scale.y);
     for (const s of this.sprites) this.scene.add(s);
   }
   /** Draws over the viewport (x, y, w, h) in CSS pixels, y from the bottom. */
   render(renderer: WebGLRenderer, x: number, y: number, w: number, h: number): void {
+    if (w < 24 || h < 24) return;
     // on a narrow viewport the lines shrink to fit its width
-    const widest = Math.max(...this.sprites.map((s) => s.scale.x));
+    const widest = Math.max(...this.ratios) * this.px;
     const k = Math.min(1, (w - 12) / widest);
     this.sprites.forEach((s, i) => {
-      s.scale.set((s.scale.x / s.scale.y) * this.px * k, this.px * k, 1);
+      s.scale.set(this.ratios[i] * this.px * k, this.px * k, 1);
       s.position.set(6 + s.scale.x / 2, h - 6 - this.px * k * (i + 0.5) * 1.15, 0);
     });
     Object.assign(this.camera, { left: 0, right: w, top: h, bottom: 0 });

@@ -77,7 +77,7 @@ const model = {
 
   describe(state, core) {
     const { C, G } = model.compute(state, core);
-    return `À gauche, une caméra orbitale de cap ${deg0(state.h)} et de tangage ${deg0(state.p)} regarde la cible T depuis la distance ${fr(state.d, 1)}\u00a0: elle est en ${frTuple(C, 2)} (repère du cours, main gauche, y vers le haut)\u00a0; en incrustation, ce qu’elle voit. À droite, un globe (main droite, z vers le pôle Nord) porte le point de latitude ${deg0(state.lat)} et de longitude ${deg0(state.lon)}, en ${frTuple(G, 0)} km.`;
+    return `À gauche, une caméra orbitale de cap ${deg0(state.h)} et de tangage ${deg0(state.p)} regarde la cible T depuis la distance ${fr(state.d, 1)}\u00a0: elle est en ${frTuple(C, 2)} (repère du cours, main gauche, y vers le haut)\u00a0; en dessous, ce qu’elle voit. À droite, un globe (main droite, z vers le pôle Nord) porte le point de latitude ${deg0(state.lat)} et de longitude ${deg0(state.lon)}, en ${frTuple(G, 0)} km.`;
   },
 
   poster(state, core) {

@@ -528,7 +528,8 @@ export const cameraOrbite = {
         {
           value: ahead,
           reason: 'devant',
-          message: 'C’est le point que la caméra regarderait à la distance d au-delà de T : elle se tient en arrière de son regard, C = T − d·u.',
+          message:
+            'C’est le point que la caméra regarderait à la distance d au-delà de T : elle se tient en arrière de son regard, C = T − d·u.',
         },
         {
           value: below,

@@ -46,7 +46,12 @@ const model = {
     const c = model.compute(state, core);
     const rows = {
       r: { key: 'r', label: state.sens === 'retour' ? 'r = √(x² + y²)' : 'r', kind: /** @type {const} */ ('value'), text: n3(c.r) },
-      theta: { key: 'theta', label: state.sens === 'retour' ? 'θ = atan2(y, x)' : 'θ', kind: /** @type {const} */ ('value'), text: deg1(core, c.theta) },
+      theta: {
+        key: 'theta',
+        label: state.sens === 'retour' ? 'θ = atan2(y, x)' : 'θ',
+        kind: /** @type {const} */ ('value'),
+        text: deg1(core, c.theta),
+      },
       x: { key: 'x', label: state.sens === 'retour' ? 'x' : 'x = r cos θ', kind: /** @type {const} */ ('value'), text: n3(c.x) },
       y: { key: 'y', label: state.sens === 'retour' ? 'y' : 'y = r sin θ', kind: /** @type {const} */ ('value'), text: n3(c.y) },
       z: { key: 'z', label: 'z', kind: /** @type {const} */ ('value'), text: n3(c.z) },
@@ -73,10 +78,7 @@ const model = {
     const point = core.cylindricalToCartesian(c.r, c.theta, c.z);
     body += dashed(P([0, 0, 0]), P(foot), 'radius');
     body += dashed(P(foot), P(point), 'radius');
-    body += polyline(
-      arc(core, (s) => core.cylindricalToCartesian(0.6, s, 0), 0, c.theta, 24).map(P),
-      'arc',
-    );
+    body += polyline(arc(core, (s) => core.cylindricalToCartesian(0.6, s, 0), 0, c.theta, 24).map(P), 'arc');
     body += circle(P(point), 6, 'point');
     const [px, py] = P(point);
     body += text([px + 8, py - 8], 'P');

@@ -60,7 +60,13 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     const P = core.cylindricalToCartesian(r, theta, z);
     dynamic.add(zDashed([0, 0, 0], foot, p.accent2, 0.018 * w), zDashed(foot, P, p.accent2, 0.018 * w));
     if (r > 0.3 && Math.abs(theta) > 0.05) {
-      dynamic.add(zTube(arc(core, (s: number) => core.cylindricalToCartesian(0.7, s, 0), 0, theta, 24), p.accent, 0.016 * w));
+      dynamic.add(
+        zTube(
+          arc(core, (s: number) => core.cylindricalToCartesian(0.7, s, 0), 0, theta, 24),
+          p.accent,
+          0.016 * w,
+        ),
+      );
       dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.45, theta / 2, 0), p.accent, 0.3));
     }
     dynamic.add(zMarker(foot, p.muted, 0.06, dot), zMarker(P, p.accent2, 0.12, dot));

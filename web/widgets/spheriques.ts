@@ -51,21 +51,52 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
         new MeshLambertMaterial({ color: p.accent, transparent: true, opacity: 0.12, side: DoubleSide, depthWrite: false }),
       );
       dynamic.add(ball);
-      dynamic.add(zTube(arc(core, (s: number) => on(c.r, s, HALF_PI), -Math.PI, Math.PI, 72), p.muted, 0.01 * w));
+      dynamic.add(
+        zTube(
+          arc(core, (s: number) => on(c.r, s, HALF_PI), -Math.PI, Math.PI, 72),
+          p.muted,
+          0.01 * w,
+        ),
+      );
       // the meridian through P, from pole to pole, and the parallel of P
-      dynamic.add(zTube(arc(core, (s: number) => on(c.r, c.theta, s), 0, Math.PI, 48), p.accent2, 0.016 * w));
-      if (c.phi > 0.02 && c.phi < Math.PI - 0.02) dynamic.add(zTube(arc(core, (s: number) => on(c.r, s, c.phi), -Math.PI, Math.PI, 72), p.accent, 0.016 * w));
+      dynamic.add(
+        zTube(
+          arc(core, (s: number) => on(c.r, c.theta, s), 0, Math.PI, 48),
+          p.accent2,
+          0.016 * w,
+        ),
+      );
+      if (c.phi > 0.02 && c.phi < Math.PI - 0.02)
+        dynamic.add(
+          zTube(
+            arc(core, (s: number) => on(c.r, s, c.phi), -Math.PI, Math.PI, 72),
+            p.accent,
+            0.016 * w,
+          ),
+        );
     }
     const P = [c.x, c.y, c.z];
     const shadow = [c.x, c.y, 0];
     dynamic.add(zTube([[0, 0, 0], P], p.accent2, 0.02 * w));
     dynamic.add(zDashed(P, shadow, p.muted, 0.012 * w), zDashed([0, 0, 0], shadow, p.muted, 0.012 * w));
     if (Math.abs(c.theta) > 0.05) {
-      dynamic.add(zTube(arc(core, (s: number) => on(0.8, s, HALF_PI), 0, c.theta, 24), p.accent, 0.018 * w));
+      dynamic.add(
+        zTube(
+          arc(core, (s: number) => on(0.8, s, HALF_PI), 0, c.theta, 24),
+          p.accent,
+          0.018 * w,
+        ),
+      );
       dynamic.add(zLabel('θ', on(1.1, c.theta / 2, HALF_PI), p.accent, 0.36));
     }
     if (c.phi > 0.05 && c.r > 0.05) {
-      dynamic.add(zTube(arc(core, (s: number) => on(1, c.theta, s), 0, c.phi, 24), p.accent, 0.018 * w));
+      dynamic.add(
+        zTube(
+          arc(core, (s: number) => on(1, c.theta, s), 0, c.phi, 24),
+          p.accent,
+          0.018 * w,
+        ),
+      );
       dynamic.add(zLabel('φ', on(1.3, c.theta, c.phi / 2), p.accent, 0.36));
     }
     dynamic.add(zMarker(P, p.accent2, 0.12, dot));

@@ -51,7 +51,15 @@ const model = {
   layout: 'wide',
   fields: {
     h: { kind: 'range', label: 'h, cap de la caméra', min: -180, max: 180, step: 1, default: 30, unit: 'deg' },
-    p: { kind: 'range', label: 'p, tangage de la caméra (positif : elle regarde vers le bas)', min: -20, max: 85, step: 1, default: 30, unit: 'deg' },
+    p: {
+      kind: 'range',
+      label: 'p, tangage de la caméra (positif : elle regarde vers le bas)',
+      min: -20,
+      max: 85,
+      step: 1,
+      default: 30,
+      unit: 'deg',
+    },
     d: { kind: 'range', label: 'd, distance à la cible T', min: 2, max: 9, step: 0.1, default: 6, unit: '' },
     lat: { kind: 'range', label: 'Latitude (positive au nord)', min: -90, max: 90, step: 0.1, default: 48.9, unit: 'deg' },
     lon: { kind: 'range', label: 'Longitude (positive à l’est)', min: -180, max: 180, step: 0.1, default: 2.3, unit: 'deg' },
@@ -70,7 +78,12 @@ const model = {
     return [
       { key: 'camera', label: 'Caméra C = T − d·u(h\u00a0; p)', kind: 'value', text: frTuple(C, 3, { fixed: true }) },
       { key: 'target', label: 'Cible T', kind: 'value', text: frTuple(TARGET, 0) },
-      { key: 'globe', label: `Point du globe (x\u00a0; y\u00a0; z), en km (R = ${fr(EARTH_KM, 0)} km)`, kind: 'value', text: frTuple(G, 0) },
+      {
+        key: 'globe',
+        label: `Point du globe (x\u00a0; y\u00a0; z), en km (R = ${fr(EARTH_KM, 0)} km)`,
+        kind: 'value',
+        text: frTuple(G, 0),
+      },
       { key: 'latlon', label: 'Latitude, longitude', kind: 'value', text: `${deg0(state.lat)}, ${deg0(state.lon)}` },
     ];
   },
@@ -92,7 +105,10 @@ const model = {
     for (const b of BOXES) {
       const [x, y, z] = b.c;
       const [sx, sy, sz] = b.s.map((s) => s / 2);
-      body += polygon([L([x - sx, y + sy, z - sz]), L([x + sx, y + sy, z - sz]), L([x + sx, y + sy, z + sz]), L([x - sx, y + sy, z + sz])], 'plane');
+      body += polygon(
+        [L([x - sx, y + sy, z - sz]), L([x + sx, y + sy, z - sz]), L([x + sx, y + sy, z + sz]), L([x - sx, y + sy, z + sz])],
+        'plane',
+      );
       body += line(L([x - sx, y - sy, z - sz]), L([x - sx, y + sy, z - sz]), 'plane');
       body += line(L([x + sx, y - sy, z - sz]), L([x + sx, y + sy, z - sz]), 'plane');
     }

@@ -23,7 +23,7 @@ import {
 } from 'three';
 import model, { BOXES, GROUND, TARGET, globe, orbit } from './usages-polaires.model.mjs';
 import type { S as UsageState } from './usages-polaires.model.mjs';
-import { at, atZUp, courseCamera, disposeScene, label, lights, orient, type Palette, segment, tube } from './scene';
+import { at, courseCamera, disposeScene, label, lights, orient, type Palette, segment, tube } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
 import { arc } from './zup.mjs';
 import { axesZUp, Caption, zLabel, zMarker, zTube } from './zup-view';
@@ -65,7 +65,8 @@ function dashedCourse(a: ArrayLike<number>, b: ArrayLike<number>, color: Color, 
     B = at(b);
   const len = A.distanceTo(B);
   const m = new MeshBasicMaterial({ color });
-  for (let s = 0; s < len; s += 0.3) g.add(segment(A.clone().lerp(B, s / len), A.clone().lerp(B, Math.min(len, s + 0.18) / len), radius, m));
+  for (let s = 0; s < len; s += 0.3)
+    g.add(segment(A.clone().lerp(B, s / len), A.clone().lerp(B, Math.min(len, s + 0.18) / len), radius, m));
   return g;
 }
 
@@ -123,11 +124,23 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     const w = p.weight;
     for (let k = -150; k <= 180; k += 30) {
       const t = core.radians(k);
-      earth.add(zTube(arc(core, (s: number) => core.sphericalToCartesian(R, t, s), 0, Math.PI, 32), k === 0 ? p.text : p.grid, (k === 0 ? 0.01 : 0.006) * w));
+      earth.add(
+        zTube(
+          arc(core, (s: number) => core.sphericalToCartesian(R, t, s), 0, Math.PI, 32),
+          k === 0 ? p.text : p.grid,
+          (k === 0 ? 0.01 : 0.006) * w,
+        ),
+      );
     }
     for (let k = 30; k <= 150; k += 30) {
       const f = core.radians(k);
-      earth.add(zTube(arc(core, (s: number) => core.sphericalToCartesian(R, s, f), -Math.PI, Math.PI, 64), k === 90 ? p.text : p.grid, (k === 90 ? 0.01 : 0.006) * w));
+      earth.add(
+        zTube(
+          arc(core, (s: number) => core.sphericalToCartesian(R, s, f), -Math.PI, Math.PI, 64),
+          k === 90 ? p.text : p.grid,
+          (k === 90 ? 0.01 : 0.006) * w,
+        ),
+      );
     }
     earth.add(axesZUp(p, 2.4));
     earth.add(zLabel('N', [0, 0, R + 0.2], p.text, 0.3), zLabel('S', [0, 0, -R - 0.2], p.text, 0.3));
@@ -170,9 +183,21 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     const lon = c.radians(state.lon);
     const phi = c.radians(90 - state.lat);
     const point = c.sphericalToCartesian(R, lon, phi);
-    marks.add(zTube(arc(core, (s: number) => c.sphericalToCartesian(R * 1.005, lon, s), 0, Math.PI, 48), p.accent2, 0.016 * p.weight));
+    marks.add(
+      zTube(
+        arc(core, (s: number) => c.sphericalToCartesian(R * 1.005, lon, s), 0, Math.PI, 48),
+        p.accent2,
+        0.016 * p.weight,
+      ),
+    );
     if (Math.abs(state.lat) < 89.5) {
-      marks.add(zTube(arc(core, (s: number) => c.sphericalToCartesian(R * 1.005, s, phi), -Math.PI, Math.PI, 64), p.accent, 0.016 * p.weight));
+      marks.add(
+        zTube(
+          arc(core, (s: number) => c.sphericalToCartesian(R * 1.005, s, phi), -Math.PI, Math.PI, 64),
+          p.accent,
+          0.016 * p.weight,
+        ),
+      );
     }
     marks.add(zTube([[0, 0, 0], point], p.accent2, 0.014 * p.weight), zMarker(point, p.accent2, 0.1, dot));
     marks.add(zLabel('P', c.sphericalToCartesian(R + 0.35, lon, phi), p.accent2, 0.34));

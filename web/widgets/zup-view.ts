@@ -51,7 +51,8 @@ export function zDashed(a: ArrayLike<number>, b: ArrayLike<number>, color: Color
     B = atZUp(b);
   const len = A.distanceTo(B);
   const material = new MeshBasicMaterial({ color });
-  for (let s = 0; s < len; s += on * 1.7) g.add(segment(A.clone().lerp(B, s / len), A.clone().lerp(B, Math.min(len, s + on) / len), radius, material));
+  for (let s = 0; s < len; s += on * 1.7)
+    g.add(segment(A.clone().lerp(B, s / len), A.clone().lerp(B, Math.min(len, s + on) / len), radius, material));
   return g;
 }
 

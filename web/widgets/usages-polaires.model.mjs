@@ -53,7 +53,7 @@ const model = {
     h: { kind: 'range', label: 'h, cap de la caméra', min: -180, max: 180, step: 1, default: 30, unit: 'deg' },
     p: {
       kind: 'range',
-      label: 'p, tangage de la caméra (positif : elle regarde vers le bas)',
+      label: 'p, tangage de la caméra (positif\u00a0: elle regarde vers le bas)',
       min: -20,
       max: 85,
       step: 1,

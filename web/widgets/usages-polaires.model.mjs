@@ -117,17 +117,19 @@ const model = {
     body += circle(L(C), 6, 'point');
     body += text([L(C)[0] + 8, L(C)[1] - 6], 'caméra C');
     body += text([L(TARGET)[0] + 6, L(TARGET)[1] + 14], 'T');
-    body += text([8, 16], 'main gauche, y vers le haut');
+    body += text([8, 16], 'Caméra orbitale\u00a0: main gauche, y vers le haut');
     // right: the globe, its equator and prime meridian, the point
     const G = projectZUp(core, { scale: 80, cx: 370, cy: 160 });
     const { unit } = globe(state, core);
+    // the globe's outline: the unit sphere seen from afar is a disc of radius `scale`
+    body += circle(G([0, 0, 0]), 80, 'grid').replace('/>', ' fill="none"/>');
     body += polyline(arc(core, (s) => core.sphericalToCartesian(1, s, Math.PI / 2), -Math.PI, Math.PI, 48).map(G), 'grid');
     body += polyline(arc(core, (s) => core.sphericalToCartesian(1, 0, s), 0, Math.PI, 32).map(G), 'grid');
     body += polyline(arc(core, (s) => core.sphericalToCartesian(1, core.radians(state.lon), s), 0, Math.PI, 32).map(G), 'trail');
     body += line(G([0, 0, 0]), G([0, 0, 1.35]), 'axis axis-z');
     body += text(G([0, 0, 1.45]), 'z (pôle Nord)', 'label axis-label axis-z');
     body += circle(G(unit), 6, 'point');
-    body += text([280, 16], 'main droite, z vers le haut');
+    body += text([300, 16], 'Globe\u00a0: main droite, z vers le haut');
     return svgDocument(
       480,
       300,

@@ -32,7 +32,8 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     dynamic = new Group();
     scene.add(dynamic);
     caption.dispose();
-    caption = new Caption([FRAME], p.text);
+    // larger with the projector theme's thick lines
+    caption = new Caption([FRAME], p.text, 13 * (1 + (p.weight - 1) * 0.3));
     renderer.setClearColor(p.bg);
   };
   build(palette);

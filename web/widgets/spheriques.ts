@@ -33,7 +33,8 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     dynamic = new Group();
     scene.add(dynamic);
     caption.dispose();
-    caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text);
+    // larger with the projector theme's thick lines
+    caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text, 13 * (1 + (p.weight - 1) * 0.3));
     renderer.setClearColor(p.bg);
   };
   build(palette);

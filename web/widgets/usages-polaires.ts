@@ -147,10 +147,12 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     earth.add(zLabel('méridien origine', core.sphericalToCartesian(R + 0.15, 0, core.radians(120)), p.muted, 0.2));
     marks = new Group();
     earth.add(marks);
+    // larger with the projector theme's thick lines
+    const grow = 1 + (p.weight - 1) * 0.3;
     captions = [
-      new Caption(['Caméra orbitale autour de T', 'main gauche, y vers le haut'], p.text, 12),
-      new Caption(['Ce que voit la caméra'], p.text, 12),
-      new Caption(['Globe : main droite,', 'z vers le pôle Nord'], p.text, 12),
+      new Caption(['Caméra orbitale autour de T', 'main gauche, y vers le haut'], p.text, 12 * grow),
+      new Caption(['Ce que voit la caméra'], p.text, 12 * grow),
+      new Caption(['Globe\u00a0: main droite,', 'z vers le pôle Nord'], p.text, 12 * grow),
     ];
   };
   build(palette);

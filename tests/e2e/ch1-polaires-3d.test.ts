@@ -166,20 +166,18 @@ describe('the three widgets of polaires-3d', () => {
     await expect.poll(async () => Buffer.compare(shot, await fig('cylindriques').locator('canvas').screenshot())).not.toBe(0);
     expect(await readout('cylindriques', 'x').textContent()).toBe(before);
   });
+
+  it('the page, its widgets live, has no axe violation, light and dark', async () => {
+    await scrollThrough(page);
+    for (const scheme of ['light', 'dark'] as const) {
+      await page.emulateMedia({ colorScheme: scheme });
+      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
+    }
+    await page.emulateMedia({ colorScheme: 'light' });
+  });
 });
 
-describe('the page of polaires-3d', () => {
-  it('has no axe violation, light and dark', async () => {
-    const { context: c, page: p } = await newPage(site, { bypassCSP: true });
-    await p.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-    await scrollThrough(p);
-    for (const scheme of ['light', 'dark'] as const) {
-      await p.emulateMedia({ colorScheme: scheme });
-      expect(await axeViolations(p), `axe (${scheme})`).toEqual([]);
-    }
-    await c.close();
-  });
-
+describe('the page of polaires-3d on a phone', () => {
   it('on a phone (390 × 844), each figure stays in sight while its last slider moves it', async () => {
     const { context: c, page: p } = await newPage(site, { viewport: { width: 390, height: 844 } });
     await p.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });

@@ -7,6 +7,9 @@ import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
 import aliasPolaires from './alias-polaires.model.mjs';
 import formeCanoniquePolaire from './forme-canonique-polaire.model.mjs';
+import usagesPolaires from './usages-polaires.model.mjs';
+import cylindriques from './cylindriques.model.mjs';
+import spheriques from './spheriques.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -15,6 +18,9 @@ export const REGISTRY = [
   { id: 'slerp', model: slerp, load: () => import('./slerp') },
   { id: 'alias-polaires', model: aliasPolaires, load: () => import('./alias-polaires') },
   { id: 'forme-canonique-polaire', model: formeCanoniquePolaire, load: () => import('./forme-canonique-polaire') },
+  { id: 'usages-polaires', model: usagesPolaires, load: () => import('./usages-polaires') },
+  { id: 'cylindriques', model: cylindriques, load: () => import('./cylindriques') },
+  { id: 'spheriques', model: spheriques, load: () => import('./spheriques') },
 ];
 
 /** The entry of a widget id, or undefined. */

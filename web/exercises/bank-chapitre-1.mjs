@@ -536,6 +536,11 @@ export const aliasPolaire = {
         accepted: [`${txt(expected)} rad`, txtDeg(shown, 1)],
         rejected: [txtDeg(shown + 5), txtDeg(shown === 180 ? -170 : shown + 360)],
         mistakes: [{ text: txtDeg(shownCanonical(core, core.degrees(same))), reason: 'signe-r' }],
+      },
+    };
+  },
+};
+
 // topic usages-polaires: the orbit camera (lesson 04, polaires-3d)
 /** @type {Generator} */
 export const cameraOrbite = {

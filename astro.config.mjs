@@ -1,5 +1,6 @@
 // The course site: static output, lessons from content/, math rendered at build time.
 import crypto from 'node:crypto';
+import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { defineConfig } from 'astro/config';
@@ -16,13 +17,24 @@ import { checkBuiltTextIntegration } from './scripts/check-built-text.mjs';
 const base = process.env.BASE_PATH ?? '/';
 
 // Astro caches each lesson's rendering in its cacheDir, keyed by the lesson's text only (not
-// by the remark plugins): a test build from another content folder (MATHS3D_CONTENT) gets a
-// cache of its own, so parallel test builds and the real build never read each other's pages.
+// by the remark plugins, nor by the widgets' models and the core whose output the lesson's HTML
+// holds): a test build from another content folder (MATHS3D_CONTENT) gets a cache of its own,
+// named after that folder and after the code that renders lessons, so parallel test builds and
+// the real build never read each other's pages, and a changed model is never served stale.
+// (`npm run build` empties node_modules/.astro before each build.)
+/** The files whose change changes a rendered lesson: the markdown plugins, models, the core. */
+function renderingFiles() {
+  const dirs = ['web/markdown', 'web/widgets', 'web/exercises', 'web/core', 'crates/maths3d-wasm/pkg'];
+  const files = dirs.flatMap((d) => (fs.existsSync(d) ? fs.readdirSync(d, { recursive: true }).map((f) => path.join(d, String(f))) : []));
+  return [...files, 'web/format.mjs', 'web/topics.mjs'].filter((f) => fs.existsSync(f) && fs.statSync(f).isFile()).sort();
+}
+function cacheKey(contentDir) {
+  const h = crypto.createHash('sha256').update(path.resolve(contentDir));
+  for (const f of renderingFiles()) h.update(f).update(fs.readFileSync(f));
+  return h.digest('hex').slice(0, 12);
+}
 const cacheDir = process.env.MATHS3D_CONTENT
-  ? path.join(
-      os.tmpdir(),
-      `maths3d-astro-cache-${crypto.createHash('sha256').update(path.resolve(process.env.MATHS3D_CONTENT)).digest('hex').slice(0, 12)}`,
-    )
+  ? path.join(os.tmpdir(), `maths3d-astro-cache-${cacheKey(process.env.MATHS3D_CONTENT)}`)
   : undefined;
 
 export default defineConfig({

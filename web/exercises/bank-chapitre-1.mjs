@@ -3,6 +3,7 @@
 // statement, an expected answer, a hint or a solution comes from the core; the parameters are
 // drawn from the seed so that no case is degenerate (no point on an axis where the exercise is
 // about quadrants, no cos/sin swap that gives the same point).
+import { piForm, turnForm } from '../widgets/unites-angles.model.mjs';
 import { rng } from './rng.mjs';
 import { deg, degArg, factor, num, shownCanonical, tuple, txt, txtDeg, txtRad, txtTuple } from './tex.mjs';
 
@@ -491,6 +492,182 @@ export const placerPoint = {
   },
 };
 
+// ——— topic unites-angles: degrees and radians, fractions of a turn, arc length ———
+
+/** Multiples of 15° up to a turn: each has an exact form kπ/m (unites-angles.model.mjs). */
+const ANGLES_15 = Array.from({ length: 24 }, (_, i) => 15 * (i + 1));
+/** Radians given as plain numbers (no π in them). */
+const PLAIN_RADIANS = [0.5, 1, 1.5, 2, 2.5, 3, 4, 5];
+
+/** `3π/4` (from piForm) in TeX: `\frac{3\pi}{4}`. */
+const piTeX = (/** @type {string} */ form) => {
+  const [top, bottom] = form.replace('π', '\\pi').split('/');
+  return bottom ? `\\frac{${top}}{${bottom}}` : top;
+};
+
+/** @type {Generator} */
+export const angleEnRadians = {
+  id: 'angle-en-radians',
+  topic: 'unites-angles',
+  chapter: 1,
+  title: 'Degrés, radians, tours et longueur d’arc',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const variant = g.int(0, 3);
+    if (variant === 0) return degreesToRadians(g.pick(ANGLES_15), core);
+    if (variant === 1) return radiansToDegrees(g.next() < 0.7 ? { deg: g.pick(ANGLES_15) } : { rad: g.pick(PLAIN_RADIANS) }, core);
+    if (variant === 2) return turnFraction(g.pick(ANGLES_15), g.next() < 0.5, core);
+    return arcLength(g.pick([0.5, 1.5, 2, 2.5, 3, 4, 5]), g.pick([20, 40, 72, 100, 135, 150, 200, 250, 300]), core);
+  },
+};
+
+/**
+ * Degrees → radians: the answer as a multiple of π (`3π/4`) or a decimal; multiplying by 180/π
+ * instead of π/180 is named.
+ * @param {number} d
+ * @param {Core} core
+ */
+function degreesToRadians(d, core) {
+  const rad = core.radians(d);
+  const form = /** @type {string} */ (piForm(d));
+  const inverted = core.degrees(d);
+  return {
+    statement: `Convertissez l’angle $${deg(d, 0)}$ en radians.`,
+    expected: rad,
+    options: { tol: 1e-3 },
+    format: 'un nombre de radians, sans unité\u00a0: un multiple de π (par exemple 3π/4) ou une valeur décimale (2,356)',
+    answer: form,
+    hints: [
+      'Un demi-tour vaut à la fois $180^\\circ$ et $\\pi$ rad : $\\theta_{\\text{rad}} = \\theta_{\\text{deg}} \\times \\dfrac{\\pi}{180}$.',
+      `Simplifiez la fraction $\\dfrac{${num(d, 0)}}{180}$.`,
+    ],
+    solution: `$${num(d, 0)} \\times \\dfrac{\\pi}{180} = ${piTeX(form)} \\approx ${num(rad)}$ rad.`,
+    mistakes: [
+      {
+        value: inverted,
+        reason: 'unite',
+        message: 'Vous avez multiplié par 180/π : pour passer des degrés aux radians, on multiplie par π/180.',
+      },
+    ],
+    checks: {
+      accepted: [txt(rad, 4), txt(rad, 3)],
+      rejected: [txt(rad + 0.01, 4), txt(d, 0)],
+      mistakes: [{ text: txt(inverted, 4), reason: 'unite' }],
+    },
+  };
+}
+
+/**
+ * Radians → degrees, the angle given as a multiple of π (`deg`) or as a plain number (`rad`).
+ * @param {{ deg?: number, rad?: number }} given
+ * @param {Core} core
+ */
+function radiansToDegrees(given, core) {
+  const rad = given.rad ?? core.radians(/** @type {number} */ (given.deg));
+  const d = core.degrees(rad);
+  const shownRad = given.deg !== undefined ? piTeX(/** @type {string} */ (piForm(given.deg))) : num(rad);
+  const inverted = core.radians(rad);
+  return {
+    statement: `Convertissez l’angle $${shownRad}$ rad en degrés.`,
+    expected: d,
+    options: { tol: 0.01 },
+    format: 'un nombre de degrés, sans le symbole °, par exemple 135 ou 57,3',
+    answer: txt(d, 2),
+    hints: [
+      '$\\pi$ rad valent $180^\\circ$ : $\\theta_{\\text{deg}} = \\theta_{\\text{rad}} \\times \\dfrac{180}{\\pi}$.',
+      given.deg !== undefined ? 'Remplacez $\\pi$ par $180^\\circ$.' : 'Un radian vaut environ $57{,}3^\\circ$.',
+    ],
+    solution: `$${shownRad} \\times \\dfrac{180}{\\pi} = ${deg(d)}$.`,
+    mistakes: [
+      {
+        value: inverted,
+        reason: 'unite',
+        message: 'Vous avez multiplié par π/180 : pour passer des radians aux degrés, on multiplie par 180/π.',
+      },
+    ],
+    checks: {
+      accepted: [txt(d, 4)],
+      rejected: [txt(d + 0.5, 2), txt(rad, 4)],
+      mistakes: [{ text: txt(inverted, 6), reason: 'unite' }],
+    },
+  };
+}
+
+/**
+ * The fraction of a turn of an angle given in degrees or (`asPi`) as a multiple of π; reading
+ * π as a whole turn (the fraction twice too large) is named.
+ * @param {number} d
+ * @param {boolean} asPi
+ * @param {Core} core
+ */
+function turnFraction(d, asPi, core) {
+  const turn = core.lerp(0, d, 1 / 360);
+  const half = core.lerp(0, d, 1 / 180);
+  const shown = asPi ? `$${piTeX(/** @type {string} */ (piForm(d)))}$ rad` : `$${deg(d, 0)}$`;
+  return {
+    statement: `Quelle fraction de tour représente un angle de ${shown}\u00a0?`,
+    expected: turn,
+    options: { tol: 1e-3 },
+    format: 'une fraction ou un nombre décimal, par exemple 3/8 ou 0,375',
+    answer: /** @type {string} */ (turnForm(d)),
+    hints: [
+      'Un tour complet vaut $360^\\circ$, soit $2\\pi$ rad.',
+      asPi ? 'Divisez par $2\\pi$, pas par $\\pi$.' : 'Divisez par $360^\\circ$.',
+    ],
+    solution: `${asPi ? `$${piTeX(/** @type {string} */ (piForm(d)))} \\div 2\\pi$` : `$${num(d, 0)} \\div 360$`} $= ${num(turn)}$, soit $${piTeX(/** @type {string} */ (turnForm(d)))}$ de tour.`,
+    mistakes: [
+      {
+        value: half,
+        reason: 'demi-tour',
+        message: 'Un tour complet vaut 360°, soit 2π rad : vous avez divisé par un demi-tour (180°, ou π rad).',
+      },
+    ],
+    checks: {
+      accepted: [txt(turn, 4)],
+      rejected: [txt(turn + 0.01, 4)],
+      mistakes: [{ text: txt(half, 4), reason: 'demi-tour' }],
+    },
+  };
+}
+
+/**
+ * The arc of radius r intercepted by an angle given in degrees: s = r·θ with θ in radians,
+ * computed by the core as lerp(0, θ, r); r·θ with θ in degrees is named.
+ * @param {number} r
+ * @param {number} d
+ * @param {Core} core
+ */
+function arcLength(r, d, core) {
+  const rad = core.radians(d);
+  const s = core.lerp(0, rad, r);
+  const wrong = core.lerp(0, d, r);
+  return {
+    statement: `Sur un cercle de rayon $r = ${num(r)}$ m, un angle au centre de $${deg(d, 0)}$ intercepte un arc. Quelle est la longueur $s$ de cet arc, en mètres\u00a0?`,
+    expected: s,
+    options: { tol: 0.01 },
+    format: 'un nombre de mètres, par exemple 3,14',
+    answer: txt(s, 3),
+    hints: [
+      '$s = r\\theta$, avec $\\theta$ en radians : c’est la définition même du radian.',
+      `Convertissez d’abord : $${deg(d, 0)} = ${num(rad)}$ rad.`,
+    ],
+    solution: `$\\theta = ${deg(d, 0)} = ${num(rad)}$ rad, donc $s = r\\theta = ${num(r)} \\times ${num(rad)} = ${num(s, 3)}$ m.`,
+    mistakes: [
+      {
+        value: wrong,
+        reason: 'unite',
+        message: 'La formule s = rθ demande θ en radians : vous avez multiplié r par un nombre de degrés.',
+      },
+    ],
+    checks: {
+      accepted: [txt(s, 4)],
+      rejected: [txt(s + 0.1, 3)],
+      mistakes: [{ text: txt(wrong, 3), reason: 'unite' }],
+    },
+  };
+}
+
 /** The bank of chapter 1, in the order of the course. */
 export const CHAPITRE_1 = [
   placerPoint,
@@ -502,4 +679,5 @@ export const CHAPITRE_1 = [
   cylindriqueEnCartesien,
   spheriqueEnCartesien,
   cartesienEnSpherique,
+  angleEnRadians,
 ];

@@ -5,12 +5,14 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import unitesAngles from './unites-angles.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
   { id: 'polaire-2d', model: polaire2d, load: () => import('./polaire-2d') },
   { id: 'euler-conventions', model: eulerConventions, load: () => import('./euler-conventions') },
   { id: 'slerp', model: slerp, load: () => import('./slerp') },
+  { id: 'unites-angles', model: unitesAngles, load: () => import('./unites-angles') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -88,17 +88,17 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       return l;
     };
     labels = {
-      x: mk('axe polaire (x)', p.axisX, 0.24),
+      x: mk('axe polaire (x)', p.axisX, 0.28),
       y: mk('y', p.axisY, 0.28),
-      sense: mk('↺ sens positif', p.muted, 0.22),
+      sense: mk('↺ sens positif (trigonométrique)', p.muted, 0.26),
       o: mk('O'),
       a: mk('A', p.accent2),
       r: mk('r', p.accent2),
       theta: mk('θ', p.accent),
-      s: mk('s = r θ', p.accent, 0.26),
-      wound: mk('longueur r', p.accent2, 0.24),
+      s: mk('s = r θ', p.accent, 0.3),
+      wound: mk('longueur r', p.accent2, 0.28),
     };
-    marks = Array.from({ length: MARKS }, (_, i) => mk(`${i + 1} rad`, p.accent2, 0.22));
+    marks = Array.from({ length: MARKS }, (_, i) => mk(`${i + 1} rad`, p.accent2, 0.27));
   };
 
   const paint = () => {
@@ -164,14 +164,16 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
         set(b.straight, ribbon(straight.map(v3), half(3)));
       }
       const L = labels;
-      L.x.position.set(AXIS - 1.05, -0.28, 0);
+      L.x.position.set(AXIS - 0.85, -0.62, 0);
       L.y.position.set(0.25, AXIS - 0.1, 0);
-      L.sense.position.set(-HALF + 1.05, HALF - 0.3, 0);
+      L.sense.position.set(-HALF + 1.95, HALF - 0.25, 0);
       L.o.position.set(-0.25, -0.25, 0);
-      L.a.position.copy(A).add(new Vector3(0.22, -0.25, 0));
+      L.a.position.copy(A).add(new Vector3(0.16, -0.24, 0));
+      // the mark of 6 rad falls just above A's name on a small circle
+      L.a.visible = !(ks.length === MARKS && r < 1.6);
       L.r.position.set(r / 2, -0.25, 0);
       L.theta.position.copy(v3(core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5))));
-      L.theta.visible = state.theta > 12;
+      L.theta.visible = state.theta > 12 && r >= 1;
       // s is named at the middle of the arc, inside the circle
       L.s.position.copy(v3(core.polarToCartesian(r - 0.5, core.lerp(0, theta, 0.5))));
       L.s.visible = state.theta > 40 && r >= 1.2;

@@ -150,7 +150,11 @@ const range = {
     const inputs = [...root.querySelectorAll(`input[data-field="${key}"]`)].map((i) => /** @type {HTMLInputElement} */ (i));
     const slider = /** @type {HTMLInputElement} */ (inputs.find((i) => i.type === 'range'));
     const text = /** @type {HTMLInputElement} */ (inputs.find((i) => i.type === 'text'));
+    // the text this field last wrote (rounded: « 57,3° » for 1 rad): a second change event on
+    // it (Enter's own, after the one bindEntry sends) must not read the rounding back
+    let written = '';
     const setError = bindEntry(text, root.querySelector(`[data-error="${key}"]`), (s) => {
+      if (s === written) return;
       const value = f.unit === 'deg' ? core.degrees(core.parseAngle(s, unit() === 'deg')) : core.parseNumber(s);
       if (value < f.min || value > f.max) {
         const u = f.unit === 'deg' ? '°' : '';
@@ -165,7 +169,7 @@ const range = {
     return (/** @type {number} */ v) => {
       slider.value = String(v);
       slider.setAttribute('aria-valuetext', spoken(f, v, core, unit()));
-      if (document.activeElement !== text || text.getAttribute('aria-invalid') !== 'true') text.value = shown(f, v, core, unit());
+      if (document.activeElement !== text || text.getAttribute('aria-invalid') !== 'true') text.value = written = shown(f, v, core, unit());
     };
   },
 };

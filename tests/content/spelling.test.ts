@@ -7,7 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { fixMarkdown } from '../../scripts/typo-fr.mjs';
 import { builtPages, dist, lessonFiles, readLesson, root } from '../helpers/lessons';
 
-/** The prose of a lesson: no math, code, computed values, directive syntax or URLs. */
+/** The prose of a lesson: no math, code, computed values, directive syntax, table rulers or URLs. */
 function prose(l: { body: string; front: Record<string, unknown> }): string {
   return [l.front.title, l.front.summary, l.body]
     .join('\n')
@@ -18,7 +18,9 @@ function prose(l: { body: string; front: Record<string, unknown> }): string {
     .replace(/\{[^}]*\}/g, ' ')
     .replace(/:::?[a-z-]+/g, ' ')
     .replace(/\]\([^)]*\)/g, ']')
-    .replace(/https?:\/\/\S+/g, ' ');
+    .replace(/https?:\/\/\S+/g, ' ')
+    // a table's delimiter row (| ---: | :---: |)
+    .replace(/^\|?(?:\s*:?-{3,}:?\s*\|)+\s*:?-*:?\s*$/gm, ' ');
 }
 
 describe('spelling', () => {

@@ -536,7 +536,7 @@ function degreesToRadians(d, core) {
     statement: `Convertissez l’angle $${deg(d, 0)}$ en radians.`,
     expected: rad,
     options: { tol: 1e-3 },
-    format: 'un nombre de radians, sans unité\u00a0: un multiple de π (par exemple 3π/4) ou une valeur décimale (2,356)',
+    format: 'un nombre de radians, sans unité\u00a0: un multiple de π (par exemple π/4) ou une valeur décimale (0,785)',
     answer: form,
     hints: [
       'Un demi-tour vaut à la fois $180^\\circ$ et $\\pi$ rad : $\\theta_{\\text{rad}} = \\theta_{\\text{deg}} \\times \\dfrac{\\pi}{180}$.',

@@ -9,18 +9,20 @@ import { builtPages, dist, lessonFiles, readLesson, root } from '../helpers/less
 
 /** The prose of a lesson: no math, code, computed values, directive syntax, table rulers or URLs. */
 function prose(l: { body: string; front: Record<string, unknown> }): string {
-  return [l.front.title, l.front.summary, l.body]
-    .join('\n')
-    .replace(/\$\$[\s\S]*?\$\$/g, ' ')
-    .replace(/\$[^$\n]*\$/g, ' ')
-    .replace(/`[^`]*`/g, ' ')
-    .replace(/\[\[=[\s\S]*?\]\]/g, ' ')
-    .replace(/\{[^}]*\}/g, ' ')
-    .replace(/:::?[a-z-]+/g, ' ')
-    .replace(/\]\([^)]*\)/g, ']')
-    .replace(/https?:\/\/\S+/g, ' ')
-    // a table's delimiter row (| ---: | :---: |)
-    .replace(/^\|?(?:\s*:?-{3,}:?\s*\|)+\s*:?-*:?\s*$/gm, ' ');
+  return (
+    [l.front.title, l.front.summary, l.body]
+      .join('\n')
+      .replace(/\$\$[\s\S]*?\$\$/g, ' ')
+      .replace(/\$[^$\n]*\$/g, ' ')
+      .replace(/`[^`]*`/g, ' ')
+      .replace(/\[\[=[\s\S]*?\]\]/g, ' ')
+      .replace(/\{[^}]*\}/g, ' ')
+      .replace(/:::?[a-z-]+/g, ' ')
+      .replace(/\]\([^)]*\)/g, ']')
+      .replace(/https?:\/\/\S+/g, ' ')
+      // a table's delimiter row (| ---: | :---: |)
+      .replace(/^\|?(?:\s*:?-{3,}:?\s*\|)+\s*:?-*:?\s*$/gm, ' ')
+  );
 }
 
 describe('spelling', () => {

@@ -10,6 +10,7 @@ import formeCanoniquePolaire from './forme-canonique-polaire.model.mjs';
 import usagesPolaires from './usages-polaires.model.mjs';
 import cylindriques from './cylindriques.model.mjs';
 import spheriques from './spheriques.model.mjs';
+import unitesAngles from './unites-angles.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -21,6 +22,7 @@ export const REGISTRY = [
   { id: 'usages-polaires', model: usagesPolaires, load: () => import('./usages-polaires') },
   { id: 'cylindriques', model: cylindriques, load: () => import('./cylindriques') },
   { id: 'spheriques', model: spheriques, load: () => import('./spheriques') },
+  { id: 'unites-angles', model: unitesAngles, load: () => import('./unites-angles') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -491,6 +491,95 @@ export const placerPoint = {
   },
 };
 
+// ——— topic vecteurs-polaires (lesson 05, spheriques-jeu): a vector from its length and direction ———
+
+// plane angles and headings with |cos| ≠ |sin| (a cos/sin swap never gives the same vector)
+const VECTOR_ANGLES = [20, 30, 60, 70, 110, 120, 150, 160, -20, -30, -60, -70, -110, -120, -150, -160];
+
+/** @type {Generator} */
+export const vecteurPolaire = {
+  id: 'vecteur-polaire',
+  topic: 'vecteurs-polaires',
+  chapter: 1,
+  title: 'Les composantes d’un vecteur donné par sa longueur et sa direction',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const L = g.pick([1, 1.5, 2, 2.5, 3, 4, 5]);
+    const space = g.next() < 0.6;
+    if (!space) {
+      const t = g.pick(VECTOR_ANGLES);
+      const v = Array.from(core.polarToCartesian(L, core.radians(t)));
+      const swapped = Array.from(core.polarToCartesian(L, core.radians(90 - t)));
+      const u = core.polarToCartesian(1, core.radians(t));
+      return {
+        statement: `Dans le plan ($x$ vers la droite, $y$ vers le haut), un bateau avance à la vitesse $L = ${num(L)}$ m/s dans la direction qui fait l’angle $\\theta = ${deg(t, 0)}$ avec l’axe des $x$ (sens trigonométrique). Donnez les composantes $(v_x\\ ;\\ v_y)$ de sa vitesse.`,
+        expected: v,
+        options: { tol: 0.01 },
+        format: '(vx ; vy), par exemple (1,25 ; −0,5)',
+        answer: txtTuple(v),
+        hints: [
+          'Un vecteur se convertit comme un point : $v_x = L\\cos\\theta$ et $v_y = L\\sin\\theta$.',
+          `Ici $\\cos ${degArg(t, 0)} = ${num(u[0])}$ et $\\sin ${degArg(t, 0)} = ${num(u[1])}$.`,
+        ],
+        solution: `$v_x = ${num(L)} \\times ${factor(u[0])} = ${num(v[0])}$ et $v_y = ${num(L)} \\times ${factor(u[1])} = ${num(v[1])}$ : la vitesse est $${tuple(v)}$ m/s.`,
+        mistakes: [{ value: swapped, reason: 'cos-sin', message: 'Cosinus et sinus échangés : vx = L cos θ et vy = L sin θ.' }],
+        checks: {
+          accepted: [txtTuple(v, 3)],
+          rejected: [txtTuple([v[0] + 0.05, v[1]]), txtTuple([v[0], -v[1]])],
+          mistakes: [{ text: txtTuple(swapped), reason: 'cos-sin' }],
+        },
+      };
+    }
+    const h = g.pick(VECTOR_ANGLES);
+    const p = g.pick([10, 20, 30, 60, -10, -20, -30, -60]);
+    const [hr, pr] = [core.radians(h), core.radians(p)];
+    const v = Array.from(core.sphericalHpToCartesian(L, hr, pr));
+    const upward = [v[0], -v[1], v[2]];
+    const swapped = [v[2], v[1], v[0]];
+    const math = Array.from(core.sphericalToCartesian(L, hr, pr));
+    const u = core.sphericalHpToCartesian(1, hr, pr);
+    return {
+      statement: `Un drone vole à la vitesse $L = ${num(L)}$ m/s, au cap $h = ${deg(h, 0)}$ et au tangage $p = ${deg(p, 0)}$ (${p < 0 ? 'il monte' : 'il descend'} : le tangage est positif vers le bas). Dans le repère main gauche du cours ($x$ vers la droite, $y$ vers le haut, $z$ vers l’avant), donnez les composantes $(v_x\\ ;\\ v_y\\ ;\\ v_z)$ de sa vitesse.`,
+      expected: v,
+      options: { tol: 0.01 },
+      format: '(vx ; vy ; vz)',
+      answer: txtTuple(v),
+      hints: [
+        'Un vecteur se convertit comme un point : $v_x = L\\cos p\\sin h$, $v_y = -L\\sin p$, $v_z = L\\cos p\\cos h$.',
+        `Le drone ${p < 0 ? 'monte' : 'descend'} : $v_y$ est ${p < 0 ? 'positive' : 'négative'}.`,
+      ],
+      solution: `$v_x = ${num(L)}\\cos ${degArg(p, 0)}\\sin ${degArg(h, 0)} = ${num(v[0])}$, $v_y = -${num(L)}\\sin ${degArg(p, 0)} = ${num(v[1])}$, $v_z = ${num(L)}\\cos ${degArg(p, 0)}\\cos ${degArg(h, 0)} = ${num(v[2])}$ : la vitesse est $${tuple(v)}$ m/s, de longueur $${num(L)}$ et de direction $${tuple([num(u[0]), num(u[1]), num(u[2])])}$.`,
+      mistakes: [
+        {
+          value: upward,
+          reason: 'signe-tangage',
+          message: 'Le signe de vy est faux : un tangage positif regarde vers le bas, vy = −L sin p.',
+        },
+        {
+          value: swapped,
+          reason: 'cos-sin',
+          message: 'vx et vz sont échangés : le cap se mesure depuis l’axe z vers l’axe x, vx = L cos p sin h.',
+        },
+        {
+          value: math,
+          reason: 'convention',
+          message: 'C’est la formule des mathématiciens (z vers le haut, φ depuis le pôle), pas celle du cours.',
+        },
+      ],
+      checks: {
+        accepted: [txtTuple(v, 3)],
+        rejected: [txtTuple([v[0] + 0.1, v[1], v[2]]), txtTuple([v[0], v[1], -v[2]])],
+        mistakes: [
+          { text: txtTuple(upward), reason: 'signe-tangage' },
+          { text: txtTuple(swapped), reason: 'cos-sin' },
+          { text: txtTuple(math), reason: 'convention' },
+        ],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 1, in the order of the course. */
 export const CHAPITRE_1 = [
   placerPoint,
@@ -502,4 +591,5 @@ export const CHAPITRE_1 = [
   cylindriqueEnCartesien,
   spheriqueEnCartesien,
   cartesienEnSpherique,
+  vecteurPolaire,
 ];

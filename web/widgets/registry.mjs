@@ -5,12 +5,18 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import spheriquesJeu from './spheriques-jeu.model.mjs';
+import aliasSpheriques from './alias-spheriques.model.mjs';
+import vecteursPolaires from './vecteurs-polaires.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
   { id: 'polaire-2d', model: polaire2d, load: () => import('./polaire-2d') },
   { id: 'euler-conventions', model: eulerConventions, load: () => import('./euler-conventions') },
   { id: 'slerp', model: slerp, load: () => import('./slerp') },
+  { id: 'spheriques-jeu', model: spheriquesJeu, load: () => import('./spheriques-jeu') },
+  { id: 'alias-spheriques', model: aliasSpheriques, load: () => import('./alias-spheriques') },
+  { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -516,14 +516,20 @@ export const vecteurPolaire = {
         statement: `Dans le plan ($x$ vers la droite, $y$ vers le haut), un bateau avance à la vitesse $L = ${num(L)}$ m/s dans la direction qui fait l’angle $\\theta = ${deg(t, 0)}$ avec l’axe des $x$ (sens trigonométrique). Donnez les composantes $(v_x\\ ;\\ v_y)$ de sa vitesse.`,
         expected: v,
         options: { tol: 0.01 },
-        format: '(vx ; vy), par exemple (1,25 ; −0,5)',
+        format: '(x ; y), par exemple (1,25 ; −0,5)',
         answer: txtTuple(v),
         hints: [
           'Un vecteur se convertit comme un point : $v_x = L\\cos\\theta$ et $v_y = L\\sin\\theta$.',
           `Ici $\\cos ${degArg(t, 0)} = ${num(u[0])}$ et $\\sin ${degArg(t, 0)} = ${num(u[1])}$.`,
         ],
         solution: `$v_x = ${num(L)} \\times ${factor(u[0])} = ${num(v[0])}$ et $v_y = ${num(L)} \\times ${factor(u[1])} = ${num(v[1])}$ : la vitesse est $${tuple(v)}$ m/s.`,
-        mistakes: [{ value: swapped, reason: 'cos-sin', message: 'Cosinus et sinus échangés : vx = L cos θ et vy = L sin θ.' }],
+        mistakes: [
+          {
+            value: swapped,
+            reason: 'cos-sin',
+            message: 'Cosinus et sinus échangés : la composante x vaut L cos θ, la composante y vaut L sin θ.',
+          },
+        ],
         checks: {
           accepted: [txtTuple(v, 3)],
           rejected: [txtTuple([v[0] + 0.05, v[1]]), txtTuple([v[0], -v[1]])],
@@ -543,7 +549,7 @@ export const vecteurPolaire = {
       statement: `Un drone vole à la vitesse $L = ${num(L)}$ m/s, au cap $h = ${deg(h, 0)}$ et au tangage $p = ${deg(p, 0)}$ (${p < 0 ? 'il monte' : 'il descend'} : le tangage est positif vers le bas). Dans le repère main gauche du cours ($x$ vers la droite, $y$ vers le haut, $z$ vers l’avant), donnez les composantes $(v_x\\ ;\\ v_y\\ ;\\ v_z)$ de sa vitesse.`,
       expected: v,
       options: { tol: 0.01 },
-      format: '(vx ; vy ; vz)',
+      format: '(x ; y ; z)',
       answer: txtTuple(v),
       hints: [
         'Un vecteur se convertit comme un point : $v_x = L\\cos p\\sin h$, $v_y = -L\\sin p$, $v_z = L\\cos p\\cos h$.',
@@ -554,12 +560,12 @@ export const vecteurPolaire = {
         {
           value: upward,
           reason: 'signe-tangage',
-          message: 'Le signe de vy est faux : un tangage positif regarde vers le bas, vy = −L sin p.',
+          message: 'Le signe de la composante verticale est faux : un tangage positif regarde vers le bas, y = −L sin p.',
         },
         {
           value: swapped,
           reason: 'cos-sin',
-          message: 'vx et vz sont échangés : le cap se mesure depuis l’axe z vers l’axe x, vx = L cos p sin h.',
+          message: 'Les composantes x et z sont échangées : le cap se mesure depuis l’axe z vers l’axe x, x = L cos p sin h.',
         },
         {
           value: math,

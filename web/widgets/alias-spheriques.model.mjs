@@ -46,7 +46,7 @@ export function steps(state, core) {
  */
 export function construction(core, rhp) {
   const [r, h, p] = [rhp[0], rhp[1], rhp[2]];
-  const heading = arc((t) => core.sphericalHpToCartesian(r, core.lerp(0, h, t), 0), 24);
+  const heading = arc((t) => core.sphericalHpToCartesian(r, core.lerp(0, h, t), 0), 48);
   const pitch = arc((t) => core.sphericalHpToCartesian(r, h, core.lerp(0, p, t)), 48);
   const out = new Float64Array(heading.length + pitch.length);
   out.set(heading);

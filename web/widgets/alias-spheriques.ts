@@ -36,7 +36,7 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
   /** A dotted path: beads along the points (never colour alone: the alias is dotted). */
   const beads = (pts: Vector3[], color: Palette['text'], size: number) => {
     const g = new Layer();
-    for (let i = 0; i < pts.length; i += 3) g.add(dot(pts[i], color, size));
+    for (let i = 0; i < pts.length; i += 2) g.add(dot(pts[i], color, size));
     return g;
   };
 

@@ -73,9 +73,9 @@ export function dot(position: Vector3, color: Color, size = 0.09, opacity = 1): 
   return m;
 }
 
-/** How much to enlarge the names on a small canvas (a phone): 1 from 640 CSS pixels wide, up to 1,8. */
+/** How much to enlarge the names on a small view (a phone): 1 from 480 CSS pixels wide, up to 1,8. */
 export function narrowGrow(width: number): number {
-  return Math.min(1.8, Math.max(1, 640 / Math.max(width, 1)));
+  return Math.min(1.8, Math.max(1, 480 / Math.max(width, 1)));
 }
 
 /**

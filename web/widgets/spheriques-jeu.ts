@@ -13,7 +13,7 @@ import type { View, ViewContext, WidgetModule } from './types';
 const ARC = 0.8;
 
 function createView({ core, renderer, palette }: ViewContext): View<GameState> {
-  let camera: PerspectiveCamera = courseCamera(core, -40, 28, 10.5, [0, 0.9, 0]);
+  let camera: PerspectiveCamera = courseCamera(core, -40, 28, 9.5, [0, 1.3, 0]);
   let p: Palette = palette;
   const game = new Scene();
   const math = new Scene();
@@ -28,7 +28,6 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
 
   let small = 1;
   const build = () => {
-    const grow = (1 + (p.weight - 1) * 0.3) * small;
     fixed.game.reset();
     fixed.math.reset();
     fixed.game.add(axes(p, 2.7));
@@ -39,14 +38,19 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
     fixed.math.add(arrow(dir([1, 0, 0]), 2.7, p.axisX, 'X', undefined, { ...w, dash: 'solid' }));
     fixed.math.add(arrow(dir([0, 1, 0]), 2.7, p.axisY, 'Y', undefined, { ...w, dash: 'dashed' }));
     fixed.math.add(arrow(dir([0, 0, 1]), 2.7, p.axisZ, 'Z', undefined, { ...w, dash: 'dotted' }));
-    const line = (layer: Layer, text: string, color: Palette['text'], y: number, h: number) =>
-      layer.add(pinned(text, color, camera, [-0.94, y], h * grow));
-    line(fixed.game, 'Jeux (le cours)', p.text, 0.88, 0.3);
-    line(fixed.game, 'main gauche, y vers le haut', p.text, 0.88 - 0.13 * small, 0.22);
-    line(fixed.game, 'z vers l’avant', p.text, 0.88 - 0.24 * small, 0.22);
-    line(fixed.math, 'Mathématiciens', p.text, 0.88, 0.3);
-    line(fixed.math, 'main droite, Z vers le haut', p.text, 0.88 - 0.13 * small, 0.22);
-    line(fixed.math, '(X ; Y ; Z) = (x ; z ; y)', p.text, 0.88 - 0.24 * small, 0.22);
+    // the titles: shorter on a narrow half (a phone), where each view is under 300 pixels wide
+    const narrow = small > 1.5;
+    const titleGrow = (1 + (p.weight - 1) * 0.3) * (narrow ? 1.4 : 1);
+    const step = narrow ? 0.19 : 0.13;
+    const lines = (layer: Layer, texts: string[]) =>
+      texts.forEach((t, i) =>
+        layer.add(pinned(t, p.text, camera, [-0.94, 0.88 - (i ? step * (i + 0.2) : 0)], (i ? 0.22 : 0.3) * titleGrow)),
+      );
+    lines(fixed.game, narrow ? ['Jeux', 'main gauche', 'y en haut'] : ['Jeux (le cours)', 'main gauche, y vers le haut', 'z vers l’avant']);
+    lines(
+      fixed.math,
+      narrow ? ['Maths', 'main droite', 'Z en haut'] : ['Mathématiciens', 'main droite, Z vers le haut', '(X ; Y ; Z) = (x ; z ; y)'],
+    );
   };
   build();
 
@@ -98,10 +102,10 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
     },
     resize(w, h) {
       size = { w, h };
-      small = narrowGrow(w / 2 + 200);
+      small = narrowGrow(w / 2);
       camera.aspect = w / 2 / h;
       // a narrow half (a phone) needs the camera further back to keep the sphere in sight
-      const next = courseCamera(core, -40, 28, camera.aspect < 0.75 ? 12.5 : 10.5, [0, 0.9, 0]);
+      const next = courseCamera(core, -40, 28, camera.aspect < 0.75 ? 12 : 9.5, [0, 1.3, 0]);
       next.aspect = camera.aspect;
       next.updateProjectionMatrix();
       camera = next;

@@ -27,7 +27,7 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
 
   const place = (d: Dim) => {
     const far = aspect < 1 ? 1.25 : 1;
-    camera = d === 'plan' ? courseCamera(core, 0, 0, 10 * far, [0.4, 0.3, 0]) : courseCamera(core, -40, 28, 9 * far, [0.4, 0.5, 0.8]);
+    camera = d === 'plan' ? courseCamera(core, 0, 0, 13.5 * far, [0, 0.5, 0]) : courseCamera(core, -40, 28, 12 * far, [0, 0.6, 0]);
     camera.aspect = aspect;
     camera.updateProjectionMatrix();
   };
@@ -35,7 +35,8 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
     dim = d;
     place(d);
     fixed.reset();
-    const grow = (1 + (p.weight - 1) * 0.3) * small;
+    // the titles keep their size on a phone (they would not fit); the names in the scene grow
+    const grow = 1 + (p.weight - 1) * 0.3;
     if (d === 'plan') {
       // the plane's two axes only: z would point straight at the reader
       const both = axes(p, 3);
@@ -44,11 +45,11 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
       disposeScene(z);
       fixed.add(both);
       fixed.add(pinned('Plan : x vers la droite,', p.text, camera, [-0.94, 0.9], 0.26 * grow));
-      fixed.add(pinned('y vers le haut', p.text, camera, [-0.94, 0.9 - 0.11 * small], 0.26 * grow));
+      fixed.add(pinned('y vers le haut', p.text, camera, [-0.94, 0.79], 0.26 * grow));
     } else {
       fixed.add(axes(p, 3));
       fixed.add(pinned('Repère main gauche,', p.text, camera, [-0.94, 0.9], 0.26 * grow));
-      fixed.add(pinned('y vers le haut, z vers l’avant', p.text, camera, [-0.94, 0.9 - 0.11 * small], 0.26 * grow));
+      fixed.add(pinned('y vers le haut, z vers l’avant', p.text, camera, [-0.94, 0.79], 0.26 * grow));
     }
     renderer.setClearColor(p.bg);
   };
@@ -71,7 +72,9 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
         else live.add(dotted(A, B, c, thin * 2.2));
         const k = name === 'x' ? 0 : name === 'y' ? 1 : 2;
         const mid = A.clone().lerp(B, 0.5);
-        nameAt(live, `${name} = ${fr(v[k], 2)}`, c, mid.add(new Vector3(0.15, name === 'x' ? -0.3 : 0.1, 0)), grow, 0);
+        // beside its segment, away from the axis of the same name
+        const shift = name === 'x' ? new Vector3(0, -0.35, 0) : name === 'z' ? new Vector3(0.55, -0.2, 0) : new Vector3(0.6, 0, 0);
+        nameAt(live, `${name} = ${fr(v[k], 2)}`, c, mid.add(shift), grow, 0);
       }
       // the arrow along the unit direction (the same state with L = 1), as long as the vector
       if (state.L > 0) live.add(arrow(vector({ ...state, L: 1 }, core), state.L, p.accent2, undefined, undefined, { weight: p.weight }));

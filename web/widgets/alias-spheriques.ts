@@ -12,7 +12,7 @@ import { coursePoints, dashed, dot, Layer, nameAt, narrowGrow, path, pinned } fr
 import type { View, ViewContext, WidgetModule } from './types';
 
 function createView({ core, renderer, palette }: ViewContext): View<AliasState> {
-  let camera = courseCamera(core, -40, 28, 10, [0, -0.2, 0]);
+  let camera = courseCamera(core, -40, 28, 10, [0, 0.3, 0]);
   let small = 1;
   let p: Palette = palette;
   const scene = new Scene();
@@ -22,7 +22,8 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
   lights(scene);
 
   const build = () => {
-    const grow = (1 + (p.weight - 1) * 0.3) * small;
+    // the legends keep their size (the projector's weight would push them out of the view)
+    const grow = Math.min(small, 1.3);
     fixed.reset();
     fixed.add(axes(p, 2.7));
     fixed.add(pinned('Repère main gauche, y vers le haut, z vers l’avant', p.text, camera, [-0.95, 0.9], 0.24 * grow));
@@ -93,7 +94,7 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
     resize(w, h) {
       const aspect = w / h;
       small = narrowGrow(w);
-      camera = courseCamera(core, -40, 28, aspect < 1 ? 13 : 10, [0, -0.2, 0]);
+      camera = courseCamera(core, -40, 28, aspect < 1 ? 13 : 10, [0, 0.3, 0]);
       camera.aspect = aspect;
       camera.updateProjectionMatrix();
       build();

@@ -40,7 +40,8 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
     fixed.math.add(arrow(dir([0, 0, 1]), 2.7, p.axisZ, 'Z', undefined, { ...w, dash: 'dotted' }));
     // the titles: shorter on a narrow half (a phone), where each view is under 300 pixels wide
     const narrow = small > 1.5;
-    const titleGrow = (1 + (p.weight - 1) * 0.3) * (narrow ? 1.4 : 1);
+    // the titles do not grow with the projector's line weight: they would leave the view
+    const titleGrow = narrow ? 1.4 : 1;
     const step = narrow ? 0.19 : 0.13;
     const lines = (layer: Layer, texts: string[]) =>
       texts.forEach((t, i) =>

@@ -27,7 +27,7 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
 
   const place = (d: Dim) => {
     const far = aspect < 1 ? 1.25 : 1;
-    camera = d === 'plan' ? courseCamera(core, 0, 0, 13.5 * far, [0, 0.5, 0]) : courseCamera(core, -40, 28, 12 * far, [0, 0.6, 0]);
+    camera = d === 'plan' ? courseCamera(core, 0, 0, 13.5 * far, [0, 0.5, 0]) : courseCamera(core, -40, 28, 10 * far, [0.3, 0.6, 0.4]);
     camera.aspect = aspect;
     camera.updateProjectionMatrix();
   };
@@ -35,8 +35,8 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
     dim = d;
     place(d);
     fixed.reset();
-    // the titles keep their size on a phone (they would not fit); the names in the scene grow
-    const grow = 1 + (p.weight - 1) * 0.3;
+    // the titles keep their size on a phone and on a projector (they would not fit); the names in the scene grow
+    const grow = 1;
     if (d === 'plan') {
       // the plane's two axes only: z would point straight at the reader
       const both = axes(p, 3);
@@ -73,7 +73,7 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
         const k = name === 'x' ? 0 : name === 'y' ? 1 : 2;
         const mid = A.clone().lerp(B, 0.5);
         // beside its segment, away from the axis of the same name
-        const shift = name === 'x' ? new Vector3(0, -0.35, 0) : name === 'z' ? new Vector3(0.55, -0.2, 0) : new Vector3(0.6, 0, 0);
+        const shift = name === 'x' ? new Vector3(-0.3, -0.4, 0) : name === 'z' ? new Vector3(0.9, -0.1, 0) : new Vector3(0.6, 0, 0);
         nameAt(live, `${name} = ${fr(v[k], 2)}`, c, mid.add(shift), grow, 0);
       }
       // the arrow along the unit direction (the same state with L = 1), as long as the vector

@@ -26,7 +26,8 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
     const grow = Math.min(small, 1.3);
     fixed.reset();
     fixed.add(axes(p, 2.7));
-    fixed.add(pinned('Repère main gauche, y vers le haut, z vers l’avant', p.text, camera, [-0.95, 0.9], 0.24 * grow));
+    fixed.add(pinned('Repère main gauche,', p.text, camera, [-0.95, 0.9], 0.24 * grow));
+    fixed.add(pinned('y vers le haut, z vers l’avant', p.text, camera, [-0.95, 0.8], 0.24 * grow));
     fixed.add(pinned('trait plein : (r ; h ; p) donné', p.accent, camera, [-0.95, -0.74], 0.22 * grow));
     fixed.add(pinned('perles : l’alias (r ; h + 180° ; 180° − p)', p.accent2, camera, [-0.95, -0.84], 0.22 * grow));
     fixed.add(pinned('trait épais : l’étape affichée', p.text, camera, [-0.95, -0.94], 0.22 * grow));

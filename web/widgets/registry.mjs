@@ -11,6 +11,9 @@ import usagesPolaires from './usages-polaires.model.mjs';
 import cylindriques from './cylindriques.model.mjs';
 import spheriques from './spheriques.model.mjs';
 import unitesAngles from './unites-angles.model.mjs';
+import spheriquesJeu from './spheriques-jeu.model.mjs';
+import aliasSpheriques from './alias-spheriques.model.mjs';
+import vecteursPolaires from './vecteurs-polaires.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -23,6 +26,9 @@ export const REGISTRY = [
   { id: 'cylindriques', model: cylindriques, load: () => import('./cylindriques') },
   { id: 'spheriques', model: spheriques, load: () => import('./spheriques') },
   { id: 'unites-angles', model: unitesAngles, load: () => import('./unites-angles') },
+  { id: 'spheriques-jeu', model: spheriquesJeu, load: () => import('./spheriques-jeu') },
+  { id: 'alias-spheriques', model: aliasSpheriques, load: () => import('./alias-spheriques') },
+  { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
 ];
 
 /** The entry of a widget id, or undefined. */

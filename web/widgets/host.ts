@@ -15,7 +15,7 @@ import { bindControls, type Controls } from './controls';
 import { escapeHtml } from '../html.mjs';
 import { encodeHash, serialize } from './state.mjs';
 import { svgDocument, text } from './svg.mjs';
-import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Segment, State, View, WidgetModule } from './types';
+import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Readout, Segment, State, View, WidgetModule } from './types';
 
 const FALLBACK_WEBGL =
   'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge)\u00a0: le dessin ci-contre suit l’état, et les valeurs restent calculées en direct.';
@@ -184,8 +184,25 @@ export class Host implements HostApi {
       const target = this.readoutsEl.querySelector<HTMLElement>(`[data-key="${r.key}"]`);
       if (!target) continue;
       if (r.kind === 'matrix') target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
-      else if (target.textContent !== r.text) target.textContent = r.text!;
+      else if (r.kind === 'table') this.updateTable(target, r);
+      else {
+        if (target.textContent !== r.text) target.textContent = r.text!;
+        if (r.flag) target.dataset.flag = r.flag;
+        else delete target.dataset.flag;
+      }
     }
+  }
+
+  /** A `table` readout: its cells' text, and its active row (aria-current). */
+  private updateTable(table: HTMLElement, r: Readout): void {
+    table.querySelectorAll<HTMLElement>('tbody tr').forEach((tr, i) => {
+      tr.querySelectorAll<HTMLElement>('td').forEach((td, j) => {
+        const text = r.rows?.[i]?.[j] ?? '';
+        if (td.textContent !== text) td.textContent = text;
+      });
+      if (i === r.active) tr.setAttribute('aria-current', 'true');
+      else tr.removeAttribute('aria-current');
+    });
   }
 
   /** The SVG drawing of the state (the model's poster), redrawn at most once a frame. */

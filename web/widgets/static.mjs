@@ -21,7 +21,19 @@ export function readoutHtml(/** @type {import('./types').Readout} */ r) {
       .join('');
     return `<div class="readout readout-matrix">${label}<dd><table class="matrix" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption>${head}<tbody>${rows}</tbody></table></dd></div>`;
   }
-  return `<div class="readout">${label}<dd data-key="${r.key}">${escapeHtml(r.text ?? '')}</dd></div>`;
+  if (r.kind === 'table') {
+    // the active row is marked by aria-current and by the text of its cells, not colour alone
+    const head = `<thead><tr>${(r.head ?? []).map((h) => `<th scope="col">${escapeHtml(h)}</th>`).join('')}</tr></thead>`;
+    const rows = (r.rows ?? [])
+      .map(
+        (row, i) =>
+          `<tr data-row="${i}"${i === r.active ? ' aria-current="true"' : ''}>${row.map((c) => `<td>${escapeHtml(c)}</td>`).join('')}</tr>`,
+      )
+      .join('');
+    return `<div class="readout readout-table">${label}<dd><table class="readout-cases" data-key="${r.key}"><caption class="visually-hidden">${escapeHtml(r.caption ?? r.label)}</caption>${head}<tbody>${rows}</tbody></table></dd></div>`;
+  }
+  const flag = r.flag ? ` data-flag="${r.flag}"` : '';
+  return `<div class="readout">${label}<dd data-key="${r.key}"${flag}>${escapeHtml(r.text ?? '')}</dd></div>`;
 }
 
 export function readoutsHtml(/** @type {import('./types').Readout[]} */ readouts) {

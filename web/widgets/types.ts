@@ -52,10 +52,20 @@ export type Action<S = State> =
 export interface Readout {
   key: string;
   label: string;
-  kind: 'value' | 'matrix';
+  kind: 'value' | 'matrix' | 'table';
   text?: string;
+  /** `matrix`: the 9 entries, row-major. */
   cells?: string[];
   caption?: string;
+  /**
+   * `value`: a mark the page styles (`faux`: the value is wrong, shown in red); the text must
+   * say it too (never colour alone).
+   */
+  flag?: 'faux' | '';
+  /** `table`: the column headers, the rows of cells (a fixed shape), the row marked active. */
+  head?: string[];
+  rows?: string[][];
+  active?: number;
 }
 
 /**

@@ -1,0 +1,78 @@
+// atan2: drag P through the four quadrants and onto the axes. atan2(y, x) is drawn as a solid
+// ray with its arc; arctan(y/x) as a dashed ray, in red and named « faux » when it misses P.
+// The axes are neutral here: red means « faux ». The pointer snaps onto the axes near them, so
+// that the table's rows x = 0 and y = 0 are reachable by hand.
+import { fr } from '../format.mjs';
+import { angles, caseOf } from './atan2.model.mjs';
+import type { S } from './atan2.model.mjs';
+import { createPlane2D, type Plane2D, TOUCH_REACH } from './plan-cartesien';
+import { arcPoints } from './polaire-2d.model.mjs';
+import type { View, ViewContext, WidgetModule } from './types';
+
+type Atan2View = View<S> & { plane: Plane2D };
+
+/** Within this distance of an axis (plane units), the dragged point lands on it. */
+const SNAP = 0.2;
+
+function createView({ core, renderer, palette }: ViewContext): Atan2View {
+  const plane = createPlane2D(renderer, palette, (p) => [p.text, p.text]);
+  return {
+    plane,
+    render(state: S) {
+      const p = plane.palette();
+      const { x, y } = state;
+      const { atan2, arctan, wrong } = angles(state, core);
+      const origin = caseOf(x, y) === 0;
+      plane.begin();
+      for (const [q, at] of [
+        ['I', [3.3, 3.5]],
+        ['II', [-3.3, 3.5]],
+        ['III', [-3.3, -3.5]],
+        ['IV', [3.3, -3.5]],
+      ] as [string, number[]][])
+        plane.tag(`q${q}`, `quadrant ${q}`, at, p.muted, 0.8);
+      // atan2: solid ray, arc, name at the end of the ray
+      const end = core.polarToCartesian(4.1, atan2);
+      plane.band('atan2', [[0, 0], end], p.accent, 3);
+      if (!origin) {
+        plane.band('arc', arcPoints(core.degrees(atan2), core, 0.75), p.accent, 3);
+        const [tx, ty] = core.polarToCartesian(3.3, atan2);
+        const [nx, ny] = core.polarToCartesian(0.35, atan2 + core.radians(90));
+        plane.tag('atan2', `atan2 = ${fr(core.degrees(atan2), 1)}°`, [tx + nx, ty + ny], p.accent, 0.9);
+      } else plane.tag('atan2', 'atan2(0, 0) = 0 : convention', [2.2, 0.35], p.accent, 0.9);
+      // arctan(y/x): dashed, red and named « faux » when it misses P
+      if (arctan !== null) {
+        const color = wrong ? p.axisX : p.accent2;
+        plane.band('arctan', [[0, 0], core.polarToCartesian(4.1, arctan)], color, wrong ? 3 : 2, [0.2, 0.13]);
+        const [tx, ty] = core.polarToCartesian(2.4, arctan);
+        const [nx, ny] = core.polarToCartesian(0.35, arctan - core.radians(90));
+        const name = wrong ? `arctan(y/x) = ${fr(core.degrees(arctan), 1)}° : faux` : 'arctan(y/x) : juste';
+        plane.tag('arctan', name, [tx + nx, ty + ny], color, 0.9);
+      } else {
+        plane.tag('arctan', 'arctan(y/x) : indéfini, faux', origin ? [-2.2, -0.4] : [2, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
+      }
+      plane.dot('P', [x, y], 0.13, p.accent2);
+      plane.tag('P', 'P', [x + (x >= 0 ? 0.3 : -0.3), y + 0.32], p.accent2, 1.15);
+      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.05, plane.camera.top - 0.3], p.muted, 0.8);
+      plane.end();
+    },
+    resize: plane.resize,
+    repaint: plane.repaint,
+    dispose: plane.dispose,
+  };
+}
+
+/** A coordinate from the pointer: onto the axis within SNAP, else rounded to the sliders' 0,1 step. */
+const snap = (v: number) => (Math.abs(v) < SNAP ? 0 : Math.round(Math.min(4, Math.max(-4, v)) * 10) / 10);
+
+const widget: WidgetModule<S> = {
+  createView,
+  drag(host, e, view) {
+    const [px, py] = (view as Atan2View).plane.pointer(e.x, e.y);
+    // a finger must start on P to drag it: elsewhere a touch is a tap or a swipe
+    if (e.first && e.pointerType === 'touch' && host.core.cartesianToPolar(px - host.state.x, py - host.state.y)[0] > TOUCH_REACH) return false;
+    return { x: snap(px), y: snap(py) };
+  },
+};
+
+export default widget;

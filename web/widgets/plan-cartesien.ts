@@ -1,0 +1,186 @@
+// A 2D Cartesian plane for the views of polaire-vers-cartesien and atan2: an orthographic
+// camera over x ∈ [−4,7 ; 4,7] (more along the longer side), a grid, the x axis to the right and
+// the y axis up with arrows and names, and every line drawn as a flat band (ribbon) whose width
+// follows the palette's weight, so that the projector theme's thick lines need no second path.
+// Labels are sprites redrawn only when their text or colour changes. Draw only: every
+// coordinate comes from the core, through the callers.
+import {
+  BufferGeometry,
+  CircleGeometry,
+  type Color,
+  ConeGeometry,
+  Mesh,
+  MeshBasicMaterial,
+  OrthographicCamera,
+  Scene,
+  type Sprite,
+  Vector3,
+  type WebGLRenderer,
+} from 'three';
+import { disposeScene, label, ribbon, type Palette } from './scene';
+
+/** Half the extent of the shorter side of the view, in plane units. */
+export const HALF = 4.7;
+/** Where the axes end (their arrows), in plane units. */
+const AXIS = 4.4;
+
+export interface Plane2D {
+  scene: Scene;
+  camera: OrthographicCamera;
+  /** The palette in use (it changes with the theme). */
+  palette(): Palette;
+  /** A band along `points` (plane coordinates), `width` in units of a thin line, dashed or not. */
+  band(key: string, points: ArrayLike<number>[], color: Color, width?: number, dash?: [number, number]): void;
+  /** A filled disc (a point). */
+  dot(key: string, at: ArrayLike<number>, radius: number, color: Color): void;
+  /** A text label centred at `at` (plane coordinates); `size` scales its height. */
+  tag(key: string, text: string, at: ArrayLike<number>, color: Color, size?: number): void;
+  /** Hides everything drawn with `band`, `dot` and `tag` that the next frame does not draw again. */
+  begin(): void;
+  end(): void;
+  /** Recolours the background, the grid and the axes for a theme change. */
+  repaint(next: Palette): void;
+  resize(width: number, height: number): void;
+  /** The plane point under a pointer given in normalized device coordinates. */
+  pointer(ndcX: number, ndcY: number): [number, number];
+  dispose(): void;
+}
+
+const v3 = (p: ArrayLike<number>) => new Vector3(p[0], p[1], 0);
+
+/**
+ * The plane with its grid and axes. `axisColors` chooses the axes' colours from the palette
+ * (the course's red x and green y, or neutral ones where red means « faux »).
+ */
+export function createPlane2D(
+  renderer: WebGLRenderer,
+  palette: Palette,
+  axisColors: (p: Palette) => [Color, Color] = (p) => [p.axisX, p.axisY],
+): Plane2D {
+  const scene = new Scene();
+  const camera = new OrthographicCamera(-HALF, HALF, HALF, -HALF, -10, 10);
+  camera.position.z = 5;
+  let p = palette;
+  const bands = new Map<string, Mesh<BufferGeometry, MeshBasicMaterial>>();
+  const dots = new Map<string, Mesh<CircleGeometry, MeshBasicMaterial>>();
+  const tags = new Map<string, { sprite: Sprite; text: string; color: string; size: number }>();
+  const used = new Set<string>();
+  /** half the width of a thin line, in plane units */
+  const thin = () => 0.011 * p.weight;
+
+  const band: Plane2D['band'] = (key, points, color, width = 1, dash) => {
+    used.add(`b:${key}`);
+    let m = bands.get(key);
+    if (!m) {
+      m = new Mesh(new BufferGeometry(), new MeshBasicMaterial());
+      bands.set(key, m);
+      scene.add(m);
+    }
+    m.geometry.dispose();
+    m.geometry = ribbon(
+      Array.from(points, v3),
+      thin() * width,
+      dash && ([dash[0] * Math.sqrt(p.weight), dash[1] * Math.sqrt(p.weight)] as [number, number]),
+    );
+    m.material.color.copy(color);
+    m.visible = true;
+  };
+
+  const dot: Plane2D['dot'] = (key, at, radius, color) => {
+    used.add(`d:${key}`);
+    let m = dots.get(key);
+    if (!m) {
+      m = new Mesh(new CircleGeometry(1, 28), new MeshBasicMaterial());
+      m.renderOrder = 5;
+      dots.set(key, m);
+      scene.add(m);
+    }
+    m.position.set(at[0], at[1], 0.01);
+    m.scale.setScalar(radius * (1 + (p.weight - 1) * 0.3));
+    m.material.color.copy(color);
+    m.visible = true;
+  };
+
+  const tag: Plane2D['tag'] = (key, text, at, color, size = 1) => {
+    used.add(`t:${key}`);
+    const hex = color.getHexString();
+    let t = tags.get(key);
+    if (!t || t.text !== text || t.color !== hex || t.size !== p.weight) {
+      if (t) {
+        scene.remove(t.sprite);
+        disposeScene(t.sprite);
+      }
+      // larger names with the projector theme's thick lines
+      t = { sprite: label(text, color, 0.34 * size * (1 + (p.weight - 1) * 0.3)), text, color: hex, size: p.weight };
+      tags.set(key, t);
+      scene.add(t.sprite);
+    }
+    t.sprite.position.set(at[0], at[1], 0.02);
+    t.sprite.visible = true;
+  };
+
+  const frame = () => {
+    for (let k = -4; k <= 4; k++) {
+      band(`grid-v${k}`, [[k, -4], [k, 4]], p.grid, 0.6);
+      band(`grid-h${k}`, [[-4, k], [4, k]], p.grid, 0.6);
+    }
+    const [cx, cy] = axisColors(p);
+    band('axis-x', [[-AXIS, 0], [AXIS, 0]], cx, 1.6);
+    band('axis-y', [[0, -AXIS], [0, AXIS]], cy, 1.6, [0.22, 0.12]);
+    tag('axis-x', 'x', [AXIS + 0.05, -0.32], cx, 1.1);
+    tag('axis-y', 'y', [0.3, AXIS + 0.05], cy, 1.1);
+    tag('origin', 'O', [-0.28, -0.3], p.text);
+  };
+  const heads = [new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial()), new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial())];
+  heads[0].position.set(AXIS + 0.1, 0, 0);
+  heads[0].rotation.z = -Math.PI / 2;
+  heads[1].position.set(0, AXIS + 0.1, 0);
+  scene.add(...heads);
+
+  const paintFixed = () => {
+    const [cx, cy] = axisColors(p);
+    heads[0].material.color.copy(cx);
+    heads[1].material.color.copy(cy);
+    for (const h of heads) h.scale.setScalar(p.weight > 1 ? 1.4 : 1);
+    renderer.setClearColor(p.bg);
+  };
+  paintFixed();
+
+  return {
+    scene,
+    camera,
+    palette: () => p,
+    band,
+    dot,
+    tag,
+    begin() {
+      used.clear();
+      frame();
+    },
+    end() {
+      for (const [k, m] of bands) m.visible = used.has(`b:${k}`);
+      for (const [k, m] of dots) m.visible = used.has(`d:${k}`);
+      for (const [k, t] of tags) t.sprite.visible = used.has(`t:${k}`);
+      renderer.render(scene, camera);
+    },
+    repaint(next) {
+      p = next;
+      paintFixed();
+    },
+    resize(w, h) {
+      const a = w / h;
+      if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
+      else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
+      camera.updateProjectionMatrix();
+    },
+    pointer(x, y) {
+      return [x * camera.right, y * camera.top];
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+/** How far from the point (plane units) a finger may land and still grab it. */
+export const TOUCH_REACH = 0.8;

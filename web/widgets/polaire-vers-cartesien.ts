@@ -1,0 +1,70 @@
+// polaire-vers-cartesien: the point P, its projections onto the two axes (x = r cos θ and
+// y = r sin θ, dashed lines from P, the segments along the axes named with their values), the
+// radius r and the arc θ; both ways on the same figure, the computed numbers in colour. Drag P.
+import { fr } from '../format.mjs';
+import { arcPoints } from './polaire-2d.model.mjs';
+import { fromPlane, point } from './polaire-vers-cartesien.model.mjs';
+import type { S } from './polaire-vers-cartesien.model.mjs';
+import { createPlane2D, type Plane2D, TOUCH_REACH } from './plan-cartesien';
+import type { Palette } from './scene';
+import type { View, ViewContext, WidgetModule } from './types';
+
+type PvcView = View<S> & { plane: Plane2D };
+
+function createView({ core, renderer, palette }: ViewContext): PvcView {
+  const plane = createPlane2D(renderer, palette);
+  return {
+    plane,
+    render(state: S) {
+      const p: Palette = plane.palette();
+      const { r, theta, x, y } = point(state, core);
+      const toPolar = state.sens === 'cartesien';
+      plane.begin();
+      // the projections, dashed, then the two coordinates along their axes
+      plane.band('proj-x', [[x, y], [x, 0]], p.muted, 1, [0.16, 0.1]);
+      plane.band('proj-y', [[x, y], [0, y]], p.muted, 1, [0.16, 0.1]);
+      plane.band('seg-x', [[0, 0], [x, 0]], p.axisX, toPolar ? 3 : 4.5);
+      plane.band('seg-y', [[0, 0], [0, y]], p.axisY, toPolar ? 3 : 4.5);
+      const xColor = toPolar ? p.text : p.axisX,
+        yColor = toPolar ? p.text : p.axisY;
+      if (Math.abs(x) > 0.05) plane.tag('x', `x = ${fr(x, 2)}`, [x / 2, y >= 0 ? -0.38 : 0.38], xColor, 0.95);
+      if (Math.abs(y) > 0.05) plane.tag('y', `y = ${fr(y, 2)}`, [x >= 0 ? -0.75 : 0.75, y / 2], yColor, 0.95);
+      // the hypotenuse r and the arc θ: thicker when they are what the core computes
+      plane.band('radius', [[0, 0], [x, y]], p.accent2, toPolar ? 3.5 : 2.2);
+      if (r > 0) {
+        const arc = arcPoints(core.degrees(theta), core, 0.9).map(([ax, ay]: number[]) => [ax, ay]);
+        plane.band('arc', arc, p.accent, toPolar ? 3.5 : 2.2);
+        const [lx, ly] = core.polarToCartesian(1.35, core.lerp(0, theta, 0.5));
+        if (Math.abs(theta) > core.radians(6)) plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
+        if (r > 1) {
+          // r's name beside the middle of the radius, on its left
+          const [mx, my] = core.polarToCartesian(r / 2, theta);
+          const [nx, ny] = core.polarToCartesian(0.42, theta + core.radians(90));
+          plane.tag('r', `r = ${fr(r, 2)}`, [mx + nx, my + ny], toPolar ? p.accent2 : p.text, 0.9);
+        }
+      }
+      plane.dot('P', [x, y], 0.13, p.accent2);
+      plane.tag('P', 'P', [x + (x >= 0 ? 0.3 : -0.3), y + 0.32], p.accent2, 1.15);
+      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.05, plane.camera.top - 0.3], p.muted, 0.8);
+      plane.end();
+    },
+    resize: plane.resize,
+    repaint: plane.repaint,
+    dispose: plane.dispose,
+  };
+}
+
+const widget: WidgetModule<S> = {
+  createView,
+  drag(host, e, view) {
+    const [px, py] = (view as PvcView).plane.pointer(e.x, e.y);
+    // a finger must start on P to drag it: elsewhere a touch is a tap or a swipe
+    if (e.first && e.pointerType === 'touch') {
+      const { x, y } = point(host.state, host.core);
+      if (host.core.cartesianToPolar(px - x, py - y)[0] > TOUCH_REACH) return false;
+    }
+    return fromPlane(host.state, host.core, px, py);
+  },
+};
+
+export default widget;

@@ -17,7 +17,7 @@ import { circle, line, polyline, svgDocument, text } from './svg.mjs';
 
 /** The course's case table of atan2, in the order of the lesson. */
 export const CASES = [
-  { when: 'x = 0 et y = 0', value: '0 (convention du cours)' },
+  { when: 'x = 0 et y = 0', value: '0 (convention)' },
   { when: 'x = 0 et y > 0', value: '+90°' },
   { when: 'x = 0 et y < 0', value: '−90°' },
   { when: 'x > 0', value: 'arctan(y/x)' },
@@ -105,9 +105,9 @@ const model = {
         key: 'cas',
         label: 'Table de atan2',
         kind: 'table',
-        caption: 'La table des cas de atan2(y, x) ; la ligne du point P est marquée « ce point ».',
-        head: ['cas', 'atan2(y, x)', 'P'],
-        rows: CASES.map((c, i) => [c.when, c.value, i === row ? '◀ ce point' : '']),
+        caption: 'La table des cas de atan2(y, x) ; la ligne du point P commence par « ▶ ».',
+        head: ['cas', 'atan2(y, x)'],
+        rows: CASES.map((c, i) => [i === row ? `▶ ${c.when}` : c.when, c.value]),
         active: row,
       },
     ];

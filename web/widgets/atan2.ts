@@ -30,30 +30,31 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
         ['III', [-3.3, -3.5]],
         ['IV', [3.3, -3.5]],
       ] as [string, number[]][])
-        plane.tag(`q${q}`, `quadrant ${q}`, at, p.muted, 0.8);
+        plane.tag(`q${q}`, q, at, p.muted, 1.1);
       // atan2: solid ray, arc, name at the end of the ray
-      const end = core.polarToCartesian(4.1, atan2);
+      // the rays reach P even in a corner of the grid
+      const r = core.cartesianToPolar(x, y)[0];
+      const reach = r > 4.1 ? r : 4.1;
+      const end = core.polarToCartesian(reach, atan2);
       plane.band('atan2', [[0, 0], end], p.accent, 3);
       if (!origin) {
         plane.band('arc', arcPoints(core.degrees(atan2), core, 0.75), p.accent, 3);
-        const [tx, ty] = core.polarToCartesian(3.3, atan2);
-        const [nx, ny] = core.polarToCartesian(0.35, atan2 + core.radians(90));
-        plane.tag('atan2', `atan2 = ${fr(core.degrees(atan2), 1)}°`, [tx + nx, ty + ny], p.accent, 0.9);
-      } else plane.tag('atan2', 'atan2(0, 0) = 0 : convention', [2.2, 0.35], p.accent, 0.9);
+        plane.tagBeside('atan2', `atan2 = ${fr(core.degrees(atan2), 1)}°`, core.polarToCartesian(2.3, atan2), core.polarToCartesian(1, atan2), 1, p.accent, 0.9);
+      } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.2, 0.4], p.accent, 0.9);
       // arctan(y/x): dashed, red and named « faux » when it misses P
       if (arctan !== null) {
         const color = wrong ? p.axisX : p.accent2;
-        plane.band('arctan', [[0, 0], core.polarToCartesian(4.1, arctan)], color, wrong ? 3 : 2, [0.2, 0.13]);
-        const [tx, ty] = core.polarToCartesian(2.4, arctan);
-        const [nx, ny] = core.polarToCartesian(0.35, arctan - core.radians(90));
-        const name = wrong ? `arctan(y/x) = ${fr(core.degrees(arctan), 1)}° : faux` : 'arctan(y/x) : juste';
-        plane.tag('arctan', name, [tx + nx, ty + ny], color, 0.9);
+        plane.band('arctan', [[0, 0], core.polarToCartesian(reach, arctan)], color, wrong ? 3 : 2, [0.2, 0.13]);
+        const name = wrong ? 'arctan(y/x) : faux' : 'arctan(y/x) : juste';
+        plane.tagBeside('arctan', name, core.polarToCartesian(2.6, arctan), core.polarToCartesian(1, arctan), -1, color, 0.9);
       } else {
-        plane.tag('arctan', 'arctan(y/x) : indéfini, faux', origin ? [-2.2, -0.4] : [2, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
+        plane.tag('arctan', 'arctan(y/x) : indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
-      plane.tag('P', 'P', [x + (x >= 0 ? 0.3 : -0.3), y + 0.32], p.accent2, 1.15);
-      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.05, plane.camera.top - 0.3], p.muted, 0.8);
+      // P's name across atan2's ray from atan2's name
+      if (!origin) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, atan2), core.polarToCartesian(1, atan2), -1, p.accent2, 1.15);
+      else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
+      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.45, plane.camera.top - 0.3], p.muted, 0.8);
       plane.end();
     },
     resize: plane.resize,

@@ -35,6 +35,11 @@ export interface Plane2D {
   dot(key: string, at: ArrayLike<number>, radius: number, color: Color): void;
   /** A text label centred at `at` (plane coordinates); `size` scales its height. */
   tag(key: string, text: string, at: ArrayLike<number>, color: Color, size?: number): void;
+  /**
+   * A label beside a line through `at` of unit direction `dir` (from the core), on the side
+   * `side` (+1: to the left of `dir`, −1: to the right), just far enough not to cross it.
+   */
+  tagBeside(key: string, text: string, at: ArrayLike<number>, dir: ArrayLike<number>, side: 1 | -1, color: Color, size?: number): void;
   /** Hides everything drawn with `band`, `dot` and `tag` that the next frame does not draw again. */
   begin(): void;
   end(): void;
@@ -111,12 +116,22 @@ export function createPlane2D(
         disposeScene(t.sprite);
       }
       // larger names with the projector theme's thick lines
-      t = { sprite: label(text, color, 0.34 * size * (1 + (p.weight - 1) * 0.3)), text, color: hex, size: p.weight };
+      t = { sprite: label(text, color, 0.42 * size * (1 + (p.weight - 1) * 0.3)), text, color: hex, size: p.weight };
       tags.set(key, t);
       scene.add(t.sprite);
     }
     t.sprite.position.set(at[0], at[1], 0.02);
     t.sprite.visible = true;
+  };
+
+  const tagBeside: Plane2D['tagBeside'] = (key, text, at, dir, side, color, size = 1) => {
+    tag(key, text, at, color, size);
+    const sprite = tags.get(key)!.sprite;
+    const w = sprite.scale.x / 2,
+      h = sprite.scale.y / 2;
+    // the box's extent across the line, plus a small gap
+    const n = w * Math.abs(dir[1]) + h * Math.abs(dir[0]) + 0.06;
+    sprite.position.set(at[0] - side * dir[1] * n, at[1] + side * dir[0] * n, 0.02);
   };
 
   const frame = () => {
@@ -153,6 +168,7 @@ export function createPlane2D(
     band,
     dot,
     tag,
+    tagBeside,
     begin() {
       used.clear();
       frame();

@@ -81,8 +81,8 @@ const model = {
     },
     r: { kind: 'range', label: 'r (distance au pôle, donnée)', min: 0, max: 4, step: 0.1, default: 3, unit: '' },
     theta: { kind: 'range', label: 'θ (angle depuis l’axe des x, donné)', min: -180, max: 180, step: 1, default: 50, unit: 'deg' },
-    x: { kind: 'range', label: 'x (abscisse, donnée)', min: -4, max: 4, step: 0.1, default: -2, unit: '' },
-    y: { kind: 'range', label: 'y (ordonnée, donnée)', min: -4, max: 4, step: 0.1, default: 1.5, unit: '' },
+    x: { kind: 'range', label: 'x (abscisse, donnée)', min: -4, max: 4, step: 0.1, default: -3, unit: '' },
+    y: { kind: 'range', label: 'y (ordonnée, donnée)', min: -4, max: 4, step: 0.1, default: 2, unit: '' },
   },
   actions: [
     {

@@ -27,8 +27,10 @@ function createView({ core, renderer, palette }: ViewContext): PvcView {
       plane.band('seg-y', [[0, 0], [0, y]], p.axisY, toPolar ? 3 : 4.5);
       const xColor = toPolar ? p.text : p.axisX,
         yColor = toPolar ? p.text : p.axisY;
-      if (Math.abs(x) > 0.05) plane.tag('x', `x = ${fr(x, 2)}`, [x / 2, y >= 0 ? -0.38 : 0.38], xColor, 0.95);
-      if (Math.abs(y) > 0.05) plane.tag('y', `y = ${fr(y, 2)}`, [x >= 0 ? -0.75 : 0.75, y / 2], yColor, 0.95);
+      // each coordinate's name at the foot of its projection, on the side away from P (the arc
+      // θ stays near the pole)
+      plane.tagBeside('x', `x = ${fr(x, 2)}`, [x, 0], [1, 0], y >= 0 ? -1 : 1, xColor, 0.95);
+      plane.tagBeside('y', `y = ${fr(y, 2)}`, [0, y], [0, 1], x >= 0 ? 1 : -1, yColor, 0.95);
       // the hypotenuse r and the arc θ: thicker when they are what the core computes
       plane.band('radius', [[0, 0], [x, y]], p.accent2, toPolar ? 3.5 : 2.2);
       if (r > 0) {
@@ -36,16 +38,14 @@ function createView({ core, renderer, palette }: ViewContext): PvcView {
         plane.band('arc', arc, p.accent, toPolar ? 3.5 : 2.2);
         const [lx, ly] = core.polarToCartesian(1.35, core.lerp(0, theta, 0.5));
         if (Math.abs(theta) > core.radians(6)) plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
-        if (r > 1) {
-          // r's name beside the middle of the radius, on its left
-          const [mx, my] = core.polarToCartesian(r / 2, theta);
-          const [nx, ny] = core.polarToCartesian(0.42, theta + core.radians(90));
-          plane.tag('r', `r = ${fr(r, 2)}`, [mx + nx, my + ny], toPolar ? p.accent2 : p.text, 0.9);
-        }
+        // r's name beside the middle of the radius, on its left (away from the arc)
+        if (r > 1) plane.tagBeside('r', `r = ${fr(r, 2)}`, core.polarToCartesian(r / 2, theta), core.polarToCartesian(1, theta), 1, toPolar ? p.accent2 : p.text, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
-      plane.tag('P', 'P', [x + (x >= 0 ? 0.3 : -0.3), y + 0.32], p.accent2, 1.15);
-      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.05, plane.camera.top - 0.3], p.muted, 0.8);
+      // P's name across the radius from r's
+      if (r > 0) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, theta), core.polarToCartesian(1, theta), -1, p.accent2, 1.15);
+      else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
+      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.45, plane.camera.top - 0.3], p.muted, 0.8);
       plane.end();
     },
     resize: plane.resize,

@@ -103,7 +103,13 @@ export async function stagePixels(page: Page, id: string): Promise<{ ink: number
   }, png.toString('base64'));
 }
 
-export const PAGES = ['/', '/chapitre-1/polaires-plan/', '/chapitre-2/angles-euler/', '/chapitre-2/slerp/', '/chapitre-1/cartesiennes-atan2/'];
+export const PAGES = [
+  '/',
+  '/chapitre-1/polaires-plan/',
+  '/chapitre-2/angles-euler/',
+  '/chapitre-2/slerp/',
+  '/chapitre-1/cartesiennes-atan2/',
+];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 

@@ -85,7 +85,9 @@ describe('polaire-vers-cartesien', () => {
   it('the x and y fields read French syntax: (−4 ; 0) gives θ = 180°, the pole gives (0 ; 0°)', async () => {
     await type(PVC, 'x', '−4');
     await type(PVC, 'y', '0');
-    await expect.poll(() => readout(PVC, 'theta').textContent()).toBe(`atan2(y, x) = ${fr(deg(core.cartesianToPolar(-4, 0)[1]), 1, { fixed: true })}°`);
+    await expect
+      .poll(() => readout(PVC, 'theta').textContent())
+      .toBe(`atan2(y, x) = ${fr(deg(core.cartesianToPolar(-4, 0)[1]), 1, { fixed: true })}°`);
     expect(await readout(PVC, 'r').textContent()).toBe('√(x² + y²) = 4,000');
     await type(PVC, 'x', '0');
     await expect.poll(() => readout(PVC, 'theta').textContent()).toBe('atan2(y, x) = 0,0°');
@@ -189,7 +191,9 @@ describe('atan2', () => {
   it('the URL hash restores a state: (−2 ; −2) in quadrant III', async () => {
     await page.evaluate(() => (location.hash = '#atan2?x=-2&y=-2'));
     await expect.poll(() => readout(A2, 'atan2').textContent()).toBe(atan2Text(-2, -2));
-    expect(await readout(A2, 'arctan').textContent()).toBe(`faux : ${fr(deg(core.atan2(1, 1)), 2, { fixed: true })}°, la direction opposée à P`);
+    expect(await readout(A2, 'arctan').textContent()).toBe(
+      `faux : ${fr(deg(core.atan2(1, 1)), 2, { fixed: true })}°, la direction opposée à P`,
+    );
     expect(await activeRow(A2)).toEqual({ i: 5, text: '▶ x < 0 et y < 0' });
   });
 });

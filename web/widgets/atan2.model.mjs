@@ -149,7 +149,12 @@ const model = {
     } else if (state.y !== 0) body += text(P([0.2, -0.45]), 'arctan(y/x) : indéfini', 'label faux-label');
     body += circle(P([state.x, state.y]), 6, 'point');
     body += text([8, 322], 'x vers la droite, y vers le haut, angles dans le sens trigonométrique', 'label');
-    return svgDocument(340, 330, `Le point P (${fr(state.x, 2)} ; ${fr(state.y, 2)}) : atan2(y, x) = ${frDeg(core.degrees(atan2), 1)}`, body);
+    return svgDocument(
+      340,
+      330,
+      `Le point P (${fr(state.x, 2)} ; ${fr(state.y, 2)}) : atan2(y, x) = ${frDeg(core.degrees(atan2), 1)}`,
+      body,
+    );
   },
 };
 

@@ -34,12 +34,20 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
       // atan2: solid ray, arc, name at the end of the ray
       // the rays reach P even in a corner of the grid
       const r = core.cartesianToPolar(x, y)[0];
-      const reach = r > 4.1 ? r : 4.1;
+      const reach = Math.max(4.1, r);
       const end = core.polarToCartesian(reach, atan2);
       plane.band('atan2', [[0, 0], end], p.accent, 3);
       if (!origin) {
         plane.band('arc', arcPoints(core.degrees(atan2), core, 0.75), p.accent, 3);
-        plane.tagBeside('atan2', `atan2 = ${fr(core.degrees(atan2), 1)}°`, core.polarToCartesian(2.3, atan2), core.polarToCartesian(1, atan2), 1, p.accent, 0.9);
+        plane.tagBeside(
+          'atan2',
+          `atan2 = ${fr(core.degrees(atan2), 1)}°`,
+          core.polarToCartesian(2.3, atan2),
+          core.polarToCartesian(1, atan2),
+          1,
+          p.accent,
+          0.9,
+        );
       } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.2, 0.4], p.accent, 0.9);
       // arctan(y/x): dashed, red and named « faux » when it misses P
       if (arctan !== null) {
@@ -71,7 +79,8 @@ const widget: WidgetModule<S> = {
   drag(host, e, view) {
     const [px, py] = (view as Atan2View).plane.pointer(e.x, e.y);
     // a finger must start on P to drag it: elsewhere a touch is a tap or a swipe
-    if (e.first && e.pointerType === 'touch' && host.core.cartesianToPolar(px - host.state.x, py - host.state.y)[0] > TOUCH_REACH) return false;
+    if (e.first && e.pointerType === 'touch' && host.core.cartesianToPolar(px - host.state.x, py - host.state.y)[0] > TOUCH_REACH)
+      return false;
     return { x: snap(px), y: snap(py) };
   },
 };

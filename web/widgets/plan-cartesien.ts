@@ -136,17 +136,53 @@ export function createPlane2D(
 
   const frame = () => {
     for (let k = -4; k <= 4; k++) {
-      band(`grid-v${k}`, [[k, -4], [k, 4]], p.grid, 0.6);
-      band(`grid-h${k}`, [[-4, k], [4, k]], p.grid, 0.6);
+      band(
+        `grid-v${k}`,
+        [
+          [k, -4],
+          [k, 4],
+        ],
+        p.grid,
+        0.6,
+      );
+      band(
+        `grid-h${k}`,
+        [
+          [-4, k],
+          [4, k],
+        ],
+        p.grid,
+        0.6,
+      );
     }
     const [cx, cy] = axisColors(p);
-    band('axis-x', [[-AXIS, 0], [AXIS, 0]], cx, 1.6);
-    band('axis-y', [[0, -AXIS], [0, AXIS]], cy, 1.6, [0.22, 0.12]);
+    band(
+      'axis-x',
+      [
+        [-AXIS, 0],
+        [AXIS, 0],
+      ],
+      cx,
+      1.6,
+    );
+    band(
+      'axis-y',
+      [
+        [0, -AXIS],
+        [0, AXIS],
+      ],
+      cy,
+      1.6,
+      [0.22, 0.12],
+    );
     tag('axis-x', 'x', [AXIS + 0.05, -0.32], cx, 1.1);
     tag('axis-y', 'y', [0.3, AXIS + 0.05], cy, 1.1);
     tag('origin', 'O', [-0.28, -0.3], p.text);
   };
-  const heads = [new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial()), new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial())];
+  const heads = [
+    new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial()),
+    new Mesh(new ConeGeometry(0.09, 0.3, 12), new MeshBasicMaterial()),
+  ];
   heads[0].position.set(AXIS + 0.1, 0, 0);
   heads[0].rotation.z = -Math.PI / 2;
   heads[1].position.set(0, AXIS + 0.1, 0);

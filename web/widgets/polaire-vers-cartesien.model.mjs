@@ -159,7 +159,12 @@ const model = {
     const lbl = `P (r = ${fr(r, 2)}\u00a0; θ = ${frDeg(core.degrees(theta), 1)})`;
     body += x > 0 ? text([px - 8, py - 10], lbl, 'label label-end') : text([px + 8, py - 10], lbl);
     body += text([8, 322], 'x vers la droite, y vers le haut, θ dans le sens trigonométrique', 'label');
-    return svgDocument(340, 330, `Le point P, ses coordonnées polaires (r = ${fr(r, 2)} ; θ = ${frDeg(core.degrees(theta), 1)}) et cartésiennes (x = ${fr(x, 2)} ; y = ${fr(y, 2)})`, body);
+    return svgDocument(
+      340,
+      330,
+      `Le point P, ses coordonnées polaires (r = ${fr(r, 2)} ; θ = ${frDeg(core.degrees(theta), 1)}) et cartésiennes (x = ${fr(x, 2)} ; y = ${fr(y, 2)})`,
+      body,
+    );
   },
 };
 

@@ -21,10 +21,44 @@ function createView({ core, renderer, palette }: ViewContext): PvcView {
       const toPolar = state.sens === 'cartesien';
       plane.begin();
       // the projections, dashed, then the two coordinates along their axes
-      plane.band('proj-x', [[x, y], [x, 0]], p.muted, 1, [0.16, 0.1]);
-      plane.band('proj-y', [[x, y], [0, y]], p.muted, 1, [0.16, 0.1]);
-      plane.band('seg-x', [[0, 0], [x, 0]], p.axisX, toPolar ? 3 : 4.5);
-      plane.band('seg-y', [[0, 0], [0, y]], p.axisY, toPolar ? 3 : 4.5);
+      plane.band(
+        'proj-x',
+        [
+          [x, y],
+          [x, 0],
+        ],
+        p.muted,
+        1,
+        [0.16, 0.1],
+      );
+      plane.band(
+        'proj-y',
+        [
+          [x, y],
+          [0, y],
+        ],
+        p.muted,
+        1,
+        [0.16, 0.1],
+      );
+      plane.band(
+        'seg-x',
+        [
+          [0, 0],
+          [x, 0],
+        ],
+        p.axisX,
+        toPolar ? 3 : 4.5,
+      );
+      plane.band(
+        'seg-y',
+        [
+          [0, 0],
+          [0, y],
+        ],
+        p.axisY,
+        toPolar ? 3 : 4.5,
+      );
       const xColor = toPolar ? p.text : p.axisX,
         yColor = toPolar ? p.text : p.axisY;
       // each coordinate's name at the foot of its projection, on the side away from P (the arc
@@ -32,14 +66,32 @@ function createView({ core, renderer, palette }: ViewContext): PvcView {
       plane.tagBeside('x', `x = ${fr(x, 2)}`, [x, 0], [1, 0], y >= 0 ? -1 : 1, xColor, 0.95);
       plane.tagBeside('y', `y = ${fr(y, 2)}`, [0, y], [0, 1], x >= 0 ? 1 : -1, yColor, 0.95);
       // the hypotenuse r and the arc θ: thicker when they are what the core computes
-      plane.band('radius', [[0, 0], [x, y]], p.accent2, toPolar ? 3.5 : 2.2);
+      plane.band(
+        'radius',
+        [
+          [0, 0],
+          [x, y],
+        ],
+        p.accent2,
+        toPolar ? 3.5 : 2.2,
+      );
       if (r > 0) {
         const arc = arcPoints(core.degrees(theta), core, 0.9).map(([ax, ay]: number[]) => [ax, ay]);
         plane.band('arc', arc, p.accent, toPolar ? 3.5 : 2.2);
         const [lx, ly] = core.polarToCartesian(1.35, core.lerp(0, theta, 0.5));
-        if (Math.abs(theta) > core.radians(6)) plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
+        if (Math.abs(theta) > core.radians(6))
+          plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
         // r's name beside the middle of the radius, on its left (away from the arc)
-        if (r > 1) plane.tagBeside('r', `r = ${fr(r, 2)}`, core.polarToCartesian(r / 2, theta), core.polarToCartesian(1, theta), 1, toPolar ? p.accent2 : p.text, 0.9);
+        if (r > 1)
+          plane.tagBeside(
+            'r',
+            `r = ${fr(r, 2)}`,
+            core.polarToCartesian(r / 2, theta),
+            core.polarToCartesian(1, theta),
+            1,
+            toPolar ? p.accent2 : p.text,
+            0.9,
+          );
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
       // P's name across the radius from r's

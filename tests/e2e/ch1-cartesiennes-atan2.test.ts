@@ -132,7 +132,7 @@ describe('atan2', () => {
 
   it('starts in quadrant II: arctan(y/x) flagged « faux » in red, atan2 the core’s, row « x < 0 et y ≥ 0 » active', async () => {
     const arctan = readout(A2, 'arctan');
-    expect(await arctan.textContent()).toBe(`faux : ${fr(deg(core.atan2(2 / -3, 1)), 2, { fixed: true })}°, la direction opposée à P`);
+    expect(await arctan.textContent()).toBe(`faux\u00a0: ${fr(deg(core.atan2(2 / -3, 1)), 2, { fixed: true })}°, la direction opposée à P`);
     expect(await arctan.getAttribute('data-flag')).toBe('faux');
     const [bad, plain] = await Promise.all([
       arctan.evaluate((e) => getComputedStyle(e).color),
@@ -155,7 +155,7 @@ describe('atan2', () => {
 
   it('x typed 0: arctan undefined (division by zero), atan2 = 90°; then y = 0: the origin, 0 by convention', async () => {
     await type(A2, 'x', '0');
-    await expect.poll(() => readout(A2, 'arctan').textContent()).toBe('faux : indéfini (x = 0, division par zéro)');
+    await expect.poll(() => readout(A2, 'arctan').textContent()).toBe('faux\u00a0: indéfini (x = 0, division par zéro)');
     expect(await readout(A2, 'atan2').textContent()).toBe(atan2Text(2, 0));
     expect((await activeRow(A2)).i).toBe(1);
     await type(A2, 'y', '0');
@@ -192,7 +192,7 @@ describe('atan2', () => {
     await page.evaluate(() => (location.hash = '#atan2?x=-2&y=-2'));
     await expect.poll(() => readout(A2, 'atan2').textContent()).toBe(atan2Text(-2, -2));
     expect(await readout(A2, 'arctan').textContent()).toBe(
-      `faux : ${fr(deg(core.atan2(1, 1)), 2, { fixed: true })}°, la direction opposée à P`,
+      `faux\u00a0: ${fr(deg(core.atan2(1, 1)), 2, { fixed: true })}°, la direction opposée à P`,
     );
     expect(await activeRow(A2)).toEqual({ i: 5, text: '▶ x < 0 et y < 0' });
   });

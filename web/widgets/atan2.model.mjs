@@ -51,8 +51,8 @@ const deg2 = (/** @type {number} */ rad, /** @type {Core} */ core) => `${fr(core
 /** What arctan(y/x) gives, in words when it is wrong. */
 export function arctanText(/** @type {S} */ state, /** @type {Core} */ core) {
   const { arctan } = angles(state, core);
-  if (arctan === null) return state.y === 0 ? 'faux : indéfini (0/0, division par zéro)' : 'faux : indéfini (x = 0, division par zéro)';
-  if (state.x < 0) return `faux : ${deg2(arctan, core)}, la direction opposée à P`;
+  if (arctan === null) return state.y === 0 ? 'faux\u00a0: indéfini (0/0, division par zéro)' : 'faux\u00a0: indéfini (x = 0, division par zéro)';
+  if (state.x < 0) return `faux\u00a0: ${deg2(arctan, core)}, la direction opposée à P`;
   return deg2(arctan, core);
 }
 
@@ -67,23 +67,23 @@ export function atan2Text(/** @type {S} */ state, /** @type {Core} */ core) {
 export function verdict(/** @type {S} */ state) {
   switch (caseOf(state.x, state.y)) {
     case 0:
-      return 'À l’origine, aucune direction n’a de sens : le cours pose atan2(0, 0) = 0, comme la forme canonique (r = 0 ⇒ θ = 0). arctan(0/0) n’existe pas.';
+      return 'À l’origine, aucune direction n’a de sens\u00a0: le cours pose atan2(0, 0) = 0, comme la forme canonique (r = 0 ⇒ θ = 0). arctan(0/0) n’existe pas.';
     case 1:
     case 2:
-      return 'Sur l’axe des y, x = 0 : le quotient y/x n’existe pas. atan2 donne ±90° selon le signe de y.';
+      return 'Sur l’axe des y, x = 0\u00a0: le quotient y/x n’existe pas. atan2 donne ±90° selon le signe de y.';
     case 3:
-      return 'Pour x > 0, les deux coïncident : atan2(y, x) = arctan(y/x).';
+      return 'Pour x > 0, les deux coïncident\u00a0: atan2(y, x) = arctan(y/x).';
     case 4:
-      return 'P est à gauche de l’axe des y : arctan, entre −90° et 90°, vise le point opposé ; atan2 ajoute 180°.';
+      return 'P est à gauche de l’axe des y\u00a0: arctan, entre −90° et 90°, vise le point opposé\u00a0; atan2 ajoute 180°.';
     default:
-      return 'P est à gauche de l’axe des y : arctan, entre −90° et 90°, vise le point opposé ; atan2 retranche 180°.';
+      return 'P est à gauche de l’axe des y\u00a0: arctan, entre −90° et 90°, vise le point opposé\u00a0; atan2 retranche 180°.';
   }
 }
 
 /** @type {import('./types').Model<S, { atan2: number, arctan: number, quotient: number, row: number }>} */
 const model = {
   id: 'atan2',
-  title: 'arctan(y/x) ou atan2(y, x)',
+  title: 'atan2 contre arctan\u00a0: le bon quadrant',
   fields: {
     x: { kind: 'range', label: 'x (abscisse de P)', min: -4, max: 4, step: 0.1, default: -3, unit: '' },
     y: { kind: 'range', label: 'y (ordonnée de P)', min: -4, max: 4, step: 0.1, default: 2, unit: '' },
@@ -105,7 +105,7 @@ const model = {
         key: 'cas',
         label: 'Table de atan2',
         kind: 'table',
-        caption: 'La table des cas de atan2(y, x) ; la ligne du point P commence par « ▶ ».',
+        caption: 'La table des cas de atan2(y, x)\u00a0; la ligne du point P commence par «\u00a0▶\u00a0».',
         head: ['cas', 'atan2(y, x)'],
         rows: CASES.map((c, i) => [i === row ? `▶ ${c.when}` : c.when, c.value]),
         active: row,
@@ -145,14 +145,14 @@ const model = {
     if (arctan !== null) {
       const end = core.polarToCartesian(4.2, arctan);
       body += line(P([0, 0]), P(end), wrong ? 'faux' : 'arc');
-      if (wrong) body += text(P([end[0] * 0.8, end[1] * 0.8 - 0.4]), 'arctan(y/x) : faux', 'label faux-label');
-    } else if (state.y !== 0) body += text(P([0.2, -0.45]), 'arctan(y/x) : indéfini', 'label faux-label');
+      if (wrong) body += text(P([end[0] * 0.8, end[1] * 0.8 - 0.4]), 'arctan(y/x)\u00a0: faux', 'label faux-label');
+    } else if (state.y !== 0) body += text(P([0.2, -0.45]), 'arctan(y/x)\u00a0: indéfini', 'label faux-label');
     body += circle(P([state.x, state.y]), 6, 'point');
     body += text([8, 322], 'x vers la droite, y vers le haut, angles dans le sens trigonométrique', 'label');
     return svgDocument(
       340,
       330,
-      `Le point P (${fr(state.x, 2)} ; ${fr(state.y, 2)}) : atan2(y, x) = ${frDeg(core.degrees(atan2), 1)}`,
+      `Le point P (${fr(state.x, 2)}\u00a0; ${fr(state.y, 2)})\u00a0: atan2(y, x) = ${frDeg(core.degrees(atan2), 1)}`,
       body,
     );
   },

@@ -53,10 +53,10 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
       if (arctan !== null) {
         const color = wrong ? p.axisX : p.accent2;
         plane.band('arctan', [[0, 0], core.polarToCartesian(reach, arctan)], color, wrong ? 3 : 2, [0.2, 0.13]);
-        const name = wrong ? 'arctan(y/x) : faux' : 'arctan(y/x) : juste';
+        const name = wrong ? 'arctan(y/x)\u00a0: faux' : 'arctan(y/x)\u00a0: juste';
         plane.tagBeside('arctan', name, core.polarToCartesian(2.6, arctan), core.polarToCartesian(1, arctan), -1, color, 0.9);
       } else {
-        plane.tag('arctan', 'arctan(y/x) : indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
+        plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
       // P's name across atan2's ray from atan2's name

@@ -162,7 +162,7 @@ const model = {
     return svgDocument(
       340,
       330,
-      `Le point P, ses coordonnées polaires (r = ${fr(r, 2)} ; θ = ${frDeg(core.degrees(theta), 1)}) et cartésiennes (x = ${fr(x, 2)} ; y = ${fr(y, 2)})`,
+      `Le point P, ses coordonnées polaires (r = ${fr(r, 2)}\u00a0; θ = ${frDeg(core.degrees(theta), 1)}) et cartésiennes (x = ${fr(x, 2)}\u00a0; y = ${fr(y, 2)})`,
       body,
     );
   },

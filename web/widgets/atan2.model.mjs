@@ -51,7 +51,8 @@ const deg2 = (/** @type {number} */ rad, /** @type {Core} */ core) => `${fr(core
 /** What arctan(y/x) gives, in words when it is wrong. */
 export function arctanText(/** @type {S} */ state, /** @type {Core} */ core) {
   const { arctan } = angles(state, core);
-  if (arctan === null) return state.y === 0 ? 'faux\u00a0: indéfini (0/0, division par zéro)' : 'faux\u00a0: indéfini (x = 0, division par zéro)';
+  if (arctan === null)
+    return state.y === 0 ? 'faux\u00a0: indéfini (0/0, division par zéro)' : 'faux\u00a0: indéfini (x = 0, division par zéro)';
   if (state.x < 0) return `faux\u00a0: ${deg2(arctan, core)}, la direction opposée à P`;
   return deg2(arctan, core);
 }

@@ -141,18 +141,21 @@ const model = {
     ]))
       body += text(P(at), q, 'label');
     // atan2's ray and arc; arctan's ray, dashed and red when it is wrong
-    body += line(P([0, 0]), P(core.polarToCartesian(4.2, atan2)), 'radius');
+    body += line(P([0, 0]), P(core.polarToCartesian(4.2, atan2)), 'arc');
     if (state.x !== 0 || state.y !== 0) body += polyline(arcPoints(core.degrees(atan2), core, 0.8).map(P), 'arc');
     if (arctan !== null) {
       const end = core.polarToCartesian(4.2, arctan);
       body += line(P([0, 0]), P(end), wrong ? 'faux' : 'arc');
-      if (wrong) body += text(P([end[0] * 0.8, end[1] * 0.8 - 0.4]), 'arctan(y/x)\u00a0: faux', 'label faux-label');
-    } else if (state.y !== 0) body += text(P([0.2, -0.45]), 'arctan(y/x)\u00a0: indéfini', 'label faux-label');
+    }
     body += circle(P([state.x, state.y]), 6, 'point');
-    body += text([8, 322], 'x vers la droite, y vers le haut, angles dans le sens trigonométrique', 'label');
+    body += text([8, 338], 'Trait plein\u00a0: atan2(y, x).', 'label');
+    const dashed =
+      arctan === null ? 'arctan(y/x)\u00a0: indéfini (x = 0), faux.' : `Pointillé\u00a0: arctan(y/x)${wrong ? ', faux' : ', juste'}.`;
+    body += text([8, 356], dashed, wrong ? 'label faux-label' : 'label');
+    body += text([8, 374], 'x vers la droite, y vers le haut', 'label');
     return svgDocument(
       340,
-      330,
+      382,
       `Le point P (${fr(state.x, 2)}\u00a0; ${fr(state.y, 2)})\u00a0: atan2(y, x) = ${frDeg(core.degrees(atan2), 1)}`,
       body,
     );

@@ -150,18 +150,23 @@ const model = {
     body += line(P([x, y]), P([0, y]), 'ghost radius');
     body += line(P([0, 0]), P([x, 0]), 'axis axis-x');
     body += line(P([0, 0]), P([0, y]), 'axis axis-y');
-    body += text(P([x / 2, y >= 0 ? -0.45 : 0.25]), `x = ${fr(x, 2)}`, 'label label-end');
-    body += text(P([x >= 0 ? -0.15 : 0.15, y / 2]), `y = ${fr(y, 2)}`, x >= 0 ? 'label label-end' : 'label');
+    // each coordinate's name at the foot of its projection, away from P
+    body += text(P([x, y >= 0 ? -0.5 : 0.3]), `x = ${fr(x, 2)}`, x < 0 ? 'label label-end' : 'label');
+    body += text(P([x >= 0 ? -0.15 : 0.15, y - 0.1]), `y = ${fr(y, 2)}`, x >= 0 ? 'label label-end' : 'label');
     if (r > 0) body += polyline(arcPoints(core.degrees(theta), core, 0.8).map(P), 'arc');
     body += line(P([0, 0]), P([x, y]), 'radius');
     body += circle(P([x, y]), 6, 'point');
     const [px, py] = P([x, y]);
-    const lbl = `P (r = ${fr(r, 2)}\u00a0; θ = ${frDeg(core.degrees(theta), 1)})`;
-    body += x > 0 ? text([px - 8, py - 10], lbl, 'label label-end') : text([px + 8, py - 10], lbl);
-    body += text([8, 322], 'x vers la droite, y vers le haut, θ dans le sens trigonométrique', 'label');
+    body += text([px + (x >= 0 ? 8 : -8), py - 8], 'P', x >= 0 ? 'label' : 'label label-end');
+    body += text(
+      [8, 338],
+      `P\u00a0: r = ${fr(r, 2)}, θ = ${frDeg(core.degrees(theta), 1)}\u00a0; x = ${fr(x, 2)}, y = ${fr(y, 2)}`,
+      'label',
+    );
+    body += text([8, 358], 'x vers la droite, y vers le haut', 'label');
     return svgDocument(
       340,
-      330,
+      366,
       `Le point P, ses coordonnées polaires (r = ${fr(r, 2)}\u00a0; θ = ${frDeg(core.degrees(theta), 1)}) et cartésiennes (x = ${fr(x, 2)}\u00a0; y = ${fr(y, 2)})`,
       body,
     );

@@ -62,7 +62,7 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
       // P's name across atan2's ray from atan2's name
       if (!origin) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, atan2), core.polarToCartesian(1, atan2), -1, p.accent2, 1.15);
       else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
-      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.45, plane.camera.top - 0.3], p.muted, 0.8);
+      plane.legend(['x vers la droite', 'y vers le haut']);
       plane.end();
     },
     resize: plane.resize,

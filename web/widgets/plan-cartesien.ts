@@ -40,6 +40,8 @@ export interface Plane2D {
    * `side` (+1: to the left of `dir`, −1: to the right), just far enough not to cross it.
    */
   tagBeside(key: string, text: string, at: ArrayLike<number>, dir: ArrayLike<number>, side: 1 | -1, color: Color, size?: number): void;
+  /** The frame's legend in the top-left corner, one line under the other, at the same size in every theme. */
+  legend(lines: string[]): void;
   /** Hides everything drawn with `band`, `dot` and `tag` that the next frame does not draw again. */
   begin(): void;
   end(): void;
@@ -70,6 +72,8 @@ export function createPlane2D(
   const dots = new Map<string, Mesh<CircleGeometry, MeshBasicMaterial>>();
   const tags = new Map<string, { sprite: Sprite; text: string; color: string; size: number }>();
   const used = new Set<string>();
+  /** labels grow on a small canvas (a phone), so that their text stays readable */
+  let grow = 1;
   /** half the width of a thin line, in plane units */
   const thin = () => 0.011 * p.weight;
 
@@ -110,13 +114,14 @@ export function createPlane2D(
     used.add(`t:${key}`);
     const hex = color.getHexString();
     let t = tags.get(key);
-    if (!t || t.text !== text || t.color !== hex || t.size !== p.weight) {
+    const sized = p.weight * grow;
+    if (!t || t.text !== text || t.color !== hex || t.size !== sized) {
       if (t) {
         scene.remove(t.sprite);
         disposeScene(t.sprite);
       }
       // larger names with the projector theme's thick lines
-      t = { sprite: label(text, color, 0.42 * size * (1 + (p.weight - 1) * 0.3)), text, color: hex, size: p.weight };
+      t = { sprite: label(text, color, 0.42 * size * grow * (1 + (p.weight - 1) * 0.3)), text, color: hex, size: sized };
       tags.set(key, t);
       scene.add(t.sprite);
     }
@@ -132,6 +137,17 @@ export function createPlane2D(
     // the box's extent across the line, plus a small gap
     const n = w * Math.abs(dir[1]) + h * Math.abs(dir[0]) + 0.06;
     sprite.position.set(at[0] - side * dir[1] * n, at[1] + side * dir[0] * n, 0.02);
+  };
+
+  const legend: Plane2D['legend'] = (lines) => {
+    // the projector theme grows labels; the legend stays small, one line under the other, left-aligned
+    let top = camera.top - 0.04;
+    lines.forEach((text, i) => {
+      tag(`legend-${i}`, text, [0, 0], p.muted, 0.8 / (1 + (p.weight - 1) * 0.3));
+      const sprite = tags.get(`legend-${i}`)!.sprite;
+      sprite.position.set(camera.left + sprite.scale.x / 2 + 0.08, top - sprite.scale.y / 2, 0.02);
+      top -= sprite.scale.y * 0.8;
+    });
   };
 
   const frame = () => {
@@ -205,6 +221,7 @@ export function createPlane2D(
     dot,
     tag,
     tagBeside,
+    legend,
     begin() {
       used.clear();
       frame();
@@ -220,6 +237,7 @@ export function createPlane2D(
       paintFixed();
     },
     resize(w, h) {
+      grow = Math.min(1.35, Math.max(1, 460 / Math.min(w, h)));
       const a = w / h;
       if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
       else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });

@@ -97,7 +97,7 @@ function createView({ core, renderer, palette }: ViewContext): PvcView {
       // P's name across the radius from r's
       if (r > 0) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, theta), core.polarToCartesian(1, theta), -1, p.accent2, 1.15);
       else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
-      plane.tag('legend', 'x vers la droite, y vers le haut', [plane.camera.left + 2.45, plane.camera.top - 0.3], p.muted, 0.8);
+      plane.legend(['x vers la droite', 'y vers le haut']);
       plane.end();
     },
     resize: plane.resize,

@@ -14,6 +14,8 @@ import unitesAngles from './unites-angles.model.mjs';
 import spheriquesJeu from './spheriques-jeu.model.mjs';
 import aliasSpheriques from './alias-spheriques.model.mjs';
 import vecteursPolaires from './vecteurs-polaires.model.mjs';
+import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
+import atan2 from './atan2.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -29,6 +31,8 @@ export const REGISTRY = [
   { id: 'spheriques-jeu', model: spheriquesJeu, load: () => import('./spheriques-jeu') },
   { id: 'alias-spheriques', model: aliasSpheriques, load: () => import('./alias-spheriques') },
   { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
+  { id: 'polaire-vers-cartesien', model: polaireVersCartesien, load: () => import('./polaire-vers-cartesien') },
+  { id: 'atan2', model: atan2, load: () => import('./atan2') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -103,7 +103,16 @@ export async function stagePixels(page: Page, id: string): Promise<{ ink: number
   }, png.toString('base64'));
 }
 
-export const PAGES = ['/', '/chapitre-1/polaires-plan/', '/chapitre-1/alias-polaires/', '/chapitre-1/cartesiennes-atan2/', '/chapitre-1/polaires-3d/', '/chapitre-1/spheriques-jeu/', '/chapitre-2/angles-euler/', '/chapitre-2/slerp/'];
+export const PAGES = [
+  '/',
+  '/chapitre-1/polaires-plan/',
+  '/chapitre-1/alias-polaires/',
+  '/chapitre-1/cartesiennes-atan2/',
+  '/chapitre-1/polaires-3d/',
+  '/chapitre-1/spheriques-jeu/',
+  '/chapitre-2/angles-euler/',
+  '/chapitre-2/slerp/',
+];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 

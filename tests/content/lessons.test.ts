@@ -1,6 +1,6 @@
 // Every lesson parses; its topics are known ids with a section each; its widgets exist; it has
-// speaker notes for its slides, in every `##` section; a coverage report of the 41 topics
-// (fails only on unknown ids for now).
+// speaker notes for its slides, in every `##` section; every topic of chapter 1 has its section
+// and its widget; a coverage report of the 41 topics (informational for chapter 2).
 import { describe, expect, it } from 'vitest';
 import { TOPIC_IDS, TOPICS } from '../../web/topics.mjs';
 import { WIDGET_IDS } from '../../web/widgets/ids.mjs';
@@ -60,6 +60,27 @@ describe('lessons', () => {
       .filter((s) => !hasNotes(s.text))
       .map((s) => `${l.file}: section « ${s.title} » sans bloc « :::notes »`);
     expect(bare, `${l.file}: sections sans notes`).toEqual([]);
+  });
+
+  it('every chapter-1 topic has a section in a lesson and a widget of its id in that section', () => {
+    const missing: string[] = [];
+    for (const { id } of TOPICS.filter((t: { chapter: number }) => t.chapter === 1)) {
+      const lesson = lessons.find((l) => (l.front.topics as string[]).includes(id));
+      if (!lesson) {
+        missing.push(`${id} : aucune leçon ne la couvre`);
+        continue;
+      }
+      // the section runs from its heading to the next heading of the same or a higher level
+      const m = lesson.body.match(new RegExp(`^(#{2,3}) .*\\{#${id}\\}\\s*$`, 'm'));
+      const start = m ? lesson.body.indexOf(m[0]) + m[0].length : -1;
+      const rest = start < 0 ? '' : lesson.body.slice(start);
+      const end = m ? rest.search(new RegExp(`^#{2,${m[1].length}} `, 'm')) : -1;
+      const section = end < 0 ? rest : rest.slice(0, end);
+      if (!WIDGET_IDS.includes(id)) missing.push(`${id} : pas de widget de cet id`);
+      else if (!new RegExp(`::widget(?:\\[[^\\]]*\\])?\\{#${id}[\\s}]`).test(section))
+        missing.push(`${id} : le widget n’est pas dans sa section (${lesson.file})`);
+    }
+    expect(missing, 'notions du chapitre 1 sans section ou sans widget').toEqual([]);
   });
 
   it('no topic is covered twice, and the coverage report is printed', () => {

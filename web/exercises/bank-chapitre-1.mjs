@@ -20,14 +20,23 @@ const polarState = (/** @type {Core} */ core, /** @type {ArrayLike<number>} */ r
   return { r, theta: core.degrees(t), unit: 'deg' };
 };
 
+/** The largest r the spheriques-jeu figure draws (its r field's maximum). */
+const FIGURE_R = 3;
+
 /**
- * Spherical coordinates drawn in 3D: the euler-conventions plane, its nose towards the point
- * (heading h, pitch p, no bank); r is not drawn. `of` takes [r, h, p] in radians.
+ * Spherical coordinates drawn in 3D by the chapter's own figure, spheriques-jeu (the course's
+ * frame, with the same point in the mathematicians' frame beside it). `of` takes [r, h, p] in
+ * radians; an r beyond the figure's range is drawn at FIGURE_R, and the note says so.
  */
 const directionView = (/** @type {Core} */ core) => ({
-  widget: 'euler-conventions',
-  of: (/** @type {ArrayLike<number>} */ rhp) => ({ h: core.degrees(rhp[1]), p: core.degrees(rhp[2]), b: 0 }),
-  note: 'Chaque figure pointe le nez de l’avion vers le point (cap h, tangage p, roulis nul) ; la distance r n’est pas dessinée.',
+  widget: 'spheriques-jeu',
+  of: (/** @type {ArrayLike<number>} */ rhp) => ({
+    mode: 'spherique',
+    r: Math.min(FIGURE_R, Math.round(rhp[0] * 10) / 10),
+    h: Math.round(core.degrees(rhp[1])),
+    p: Math.round(core.degrees(rhp[2])),
+  }),
+  note: `Chaque figure place le point au cap h et au tangage p donnés ; une distance r supérieure à ${FIGURE_R} y est ramenée à ${FIGURE_R} : comparez les directions.`,
 });
 
 /** @type {Generator} */

@@ -8,7 +8,7 @@ import { core } from '../../helpers/core';
 import fs from 'node:fs';
 import path from 'node:path';
 import { builtPages, dist, pageUrl, root } from '../../helpers/lessons';
-import { fr, frQuat } from '../../../web/format.mjs';
+import { fr, frDeg, frQuat, frTuple } from '../../../web/format.mjs';
 import { decodePng, inkOf } from './png';
 import { openTestSite, type TestSite } from './site';
 
@@ -108,6 +108,91 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
       const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
       return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4, { fixed: true }) };
     },
+  },
+  // chapter 1: each widget's first slider, and readouts computed here through the bindings
+  'unites-angles': {
+    field: 'r',
+    key: 'ArrowRight',
+    // s = r θ, θ in radians (the model's product is the core's lerp from 0)
+    expected: (v) => ({ r: fr(v.r, 2), s: fr(core.lerp(0, rad(v.theta), v.r), 3, { fixed: true }) }),
+  },
+  'alias-polaires': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => ({ P: frTuple(core.polarToCartesian(v.r, rad(v.theta)), 3, { fixed: true }) }),
+  },
+  'forme-canonique-polaire': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const [r, t] = core.canonicalPolar(v.r, rad(v.theta));
+      return {
+        xy: frTuple(core.polarToCartesian(v.r, rad(v.theta)), 3, { fixed: true }),
+        canonique: `(${fr(r, 2)}\u00a0; ${frDeg(core.degrees(t), 2)})`,
+      };
+    },
+  },
+  'polaire-vers-cartesien': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const [x, y] = core.polarToCartesian(v.r, rad(v.theta));
+      return { x: `r cos θ = ${fr(x, 3, { fixed: true })}`, y: `r sin θ = ${fr(y, 3, { fixed: true })}` };
+    },
+  },
+  atan2: {
+    field: 'x',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const a = core.atan2(v.y, v.x);
+      return { atan2: `${fr(core.degrees(a), 2, { fixed: true })}° (${fr(a, 4, { fixed: true })}\u00a0rad)` };
+    },
+  },
+  'usages-polaires': {
+    field: 'h',
+    key: 'ArrowRight',
+    // the camera looks at the target T = O along u(h ; p), from d behind: C = O − d·u
+    expected: (v) => ({
+      camera: frTuple(
+        Array.from(core.sphericalHpToCartesian(v.d, rad(v.h), rad(v.p)), (u) => 0 - u),
+        3,
+        { fixed: true },
+      ),
+    }),
+  },
+  cylindriques: {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const [x, y, z] = core.cylindricalToCartesian(v.r, rad(v.theta), v.z);
+      return { x: fr(x, 3, { fixed: true }), y: fr(y, 3, { fixed: true }), z: fr(z, 3, { fixed: true }) };
+    },
+  },
+  spheriques: {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const [x, y, z] = core.sphericalToCartesian(v.r, rad(v.theta), rad(v.phi));
+      return { x: fr(x, 3, { fixed: true }), y: fr(y, 3, { fixed: true }), z: fr(z, 3, { fixed: true }) };
+    },
+  },
+  'spheriques-jeu': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => ({ xyz: frTuple(core.sphericalHpToCartesian(v.r, rad(v.h), rad(v.p)), 3, { fixed: true }) }),
+  },
+  'alias-spheriques': {
+    field: 'r',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const xyz = frTuple(core.sphericalHpToCartesian(v.r, rad(v.h), rad(v.p)), 3, { fixed: true });
+      return { donne: `(${fr(v.r, 2)}\u00a0; ${frDeg(v.h, 1)}\u00a0; ${frDeg(v.p, 1)}) → ${xyz}` };
+    },
+  },
+  'vecteurs-polaires': {
+    field: 'L',
+    key: 'ArrowRight',
+    expected: (v) => ({ composantes: frTuple(core.sphericalHpToCartesian(v.L, rad(v.h), rad(v.p)), 3, { fixed: true }) }),
   },
 };
 

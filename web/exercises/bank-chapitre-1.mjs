@@ -258,7 +258,7 @@ export const cylindriqueEnCartesien = {
       format: '(x ; y ; z)',
       answer: txtTuple(v),
       hints: [
-        'Les cylindriques sont les polaires du plan $(x, y)$, plus la hauteur $z$, inchangée.',
+        'Les cylindriques sont les polaires du plan $xy$, plus la hauteur $z$, inchangée.',
         '$x = r\\cos\\theta$, $y = r\\sin\\theta$.',
       ],
       solution: `$x = ${num(r)}\\cos ${degArg(t, 0)} = ${num(v[0])}$, $y = ${num(r)}\\sin ${degArg(t, 0)} = ${num(v[1])}$ et $z = ${num(z)}$ : le point $${tuple(v)}$.`,
@@ -369,7 +369,7 @@ export const cartesienEnSpherique = {
       format: '(r ; h ; p), angles en degrés',
       answer: txtTuple([r, txtDeg(hDeg), txtDeg(core.degrees(p))]),
       hints: [
-        '$r = \\sqrt{x^2 + y^2 + z^2}$, $h = \\operatorname{atan2}(x, z)$, $p = \\arcsin(-y/r)$.',
+        '$r = \\sqrt{x^2 + y^2 + z^2}$, $h = \\operatorname{atan2}(x, z)$, $p = \\operatorname{atan2}\\!\\left(-y,\\ \\sqrt{x^2 + z^2}\\right)$.',
         'Canonique : $-180^\\circ < h \\leq 180^\\circ$ et $-90^\\circ \\leq p \\leq 90^\\circ$.',
       ],
       solution: `$r = ${num(r)}$, $h = \\operatorname{atan2}(${num(v[0], 0)}, ${num(v[2], 0)}) = ${deg(hDeg)}$, $p = ${deg(core.degrees(p))}$ : $${tuple([num(r), deg(hDeg), deg(core.degrees(p))])}$.`,
@@ -421,7 +421,7 @@ export const latitudeLongitude = {
     const expected = askLat ? latitude : lon;
     const wrong = askLat ? core.radians(phi) : latitude;
     return {
-      statement: `Un point de la sphère terrestre a pour coordonnées sphériques des mathématiciens $\\theta = ${deg(theta, 0)}$ (azimut, compté depuis le méridien origine vers l’est) et $\\varphi = ${deg(phi, 0)}$ (angle depuis le pôle Nord). Quelle est sa ${askLat ? 'latitude' : 'longitude'}, en degrés (positive au nord, à l’est) ?`,
+      statement: `Un point de la sphère terrestre a pour coordonnées sphériques des mathématiciens $\\theta = ${deg(theta, 0)}$ (azimut, compté depuis le méridien origine vers l’est) et $\\varphi = ${deg(phi, 0)}$ (angle depuis le pôle Nord). Quelle est sa ${askLat ? 'latitude, en degrés (positive au nord)' : 'longitude, en degrés (positive à l’est)'}\u00a0?`,
       expected,
       options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
       format: 'un angle en degrés, par exemple 48,85°',

@@ -172,12 +172,16 @@ const model = {
     };
     let body = axes3d(project, 2.6);
     body += polyline(pts(construction(core, [r, h, p])), 'arc');
-    body += polyline(pts(construction(core, core.sphericalHpAlias(r, h, p))), 'trail');
+    // the alias as beads, like the live view (never colour alone: the given triplet is solid)
+    body += pts(construction(core, core.sphericalHpAlias(r, h, p)))
+      .filter((_, i) => i % 4 === 0)
+      .map((c) => circle(c, 2.2, 'point'))
+      .join('');
     if (state.eventail) for (const f of fan(core, [r, h, p])) body += circle(project(f), 3, 'ghost point');
     const P = project(core.sphericalHpToCartesian(r, h, p));
     body += circle(P, 5, 'point') + text([P[0] + 8, P[1] - 8], 'P');
     body += text([12, 22], 'Repère main gauche, y vers le haut, z vers l’avant');
-    body += text([12, 300], 'trait plein\u00a0: (r\u00a0; h\u00a0; p)\u00a0; tirets\u00a0: l’alias');
+    body += text([12, 300], 'trait plein\u00a0: (r\u00a0; h\u00a0; p)\u00a0; perles\u00a0: l’alias (r\u00a0; h + 180°\u00a0; 180° − p)');
     return svgDocument(500, 320, `Le point ${rhpText(core, [r, h, p])} et son alias`, body);
   },
 };

@@ -62,7 +62,7 @@ const model = {
     },
     d: { kind: 'range', label: 'd, distance à la cible T', min: 2, max: 9, step: 0.1, default: 6, unit: '' },
     lat: { kind: 'range', label: 'Latitude (positive au nord)', min: -90, max: 90, step: 0.1, default: 48.9, unit: 'deg' },
-    lon: { kind: 'range', label: 'Longitude (positive à l’est)', min: -180, max: 180, step: 0.1, default: 2.3, unit: 'deg' },
+    lon: { kind: 'range', label: 'Longitude (positive à l’est)', min: -180, max: 180, step: 0.1, default: 2.4, unit: 'deg' },
   },
   groups: [
     { legend: 'La caméra orbitale (repère du cours, main gauche, y vers le haut)', keys: ['h', 'p', 'd'] },
@@ -84,7 +84,7 @@ const model = {
         kind: 'value',
         text: frTuple(G, 0),
       },
-      { key: 'latlon', label: 'Latitude, longitude', kind: 'value', text: `${deg0(state.lat)}, ${deg0(state.lon)}` },
+      { key: 'latlon', label: '(latitude\u00a0; longitude)', kind: 'value', text: `(${deg0(state.lat)}\u00a0; ${deg0(state.lon)})` },
     ];
   },
 

@@ -45,19 +45,22 @@ pub fn to_cartesian(s: Spherical) -> DVec3 {
 
 /// Cartesian → canonical math-convention spherical: `r = ‖v‖`, `θ = atan2(y, x)`,
 /// `φ = atan2(√(x² + y²), z)` (accurate everywhere, unlike `acos(z / r)` near the poles).
-/// Canonical: r ≥ 0, θ ∈ (−π, π], φ ∈ [0, π], r = 0 ⇒ θ = φ = 0, on the z axis θ = 0.
+/// Canonical: r ≥ 0, θ ∈ (−π, π], φ ∈ [0, π], r = 0 ⇒ θ = φ = 0, φ ∈ {0, π} ⇒ θ = 0 (also
+/// for a point so near the z axis that φ rounds to 0 or π).
 ///
 /// ```
 /// use maths3d::spherical::{from_cartesian, to_cartesian};
 /// let v = glam::DVec3::new(1.0, -2.0, 0.5);
 /// assert!(to_cartesian(from_cartesian(v)).distance(v) < 1e-14);
+/// assert_eq!(from_cartesian(glam::DVec3::new(1e-17, 1e-17, -2.0)).theta, 0.0);
 /// ```
 pub fn from_cartesian(v: DVec3) -> Spherical {
-    let rho = v.x.hypot(v.y);
+    let phi = atan2(v.x.hypot(v.y), v.z);
+    let on_axis = phi == 0.0 || phi == PI;
     Spherical {
         r: scaled::length(v),
-        theta: atan2(v.y, v.x),
-        phi: atan2(rho, v.z),
+        theta: if on_axis { 0.0 } else { atan2(v.y, v.x) },
+        phi,
     }
 }
 
@@ -115,20 +118,33 @@ pub fn hp_to_cartesian(s: SphericalHp) -> DVec3 {
 
 /// Cartesian → canonical game-convention spherical: `r = ‖v‖`, `h = atan2(x, z)`,
 /// `p = atan2(−y, √(x² + z²))` (the course's `arcsin(−y / r)`, computed without losing
-/// accuracy near the poles). On the vertical axis, h = 0; at the origin, h = p = 0.
+/// accuracy near the poles). On the vertical axis, h = 0 (also for a point so near it that p
+/// is within the pole tolerance of ±π/2: there p = ±π/2 and h = 0, as in the canonical form);
+/// at the origin, h = p = 0.
 ///
 /// ```
 /// use maths3d::spherical::{cartesian_to_hp, hp_to_cartesian};
 /// let v = glam::DVec3::new(1.0, 1.0, -1.0);
 /// let s = cartesian_to_hp(v);
 /// assert!(hp_to_cartesian(s).distance(v) < 1e-15);
+/// let pole = cartesian_to_hp(glam::DVec3::new(6.1e-17, -2.0, 1.1e-16));
+/// assert_eq!((pole.h, pole.p), (0.0, std::f64::consts::FRAC_PI_2));
 /// ```
 pub fn cartesian_to_hp(v: DVec3) -> SphericalHp {
-    let horizontal = v.x.hypot(v.z);
+    let p = atan2(-v.y, v.x.hypot(v.z));
+    let r = scaled::length(v);
+    // within the pole tolerance of `hp_canonical`: the pole itself, as the canonical form has it
+    if is_pole(p) {
+        return SphericalHp {
+            r,
+            h: 0.0,
+            p: FRAC_PI_2.copysign(p),
+        };
+    }
     SphericalHp {
-        r: scaled::length(v),
+        r,
         h: atan2(v.x, v.z),
-        p: atan2(-v.y, horizontal),
+        p,
     }
 }
 

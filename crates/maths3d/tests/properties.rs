@@ -321,6 +321,19 @@ proptest! {
     }
 
     #[test]
+    fn points_next_to_the_vertical_axis_convert_to_canonical_form(
+        x in -1e-15f64..1e-15, z in -1e-15f64..1e-15, y in prop_oneof![-5.0f64..-0.5, 0.5f64..5.0]
+    ) {
+        // so near the axis that the pitch (or φ) rounds to the pole: the canonical form's rule
+        // |p| = π/2 ⇒ h = 0 (φ ∈ {0, π} ⇒ θ = 0) must hold, as for a point on the axis
+        let v = DVec3::new(x, y, z);
+        let hp = spherical::cartesian_to_hp(v);
+        prop_assert_eq!(spherical::hp_canonical(hp), hp);
+        let s = spherical::from_cartesian(DVec3::new(x, z, y));
+        prop_assert!((s.phi != 0.0 && s.phi != PI) || s.theta == 0.0, "{s:?}");
+    }
+
+    #[test]
     fn parse_number_never_panics(text in "\\PC{0,12}") {
         let _ = maths3d::input::parse_number(&text);
         let _ = maths3d::input::parse_angle(&text, maths3d::input::AngleUnit::Degrees);

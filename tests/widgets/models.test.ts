@@ -65,7 +65,12 @@ describe.each(rows)('%s', (id, model) => {
     for (const r of model.readouts(state, c)) {
       expect(html, `data-key="${r.key}"`).toContain(`data-key="${r.key}"`);
       if (r.kind === 'value') expect(r.text, r.key).toMatch(/\S/);
-      else expect(r.cells, r.key).toHaveLength(9);
+      else if (r.kind === 'table') {
+        // a table of a fixed shape, each row as wide as the header, one row marked active
+        expect(r.rows?.length, r.key).toBeGreaterThan(0);
+        for (const row of r.rows!) expect(row, r.key).toHaveLength(r.head!.length);
+        expect(html, `${r.key}: the active row`).toContain(`<tr data-row="${r.active}" aria-current="true">`);
+      } else expect(r.cells, r.key).toHaveLength(9);
     }
   });
 
@@ -100,7 +105,7 @@ describe.each(rows)('%s', (id, model) => {
     expect(
       model
         .readouts(defaults(model.fields), c)
-        .map((r) => r.text ?? r.cells!.join(' '))
+        .map((r) => r.text ?? (r.cells ?? r.rows!.flat()).join(' '))
         .join(' '),
     ).not.toMatch(/NaN/);
   });

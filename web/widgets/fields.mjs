@@ -14,7 +14,8 @@ import { fr } from '../format.mjs';
 import { escapeHtml } from '../html.mjs';
 
 /**
- * @typedef {{ kind: 'range', label: string, min: number, max: number, step: number, default: number, unit?: 'deg' | '' }} RangeField
+ * @typedef {{ kind: 'range', label: string, min: number, max: number, step: number, default: number, unit?: 'deg' | '', integer?: boolean }} RangeField
+ *   `integer`: only whole numbers (a count, a step number, an index k), from a link or typed
  * @typedef {{ kind: 'choice', label: string, values: string[], labels?: Record<string, string>, default: string }} ChoiceField
  * @typedef {{ kind: 'bool', label: string, default: boolean }} BoolField
  * @typedef {{ kind: 'text', label: string, default: string, maxLength?: number }} TextField
@@ -132,6 +133,7 @@ const range = {
     const x = rawNumber(raw);
     if (!Number.isFinite(x)) return { error: `${q('KEY')} doit être un nombre (reçu ${q(shownRaw(raw))})` };
     if (x < f.min || x > f.max) return { error: `${q('KEY')} doit être entre ${fr(f.min, 6)} et ${fr(f.max, 6)} (reçu ${shownRaw(raw)})` };
+    if (f.integer && !Number.isInteger(x)) return { error: `${q('KEY')} doit être un nombre entier (reçu ${shownRaw(raw)})` };
     return { value: x };
   },
   write: (_f, v) => round6(v),
@@ -160,6 +162,7 @@ const range = {
         const u = f.unit === 'deg' ? '°' : '';
         throw new Error(`Choisissez une valeur entre ${fr(f.min)}${u} et ${fr(f.max)}${u}.`);
       }
+      if (f.integer && !Number.isInteger(value)) throw new Error(`Choisissez un nombre entier entre ${fr(f.min)} et ${fr(f.max)}.`);
       onChange(value);
     });
     slider.addEventListener('input', () => {

@@ -324,7 +324,12 @@ export class Host implements HostApi {
     if (this.webglFailed || !this.module || !this.scene) return false;
     const canvas = document.createElement('canvas');
     canvas.setAttribute('role', 'img');
-    canvas.setAttribute('aria-label', this.model.describe(this.state, this.core));
+    // a state the model cannot describe (its notice is up) must not keep the view from attaching
+    let name = this.model.title;
+    try {
+      name = this.model.describe(this.state, this.core);
+    } catch {}
+    canvas.setAttribute('aria-label', name);
     this.stage.append(canvas);
     let renderer: WebGLRenderer;
     try {

@@ -49,19 +49,27 @@ export function defaults(fields) {
 export function parseState(fields, raw) {
   const state = defaults(fields);
   const errors = [];
+  let unknown = 0;
   for (const [key, value] of Object.entries(raw ?? {})) {
     // own keys only: `__proto__`, `constructor` or `toString` in a link are unknown parameters
     const f = Object.hasOwn(fields, key) ? fields[key] : undefined;
     if (!f) {
-      errors.push(`paramètre inconnu «\u00a0${key}\u00a0»`);
+      // a crafted link may hold thousands of keys, or one of 10,000 characters: the notice
+      // names the first few, each cut short, and counts the rest
+      unknown += 1;
+      if (unknown <= MAX_UNKNOWN) errors.push(`paramètre inconnu «\u00a0${key.length > 30 ? `${key.slice(0, 30)}…` : key}\u00a0»`);
       continue;
     }
     const r = readField(key, f, value);
     if ('error' in r) errors.push(r.error);
     else state[key] = r.value;
   }
+  if (unknown > MAX_UNKNOWN) errors.push(`et ${unknown - MAX_UNKNOWN} autres paramètres inconnus`);
   return { state, errors };
 }
+
+/** How many unknown parameters a notice names one by one. */
+const MAX_UNKNOWN = 5;
 
 /**
  * The state as URL parameters, in field order: `h=30&p=45&b=60`.

@@ -8,6 +8,8 @@ import { describe, expect, it } from 'vitest';
 import { core } from '../../web/core/node.mjs';
 import { GENERATORS, exercise, grade, ofChapter, type Exercise } from '../../web/exercises/engine.mjs';
 import { richText } from '../../web/exercises/render.mjs';
+import { REASONS } from '../../web/exercises/answers.mjs';
+import { MISTAKES } from '../../web/exercises/mistakes.mjs';
 import { REGISTRY } from '../../web/widgets/registry.mjs';
 import { TOPICS } from '../../web/topics.mjs';
 
@@ -98,6 +100,9 @@ describe.each(GENERATORS.map((g) => [g.id, g] as const))('%s', (_id, gen) => {
       }),
     );
     expect(failures.slice(0, 5), `${failures.length} échecs`).toEqual([]);
+    // the feedback names it: « (erreur reconnue : …) »
+    const unnamed = overSeeds((ex) => ex.checks.mistakes.map(({ reason }) => reason).filter((r) => !(r in MISTAKES) && !(r in REASONS)));
+    expect([...new Set(unnamed)], 'raisons sans nom français (web/exercises/mistakes.mjs)').toEqual([]);
   });
 
   it('gives the same exercise for the same seed, and different ones across seeds', () => {

@@ -8,6 +8,7 @@
 import { loadCore, type Core } from '../core/index';
 import type { Host } from '../widgets/host';
 import { echoTeX, REASONS as GRADER_REASONS, isParseFailure, parseAnswer } from './answers.mjs';
+import { MISTAKES as REASONS } from './mistakes.mjs';
 import { type Exercise, exercise, generator, grade } from './engine.mjs';
 import { KATEX_OPTIONS, cardIds, cardParts, type Katex, typo } from './render.mjs';
 import { freshSeed } from './rng.mjs';
@@ -18,27 +19,6 @@ import { browserStore, onSavedElsewhere, showProgress } from './progress-ui';
 let katexLoading: Promise<Katex> | null = null;
 /** KaTeX's JavaScript, loaded on the first need (a new exercise, an answer to read back). */
 const katex = () => (katexLoading ??= import('katex').then((m) => m.default as unknown as Katex));
-
-/** The French names of the reasons a wrong answer is given. */
-const REASONS: Record<string, string> = {
-  ordre: 'ordre des rotations ou des facteurs',
-  transposee: 'transposée',
-  conjugue: 'conjugué, la rotation inverse',
-  unite: 'degrés et radians confondus',
-  'non-canonique': 'forme non canonique',
-  convention: 'convention des mathématiciens',
-  quadrant: 'quadrant',
-  'cos-sin': 'cosinus et sinus échangés',
-  'signe-r': 'signe de r',
-  'signe-tangage': 'signe du tangage',
-  'demi-angle': 'demi-angle',
-  signe: 'signe',
-  norme: 'norme',
-  inversion: 'latitude et angle polaire confondus',
-  'chemin-long': 'chemin le plus long',
-  'vitesse-constante': 'vitesse de nlerp',
-  'atan2-arguments': 'arguments d’atan2 échangés',
-};
 
 /** The parse failures: not an answer, so not an attempt. */
 const UNREAD = new Set(['syntaxe', 'forme']);

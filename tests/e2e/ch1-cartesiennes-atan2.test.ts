@@ -112,6 +112,10 @@ describe('polaire-vers-cartesien', () => {
     expect(await readout(PVC, 'r').textContent()).toBe(`√(x² + y²) = ${fr(r, 3, { fixed: true })}`);
   });
 
+  it('under a finger: a touch on P drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
+    await touchRule('polaire-vers-cartesien', 'sens=polaire&r=2&theta=0');
+  }, 60_000);
+
   it('the URL hash restores a state: polaires, r = 2, θ = −120°', async () => {
     await page.evaluate(() => (location.hash = '#polaire-vers-cartesien?sens=polaire&r=2&theta=-120&x=0&y=0'));
     const [x, y] = core.polarToCartesian(2, core.radians(-120));
@@ -188,6 +192,10 @@ describe('atan2', () => {
     expect(await activeRow(A2)).toEqual({ i: 4, text: '▶ x < 0 et y ≥ 0' });
   });
 
+  it('under a finger: a touch on P drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
+    await touchRule('atan2', 'x=2&y=0');
+  }, 60_000);
+
   it('the URL hash restores a state: (−2 ; −2) in quadrant III', async () => {
     await page.evaluate(() => (location.hash = '#atan2?x=-2&y=-2'));
     await expect.poll(() => readout(A2, 'atan2').textContent()).toBe(atan2Text(-2, -2));
@@ -214,3 +222,38 @@ describe('the lesson page', () => {
     }
   });
 });
+
+/**
+ * Touch rule of the draggable 2D figures: on a phone a finger that lands on the point's touch
+ * handle drags it in any direction (straight up included) and the page stays put; a vertical
+ * swipe elsewhere on the figure scrolls the page and leaves the state alone.
+ */
+async function touchRule(id: string, hash: string) {
+  const { context, page: phone } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  await phone.goto(`${site.url}${URL_PATH}#${id}?${hash}`, { waitUntil: 'networkidle' });
+  await waitLive(phone, id);
+  const figure = phone.locator(`figure[data-instance="${id}"]`);
+  await figure.locator('.widget-controls').scrollIntoViewIfNeeded();
+  const cdp = await context.newCDPSession(phone);
+  const swipe = async (x: number, y: number, dy: number) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    for (let k = 1; k <= 8; k++)
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * k) / 8 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await phone.waitForTimeout(300);
+  };
+  const readouts = () => figure.locator('.widget-readouts').textContent();
+  const scrollY = () => phone.evaluate(() => window.scrollY);
+  const before = { text: await readouts(), y: await scrollY() };
+  const h = (await figure.locator('.touch-handle').boundingBox())!;
+  await swipe(h.x + h.width / 2, h.y + h.height / 2, -60);
+  const dragged = { text: await readouts(), y: await scrollY() };
+  expect(dragged.text, 'a finger on the point drags it straight up').not.toBe(before.text);
+  expect(dragged.y, `the page does not scroll under the drag (scrollY ${before.y} → ${dragged.y})`).toBe(before.y);
+  const s = (await figure.locator('.widget-stage').boundingBox())!;
+  await swipe(s.x + 25, s.y + s.height - 25, -120);
+  const swiped = { text: await readouts(), y: await scrollY() };
+  expect(swiped.text, 'a swipe away from the point leaves the state').toBe(dragged.text);
+  expect(swiped.y, `a swipe away from the point scrolls the page (scrollY ${dragged.y} → ${swiped.y})`).toBeGreaterThan(dragged.y);
+  await context.close();
+}

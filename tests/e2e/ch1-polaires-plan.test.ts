@@ -133,6 +133,10 @@ describe('unites-angles', () => {
     await expect.poll(readouts).toEqual(expected(90, 2, 'π/2', '1/4'));
   });
 
+  it('under a finger: a touch on the end of the arc drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
+    await touchRule(ID, 'theta=0&r=2&aimant=0');
+  }, 60_000);
+
   it('« Enrouler le rayon sur le cercle » says each stage, then clears its status; the state is unchanged', async () => {
     await at('#unites-angles?r=2.5&theta=150');
     await page.getByRole('button', { name: 'Enrouler le rayon sur le cercle' }).click();
@@ -164,3 +168,38 @@ describe('unites-angles', () => {
     }
   }, 60_000);
 });
+
+/**
+ * Touch rule of the draggable 2D figures: on a phone a finger that lands on the point's touch
+ * handle drags it in any direction (straight up included) and the page stays put; a vertical
+ * swipe elsewhere on the figure scrolls the page and leaves the state alone.
+ */
+async function touchRule(id: string, hash: string) {
+  const { context, page: phone } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
+  await phone.goto(`${site.url}${URL_PATH}#${id}?${hash}`, { waitUntil: 'networkidle' });
+  await waitLive(phone, id);
+  const figure = phone.locator(`figure[data-instance="${id}"]`);
+  await figure.locator('.widget-controls').scrollIntoViewIfNeeded();
+  const cdp = await context.newCDPSession(phone);
+  const swipe = async (x: number, y: number, dy: number) => {
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+    for (let k = 1; k <= 8; k++)
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * k) / 8 }] });
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await phone.waitForTimeout(300);
+  };
+  const readouts = () => figure.locator('.widget-readouts').textContent();
+  const scrollY = () => phone.evaluate(() => window.scrollY);
+  const before = { text: await readouts(), y: await scrollY() };
+  const h = (await figure.locator('.touch-handle').boundingBox())!;
+  await swipe(h.x + h.width / 2, h.y + h.height / 2, -60);
+  const dragged = { text: await readouts(), y: await scrollY() };
+  expect(dragged.text, 'a finger on the point drags it straight up').not.toBe(before.text);
+  expect(dragged.y, `the page does not scroll under the drag (scrollY ${before.y} → ${dragged.y})`).toBe(before.y);
+  const s = (await figure.locator('.widget-stage').boundingBox())!;
+  await swipe(s.x + 25, s.y + s.height - 25, -120);
+  const swiped = { text: await readouts(), y: await scrollY() };
+  expect(swiped.text, 'a swipe away from the point leaves the state').toBe(dragged.text);
+  expect(swiped.y, `a swipe away from the point scrolls the page (scrollY ${dragged.y} → ${swiped.y})`).toBeGreaterThan(dragged.y);
+  await context.close();
+}

@@ -104,9 +104,9 @@ const model = {
       { key: 'verdict', label: 'Pourquoi', kind: 'value', text: verdict(state) },
       {
         key: 'cas',
-        label: 'Table de atan2',
+        label: 'Table d’atan2',
         kind: 'table',
-        caption: 'La table des cas de atan2(y, x)\u00a0; la ligne du point P commence par «\u00a0▶\u00a0».',
+        caption: 'La table des cas d’atan2(y, x)\u00a0; la ligne du point P commence par «\u00a0▶\u00a0».',
         head: ['cas', 'atan2(y, x)'],
         rows: CASES.map((c, i) => [i === row ? `▶ ${c.when}` : c.when, c.value]),
         active: row,

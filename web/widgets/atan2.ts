@@ -5,7 +5,7 @@
 import { fr } from '../format.mjs';
 import { angles, caseOf } from './atan2.model.mjs';
 import type { S } from './atan2.model.mjs';
-import { createPlane2D, type Plane2D, TOUCH_REACH } from './plan-cartesien';
+import { createPlane2D, type Plane2D, TOUCH_REACH, touchHandle } from './plan-cartesien';
 import { arcPoints } from './polaire-2d.model.mjs';
 import type { View, ViewContext, WidgetModule } from './types';
 
@@ -14,8 +14,9 @@ type Atan2View = View<S> & { plane: Plane2D };
 /** Within this distance of an axis (plane units), the dragged point lands on it. */
 const SNAP = 0.2;
 
-function createView({ core, renderer, palette }: ViewContext): Atan2View {
+function createView({ core, renderer, canvas, palette }: ViewContext): Atan2View {
   const plane = createPlane2D(renderer, palette, (p) => [p.text, p.text]);
+  const handle = touchHandle(canvas);
   return {
     plane,
     render(state: S) {
@@ -59,6 +60,7 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
         plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
+      handle.place(x, y, plane.camera);
       // P's name across atan2's ray from atan2's name
       if (!origin) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, atan2), core.polarToCartesian(1, atan2), -1, p.accent2, 1.15);
       else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
@@ -67,7 +69,10 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
     },
     resize: plane.resize,
     repaint: plane.repaint,
-    dispose: plane.dispose,
+    dispose() {
+      handle.dispose();
+      plane.dispose();
+    },
   };
 }
 

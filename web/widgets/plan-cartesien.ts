@@ -254,3 +254,44 @@ export function createPlane2D(
 
 /** How far from the point (plane units) a finger may land and still grab it. */
 export const TOUCH_REACH = 0.8;
+
+/** Where a touch handle sits and how wide it reaches. */
+export interface TouchHandle {
+  /** Centres the handle on the plane point (`x`, `y`) seen through `camera`, `reach` plane units around it. */
+  place(x: number, y: number, camera: OrthographicCamera, reach?: number): void;
+  dispose(): void;
+}
+
+/**
+ * The touch rule of the draggable 2D figures (atan2, polaire-vers-cartesien, unites-angles):
+ * the browser decides before a gesture whether a finger scrolls the page (touch-action), so
+ * the stage keeps `pan-y` (a swipe over the figure scrolls, which matters on a phone where the
+ * figure is pinned above the controls) and a transparent disc with `touch-action: none` sits
+ * over the draggable point: a finger that lands on it drags the point in any direction. The
+ * disc passes its pointerdown to the canvas, whose host captures the pointer and drags.
+ */
+export function touchHandle(canvas: HTMLCanvasElement): TouchHandle {
+  const el = document.createElement('div');
+  el.className = 'touch-handle';
+  el.setAttribute('aria-hidden', 'true');
+  el.addEventListener('pointerdown', (e) => {
+    e.preventDefault();
+    canvas.dispatchEvent(new PointerEvent('pointerdown', e));
+  });
+  canvas.after(el);
+  return {
+    place(x, y, camera, reach = TOUCH_REACH) {
+      const w = camera.right - camera.left,
+        h = camera.top - camera.bottom;
+      Object.assign(el.style, {
+        left: `${((x - camera.left - reach) / w) * 100}%`,
+        top: `${((camera.top - y - reach) / h) * 100}%`,
+        width: `${((2 * reach) / w) * 100}%`,
+        height: `${((2 * reach) / h) * 100}%`,
+      });
+    },
+    dispose() {
+      el.remove();
+    },
+  };
+}

@@ -17,6 +17,7 @@ import {
 } from 'three';
 import model, { COMMON, arc, radianMarks, windRadius } from './unites-angles.model.mjs';
 import type { S as AngleState } from './unites-angles.model.mjs';
+import { touchHandle } from './plan-cartesien';
 import { disposeScene, label, ribbon, type Palette } from './scene';
 import type { Pose, View, ViewContext, WidgetModule } from './types';
 
@@ -30,7 +31,8 @@ type Band = Mesh<BufferGeometry, MeshBasicMaterial>;
 
 const v3 = (p: ArrayLike<number>) => new Vector3(p[0], p[1], 0);
 
-function createView({ core, renderer, palette }: ViewContext): AngleView {
+function createView({ core, renderer, canvas, palette }: ViewContext): AngleView {
+  const handle = touchHandle(canvas);
   const scene = new Scene();
   const camera = new OrthographicCamera(-HALF, HALF, HALF, -HALF, -10, 10);
   camera.position.z = 5;
@@ -154,6 +156,7 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       set(b.oa, ribbon([new Vector3(), A], half(1.8)));
       set(b.ob, ribbon([new Vector3(), B], half(1.2)));
       point.position.copy(B);
+      handle.place(B.x, B.y, camera, TOUCH_REACH);
       pole.position.set(0, 0, 0);
       // the copy of OA being wound onto the circle from A
       b.wound.visible = b.straight.visible = winding;
@@ -192,6 +195,7 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       paint();
     },
     dispose() {
+      handle.dispose();
       disposeScene(scene);
     },
   };

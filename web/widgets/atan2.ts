@@ -25,13 +25,27 @@ function createView({ core, renderer, canvas, palette }: ViewContext): Atan2View
       const { atan2, arctan, wrong } = angles(state, core);
       const origin = caseOf(x, y) === 0;
       plane.begin();
-      for (const [q, at] of [
-        ['I', [3.3, 3.5]],
-        ['II', [-3.3, 3.5]],
-        ['III', [-3.3, -3.5]],
-        ['IV', [3.3, -3.5]],
-      ] as [string, number[]][])
-        plane.tag(`q${q}`, q, at, p.muted, 1.1);
+      // each quadrant's name in its corner, or nearer an axis when a ray would run through it
+      const rays = arctan === null ? [atan2] : [atan2, arctan];
+      const hit = (at: number[], within = 14) =>
+        rays.some((t) => {
+          const d = Math.abs(core.degrees(core.cartesianToPolar(at[0], at[1])[1] - t)) % 360;
+          return Math.min(d, 360 - d) < within;
+        });
+      // « O » below left of the pole, or in the first free corner round it
+      const corners = [
+        [-0.28, -0.3],
+        [0.28, -0.3],
+        [-0.28, 0.3],
+      ];
+      plane.origin(origin ? corners[0] : (corners.find((c) => !hit(c, 25)) ?? corners[0]));
+      for (const [q, at, aside] of [
+        ['I', [3.3, 3.5], [3.9, 1.5]],
+        ['II', [-3.3, 3.5], [-3.9, 1.5]],
+        ['III', [-3.3, -3.5], [-3.9, -1.5]],
+        ['IV', [3.3, -3.5], [3.9, -1.5]],
+      ] as [string, number[], number[]][])
+        plane.tag(`q${q}`, q, hit(at) ? aside : at, p.muted, 1.1);
       // atan2: solid ray, arc, name at the end of the ray
       // the rays reach P even in a corner of the grid
       const r = core.cartesianToPolar(x, y)[0];
@@ -49,7 +63,7 @@ function createView({ core, renderer, canvas, palette }: ViewContext): Atan2View
           p.accent,
           0.9,
         );
-      } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.2, 0.4], p.accent, 0.9);
+      } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.6, 0.5], p.accent, 0.9);
       // arctan(y/x): dashed, red and named « faux » when it misses P
       if (arctan !== null) {
         const color = wrong ? p.axisX : p.accent2;
@@ -57,7 +71,7 @@ function createView({ core, renderer, canvas, palette }: ViewContext): Atan2View
         const name = wrong ? 'arctan(y/x)\u00a0: faux' : 'arctan(y/x)\u00a0: juste';
         plane.tagBeside('arctan', name, core.polarToCartesian(2.6, arctan), core.polarToCartesian(1, arctan), -1, color, 0.9);
       } else {
-        plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
+        plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.3, -1] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
       handle.place(x, y, plane.camera);

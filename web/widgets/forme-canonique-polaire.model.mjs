@@ -65,7 +65,15 @@ const model = {
   title: 'La forme canonique polaire, étape par étape',
   fields: {
     r: { kind: 'range', label: 'r (distance signée)', min: -10, max: 10, step: 0.1, default: -5, unit: '' },
-    theta: { kind: 'range', label: 'θ (angle)', min: -1800, max: 1800, step: 1, default: -720, unit: 'deg' },
+    theta: {
+      kind: 'range',
+      label: 'θ (angle, de −1\u202f800° à 1\u202f800°\u00a0: tapez une valeur précise dans le champ)',
+      min: -1800,
+      max: 1800,
+      step: 1,
+      default: -720,
+      unit: 'deg',
+    },
     etape: { kind: 'range', label: 'étape affichée (0\u00a0: le couple saisi)', min: 0, max: LAST, step: 1, default: LAST, unit: '' },
   },
   groups: [{ legend: 'Le couple (r\u00a0; θ) à mettre en forme canonique', keys: ['r', 'theta'] }],

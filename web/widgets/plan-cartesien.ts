@@ -40,6 +40,8 @@ export interface Plane2D {
    * `side` (+1: to the left of `dir`, −1: to the right), just far enough not to cross it.
    */
   tagBeside(key: string, text: string, at: ArrayLike<number>, dir: ArrayLike<number>, side: 1 | -1, color: Color, size?: number): void;
+  /** Moves the pole’s name « O » (drawn at (−0,28 ; −0,3)) to `at` for this frame, out of a line’s way (after `begin`). */
+  origin(at: ArrayLike<number>): void;
   /** The frame's legend in the top-left corner, one line under the other, at the same size in every theme. */
   legend(lines: string[]): void;
   /** Hides everything drawn with `band`, `dot` and `tag` that the next frame does not draw again. */
@@ -242,6 +244,9 @@ export function createPlane2D(
       if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
       else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
       camera.updateProjectionMatrix();
+    },
+    origin(at) {
+      tags.get('origin')?.sprite.position.set(at[0], at[1], 0);
     },
     pointer(x, y) {
       return [x * camera.right, y * camera.top];

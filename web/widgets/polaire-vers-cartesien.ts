@@ -90,12 +90,12 @@ function createView({ core, renderer, canvas, palette }: ViewContext): PvcView {
         const [lx, ly] = core.polarToCartesian(Math.max(1.35, Math.min(r - 0.6, need)), core.lerp(0, theta, 0.5));
         if (Math.abs(theta) > core.radians(6))
           plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
-        // r's name beside the middle of the radius, on its left (away from the arc)
+        // r’s name beside the radius two thirds out, on its left (away from the arc, clear of the y bar)
         if (r > 1)
           plane.tagBeside(
             'r',
             `r = ${fr(r, 2)}`,
-            core.polarToCartesian(r / 2, theta),
+            core.polarToCartesian(r * 0.68, theta),
             core.polarToCartesian(1, theta),
             1,
             toPolar ? p.accent2 : p.text,

@@ -148,7 +148,8 @@ function createView({ core, renderer, canvas, palette }: ViewContext): AngleView
       marks.forEach((m, i) => {
         m.visible = ticks[i].visible = i < ks.length;
         if (!m.visible) return;
-        m.position.copy(v3(core.polarToCartesian(r + 0.5, ks[i])));
+        // on a small circle the names stand further out, clear of O, A and the point
+        m.position.copy(v3(core.polarToCartesian(Math.max(r + 0.5, 1.35), ks[i])));
         set(ticks[i], ribbon([v3(core.polarToCartesian(r - 0.14, ks[i])), v3(core.polarToCartesian(r + 0.14, ks[i]))], half(1.6)));
       });
       const A = v3([r, 0]);
@@ -169,16 +170,25 @@ function createView({ core, renderer, canvas, palette }: ViewContext): AngleView
       const L = labels;
       L.x.position.set(AXIS - 0.85, -0.62, 0);
       L.y.position.set(0.25, AXIS - 0.1, 0);
-      L.sense.position.set(-HALF + 1.95, HALF - 0.25, 0);
+      // flush with the left edge, clear of the y axis' arrow
+      L.sense.position.set(camera.left + L.sense.scale.x / 2 + 0.12, camera.top - 0.25, 0);
       L.o.position.set(-0.25, -0.25, 0);
       L.a.position.copy(A).add(new Vector3(0.16, -0.24, 0));
       // the mark of 6 rad falls just above A's name on a small circle
       L.a.visible = !(ks.length === MARKS && r < 1.6);
       L.r.position.set(r / 2, -0.25, 0);
-      L.theta.position.copy(v3(core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5))));
+      L.r.visible = r >= 1;
+      // θ and s on the bisector of the angle, nudged off the axes (θ below the x axis, s above it,
+      // when the bisector runs along the negative x axis: θ near a full turn)
+      const tp = core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5));
+      if (tp[0] < 0 && Math.abs(tp[1]) < 0.2) tp[1] = -0.25;
+      L.theta.position.copy(v3(tp));
       L.theta.visible = state.theta > 12 && r >= 1;
       // s is named at the middle of the arc, inside the circle
-      L.s.position.copy(v3(core.polarToCartesian(r - 0.5, core.lerp(0, theta, 0.5))));
+      const sp = core.polarToCartesian(r * 0.62, core.lerp(0, theta, 0.5));
+      if (Math.abs(sp[1]) < 0.35) sp[1] = 0.35;
+      if (Math.abs(sp[0]) < 0.65) sp[0] = sp[0] < 0 ? -0.65 : 0.65;
+      L.s.position.copy(v3(sp));
       L.s.visible = state.theta > 40 && r >= 1.2;
       L.wound.visible = winding && pose!.u >= 1;
       if (L.wound.visible) L.wound.position.copy(v3(core.polarToCartesian(r + 0.95, 0.5)));

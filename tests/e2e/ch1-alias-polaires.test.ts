@@ -65,7 +65,9 @@ describe('alias-polaires', () => {
     const [r4, t4] = core.polarAlias(2.6, rad(40), 4);
     await expect
       .poll(() => readout(A, 'focus').textContent())
-      .toBe(`k = 4\u00a0: ${pair(r4, core.degrees(t4))}, tourner de ${frDeg(core.degrees(t4), 2)}, puis avancer de 2,6`);
+      .toBe(
+        `k = 4 (hors de la plage choisie, de −1 à 2)\u00a0: ${pair(r4, core.degrees(t4))}, tourner de ${frDeg(core.degrees(t4), 2)}, puis avancer de 2,6`,
+      );
     expect(await readout(A, 'focusXY').textContent()).toBe(xy3(core.polarToCartesian(r4, t4)));
     expect(await readout(A, 'focusXY').textContent()).toBe(xy3(P));
     expect(await slider(A, 'k').getAttribute('aria-valuetext')).toBe('4');
@@ -98,6 +100,25 @@ describe('alias-polaires', () => {
     await expect.poll(() => page.locator(`figure[data-instance="${A}"] [data-error="theta"]`).textContent()).not.toBe('');
     expect(await readout(A, 'canonique').textContent()).toBe(pair(cr, core.degrees(ct)));
     expect(watch.errors).toEqual([]);
+  });
+});
+
+describe('alias-polaires with k outside its range', () => {
+  it('k = 4 with kmin = kmax = 0: the readout says the alias on view lies outside the listed range', async () => {
+    const { context: c, page: p } = await newPage(site);
+    await p.goto(`${site.url}${URL_LESSON}#${A}?r=2.5&theta=40&kmin=0&kmax=0&k=4`, { waitUntil: 'networkidle' });
+    const [r4, t4] = core.polarAlias(2.5, rad(40), 4);
+    const [r0, t0] = core.polarAlias(2.5, rad(40), 0);
+    const focus = p.locator(`figure[data-instance="${A}"] [data-key="focus"]`);
+    await expect
+      .poll(() => focus.textContent())
+      .toBe(
+        `k = 4 (hors de la plage choisie, de 0 à 0)\u00a0: ${pair(r4, core.degrees(t4))}, tourner de ${frDeg(core.degrees(t4), 2)}, puis avancer de 2,5`,
+      );
+    expect(await p.locator(`figure[data-instance="${A}"] [data-key="liste"]`).textContent()).toBe(
+      `k = 0\u00a0: ${pair(r0, core.degrees(t0))}`,
+    );
+    await c.close();
   });
 });
 
@@ -165,7 +186,9 @@ describe('the lesson page', () => {
     const at = (id: string, key: string) => p.locator(`figure[data-instance="${id}"] [data-key="${key}"]`).textContent();
     await expect
       .poll(() => at(A, 'focus'))
-      .toBe(`k = 3\u00a0: ${pair(r3, core.degrees(t3))}, tourner de ${frDeg(core.degrees(t3), 2)}, puis avancer de 2`);
+      .toBe(
+        `k = 3 (hors de la plage choisie, de −1 à 2)\u00a0: ${pair(r3, core.degrees(t3))}, tourner de ${frDeg(core.degrees(t3), 2)}, puis avancer de 2`,
+      );
     const [cr, ct] = core.canonicalPolar(3, -Math.PI);
     await expect.poll(() => at(F, 'etat')).toBe(`étape 3\u00a0: ${pair(cr, core.degrees(ct))}`);
     expect(await at(F, 'etat')).toBe('étape 3\u00a0: (3\u00a0; 180°)');

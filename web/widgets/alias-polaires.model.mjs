@@ -19,11 +19,6 @@ export function aliases(/** @type {S} */ state, /** @type {Core} */ core) {
   return out;
 }
 
-/** The highlighted k: the slider's k brought into the range [kmin ; kmax], so that it is always one of the listed aliases. */
-export function focusK(/** @type {S} */ state) {
-  return Math.min(Math.max(state.k, Math.min(state.kmin, state.kmax)), Math.max(state.kmin, state.kmax));
-}
-
 /** The k-th alias of the state: ((−1)ᵏ r ; θ + k·180°), θ in degrees. */
 export function alias(/** @type {S} */ state, /** @type {Core} */ core, /** @type {number} */ k) {
   const [r, t] = core.polarAlias(state.r, core.radians(state.theta), k);
@@ -53,9 +48,11 @@ const model = {
 
   readouts(state, core) {
     const { x, y } = model.compute(state, core);
-    const f = alias(state, core, focusK(state));
-    // a k outside the range is not drawn: the nearest end of the range is, and the text says so
-    const outside = f.k !== state.k ? ` (k = ${fr(state.k)} est hors de la plage choisie)` : '';
+    const f = alias(state, core, state.k);
+    // the alias on view may lie outside the listed range: the text says so
+    const lo = Math.min(state.kmin, state.kmax),
+      hi = Math.max(state.kmin, state.kmax);
+    const outside = state.k < lo || state.k > hi ? ` (hors de la plage choisie, de ${fr(lo)} à ${fr(hi)})` : '';
     const fxy = core.polarToCartesian(f.r, core.radians(f.theta));
     const [cr, ct] = core.canonicalPolar(state.r, core.radians(state.theta));
     const list = aliases(state, core)
@@ -67,7 +64,7 @@ const model = {
         key: 'focus',
         label: 'alias mis en avant',
         kind: 'value',
-        text: `k = ${fr(f.k)}${outside}${NBSP}: ${pair(f.r, f.theta)}, tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
+        text: `k = ${fr(state.k)}${outside}${NBSP}: ${pair(f.r, f.theta)}, tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
       },
       { key: 'focusXY', label: 'cet alias en (x\u00a0; y)', kind: 'value', text: frTuple(fxy, 3, { fixed: true }) },
       { key: 'canonique', label: 'forme canonique', kind: 'value', text: pair(cr, core.degrees(ct)) },
@@ -93,9 +90,9 @@ const model = {
     let body = plane;
     const all = aliases(state, core);
     const lo = Math.min(state.kmin, state.kmax);
-    const focus = alias(state, core, focusK(state));
+    const focus = alias(state, core, state.k);
     for (const a of all) {
-      if (a.k === focus.k) continue;
+      if (a.k === state.k) continue;
       body += constructionSvg(construction(core, a.r, a.theta, { arc: 0.45 + 0.22 * (a.k - lo) }), P, { odd: a.k % 2 !== 0, faint: true });
     }
     const c = construction(core, focus.r, focus.theta, { arc: 0.45 + 0.22 * Math.max(0, focus.k - lo) });

@@ -2,7 +2,7 @@
 // its own construction (turn, then walk, backwards when negative): they all land on P. The
 // alias the reader puts forward is drawn in full, the others as ghosts.
 import { fr } from '../format.mjs';
-import { alias, aliases, focusK } from './alias-polaires.model.mjs';
+import { alias, aliases } from './alias-polaires.model.mjs';
 import { construction, pair } from './polar-construction.mjs';
 import type { S } from './alias-polaires.model.mjs';
 import { createSketch } from './polar-sketch';
@@ -21,11 +21,11 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
       const lo = Math.min(state.kmin, state.kmax);
       const ring = (k: number) => 0.45 + 0.22 * Math.max(0, k - lo);
       const colour = (k: number) => (k % 2 === 0 ? p.accent2 : p.accent);
-      const f = alias(state, core, focusK(state));
       for (const a of aliases(state, core)) {
-        if (a.k === f.k) continue;
+        if (a.k === state.k) continue;
         sketch.construction(construction(core, a.r, a.theta, { arc: ring(a.k) }), colour(a.k), { opacity: 0.4, width: 2 });
       }
+      const f = alias(state, core, state.k);
       const c = construction(core, f.r, f.theta, { arc: ring(f.k) });
       sketch.construction(c, colour(f.k), { width: 3.2 });
       const grow = 1 + (p.weight - 1) * 0.3;

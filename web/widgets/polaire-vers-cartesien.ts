@@ -87,15 +87,18 @@ function createView({ core, renderer, canvas, palette }: ViewContext): PvcView {
         const [ux, uy] = core.polarToCartesian(1, theta);
         const half = Math.abs(core.polarToCartesian(1, core.lerp(0, theta, 0.5))[1]);
         const need = (0.8 * Math.abs(uy) + 0.2 * Math.abs(ux) + 0.1) / Math.max(half, 0.05);
-        const [lx, ly] = core.polarToCartesian(Math.max(1.35, Math.min(r - 0.6, need)), core.lerp(0, theta, 0.5));
+        const [bx, ly] = core.polarToCartesian(Math.max(1.35, Math.min(r - 0.6, need)), core.lerp(0, theta, 0.5));
+        // near ±180° the bisector runs up the y axis: the name steps right of it
+        const lx = Math.abs(bx) < 0.85 ? 0.85 : bx;
         if (Math.abs(theta) > core.radians(6))
           plane.tag('theta', `θ = ${fr(core.degrees(theta), 1)}°`, [lx, ly], toPolar ? p.accent : p.text, 0.9);
-        // r’s name beside the radius two thirds out, on its left (away from the arc, clear of the y bar)
+        // r’s name beside the radius, on its left (away from the arc): three fifths out on a steep
+        // radius (clear of the y bar), halfway on a flat one (clear of x’s name)
         if (r > 1)
           plane.tagBeside(
             'r',
             `r = ${fr(r, 2)}`,
-            core.polarToCartesian(r * 0.68, theta),
+            core.polarToCartesian(Math.abs(uy) > 0.5 ? r * 0.6 : r / 2, theta),
             core.polarToCartesian(1, theta),
             1,
             toPolar ? p.accent2 : p.text,

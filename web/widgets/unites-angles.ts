@@ -181,7 +181,10 @@ function createView({ core, renderer, canvas, palette }: ViewContext): AngleView
       // θ and s on the bisector of the angle, nudged off the axes (θ below the x axis, s above it,
       // when the bisector runs along the negative x axis: θ near a full turn)
       const tp = core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5));
-      if (tp[0] < 0 && Math.abs(tp[1]) < 0.2) tp[1] = -0.25;
+      if (tp[0] < 0 && Math.abs(tp[1]) < 0.2) {
+        tp[0] = Math.min(tp[0], -0.8);
+        tp[1] = -0.3;
+      }
       L.theta.position.copy(v3(tp));
       L.theta.visible = state.theta > 12 && r >= 1;
       // s is named at the middle of the arc, inside the circle

@@ -49,6 +49,10 @@ const model = {
   readouts(state, core) {
     const { x, y } = model.compute(state, core);
     const f = alias(state, core, state.k);
+    // the alias on view may lie outside the listed range: the text says so
+    const lo = Math.min(state.kmin, state.kmax),
+      hi = Math.max(state.kmin, state.kmax);
+    const outside = state.k < lo || state.k > hi ? ` (hors de la plage choisie, de ${fr(lo)} à ${fr(hi)})` : '';
     const fxy = core.polarToCartesian(f.r, core.radians(f.theta));
     const [cr, ct] = core.canonicalPolar(state.r, core.radians(state.theta));
     const list = aliases(state, core)
@@ -60,7 +64,7 @@ const model = {
         key: 'focus',
         label: 'alias mis en avant',
         kind: 'value',
-        text: `k = ${fr(state.k)}${NBSP}: ${pair(f.r, f.theta)}, tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
+        text: `k = ${fr(state.k)}${outside}${NBSP}: ${pair(f.r, f.theta)}, tourner de ${frDeg(f.theta, 2)}, puis ${walkText(f.r)}`,
       },
       { key: 'focusXY', label: 'cet alias en (x\u00a0; y)', kind: 'value', text: frTuple(fxy, 3, { fixed: true }) },
       { key: 'canonique', label: 'forme canonique', kind: 'value', text: pair(cr, core.degrees(ct)) },

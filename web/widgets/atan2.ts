@@ -5,7 +5,7 @@
 import { fr } from '../format.mjs';
 import { angles, caseOf } from './atan2.model.mjs';
 import type { S } from './atan2.model.mjs';
-import { createPlane2D, type Plane2D, TOUCH_REACH } from './plan-cartesien';
+import { createPlane2D, type Plane2D, TOUCH_REACH, touchHandle } from './plan-cartesien';
 import { arcPoints } from './polaire-2d.model.mjs';
 import type { View, ViewContext, WidgetModule } from './types';
 
@@ -14,8 +14,9 @@ type Atan2View = View<S> & { plane: Plane2D };
 /** Within this distance of an axis (plane units), the dragged point lands on it. */
 const SNAP = 0.2;
 
-function createView({ core, renderer, palette }: ViewContext): Atan2View {
+function createView({ core, renderer, canvas, palette }: ViewContext): Atan2View {
   const plane = createPlane2D(renderer, palette, (p) => [p.text, p.text]);
+  const handle = touchHandle(canvas);
   return {
     plane,
     render(state: S) {
@@ -24,13 +25,27 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
       const { atan2, arctan, wrong } = angles(state, core);
       const origin = caseOf(x, y) === 0;
       plane.begin();
-      for (const [q, at] of [
-        ['I', [3.3, 3.5]],
-        ['II', [-3.3, 3.5]],
-        ['III', [-3.3, -3.5]],
-        ['IV', [3.3, -3.5]],
-      ] as [string, number[]][])
-        plane.tag(`q${q}`, q, at, p.muted, 1.1);
+      // each quadrant's name in its corner, or nearer an axis when a ray would run through it
+      const rays = arctan === null ? [atan2] : [atan2, arctan];
+      const hit = (at: number[], within = 14) =>
+        rays.some((t) => {
+          const d = Math.abs(core.degrees(core.cartesianToPolar(at[0], at[1])[1] - t)) % 360;
+          return Math.min(d, 360 - d) < within;
+        });
+      // « O » below left of the pole, or in the first free corner round it
+      const corners = [
+        [-0.28, -0.3],
+        [0.28, -0.3],
+        [-0.28, 0.3],
+      ];
+      plane.origin(origin ? corners[0] : (corners.find((c) => !hit(c, 25)) ?? corners[0]));
+      for (const [q, at, aside] of [
+        ['I', [3.3, 3.5], [3.9, 1.5]],
+        ['II', [-3.3, 3.5], [-3.9, 1.5]],
+        ['III', [-3.3, -3.5], [-3.9, -1.5]],
+        ['IV', [3.3, -3.5], [3.9, -1.5]],
+      ] as [string, number[], number[]][])
+        plane.tag(`q${q}`, q, hit(at) ? aside : at, p.muted, 1.1);
       // atan2: solid ray, arc, name at the end of the ray
       // the rays reach P even in a corner of the grid
       const r = core.cartesianToPolar(x, y)[0];
@@ -48,7 +63,7 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
           p.accent,
           0.9,
         );
-      } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.2, 0.4], p.accent, 0.9);
+      } else plane.tag('atan2', 'atan2(0, 0) = 0', [2.6, 0.5], p.accent, 0.9);
       // arctan(y/x): dashed, red and named « faux » when it misses P
       if (arctan !== null) {
         const color = wrong ? p.axisX : p.accent2;
@@ -56,9 +71,10 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
         const name = wrong ? 'arctan(y/x)\u00a0: faux' : 'arctan(y/x)\u00a0: juste';
         plane.tagBeside('arctan', name, core.polarToCartesian(2.6, arctan), core.polarToCartesian(1, arctan), -1, color, 0.9);
       } else {
-        plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.2, -0.45] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
+        plane.tag('arctan', 'arctan(y/x)\u00a0: indéfini', origin ? [-2.3, -1] : [2.1, y > 0 ? -0.45 : 0.45], p.axisX, 0.9);
       }
       plane.dot('P', [x, y], 0.13, p.accent2);
+      handle.place(x, y, plane.camera);
       // P's name across atan2's ray from atan2's name
       if (!origin) plane.tagBeside('P', 'P', core.polarToCartesian(r + 0.2, atan2), core.polarToCartesian(1, atan2), -1, p.accent2, 1.15);
       else plane.tag('P', 'P', [0.3, 0.32], p.accent2, 1.15);
@@ -67,7 +83,10 @@ function createView({ core, renderer, palette }: ViewContext): Atan2View {
     },
     resize: plane.resize,
     repaint: plane.repaint,
-    dispose: plane.dispose,
+    dispose() {
+      handle.dispose();
+      plane.dispose();
+    },
   };
 }
 

@@ -17,6 +17,7 @@ import {
 } from 'three';
 import model, { COMMON, arc, radianMarks, windRadius } from './unites-angles.model.mjs';
 import type { S as AngleState } from './unites-angles.model.mjs';
+import { touchHandle } from './plan-cartesien';
 import { disposeScene, label, ribbon, type Palette } from './scene';
 import type { Pose, View, ViewContext, WidgetModule } from './types';
 
@@ -30,7 +31,8 @@ type Band = Mesh<BufferGeometry, MeshBasicMaterial>;
 
 const v3 = (p: ArrayLike<number>) => new Vector3(p[0], p[1], 0);
 
-function createView({ core, renderer, palette }: ViewContext): AngleView {
+function createView({ core, renderer, canvas, palette }: ViewContext): AngleView {
+  const handle = touchHandle(canvas);
   const scene = new Scene();
   const camera = new OrthographicCamera(-HALF, HALF, HALF, -HALF, -10, 10);
   camera.position.z = 5;
@@ -146,7 +148,8 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       marks.forEach((m, i) => {
         m.visible = ticks[i].visible = i < ks.length;
         if (!m.visible) return;
-        m.position.copy(v3(core.polarToCartesian(r + 0.5, ks[i])));
+        // on a small circle the names stand further out, clear of O, A and the point
+        m.position.copy(v3(core.polarToCartesian(Math.max(r + 0.5, 1.35), ks[i])));
         set(ticks[i], ribbon([v3(core.polarToCartesian(r - 0.14, ks[i])), v3(core.polarToCartesian(r + 0.14, ks[i]))], half(1.6)));
       });
       const A = v3([r, 0]);
@@ -154,6 +157,7 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       set(b.oa, ribbon([new Vector3(), A], half(1.8)));
       set(b.ob, ribbon([new Vector3(), B], half(1.2)));
       point.position.copy(B);
+      handle.place(B.x, B.y, camera, TOUCH_REACH);
       pole.position.set(0, 0, 0);
       // the copy of OA being wound onto the circle from A
       b.wound.visible = b.straight.visible = winding;
@@ -166,16 +170,28 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       const L = labels;
       L.x.position.set(AXIS - 0.85, -0.62, 0);
       L.y.position.set(0.25, AXIS - 0.1, 0);
-      L.sense.position.set(-HALF + 1.95, HALF - 0.25, 0);
+      // flush with the left edge, clear of the y axis' arrow
+      L.sense.position.set(camera.left + L.sense.scale.x / 2 + 0.12, camera.top - 0.25, 0);
       L.o.position.set(-0.25, -0.25, 0);
       L.a.position.copy(A).add(new Vector3(0.16, -0.24, 0));
       // the mark of 6 rad falls just above A's name on a small circle
       L.a.visible = !(ks.length === MARKS && r < 1.6);
       L.r.position.set(r / 2, -0.25, 0);
-      L.theta.position.copy(v3(core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5))));
+      L.r.visible = r >= 1;
+      // θ and s on the bisector of the angle, nudged off the axes (θ below the x axis, s above it,
+      // when the bisector runs along the negative x axis: θ near a full turn)
+      const tp = core.polarToCartesian(Math.min(0.55, r * 0.45), core.lerp(0, theta, 0.5));
+      if (tp[0] < 0 && Math.abs(tp[1]) < 0.2) {
+        tp[0] = Math.min(tp[0], -0.8);
+        tp[1] = -0.3;
+      }
+      L.theta.position.copy(v3(tp));
       L.theta.visible = state.theta > 12 && r >= 1;
       // s is named at the middle of the arc, inside the circle
-      L.s.position.copy(v3(core.polarToCartesian(r - 0.5, core.lerp(0, theta, 0.5))));
+      const sp = core.polarToCartesian(r * 0.62, core.lerp(0, theta, 0.5));
+      if (Math.abs(sp[1]) < 0.35) sp[1] = 0.35;
+      if (Math.abs(sp[0]) < 0.65) sp[0] = sp[0] < 0 ? -0.65 : 0.65;
+      L.s.position.copy(v3(sp));
       L.s.visible = state.theta > 40 && r >= 1.2;
       L.wound.visible = winding && pose!.u >= 1;
       if (L.wound.visible) L.wound.position.copy(v3(core.polarToCartesian(r + 0.95, 0.5)));
@@ -192,6 +208,7 @@ function createView({ core, renderer, palette }: ViewContext): AngleView {
       paint();
     },
     dispose() {
+      handle.dispose();
       disposeScene(scene);
     },
   };

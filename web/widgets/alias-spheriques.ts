@@ -4,6 +4,7 @@
 // canonicalization (thick), and the fan of headings at the same pitch, which closes on the
 // pole when |p| = 90°.
 import { Scene, Vector3 } from 'three';
+import { frDeg } from '../format.mjs';
 import model, { construction, fan, shownStep } from './alias-spheriques.model.mjs';
 import type { S as AliasState } from './alias-spheriques.model.mjs';
 import { arc } from './spheriques-jeu.model.mjs';
@@ -79,10 +80,23 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
       }
       if (state.eventail) {
         const shown = k > 0 ? rhp : new Float64Array([r, h, pitch]);
-        for (const f of fan(core, shown)) {
-          const q = at(f);
+        const points = fan(core, shown).map((f) => at(f));
+        for (const q of points) {
           live.add(dashed(new Vector3(), q, p.muted, thin * 0.5));
           live.add(dot(q, p.muted, 0.06));
+        }
+        // at a pole the 8 headings land on one point and the fan closes on the radius: the fan
+        // a ninth of the way back towards the horizontal shows the headings still apart
+        if (points.every((q) => q.distanceTo(points[0]) < 1e-6) && Math.abs(shown[0]) > 0.05) {
+          const near = new Float64Array([shown[0], shown[1], core.lerp(shown[2], 0, 1 / 9)]);
+          const open = fan(core, near).map((f) => at(f));
+          for (const q of open) {
+            live.add(dashed(new Vector3(), q, p.muted, thin * 0.4, 0.08));
+            live.add(dot(q, p.muted, 0.05, 0.7));
+          }
+          // the two names on either side of P, clear of its own
+          nameAt(live, `éventail à p = ${frDeg(core.degrees(near[2]), 1)}`, p.muted, P.clone().add(new Vector3(-1.9, 0.1, 0)), grow * 0.8, 0);
+          nameAt(live, 'au pôle, les 8 caps : un seul point', p.text, P.clone().add(new Vector3(2.3, -0.15, 0)), grow * 0.8, 0);
         }
       }
       live.add(path([new Vector3(), P], p.accent2, thin));

@@ -6,16 +6,18 @@ import model from './cylindriques.model.mjs';
 import type { S as CylState } from './cylindriques.model.mjs';
 import { disposeScene, lights, type Palette } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
+import { framing, onTop, scaleLabels } from './spheres';
 import { FRAME, VIEW, arc } from './zup.mjs';
 import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
 type CylView = View<CylState> & { turn(dx: number, dy: number): void };
 
 function createView({ core, renderer, palette }: ViewContext): CylView {
-  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 8.6, [0, 0, 0.5]);
+  const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 9.6, [0, 0, 0]);
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();
+  let axes = new Group();
   let caption = new Caption([FRAME], p.text);
   let last: CylState | null = null;
   let size = { w: 1, h: 1 };
@@ -28,7 +30,8 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     lights(scene);
     // the xy plane's grid: three.js's horizontal plane is the z-up frame's xy plane
     const grid = new GridHelper(6, 6, p.grid, p.grid);
-    scene.add(grid, axesZUp(p));
+    axes = axesZUp(p);
+    scene.add(grid, axes);
     dynamic = new Group();
     scene.add(dynamic);
     caption.dispose();
@@ -43,7 +46,12 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     scene.remove(dynamic);
     disposeScene(dynamic);
     dynamic = new Group();
-    const w = p.weight;
+    // the camera stands back for the corners of the retour square (r up to 4,2, beyond the
+    // grid), and the lines and names grow with it so that they keep their size on screen
+    const k = framing(Math.hypot(r, z), 3);
+    view.setDistance(9.6 * k);
+    scaleLabels(axes, k);
+    const w = p.weight * k;
     // the cylinder r = const, from the xy plane to the point's height
     if (r > 0.02 && Math.abs(z) > 0.02) {
       const shell = new Mesh(
@@ -63,17 +71,25 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     if (r > 0.3 && Math.abs(theta) > 0.05) {
       dynamic.add(
         zTube(
-          arc(core, (s: number) => core.cylindricalToCartesian(0.7, s, 0), 0, theta, 24),
+          arc(core, (s: number) => core.cylindricalToCartesian(0.7 * k, s, 0), 0, theta, 24),
           p.accent,
           0.016 * w,
         ),
       );
-      dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.45, theta / 2, 0), p.accent, 0.3));
+      dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.45 * k, theta / 2, 0), p.accent, 0.3 * k));
     }
-    dynamic.add(zMarker(foot, p.muted, 0.06, dot), zMarker(P, p.accent2, 0.12, dot));
-    dynamic.add(zLabel('P', core.cylindricalToCartesian(r + 0.35, theta, z + 0.25), p.accent2, 0.4));
-    if (r > 0.4) dynamic.add(zLabel('r', core.cylindricalToCartesian(r * 0.65, theta + 0.3, 0), p.accent2, 0.32));
-    if (Math.abs(z) > 0.4) dynamic.add(zLabel('z', core.cylindricalToCartesian(r + 0.3, theta, z / 2), p.accent2, 0.32));
+    dynamic.add(zMarker(foot, p.muted, 0.06 * k, dot), zMarker(P, p.accent2, 0.12 * k, dot));
+    // P's name beyond the point, away from the xy plane (above it when z ≥ 0, below otherwise)
+    const side = z < 0 ? -1 : 1;
+    const tag = zLabel('P', core.cylindricalToCartesian(r + 0.3 * k, theta, z + 0.45 * k * side), p.accent2, 0.4 * k);
+    // drawn over the axes: a P seen behind the origin keeps its name
+    onTop(tag);
+    dynamic.add(tag);
+    // r's name beside its segment, z's beside the vertical, each turned off the radius (a radius
+    // seen end on would pile them up with P's)
+    const beside = (rad: number) => theta + (0.45 * k) / Math.max(rad, 0.6);
+    if (r > 0.4) dynamic.add(zLabel('r', core.cylindricalToCartesian(r * 0.6, beside(r * 0.6), 0), p.accent2, 0.32 * k));
+    if (Math.abs(z) > 0.4) dynamic.add(zLabel('z', core.cylindricalToCartesian(r, beside(r), z / 2), p.accent2, 0.32 * k));
     scene.add(dynamic);
   };
 

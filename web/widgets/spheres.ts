@@ -14,6 +14,7 @@ import {
   type PerspectiveCamera,
   type Scene,
   SphereGeometry,
+  Sprite,
   TubeGeometry,
   Vector3,
   type WebGLRenderer,
@@ -143,4 +144,30 @@ export function sideBySide(
   renderer.setClearColor(background);
   renderer.setScissorTest(false);
   renderer.setViewport(0, 0, width, height);
+}
+
+/**
+ * How far to move the camera back so that a point at distance `r` from the origin stays in a
+ * view framed for `framed`: 1 up to `framed`, then r / framed (a cube of ±3 reaches r ≈ 5,2).
+ */
+export function framing(r: number, framed = 3): number {
+  return Math.max(1, r / framed);
+}
+
+/**
+ * Sets every label (sprite) under `group` to `k` times the size it was made with: the names
+ * keep their size on screen when the camera moves back by `k`.
+ */
+export function scaleLabels(group: Group, k: number): void {
+  group.traverse((o) => {
+    if (!(o instanceof Sprite)) return;
+    if (!o.userData.baseScale) o.userData.baseScale = o.scale.clone();
+    o.scale.copy(o.userData.baseScale).multiplyScalar(k);
+  });
+}
+
+/** Draws a label over everything else (no depth test): a name that the axes must not hide. */
+export function onTop(l: Sprite): void {
+  l.material.depthTest = false;
+  l.renderOrder = 10;
 }

@@ -7,7 +7,21 @@ import { type PerspectiveCamera, Scene, Vector3 } from 'three';
 import model, { arc, toMathFrame } from './spheriques-jeu.model.mjs';
 import type { S as GameState } from './spheriques-jeu.model.mjs';
 import { arrow, at, axes, courseCamera, disposeScene, lights, type Palette } from './scene';
-import { atZUp, coursePoints, dashed, dot, Layer, mathPoints, nameAt, narrowGrow, path, pinned, sideBySide } from './spheres';
+import {
+  atZUp,
+  coursePoints,
+  dashed,
+  dot,
+  framing,
+  Layer,
+  mathPoints,
+  nameAt,
+  narrowGrow,
+  path,
+  pinned,
+  scaleLabels,
+  sideBySide,
+} from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 
 const ARC = 0.8;
@@ -25,19 +39,27 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
   lights(game);
   lights(math);
   let size = { w: 2, h: 1 };
+  // how far the camera stands back: 1 for r ≤ 3, more for the corners of the Cartesian cube
+  let zoom = 1;
+  const place = () => {
+    const next = courseCamera(core, -40, 28, (camera.aspect < 0.75 ? 12 : 9.5) * zoom, [0, 1.3, 0]);
+    next.aspect = camera.aspect;
+    next.updateProjectionMatrix();
+    camera = next;
+  };
 
   let small = 1;
   const build = () => {
     fixed.game.reset();
     fixed.math.reset();
-    fixed.game.add(axes(p, 2.7));
+    fixed.game.add(axes(p, 2.7 * zoom));
     // the math frame's axes, named X, Y, Z: X to the right, Y forward, Z up (right-handed)
     const w = { weight: p.weight };
     // arrow() takes a course direction (drawn through at()): the one that at() puts where atZUp puts v
     const dir = (v: number[]) => [atZUp(v).x, atZUp(v).y, -atZUp(v).z];
-    fixed.math.add(arrow(dir([1, 0, 0]), 2.7, p.axisX, 'X', undefined, { ...w, dash: 'solid' }));
-    fixed.math.add(arrow(dir([0, 1, 0]), 2.7, p.axisY, 'Y', undefined, { ...w, dash: 'dashed' }));
-    fixed.math.add(arrow(dir([0, 0, 1]), 2.7, p.axisZ, 'Z', undefined, { ...w, dash: 'dotted' }));
+    fixed.math.add(arrow(dir([1, 0, 0]), 2.7 * zoom, p.axisX, 'X', undefined, { ...w, dash: 'solid' }));
+    fixed.math.add(arrow(dir([0, 1, 0]), 2.7 * zoom, p.axisY, 'Y', undefined, { ...w, dash: 'dashed' }));
+    fixed.math.add(arrow(dir([0, 0, 1]), 2.7 * zoom, p.axisZ, 'Z', undefined, { ...w, dash: 'dotted' }));
     // the titles: shorter on a narrow half (a phone), where each view is under 300 pixels wide
     const narrow = small > 1.5;
     // the titles do not grow with the projector's line weight: they would leave the view
@@ -47,6 +69,7 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
       texts.forEach((t, i) =>
         layer.add(pinned(t, p.text, camera, [-0.94, 0.88 - (i ? step * (i + 0.2) : 0)], (i ? 0.22 : 0.3) * titleGrow)),
       );
+    for (const axis of [...fixed.game.children, ...fixed.math.children]) scaleLabels(axis as Layer, zoom);
     lines(fixed.game, narrow ? ['Jeux', 'main gauche', 'y en haut'] : ['Jeux (le cours)', 'main gauche, y vers le haut', 'z vers l’avant']);
     lines(
       fixed.math,
@@ -58,8 +81,14 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
   return {
     render(state: GameState) {
       const c = model.compute(state, core);
-      const thick = 0.022 * p.weight;
-      const grow = (1 + (p.weight - 1) * 0.3) * small;
+      const z = framing(c.r);
+      if (z !== zoom) {
+        zoom = z;
+        place();
+        build();
+      }
+      const thick = 0.022 * p.weight * zoom;
+      const grow = (1 + (p.weight - 1) * 0.3) * small * zoom;
       const v = [c.x, c.y, c.z];
       const P = at(v);
       const foot = at([c.x, 0, c.z]);
@@ -73,8 +102,8 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
       gameLayer.add(path([new Vector3(), P], p.accent2, thick));
       gameLayer.add(dashed(P, foot, p.muted, thick * 0.7));
       gameLayer.add(dashed(new Vector3(), foot, p.muted, thick * 0.7));
-      const heading = coursePoints(arc((t) => core.sphericalHpToCartesian(ARC * 1.3, core.lerp(0, c.h, t), 0)));
-      const pitch = coursePoints(arc((t) => core.sphericalHpToCartesian(ARC, c.h, core.lerp(0, c.p, t))));
+      const heading = coursePoints(arc((t) => core.sphericalHpToCartesian(ARC * 1.3 * zoom, core.lerp(0, c.h, t), 0)));
+      const pitch = coursePoints(arc((t) => core.sphericalHpToCartesian(ARC * zoom, c.h, core.lerp(0, c.p, t))));
       gameLayer.add(path(heading, p.accent, thick), path(pitch, p.accent, thick));
       gameLayer.add(dot(P, p.accent2, 0.11 * grow));
       nameAt(gameLayer, 'P', p.accent2, P, grow);
@@ -92,8 +121,8 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
       mathLayer.add(path([new Vector3(), Pm], p.accent2, thick));
       mathLayer.add(dashed(Pm, footM, p.muted, thick * 0.7));
       mathLayer.add(dashed(new Vector3(), footM, p.muted, thick * 0.7));
-      const theta = mathPoints(arc((t) => core.sphericalToCartesian(ARC * 1.3, core.lerp(0, c.theta, t), core.radians(90))));
-      const phi = mathPoints(arc((t) => core.sphericalToCartesian(ARC, c.theta, core.lerp(0, c.phi, t))));
+      const theta = mathPoints(arc((t) => core.sphericalToCartesian(ARC * 1.3 * zoom, core.lerp(0, c.theta, t), core.radians(90))));
+      const phi = mathPoints(arc((t) => core.sphericalToCartesian(ARC * zoom, c.theta, core.lerp(0, c.phi, t))));
       mathLayer.add(path(theta, p.accent, thick), path(phi, p.accent, thick));
       mathLayer.add(dot(Pm, p.accent2, 0.11 * grow));
       nameAt(mathLayer, 'P', p.accent2, Pm, grow);
@@ -106,10 +135,7 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
       small = narrowGrow(w / 2);
       camera.aspect = w / 2 / h;
       // a narrow half (a phone) needs the camera further back to keep the sphere in sight
-      const next = courseCamera(core, -40, 28, camera.aspect < 0.75 ? 12 : 9.5, [0, 1.3, 0]);
-      next.aspect = camera.aspect;
-      next.updateProjectionMatrix();
-      camera = next;
+      place();
       build();
     },
     repaint(next: Palette) {

@@ -8,6 +8,7 @@ import type { S as SphState } from './spheriques.model.mjs';
 import { atZUp, disposeScene, lights, type Palette } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
 import { FRAME, VIEW, arc } from './zup.mjs';
+import { framing, onTop, scaleLabels } from './spheres';
 import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
 type SphView = View<SphState> & { turn(dx: number, dy: number): void };
@@ -19,6 +20,7 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();
+  let axes = new Group();
   let caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text);
   let last: SphState | null = null;
   let size = { w: 1, h: 1 };
@@ -29,7 +31,8 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     disposeScene(scene);
     scene = new Scene();
     lights(scene);
-    scene.add(new GridHelper(6, 6, p.grid, p.grid), axesZUp(p, 3));
+    axes = axesZUp(p, 3);
+    scene.add(new GridHelper(6, 6, p.grid, p.grid), axes);
     dynamic = new Group();
     scene.add(dynamic);
     caption.dispose();
@@ -44,7 +47,12 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     scene.remove(dynamic);
     disposeScene(dynamic);
     dynamic = new Group();
-    const w = p.weight;
+    // the camera stands back for the corners of the Cartesian cube (r up to 5,2), and the
+    // lines and names grow with it so that they keep their size on screen
+    const k = framing(c.r);
+    view.setDistance(9.6 * k);
+    scaleLabels(axes, k);
+    const w = p.weight * k;
     const on = (r: number, t: number, f: number) => core.sphericalToCartesian(r, t, f);
     if (c.r > 0.05) {
       const ball = new Mesh(
@@ -83,26 +91,29 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     if (Math.abs(c.theta) > 0.05) {
       dynamic.add(
         zTube(
-          arc(core, (s: number) => on(0.8, s, HALF_PI), 0, c.theta, 24),
+          arc(core, (s: number) => on(0.8 * k, s, HALF_PI), 0, c.theta, 24),
           p.accent,
           0.018 * w,
         ),
       );
-      dynamic.add(zLabel('θ', on(1.1, c.theta / 2, HALF_PI), p.accent, 0.36));
+      dynamic.add(zLabel('θ', on(1.1 * k, c.theta / 2, HALF_PI), p.accent, 0.36 * k));
     }
     if (c.phi > 0.05 && c.r > 0.05) {
       dynamic.add(
         zTube(
-          arc(core, (s: number) => on(1, c.theta, s), 0, c.phi, 24),
+          arc(core, (s: number) => on(k, c.theta, s), 0, c.phi, 24),
           p.accent,
           0.018 * w,
         ),
       );
-      dynamic.add(zLabel('φ', on(1.3, c.theta, c.phi / 2), p.accent, 0.36));
+      dynamic.add(zLabel('φ', on(1.3 * k, c.theta, c.phi / 2), p.accent, 0.36 * k));
     }
-    dynamic.add(zMarker(P, p.accent2, 0.12, dot));
-    const tag = zLabel('P', P, p.accent2, 0.42);
-    tag.position.add(atZUp(on(0.35, c.theta, c.phi)));
+    dynamic.add(zMarker(P, p.accent2, 0.12 * k, dot));
+    const tag = zLabel('P', P, p.accent2, 0.42 * k);
+    // beyond P and a little above it: a P seen behind the origin keeps its name clear of the
+    // axes, drawn over them
+    tag.position.add(atZUp(on(0.35 * k, c.theta, c.phi))).add(atZUp([0, 0, 0.3 * k]));
+    onTop(tag);
     dynamic.add(tag);
     scene.add(dynamic);
   };

@@ -54,7 +54,9 @@ const model = {
     p: {
       kind: 'range',
       label: 'p, tangage de la caméra (positif\u00a0: elle regarde vers le bas)',
-      min: -20,
+      // −3° at least: the camera stays above the ground (y = −0,5) at every distance up to 9,
+      // since C is at the height d sin p above T and 9 sin 3° ≈ 0,47
+      min: -3,
       max: 85,
       step: 1,
       default: 30,

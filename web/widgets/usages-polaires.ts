@@ -23,7 +23,7 @@ import {
 } from 'three';
 import model, { BOXES, GROUND, TARGET, globe, orbit } from './usages-polaires.model.mjs';
 import type { S as UsageState } from './usages-polaires.model.mjs';
-import { at, courseCamera, disposeScene, label, lights, orient, type Palette, segment, tube } from './scene';
+import { at, axes, courseCamera, disposeScene, label, lights, orient, type Palette, segment, tube } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
 import { arc } from './zup.mjs';
 import { axesZUp, Caption, zLabel, zMarker, zTube } from './zup-view';
@@ -109,6 +109,8 @@ function createView({ core, renderer, palette }: ViewContext): UsageView {
     const tLabel = label('T', p.accent, 0.4);
     tLabel.position.copy(at(TARGET)).add(new Vector3(0.25, 0.3, 0));
     world.add(target, tLabel);
+    // the course frame at the target (left-handed, y up), z named as the heading h = 0: h turns from it, p from the horizontal
+    world.add(axes(p, 2.4, ['x', 'y', 'z (h = 0)']));
     glyph = cameraGlyph(p);
     moving = new Group();
     world.add(glyph, moving);

@@ -27,7 +27,9 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
 
   const place = (d: Dim) => {
     const far = aspect < 1 ? 1.25 : 1;
-    camera = d === 'plan' ? courseCamera(core, 0, 0, 13.5 * far, [0, 0.5, 0]) : courseCamera(core, -40, 28, 10 * far, [0.3, 0.6, 0.4]);
+    // framed for the longest vector (L = 4) in every direction, with its name beyond the tip,
+    // the origin a little below the middle so that a vector up stays under the title
+    camera = d === 'plan' ? courseCamera(core, 0, 0, 16 * far, [0, 0.8, 0]) : courseCamera(core, -40, 28, 15 * far, [0, 1.2, 0]);
     camera.aspect = aspect;
     camera.updateProjectionMatrix();
   };
@@ -73,7 +75,9 @@ function createView({ core, renderer, palette }: ViewContext): View<VectorState>
         const k = name === 'x' ? 0 : name === 'y' ? 1 : 2;
         const mid = A.clone().lerp(B, 0.5);
         // beside its segment, away from the axis of the same name
-        const shift = name === 'x' ? new Vector3(-0.3, -0.4, 0) : name === 'z' ? new Vector3(0.9, -0.1, 0) : new Vector3(0.6, 0, 0);
+        // y's name on the far side of its segment from the origin: the vector's line runs on the near side
+        const out = A.x < -1e-9 ? -1 : 1;
+        const shift = name === 'x' ? new Vector3(-0.3, -0.4, 0) : name === 'z' ? new Vector3(0.9, -0.1, 0) : new Vector3(0.95 * out, 0, 0);
         nameAt(live, `${name} = ${fr(v[k], 2)}`, c, mid.add(shift), grow, 0);
       }
       // the arrow along the unit direction (the same state with L = 1), as long as the vector

@@ -100,6 +100,14 @@ export class TurnableCamera {
     this.camera = this.place();
     this.setAspect(aspect);
   }
+  /** Moves the camera to `distance` from the target, looking the same way. */
+  setDistance(distance: number): void {
+    if (distance === this.distance) return;
+    this.distance = distance;
+    const aspect = this.camera.aspect;
+    this.camera = this.place();
+    this.setAspect(aspect);
+  }
   setAspect(aspect: number): void {
     this.camera.aspect = aspect;
     this.camera.updateProjectionMatrix();

@@ -94,9 +94,11 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
             live.add(dashed(new Vector3(), q, p.muted, thin * 0.4, 0.08));
             live.add(dot(q, p.muted, 0.05, 0.7));
           }
-          // the two names on either side of P, clear of its own
-          nameAt(live, `éventail à p = ${frDeg(core.degrees(near[2]), 1)}`, p.muted, P.clone().add(new Vector3(-1.9, 0.1, 0)), grow * 0.8, 0);
-          nameAt(live, 'au pôle, les 8 caps : un seul point', p.text, P.clone().add(new Vector3(2.3, -0.15, 0)), grow * 0.8, 0);
+          // two lines under P on screen, clear of its name
+          const down = new Vector3(0, -1, 0).applyQuaternion(camera.quaternion);
+          const under = (k: number) => P.clone().addScaledVector(down, k);
+          nameAt(live, 'au pôle, les 8 caps\u00a0: un seul point', p.text, under(0.62), grow * 0.8, 0);
+          nameAt(live, `(fins pointillés\u00a0: l’éventail à p = ${frDeg(core.degrees(near[2]), 1)})`, p.muted, under(0.98), grow * 0.8, 0);
         }
       }
       live.add(path([new Vector3(), P], p.accent2, thin));

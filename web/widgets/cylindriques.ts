@@ -4,9 +4,9 @@
 import { CylinderGeometry, DoubleSide, GridHelper, Group, Mesh, MeshLambertMaterial, Scene, SphereGeometry } from 'three';
 import model from './cylindriques.model.mjs';
 import type { S as CylState } from './cylindriques.model.mjs';
-import { disposeScene, lights, type Palette } from './scene';
+import { atZUp, disposeScene, lights, type Palette } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
-import { framing, onTop, scaleLabels } from './spheres';
+import { clearOf, framing, onTop, scaleLabels } from './spheres';
 import { FRAME, VIEW, arc } from './zup.mjs';
 import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
@@ -79,10 +79,9 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
       dynamic.add(zLabel('θ', core.cylindricalToCartesian(0.45 * k, theta / 2, 0), p.accent, 0.3 * k));
     }
     dynamic.add(zMarker(foot, p.muted, 0.06 * k, dot), zMarker(P, p.accent2, 0.12 * k, dot));
-    // P's name beyond the point, away from the xy plane (above it when z ≥ 0, below otherwise)
-    const side = z < 0 ? -1 : 1;
-    const tag = zLabel('P', core.cylindricalToCartesian(r + 0.3 * k, theta, z + 0.45 * k * side), p.accent2, 0.4 * k);
-    // drawn over the axes: a P seen behind the origin keeps its name
+    // P's name beyond the point as seen on screen (below it when P is behind the origin), drawn over the axes
+    const tag = zLabel('P', P, p.accent2, 0.4 * k);
+    tag.position.copy(clearOf(atZUp(P), view.camera, 0.5 * k));
     onTop(tag);
     dynamic.add(tag);
     // r's name beside its segment, z's beside the vertical, each turned off the radius (a radius

@@ -171,3 +171,16 @@ export function onTop(l: Sprite): void {
   l.material.depthTest = false;
   l.renderOrder = 10;
 }
+
+/**
+ * Where to put the name of a point at three.js `position`: `away` further from the origin as
+ * seen on screen (across the camera's line of sight), or below the point when it stands
+ * almost in line with the origin (a point behind the origin would have its name on the axes).
+ */
+export function clearOf(position: Vector3, camera: Camera, away: number): Vector3 {
+  const forward = camera.getWorldDirection(new Vector3());
+  const across = position.clone().addScaledVector(forward, -position.dot(forward));
+  const down = new Vector3(0, -1, 0).applyQuaternion(camera.quaternion);
+  const dir = across.length() > 0.3 * position.length() && across.length() > 1e-6 ? across.normalize() : down;
+  return position.clone().addScaledVector(dir, away);
+}

@@ -8,7 +8,7 @@ import type { S as SphState } from './spheriques.model.mjs';
 import { atZUp, disposeScene, lights, type Palette } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
 import { FRAME, VIEW, arc } from './zup.mjs';
-import { framing, onTop, scaleLabels } from './spheres';
+import { clearOf, framing, onTop, scaleLabels } from './spheres';
 import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
 type SphView = View<SphState> & { turn(dx: number, dy: number): void };
@@ -110,9 +110,8 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     }
     dynamic.add(zMarker(P, p.accent2, 0.12 * k, dot));
     const tag = zLabel('P', P, p.accent2, 0.42 * k);
-    // beyond P and a little above it: a P seen behind the origin keeps its name clear of the
-    // axes, drawn over them
-    tag.position.add(atZUp(on(0.35 * k, c.theta, c.phi))).add(atZUp([0, 0, 0.3 * k]));
+    // beyond P as seen on screen (below it when P is behind the origin), drawn over the axes
+    tag.position.copy(clearOf(atZUp(P), view.camera, 0.45 * k));
     onTop(tag);
     dynamic.add(tag);
     scene.add(dynamic);

@@ -98,7 +98,16 @@ function createView({ core, renderer, palette }: ViewContext): View<AliasState> 
           const down = new Vector3(0, -1, 0).applyQuaternion(camera.quaternion);
           const under = (k: number) => P.clone().addScaledVector(down, k);
           nameAt(live, 'au pôle, les 8 caps\u00a0: un seul point', p.text, under(0.62), grow * 0.8, 0);
-          nameAt(live, `(fins pointillés\u00a0: l’éventail à p = ${frDeg(core.degrees(near[2]), 1)})`, p.muted, under(0.98), grow * 0.8, 0);
+          // on a phone the second line would land on the legend: the fine dashes speak for themselves
+          if (small < 1.3)
+            nameAt(
+              live,
+              `(fins pointillés\u00a0: l’éventail à p = ${frDeg(core.degrees(near[2]), 1)})`,
+              p.muted,
+              under(0.98),
+              grow * 0.8,
+              0,
+            );
         }
       }
       live.add(path([new Vector3(), P], p.accent2, thin));

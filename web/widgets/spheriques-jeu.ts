@@ -39,10 +39,11 @@ function createView({ core, renderer, palette }: ViewContext): View<GameState> {
   lights(game);
   lights(math);
   let size = { w: 2, h: 1 };
-  // how far the camera stands back: 1 for r ≤ 3, more for the corners of the Cartesian cube
+  // how far the camera stands back: 1 for r ≤ 3, more for the corners of the Cartesian cube;
+  // the view then looks lower, to the middle of the larger sphere (a P far below stays in sight)
   let zoom = 1;
   const place = () => {
-    const next = courseCamera(core, -40, 28, (camera.aspect < 0.75 ? 12 : 9.5) * zoom, [0, 1.3, 0]);
+    const next = courseCamera(core, -40, 28, (camera.aspect < 0.75 ? 12 : 9.5) * zoom, [0, Math.max(0, 1.3 * (2 - zoom)), 0]);
     next.aspect = camera.aspect;
     next.updateProjectionMatrix();
     camera = next;

@@ -32,9 +32,9 @@ const model = {
   fields: {
     r: { kind: 'range', label: 'r (distance signée)', min: -4, max: 4, step: 0.1, default: 2.5, unit: '' },
     theta: { kind: 'range', label: 'θ (angle depuis l’axe polaire)', min: -360, max: 360, step: 1, default: 40, unit: 'deg' },
-    kmin: { kind: 'range', label: 'k le plus petit', min: -4, max: 0, step: 1, default: -1, unit: '' },
-    kmax: { kind: 'range', label: 'k le plus grand', min: 0, max: 4, step: 1, default: 2, unit: '' },
-    k: { kind: 'range', label: 'alias mis en avant (k)', min: -4, max: 4, step: 1, default: 1, unit: '' },
+    kmin: { kind: 'range', label: 'k le plus petit', min: -4, max: 0, step: 1, default: -1, unit: '', integer: true },
+    kmax: { kind: 'range', label: 'k le plus grand', min: 0, max: 4, step: 1, default: 2, unit: '', integer: true },
+    k: { kind: 'range', label: 'alias mis en avant (k)', min: -4, max: 4, step: 1, default: 1, unit: '', integer: true },
   },
   groups: [
     { legend: 'Le point (r\u00a0; θ)', keys: ['r', 'theta'] },

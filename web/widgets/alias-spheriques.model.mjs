@@ -5,8 +5,7 @@
 // point (a fan of headings); the canonical form step by step, from the core's
 // canonicalSphericalHpSteps. Every number from the core.
 import { fr, frDeg, frTuple } from '../format.mjs';
-import { arc } from './spheriques-jeu.model.mjs';
-import { axes3d, circle, polyline, svgDocument, text, view3d } from './svg.mjs';
+import { arc, axes3d, circle, polyline, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ r: number, h: number, p: number, etape: number, eventail: boolean }} S  angles in degrees */
@@ -85,7 +84,16 @@ const model = {
     r: { kind: 'range', label: 'r (négatif\u00a0: reculer)', min: -3, max: 3, step: 0.1, default: 2, unit: '' },
     h: { kind: 'range', label: 'h, cap', min: -540, max: 540, step: 1, default: 30, unit: 'deg' },
     p: { kind: 'range', label: 'p, tangage (positif vers le bas)', min: -270, max: 270, step: 1, default: 120, unit: 'deg' },
-    etape: { kind: 'range', label: 'Étape de l’algorithme affichée (0 = départ)', min: 0, max: LAST, step: 1, default: 0, unit: '' },
+    etape: {
+      kind: 'range',
+      label: 'Étape de l’algorithme affichée (0 = départ)',
+      min: 0,
+      max: LAST,
+      step: 1,
+      default: 0,
+      unit: '',
+      integer: true,
+    },
     eventail: { kind: 'bool', label: 'Montrer l’éventail des caps h + k × 45° au même tangage', default: false },
   },
   actions: [

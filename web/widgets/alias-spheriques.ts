@@ -7,7 +7,7 @@ import { Scene, Vector3 } from 'three';
 import { frDeg } from '../format.mjs';
 import model, { construction, fan, shownStep } from './alias-spheriques.model.mjs';
 import type { S as AliasState } from './alias-spheriques.model.mjs';
-import { arc } from './spheriques-jeu.model.mjs';
+import { arc } from './svg.mjs';
 import { at, axes, courseCamera, disposeScene, lights, type Palette } from './scene';
 import { coursePoints, dashed, dot, Layer, nameAt, narrowGrow, path, pinned } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';

@@ -9,7 +9,7 @@
 // never divides by zero. The case a point falls into is read from the signs of x and y (a
 // sign test, no formula): −0 counts as « y ≥ 0 », as the core's atan2(−0, −1) = +π does.
 import { fr, frDeg } from '../format.mjs';
-import { arcPoints } from './polaire-2d.model.mjs';
+import { arcPoints } from './polar-construction.mjs';
 import { circle, line, polyline, svgDocument, text } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */

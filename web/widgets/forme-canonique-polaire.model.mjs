@@ -74,7 +74,16 @@ const model = {
       default: -720,
       unit: 'deg',
     },
-    etape: { kind: 'range', label: 'étape affichée (0\u00a0: le couple saisi)', min: 0, max: LAST, step: 1, default: LAST, unit: '' },
+    etape: {
+      kind: 'range',
+      label: 'étape affichée (0\u00a0: le couple saisi)',
+      min: 0,
+      max: LAST,
+      step: 1,
+      default: LAST,
+      unit: '',
+      integer: true,
+    },
   },
   groups: [{ legend: 'Le couple (r\u00a0; θ) à mettre en forme canonique', keys: ['r', 'theta'] }],
   actions: [

@@ -2,7 +2,10 @@
 // polaire-2d: a point of the plane in polar coordinates (r, θ). The model: the state, what the
 // core computes from it, and the poster. Shared by the build (static figure) and the browser.
 import { fr, frDeg } from '../format.mjs';
+import { arcPoints } from './polar-construction.mjs';
 import { circle, line, polyline, svgDocument, text } from './svg.mjs';
+
+export { arcPoints };
 
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ r: number, theta: number, unit: 'deg' | 'rad' }} S  r, θ in degrees, the unit shown */
@@ -10,22 +13,6 @@ import { circle, line, polyline, svgDocument, text } from './svg.mjs';
 /** The angle as the chosen unit shows it. */
 export function angleText(/** @type {S} */ state, /** @type {Core} */ core) {
   return state.unit === 'rad' ? `${fr(core.radians(state.theta), 4)}\u00a0rad` : frDeg(state.theta, 1);
-}
-
-/**
- * Points of the angle arc, from the polar axis to θ (degrees), at radius `radius`.
- * @param {number} thetaDeg
- * @param {Core} core
- * @param {number} radius
- */
-export function arcPoints(thetaDeg, core, radius, n = 32) {
-  const theta = core.radians(thetaDeg);
-  const pts = [];
-  for (let i = 0; i <= n; i++) {
-    const [x, y] = core.polarToCartesian(radius, core.lerp(0, theta, i / n));
-    pts.push([x, y]);
-  }
-  return pts;
 }
 
 /** @type {import('./types').Model<S, { r: number, theta: number, x: number, y: number }>} */

@@ -5,7 +5,7 @@
 // « cartésiennes → polaires »: the reader sets x and y, the core gives the canonical (r ; θ)
 // (cartesianToPolar: r = hypot(x, y), θ = atan2(y, x)), drawn as the hypotenuse and the arc.
 import { fr, frDeg } from '../format.mjs';
-import { arcPoints } from './polaire-2d.model.mjs';
+import { arcPoints } from './polar-construction.mjs';
 import { circle, line, polyline, svgDocument, text } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */

@@ -118,3 +118,19 @@ function arrowHead(/** @type {ReturnType<typeof construction>} */ c, /** @type {
     [tx - ax + ay * 0.5, ty - ay - ax * 0.5],
   ];
 }
+
+/**
+ * Points of the angle arc, from the polar axis to θ (degrees), at radius `radius`.
+ * @param {number} thetaDeg
+ * @param {Core} core
+ * @param {number} radius
+ */
+export function arcPoints(thetaDeg, core, radius, n = 32) {
+  const theta = core.radians(thetaDeg);
+  const pts = [];
+  for (let i = 0; i <= n; i++) {
+    const [x, y] = core.polarToCartesian(radius, core.lerp(0, theta, i / n));
+    pts.push([x, y]);
+  }
+  return pts;
+}

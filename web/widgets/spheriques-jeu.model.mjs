@@ -9,7 +9,8 @@
 // same point has (X ; Y ; Z) = (x ; z ; y): y and z exchanged, a relabelling and no arithmetic.
 // Its angles are then θ = 90° − h (up to a whole turn) and φ = 90° + p.
 import { fr, frDeg, frTuple } from '../format.mjs';
-import { circle, line, polyline, svgDocument, text, view3d, AXIS_DASH } from './svg.mjs';
+import { hpArcs } from './game-frame.mjs';
+import { arc, circle, line, polyline, svgDocument, text, view3d, AXIS_DASH } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ mode: 'spherique' | 'cartesien', r: number, h: number, p: number, x: number, y: number, z: number }} S  angles in degrees */
@@ -27,31 +28,6 @@ export const toMathFrame = (v) => new Float64Array([v[0], v[2], v[1]]);
  * @param {V} v
  */
 export const fromMathFrame = (v) => new Float64Array([v[0], v[2], v[1]]);
-
-/**
- * Points (game frame) of the arc traced by `f(t)` for t from 0 to 1, flat [x, y, z, …].
- * @param {(t: number) => V} f
- */
-export function arc(f, n = 32) {
-  const out = new Float64Array(3 * (n + 1));
-  for (let i = 0; i <= n; i++) out.set(f(i / n), 3 * i);
-  return out;
-}
-
-/**
- * The heading arc (horizontal, from +z to h) and the pitch arc (from the horizontal to p) of
- * (h ; p), radius `radius`, game frame; angles in radians.
- * @param {Core} core
- * @param {number} h
- * @param {number} p
- * @param {number} radius
- */
-export function hpArcs(core, h, p, radius) {
-  return {
-    heading: arc((t) => core.sphericalHpToCartesian(radius, core.lerp(0, h, t), 0)),
-    pitch: arc((t) => core.sphericalHpToCartesian(radius, h, core.lerp(0, p, t))),
-  };
-}
 
 /**
  * The azimuth arc (in the XY plane, from +X to θ) and the zenith arc (from +Z to φ) of

@@ -4,7 +4,8 @@
 // frame (right-handed, Z up, drawn with `atZUp`): the azimuth arc θ in the XY plane from X, the
 // zenith arc φ from Z. The same spot of space in both: (X ; Y ; Z) = (x ; z ; y).
 import { type PerspectiveCamera, Scene, Vector3 } from 'three';
-import model, { arc, toMathFrame } from './spheriques-jeu.model.mjs';
+import model, { toMathFrame } from './spheriques-jeu.model.mjs';
+import { arc } from './svg.mjs';
 import type { S as GameState } from './spheriques-jeu.model.mjs';
 import { arrow, at, axes, courseCamera, disposeScene, lights, type Palette } from './scene';
 import {

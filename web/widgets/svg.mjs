@@ -71,3 +71,14 @@ export function axes3d(/** @type {(v: ArrayLike<number>) => number[]} */ project
   }
   return out;
 }
+
+/**
+ * Points of the arc traced by `f(t)` (a 3D point, from the core) for t from 0 to 1, flat
+ * [x, y, z, …], n + 1 of them.
+ * @param {(t: number) => ArrayLike<number>} f
+ */
+export function arc(f, n = 32) {
+  const out = new Float64Array(3 * (n + 1));
+  for (let i = 0; i <= n; i++) out.set(f(i / n), 3 * i);
+  return out;
+}

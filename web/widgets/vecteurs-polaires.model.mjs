@@ -5,7 +5,7 @@
 // forward): length L, heading h and pitch p (positive down), then (x ; y ; z) =
 // (L cos p sin h ; −L sin p ; L cos p cos h). Every number from the core.
 import { fr, frDeg, frTuple } from '../format.mjs';
-import { hpArcs } from './spheriques-jeu.model.mjs';
+import { hpArcs } from './game-frame.mjs';
 import { AXIS_DASH, axes3d, circle, line, polyline, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */

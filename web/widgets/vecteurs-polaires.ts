@@ -4,7 +4,8 @@
 // y up); in space it looks at the course's game frame (left-handed, y up, z forward).
 import { MeshLambertMaterial, Scene, Vector3 } from 'three';
 import { fr } from '../format.mjs';
-import { arc, hpArcs } from './spheriques-jeu.model.mjs';
+import { hpArcs } from './game-frame.mjs';
+import { arc } from './svg.mjs';
 import { componentSteps, vector } from './vecteurs-polaires.model.mjs';
 import type { S as VectorState } from './vecteurs-polaires.model.mjs';
 import { arrow, at, axes, courseCamera, disposeScene, lights, type Palette, segment } from './scene';

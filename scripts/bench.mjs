@@ -90,8 +90,10 @@ const pages = [
 // Lighthouse varies from run to run on a shared CPU: each page runs BENCH_RUNS times (3 by
 // default) and the median is printed, with the range of the performance score.
 const runs = Math.max(1, Number(process.env.BENCH_RUNS) || 3);
+// BENCH_PAGES=chapitre-1 measures only the pages whose path holds that text
+const only = process.env.BENCH_PAGES ?? '';
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-for (const p of pages) {
+for (const p of pages.filter((x) => x.includes(only))) {
   const scores = { performance: [], accessibility: [], 'best-practices': [] };
   const failed = new Set();
   for (let i = 0; i < runs; i++) {

@@ -5,22 +5,18 @@ import { CylinderGeometry, DoubleSide, GridHelper, Group, Mesh, MeshLambertMater
 import model from './cylindriques.model.mjs';
 import type { S as CylState } from './cylindriques.model.mjs';
 import { atZUp, disposeScene, lights, type Palette } from './scene';
-import type { View, ViewContext, WidgetModule } from './types';
+import type { ViewContext, WidgetModule } from './types';
 import { clearOf, framing, onTop, scaleLabels } from './spheres';
 import { FRAME, VIEW, arc } from './zup.mjs';
-import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
+import { axesZUp, Caption, TurnableCamera, turnableView, turnDrag, type TurnableView, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
-type CylView = View<CylState> & { turn(dx: number, dy: number): void };
-
-function createView({ core, renderer, palette }: ViewContext): CylView {
+function createView({ core, renderer, palette }: ViewContext): TurnableView<CylState> {
   const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 9.6, [0, 0, 0]);
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();
   let axes = new Group();
   let caption = new Caption([FRAME], p.text);
-  let last: CylState | null = null;
-  let size = { w: 1, h: 1 };
   const dot = new SphereGeometry(1, 20, 14);
 
   const build = (next: Palette) => {
@@ -92,49 +88,22 @@ function createView({ core, renderer, palette }: ViewContext): CylView {
     scene.add(dynamic);
   };
 
-  const frame = () => {
-    renderer.setScissorTest(true);
-    renderer.autoClear = false;
-    renderer.setViewport(0, 0, size.w, size.h);
-    renderer.setScissor(0, 0, size.w, size.h);
-    renderer.clear();
-    renderer.render(scene, view.camera);
-    caption.render(renderer, 0, 0, size.w, size.h);
-  };
-
-  return {
-    render(state) {
-      last = state;
-      draw(state);
-      frame();
-    },
-    resize(w, h) {
-      size = { w, h };
-      view.setAspect(w / h);
-    },
-    repaint(next) {
-      build(next);
-      if (last) draw(last);
-    },
-    turn(dx, dy) {
-      view.turn(dx, dy);
-      frame();
-    },
+  return turnableView<CylState>({
+    renderer,
+    view,
+    scene: () => scene,
+    caption: () => caption,
+    draw,
+    build,
     dispose() {
       disposeScene(scene);
       caption.dispose();
       dot.dispose();
     },
-  };
+  });
 }
 
-const widget: WidgetModule<CylState> = {
-  createView,
-  // dragging turns the view (the state does not change: it is the same point, seen otherwise)
-  drag(_host, e, view) {
-    if (!e.first) (view as CylView).turn(e.dx, e.pointerType === 'touch' ? 0 : e.dy);
-    return null;
-  },
-};
+// dragging turns the view (the state does not change: it is the same point, seen otherwise)
+const widget: WidgetModule<CylState> = { createView, drag: turnDrag };
 
 export default widget;

@@ -6,24 +6,20 @@ import { DoubleSide, GridHelper, Group, Mesh, MeshLambertMaterial, Scene, Sphere
 import model from './spheriques.model.mjs';
 import type { S as SphState } from './spheriques.model.mjs';
 import { atZUp, disposeScene, lights, type Palette } from './scene';
-import type { View, ViewContext, WidgetModule } from './types';
+import type { ViewContext, WidgetModule } from './types';
 import { FRAME, VIEW, arc } from './zup.mjs';
 import { clearOf, framing, onTop, scaleLabels } from './spheres';
-import { axesZUp, Caption, TurnableCamera, zDashed, zLabel, zMarker, zTube } from './zup-view';
-
-type SphView = View<SphState> & { turn(dx: number, dy: number): void };
+import { axesZUp, Caption, TurnableCamera, turnableView, turnDrag, type TurnableView, zDashed, zLabel, zMarker, zTube } from './zup-view';
 
 const HALF_PI = Math.PI / 2;
 
-function createView({ core, renderer, palette }: ViewContext): SphView {
+function createView({ core, renderer, palette }: ViewContext): TurnableView<SphState> {
   const view = new TurnableCamera(core, VIEW.heading, VIEW.pitch, 9.6, [0, 0, 0.2]);
   let p: Palette = palette;
   let scene = new Scene();
   let dynamic = new Group();
   let axes = new Group();
   let caption = new Caption([FRAME, 'méridien (θ fixe) et parallèle (φ fixe) de P'], p.text);
-  let last: SphState | null = null;
-  let size = { w: 1, h: 1 };
   const dot = new SphereGeometry(1, 20, 14);
 
   const build = (next: Palette) => {
@@ -117,49 +113,22 @@ function createView({ core, renderer, palette }: ViewContext): SphView {
     scene.add(dynamic);
   };
 
-  const frame = () => {
-    renderer.setScissorTest(true);
-    renderer.autoClear = false;
-    renderer.setViewport(0, 0, size.w, size.h);
-    renderer.setScissor(0, 0, size.w, size.h);
-    renderer.clear();
-    renderer.render(scene, view.camera);
-    caption.render(renderer, 0, 0, size.w, size.h);
-  };
-
-  return {
-    render(state) {
-      last = state;
-      draw(state);
-      frame();
-    },
-    resize(w, h) {
-      size = { w, h };
-      view.setAspect(w / h);
-    },
-    repaint(next) {
-      build(next);
-      if (last) draw(last);
-    },
-    turn(dx, dy) {
-      view.turn(dx, dy);
-      frame();
-    },
+  return turnableView<SphState>({
+    renderer,
+    view,
+    scene: () => scene,
+    caption: () => caption,
+    draw,
+    build,
     dispose() {
       disposeScene(scene);
       caption.dispose();
       dot.dispose();
     },
-  };
+  });
 }
 
-const widget: WidgetModule<SphState> = {
-  createView,
-  // dragging turns the view (the state does not change: it is the same point, seen otherwise)
-  drag(_host, e, view) {
-    if (!e.first) (view as SphView).turn(e.dx, e.pointerType === 'touch' ? 0 : e.dy);
-    return null;
-  },
-};
+// dragging turns the view (the state does not change: it is the same point, seen otherwise)
+const widget: WidgetModule<SphState> = { createView, drag: turnDrag };
 
 export default widget;

@@ -17,6 +17,7 @@ import {
   type WebGLRenderer,
 } from 'three';
 import type { Core } from '../core/index';
+import type { DragEvent, HostApi, View } from './types';
 import { arrow, atZUp, courseCamera, disposeScene, label, type Palette, segment } from './scene';
 
 /** The z-up axes x, y, z, named, x solid, y dashed, z dotted, from the origin. */
@@ -158,4 +159,61 @@ export class Caption {
   dispose(): void {
     disposeScene(this.scene);
   }
+}
+
+/** A z-up view the reader turns by dragging (the state stays: the same point, seen otherwise). */
+export type TurnableView<S> = View<S> & { turn(dx: number, dy: number): void };
+
+/**
+ * The frame, resize, repaint and turn of a turnable z-up view, around its own drawing: `scene`
+ * and `caption` are read at each frame (a theme change builds them anew), `draw` puts the
+ * state's objects in the scene, `build` the palette's fixed ones.
+ */
+export function turnableView<S>(parts: {
+  renderer: WebGLRenderer;
+  view: TurnableCamera;
+  scene(): Scene;
+  caption(): Caption;
+  draw(state: S): void;
+  build(palette: Palette): void;
+  dispose(): void;
+}): TurnableView<S> {
+  const { renderer, view } = parts;
+  let last: S | null = null;
+  let size = { w: 1, h: 1 };
+  const frame = () => {
+    renderer.setScissorTest(true);
+    renderer.autoClear = false;
+    renderer.setViewport(0, 0, size.w, size.h);
+    renderer.setScissor(0, 0, size.w, size.h);
+    renderer.clear();
+    renderer.render(parts.scene(), view.camera);
+    parts.caption().render(renderer, 0, 0, size.w, size.h);
+  };
+  return {
+    render(state) {
+      last = state;
+      parts.draw(state);
+      frame();
+    },
+    resize(w, h) {
+      size = { w, h };
+      view.setAspect(w / h);
+    },
+    repaint(next) {
+      parts.build(next);
+      if (last) parts.draw(last);
+    },
+    turn(dx, dy) {
+      view.turn(dx, dy);
+      frame();
+    },
+    dispose: parts.dispose,
+  };
+}
+
+/** Dragging a turnable view turns it (a finger only about the vertical: its vertical moves scroll the page). */
+export function turnDrag<S>(_host: HostApi<S>, e: DragEvent, view: View<S>): null {
+  if (!e.first) (view as TurnableView<S>).turn(e.dx, e.pointerType === 'touch' ? 0 : e.dy);
+  return null;
 }

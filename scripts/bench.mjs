@@ -92,6 +92,7 @@ const pages = [
 const runs = Math.max(1, Number(process.env.BENCH_RUNS) || 3);
 // BENCH_PAGES=chapitre-1 measures only the pages whose path holds that text
 const only = process.env.BENCH_PAGES ?? '';
+const details = process.env.BENCH_DETAILS === '1';
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 for (const p of pages.filter((x) => x.includes(only))) {
   const scores = { performance: [], accessibility: [], 'best-practices': [] };
@@ -106,7 +107,13 @@ for (const p of pages.filter((x) => x.includes(only))) {
     const c = result.lhr.categories;
     for (const k of Object.keys(scores)) scores[k].push(Math.round((c[k]?.score ?? 0) * 100));
     for (const a of Object.values(result.lhr.audits))
-      if (a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary') failed.add(a.id);
+      if (a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary') {
+        failed.add(a.id);
+        // BENCH_DETAILS=1 prints each failing element (selector, snippet, Lighthouse's reason) once
+        if (details && i === 0)
+          for (const item of a.details?.items ?? [])
+            console.log(`  ${a.id}: ${item.node?.selector ?? ''} ${item.node?.snippet ?? ''}\n    ${item.node?.explanation ?? ''}`);
+      }
   }
   const perf = scores.performance;
   const range = runs > 1 ? ` (${Math.min(...perf)}–${Math.max(...perf)} sur ${runs})` : '';

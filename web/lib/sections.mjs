@@ -8,6 +8,56 @@ import { toHtml } from 'hast-util-to-html';
 
 /** @typedef {import('hast').ElementContent} Node */
 
+const BLOCKS = new Set(['p', 'li', 'h2', 'h3', 'h4', 'summary', 'tr']);
+const hasClass = (/** @type {Node} */ n, /** @type {string} */ c) =>
+  n.type === 'element' && [n.properties?.className ?? []].flat().includes(c);
+
+/**
+ * What a run of nodes holds, for its height: characters of prose, display formulas, figures and
+ * blocks (paragraphs, items, headings, rows); speaker notes (hidden on the page) left out.
+ * @param {Node[]} nodes
+ */
+function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0 }) {
+  for (const n of nodes) {
+    if (n.type === 'text') m.chars += n.value.replace(/\s+/g, ' ').length;
+    if (n.type !== 'element' || hasClass(n, 'notes-orateur')) continue;
+    if (hasClass(n, 'katex-display')) m.displays++;
+    else if (n.tagName === 'figure') m.figures++;
+    else {
+      if (BLOCKS.has(n.tagName)) m.blocks++;
+      measure(n.children, m);
+    }
+  }
+  return m;
+}
+
+/**
+ * The height a section is given before it is laid out (CSS `contain-intrinsic-size`), in px: an
+ * over-estimate of its height on a 390 px phone, so that a section not yet laid out never lies
+ * over the next one for a tool that measures the page whole (axe, Lighthouse). Fitted on the
+ * lessons of both chapters at 390 px (height ≈ 0,47 px a character + 80 a display formula + 1 000
+ * a figure + 45 a block, within −33 %/+23 %), then × 1,4; checked in tests/e2e/pages.test.ts.
+ * @param {Node[]} nodes
+ */
+export function heightEstimate(nodes) {
+  const m = measure(nodes);
+  const fit = 0.47 * m.chars + 80 * m.displays + 1000 * m.figures + 45 * m.blocks;
+  return Math.max(500, Math.ceil((1.4 * fit) / 100) * 100);
+}
+
+/**
+ * A section carries its estimate as `--cv-h` (px, phone), which global.css turns into its
+ * `contain-intrinsic-size` (× 0,65 on a wide screen, where the text runs about half as tall).
+ * A quiz, whose forms and keys weigh less than prose of the same length, takes 0,6 of it.
+ * @param {import('hast').Element} section
+ */
+const sized = (section) => {
+  const quiz = hasClass(section, 'quiz');
+  const h = heightEstimate(section.children);
+  section.properties.style = `--cv-h: ${quiz ? Math.ceil((0.6 * h) / 100) * 100 : h}`;
+  return section;
+};
+
 const opens = (/** @type {Node} */ n) => n.type === 'element' && (n.tagName === 'h2' || n.tagName === 'h3');
 const standsAlone = (/** @type {Node} */ n) => n.type === 'element' && n.tagName === 'section';
 
@@ -30,5 +80,6 @@ export function sectionize(html) {
     if (current && !standsAlone(node)) current.children.push(node);
     else out.push(node);
   }
+  for (const node of out) if (node.type === 'element' && node.tagName === 'section') sized(node);
   return toHtml({ type: 'root', children: out });
 }

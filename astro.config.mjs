@@ -21,7 +21,8 @@ const base = process.env.BASE_PATH ?? '/';
 // holds): a test build from another content folder (MATHS3D_CONTENT) gets a cache of its own,
 // named after that folder and after the code that renders lessons, so parallel test builds and
 // the real build never read each other's pages, and a changed model is never served stale.
-// (`npm run build` empties node_modules/.astro before each build.)
+// The real build caches in .cache/astro of this checkout (`npm run build` empties it first), not
+// in Astro's default node_modules/.astro, which worktrees sharing one node_modules would share.
 /** The files whose change changes a rendered lesson: the markdown plugins, models, the core. */
 function renderingFiles() {
   const dirs = ['web/markdown', 'web/widgets', 'web/exercises', 'web/core', 'crates/maths3d-wasm/pkg'];
@@ -35,7 +36,7 @@ function cacheKey(contentDir) {
 }
 const cacheDir = process.env.MATHS3D_CONTENT
   ? path.join(os.tmpdir(), `maths3d-astro-cache-${cacheKey(process.env.MATHS3D_CONTENT)}`)
-  : undefined;
+  : path.resolve('.cache/astro');
 
 export default defineConfig({
   srcDir: './web',
@@ -43,7 +44,7 @@ export default defineConfig({
   // MATHS3D_OUT: the sub-path test builds a second site beside dist/
   outDir: process.env.MATHS3D_OUT ?? './dist',
   base,
-  ...(cacheDir ? { cacheDir } : {}),
+  cacheDir,
   trailingSlash: 'always',
   build: { format: 'directory', inlineStylesheets: 'never', assets: 'assets' },
   devToolbar: { enabled: false },

@@ -25,6 +25,8 @@ export default defineConfig({
           exclude: ['tests/e2e/engines/**'],
           fileParallelism: false,
           testTimeout: 120_000,
+          // a readout on a loaded 2-core machine can take more than the default second to follow
+          expect: { poll: { timeout: 5_000 } },
           hookTimeout: 180_000,
         },
       },

@@ -74,7 +74,7 @@ export async function buildSite() {
   const base = process.env.BASE_PATH ?? '/';
   // Astro caches rendered lessons; the widgets' static HTML and the computed values depend on
   // code it does not track (models, the core), so every build renders from scratch.
-  fs.rmSync(path.join(root, 'node_modules/.astro'), { recursive: true, force: true });
+  fs.rmSync(path.join(root, '.cache/astro'), { recursive: true, force: true });
   step(`astro build (base ${base})`, () => run('npx', ['astro', 'build', '--silent']));
   // built outside the project, Astro leaves its content-layer files in the output: not site files
   if (process.env.MATHS3D_OUT) {

@@ -134,3 +134,24 @@ export async function axeViolations(page: Page, exclude: string[] = []): Promise
     );
   }, exclude);
 }
+
+/**
+ * Records every text the figure's status line shows from now on (a timeline's stages can pass
+ * faster than a poll on a loaded machine); `read()` gives them in order, repeats merged.
+ */
+export async function recordStatus(page: Page, id: string): Promise<{ read(): Promise<string[]> }> {
+  const key = `__status_${id.replace(/\W/g, '_')}`;
+  await page.evaluate(
+    ({ sel, key }) => {
+      const el = document.querySelector(sel)!;
+      const log: string[] = [];
+      (window as unknown as Record<string, string[]>)[key] = log;
+      new MutationObserver(() => {
+        const t = el.textContent ?? '';
+        if (log.at(-1) !== t) log.push(t);
+      }).observe(el, { childList: true, characterData: true, subtree: true });
+    },
+    { sel: `figure[data-instance="${id}"] .widget-status`, key },
+  );
+  return { read: () => page.evaluate((k) => [...(window as unknown as Record<string, string[]>)[k]], key) };
+}

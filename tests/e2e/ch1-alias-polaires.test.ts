@@ -2,13 +2,14 @@
 // alias-polaires (a point and its aliases ((−1)ᵏ r ; θ + k·180°)) and forme-canonique-polaire
 // (the canonicalization step by step). Each draws in WebGL, answers the keyboard and French
 // typing with readouts equal to the core's values for the same state, restores its state from
-// the URL hash, and has no axe violation in the light and dark themes. One site, one page for
+// the URL hash (axe in both themes: pages.test.ts). One site, one page for
 // the keyboard checks.
-import type { BrowserContext, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { fr, frDeg, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_LESSON = '/chapitre-1/alias-polaires/';
 const A = 'alias-polaires';
@@ -19,19 +20,10 @@ const pair = (r: number, thetaDeg: number) => `(${fr(r, 2)}\u00a0; ${frDeg(theta
 const xy3 = (v: ArrayLike<number>) => frTuple(v, 3, { fixed: true });
 
 let site: Site;
-let context: BrowserContext;
 let page: Page;
 let watch: Watch;
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w: watch } = await newPage(site));
-  await page.goto(site.url + URL_LESSON, { waitUntil: 'networkidle' });
-  await waitLive(page, A);
-  await waitLive(page, F);
-});
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_LESSON, [A, F], (l) => {
+  ({ site, page, w: watch } = l);
 });
 
 const readout = (id: string, key: string) => page.locator(`figure[data-instance="${id}"] [data-key="${key}"]`);
@@ -193,16 +185,5 @@ describe('the lesson page', () => {
     await expect.poll(() => at(F, 'etat')).toBe(`étape 3\u00a0: ${pair(cr, core.degrees(ct))}`);
     expect(await at(F, 'etat')).toBe('étape 3\u00a0: (3\u00a0; 180°)');
     await c.close();
-  });
-
-  it('has no axe violation, light and dark', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      const { context: c, page: p } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
-      await p.goto(site.url + URL_LESSON, { waitUntil: 'networkidle' });
-      await scrollThrough(p);
-      await waitLive(p, F);
-      expect(await axeViolations(p), `axe (${scheme})`).toEqual([]);
-      await c.close();
-    }
   });
 });

@@ -1,31 +1,23 @@
 // The lesson « Des polaires aux cartésiennes, et retour : la fonction atan2 » and its two
 // widgets: each draws in WebGL, answers the keyboard (APG slider keys, French text entry) and
 // a drag with readouts equal to the core's values for the same state, restores a state from
-// the URL hash, and the page has no axe violation in either theme. One browser, one page.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+// the URL hash (axe in both themes: pages.test.ts). One browser, one page.
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr } from '../../web/format.mjs';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Site, type Watch } from './browser';
+import { touchRule, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-1/cartesiennes-atan2/';
 const PVC = 'polaire-vers-cartesien';
 const A2 = 'atan2';
 
 let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-  await waitLive(page, PVC);
-}, 60_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_PATH, [PVC], (l) => {
+  ({ site, page, w } = l);
 });
 
 const readout = (id: string, key: string) => page.locator(`figure[data-instance="${id}"] [data-key="${key}"]`);
@@ -113,7 +105,7 @@ describe('polaire-vers-cartesien', () => {
   });
 
   it('under a finger: a touch on P drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
-    await touchRule('polaire-vers-cartesien', 'sens=polaire&r=2&theta=0');
+    await touchRule(site, URL_PATH, 'polaire-vers-cartesien', 'sens=polaire&r=2&theta=0');
   }, 60_000);
 
   it('the URL hash restores a state: polaires, r = 2, θ = −120°', async () => {
@@ -193,7 +185,7 @@ describe('atan2', () => {
   });
 
   it('under a finger: a touch on P drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
-    await touchRule('atan2', 'x=2&y=0');
+    await touchRule(site, URL_PATH, 'atan2', 'x=2&y=0');
   }, 60_000);
 
   it('the URL hash restores a state: (−2 ; −2) in quadrant III', async () => {
@@ -211,49 +203,4 @@ describe('the lesson page', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });
-
-  // after the previous test: injecting axe under the page's CSP logs an error (then it is evaluated)
-  it('has no axe violation, light and dark', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(300);
-      const violations = await axeViolations(page);
-      expect(violations, `axe (${scheme})`).toEqual([]);
-    }
-  });
 });
-
-/**
- * Touch rule of the draggable 2D figures: on a phone a finger that lands on the point's touch
- * handle drags it in any direction (straight up included) and the page stays put; a vertical
- * swipe elsewhere on the figure scrolls the page and leaves the state alone.
- */
-async function touchRule(id: string, hash: string) {
-  const { context, page: phone } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  await phone.goto(`${site.url}${URL_PATH}#${id}?${hash}`, { waitUntil: 'networkidle' });
-  await waitLive(phone, id);
-  const figure = phone.locator(`figure[data-instance="${id}"]`);
-  await figure.locator('.widget-controls').scrollIntoViewIfNeeded();
-  const cdp = await context.newCDPSession(phone);
-  const swipe = async (x: number, y: number, dy: number) => {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
-    for (let k = 1; k <= 8; k++)
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * k) / 8 }] });
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-    await phone.waitForTimeout(300);
-  };
-  const readouts = () => figure.locator('.widget-readouts').textContent();
-  const scrollY = () => phone.evaluate(() => window.scrollY);
-  const before = { text: await readouts(), y: await scrollY() };
-  const h = (await figure.locator('.touch-handle').boundingBox())!;
-  await swipe(h.x + h.width / 2, h.y + h.height / 2, -60);
-  const dragged = { text: await readouts(), y: await scrollY() };
-  expect(dragged.text, 'a finger on the point drags it straight up').not.toBe(before.text);
-  expect(dragged.y, `the page does not scroll under the drag (scrollY ${before.y} → ${dragged.y})`).toBe(before.y);
-  const s = (await figure.locator('.widget-stage').boundingBox())!;
-  await swipe(s.x + 25, s.y + s.height - 25, -120);
-  const swiped = { text: await readouts(), y: await scrollY() };
-  expect(swiped.text, 'a swipe away from the point leaves the state').toBe(dragged.text);
-  expect(swiped.y, `a swipe away from the point scrolls the page (scrollY ${dragged.y} → ${swiped.y})`).toBeGreaterThan(dragged.y);
-  await context.close();
-}

@@ -1,29 +1,22 @@
 // Lesson 04 (polaires-3d) and its three widgets: usages-polaires (orbit camera and globe),
 // cylindriques, spheriques. Each draws in WebGL, answers the keyboard (APG slider keys, French
 // text entries) with readouts equal to the core's values for the same state, computed here
-// through the bindings; the URL hash restores a state; the page has no axe violation in either
-// theme; on a phone the figure stays in sight while its last control moves it.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+// through the bindings; the URL hash restores a state (axe in both themes: pages.test.ts); on a phone the figure stays in sight while its last control moves it.
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr, frTuple } from '../../web/format.mjs';
-import { axeViolations, newPage, openSite, scrollThrough, stagePixels, type Site, type Watch } from './browser';
+import { newPage, stagePixels, type Site, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-1/polaires-3d/';
 const IDS = ['usages-polaires', 'cylindriques', 'spheriques'];
 
 let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-});
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_PATH, [], (l) => {
+  ({ site, page, w } = l);
 });
 
 const r = (deg: number) => core.radians(deg);
@@ -165,15 +158,6 @@ describe('the three widgets of polaires-3d', () => {
     await page.mouse.up();
     await expect.poll(async () => Buffer.compare(shot, await fig('cylindriques').locator('canvas').screenshot())).not.toBe(0);
     expect(await readout('cylindriques', 'x').textContent()).toBe(before);
-  });
-
-  it('the page, its widgets live, has no axe violation, light and dark', async () => {
-    await scrollThrough(page);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
-    await page.emulateMedia({ colorScheme: 'light' });
   });
 });
 

@@ -1,30 +1,23 @@
 // The unites-angles widget of the lesson « Coordonnées polaires dans le plan »: it draws with
 // WebGL, answers the keyboard (APG slider keys, French text entries) with readouts equal to the
 // core's values for the same state, snaps to the common angles, winds the radius onto the
-// circle, restores its state from the URL hash, and passes axe in both themes. One browser, one
+// circle, restores its state from the URL hash (axe: pages.test.ts). One browser, one
 // page for the checks that share a state. (polaire-2d is tested in widgets.test.ts.)
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr } from '../../web/format.mjs';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { recordStatus, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { touchRule, useLessonPage } from './lesson';
 
 const ID = 'unites-angles';
 const URL_PATH = '/chapitre-1/polaires-plan/';
 
 let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-  await waitLive(page, ID);
-}, 60_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_PATH, [ID], (l) => {
+  ({ site, page, w } = l);
 });
 
 const fig = () => page.locator(`figure[data-instance="${ID}"]`);
@@ -102,7 +95,7 @@ describe('unites-angles', () => {
     ] as const) {
       await theta.fill(text);
       await theta.press('Enter');
-      await expect.poll(readouts, `after « ${text} »`).toEqual(expected(deg, 2, exact, turn));
+      await expect.poll(readouts, { message: `after « ${text} »` }).toEqual(expected(deg, 2, exact, turn));
     }
     await theta.fill('deux tours');
     await theta.press('Enter');
@@ -134,16 +127,18 @@ describe('unites-angles', () => {
   });
 
   it('under a finger: a touch on the end of the arc drags it straight up without scrolling; a swipe elsewhere scrolls', async () => {
-    await touchRule(ID, 'theta=0&r=2&aimant=0');
+    await touchRule(site, URL_PATH, ID, 'theta=0&r=2&aimant=0');
   }, 60_000);
 
   it('« Enrouler le rayon sur le cercle » says each stage, then clears its status; the state is unchanged', async () => {
     await at('#unites-angles?r=2.5&theta=150');
+    const status = await recordStatus(page, ID);
     await page.getByRole('button', { name: 'Enrouler le rayon sur le cercle' }).click();
-    const status = fig().locator('.widget-status');
-    await expect.poll(() => status.textContent()).toContain('s’enroule sur le cercle');
-    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toContain('aussi long que le rayon');
-    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('');
+    await expect.poll(async () => (await status.read()).at(-1), { timeout: 15_000 }).toBe('');
+    const said = await status.read();
+    const stage = (text: string) => said.findIndex((s) => s.includes(text));
+    expect(stage('s’enroule sur le cercle'), `the stages said: ${JSON.stringify(said)}`).toBeGreaterThanOrEqual(0);
+    expect(stage('aussi long que le rayon'), `in order: ${JSON.stringify(said)}`).toBeGreaterThan(stage('s’enroule sur le cercle'));
     expect(await readouts()).toEqual(expected(150, 2.5, '5π/6', '5/12'));
   });
 
@@ -157,49 +152,4 @@ describe('unites-angles', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });
-
-  it('has no axe violation, light and dark', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      const themed = await newPage(site, { bypassCSP: true, colorScheme: scheme });
-      await themed.page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-      await waitLive(themed.page, ID);
-      expect(await axeViolations(themed.page), `axe (${scheme})`).toEqual([]);
-      await themed.context.close();
-    }
-  }, 60_000);
 });
-
-/**
- * Touch rule of the draggable 2D figures: on a phone a finger that lands on the point's touch
- * handle drags it in any direction (straight up included) and the page stays put; a vertical
- * swipe elsewhere on the figure scrolls the page and leaves the state alone.
- */
-async function touchRule(id: string, hash: string) {
-  const { context, page: phone } = await newPage(site, { viewport: { width: 390, height: 844 }, hasTouch: true, isMobile: true });
-  await phone.goto(`${site.url}${URL_PATH}#${id}?${hash}`, { waitUntil: 'networkidle' });
-  await waitLive(phone, id);
-  const figure = phone.locator(`figure[data-instance="${id}"]`);
-  await figure.locator('.widget-controls').scrollIntoViewIfNeeded();
-  const cdp = await context.newCDPSession(phone);
-  const swipe = async (x: number, y: number, dy: number) => {
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
-    for (let k = 1; k <= 8; k++)
-      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x, y: y + (dy * k) / 8 }] });
-    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-    await phone.waitForTimeout(300);
-  };
-  const readouts = () => figure.locator('.widget-readouts').textContent();
-  const scrollY = () => phone.evaluate(() => window.scrollY);
-  const before = { text: await readouts(), y: await scrollY() };
-  const h = (await figure.locator('.touch-handle').boundingBox())!;
-  await swipe(h.x + h.width / 2, h.y + h.height / 2, -60);
-  const dragged = { text: await readouts(), y: await scrollY() };
-  expect(dragged.text, 'a finger on the point drags it straight up').not.toBe(before.text);
-  expect(dragged.y, `the page does not scroll under the drag (scrollY ${before.y} → ${dragged.y})`).toBe(before.y);
-  const s = (await figure.locator('.widget-stage').boundingBox())!;
-  await swipe(s.x + 25, s.y + s.height - 25, -120);
-  const swiped = { text: await readouts(), y: await scrollY() };
-  expect(swiped.text, 'a swipe away from the point leaves the state').toBe(dragged.text);
-  expect(swiped.y, `a swipe away from the point scrolls the page (scrollY ${dragged.y} → ${swiped.y})`).toBeGreaterThan(dragged.y);
-  await context.close();
-}

@@ -1,32 +1,22 @@
 // Lesson 05 of chapter 1 (spheriques-jeu) and its three widgets, on one page of the built site:
 // each view draws in WebGL; keyboard changes and typed French values give the core's numbers,
 // computed here through the bindings and formatted with web/format.mjs; the URL hash restores a
-// state; the step-by-step canonical form marks the step shown in words; no axe violation in
-// the light and dark themes.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+// state; the step-by-step canonical form marks the step shown in words (axe in both themes: pages.test.ts).
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { fr, frDeg, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-1/spheriques-jeu/';
 const IDS = ['spheriques-jeu', 'alias-spheriques', 'vecteurs-polaires'];
 const NBSP = '\u00a0';
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
-  for (const id of IDS) await waitLive(page, id);
-}, 120_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_, IDS, (l) => {
+  ({ page, w } = l);
 });
 
 const r = (deg: number) => core.radians(deg);
@@ -105,6 +95,18 @@ describe('spheriques-jeu', () => {
     );
   });
 
+  it('choosing « ses cartésiennes » keeps the point: (x ; y ; z) are set to it, the readouts unchanged', async () => {
+    await link('#spheriques-jeu?mode=spherique&r=2&h=50&p=-30&x=1&y=1&z=1');
+    const v = core.sphericalHpToCartesian(2, r(50), r(-30));
+    await expect.poll(() => readout('spheriques-jeu', 'xyz').textContent()).toBe(tuple3(v));
+    await page.locator('#spheriques-jeu-mode-cartesien').check();
+    await expect.poll(() => new URL(page.url()).hash).toContain('mode=cartesien');
+    // x, y, z carried two decimals finer than the sliders' step: the point moves by < 0,005
+    const carried = [v[0], v[1], v[2]].map((c) => Number(c.toFixed(2)));
+    expect(await readout('spheriques-jeu', 'xyz').textContent()).toBe(tuple3(carried));
+    expect(new URL(page.url()).hash).toContain(`x=${carried[0]}`);
+  });
+
   it('the hash restores a state: straight up is p = −90°, h = 0', async () => {
     await link('#spheriques-jeu?mode=cartesien&r=2&h=0&p=0&x=0&y=3&z=0');
     const hp = core.cartesianToSphericalHp(0, 3, 0);
@@ -141,7 +143,9 @@ describe('alias-spheriques', () => {
     for (let k = 1; k <= 6; k++) {
       await next.click();
       const s = flat.slice(6 * (k - 1), 6 * k);
-      await expect.poll(() => readout('alias-spheriques', `etape${k}`).textContent(), `step ${k}`).toContain(`→ ${rhp(s.slice(3))}`);
+      await expect
+        .poll(() => readout('alias-spheriques', `etape${k}`).textContent(), { message: `step ${k}` })
+        .toContain(`→ ${rhp(s.slice(3))}`);
       expect(await readout('alias-spheriques', `etape${k}`).textContent()).toMatch(/^▶ étape affichée/);
       expect(await readout('alias-spheriques', `etape${k - 1}`).textContent(), 'the previous step is no longer marked').not.toMatch(/^▶/);
     }
@@ -212,14 +216,5 @@ describe('the page', () => {
   it('logged no console error and asked no other origin through all of the above', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
-  });
-
-  // last: injecting axe is refused by the page's CSP once (then evaluated), which logs an error
-  it('has no axe violation in the light and the dark theme', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(200);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
   });
 });

@@ -14,7 +14,8 @@ import { core } from '../helpers/core';
 import { dist } from '../helpers/lessons';
 import { fr } from '../../web/format.mjs';
 import { REGISTRY } from '../../web/widgets/registry.mjs';
-import { openSite, stagePixels, type Site } from './browser';
+import { axeViolations, openSite, stagePixels, type Site } from './browser';
+import { visibleTextProblems } from './visible-text';
 
 let site: Site;
 /** The other site: a tiny server on another port, serving the host pages the tests write. */
@@ -103,92 +104,100 @@ const quat4 = (q: ArrayLike<number>) => {
   return `[${w} (${x} ${y} ${z})]`;
 };
 
-describe('every widget alone at /figure/<id>/', () => {
-  it.each(REGISTRY.map((e) => [e.id]))('%s: French, no error, no other origin, draws, and links to its lesson section', async (id) => {
-    const w = await open();
-    const { page } = w;
-    await page.goto(`${site.url}/figure/${id}/`, { waitUntil: 'networkidle' });
-    expect(await page.getAttribute('html', 'lang')).toBe('fr');
-    expect(await page.title(), 'the <title> names the widget, in French').toBe(
-      `${REGISTRY.find((e) => e.id === id)!.model.title} · Figure interactive · Maths 3D`,
-    );
-    expect(await page.locator('.site-header, .toc, .site-footer').count(), 'no header, table of contents or footer').toBe(0);
-    await page.mouse.move(10, 10);
-    await page.keyboard.press('Shift'); // the reader engages: the 3D view comes
-    await waitLive(page, id);
-    await page.waitForTimeout(400);
-    const { ink, colors } = await stagePixels(page, id);
-    expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
-    expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
-    expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
-    // « Ouvrir dans le cours »: the section of the lesson whose topics list this widget
-    const href = await page.getByRole('link', { name: /Ouvrir dans le cours/ }).getAttribute('href');
-    expect(href, 'the link to the lesson').toMatch(new RegExp(`^/chapitre-\\d/[a-z0-9-]+/#${id}$`));
-    const lesson = fs.readFileSync(path.join(dist, href!.replace(/#.*$/, ''), 'index.html'), 'utf8');
-    expect(lesson, `${href}: the lesson has the section`).toContain(`id="${id}"`);
-    expect(lesson, `${href}: the lesson has the widget`).toContain(`data-widget="${id}"`);
-    expect(w.errors, `console errors on /figure/${id}/`).toEqual([]);
-    expect(w.external, `requests to other origins on /figure/${id}/`).toEqual([]);
-    await w.context.close();
-  });
+/** The frames a figure page is tried in: side by side when wide, stacked when narrow. */
+const SIZES: [number, number, 'side' | 'stacked', boolean][] = [
+  [1280, 800, 'side', true],
+  [960, 600, 'side', true],
+  [800, 500, 'side', true],
+  [390, 844, 'stacked', false],
+  [320, 400, 'stacked', false],
+];
 
-  it.each(REGISTRY.map((e) => [e.id]))('%s: loads its own view module and no other widget’s', async (id) => {
-    // without the service worker, whose precache asks for every file of the site
-    const w = await open({ serviceWorkers: 'block' });
-    await w.page.goto(`${site.url}/figure/${id}/`, { waitUntil: 'networkidle' });
-    await w.page.keyboard.press('Shift');
-    await waitLive(w.page, id);
-    const chunk = (other: string) => new RegExp(`/assets/${other}\\.[\\w-]{8}\\.js$`);
-    expect(
-      w.asked.some((u) => chunk(id).test(u)),
-      `its view module is asked for; asked: ${w.asked.join(', ')}`,
-    ).toBe(true);
-    for (const other of REGISTRY.map((e) => e.id).filter((o) => o !== id)) {
+/** The figure page resized through SIZES: where the panel goes, room for the figure, no stray scroll. */
+async function frameProblems(page: Page, id: string): Promise<string[]> {
+  const out: string[] = [];
+  for (const [width, height, layout, noScroll] of SIZES) {
+    await page.setViewportSize({ width, height });
+    const box = await page.evaluate(async () => {
+      await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+      const rect = (s: string) => document.querySelector(s)!.getBoundingClientRect();
+      const stage = rect('.widget-stage');
+      const panel = rect('.widget-panel');
+      return {
+        stage: [stage.left, stage.right, stage.top, stage.bottom],
+        panel: [panel.left, panel.top],
+        scroll: [document.documentElement.scrollWidth, document.documentElement.scrollHeight],
+      };
+    });
+    const where = `${id} at ${width} × ${height}: ${JSON.stringify(box)}`;
+    if (layout === 'side' && box.stage[1] > box.panel[0]) out.push(`${where}: the panel is not beside the figure`);
+    if (layout === 'stacked' && box.stage[3] > box.panel[1] + 1) out.push(`${where}: the panel is not below the figure`);
+    if (box.stage[1] - box.stage[0] <= width * 0.4) out.push(`${where}: the figure has no room`);
+    if (box.scroll[0] > width) out.push(`${where}: sideways scroll`);
+    if (noScroll && box.scroll[1] > height) out.push(`${where}: page scroll`);
+  }
+  return out;
+}
+
+describe('every widget alone at /figure/<id>/', () => {
+  it.each(REGISTRY.map((e) => [e.id]))(
+    '%s: French, no error, no other origin, no raw value, draws, links to its lesson section, loads its own view module and no other widget’s, fills its frame at every size; no axe violation',
+    async (id) => {
+      // without the service worker, whose precache asks for every file of the site
+      const w = await open({ serviceWorkers: 'block' });
+      const { page } = w;
+      await page.goto(`${site.url}/figure/${id}/`, { waitUntil: 'networkidle' });
+      expect(await page.getAttribute('html', 'lang')).toBe('fr');
+      expect(await page.title(), 'the <title> names the widget, in French').toBe(
+        `${REGISTRY.find((e) => e.id === id)!.model.title} · Figure interactive · Maths 3D`,
+      );
+      expect(await page.locator('.site-header, .toc, .site-footer').count(), 'no header, table of contents or footer').toBe(0);
+      await page.mouse.move(10, 10);
+      await page.keyboard.press('Shift'); // the reader engages: the 3D view comes
+      await waitLive(page, id);
+      await page.waitForTimeout(400);
+      const { ink, colors } = await stagePixels(page, id);
+      expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
+      expect(ink, `${id}: share of drawn pixels (a black or uniform canvas fails)`).toBeLessThan(0.9);
+      expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
+      // « Ouvrir dans le cours »: the section of the lesson whose topics list this widget
+      const href = await page.getByRole('link', { name: /Ouvrir dans le cours/ }).getAttribute('href');
+      expect(href, 'the link to the lesson').toMatch(new RegExp(`^/chapitre-\\d/[a-z0-9-]+/#${id}$`));
+      const lesson = fs.readFileSync(path.join(dist, href!.replace(/#.*$/, ''), 'index.html'), 'utf8');
+      expect(lesson, `${href}: the lesson has the section`).toContain(`id="${id}"`);
+      expect(lesson, `${href}: the lesson has the widget`).toContain(`data-widget="${id}"`);
+      // (the service worker is blocked here on purpose: Playwright says so)
+      const errors = w.errors.filter((e) => !e.includes('Service Worker registration blocked by Playwright'));
+      expect(errors, `console errors on /figure/${id}/`).toEqual([]);
+      expect(w.external, `requests to other origins on /figure/${id}/`).toEqual([]);
+      const chunk = (other: string) => new RegExp(`/assets/${other}\\.[\\w-]{8}\\.js$`);
       expect(
-        w.asked.filter((u) => chunk(other).test(u)),
-        `the view module of ${other} on /figure/${id}/`,
-      ).toEqual([]);
-    }
-    await w.context.close();
-  });
+        w.asked.some((u) => chunk(id).test(u)),
+        `its view module is asked for; asked: ${w.asked.join(', ')}`,
+      ).toBe(true);
+      for (const other of REGISTRY.map((e) => e.id).filter((o) => o !== id)) {
+        expect(
+          w.asked.filter((u) => chunk(other).test(u)),
+          `the view module of ${other} on /figure/${id}/`,
+        ).toEqual([]);
+      }
+      expect(await visibleTextProblems(page), `/figure/${id}/ : ce que lit l’étudiant`).toEqual([]);
+      expect(await frameProblems(page, id)).toEqual([]);
+      await page.setViewportSize({ width: 1280, height: 800 });
+      // last: axe is evaluated once the page's CSP refuses its script tag (an error, logged after the checks above)
+      for (const scheme of ['light', 'dark'] as const) {
+        await page.emulateMedia({ colorScheme: scheme });
+        await page.waitForTimeout(150);
+        expect(await axeViolations(page), `axe (${scheme}) sur /figure/${id}/`).toEqual([]);
+      }
+      await w.context.close();
+    },
+  );
 
   it('is precached by the service worker, like every page', () => {
     const sw = fs.readFileSync(path.join(dist, 'sw.js'), 'utf8');
     const files: string[] = JSON.parse(sw.match(/^const FILES = (.*);$/m)![1]);
     for (const { id } of REGISTRY) expect(files, `figure/${id}/ in the precache`).toContain(`figure/${id}/`);
-  });
-});
-
-describe('the figure page fills its frame', () => {
-  const sizes: [number, number, 'side' | 'stacked', boolean][] = [
-    [1280, 800, 'side', true],
-    [960, 600, 'side', true],
-    [800, 500, 'side', true],
-    [390, 844, 'stacked', false],
-    [320, 400, 'stacked', false],
-  ];
-  it.each(sizes)('%i × %i: %s, page scroll only if stacked', async (width, height, layout, noScroll) => {
-    for (const { id } of REGISTRY) {
-      const w = await open({ viewport: { width, height } });
-      await w.page.goto(`${site.url}/figure/${id}/`, { waitUntil: 'networkidle' });
-      const box = await w.page.evaluate(() => {
-        const rect = (s: string) => document.querySelector(s)!.getBoundingClientRect();
-        const stage = rect('.widget-stage');
-        const panel = rect('.widget-panel');
-        return {
-          stage: [stage.left, stage.right, stage.top, stage.bottom],
-          panel: [panel.left, panel.top],
-          scroll: [document.documentElement.scrollWidth, document.documentElement.scrollHeight],
-        };
-      });
-      const where = `${id} at ${width} × ${height}: ${JSON.stringify(box)}`;
-      if (layout === 'side') expect(box.stage[1], `${where}: the panel beside the figure`).toBeLessThanOrEqual(box.panel[0]);
-      else expect(box.stage[3], `${where}: the panel below the figure`).toBeLessThanOrEqual(box.panel[1] + 1);
-      expect(box.stage[1] - box.stage[0], `${where}: the figure has room`).toBeGreaterThan(width * 0.4);
-      expect(box.scroll[0], `${where}: no sideways scroll`).toBeLessThanOrEqual(width);
-      if (noScroll) expect(box.scroll[1], `${where}: no page scroll`).toBeLessThanOrEqual(height);
-      await w.context.close();
-    }
   });
 });
 

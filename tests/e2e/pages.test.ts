@@ -1,5 +1,6 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { builtPages, pageUrl } from '../helpers/lessons';
+import { visibleTextProblems } from './visible-text';
 import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, axeViolations } from './browser';
 
 let site: Site;
@@ -9,36 +10,71 @@ beforeAll(async () => {
 afterAll(async () => site?.close());
 
 // the slide pages show one slide, and one widget, at a time: tests/e2e/slides.test.ts covers them
+// (the 404 page at an address that does not exist, with its status; each figure page, made for
+// another site's frame, is visited once by embeds.test.ts, with the same checks and its own)
 const pages = builtPages()
-  .filter((p) => p !== '404.html' && !p.includes('/diapos/'))
-  .map(pageUrl);
+  .filter((p) => !p.includes('/diapos/') && !p.startsWith('figure/'))
+  .map((p) => (p === '404.html' ? '/cette-page-nexiste-pas/' : pageUrl(p)));
+
+/**
+ * Each section laid out only near the screen (global.css: content-visibility) against the height
+ * it is given until then (`--cv-h`, sections.mjs): the real height must not exceed it, or a tool
+ * that measures the page whole (axe, Lighthouse) finds it lying over the next one.
+ */
+async function overgrownSections(page: import('playwright-core').Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const wide = matchMedia('(min-width: 60rem)').matches;
+    const out: string[] = [];
+    for (const el of document.querySelectorAll<HTMLElement>('.lesson-section, .lesson > .quiz')) {
+      const estimate = Number(el.style.getPropertyValue('--cv-h')) * (wide ? 0.65 : 1);
+      if (getComputedStyle(el).contentVisibility !== 'auto') continue;
+      el.style.contentVisibility = 'visible';
+      const real = el.getBoundingClientRect().height;
+      el.style.contentVisibility = '';
+      const title = el.querySelector('h2, h3')?.textContent?.slice(0, 40);
+      if (!(real <= estimate))
+        out.push(`« ${title} » : ${Math.round(real)} px pour ${Math.round(estimate)} px prévus (${innerWidth} px de large)`);
+    }
+    return out;
+  });
+}
 
 describe('every page', () => {
-  it.each(pages)('%s loads, runs its widgets, logs no error, asks no other origin', async (url) => {
-    const { context, page, w } = await newPage(site);
-    await page.goto(site.url + url, { waitUntil: 'networkidle' });
-    await scrollThrough(page);
-    // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts)
-    const ids = await page.$$eval('figure.widget[data-widget]:not([data-hash="off"])', (fs) =>
-      fs.map((f) => (f as HTMLElement).dataset.instance!),
-    );
-    for (const id of ids) await waitLive(page, id);
-    await page.waitForTimeout(300);
-    expect(w.errors, `erreurs de console sur ${url}`).toEqual([]);
-    expect(w.external, `requêtes vers d’autres origines sur ${url}`).toEqual([]);
-    await context.close();
-  });
-
-  it.each(pages)('%s has no axe-core violation, light and dark', async (url) => {
-    for (const scheme of ['light', 'dark'] as const) {
-      const { context, page } = await newPage(site, { bypassCSP: true, colorScheme: scheme });
-      await page.goto(site.url + url, { waitUntil: 'networkidle' });
+  // one visit a page: its widgets, its console, its requests, its text, its sections, then axe in both themes
+  it.each(pages)(
+    '%s loads, runs its widgets, logs no error, asks no other origin, shows no raw value; no axe violation, light and dark',
+    async (url) => {
+      const { context, page, w } = await newPage(site);
+      const response = await page.goto(site.url + url, { waitUntil: 'networkidle' });
+      expect(response?.status(), `HTTP status of ${url}`).toBe(url.includes('nexiste-pas') ? 404 : 200);
       await scrollThrough(page);
-      const violations = await axeViolations(page);
-      expect(violations, `axe (${scheme}) sur ${url}`).toEqual([]);
+      // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts)
+      const ids = await page.$$eval('figure.widget[data-widget]:not([data-hash="off"])', (fs) =>
+        fs.map((f) => (f as HTMLElement).dataset.instance!),
+      );
+      for (const id of ids) await waitLive(page, id);
+      await page.waitForTimeout(300);
+      // (the 404 page's own status is logged as a failed load: that one is expected)
+      const missing = url.includes('nexiste-pas');
+      const errors = w.errors.filter((e) => !(missing && e.includes('status of 404')));
+      expect(errors, `erreurs de console sur ${url}`).toEqual([]);
+      expect(w.external, `requêtes vers d’autres origines sur ${url}`).toEqual([]);
+      expect(await visibleTextProblems(page), `${url} : ce que lit l’étudiant`).toEqual([]);
+      expect(await overgrownSections(page), `sections plus hautes que prévu sur ${url}`).toEqual([]);
+      for (const width of [360, 412]) {
+        await page.setViewportSize({ width, height: 800 });
+        expect(await overgrownSections(page), `sections plus hautes que prévu sur ${url}`).toEqual([]);
+      }
+      await page.setViewportSize({ width: 1280, height: 900 });
+      // axe is injected by evaluate once the page's CSP refuses its script tag (an error, logged after the checks above)
+      for (const scheme of ['light', 'dark'] as const) {
+        await page.emulateMedia({ colorScheme: scheme });
+        await page.waitForTimeout(150);
+        expect(await axeViolations(page), `axe (${scheme}) sur ${url}`).toEqual([]);
+      }
       await context.close();
-    }
-  });
+    },
+  );
 });
 
 describe('every widget draws', () => {
@@ -92,12 +128,14 @@ describe('formulas wider than a phone', () => {
     // a formula is measured when the reader gets near it (the sections far down are not even laid out)
     const visit = async () => {
       const n = await page.locator('.lesson .katex-display').count();
+      // a section laid out as it comes near changes its height: scroll again until the formula is in view
       for (let i = 0; i < n; i++) {
-        await page
-          .locator('.lesson .katex-display')
-          .nth(i)
-          .evaluate((el) => el.scrollIntoView({ block: 'center' }));
-        await page.waitForTimeout(80);
+        const formula = page.locator('.lesson .katex-display').nth(i);
+        for (let k = 0; k < 10; k++) {
+          await formula.evaluate((el) => el.scrollIntoView({ block: 'center' }));
+          await page.waitForTimeout(80);
+          if (await formula.evaluate((el) => Math.abs(el.getBoundingClientRect().top - innerHeight / 2) < innerHeight / 2)) break;
+        }
       }
       await page.waitForTimeout(400);
     };

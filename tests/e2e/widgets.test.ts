@@ -14,7 +14,7 @@ import { core } from '../helpers/core';
 import { buildEnv, root } from '../helpers/lessons';
 import { fr, frQuat } from '../../web/format.mjs';
 import { serve } from '../../scripts/serve.mjs';
-import { CHROMIUM_FLAGS, newPage, openSite, waitLive, watch, type Site } from './browser';
+import { CHROMIUM_FLAGS, newPage, openSite, recordStatus, waitLive, watch, type Site } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -105,11 +105,14 @@ describe('polaire-2d', () => {
 describe('polaire-2d, its timeline', () => {
   it('“Tourner puis avancer” says each move, then clears its status; the state is unchanged', async () => {
     const { context, page, w } = await open('/chapitre-1/polaires-plan/', 'polaire-2d');
+    const status = await recordStatus(page, 'polaire-2d');
     await page.getByRole('button', { name: 'Tourner puis avancer' }).click();
-    const status = page.locator('figure[data-instance="polaire-2d"] .widget-status');
-    await expect.poll(() => status.textContent()).toBe('D’abord tourner de θ…');
-    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('… ensuite avancer de r.');
-    await expect.poll(() => status.textContent(), { timeout: 10_000 }).toBe('');
+    await expect.poll(async () => (await status.read()).at(-1), { timeout: 15_000 }).toBe('');
+    expect(await status.read(), 'each move said, in order, then the status cleared').toEqual([
+      'D’abord tourner de θ…',
+      '… ensuite avancer de r.',
+      '',
+    ]);
     expect(await readout(page, 'polaire-2d', 'r').textContent()).toBe('2,5');
     expect(w.errors).toEqual([]);
     await context.close();

@@ -110,11 +110,34 @@ describe.each(rows)('%s', (id, model) => {
     ).not.toMatch(/NaN/);
   });
 
+  it('a change of input mode it carries keeps the point where it was (x, y, z within 0,01)', () => {
+    if (!model.carry) return;
+    let carried = 0;
+    for (const state of [defaults(model.fields), moved(model.fields)])
+      for (const [k, f] of Object.entries(model.fields)) {
+        if (f.kind !== 'choice') continue;
+        for (const v of f.values.filter((v) => v !== state[k])) {
+          const extra = model.carry({ [k]: v }, state, c);
+          if (!Object.keys(extra).length) continue;
+          carried++;
+          const next = { ...state, ...extra, [k]: v };
+          expect(parseState(model.fields, next).errors, `${k} → ${v}`).toEqual([]);
+          const before = model.compute(state, c) as Record<string, number>;
+          const after = model.compute(next, c) as Record<string, number>;
+          for (const axis of ['x', 'y', 'z'].filter((a) => a in before)) {
+            const diff = Math.abs(after[axis] - before[axis]);
+            expect(diff, `${k} → ${v}: ${axis} expected ${before[axis]}, got ${after[axis]} (difference ${diff})`).toBeLessThan(0.011);
+          }
+        }
+      }
+    expect(carried, 'some change of mode carries keys').toBeGreaterThan(0);
+  });
+
   it('its actions are a patch giving a valid state, or a timeline over known keys', () => {
     for (const a of model.actions ?? []) {
       expect(a.label).toMatch(/\S/);
       if ('patch' in a) {
-        const next = { ...defaults(model.fields), ...a.patch(defaults(model.fields)) };
+        const next = { ...defaults(model.fields), ...a.patch(defaults(model.fields), c) };
         expect(parseState(model.fields, next).errors, a.id).toEqual([]);
       } else {
         expect(a.timeline.length, a.id).toBeGreaterThan(0);

@@ -4,7 +4,7 @@
 // (cylindrical → Cartesian) and the way back (Cartesian → cylindrical), both by the core.
 import { fr } from '../format.mjs';
 import { circle, polyline, svgDocument, text } from './svg.mjs';
-import { FRAME, SENS, arc, axesZUp, dashed, deg1, n3, projectZUp } from './zup.mjs';
+import { FRAME, SENS, arc, axesZUp, carrySens, dashed, deg1, n3, projectZUp } from './zup.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /**
@@ -30,6 +30,11 @@ const model = {
     x: { kind: 'range', label: 'Retour\u00a0: x', min: -3, max: 3, step: 0.1, default: -1.5, unit: '' },
     y: { kind: 'range', label: 'Retour\u00a0: y', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
     z: { kind: 'range', label: 'z (hauteur, dans les deux sens)', min: -2, max: 2, step: 0.1, default: 1.5, unit: '' },
+  },
+
+  // a change of sense keeps the point: the other sense's inputs are set to it (z is shared)
+  carry(patch, state, core) {
+    return carrySens(patch, state, model.compute(state, core), ['r', 'theta', 'z'], core.degrees);
   },
 
   compute(state, core) {

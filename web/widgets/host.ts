@@ -43,6 +43,12 @@ function onStep(model: Model, key: string, x: number): number {
   return Number((Math.round(x / f.step) * f.step).toFixed(decimals));
 }
 
+/** `x` rounded one decimal finer than `step` (step 0,1 → 2 decimals; step 1 → 1). */
+function finer(step: number, x: number): number {
+  const decimals = (String(step).split('.')[1] ?? '').length + 1;
+  return Number(x.toFixed(decimals));
+}
+
 export class Host implements HostApi {
   core!: Core;
   state: State;
@@ -231,6 +237,7 @@ export class Host implements HostApi {
    * stops a running animation.
    */
   set(patch: State, origin: Origin = 'user', action?: string): void {
+    if (origin === 'user' && this.model.carry && this.core) patch = { ...this.carried(patch), ...patch };
     const changed: State = {};
     for (const [k, v] of Object.entries(patch)) {
       if (!(k in this.model.fields)) continue;
@@ -244,6 +251,21 @@ export class Host implements HostApi {
       this.update();
       this.emit(changed, origin, action);
     }
+  }
+
+  /**
+   * The model's carried keys for a reader's patch, each within its field's bounds and rounded one
+   * decimal finer than its step (the carried point moves by less than a slider's notch).
+   */
+  private carried(patch: State): State {
+    const extra = this.model.carry!(patch, { ...this.state }, this.core) as State;
+    const out: State = {};
+    for (const [k, v] of Object.entries(extra)) {
+      const f = this.model.fields[k];
+      if (f?.kind === 'range' && typeof v === 'number') out[k] = Math.min(f.max, Math.max(f.min, finer(f.step, v)));
+      else if (f) out[k] = v;
+    }
+    return out;
   }
 
   /** Replaces the whole state (from a link, or a reset to the lesson's state). */
@@ -266,7 +288,7 @@ export class Host implements HostApi {
     await this.start();
     if ('patch' in action) {
       this.stop();
-      this.set(action.patch(this.state) as State, action.reset ? 'reset' : origin, id);
+      this.set(action.patch(this.state, this.core) as State, action.reset ? 'reset' : origin, id);
       return true;
     }
     return this.play(action, origin);

@@ -17,7 +17,7 @@ import {
   Vector3,
   type WebGLRenderer,
 } from 'three';
-import { disposeScene, label, ribbon, type Palette } from './scene';
+import { disposeScene, fitOrtho, label, ribbon, type Palette } from './scene';
 
 /** Half the extent of the shorter side of the view, in plane units. */
 export const HALF = 4.7;
@@ -240,10 +240,7 @@ export function createPlane2D(
     },
     resize(w, h) {
       grow = Math.min(1.35, Math.max(1, 460 / Math.min(w, h)));
-      const a = w / h;
-      if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
-      else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
-      camera.updateProjectionMatrix();
+      fitOrtho(camera, HALF, w, h);
     },
     origin(at) {
       tags.get('origin')?.sprite.position.set(at[0], at[1], 0);

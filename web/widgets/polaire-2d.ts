@@ -16,7 +16,7 @@ import {
 } from 'three';
 import model, { arcPoints } from './polaire-2d.model.mjs';
 import type { S as PolarState } from './polaire-2d.model.mjs';
-import { disposeScene, label, ribbon, type Palette } from './scene';
+import { disposeScene, fitOrtho, label, ribbon, type Palette } from './scene';
 import type { Pose, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 4.7;
@@ -141,10 +141,7 @@ function createView({ core, renderer, palette }: ViewContext): PolarView {
       renderer.render(scene, camera);
     },
     resize(w: number, h: number) {
-      const a = w / h;
-      if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
-      else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
-      camera.updateProjectionMatrix();
+      fitOrtho(camera, HALF, w, h);
     },
     repaint(next: Palette) {
       p = next;

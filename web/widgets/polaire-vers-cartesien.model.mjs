@@ -61,11 +61,20 @@ export function fromPlane(/** @type {S} */ state, /** @type {Core} */ core, /** 
 }
 
 /**
- * The core the readouts were last computed with: an action's patch receives only the state,
- * and the runtime shows the readouts (hence sets this) before any button can be pressed.
- * @type {Core | null}
+ * The inputs of the other sense for the same point: the computed values, rounded (the carried
+ * point moves by less than a slider's notch).
+ * @param {S} state
+ * @param {Core} core
+ * @param {S['sens']} sens
+ * @returns {Partial<S>}
  */
-let shownWith = null;
+function samePoint(state, core, sens) {
+  if (sens === state.sens) return {};
+  const { r, theta, x, y } = point(state, core);
+  return sens === 'cartesien'
+    ? { x: Math.round(x * 100) / 100, y: Math.round(y * 100) / 100 }
+    : { r: Math.round(r * 100) / 100, theta: Math.round(core.degrees(theta) * 10) / 10 };
+}
 
 /** @type {import('./types').Model<S, C>} */
 const model = {
@@ -89,23 +98,22 @@ const model = {
       id: 'inverser',
       label: 'Même point, sens inverse',
       // the other way starts from this very point: its inputs are the computed values, rounded
-      patch(state) {
-        if (!shownWith) throw new Error('le moteur de calcul n’est pas encore chargé');
-        const core = shownWith;
-        const { r, theta, x, y } = point(state, core);
-        return state.sens === 'polaire'
-          ? { sens: 'cartesien', x: Math.round(x * 100) / 100, y: Math.round(y * 100) / 100 }
-          : { sens: 'polaire', r: Math.round(r * 100) / 100, theta: Math.round(core.degrees(theta) * 10) / 10 };
+      patch(state, core) {
+        const sens = state.sens === 'polaire' ? 'cartesien' : 'polaire';
+        return { sens, ...samePoint(state, core, sens) };
       },
     },
   ],
+  // a change of sense keeps the point: the other sense's inputs are set to it
+  carry(patch, state, core) {
+    return patch.sens ? samePoint(state, core, patch.sens) : {};
+  },
 
   compute(state, core) {
     return point(state, core);
   },
 
   readouts(state, core) {
-    shownWith = core;
     const t = texts(state, core);
     return [
       {

@@ -23,6 +23,7 @@ import {
   LineBasicMaterial,
   LineSegments,
   Mesh,
+  type OrthographicCamera,
   MeshBasicMaterial,
   MeshLambertMaterial,
   type Object3D,
@@ -95,6 +96,17 @@ export function at(v: ArrayLike<number>): Vector3 {
  */
 export function atZUp(v: ArrayLike<number>): Vector3 {
   return new Vector3(v[0], v[2], -v[1]);
+}
+
+/**
+ * Fits an orthographic camera to a w × h view so that the square [−half, half]² stays whole:
+ * the longer side of the view shows more of the plane, never less.
+ */
+export function fitOrtho(camera: OrthographicCamera, half: number, w: number, h: number): void {
+  const a = w / h;
+  if (a >= 1) Object.assign(camera, { left: -half * a, right: half * a, top: half, bottom: -half });
+  else Object.assign(camera, { left: -half, right: half, top: half / a, bottom: -half / a });
+  camera.updateProjectionMatrix();
 }
 
 /** Sets an object's orientation from a course quaternion [w, x, y, z], through the core. */

@@ -2,7 +2,7 @@
 // vecteurs-polaires): paths through points the core computed, dashed segments, dots, a faint
 // sphere, titles pinned to a corner of the view, two viewports side by side. Draw only: every
 // position comes from the core, in the course's frame (through `at`) or in the math frame
-// (through `atZUp`, below).
+// (through `atZUp` of scene.ts).
 import {
   type Camera,
   CatmullRomCurve3,
@@ -19,19 +19,7 @@ import {
   Vector3,
   type WebGLRenderer,
 } from 'three';
-import { at, disposeScene, label, segment } from './scene';
-
-/**
- * A point of the mathematicians' frame (X, Y, Z), right-handed with Z up, at its three.js
- * position (X, Z, −Y). three.js is right-handed with y up and z towards the viewer: X stays to
- * the right, Z (up) becomes three.js's y, and Y (forward, into the screen) becomes −z. The
- * course's game point (x ; y ; z) and the math point (X ; Y ; Z) = (x ; z ; y) land on the same
- * spot: atZUp([x, z, y]) equals at([x, y, z]). A local copy of the mapping another branch adds
- * to scene.ts as `atZUp`: to be merged there.
- */
-export function atZUp(v: ArrayLike<number>): Vector3 {
-  return new Vector3(v[0], v[2], -v[1]);
-}
+import { at, atZUp, disposeScene, label, segment } from './scene';
 
 /** Flat [x, y, z, …] course points at their three.js positions. */
 export function coursePoints(flat: ArrayLike<number>): Vector3[] {

@@ -91,6 +91,13 @@ const model = {
   ],
   layout: 'wide',
 
+  // a change of input mode keeps the point: the other mode's inputs are set to it
+  carry(patch, state, core) {
+    if (!patch.mode || patch.mode === state.mode) return {};
+    const { v, hp } = solve(state, core);
+    return patch.mode === 'cartesien' ? { x: v[0], y: v[1], z: v[2] } : { r: hp[0], h: core.degrees(hp[1]), p: core.degrees(hp[2]) };
+  },
+
   compute(state, core) {
     const { v, hp, math } = solve(state, core);
     return { x: v[0], y: v[1], z: v[2], r: hp[0], h: hp[1], p: hp[2], theta: math[1], phi: math[2] };

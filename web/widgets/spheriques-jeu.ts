@@ -7,9 +7,8 @@ import { type PerspectiveCamera, Scene, Vector3 } from 'three';
 import model, { toMathFrame } from './spheriques-jeu.model.mjs';
 import { arc } from './svg.mjs';
 import type { S as GameState } from './spheriques-jeu.model.mjs';
-import { arrow, at, axes, courseCamera, disposeScene, lights, type Palette } from './scene';
+import { arrow, at, atZUp, axes, courseCamera, disposeScene, lights, type Palette } from './scene';
 import {
-  atZUp,
   coursePoints,
   dashed,
   dot,

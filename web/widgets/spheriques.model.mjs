@@ -5,7 +5,7 @@
 // Both ways of the conversion, by the core.
 import { fr } from '../format.mjs';
 import { circle, polyline, svgDocument, text } from './svg.mjs';
-import { FRAME, SENS, arc, axesZUp, dashed, deg1, n3, projectZUp } from './zup.mjs';
+import { FRAME, SENS, arc, axesZUp, carrySens, dashed, deg1, n3, projectZUp } from './zup.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /**
@@ -44,6 +44,11 @@ const model = {
     x: { kind: 'range', label: 'Retour\u00a0: x', min: -3, max: 3, step: 0.1, default: 1, unit: '' },
     y: { kind: 'range', label: 'Retour\u00a0: y', min: -3, max: 3, step: 0.1, default: -1.2, unit: '' },
     z: { kind: 'range', label: 'Retour\u00a0: z', min: -3, max: 3, step: 0.1, default: 1.5, unit: '' },
+  },
+
+  // a change of sense keeps the point: the other sense's inputs are set to it
+  carry(patch, state, core) {
+    return carrySens(patch, state, model.compute(state, core), ['r', 'theta', 'phi'], core.degrees);
   },
 
   compute(state, core) {

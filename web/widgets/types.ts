@@ -46,7 +46,7 @@ export interface Segment<S = State> {
  * makes its origin `reset`), or a timeline; the runtime runs both, without the 3D view.
  */
 export type Action<S = State> =
-  | { id: string; label: string; patch(state: S): Partial<S>; reset?: boolean }
+  | { id: string; label: string; patch(state: S, core: Core): Partial<S>; reset?: boolean }
   | { id: string; label: string; timeline: Segment<S>[]; done?(state: S): string };
 
 export interface Readout {
@@ -90,6 +90,13 @@ export interface Model<S = State, C extends Computed = Computed> {
   /** A short French description of what the view shows, for screen readers. */
   describe(state: S, core: Core): string;
   angleUnit?(state: S): 'deg' | 'rad';
+  /**
+   * The keys a reader's change carries with it, from the core: a change of input mode (polar to
+   * Cartesian…) keeps the point where it was by setting the other mode's inputs to it. Called
+   * before the change with the state it applies to; a link, a remote window or an animation
+   * sets whole states and is not carried.
+   */
+  carry?(patch: Partial<S>, state: S, core: Core): Partial<S>;
 }
 
 /** What `Model.compute` returns: named numbers and arrays of numbers (a quaternion, a matrix). */

@@ -18,7 +18,7 @@ import {
 import model, { COMMON, arc, radianMarks, windRadius } from './unites-angles.model.mjs';
 import type { S as AngleState } from './unites-angles.model.mjs';
 import { touchHandle } from './plan-cartesien';
-import { disposeScene, label, ribbon, type Palette } from './scene';
+import { disposeScene, fitOrtho, label, ribbon, type Palette } from './scene';
 import type { Pose, View, ViewContext, WidgetModule } from './types';
 
 const HALF = 3.9;
@@ -198,10 +198,7 @@ function createView({ core, renderer, canvas, palette }: ViewContext): AngleView
       renderer.render(scene, camera);
     },
     resize(w: number, h: number) {
-      const a = w / h;
-      if (a >= 1) Object.assign(camera, { left: -HALF * a, right: HALF * a, top: HALF, bottom: -HALF });
-      else Object.assign(camera, { left: -HALF, right: HALF, top: HALF / a, bottom: -HALF / a });
-      camera.updateProjectionMatrix();
+      fitOrtho(camera, HALF, w, h);
     },
     repaint(next: Palette) {
       p = next;

@@ -53,6 +53,24 @@ export function axesZUp(project, length = 2.4) {
 /** The sense of a converter: from the curvilinear coordinates (`aller`), or back (`retour`). */
 export const SENS = /** @type {const} */ (['aller', 'retour']);
 
+/**
+ * The inputs a change of sense carries (the Model's `carry`), so that the point stays put: on the
+ * way back (`retour`) the Cartesian inputs take the computed x, y, z; on the way there (`aller`)
+ * the inputs named in `there` take the computed values, angles (radians) turned into degrees.
+ * @param {{ sens?: string }} patch
+ * @param {{ sens: string }} state
+ * @param {Record<string, number>} computed  the model's compute() of `state`
+ * @param {string[]} there  the inputs of the way there, e.g. ['r', 'theta', 'phi']
+ * @param {(rad: number) => number} degrees  the core's radians → degrees
+ * @returns {Record<string, number>}
+ */
+export function carrySens(patch, state, computed, there, degrees) {
+  if (!patch.sens || patch.sens === state.sens) return {};
+  const angle = (/** @type {string} */ k) => k === 'theta' || k === 'phi';
+  const keys = patch.sens === 'retour' ? ['x', 'y', 'z'] : there;
+  return Object.fromEntries(keys.map((k) => [k, angle(k) && patch.sens === 'aller' ? degrees(computed[k]) : computed[k]]));
+}
+
 /** A number as the readouts show it: exactly 3 decimals. */
 export const n3 = (/** @type {number} */ x) => fr(x, 3, { fixed: true });
 

@@ -92,3 +92,21 @@ export function frMatrixTex(m, digits = 4, options = {}) {
   const rows = [0, 1, 2].map((i) => [0, 1, 2].map((j) => frMath(m[3 * i + j], digits, options)).join(' & '));
   return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
 }
+
+const SUPERSCRIPT = /** @type {Record<string, string>} */ ({ '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' });
+
+/**
+ * A number in scientific notation, the French way: `1,8 × 10⁻²` (`math`: `1{,}8 \times
+ * 10^{-2}` for KaTeX), `digits` decimals in the mantissa; 0 is `0`. Display only: the mantissa
+ * and exponent are read off the number's decimal writing.
+ * @param {number} x
+ * @param {number} [digits]
+ * @param {{ math?: boolean }} [options]
+ */
+export function frSci(x, digits = 1, { math = false } = {}) {
+  if (x === 0 || !Number.isFinite(x)) return math ? frMath(x) : fr(x);
+  const [m, e] = x.toExponential(digits).split('e');
+  const exp = String(Number(e));
+  if (math) return `${frMath(Number(m), digits, { fixed: true })} \\times 10^{${exp}}`;
+  return `${fr(Number(m), digits, { fixed: true })}\u00a0×\u00a010${[...exp].map((c) => SUPERSCRIPT[c]).join('')}`;
+}

@@ -854,6 +854,54 @@ export const matriceEnQuaternion = {
   },
 };
 
+// derive-matrices: repairing a drifted matrix by Gram–Schmidt (helper B)
+/** @type {Generator} */
+export const gramSchmidt = {
+  id: 'reorthonormaliser-gram-schmidt',
+  topic: 'derive-matrices',
+  chapter: 2,
+  title: 'Réorthonormaliser une matrice qui a dérivé',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const R = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
+    // the drift, exaggerated so that it shows: two entries of the first two rows pushed by ±0,1,
+    // then every entry kept to 2 decimals (the matrix the statement shows is exactly this one)
+    const cells = g.shuffle([0, 1, 2, 3, 4, 5]).slice(0, 2);
+    const D = Float64Array.from(R, (v, i) => Math.round((v + (cells.includes(i) ? g.sign() * 0.1 : 0)) * 100) / 100);
+    const G = core.orthonormalize(D);
+    const q = core.matrixToQuaternion(G);
+    const T = core.matrixTranspose(G);
+    const r1 = Float64Array.from(D.subarray(0, 3));
+    return {
+      statement: `Après des milliers de produits, une matrice de rotation (objet vers monde, vecteurs-lignes) a dérivé jusqu’à $D = ${mat(D, 2)}$ (dérive exagérée pour le calcul). Réorthonormalisez-la par Gram–Schmidt dans l’ordre du cours : la première ligne garde sa direction, la deuxième est rendue orthogonale à la première, la troisième est le produit vectoriel des deux premières.`,
+      expected: q,
+      options: { form: 'matrix', tolRad: core.radians(1), tol: 2e-3 },
+      format: MATRIX_FORMAT,
+      answer: txtMat(G),
+      hints: [
+        '$\\mathbf{r}_1\' = \\mathbf{r}_1 / \\lVert\\mathbf{r}_1\\rVert$, puis $\\mathbf{u} = \\mathbf{r}_2 - (\\mathbf{r}_2\\cdot\\mathbf{r}_1\')\\,\\mathbf{r}_1\'$ et $\\mathbf{r}_2\' = \\mathbf{u}/\\lVert\\mathbf{u}\\rVert$.',
+        `Enfin $\\mathbf{r}_3' = \\mathbf{r}_1' \\times \\mathbf{r}_2'$ ; ici $\\mathbf{r}_1' = ${tuple(Array.from(G.subarray(0, 3)))}$, car $\\lVert\\mathbf{r}_1\\rVert = ${num(core.quatNorm(new Float64Array([0, ...r1])))}$.`,
+      ],
+      solution: `Gram–Schmidt donne $${mat(G)}$, une rotation : ses lignes sont unitaires et orthogonales, et son déterminant vaut $${num(core.matrixDeterminant(G))}$. L’ancienne troisième ligne n’a servi à rien : elle est remplacée par $\\mathbf{r}_1' \\times \\mathbf{r}_2'$.`,
+      mistakes: [
+        {
+          value: core.matrixToQuaternion(T),
+          reason: 'transposee',
+          message: 'C’est la transposée : Gram–Schmidt s’applique aux lignes, les axes de l’objet.',
+        },
+      ],
+      compare: eulerView(core),
+      checks: {
+        accepted: [txtMat(G, 3)],
+        rejected: [txtMat(G.map((v, i) => v + (i === 4 ? 0.05 : 0)))],
+        mistakes: [{ text: txtMat(T), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -875,4 +923,5 @@ export const CHAPITRE_2 = [
   quaternionEnEuler,
   quaternionEnMatrice,
   matriceEnQuaternion,
+  gramSchmidt,
 ];

@@ -11,7 +11,7 @@
 // Expression: a call of any core function (arguments: numbers with a dot, angles with °,
 // arrays […], nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
 // In a table cell, write the separator `\|` (GFM would end the cell at a bare `|`).
-// Format: `num` (default), `deg` (an angle in radians, as the core returns it, shown in degrees
+// Format: `num` (default), `sci` (scientific, `1,8 × 10⁻²`; the decimals of the mantissa, 1 by default), `deg` (an angle in radians, as the core returns it, shown in degrees
 // with °), `tuple`, `quat`, `mat` (math only), then the number of decimals (at most; `4f` for
 // exactly 4). `deg(…)` is for tuples of angles: `deg(…) | deg` would convert twice, and fails.
 // Every number comes from the core: this module parses, calls and formats, it does no math.
@@ -19,7 +19,7 @@
 // a number is expected, an unclosed `[[=`) fails the build with the file and the expression.
 import { SKIP, visit } from 'unist-util-visit';
 import { core } from '../core/node.mjs';
-import { fr, frMath, frMatrixTex, frQuat, frTuple } from '../format.mjs';
+import { fr, frMath, frMatrixTex, frQuat, frSci, frTuple } from '../format.mjs';
 
 const OPEN = '[[=';
 
@@ -183,8 +183,8 @@ export function evaluate(src) {
  * @param {string} kind
  */
 function checkShape(value, kind) {
-  const wanted = /** @type {Record<string, number | undefined>} */ ({ num: 0, deg: 0, tuple: -1, quat: 4, mat: 9 })[kind];
-  if (wanted === undefined) throw new Error(`format inconnu « ${kind} » (num, deg, tuple, quat, mat)`);
+  const wanted = /** @type {Record<string, number | undefined>} */ ({ num: 0, sci: 0, deg: 0, tuple: -1, quat: 4, mat: 9 })[kind];
+  if (wanted === undefined) throw new Error(`format inconnu « ${kind} » (num, sci, deg, tuple, quat, mat)`);
   if (wanted === 0 && typeof value !== 'number') {
     throw new Error(
       `le format « ${kind} » attend un nombre, la valeur est un tableau de ${value.length} : indexez-la ([i]) ou choisissez tuple, quat, mat`,
@@ -218,6 +218,8 @@ export function format(value, spec = '', math = false) {
   switch (kind) {
     case 'num':
       return one(/** @type {number} */ (value));
+    case 'sci':
+      return frSci(/** @type {number} */ (value), d ? digits : 1, { math });
     case 'deg': {
       const degrees = core.degrees(/** @type {number} */ (value));
       return math ? `${one(degrees)}^\\circ` : `${one(degrees)}°`;

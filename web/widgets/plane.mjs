@@ -35,7 +35,17 @@ export const PLANE = {
  * @param {Project} project
  */
 export function planeOutline(core, q, project) {
-  const rot = (/** @type {number[]} */ v) => project(core.quatRotateVector(q, new Float64Array(v)));
+  return planeOutlineBy((v) => core.quatRotateVector(q, v), project);
+}
+
+/**
+ * The plane's outline mapped by `map` (a point of the course frame to its image, from the core:
+ * a rotation, or any matrix, even one that is no longer a rotation), then projected.
+ * @param {(v: Float64Array) => ArrayLike<number>} map
+ * @param {Project} project
+ */
+export function planeOutlineBy(map, project) {
+  const rot = (/** @type {number[]} */ v) => project(map(new Float64Array(v)));
   return {
     wings: PLANE.wings.map(rot),
     fin: PLANE.fin.map(rot),
@@ -51,7 +61,14 @@ export function planeOutline(core, q, project) {
  * @param {Project} project
  */
 export function planeSvg(core, q, project, cls = 'plane') {
-  const o = planeOutline(core, q, project);
+  return outlineSvg(planeOutline(core, q, project), cls);
+}
+
+/**
+ * A plane outline (from `planeOutline` or `planeOutlineBy`) as SVG, each part with class `cls`.
+ * @param {ReturnType<typeof planeOutlineBy>} o
+ */
+export function outlineSvg(o, cls = 'plane') {
   return (
     polygon(o.wings, `${cls} wing`) + line(o.tail, o.nose, `${cls} body`) + polygon(o.fin, `${cls} fin`) + circle(o.nose, 4, `${cls} nose`)
   );

@@ -93,7 +93,19 @@ export function frMatrixTex(m, digits = 4, options = {}) {
   return `\\begin{bmatrix} ${rows.join(' \\\\ ')} \\end{bmatrix}`;
 }
 
-const SUPERSCRIPT = /** @type {Record<string, string>} */ ({ '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' });
+const SUPERSCRIPT = /** @type {Record<string, string>} */ ({
+  '-': '⁻',
+  0: '⁰',
+  1: '¹',
+  2: '²',
+  3: '³',
+  4: '⁴',
+  5: '⁵',
+  6: '⁶',
+  7: '⁷',
+  8: '⁸',
+  9: '⁹',
+});
 
 /**
  * A number in scientific notation, the French way: `1,8 × 10⁻²` (`math`: `1{,}8 \times

@@ -881,7 +881,7 @@ export const gramSchmidt = {
       format: MATRIX_FORMAT,
       answer: txtMat(G),
       hints: [
-        '$\\mathbf{r}_1\' = \\mathbf{r}_1 / \\lVert\\mathbf{r}_1\\rVert$, puis $\\mathbf{u} = \\mathbf{r}_2 - (\\mathbf{r}_2\\cdot\\mathbf{r}_1\')\\,\\mathbf{r}_1\'$ et $\\mathbf{r}_2\' = \\mathbf{u}/\\lVert\\mathbf{u}\\rVert$.',
+        "$\\mathbf{r}_1' = \\mathbf{r}_1 / \\lVert\\mathbf{r}_1\\rVert$, puis $\\mathbf{u} = \\mathbf{r}_2 - (\\mathbf{r}_2\\cdot\\mathbf{r}_1')\\,\\mathbf{r}_1'$ et $\\mathbf{r}_2' = \\mathbf{u}/\\lVert\\mathbf{u}\\rVert$.",
         `Enfin $\\mathbf{r}_3' = \\mathbf{r}_1' \\times \\mathbf{r}_2'$ ; ici $\\mathbf{r}_1' = ${tuple(Array.from(G.subarray(0, 3)))}$, car $\\lVert\\mathbf{r}_1\\rVert = ${num(core.quatNorm(new Float64Array([0, ...r1])))}$.`,
       ],
       solution: `Gram–Schmidt donne $${mat(G)}$, une rotation : ses lignes sont unitaires et orthogonales, et son déterminant vaut $${num(core.matrixDeterminant(G))}$. L’ancienne troisième ligne n’a servi à rien : elle est remplacée par $\\mathbf{r}_1' \\times \\mathbf{r}_2'$.`,

@@ -18,39 +18,110 @@ export const AXIS = [1, 2, 3];
 
 /** The last results, by their parameters: readouts, poster and view share one experiment. */
 const cache = new Map();
+/** The runs computing in the worker, by their parameters. */
+const jobs = new Map();
+/** From this many products on, the browser runs the experiment in a worker (> 50 ms here). */
+export const OFF_THREAD_STEPS = 1_000_000;
+/** Whether a worker can take the long runs: in a browser, never at build time. */
+const canOffload = () => typeof window !== 'undefined' && typeof Worker !== 'undefined';
+
+/** @typedef {{ steps: number, plain: Float64Array, fixed: Float64Array | null }} Experiment */
+
+/** The parameters of a state's runs, and their cache key. */
+function params(/** @type {S} */ state) {
+  const steps = 10 ** state.n;
+  const ks = state.k === '0' ? [0] : [0, Number(state.k)];
+  return { steps, ks, key: `${steps}|${state.angle}|${state.k}` };
+}
+
+/**
+ * Stores the runs of a state: `plain` without correction, `fixed` with a re-orthonormalization
+ * every k steps when k > 0.
+ * @param {string} key
+ * @param {number} steps
+ * @param {Float64Array[]} runs
+ * @returns {Experiment}
+ */
+function store(key, steps, runs) {
+  if (cache.size > 16) cache.clear();
+  const hit = { steps, plain: runs[0], fixed: runs[1] ?? null };
+  cache.set(key, hit);
+  return hit;
+}
 
 /**
  * The experiment's curves without correction (`plain`) and, when k > 0, with a
  * re-orthonormalization every k steps (`fixed`): groups of 9 numbers (see driftExperiment).
+ * In the browser, 10⁶ products run in a worker: null until they are done (see `pending`).
  * @param {S} state
  * @param {Core} core
- * @returns {{ steps: number, plain: Float64Array, fixed: Float64Array | null }}
+ * @returns {Experiment | null}
  */
 export function experiment(state, core) {
-  const steps = 10 ** state.n;
-  const key = `${steps}|${state.angle}|${state.k}`;
-  let hit = cache.get(key);
-  if (!hit) {
-    const run = (/** @type {number} */ k) => core.driftExperiment(steps, SAMPLES, core.radians(state.angle), new Float64Array(AXIS), k);
-    hit = { steps, plain: run(0), fixed: state.k === '0' ? null : run(Number(state.k)) };
-    if (cache.size > 16) cache.clear();
-    cache.set(key, hit);
+  const { steps, ks, key } = params(state);
+  const hit = cache.get(key);
+  if (hit) return hit;
+  if (steps >= OFF_THREAD_STEPS && canOffload()) {
+    if (!jobs.has(key)) jobs.set(key, offload(state, core));
+    return null;
   }
-  return hit;
+  const angle = core.radians(state.angle);
+  return store(
+    key,
+    steps,
+    ks.map((k) => core.driftExperiment(steps, SAMPLES, angle, new Float64Array(AXIS), k)),
+  );
+}
+
+/**
+ * Runs a state's experiment in the worker (drift-client.ts); if the worker cannot, on the main
+ * thread. Resolves once the cache holds it.
+ * @param {S} state
+ * @param {Core} core
+ */
+async function offload(state, core) {
+  const { steps, ks, key } = params(state);
+  const angle = core.radians(state.angle);
+  try {
+    const { runDrift } = await import('./drift-client');
+    store(key, steps, await runDrift({ steps, samples: SAMPLES, angle, axis: AXIS, ks }));
+  } catch {
+    store(
+      key,
+      steps,
+      ks.map((k) => core.driftExperiment(steps, SAMPLES, angle, new Float64Array(AXIS), k)),
+    );
+  } finally {
+    jobs.delete(key);
+  }
+}
+
+/** The run still computing for this state, if any: the host redraws when it is done. */
+export function pending(/** @type {S} */ state) {
+  return jobs.get(params(state).key) ?? null;
 }
 
 /** The last group of 9 of a driftExperiment result. */
 export const last = (/** @type {Float64Array} */ data) => data.subarray(data.length - 9);
 
 /** The curves shown now: the corrected ones when there is a correction. */
-const current = (/** @type {ReturnType<typeof experiment>} */ e) => e.fixed ?? e.plain;
+const current = (/** @type {Experiment} */ e) => e.fixed ?? e.plain;
 
 const sci = (/** @type {number} */ x) => frSci(x, 1);
 /** The shown measure of series `s` at the last step (angles in degrees), or a dash without data. */
-const cell = (/** @type {Float64Array | null} */ data, /** @type {typeof SERIES[number]} */ s, /** @type {S} */ state, /** @type {Core} */ core) =>
-  data ? sci(state.mesure === 'angle' ? core.degrees(last(data)[s.angle]) : last(data)[s.forme]) : '—';
+const cell = (
+  /** @type {Float64Array | null} */ data,
+  /** @type {typeof SERIES[number]} */ s,
+  /** @type {S} */ state,
+  /** @type {Core} */ core,
+) => (data ? sci(state.mesure === 'angle' ? core.degrees(last(data)[s.angle]) : last(data)[s.forme]) : '—');
 
-const K_LABELS = /** @type {Record<string, string>} */ ({ 0: 'jamais', 10: 'tous les 10 pas', 100: 'tous les 100 pas', 1000: 'tous les 1 000 pas' });
+const K_LABELS = /** @type {Record<string, string>} */ ({
+  0: 'jamais',
+  10: 'tous les 10 pas',
+  100: 'tous les 100 pas',
+  1000: 'tous les 1 000 pas',
+});
 
 /** @type {import('./types').Model<S, Record<string, number>>} */
 const model = {
@@ -84,11 +155,13 @@ const model = {
     },
   ],
   layout: 'wide',
+  pending,
 
   compute(state, core) {
     const e = experiment(state, core);
     /** @type {Record<string, number>} */
-    const out = { steps: e.steps };
+    const out = { steps: 10 ** state.n };
+    if (!e) return out;
     for (const [name, data] of /** @type {const} */ ([
       ['', e.plain],
       ['corrige-', e.fixed],
@@ -104,13 +177,13 @@ const model = {
 
   readouts(state, core) {
     const e = experiment(state, core);
-    const active = (state.mesure === 'forme' ? 0 : 1) + (e.fixed ? 2 : 0);
+    const busy = e ? '' : '\u00a0: calcul en cours, en arrière-plan…';
     return [
       {
         key: 'N',
         label: 'N',
         kind: 'value',
-        text: `${fr(e.steps, 0)} produits de ${fr(state.angle, 1)}° autour de (1\u00a0; 2\u00a0; 3)`,
+        text: `${fr(10 ** state.n, 0)} produits de ${fr(state.angle, 1)}° autour de (1\u00a0; 2\u00a0; 3)${busy}`,
       },
       {
         key: 'erreurs',
@@ -120,7 +193,7 @@ const model = {
             : 'Écart angulaire à la rotation exacte après N produits, en degrés',
         kind: 'table',
         head: ['', 'sans correction', 'avec correction'],
-        rows: SERIES.map((s) => [s.name, cell(e.plain, s, state, core), cell(e.fixed, s, state, core)]),
+        rows: SERIES.map((s) => [s.name, e ? cell(e.plain, s, state, core) : '…', e ? cell(e.fixed, s, state, core) : '…']),
         // the f32 matrix, whose frame the figure shows closing
         active: 0,
       },
@@ -129,12 +202,13 @@ const model = {
 
   describe(state, core) {
     const e = experiment(state, core);
+    if (!e)
+      return `Calcul en cours, en arrière-plan, de ${fr(10 ** state.n, 0)} produits d’une petite rotation accumulés en matrices et en quaternions\u00a0: les courbes d’erreur suivent.`;
     const m = last(current(e));
     return `Courbes d’erreur, en échelle logarithmique, de ${fr(e.steps, 0)} produits d’une petite rotation accumulés en matrices et en quaternions, en simple (f32) et double (f64) précision${e.fixed ? `, corrigés ${K_LABELS[state.k]}` : ', sans correction'}\u00a0: le défaut d’orthonormalité de la matrice f32 atteint ${sci(m[1])}, celui de la matrice f64 ${sci(m[2])}\u00a0; à gauche, les repères x′, y′ des deux matrices, leur angle droit refermé de l’erreur grossie ${MAGNIFY} fois.`;
   },
 
   poster(state, core) {
-    const e = experiment(state, core);
     const u = 30;
     const P = (/** @type {ArrayLike<number>} */ p) => [p[0] * u, (BOX.h - p[1]) * u];
     const fig = figure(state, core);
@@ -147,8 +221,10 @@ const model = {
       ].map(P),
       'plot-frame',
     );
-    for (const t of fig.ticks.y) body += line(P([PLOT.x0 - 0.15, t.at]), P([PLOT.x0, t.at]), 'plot-frame') + text(P([PLOT.x0 - 1.3, t.at - 0.15]), t.text);
-    for (const t of fig.ticks.x) body += line(P([t.at, PLOT.y0]), P([t.at, PLOT.y0 - 0.15]), 'plot-frame') + text(P([t.at - 0.5, PLOT.y0 - 0.65]), t.text);
+    for (const t of fig.ticks.y)
+      body += line(P([PLOT.x0 - 0.15, t.at]), P([PLOT.x0, t.at]), 'plot-frame') + text(P([PLOT.x0 - 1.3, t.at - 0.15]), t.text);
+    for (const t of fig.ticks.x)
+      body += line(P([t.at, PLOT.y0]), P([t.at, PLOT.y0 - 0.15]), 'plot-frame') + text(P([t.at - 0.5, PLOT.y0 - 0.65]), t.text);
     body += text(P([PLOT.x0, PLOT.y0 - 1.25]), 'produits effectués (échelle linéaire)');
     body += text(P([PLOT.x0, PLOT.y1 + 0.3]), fig.yTitle);
     for (const c of fig.curves) body += polyline(c.points.map(P), `curve ${c.cls}`);
@@ -160,7 +236,7 @@ const model = {
       body += text(P([f.o[0], f.o[1] - 0.6]), f.name);
     }
     for (const [i, l] of fig.legend.entries()) body += text(P([0.3, BOX.h - 0.5 - 0.5 * i]), l);
-    return svgDocument(BOX.w * u, BOX.h * u, `Courbes d’erreur de ${fr(e.steps, 0)} produits, en échelle logarithmique`, body);
+    return svgDocument(BOX.w * u, BOX.h * u, `Courbes d’erreur de ${fr(10 ** state.n, 0)} produits, en échelle logarithmique`, body);
   },
 };
 
@@ -174,8 +250,22 @@ const model = {
 export function figure(state, core) {
   const e = experiment(state, core);
   const col = state.mesure === 'forme' ? 'forme' : 'angle';
+  const steps = 10 ** state.n;
+  const yTitle = col === 'forme' ? '|MᵀM − I| et |‖q‖ − 1|' : 'écart angulaire (rad)';
+  if (!e) {
+    return {
+      curves: [],
+      tags: [],
+      frames: [],
+      ticks: ticks(steps),
+      yTitle,
+      legend: [`Calcul de ${fr(steps, 0)} produits`, 'en arrière-plan…'],
+    };
+  }
   const curves = [];
-  if (e.fixed) for (const s of SERIES) curves.push({ key: `old-${s.key}`, points: curve(e.plain, s[col], e.steps), cls: `curve-old curve-${s.precision}` });
+  if (e.fixed)
+    for (const s of SERIES)
+      curves.push({ key: `old-${s.key}`, points: curve(e.plain, s[col], e.steps), cls: `curve-old curve-${s.precision}` });
   const now = current(e);
   for (const s of SERIES) curves.push({ key: s.key, points: curve(now, s[col], e.steps), cls: `curve-${s.kind} curve-${s.precision}` });
   const ends = curves.slice(-4).map((c) => c.points[c.points.length - 1][1]);
@@ -190,8 +280,12 @@ export function figure(state, core) {
     tags,
     frames,
     ticks: ticks(e.steps),
-    yTitle: col === 'forme' ? '|MᵀM − I| et |‖q‖ − 1|' : 'écart angulaire (rad)',
-    legend: [`Repères x′, y′ après N produits,`, `écart à l’angle droit grossi ${MAGNIFY} fois`, ...(e.fixed ? ['En gris\u00a0: sans correction'] : [])],
+    yTitle,
+    legend: [
+      `Repères x′, y′ après N produits,`,
+      `écart à l’angle droit grossi ${MAGNIFY} fois`,
+      ...(e.fixed ? ['En gris\u00a0: sans correction'] : []),
+    ],
   };
 }
 

@@ -46,12 +46,33 @@ function createView({ core, renderer, palette }: ViewContext): View<DriftState> 
       ];
       band(frame, p.text, 0.8);
       for (const t of fig.ticks.y) {
-        band([[PLOT.x0 - 0.15, t.at], [PLOT.x0, t.at]], p.text, 0.8);
-        band([[PLOT.x0, t.at], [PLOT.x1, t.at]], p.grid, 0.6);
+        band(
+          [
+            [PLOT.x0 - 0.15, t.at],
+            [PLOT.x0, t.at],
+          ],
+          p.text,
+          0.8,
+        );
+        band(
+          [
+            [PLOT.x0, t.at],
+            [PLOT.x1, t.at],
+          ],
+          p.grid,
+          0.6,
+        );
         tag(t.text, [PLOT.x0 - 0.25, t.at], p.text, 0.4, 'end');
       }
       for (const t of fig.ticks.x) {
-        band([[t.at, PLOT.y0], [t.at, PLOT.y0 - 0.15]], p.text, 0.8);
+        band(
+          [
+            [t.at, PLOT.y0],
+            [t.at, PLOT.y0 - 0.15],
+          ],
+          p.text,
+          0.8,
+        );
         tag(t.text, [t.at, PLOT.y0 - 0.45], p.text, 0.4, 'middle');
       }
       tag('produits effectués (échelle linéaire)', [(PLOT.x0 + PLOT.x1) / 2, PLOT.y0 - 1.05], p.text, 0.4, 'middle');

@@ -59,7 +59,19 @@ export function ticks(/** @type {number} */ n) {
   return { x, y };
 }
 
-const SUP = /** @type {Record<string, string>} */ ({ '-': '⁻', 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹' });
+const SUP = /** @type {Record<string, string>} */ ({
+  '-': '⁻',
+  0: '⁰',
+  1: '¹',
+  2: '²',
+  3: '³',
+  4: '⁴',
+  5: '⁵',
+  6: '⁶',
+  7: '⁷',
+  8: '⁸',
+  9: '⁹',
+});
 const superscript = (/** @type {number} */ e) => [...String(e)].map((c) => SUP[c]).join('');
 
 /**

@@ -160,6 +160,11 @@ export class Host implements HostApi {
     }
     if (this.view) this.invalidate();
     else this.redrawPoster();
+    // a long computation running elsewhere: show the state again once it is done
+    this.model.pending?.(this.state, this.core)?.then(
+      () => this.update(),
+      (e) => this.fail(e, true),
+    );
   }
 
   /**

@@ -9,7 +9,7 @@ import { outlineSvg, planeOutlineBy } from './plane.mjs';
 import { axes3d, line, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
-/** @typedef {{ M: number[], gs: boolean, retour: boolean }} S */
+/** @typedef {{ M: number[], gs: boolean, apres: 'rien' | 'transposee' }} S */
 
 /** Below this orthonormality error, a matrix counts as a rotation (typed entries have 4 decimals). */
 export const TOLERANCE = 1e-3;
@@ -38,7 +38,7 @@ export function inUse(state, core) {
  */
 export function shown(state, core) {
   const A = inUse(state, core);
-  return state.retour ? core.matrixMultiply(A, core.matrixTranspose(A)) : A;
+  return state.apres === 'transposee' ? core.matrixMultiply(A, core.matrixTranspose(A)) : A;
 }
 
 /**
@@ -74,7 +74,13 @@ const model = {
   fields: {
     M: { kind: 'matrix', label: 'M, ses lignes sont les axes x′, y′, z′ de l’objet', default: START },
     gs: { kind: 'bool', label: 'Réparer M par Gram–Schmidt', default: false },
-    retour: { kind: 'bool', label: 'Appliquer ensuite la transposée (v·M·Mᵀ)', default: false },
+    apres: {
+      kind: 'choice',
+      label: 'Appliquer à l’avion',
+      values: ['rien', 'transposee'],
+      labels: { rien: 'M seule', transposee: 'M puis sa transposée (v·M·Mᵀ)' },
+      default: 'rien',
+    },
   },
   actions: [
     {
@@ -82,7 +88,7 @@ const model = {
       label: 'Cisailler\u00a0: ajouter 0,3 à m₂₁',
       patch: (s) => ({ M: s.M.map((v, i) => (i === 3 ? Math.round((v + 0.3) * 1e6) / 1e6 : v)), gs: false }),
     },
-    { id: 'depart', label: 'Revenir à la rotation de départ', reset: true, patch: () => ({ M: START, gs: false, retour: false }) },
+    { id: 'depart', label: 'Revenir à la rotation de départ', reset: true, patch: () => ({ M: START, gs: false, apres: 'rien' }) },
   ],
   layout: 'wide',
 
@@ -124,7 +130,7 @@ const model = {
   describe(state, core) {
     const c = model.compute(state, core);
     const what = verdict(c.error, c.det).rotation ? 'est une rotation' : 'n’est pas une rotation, l’avion est déformé';
-    return `L’avion transformé par ${state.retour ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram–Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}.`;
+    return `L’avion transformé par ${state.apres === 'transposee' ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram–Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}.`;
   },
 
   poster(state, core) {
@@ -141,7 +147,12 @@ const model = {
       'plane',
     );
     body += text([10, 290], 'Repère main gauche, y vers le haut');
-    return svgDocument(340, 300, `L’avion transformé par ${state.retour ? 'M puis Mᵀ' : 'M'}, et les lignes de M comme ses axes`, body);
+    return svgDocument(
+      340,
+      300,
+      `L’avion transformé par ${state.apres === 'transposee' ? 'M puis Mᵀ' : 'M'}, et les lignes de M comme ses axes`,
+      body,
+    );
   },
 };
 

@@ -90,6 +90,11 @@ export interface Model<S = State, C extends Computed = Computed> {
   /** A short French description of what the view shows, for screen readers. */
   describe(state: S, core: Core): string;
   angleUnit?(state: S): 'deg' | 'rad';
+  /**
+   * Work still running for this state (a long computation in a worker), if any: the widget
+   * shows a « calcul en cours » state, and the host shows the state again once it resolves.
+   */
+  pending?(state: S, core: Core): Promise<unknown> | null;
 }
 
 /** What `Model.compute` returns: named numbers and arrays of numbers (a quaternion, a matrix). */

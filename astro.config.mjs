@@ -68,5 +68,10 @@ export default defineConfig({
   vite: {
     build: { assetsInlineLimit: 0, chunkSizeWarningLimit: 800 },
     server: { fs: { allow: ['.'] } },
+    // a worker's files named as the page's (assets/name.hash.ext): the worker's copy of the
+    // core's .wasm is then the very file the page loads, written once
+    worker: {
+      rollupOptions: { output: { entryFileNames: 'assets/[name].[hash].js', assetFileNames: 'assets/[name].[hash][extname]' } },
+    },
   },
 });

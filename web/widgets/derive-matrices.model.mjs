@@ -192,7 +192,7 @@ const model = {
             ? 'Défaut de forme après N produits\u00a0: |MᵀM − I| des matrices, ‖q‖ − 1 des quaternions'
             : 'Écart angulaire à la rotation exacte après N produits, en degrés',
         kind: 'table',
-        head: ['', 'sans correction', 'avec correction'],
+        head: ['série', 'sans correction', 'avec correction'],
         rows: SERIES.map((s) => [s.name, e ? cell(e.plain, s, state, core) : '…', e ? cell(e.fixed, s, state, core) : '…']),
         // the f32 matrix, whose frame the figure shows closing
         active: 0,

@@ -92,7 +92,8 @@ function createView({ core, renderer, palette }: ViewContext): View<DriftState> 
         tag('y′', [f.y[0] - 0.1, f.y[1] + 0.3], p.axisY, 0.42, 'end');
         tag(f.name, [f.o[0], f.o[1] - 0.45], p.text, 0.4);
       }
-      fig.legend.forEach((l, i) => tag(l, [0.3, BOX.h - 0.4 - 0.48 * i], p.muted, 0.36));
+      // on a phone the legend's lines would not fit at a readable size: the caption says them
+      if (grow === 1) fig.legend.forEach((l, i) => tag(l, [0.3, BOX.h - 0.4 - 0.48 * i], p.text, 0.36));
       scene.add(layer);
       renderer.setClearColor(p.bg);
       renderer.render(scene, camera);
@@ -103,7 +104,7 @@ function createView({ core, renderer, palette }: ViewContext): View<DriftState> 
       const half = a >= BOX.w / BOX.h ? { x: (BOX.h / 2) * a, y: BOX.h / 2 } : { x: BOX.w / 2, y: BOX.w / 2 / a };
       Object.assign(camera, { left: -half.x, right: half.x, top: half.y, bottom: -half.y });
       camera.updateProjectionMatrix();
-      grow = w < 520 ? 1.25 : 1;
+      grow = w < 520 ? 1.35 : 1;
     },
     repaint(next: Palette) {
       p = next;

@@ -1,6 +1,7 @@
 // The main thread's side of drift-worker.ts: one worker, started on the first long run, and a
 // promise per job. A worker that cannot start or fails rejects: the caller then runs the
 // experiment on the main thread, so the figure always gets its numbers.
+import wasm from '../../crates/maths3d-wasm/pkg/maths3d_wasm_bg.wasm?url';
 import type { DriftJob, DriftReply } from './drift-worker';
 
 let worker: Worker | null = null;
@@ -25,11 +26,11 @@ function start(): Worker {
 }
 
 /** Runs driftExperiment once per k of `ks` in the worker; the curves, in the order of `ks`. */
-export function runDrift(job: Omit<DriftJob, 'id'>): Promise<Float64Array[]> {
+export function runDrift(job: Omit<DriftJob, 'id' | 'wasm'>): Promise<Float64Array[]> {
   worker ??= start();
   const id = next++;
   return new Promise((resolve, reject) => {
     waiting.set(id, { resolve, reject });
-    worker!.postMessage({ ...job, id } satisfies DriftJob);
+    worker!.postMessage({ ...job, id, wasm } satisfies DriftJob);
   });
 }

@@ -9,7 +9,7 @@ import { fr } from '../format.mjs';
 /** The figure's box, in its own units (y up). */
 export const BOX = { w: 16, h: 10 };
 /** The plot's frame in the box. */
-export const PLOT = { x0: 6.4, x1: 14.6, y0: 1.5, y1: 9.3 };
+export const PLOT = { x0: 6.4, x1: 14.3, y0: 1.5, y1: 9.3 };
 /** The decades shown along y: 10^LOG.min … 10^LOG.max; smaller values (and 0) sit on the floor. */
 export const LOG = { min: -17, max: 1 };
 /** How much the frames' skew is magnified. */

@@ -1,5 +1,5 @@
 // The two widgets of the lesson « Les matrices de rotation »: matrices (a typed matrix, its
-// orthonormality error, determinant and verdict, Gram–Schmidt and the transpose) and
+// orthonormality error, determinant and verdict, Gram-Schmidt and the transpose) and
 // derive-matrices (the core's drift experiment, plotted on a log scale). Each draws with WebGL,
 // answers the keyboard with readouts equal to the core's values for the same state (computed
 // here with the core, formatted with web/format.mjs), restores its state from the URL hash
@@ -37,7 +37,7 @@ const f4 = (x: number) => fr(x, 4, { fixed: true });
 /** Sets the URL hash (the runtime listens to hashchange: no reload). */
 const hash = (h: string) => page.evaluate((v) => (location.hash = v), h);
 
-/** What the matrices widget must show for M (row-major), Gram–Schmidt on or off, from the core. */
+/** What the matrices widget must show for M (row-major), Gram-Schmidt on or off, from the core. */
 function matricesExpected(m: number[], gs: boolean) {
   const A = gs ? core.orthonormalize(new Float64Array(m)) : new Float64Array(m);
   const error = core.matrixOrthonormalityError(A);
@@ -87,7 +87,7 @@ describe('matrices', () => {
     expect(await matricesShown()).toEqual(matricesExpected(START, false));
   });
 
-  it('a French value typed in m₂₁ breaks the rotation; Gram–Schmidt (keyboard) repairs it; the transpose applies', async () => {
+  it('a French value typed in m₂₁ breaks the rotation; Gram-Schmidt (keyboard) repairs it; the transpose applies', async () => {
     const cell = fig('matrices').locator('input[data-field="M"]').nth(3);
     await cell.fill('0,66');
     await cell.press('Enter');

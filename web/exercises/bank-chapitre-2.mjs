@@ -854,7 +854,7 @@ export const matriceEnQuaternion = {
   },
 };
 
-// derive-matrices: repairing a drifted matrix by Gram–Schmidt (helper B)
+// derive-matrices: repairing a drifted matrix by Gram-Schmidt (helper B)
 /** @type {Generator} */
 export const gramSchmidt = {
   id: 'reorthonormaliser-gram-schmidt',
@@ -875,7 +875,7 @@ export const gramSchmidt = {
     const T = core.matrixTranspose(G);
     const r1 = Float64Array.from(D.subarray(0, 3));
     return {
-      statement: `Après des milliers de produits, une matrice de rotation (objet vers monde, vecteurs-lignes) a dérivé jusqu’à $D = ${mat(D, 2)}$ (dérive exagérée pour le calcul). Réorthonormalisez-la par Gram–Schmidt dans l’ordre du cours : la première ligne garde sa direction, la deuxième est rendue orthogonale à la première, la troisième est le produit vectoriel des deux premières.`,
+      statement: `Après des milliers de produits, une matrice de rotation (objet vers monde, vecteurs-lignes) a dérivé jusqu’à $D = ${mat(D, 2)}$ (dérive exagérée pour le calcul). Réorthonormalisez cette matrice par Gram-Schmidt dans l’ordre du cours : la première ligne garde sa direction, la deuxième est rendue orthogonale à la première, la troisième est le produit vectoriel des deux premières.`,
       expected: q,
       options: { form: 'matrix', tolRad: core.radians(1), tol: 2e-3 },
       format: MATRIX_FORMAT,
@@ -884,12 +884,12 @@ export const gramSchmidt = {
         "$\\mathbf{r}_1' = \\mathbf{r}_1 / \\lVert\\mathbf{r}_1\\rVert$, puis $\\mathbf{u} = \\mathbf{r}_2 - (\\mathbf{r}_2\\cdot\\mathbf{r}_1')\\,\\mathbf{r}_1'$ et $\\mathbf{r}_2' = \\mathbf{u}/\\lVert\\mathbf{u}\\rVert$.",
         `Enfin $\\mathbf{r}_3' = \\mathbf{r}_1' \\times \\mathbf{r}_2'$ ; ici $\\mathbf{r}_1' = ${tuple(Array.from(G.subarray(0, 3)))}$, car $\\lVert\\mathbf{r}_1\\rVert = ${num(core.quatNorm(new Float64Array([0, ...r1])))}$.`,
       ],
-      solution: `Gram–Schmidt donne $${mat(G)}$, une rotation : ses lignes sont unitaires et orthogonales, et son déterminant vaut $${num(core.matrixDeterminant(G))}$. L’ancienne troisième ligne n’a servi à rien : elle est remplacée par $\\mathbf{r}_1' \\times \\mathbf{r}_2'$.`,
+      solution: `Gram-Schmidt donne $${mat(G)}$, une rotation : ses lignes sont unitaires et orthogonales, et son déterminant vaut $${num(core.matrixDeterminant(G))}$. L’ancienne troisième ligne n’a servi à rien : elle est remplacée par $\\mathbf{r}_1' \\times \\mathbf{r}_2'$.`,
       mistakes: [
         {
           value: core.matrixToQuaternion(T),
           reason: 'transposee',
-          message: 'C’est la transposée : Gram–Schmidt s’applique aux lignes, les axes de l’objet.',
+          message: 'C’est la transposée : Gram-Schmidt s’applique aux lignes, les axes de l’objet.',
         },
       ],
       compare: eulerView(core),

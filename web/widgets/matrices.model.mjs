@@ -2,7 +2,7 @@
 // matrices: a 3×3 matrix M whose rows are drawn as the object's axes x′, y′, z′ (row vectors,
 // v′ = v·M), in the course's left-handed frame. Edit a cell: the orthonormality error and the
 // determinant follow, and the plane, mapped by M, shears. Applying Mᵀ afterwards brings a
-// rotated plane back upright; Gram–Schmidt repairs a matrix that is no longer a rotation.
+// rotated plane back upright; Gram-Schmidt repairs a matrix that is no longer a rotation.
 // Every number from the core.
 import { fr } from '../format.mjs';
 import { outlineSvg, planeOutlineBy } from './plane.mjs';
@@ -21,7 +21,7 @@ const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
 const FLIP_Z = new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, -1]);
 
 /**
- * The matrix in use: M, or M repaired by Gram–Schmidt when asked (throws the core's French
+ * The matrix in use: M, or M repaired by Gram-Schmidt when asked (throws the core's French
  * error when M's first two rows are parallel or zero).
  * @param {S} state
  * @param {Core} core
@@ -73,7 +73,7 @@ const model = {
   title: 'Une matrice de rotation, ligne par ligne',
   fields: {
     M: { kind: 'matrix', label: 'M, ses lignes sont les axes x′, y′, z′ de l’objet', default: START },
-    gs: { kind: 'bool', label: 'Réparer M par Gram–Schmidt', default: false },
+    gs: { kind: 'bool', label: 'Réparer M par Gram-Schmidt', default: false },
     apres: {
       kind: 'choice',
       label: 'Appliquer à l’avion',
@@ -109,7 +109,7 @@ const model = {
     return [
       {
         key: 'A',
-        label: state.gs ? 'M réparée par Gram–Schmidt' : 'M telle que saisie',
+        label: state.gs ? 'M réparée par Gram-Schmidt' : 'M telle que saisie',
         kind: 'matrix',
         caption: 'Lignes = axes x′, y′, z′ de l’objet dans le monde',
         cells: cells(c.A),
@@ -130,7 +130,7 @@ const model = {
   describe(state, core) {
     const c = model.compute(state, core);
     const what = verdict(c.error, c.det).rotation ? 'est une rotation' : 'n’est pas une rotation, l’avion est déformé';
-    return `L’avion transformé par ${state.apres === 'transposee' ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram–Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}.`;
+    return `L’avion transformé par ${state.apres === 'transposee' ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram-Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}.`;
   },
 
   poster(state, core) {

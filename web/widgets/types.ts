@@ -97,6 +97,11 @@ export interface Model<S = State, C extends Computed = Computed> {
    * sets whole states and is not carried.
    */
   carry?(patch: Partial<S>, state: S, core: Core): Partial<S>;
+  /**
+   * Work still running for this state (a long computation in a worker), if any: the widget
+   * shows a « calcul en cours » state, and the host shows the state again once it resolves.
+   */
+  pending?(state: S, core: Core): Promise<unknown> | null;
 }
 
 /** What `Model.compute` returns: named numbers and arrays of numbers (a quaternion, a matrix). */

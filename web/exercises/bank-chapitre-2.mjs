@@ -854,6 +854,53 @@ export const matriceEnQuaternion = {
   },
 };
 
+// ——— blocage-cardan: the bank that a pitch of ±90° turns into a heading ———
+
+/** @type {Generator} */
+export const roulisAuBlocage = {
+  id: 'roulis-au-blocage',
+  topic: 'blocage-cardan',
+  chapter: 2,
+  title: 'Au blocage de cardan, le roulis qui remplace le cap',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const p = 90 * g.sign();
+    // never 0° nor 180°, where b and −b are the same angle (the deck's sign would pass)
+    const h = g.pick([20, 30, 40, 45, 60, 75, 120, 135, -30, -45, -60, -120, -150]);
+    const r = core.radians;
+    const P = core.eulerToMatrix(0, r(p), 0);
+    // B(b) · P = P · H(h), so B(b) = P · H(h) · Pᵀ, a rotation about z: its bank is b
+    const B = core.matrixMultiply(core.matrixMultiply(P, core.eulerToMatrix(r(h), 0, 0)), core.matrixTranspose(P));
+    const b = core.matrixToEuler(B)[2];
+    const deckSign = -b;
+    return {
+      statement: `Un avion part de l’orientation de référence et fait un cap $h = ${deg(h, 0)}$, puis un tangage $p = ${deg(p, 0)}$ (angles du cours : repère main gauche, $M = B \\cdot P \\cdot H$). Un second avion fait d’abord le même tangage $p = ${deg(p, 0)}$, sans cap, puis un roulis $b$. Quel roulis $b$, en degrés, lui donne la même orientation que le premier ?`,
+      expected: b,
+      options: { modulo: true, unit: 'deg', tolRad: r(0.5) },
+      format: 'un angle, par exemple −30° (un nombre seul est lu en degrés)',
+      answer: txtDeg(core.degrees(b)),
+      hints: [
+        `À $p = ${deg(p, 0)}$, le nez est vertical : le roulis tourne autour du même axe que le cap.`,
+        `Avec $p = 90^\\circ$, seule la différence $h - b$ compte ; avec $p = -90^\\circ$, la somme $h + b$.`,
+      ],
+      solution: `Il faut $B(b)\\,P = P\\,H(${deg(h, 0)})$, soit $B(b) = P\\,H\\,P^{\\mathsf{T}} = ${mat(B)}$, une rotation autour de $z$ : $b = ${deg(core.degrees(b))}$. ${p > 0 ? 'Avec $p = 90^\\circ$, $h - b$ est conservé' : 'Avec $p = -90^\\circ$, $h + b$ est conservé'} : $(${deg(h, 0)}\\ ;\\ ${deg(p, 0)}\\ ;\\ 0^\\circ)$ et $(0^\\circ\\ ;\\ ${deg(p, 0)}\\ ;\\ ${deg(core.degrees(b))})$ donnent la même matrice.`,
+      mistakes: [
+        {
+          value: deckSign,
+          reason: 'signe-blocage',
+          message: `C’est le signe du diaporama : avec les signes du cours, un tangage de ${p > 0 ? '+90°' : '−90°'} conserve ${p > 0 ? 'h − b' : 'h + b'}.`,
+        },
+      ],
+      checks: {
+        accepted: [`${txt(b)} rad`, txtDeg(core.degrees(b) + 360)],
+        rejected: [txtDeg(core.degrees(b) + 10)],
+        mistakes: [{ text: txtDeg(core.degrees(deckSign)), reason: 'signe-blocage' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -875,4 +922,5 @@ export const CHAPITRE_2 = [
   quaternionEnEuler,
   quaternionEnMatrice,
   matriceEnQuaternion,
+  roulisAuBlocage,
 ];

@@ -16,6 +16,7 @@ import aliasSpheriques from './alias-spheriques.model.mjs';
 import vecteursPolaires from './vecteurs-polaires.model.mjs';
 import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
 import atan2 from './atan2.model.mjs';
+import blocageCardan from './blocage-cardan.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -33,6 +34,7 @@ export const REGISTRY = [
   { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
   { id: 'polaire-vers-cartesien', model: polaireVersCartesien, load: () => import('./polaire-vers-cartesien') },
   { id: 'atan2', model: atan2, load: () => import('./atan2') },
+  { id: 'blocage-cardan', model: blocageCardan, load: () => import('./blocage-cardan') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -98,7 +98,7 @@ describe('blocage-cardan', () => {
     await expect.poll(() => new URL(page.url()).hash).toContain('p=90');
   });
 
-  it('ArrowRight on h and a typed « −50 » on b give the same matrix: at p = 90° only h − b counts', async () => {
+  it('ArrowRight on h and typed « 0 », « 90° », « −11 » on the right give the same matrix: at p = 90° only h − b counts', async () => {
     await link({ h: 30, p: 90, b: 20, h2: 0, p2: 0, b2: 0 });
     await slider(0).focus();
     await page.keyboard.press('ArrowRight');
@@ -140,7 +140,8 @@ describe('blocage-cardan', () => {
   });
 
   it('a key on a slider pauses the animation; the step buttons show each rotation', async () => {
-    await link({ h: 0, p: 0, b: 0, h2: 0, p2: 0, b2: 0 });
+    // not the previous link: an animation does not write the hash, and the same hash is no change
+    await link({ h: 0, p: 0, b: 5, h2: 0, p2: 0, b2: 0 });
     await fig().getByRole('button', { name: 'Jouer les deux séquences' }).click();
     await expect.poll(() => fig().locator('.widget-status').textContent()).toContain('Rotation 1 sur 2');
     await slider(5).focus();

@@ -77,10 +77,11 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
         : narrow
           ? ['À gauche', 'main gauche', 'y en haut']
           : ['À gauche', 'repère main gauche,', 'y vers le haut, z vers l’avant'];
+      // the titles keep their size on a projector (they would leave the view); a phone's half gets them larger
+      const grow = Math.min(small, 1.5);
+      const step = 0.085 * grow;
       titles.forEach((t, k) =>
-        g.fixed.add(
-          pinned(t, p.text, camera, [-0.92, 0.88 - (k ? (narrow ? 0.1 : 0.07) * (k + 0.4) : 0)], (k ? 0.2 : 0.3) * Math.min(small, 1.3)),
-        ),
+        g.fixed.add(pinned(t, p.text, camera, [-0.92, 0.88 - (k ? step * (k + 0.5) : 0)], (k ? 0.15 : 0.22) * grow)),
       );
       g.rings = [0, 1, 2].map(ring);
       g.body = plane(p);
@@ -96,8 +97,17 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
     g.marks.reset();
     if (!isLocked(core, e)) return;
     const { lost } = lockInfo(core, e);
-    g.marks.add(arrow(lost, STAND + 0.2, p.accent, 'axe perdu', p.text, { weight: p.weight, dash: 'dashed' }));
-    const note = label('cap et tangage : un même plan', p.text, 0.24 * Math.min(small, 1.3));
+    const reach = STAND - 0.35;
+    g.marks.add(arrow(lost, reach, p.accent, undefined, undefined, { weight: p.weight, dash: 'dashed' }));
+    const grow = Math.min(small, 1.6);
+    const name = label('axe perdu', p.text, 0.26 * grow);
+    name.position.copy(at(Array.from(lost, (v) => v * (reach + 0.1)))).add(at([0, 0.35, 0]));
+    g.marks.add(name);
+    const note = label(
+      small > 1.5 ? 'cap et tangage\u00a0: même plan' : 'anneaux du cap et du tangage\u00a0: un même plan',
+      p.text,
+      0.22 * grow,
+    );
     note.position.copy(at([0, -STAND - 0.45, 0]));
     g.marks.add(note);
   };

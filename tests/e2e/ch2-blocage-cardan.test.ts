@@ -91,7 +91,7 @@ describe('blocage-cardan', () => {
     await expect.poll(() => readout('gauche').textContent()).toBe(tripleText([30, 90, 20]));
     expect(await slider(1).getAttribute('aria-valuetext')).toBe('90 degrés');
     expect(await readout('det').textContent()).toBe(
-      `${fr(det([30, 90, 20]), 4, { fixed: true })}${NBSP}: axes du cap et du roulis confondus, un degré de liberté perdu`,
+      `${fr(det([30, 90, 20]), 4, { fixed: true })}${NBSP}: cap et roulis confondus, un degré de liberté perdu`,
     );
     expect(Math.abs(det([30, 90, 20])), 'the core’s determinant at the lock').toBeLessThan(1e-12);
     expect(await matrixCells('ML')).toEqual(cells(M([30, 90, 20])));
@@ -151,10 +151,10 @@ describe('blocage-cardan', () => {
     await page.waitForTimeout(300);
     expect(await sliders(), 'nothing moves once paused').toEqual(paused);
     expect(paused[5]).toBe(-180);
-    await fig().getByRole('button', { name: 'Séquences après la 1ʳᵉ rotation' }).click();
+    await fig().getByRole('button', { name: 'Après la 1ʳᵉ rotation' }).click();
     await expect.poll(() => readout('droite').textContent()).toBe(tripleText([0, 90, 0]));
     expect(await readout('gauche').textContent()).toBe(tripleText([45, 0, 0]));
-    await fig().getByRole('button', { name: 'Séquences après la 2ᵉ rotation' }).click();
+    await fig().getByRole('button', { name: 'Après la 2ᵉ rotation' }).click();
     await expect.poll(() => readout('droite').textContent()).toBe(tripleText([0, 90, -45]));
     expect(await readout('ecart').textContent()).toBe(`${frDeg(0, 2)}${NBSP}: même orientation`);
   });

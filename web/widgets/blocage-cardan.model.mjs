@@ -91,11 +91,11 @@ const model = {
       ],
       done: () => `Les deux séquences sont jouées${NBSP}: les deux avions ont la même orientation, mais pas les mêmes anneaux.`,
     },
-    { id: 'rotation1', label: 'Séquences après la 1ʳᵉ rotation', patch: () => AFTER[0] },
-    { id: 'rotation2', label: 'Séquences après la 2ᵉ rotation', patch: () => AFTER[1] },
+    { id: 'rotation1', label: 'Après la 1ʳᵉ rotation', patch: () => AFTER[0] },
+    { id: 'rotation2', label: 'Après la 2ᵉ rotation', patch: () => AFTER[1] },
     {
       id: 'axe-perdu',
-      label: `Tourner l’avion de gauche de ${NUDGE_DEG}° autour de l’axe perdu`,
+      label: `Tourner de ${NUDGE_DEG}° autour de l’axe perdu`,
       // the triple the core finds for the turned plane (to 1e-6°, as a link writes it)
       patch(s) {
         if (!shownWith) throw new Error('le moteur de calcul n’est pas encore chargé');
@@ -142,15 +142,15 @@ const model = {
       },
       {
         key: 'det',
-        label: 'Déterminant des axes (tangage\u00a0; cap\u00a0; roulis), à gauche',
+        label: 'Déterminant des axes, à gauche',
         kind: 'value',
         text: `${fr(c.det, 4, { fixed: true })}${NBSP}: ${
-          locked ? 'axes du cap et du roulis confondus, un degré de liberté perdu' : 'trois axes indépendants'
+          locked ? 'cap et roulis confondus, un degré de liberté perdu' : 'trois axes indépendants'
         }`,
       },
       {
         key: 'perdu',
-        label: `Tourner l’avion de gauche de ${NUDGE_DEG}° autour de l’axe perdu demande`,
+        label: `${NUDGE_DEG}° autour de l’axe perdu demandent, à gauche`,
         kind: 'value',
         text: `${tripleText(core, c.target)}, un saut de ${deg(core.degrees(c.jump))}`,
       },

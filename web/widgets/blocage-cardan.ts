@@ -99,14 +99,15 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
     const { lost } = lockInfo(core, e);
     const reach = STAND - 0.35;
     g.marks.add(arrow(lost, reach, p.accent, undefined, undefined, { weight: p.weight, dash: 'dashed' }));
-    const grow = Math.min(small, 1.6);
-    const name = label('axe perdu', p.text, 0.26 * grow);
+    // a phone's half is some 170 pixels wide: the names grow more than the drawing
+    const narrow = small > 1.5;
+    const name = label('axe perdu', p.text, narrow ? 0.5 : 0.26);
     name.position.copy(at(Array.from(lost, (v) => v * (reach + 0.1)))).add(at([0, 0.35, 0]));
     g.marks.add(name);
     const note = label(
-      small > 1.5 ? 'cap et tangage\u00a0: même plan' : 'anneaux du cap et du tangage\u00a0: un même plan',
+      narrow ? 'cap et tangage\u00a0: même plan' : 'anneaux du cap et du tangage\u00a0: un même plan',
       p.text,
-      0.22 * grow,
+      narrow ? 0.42 : 0.22,
     );
     note.position.copy(at([0, -STAND - 0.45, 0]));
     g.marks.add(note);
@@ -133,7 +134,7 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
       size = { w, h };
       small = narrowGrow(w / 2);
       const aspect = w / 2 / h;
-      camera = courseCamera(core, -30, 18, Math.min(18, 10.5 * Math.max(1, 0.95 / aspect)), [0, -0.2, 0]);
+      camera = courseCamera(core, -30, 18, Math.min(18, 10.5 * Math.max(1, 0.95 / aspect)), [0, 0.45, 0]);
       camera.aspect = aspect;
       camera.updateProjectionMatrix();
       build();

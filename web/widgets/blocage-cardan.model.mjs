@@ -6,9 +6,9 @@
 // between the two orientations, say so). At p = ±90° the determinant of the rings' axes is 0
 // and a turn about the lost axis needs a jump of the angles, computed by the core.
 import { fr, frDeg } from '../format.mjs';
-import { lockInfo, NUDGE_DEG, RINGS, ringPoints, ringQuaternions } from './gimbal.mjs';
+import { lockInfo, NUDGE_DEG, ringPoints, ringQuaternions } from './gimbal.mjs';
 import { planeSvg } from './plane.mjs';
-import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
+import { axes3d, line, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /**
@@ -18,6 +18,8 @@ import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 /** @typedef {import('./gimbal.mjs').Triple} Triple */
 
 const NBSP = '\u00a0';
+/** The poster's class of each ring, outermost first: the colour of the axis it turns about (y, x, z). */
+const RING_CLASS = ['axis-y', 'axis-x', 'axis-z'];
 /** Below this |det| of the rings' axes (|cos p|), the gimbal is locked. */
 export const LOCKED = 1e-9;
 
@@ -176,7 +178,8 @@ const model = {
         const flat = ringPoints(core, q, i, 48);
         const pts = [];
         for (let k = 0; k < flat.length; k += 3) pts.push(project([flat[k], flat[k + 1], flat[k + 2]]));
-        body += polyline(pts, `ring ring-${RINGS[i].key}`);
+        // segments, not a polyline: the axis classes fill what they draw
+        for (let k = 1; k < pts.length; k++) body += line(pts[k - 1], pts[k], `axis ${RING_CLASS[i]}`);
       });
       body += planeSvg(core, ringQuaternions(core, e)[2], project);
       body += text([160 + 320 * side - 60, 290], `${side ? 'droite' : 'gauche'} ${tripleText(core, e)}`);

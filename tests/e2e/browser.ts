@@ -113,6 +113,7 @@ export const PAGES = [
   '/chapitre-2/angles-euler/',
   '/chapitre-2/slerp/',
   '/chapitre-2/matrices/',
+  '/chapitre-2/blocage-cardan/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

@@ -18,6 +18,7 @@ import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
 import atan2 from './atan2.model.mjs';
 import matrices from './matrices.model.mjs';
 import deriveMatrices from './derive-matrices.model.mjs';
+import blocageCardan from './blocage-cardan.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -37,6 +38,7 @@ export const REGISTRY = [
   { id: 'atan2', model: atan2, load: () => import('./atan2') },
   { id: 'matrices', model: matrices, load: () => import('./matrices') },
   { id: 'derive-matrices', model: deriveMatrices, load: () => import('./derive-matrices') },
+  { id: 'blocage-cardan', model: blocageCardan, load: () => import('./blocage-cardan') },
 ];
 
 /** The entry of a widget id, or undefined. */

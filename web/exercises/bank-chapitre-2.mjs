@@ -854,6 +854,132 @@ export const matriceEnQuaternion = {
   },
 };
 
+// Topic lerp (lesson interpolation-euler): a point of the segment, or a frame of an animation.
+const LERP_BETAS = [
+  { beta: 0.25, tex: '0{,}25' },
+  { beta: 0.4, tex: '0{,}4' },
+  { beta: 0.6, tex: '0{,}6' },
+  { beta: 0.75, tex: '0{,}75' },
+];
+
+/** @type {Generator} */
+export const pointLerp = {
+  id: 'point-lerp',
+  topic: 'lerp',
+  chapter: 2,
+  title: 'Un point du segment, une image de l’animation',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    // every coordinate of b at least 3 away from a's: each mistake lands clearly elsewhere
+    const a = [g.int(-4, -1), g.int(-3, 0), g.int(-4, -1)];
+    const b = [g.int(2, 5), g.int(3, 6), g.int(2, 5)];
+    const frames = g.next() < 0.5;
+    const fps = g.pick([10, 15]);
+    const count = 2 * fps;
+    const k = g.int(Math.ceil(count / 2), count - 2);
+    const pick = g.pick(LERP_BETAS);
+    const beta = frames ? k / count : pick.beta;
+    const l = Array.from(core.lerpPoint(a, b, beta));
+    const swapped = Array.from(core.lerpPoint(a, b, 1 - beta));
+    const fencepost = Array.from(core.lerpPoint(a, b, k / (count - 1)));
+    const ask = frames
+      ? `Un objet va de $\\mathbf{a} = ${tuple(a)}$ à $\\mathbf{b} = ${tuple(b)}$ en ligne droite, à vitesse constante, en une animation de 2 s à ${fps} images par seconde ; l’image n° 0 montre $\\mathbf{a}$, la dernière montre $\\mathbf{b}$. Donnez la position $(x\\ ;\\ y\\ ;\\ z)$ de l’objet sur l’image n° ${k}.`
+      : `Donnez $\\operatorname{lerp}(\\mathbf{a}, \\mathbf{b}, \\beta) = (1 - \\beta)\\,\\mathbf{a} + \\beta\\,\\mathbf{b}$ pour $\\mathbf{a} = ${tuple(a)}$, $\\mathbf{b} = ${tuple(b)}$ et $\\beta = ${pick.tex}$, sous la forme $(x\\ ;\\ y\\ ;\\ z)$.`;
+    const mistakes = [
+      {
+        value: swapped,
+        reason: 'poids-inverses',
+        message: 'Les poids sont échangés : (1 − β) multiplie a, le point de départ, et β multiplie b.',
+      },
+    ];
+    if (frames)
+      mistakes.push({
+        value: fencepost,
+        reason: 'intervalles',
+        message: `Il y a ${count} intervalles entre l’image n° 0 et l’image n° ${count}, pas ${count - 1} : β = ${k}/${count}.`,
+      });
+    return {
+      statement: ask,
+      expected: l,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z), par exemple (1,25 ; −0,5 ; 2)',
+      answer: txtTuple(l),
+      hints: [
+        frames
+          ? `2 s à ${fps} images par seconde font ${count} intervalles : l’image n° $k$ est à la fraction $\\beta = k/${count}$ du segment.`
+          : 'À $\\beta = 0$ on est en $\\mathbf{a}$, à $\\beta = 1$ en $\\mathbf{b}$ : le poids de $\\mathbf{a}$ est $1 - \\beta$.',
+        'Coordonnée par coordonnée : $x = (1 - \\beta)\\,a_x + \\beta\\,b_x$, de même pour $y$ et $z$.',
+      ],
+      solution: `$\\beta = ${num(beta)}$, donc $\\operatorname{lerp}(\\mathbf{a}, \\mathbf{b}, \\beta) = ${num(1 - beta)}\\,\\mathbf{a} + ${num(beta)}\\,\\mathbf{b} = ${tuple(l)}$.`,
+      mistakes,
+      checks: {
+        accepted: [txtTuple(l, 3)],
+        rejected: [txtTuple([l[0] + 0.1, l[1], l[2]]), txtTuple(a)],
+        mistakes: mistakes.map((m) => ({ text: txtTuple(m.value), reason: m.reason })),
+      },
+    };
+  },
+};
+
+// Topic interpolation-euler: one angle lerped the short way, after wrapPi.
+const WRAP_STARTS = [-170, -150, -135, 160, 170, 720, 540, 390, -400];
+const WRAP_ENDS = [170, 150, 135, -160, -170, 45, 30, -20, 10];
+
+/** @type {Generator} */
+export const capWrapPi = {
+  id: 'cap-apres-wrappi',
+  topic: 'interpolation-euler',
+  chapter: 2,
+  title: 'Interpoler un cap par le plus court chemin',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    let h0 = 0,
+      h1 = 0,
+      delta = 0;
+    // a naive difference that is not already the short one (wrapPi changes it)
+    do {
+      h0 = g.pick(WRAP_STARTS);
+      h1 = g.pick(WRAP_ENDS);
+      delta = h1 - h0;
+    } while (Math.abs(core.degrees(core.wrapPi(core.radians(delta))) - delta) < 1);
+    const turns = Math.round((delta - core.degrees(core.wrapPi(core.radians(delta)))) / 360);
+    // an even number of extra turns at t = 1/2 would land the naive answer on the right angle
+    const ts = Math.abs(turns) % 2 === 1 ? [0.25, 0.5, 0.75] : [0.25, 0.75];
+    const t = g.pick(ts);
+    const tTex = num(t);
+    const [r0, r1] = [core.radians(h0), core.radians(h1)];
+    const expected = core.lerpAngle(r0, r1, t, true);
+    const naive = core.lerpAngle(r0, r1, t, false);
+    const wrapped = core.degrees(core.wrapPi(core.radians(delta)));
+    return {
+      statement: `Le cap d’un objet doit passer de $h_0 = ${deg(h0, 0)}$ à $h_1 = ${deg(h1, 0)}$ (le tangage et le roulis restent nuls). En interpolant le cap par le plus court chemin, $h_t = h_0 + t\\,\\operatorname{wrapPi}(h_1 - h_0)$, quel cap (en degrés) l’objet a-t-il à $t = ${tTex}$ ? Tout angle équivalent à 360° près est accepté.`,
+      expected,
+      options: { modulo: true, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés',
+      answer: txtDeg(core.degrees(expected)),
+      hints: [
+        `$h_1 - h_0 = ${deg(delta, 0)}$ : ramenez cette différence dans $]-180° ;\\ 180°]$ avant de la multiplier par $t$.`,
+        `$\\operatorname{wrapPi}(${deg(delta, 0)}) = ${deg(wrapped, 0)}$.`,
+      ],
+      solution: `$\\operatorname{wrapPi}(h_1 - h_0) = \\operatorname{wrapPi}(${deg(delta, 0)}) = ${deg(wrapped, 0)}$, donc $h_t = ${deg(h0, 0)} + ${tTex} \\times (${deg(wrapped, 0)}) = ${deg(core.degrees(expected))}$. Sans wrapPi, on trouverait $${deg(core.degrees(naive))}$ : l’objet tournerait de $${deg(Math.abs(delta), 0)}$ au lieu de $${deg(Math.abs(wrapped), 0)}$.`,
+      mistakes: [
+        {
+          value: naive,
+          reason: 'sans-wrappi',
+          message: 'C’est l’interpolation naïve : la différence h₁ − h₀ n’a pas été ramenée dans ]−180° ; 180°] par wrapPi.',
+        },
+      ],
+      checks: {
+        accepted: [txtDeg(core.degrees(expected) + 360), `${txt(expected)} rad`],
+        rejected: [txtDeg(core.degrees(expected) + 10)],
+        mistakes: [{ text: txtDeg(core.degrees(naive)), reason: 'sans-wrappi' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -875,4 +1001,6 @@ export const CHAPITRE_2 = [
   quaternionEnEuler,
   quaternionEnMatrice,
   matriceEnQuaternion,
+  pointLerp,
+  capWrapPi,
 ];

@@ -23,4 +23,7 @@ export const MISTAKES = Object.freeze({
   'atan2-arguments': 'arguments d’atan2 échangés',
   devant: 'caméra placée devant la cible au lieu de derrière',
   'demi-tour': 'divisé par un demi-tour au lieu d’un tour',
+  'poids-inverses': 'poids de a et de b échangés',
+  intervalles: 'images comptées au lieu des intervalles',
+  'sans-wrappi': 'différence d’angles non ramenée par wrapPi',
 });

@@ -9,7 +9,7 @@
 //   [[= quatDot([1, 0, 0, 0], eulerToQuaternion(90°, 0, 0)) | 4 ]]
 //
 // Expression: a call of any core function (arguments: numbers with a dot, angles with °,
-// arrays […], nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
+// arrays […], `true` and `false` for a flag, nested calls), optionally indexed [i]; `deg(…)` converts radians to degrees.
 // In a table cell, write the separator `\|` (GFM would end the cell at a bare `|`).
 // Format: `num` (default), `deg` (an angle in radians, as the core returns it, shown in degrees
 // with °), `tuple`, `quat`, `mat` (math only), then the number of decimals (at most; `4f` for
@@ -146,6 +146,9 @@ export function evaluate(src) {
     if (!t) throw new Error(`expression incomplète : « ${src} »`);
     let v;
     if ('num' in t) v = t.num;
+    // a flag argument (lerpAngle's and lerpEuler's `wrapped`): passed to the call as it is
+    else if ((t.name === 'true' || t.name === 'false') && tokens[i]?.punct !== '(')
+      v = /** @type {Value} */ (/** @type {unknown} */ (t.name === 'true'));
     else if (t.punct === '[') {
       const items = list(']');
       if (!items.every((x) => typeof x === 'number')) throw new Error(`un tableau ne contient que des nombres ${where()}`);

@@ -16,6 +16,8 @@ import aliasSpheriques from './alias-spheriques.model.mjs';
 import vecteursPolaires from './vecteurs-polaires.model.mjs';
 import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
 import atan2 from './atan2.model.mjs';
+import lerp from './lerp.model.mjs';
+import interpolationEuler from './interpolation-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -33,6 +35,8 @@ export const REGISTRY = [
   { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
   { id: 'polaire-vers-cartesien', model: polaireVersCartesien, load: () => import('./polaire-vers-cartesien') },
   { id: 'atan2', model: atan2, load: () => import('./atan2') },
+  { id: 'lerp', model: lerp, load: () => import('./lerp') },
+  { id: 'interpolation-euler', model: interpolationEuler, load: () => import('./interpolation-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

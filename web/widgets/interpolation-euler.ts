@@ -1,0 +1,152 @@
+// interpolation-euler: three views side by side, one per way (naive Euler lerp, lerp after
+// wrapPi, slerp), each with the course's axes, a faint sphere through the nose, the start and
+// end planes as ghosts, the plane at t, and the nose's path on the sphere (the visual language
+// of the slerp widget). Draw only: every orientation and point comes from the model (the core).
+import { Mesh, MeshBasicMaterial, PerspectiveCamera, Quaternion, Scene, SphereGeometry, type Sprite } from 'three';
+import { METHODS, ends, orientation, pathOf } from './interpolation-euler.model.mjs';
+import type { S } from './interpolation-euler.model.mjs';
+import { PLANE } from './plane.mjs';
+import { at, axes, disposeScene, label, lights, orient, plane, tube, type Palette } from './scene';
+import { narrowGrow, pinned, sideBySide } from './spheres';
+import type { View, ViewContext, WidgetModule } from './types';
+
+/** What must stay in view around the centre: the axes and their names. */
+const REACH = 2.35;
+
+interface Part {
+  scene: Scene;
+  ghost0: ReturnType<typeof plane>;
+  ghost1: ReturnType<typeof plane>;
+  body: ReturnType<typeof plane>;
+  trail: Mesh;
+  title: Sprite | null;
+  key: string;
+}
+
+function createView({ core, renderer, palette }: ViewContext): View<S> {
+  const camera = new PerspectiveCamera(40, 1, 0.1, 100);
+  let p: Palette = palette;
+  let width = 1,
+    height = 1;
+  let parts: Part[] = [];
+  // the sphere the nose moves on: its radius is the nose's distance to the centre (the core's)
+  const radius = core.cartesianToSphericalHp(PLANE.nose[0], PLANE.nose[1], PLANE.nose[2])[0];
+
+  const place = () => {
+    // the course camera (heading −35°, pitch 22°), moved back until the axes fit a narrow part
+    const q = core.eulerToQuaternion(core.radians(-35), core.radians(22), 0);
+    const [x, y, z, w] = core.toThreeQuaternion(q);
+    camera.quaternion.copy(new Quaternion(x, y, z, w));
+    const halfV = (camera.fov * Math.PI) / 360;
+    const halfH = Math.atan(Math.tan(halfV) * Math.min(1, camera.aspect));
+    const distance = REACH / Math.sin(halfH);
+    camera.position.copy(at(core.quatRotateVector(q, new Float64Array([0, -0.1, -distance]))));
+    camera.updateProjectionMatrix();
+  };
+
+  const build = (next: Palette) => {
+    p = next;
+    for (const part of parts) disposeScene(part.scene);
+    parts = METHODS.map(() => {
+      const scene = new Scene();
+      lights(scene);
+      const sphere = new Mesh(
+        new SphereGeometry(radius, 40, 24),
+        new MeshBasicMaterial({ color: p.grid, wireframe: true, transparent: true, opacity: 0.35 }),
+      );
+      const part: Part = {
+        scene,
+        ghost0: plane(p, { ghost: true }),
+        ghost1: plane(p, { ghost: true }),
+        body: plane(p),
+        trail: tube(p.accent2, []),
+        title: null,
+        key: '',
+      };
+      for (const [ghost, name] of [
+        [part.ghost0, 'départ'],
+        [part.ghost1, 'arrivée'],
+      ] as const) {
+        const tag = label(name, p.text, 0.05);
+        tag.material.sizeAttenuation = false;
+        const [nx, ny, nz] = PLANE.nose;
+        tag.position.set(nx * 1.2, ny * 1.2 + 0.3, -nz * 1.2);
+        ghost.add(tag);
+      }
+      scene.add(sphere, axes(p, 1.9), part.ghost0, part.ghost1, part.trail, part.body);
+      return part;
+    });
+    titles();
+  };
+
+  const titles = () => {
+    const grow = narrowGrow(width / METHODS.length) * (1 + (p.weight - 1) * 0.3);
+    METHODS.forEach(({ name }, i) => {
+      const part = parts[i];
+      if (part.title) {
+        part.scene.remove(part.title);
+        disposeScene(part.title);
+      }
+      part.title = pinned(name, p.text, camera, [-0.92, 0.9], 0.42 * grow, 0, 8);
+      part.scene.add(part.title);
+    });
+  };
+
+  build(palette);
+  return {
+    render(state: S) {
+      const [e0, e1] = ends(state, core);
+      METHODS.forEach(({ id }, i) => {
+        const part = parts[i];
+        const { nose } = pathOf(id, state, core);
+        const key = `${state.h0}|${state.p0}|${state.b0}|${state.h1}|${state.p1}|${state.b1}`;
+        if (key !== part.key) {
+          part.scene.remove(part.trail);
+          disposeScene(part.trail);
+          part.trail = tube(p.accent2, nose, 0.025 * p.weight);
+          part.scene.add(part.trail);
+          part.key = key;
+        }
+        orient(core, part.ghost0, orientation(id, e0, e1, 0, core));
+        orient(core, part.ghost1, orientation(id, e0, e1, 1, core));
+        orient(core, part.body, orientation(id, e0, e1, state.t, core));
+      });
+      sideBySide(
+        renderer,
+        parts.map((part) => part.scene),
+        camera,
+        width,
+        height,
+        p.muted,
+        p.bg,
+      );
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+      camera.aspect = w / METHODS.length / h;
+      place();
+      titles();
+    },
+    repaint(next) {
+      build(next);
+      place();
+    },
+    dispose() {
+      for (const part of parts) disposeScene(part.scene);
+    },
+  };
+}
+
+const widget: WidgetModule<S> = {
+  createView,
+  drag(host, e) {
+    // a horizontal drag scrubs t; a touch must move sideways (a vertical swipe scrolls)
+    if (e.first) return null;
+    if (e.pointerType === 'touch' && Math.abs(e.dy) > Math.abs(e.dx)) return null;
+    const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
+    return { t: Math.round(t * 100) / 100 };
+  },
+};
+
+export default widget;

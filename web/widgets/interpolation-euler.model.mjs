@@ -174,20 +174,26 @@ const model = {
     return [
       {
         key: 'apart',
-        label: 'Rotation du départ à l’arrivée (la plus courte)',
+        label: 'Rotation la plus courte',
         kind: 'value',
         text: deg(core, /** @type {number} */ (c.apart)),
       },
       { key: 't', label: 't', kind: 'value', text: fr(state.t, 2, { fixed: true }) },
+      ...METHODS.map(({ id, name }) => ({
+        key: `angles-${id}`,
+        label: `(h\u00a0; p\u00a0; b) à t, ${name}`,
+        kind: /** @type {const} */ ('value'),
+        text: triple(core, way(c, id).angles),
+      })),
       {
         key: 'ways',
         label: 'Les trois méthodes',
         kind: 'table',
-        caption: `À t = ${fr(state.t, 2, { fixed: true })}\u00a0: les angles (h\u00a0; p\u00a0; b), l’écart avec slerp, et l’angle total parcouru de t = 0 à t = 1`,
-        head: ['Méthode', '(h\u00a0; p\u00a0; b) à t', 'Écart avec slerp', 'Angle total parcouru'],
+        caption: 'L’écart avec slerp à t, et l’angle total parcouru de t = 0 à t = 1',
+        head: ['Méthode', 'Écart avec slerp', 'Angle parcouru'],
         rows: METHODS.map(({ id, name }) => {
           const w = way(c, id);
-          return [name, triple(core, w.angles), deg(core, w.gap), deg(core, w.total)];
+          return [name, deg(core, w.gap), deg(core, w.total)];
         }),
         // slerp, the reference the gaps are measured from
         active: 2,

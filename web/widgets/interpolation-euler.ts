@@ -7,11 +7,15 @@ import { METHODS, ends, orientation, pathOf } from './interpolation-euler.model.
 import type { S } from './interpolation-euler.model.mjs';
 import { PLANE } from './plane.mjs';
 import { at, axes, disposeScene, label, lights, orient, plane, tube, type Palette } from './scene';
-import { narrowGrow, pinned, sideBySide } from './spheres';
+import { pinned, sideBySide } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 
-/** What must stay in view around the centre: the axes and their names. */
-const REACH = 2.35;
+/** What must stay in view around the centre: the sphere, the axes and their names. */
+const REACH = 2.05;
+/** The length of the drawn axes, just past the sphere. */
+const AXES = 1.8;
+/** The titles' height on screen, in CSS pixels (times the projector's growth). */
+const TITLE_PX = 15;
 
 interface Part {
   scene: Scene;
@@ -63,31 +67,36 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
         title: null,
         key: '',
       };
-      for (const [ghost, name] of [
-        [part.ghost0, 'départ'],
-        [part.ghost1, 'arrivée'],
+      // the two ends named (never told apart by their place alone), one below and one above
+      // its nose, so that two close ends keep their names apart
+      for (const [ghost, name, dy] of [
+        [part.ghost0, 't = 0', -0.32],
+        [part.ghost1, 't = 1', 0.32],
       ] as const) {
-        const tag = label(name, p.text, 0.05);
+        const tag = label(name, p.text, 0.04 * (1 + (p.weight - 1) * 0.3));
         tag.material.sizeAttenuation = false;
         const [nx, ny, nz] = PLANE.nose;
-        tag.position.set(nx * 1.2, ny * 1.2 + 0.3, -nz * 1.2);
+        tag.position.set(nx * 1.15, ny * 1.15 + dy, -nz * 1.15);
         ghost.add(tag);
       }
-      scene.add(sphere, axes(p, 1.9), part.ghost0, part.ghost1, part.trail, part.body);
+      scene.add(sphere, axes(p, AXES), part.ghost0, part.ghost1, part.trail, part.body);
       return part;
     });
     titles();
   };
 
   const titles = () => {
-    const grow = narrowGrow(width / METHODS.length) * (1 + (p.weight - 1) * 0.3);
+    // a fixed size on screen: the world height at depth 8 of TITLE_PX pixels
+    const depth = 8;
+    const px = TITLE_PX * (1 + (p.weight - 1) * 0.3);
+    const size = (px / Math.max(height, 1)) * 2 * depth * Math.tan((camera.fov * Math.PI) / 360);
     METHODS.forEach(({ name }, i) => {
       const part = parts[i];
       if (part.title) {
         part.scene.remove(part.title);
         disposeScene(part.title);
       }
-      part.title = pinned(name, p.text, camera, [-0.92, 0.9], 0.42 * grow, 0, 8);
+      part.title = pinned(name, p.text, camera, [-0.9, 0.88], size, 0, depth);
       part.scene.add(part.title);
     });
   };

@@ -26,7 +26,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
       plane.tagBeside('a', 'a', c.a, u, -1, p.text, 1.1);
       plane.tagBeside('b', 'b', c.b, u, -1, p.text, 1.1);
       plane.tagBeside('l', 'l', c.l, u, 1, p.accent2, 1.15);
-      plane.legend(['x vers la droite, y vers le haut', `• ${c.count} images en 2 s`]);
+      plane.legend(['x vers la droite', 'y vers le haut', `• ${c.count} images en 2 s`]);
       plane.end();
     },
     resize: plane.resize,

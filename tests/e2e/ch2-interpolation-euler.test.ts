@@ -81,14 +81,14 @@ describe('lerp', () => {
     await page.keyboard.press('ArrowRight');
     const l = core.lerpPoint([-3, -1.5, 0], [3, 2, 0], 0.26);
     await expect.poll(() => readout(LERP, 'l').textContent()).toBe(pair(l));
-    expect(await readout(LERP, 'frame').textContent()).toBe(`n° 16 sur 60, à ${fr(16 / 30, 3)} s`);
+    expect(await readout(LERP, 'frame').textContent()).toBe(`n°\u00a016 sur 60, à ${fr(16 / 30, 3)}\u00a0s`);
     expect(await slider(LERP, 'beta').getAttribute('aria-valuetext')).toBe('0,26');
   });
 
   it('End on the frame rate (60 per second): 120 frames, their spacing from the core’s lerpFrames', async () => {
     await slider(LERP, 'fps').focus();
     await page.keyboard.press('End');
-    await expect.poll(() => readout(LERP, 'count').textContent()).toBe('120 (2 s × 60 images par seconde)');
+    await expect.poll(() => readout(LERP, 'count').textContent()).toBe('120 (2\u00a0s × 60 images par seconde)');
     const frames = core.lerpFrames([-3, -1.5, 0], [3, 2, 0], 120);
     const [step] = core.cartesianToPolar(frames[0] + 3, frames[1] + 1.5);
     expect(await readout(LERP, 'step').textContent()).toBe(fr(step, 4, { fixed: true }));
@@ -106,7 +106,7 @@ describe('lerp', () => {
   it('the URL hash restores a state: a = (0 ; 0), b = (4 ; 0), β = 0,5 at 30 images per second', async () => {
     await page.evaluate(() => (location.hash = '#lerp?ax=0&ay=0&bx=4&by=0&beta=0.5&fps=30'));
     await expect.poll(() => readout(LERP, 'l').textContent()).toBe(pair(core.lerpPoint([0, 0, 0], [4, 0, 0], 0.5)));
-    expect(await readout(LERP, 'frame').textContent()).toBe('n° 30 sur 60, à 1 s');
+    expect(await readout(LERP, 'frame').textContent()).toBe('n°\u00a030 sur 60, à 1\u00a0s');
   });
 });
 

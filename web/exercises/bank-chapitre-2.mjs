@@ -884,7 +884,7 @@ export const pointLerp = {
     const swapped = Array.from(core.lerpPoint(a, b, 1 - beta));
     const fencepost = Array.from(core.lerpPoint(a, b, k / (count - 1)));
     const ask = frames
-      ? `Un objet va de $\\mathbf{a} = ${tuple(a)}$ à $\\mathbf{b} = ${tuple(b)}$ en ligne droite, à vitesse constante, en une animation de 2 s à ${fps} images par seconde ; l’image n° 0 montre $\\mathbf{a}$, la dernière montre $\\mathbf{b}$. Donnez la position $(x\\ ;\\ y\\ ;\\ z)$ de l’objet sur l’image n° ${k}.`
+      ? `Un objet va de $\\mathbf{a} = ${tuple(a)}$ à $\\mathbf{b} = ${tuple(b)}$ en ligne droite, à vitesse constante, en une animation de 2\u00a0s à ${fps} images par seconde ; l’image n°\u00a00 montre $\\mathbf{a}$, la dernière montre $\\mathbf{b}$. Donnez la position $(x\\ ;\\ y\\ ;\\ z)$ de l’objet sur l’image n°\u00a0${k}.`
       : `Donnez $\\operatorname{lerp}(\\mathbf{a}, \\mathbf{b}, \\beta) = (1 - \\beta)\\,\\mathbf{a} + \\beta\\,\\mathbf{b}$ pour $\\mathbf{a} = ${tuple(a)}$, $\\mathbf{b} = ${tuple(b)}$ et $\\beta = ${pick.tex}$, sous la forme $(x\\ ;\\ y\\ ;\\ z)$.`;
     const mistakes = [
       {
@@ -897,7 +897,7 @@ export const pointLerp = {
       mistakes.push({
         value: fencepost,
         reason: 'intervalles',
-        message: `Il y a ${count} intervalles entre l’image n° 0 et l’image n° ${count}, pas ${count - 1} : β = ${k}/${count}.`,
+        message: `Il y a ${count} intervalles entre l’image n°\u00a00 et l’image n°\u00a0${count}, pas ${count - 1} : β = ${k}/${count}.`,
       });
     return {
       statement: ask,
@@ -907,7 +907,7 @@ export const pointLerp = {
       answer: txtTuple(l),
       hints: [
         frames
-          ? `2 s à ${fps} images par seconde font ${count} intervalles : l’image n° $k$ est à la fraction $\\beta = k/${count}$ du segment.`
+          ? `2\u00a0s à ${fps} images par seconde font ${count} intervalles : l’image n° $k$ est à la fraction $\\beta = k/${count}$ du segment.`
           : 'À $\\beta = 0$ on est en $\\mathbf{a}$, à $\\beta = 1$ en $\\mathbf{b}$ : le poids de $\\mathbf{a}$ est $1 - \\beta$.',
         'Coordonnée par coordonnée : $x = (1 - \\beta)\\,a_x + \\beta\\,b_x$, de même pour $y$ et $z$.',
       ],

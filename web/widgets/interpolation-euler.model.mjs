@@ -135,7 +135,7 @@ export const PRESETS = [
   { id: 'cas-170', label: '−170° → 170°', patch: { h0: -170, p0: 0, b0: 0, h1: 170, p1: 0, b1: 0 } },
   {
     id: 'cas-pole',
-    label: 'Près du pôle : (0° ; 70° ; 0°) → (180° ; 70° ; 180°)',
+    label: 'Près du pôle\u00a0: (0°\u00a0; 70°\u00a0; 0°) → (180°\u00a0; 70°\u00a0; 180°)',
     patch: { h0: 0, p0: 70, b0: 0, h1: 180, p1: 70, b1: 180 },
   },
 ];
@@ -154,8 +154,8 @@ const model = {
     t: { kind: 'range', label: 't', min: 0, max: 1, step: 0.01, default: 0.5, unit: '' },
   },
   groups: [
-    { legend: 'Orientation de départ (h₀ ; p₀ ; b₀)', keys: ['h0', 'p0', 'b0'] },
-    { legend: 'Orientation d’arrivée (h₁ ; p₁ ; b₁)', keys: ['h1', 'p1', 'b1'] },
+    { legend: 'Orientation de départ (h₀\u00a0; p₀\u00a0; b₀)', keys: ['h0', 'p0', 'b0'] },
+    { legend: 'Orientation d’arrivée (h₁\u00a0; p₁\u00a0; b₁)', keys: ['h1', 'p1', 'b1'] },
   ],
   actions: [
     ...PRESETS.map(({ id, label, patch }) => ({ id, label, patch: () => ({ ...patch, t: 0.5 }) })),

@@ -15,7 +15,7 @@ const REACH = 2.05;
 /** The length of the drawn axes, just past the sphere. */
 const AXES = 1.8;
 /** The titles' height on screen, in CSS pixels (times the projector's growth). */
-const TITLE_PX = 15;
+const TITLE_PX = 17;
 
 interface Part {
   scene: Scene;
@@ -73,7 +73,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
         [part.ghost0, 't = 0', -0.32],
         [part.ghost1, 't = 1', 0.32],
       ] as const) {
-        const tag = label(name, p.text, 0.04 * (1 + (p.weight - 1) * 0.3));
+        const tag = label(name, p.text, 0.032 * (1 + (p.weight - 1) * 0.3));
         tag.material.sizeAttenuation = false;
         const [nx, ny, nz] = PLANE.nose;
         tag.position.set(nx * 1.15, ny * 1.15 + dy, -nz * 1.15);

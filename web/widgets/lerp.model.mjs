@@ -60,7 +60,7 @@ const model = {
   actions: [
     {
       id: 'animer',
-      label: 'Jouer l’animation (β de 0 à 1 en 2 s)',
+      label: 'Jouer l’animation (β de 0 à 1 en 2\u00a0s)',
       timeline: [{ ms: SECONDS * 1000, state: { beta: [0, 1] }, steps: [0, 0.25, 0.5, 0.75, 1] }],
     },
   ],
@@ -77,13 +77,13 @@ const model = {
         key: 'count',
         label: 'Images après le départ',
         kind: 'value',
-        text: `${c.count} (${SECONDS} s × ${state.fps} images par seconde)`,
+        text: `${c.count} (${SECONDS}\u00a0s × ${state.fps} images par seconde)`,
       },
       {
         key: 'frame',
         label: 'Image la plus proche de β',
         kind: 'value',
-        text: `n° ${c.frame} sur ${c.count}, à ${fr(c.frame / state.fps, 3)} s`,
+        text: `n°\u00a0${c.frame} sur ${c.count}, à ${fr(c.frame / state.fps, 3)}\u00a0s`,
       },
       { key: 'step', label: 'Distance entre deux images', kind: 'value', text: fr(c.step, 4, { fixed: true }) },
     ];

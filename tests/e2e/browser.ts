@@ -112,6 +112,7 @@ export const PAGES = [
   '/chapitre-1/spheriques-jeu/',
   '/chapitre-2/angles-euler/',
   '/chapitre-2/slerp/',
+  '/chapitre-2/interpolation-euler/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

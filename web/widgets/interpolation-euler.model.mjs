@@ -57,6 +57,23 @@ export function anglesAt(
   return core.lerpEuler(e0, e1, t, method === 'wrap');
 }
 
+/**
+ * The camera's pitch (degrees, the course's sign: positive looks down) for a path of the nose
+ * (flat course points on the sphere of `radius`): a path near a pole is seen from that pole (a
+ * detour around it shows as an arc around the pole, the short way as a line through it); any
+ * other from slightly above.
+ * @param {ArrayLike<number>} nose
+ * @param {number} radius
+ */
+export function viewPitch(nose, radius) {
+  let y = 0;
+  for (let i = 1; i < nose.length; i += 3) y += nose[i];
+  const mean = y / (nose.length / 3) / radius;
+  if (mean < -0.75) return -62;
+  if (mean > 0.75) return 62;
+  return 22;
+}
+
 /** @type {Map<string, { nose: Float64Array, total: number }>} */
 const cache = new Map();
 
@@ -211,8 +228,10 @@ const model = {
     const W = 200;
     let body = '';
     const c = compute(state, core);
+    const radius = core.cartesianToSphericalHp(PLANE.nose[0], PLANE.nose[1], PLANE.nose[2])[0];
+    const pitch = viewPitch(pathOf('slerp', state, core).nose, radius);
     METHODS.forEach(({ id, name }, k) => {
-      const project = view3d(core, { scale: 44, cx: W * k + W / 2, cy: 160 });
+      const project = view3d(core, { pitch, scale: 44, cx: W * k + W / 2, cy: 160 });
       body += axes3d(project, 1.5);
       const { nose } = pathOf(id, state, core);
       const pts = [];

@@ -3,7 +3,7 @@
 // end planes as ghosts, the plane at t, and the nose's path on the sphere (the visual language
 // of the slerp widget). Draw only: every orientation and point comes from the model (the core).
 import { Mesh, MeshBasicMaterial, PerspectiveCamera, Quaternion, Scene, SphereGeometry, type Sprite } from 'three';
-import { METHODS, ends, orientation, pathOf } from './interpolation-euler.model.mjs';
+import { METHODS, ends, orientation, pathOf, viewPitch } from './interpolation-euler.model.mjs';
 import type { S } from './interpolation-euler.model.mjs';
 import { PLANE } from './plane.mjs';
 import { at, axes, disposeScene, label, lights, orient, plane, tube, type Palette } from './scene';
@@ -36,9 +36,11 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
   // the sphere the nose moves on: its radius is the nose's distance to the centre (the core's)
   const radius = core.cartesianToSphericalHp(PLANE.nose[0], PLANE.nose[1], PLANE.nose[2])[0];
 
+  // the camera's pitch (degrees): from above (22°), or facing the pole the noses are near
+  let pitch = 22;
   const place = () => {
-    // the course camera (heading −35°, pitch 22°), moved back until the axes fit a narrow part
-    const q = core.eulerToQuaternion(core.radians(-35), core.radians(22), 0);
+    // the course camera (heading −35°), moved back until the axes fit a narrow part
+    const q = core.eulerToQuaternion(core.radians(-35), core.radians(pitch), 0);
     const [x, y, z, w] = core.toThreeQuaternion(q);
     camera.quaternion.copy(new Quaternion(x, y, z, w));
     const halfV = (camera.fov * Math.PI) / 360;
@@ -105,6 +107,12 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
   return {
     render(state: S) {
       const [e0, e1] = ends(state, core);
+      const wanted = viewPitch(pathOf('slerp', state, core).nose, radius);
+      if (wanted !== pitch) {
+        pitch = wanted;
+        place();
+        titles();
+      }
       METHODS.forEach(({ id }, i) => {
         const part = parts[i];
         const { nose } = pathOf(id, state, core);

@@ -24,6 +24,8 @@ interface Part {
   body: ReturnType<typeof plane>;
   trail: Mesh;
   title: Sprite | null;
+  /** The frame's legend (first view only): the hand, the up axis, where the camera is. */
+  legend: Sprite[];
   key: string;
 }
 
@@ -67,6 +69,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
         body: plane(p),
         trail: tube(p.accent2, []),
         title: null,
+        legend: [],
         key: '',
       };
       // the two ends named (never told apart by their place alone), one below and one above
@@ -100,6 +103,19 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
       }
       part.title = pinned(name, p.text, camera, [-0.9, 0.88], size, 0, depth);
       part.scene.add(part.title);
+      for (const l of part.legend) {
+        part.scene.remove(l);
+        disposeScene(l);
+      }
+      part.legend = [];
+    });
+    const lines = ['main gauche', 'y vers le haut'];
+    if (pitch < 0) lines.push('vue d’en dessous');
+    else if (pitch > 30) lines.push('vue d’au-dessus');
+    lines.forEach((text, k) => {
+      const l = pinned(text, p.muted, camera, [-0.9, -0.9 + 0.1 * (lines.length - 1 - k)], size * 0.8, 0, depth);
+      parts[0].legend.push(l);
+      parts[0].scene.add(l);
     });
   };
 

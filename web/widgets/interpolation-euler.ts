@@ -93,7 +93,9 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
   const titles = () => {
     // a fixed size on screen: the world height at depth 8 of TITLE_PX pixels
     const depth = 8;
-    const px = TITLE_PX * (1 + (p.weight - 1) * 0.3);
+    // smaller on a narrow view (a phone), so that « Euler + wrapPi » fits its part
+    const narrow = Math.max(0.62, Math.min(1, width / METHODS.length / 230));
+    const px = TITLE_PX * narrow * (1 + (p.weight - 1) * 0.3);
     const size = (px / Math.max(height, 1)) * 2 * depth * Math.tan((camera.fov * Math.PI) / 360);
     METHODS.forEach(({ name }, i) => {
       const part = parts[i];
@@ -113,7 +115,9 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
     if (pitch < 0) lines.push('vue d’en dessous');
     else if (pitch > 30) lines.push('vue d’au-dessus');
     lines.forEach((text, k) => {
-      const l = pinned(text, p.muted, camera, [-0.9, -0.9 + 0.1 * (lines.length - 1 - k)], size * 0.8, 0, depth);
+      // one line above the other: 1,15 times the text's height apart, in device coordinates
+      const step = (2 * 1.15 * 0.8 * px) / Math.max(height, 1);
+      const l = pinned(text, p.muted, camera, [-0.9, -0.92 + step * (lines.length - 1 - k)], size * 0.8, 0, depth);
       parts[0].legend.push(l);
       parts[0].scene.add(l);
     });

@@ -24,4 +24,7 @@ export const MISTAKES = Object.freeze({
   devant: 'caméra placée devant la cible au lieu de derrière',
   'demi-tour': 'divisé par un demi-tour au lieu d’un tour',
   'signe-blocage': 'signe du roulis au blocage de cardan (celui du diaporama)',
+  'poids-inverses': 'poids de a et de b échangés',
+  intervalles: 'images comptées au lieu des intervalles',
+  'sans-wrappi': 'différence d’angles non ramenée par wrapPi',
 });

@@ -19,6 +19,8 @@ import atan2 from './atan2.model.mjs';
 import matrices from './matrices.model.mjs';
 import deriveMatrices from './derive-matrices.model.mjs';
 import blocageCardan from './blocage-cardan.model.mjs';
+import lerp from './lerp.model.mjs';
+import interpolationEuler from './interpolation-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -39,6 +41,8 @@ export const REGISTRY = [
   { id: 'matrices', model: matrices, load: () => import('./matrices') },
   { id: 'derive-matrices', model: deriveMatrices, load: () => import('./derive-matrices') },
   { id: 'blocage-cardan', model: blocageCardan, load: () => import('./blocage-cardan') },
+  { id: 'lerp', model: lerp, load: () => import('./lerp') },
+  { id: 'interpolation-euler', model: interpolationEuler, load: () => import('./interpolation-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -854,6 +854,114 @@ export const matriceEnQuaternion = {
   },
 };
 
+// euler-avantages (lesson limites-euler): any triple is an orientation, the formulas hold as they are.
+/** @type {Generator} */
+export const tripletQuelconque = {
+  id: 'triplet-quelconque',
+  topic: 'euler-avantages',
+  chapter: 2,
+  title: 'Trois angles quelconques : où pointe le nez ?',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    // angles beyond the usual ranges, none with a pitch at a pole or a multiple of 180°
+    const e = [
+      g.pick([370, 400, 420, 450, 510, 600, -300, -390, -420]),
+      g.pick([100, 120, 135, 150, 200, 240, -110, -120, -135, -200]),
+      g.pick([30, -45, 400, 500, -270]),
+    ];
+    const noseOf = (/** @type {number[]} */ t) => {
+      const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (t.map((x) => core.radians(x))));
+      return [M[6], M[7], M[8]];
+    };
+    const nose = noseOf(e);
+    const bounded = noseOf([e[0], Math.sign(e[1]) * Math.min(90, Math.abs(e[1])), e[2]]);
+    const flipped = noseOf([e[0], -e[1], e[2]]);
+    return {
+      statement: `Un éditeur de niveau accepte n’importe quels angles. Un animateur tape l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ (convention du cours : repère main gauche, $y$ vers le haut, $z$ vers l’avant, $M = B \\cdot P \\cdot H$). Est-ce une orientation ? Si oui, donnez la direction du nez de l’objet, son axe $+z$, dans le repère du monde.`,
+      expected: nose,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(nose),
+      hints: [
+        'Tout triplet de réels est une orientation : les formules valent telles quelles, sans rien ramener dans un intervalle.',
+        'Le nez est la troisième ligne de $M$ : $(\\sin h \\cos p\\ ;\\ -\\sin p\\ ;\\ \\cos h \\cos p)$ ; le roulis ne le déplace pas.',
+      ],
+      solution: `Oui, c’est une orientation, comme tout triplet. Le nez est la troisième ligne de $M$, $(\\sin h \\cos p\\ ;\\ -\\sin p\\ ;\\ \\cos h \\cos p) = ${tuple(nose)}$, calculée avec les angles tels quels.`,
+      mistakes: [
+        {
+          value: bounded,
+          reason: 'tangage-borne',
+          message:
+            'Vous avez borné le tangage à ±90° : un tangage au-delà de la verticale est valide, il fait passer le nez de l’autre côté.',
+        },
+        {
+          value: flipped,
+          reason: 'signe-tangage',
+          message: 'Le signe du tangage est inversé : dans le cours, un tangage positif abaisse le nez, d’où le −sin p.',
+        },
+      ],
+      checks: {
+        accepted: [txtTuple(nose, 3)],
+        rejected: [txtTuple([nose[0] + 0.1, nose[1], nose[2]])],
+        mistakes: [
+          { text: txtTuple(bounded), reason: 'tangage-borne' },
+          { text: txtTuple(flipped), reason: 'signe-tangage' },
+        ],
+      },
+    };
+  },
+};
+
+// alias-euler (lesson limites-euler): which triple is an alias of a given one, decided by the core.
+/** The candidate triples of alias-euler-choix: the half-turn alias and three look-alikes. */
+const ALIAS_CANDIDATES = [
+  { value: 'demi-tour', of: (/** @type {number[]} */ [h, p, b]) => [h + 180, 180 - p, b + 180] },
+  { value: 'tangage-oppose', of: (/** @type {number[]} */ [h, p, b]) => [h + 180, -p, b + 180] },
+  { value: 'roulis-oublie', of: (/** @type {number[]} */ [h, p, b]) => [h + 180, 180 - p, b] },
+  { value: 'tangage-seul', of: (/** @type {number[]} */ [h, p, b]) => [h, 180 - p, b] },
+];
+
+/** @type {Generator} */
+export const aliasEulerChoix = {
+  id: 'alias-euler-choix',
+  topic: 'alias-euler',
+  chapter: 2,
+  title: 'Reconnaître un alias d’un triplet d’angles d’Euler',
+  kind: 'choice',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = [g.pick([30, 45, 60, 120, -30, -60, -120]), g.pick([20, 30, 45, 60, -30, -45]), g.pick([30, 60, 90, -30, -60])];
+    const q = euler(core, e);
+    // one more turn on one angle of the right answer, sometimes: it stays an alias
+    const turn = g.pick([0, 0, 1, 2]);
+    const candidates = ALIAS_CANDIDATES.map((c) => {
+      const t = c.of(e);
+      if (turn > 0) t[turn] -= 360;
+      return { value: c.value, triple: t, same: core.quatAngle(q, euler(core, t)) < 1e-9 };
+    });
+    const right = candidates.filter((c) => c.same);
+    if (right.length !== 1 || right[0].value !== 'demi-tour') throw new Error('alias-euler-choix : un seul candidat doit être un alias');
+    const label = (/** @type {number[]} */ t) => `(${t.map((x) => txtDeg(x, 0)).join('\u00a0; ')})`;
+    const shuffled = g.shuffle(candidates);
+    return {
+      statement: `Lequel de ces triplets $(h\\ ;\\ p\\ ;\\ b)$ décrit la même orientation que $${eulerTex(e, 0)}$ (convention du cours, $M = B \\cdot P \\cdot H$) ?`,
+      expected: 'demi-tour',
+      options: {},
+      choices: shuffled.map((c) => ({ value: c.value, label: label(c.triple) })),
+      format: 'un choix parmi quatre',
+      answer: label(right[0].triple),
+      hints: [
+        'Un tour de plus sur un angle ne change rien.',
+        'L’alias du demi-tour change les trois angles à la fois : $(h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$.',
+      ],
+      solution: `$${eulerTex(right[0].triple, 0)}$ est l’alias du demi-tour $(h + 180^\\circ\\ ;\\ 180^\\circ - p\\ ;\\ b + 180^\\circ)$${turn > 0 ? ', à un tour près' : ''} : le cœur trouve un angle nul entre les deux orientations. Les autres diffèrent d’un demi-tour : changer le signe du tangage, oublier le roulis ou ne changer que le tangage ne donne pas un alias.`,
+      mistakes: [],
+      checks: { accepted: ['demi-tour'], rejected: ['tangage-oppose', 'roulis-oublie', 'tangage-seul'], mistakes: [] },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -875,4 +983,6 @@ export const CHAPITRE_2 = [
   quaternionEnEuler,
   quaternionEnMatrice,
   matriceEnQuaternion,
+  tripletQuelconque,
+  aliasEulerChoix,
 ];

@@ -23,4 +23,5 @@ export const MISTAKES = Object.freeze({
   'atan2-arguments': 'arguments d’atan2 échangés',
   devant: 'caméra placée devant la cible au lieu de derrière',
   'demi-tour': 'divisé par un demi-tour au lieu d’un tour',
+  'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
 });

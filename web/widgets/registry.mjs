@@ -16,6 +16,8 @@ import aliasSpheriques from './alias-spheriques.model.mjs';
 import vecteursPolaires from './vecteurs-polaires.model.mjs';
 import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
 import atan2 from './atan2.model.mjs';
+import eulerAvantages from './euler-avantages.model.mjs';
+import aliasEuler from './alias-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -33,6 +35,8 @@ export const REGISTRY = [
   { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
   { id: 'polaire-vers-cartesien', model: polaireVersCartesien, load: () => import('./polaire-vers-cartesien') },
   { id: 'atan2', model: atan2, load: () => import('./atan2') },
+  { id: 'euler-avantages', model: eulerAvantages, load: () => import('./euler-avantages') },
+  { id: 'alias-euler', model: aliasEuler, load: () => import('./alias-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

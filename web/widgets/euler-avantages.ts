@@ -1,0 +1,32 @@
+// euler-avantages: the plane oriented by any triple (h ; p ; b), taken as it is, with its own
+// axes x′, y′, z′ and the path of its nose while the three rotations are played; the legend
+// gives the triple. Every orientation from the core.
+import { eulerTrail, tripleText } from './euler-triples.mjs';
+import model, { radiansOf } from './euler-avantages.model.mjs';
+import type { S as AvantagesState } from './euler-avantages.model.mjs';
+import { solidTrail, tripleView } from './euler-triple-view';
+import { PLANE } from './plane.mjs';
+import { axes, orient, plane } from './scene';
+import type { View, ViewContext, WidgetModule } from './types';
+
+function createView(ctx: ViewContext): View<AvantagesState> {
+  const { core } = ctx;
+  let body: ReturnType<typeof plane>;
+  return tripleView<AvantagesState>(ctx, {
+    build(scene, p) {
+      body = plane(p);
+      // the plane's own axes, named x′, y′, z′, turn with it
+      body.add(axes(p, 1.9, ['x′', 'y′', 'z′']));
+      scene.add(body);
+    },
+    draw(state, live, p) {
+      orient(core, body, model.compute(state, core).q);
+      live.add(solidTrail(eulerTrail(core, radiansOf(state, core), PLANE.nose), p.accent, p));
+    },
+    legend: (s) => [`(h\u00a0; p\u00a0; b) = ${tripleText([s.h, s.p, s.b])}`, 'trait plein\u00a0: le chemin du nez'],
+  });
+}
+
+const widget: WidgetModule<AvantagesState> = { createView };
+
+export default widget;

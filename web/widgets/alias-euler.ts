@@ -35,11 +35,14 @@ function createView(ctx: ViewContext): View<AliasState> {
       live.add(solidTrail(trail('A'), p.accent, p));
       live.add(beadTrail(trail('B'), p.accent2, p));
     },
-    legend: (s) => [
-      `A = ${tripleText(triple(s, 'A'))}\u00a0: trait plein`,
-      `B = ${tripleText(triple(s, 'B'))}\u00a0: perles`,
-      `petit avion\u00a0: ${s.qui} à l’étape ${s.etape}`,
-    ],
+    legend: (s, narrow) =>
+      narrow
+        ? ['A\u00a0: trait plein, B\u00a0: perles']
+        : [
+            `A = ${tripleText(triple(s, 'A'))}\u00a0: trait plein`,
+            `B = ${tripleText(triple(s, 'B'))}\u00a0: perles`,
+            `petit avion\u00a0: ${s.qui} à l’étape ${s.etape}`,
+          ],
   });
 }
 

@@ -23,9 +23,9 @@ export const radiansOf = (/** @type {S} */ s, /** @type {Core} */ core) => tripl
 
 /** The rows of the storage table: what each representation stores and must satisfy. */
 export const STORAGE = [
-  ['angles d’Euler (h\u00a0; p\u00a0; b)', '3', 'aucune\u00a0: tout triplet convient'],
-  ['quaternion unitaire q', '4', '1 (‖q‖ = 1)'],
-  ['matrice de rotation M', '9', '6 (lignes unitaires et orthogonales deux à deux)'],
+  ['Euler', '3', 'aucune'],
+  ['quaternion', '4', '1\u00a0: ‖q‖ = 1'],
+  ['matrice', '9', '6\u00a0: MᵀM = I'],
 ];
 
 /** Whether the canonical pitch (radians) is at a pole, as the core's canonical form sets it exactly. */
@@ -77,7 +77,7 @@ const model = {
         key: 'stockage',
         label: 'Ce que chaque représentation stocke',
         kind: 'table',
-        head: ['représentation', 'nombres', 'contraintes'],
+        head: ['forme', 'nombres', 'contraintes'],
         rows: STORAGE,
         active: 0,
       },

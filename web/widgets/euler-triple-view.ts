@@ -9,6 +9,9 @@ import { coursePoints, dot, Layer } from './spheres';
 import type { View, ViewContext } from './types';
 import { Caption } from './zup-view';
 
+/** Where the camera looks (course frame): above the origin, so that the legend has the top of the picture. */
+const TARGET: [number, number, number] = [0, 0.9, 0];
+
 /** The first line of every legend of these views. */
 export const FRAME = 'Repère main gauche\u00a0: y vers le haut, z vers l’avant';
 
@@ -18,8 +21,8 @@ export interface TripleParts<S> {
   build(scene: Scene, p: Palette): void;
   /** Orients the fixed objects and fills the live layer for a state. */
   draw(state: S, live: Layer, p: Palette): void;
-  /** The legend's lines for a state (after FRAME). */
-  legend(state: S): string[];
+  /** The legend's lines for a state (after FRAME); `narrow` on a phone, where the figure is small. */
+  legend(state: S, narrow: boolean): string[];
 }
 
 /** A trail through course points, flat [x, y, z, …]: a tube, thicker on a projector. */
@@ -37,7 +40,7 @@ export function beadTrail(flat: ArrayLike<number>, color: Color, p: Palette, eve
 
 /** The view: camera, frame, grid, the widget's objects, the live layer and the legend. */
 export function tripleView<S>({ core, renderer, palette }: ViewContext, parts: TripleParts<S>): View<S> {
-  let camera = courseCamera(core, -35, 22, 8.2, [0, 0.4, 0]);
+  let camera = courseCamera(core, -35, 22, 8.2, TARGET);
   let p = palette;
   let scene = new Scene();
   const live = new Layer();
@@ -57,7 +60,7 @@ export function tripleView<S>({ core, renderer, palette }: ViewContext, parts: T
   };
   build();
   const legend = (state: S) => {
-    const lines = [FRAME, ...parts.legend(state)];
+    const lines = [FRAME, ...parts.legend(state, size.w < 480)];
     const key = lines.join('\n');
     if (key !== captionKey || !caption) {
       caption?.dispose();
@@ -82,7 +85,7 @@ export function tripleView<S>({ core, renderer, palette }: ViewContext, parts: T
     resize(w, h) {
       size = { w, h };
       // a tall view (a phone) steps back, so that the trails stay in the picture
-      camera = courseCamera(core, -35, 22, w / h < 1 ? 11 : 8.2, [0, 0.4, 0]);
+      camera = courseCamera(core, -35, 22, w / h < 1 ? 11 : 8.2, TARGET);
       camera.aspect = w / h;
       camera.updateProjectionMatrix();
     },

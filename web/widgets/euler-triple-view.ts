@@ -84,8 +84,9 @@ export function tripleView<S>({ core, renderer, palette }: ViewContext, parts: T
     },
     resize(w, h) {
       size = { w, h };
-      // a tall view (a phone) steps back, so that the trails stay in the picture
-      camera = courseCamera(core, -35, 22, w / h < 1 ? 11 : 8.2, TARGET);
+      // a tall view steps back, so that the trails stay in the picture; a small wide one (the
+      // wide layout on a phone) comes closer, so that the planes are not lost in it
+      camera = courseCamera(core, -35, 22, w / h < 1 ? 11 : w < 480 ? 6.8 : 8.2, TARGET);
       camera.aspect = w / h;
       camera.updateProjectionMatrix();
     },

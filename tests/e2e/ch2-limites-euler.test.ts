@@ -147,8 +147,7 @@ describe('alias-euler', () => {
     expect(await readout(A, 'ecart').textContent()).toBe(`${frDeg(angle, 2)}\u00a0: A et B sont des alias, la même orientation`);
     expect(await readout(A, 'ecart').getAttribute('data-flag')).toBeNull();
     const nose = (q: Float64Array) => frTuple(core.quatRotateVector(q, new Float64Array([0, 0, 1])), 4, { fixed: true });
-    expect(await readout(A, 'nezA').textContent()).toBe(nose(qA));
-    expect(await readout(A, 'nezB').textContent()).toBe(nose(qB));
+    expect(await readout(A, 'nez').textContent()).toBe(`${nose(qA)}, ${nose(qB)}`);
     expect(nose(qA)).toBe(nose(qB));
     const canonB = core.canonicalEuler(0, rad(135), 0);
     expect(await readout(A, 'etat').textContent()).toBe(`B, étape 5\u00a0: ${tripleRad(canonB, 2)}`);
@@ -169,7 +168,7 @@ describe('alias-euler', () => {
     }
     expect(await slider(A, 'etape').getAttribute('aria-valuetext')).toBe('5');
     // only step 2 acts on (0° ; 135° ; 0°): the half-turn alias
-    expect(await readout(A, 's2').textContent()).toContain('on passe à l’alias');
+    expect(await readout(A, 's2').textContent()).toContain('le demi-tour');
   });
 
   it('a typed roll of 10° for B parts the ghosts by the core’s angle, flagged; the half-turn button brings them back', async () => {

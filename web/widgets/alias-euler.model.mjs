@@ -21,11 +21,11 @@ const LIMIT = 720;
 
 /** The algorithm's text, one line per rule, in the order the core runs them (codes 4, 5, 7, 8, 9). */
 export const RULES = [
-  'Étape 1. Ramener p dans ]−180°\u00a0; 180°] par des tours entiers.',
-  'Étape 2. Si |p| > 90°\u00a0: h ← h + 180°, p ← 180° − p (ou −180° − p si p < 0), b ← b + 180°.',
-  'Étape 3. Si |p| = 90°\u00a0: h ← h − b (p = 90°) ou h ← h + b (p = −90°), puis b ← 0.',
-  'Étape 4. Ramener b dans ]−180°\u00a0; 180°] par des tours entiers.',
-  'Étape 5. Ramener h dans ]−180°\u00a0; 180°] par des tours entiers.',
+  'Étape 1. p ramené dans ]−180°\u00a0; 180°].',
+  'Étape 2. Si |p| > 90°\u00a0: (h + 180°\u00a0; ±180° − p\u00a0; b + 180°).',
+  'Étape 3. Si p = ±90°\u00a0: h ← h ∓ b, puis b ← 0.',
+  'Étape 4. b ramené dans ]−180°\u00a0; 180°].',
+  'Étape 5. h ramené dans ]−180°\u00a0; 180°].',
 ];
 
 /** The number of steps (the triple typed is step 0). */
@@ -59,16 +59,11 @@ const turnsText = (/** @type {number} */ t, /** @type {string} */ what) => {
 
 /** What step `i` (0 to 4) did, in French. */
 export function stepText(/** @type {Core} */ core, /** @type {Step} */ s, /** @type {number} */ i) {
-  const gives = `\u00a0; on obtient ${tripleTextRad(core, s.hpb, 2)}.`;
-  if (!s.applied) {
-    if (i === 0) return 'p est déjà entre −180° (exclu) et 180° (inclus), rien ne change.';
-    if (i === 1) return '|p| ≤ 90°, rien ne change.';
-    if (i === 2) return '|p| ≠ 90°, rien ne change.';
-    return `${i === 3 ? 'b' : 'h'} est déjà entre −180° (exclu) et 180° (inclus), rien ne change.`;
-  }
+  if (!s.applied) return 'rien à faire.';
+  const gives = ` → ${tripleTextRad(core, s.hpb, 2)}`;
   if (i === 0) return `${turnsText(s.turns, 'p')}${gives}`;
-  if (i === 1) return `|p| > 90°, donc on passe à l’alias (h + 180°\u00a0; ±180° − p\u00a0; b + 180°)${gives}`;
-  if (i === 2) return `|p| = 90°, donc le roulis passe dans le cap et b ← 0${gives}`;
+  if (i === 1) return `|p| > 90°, le demi-tour${gives}`;
+  if (i === 2) return `au pôle, le roulis passe dans le cap${gives}`;
   return `${turnsText(s.turns, i === 3 ? 'b' : 'h')}${gives}`;
 }
 
@@ -126,7 +121,6 @@ const model = {
       reset: true,
       patch: () => ({ hA: 180, pA: 45, bA: 180, hB: 0, pB: 135, bB: 0, qui: 'B', etape: LAST }),
     },
-    { id: 'precedente', label: 'Étape précédente', patch: (s) => ({ etape: Math.max(0, s.etape - 1) }) },
     { id: 'suivante', label: 'Étape suivante', patch: (s) => ({ etape: Math.min(LAST, s.etape + 1) }) },
     {
       id: 'derouler',
@@ -164,18 +158,17 @@ const model = {
     return [
       {
         key: 'ecart',
-        label: 'Angle de la rotation qui mène A à B',
+        label: 'Angle de A à B',
         kind: 'value',
         text: same
           ? `${frDeg(degrees, 2)}\u00a0: A et B sont des alias, la même orientation`
           : `${frDeg(degrees, 2)}\u00a0: deux orientations différentes, A et B ne sont pas des alias`,
         flag: same ? '' : 'faux',
       },
-      { key: 'nezA', label: 'Nez de A (troisième ligne de M)', kind: 'value', text: nose(qA) },
-      { key: 'nezB', label: 'Nez de B (troisième ligne de M)', kind: 'value', text: nose(qB) },
+      { key: 'nez', label: 'Nez de A, puis de B', kind: 'value', text: `${nose(qA)}, ${nose(qB)}` },
       {
         key: 's0',
-        label: 'Étape 0. Le triplet suivi, tel que saisi.',
+        label: 'Étape 0. Le triplet suivi.',
         kind: 'value',
         text: `${marker(0)}${state.qui} = ${tripleText(triple(state, state.qui))}`,
         current: state.etape === 0,
@@ -189,13 +182,13 @@ const model = {
       })),
       {
         key: 'etat',
-        label: 'Le triplet suivi après l’étape affichée',
+        label: 'Après l’étape affichée',
         kind: 'value',
         text: `${state.qui}, étape ${fr(state.etape)}\u00a0: ${tripleTextRad(core, now, 2)}`,
       },
       {
         key: 'canoniques',
-        label: 'Formes canoniques de A et de B',
+        label: 'Formes canoniques',
         kind: 'value',
         text: `A\u00a0: ${tripleTextRad(core, canonA, 2)}\u00a0; B\u00a0: ${tripleTextRad(core, canonB, 2)}`,
       },

@@ -89,7 +89,7 @@ const model = {
       },
       {
         key: 'M',
-        label: 'M = B·P·H, 9 nombres',
+        label: 'M, 9 nombres',
         kind: 'matrix',
         caption: 'Matrice objet vers monde, lignes = axes de l’objet',
         cells: Array.from(M, (v) => fr(v, 4, { fixed: true })),

@@ -144,7 +144,7 @@ describe('alias-euler', () => {
     const qA = core.eulerToQuaternion(rad(180), rad(45), rad(180));
     const qB = core.eulerToQuaternion(0, rad(135), 0);
     const angle = core.degrees(core.quatAngle(qA, qB));
-    expect(await readout(A, 'ecart').textContent()).toBe(`${frDeg(angle, 2)}\u00a0: A et B sont des alias, la même orientation`);
+    expect(await readout(A, 'ecart').textContent()).toBe(`${frDeg(angle, 2)}\u00a0: des alias, la même orientation`);
     expect(await readout(A, 'ecart').getAttribute('data-flag')).toBeNull();
     const nose = (q: Float64Array) => frTuple(core.quatRotateVector(q, new Float64Array([0, 0, 1])), 4, { fixed: true });
     expect(await readout(A, 'nez').textContent()).toBe(`${nose(qA)}, ${nose(qB)}`);
@@ -176,15 +176,13 @@ describe('alias-euler', () => {
     const angle = core.degrees(
       core.quatAngle(core.eulerToQuaternion(rad(180), rad(45), rad(180)), core.eulerToQuaternion(0, rad(135), rad(10))),
     );
-    await expect
-      .poll(() => readout(A, 'ecart').textContent())
-      .toBe(`${frDeg(angle, 2)}\u00a0: deux orientations différentes, A et B ne sont pas des alias`);
+    await expect.poll(() => readout(A, 'ecart').textContent()).toBe(`${frDeg(angle, 2)}\u00a0: pas des alias, deux orientations`);
     expect(await readout(A, 'ecart').getAttribute('data-flag')).toBe('faux');
     await button(A, 'demi-tour').click();
     await expect.poll(() => field(A, 'hB').inputValue()).toBe('360°');
     const qB = core.eulerToQuaternion(rad(360), rad(135), rad(360));
     const back = core.degrees(core.quatAngle(core.eulerToQuaternion(rad(180), rad(45), rad(180)), qB));
-    await expect.poll(() => readout(A, 'ecart').textContent()).toBe(`${frDeg(back, 2)}\u00a0: A et B sont des alias, la même orientation`);
+    await expect.poll(() => readout(A, 'ecart').textContent()).toBe(`${frDeg(back, 2)}\u00a0: des alias, la même orientation`);
     expect(watch.errors).toEqual([]);
   });
 });

@@ -148,7 +148,7 @@ const model = {
   },
 
   readouts(state, core) {
-    const { angle, qA, qB, canonA, canonB } = model.compute(state, core);
+    const { angle, qA, qB } = model.compute(state, core);
     const degrees = core.degrees(angle);
     const same = degrees < 1e-6;
     const all = steps(state, core);
@@ -161,8 +161,8 @@ const model = {
         label: 'Angle de A à B',
         kind: 'value',
         text: same
-          ? `${frDeg(degrees, 2)}\u00a0: A et B sont des alias, la même orientation`
-          : `${frDeg(degrees, 2)}\u00a0: deux orientations différentes, A et B ne sont pas des alias`,
+          ? `${frDeg(degrees, 2)}\u00a0: des alias, la même orientation`
+          : `${frDeg(degrees, 2)}\u00a0: pas des alias, deux orientations`,
         flag: same ? '' : 'faux',
       },
       { key: 'nez', label: 'Nez de A, puis de B', kind: 'value', text: `${nose(qA)}, ${nose(qB)}` },
@@ -185,12 +185,6 @@ const model = {
         label: 'Après l’étape affichée',
         kind: 'value',
         text: `${state.qui}, étape ${fr(state.etape)}\u00a0: ${tripleTextRad(core, now, 2)}`,
-      },
-      {
-        key: 'canoniques',
-        label: 'Formes canoniques',
-        kind: 'value',
-        text: `A\u00a0: ${tripleTextRad(core, canonA, 2)}\u00a0; B\u00a0: ${tripleTextRad(core, canonB, 2)}`,
       },
     ];
   },

@@ -109,7 +109,7 @@ const model = {
     { legend: 'L’algorithme de la forme canonique', keys: ['qui', 'etape'] },
   ],
   actions: [
-    { id: 'demi-tour', label: 'B ← (h + 180°\u00a0; 180° − p\u00a0; b + 180°) de A', patch: halfTurnAlias },
+    { id: 'demi-tour', label: 'B ← demi-tour de A', patch: halfTurnAlias },
     {
       id: 'tour',
       label: 'B ← A + 360° au cap',

@@ -111,6 +111,7 @@ export const PAGES = [
   '/chapitre-1/polaires-3d/',
   '/chapitre-1/spheriques-jeu/',
   '/chapitre-2/angles-euler/',
+  '/chapitre-2/limites-euler/',
   '/chapitre-2/slerp/',
 ];
 

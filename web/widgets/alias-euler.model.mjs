@@ -196,7 +196,8 @@ const model = {
   },
 
   poster(state, core) {
-    const project = view3d(core, { scale: 62, cx: 170, cy: 150 });
+    // wide, as the widget's layout: the figure spans the width of the lesson
+    const project = view3d(core, { scale: 62, cx: 300, cy: 150 });
     const { qA, qB } = model.compute(state, core);
     let body = axes3d(project, 1.7);
     const trail = (/** @type {string} */ w) =>
@@ -210,7 +211,7 @@ const model = {
     body += text([10, 20], `A = ${tripleText(triple(state, 'A'))}, trait plein`);
     body += text([10, 38], `B = ${tripleText(triple(state, 'B'))}, tirets`);
     body += text([10, 290], 'Repère main gauche, y vers le haut');
-    return svgDocument(340, 300, `Les avions fantômes A ${tripleText(triple(state, 'A'))} et B ${tripleText(triple(state, 'B'))}`, body);
+    return svgDocument(600, 300, `Les avions fantômes A ${tripleText(triple(state, 'A'))} et B ${tripleText(triple(state, 'B'))}`, body);
   },
 };
 

@@ -13,7 +13,8 @@ import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ h: number, p: number, b: number }} S  heading, pitch, bank in degrees, any values */
 
-const LIMIT = 720;
+/** The fields' bound, in degrees: two turns either way. */
+export const LIMIT = 720;
 
 /** A whole number of degrees drawn uniformly in [−720°, 720°]: a triple nobody would choose. */
 const anyAngle = () => Math.floor(Math.random() * (2 * LIMIT + 1)) - LIMIT;

@@ -2,7 +2,7 @@
 // axes x′, y′, z′ and the path of its nose while the three rotations are played; the legend
 // gives the triple. Every orientation from the core.
 import { eulerTrail, tripleText } from './euler-triples.mjs';
-import model, { radiansOf } from './euler-avantages.model.mjs';
+import model, { LIMIT, radiansOf } from './euler-avantages.model.mjs';
 import type { S as AvantagesState } from './euler-avantages.model.mjs';
 import { solidTrail, tripleView } from './euler-triple-view';
 import { PLANE } from './plane.mjs';
@@ -27,6 +27,17 @@ function createView(ctx: ViewContext): View<AvantagesState> {
   });
 }
 
-const widget: WidgetModule<AvantagesState> = { createView };
+/** Within the fields' range, a whole number of degrees. */
+const within = (x: number) => Math.round(Math.max(-LIMIT, Math.min(LIMIT, x)));
+
+const widget: WidgetModule<AvantagesState> = {
+  createView,
+  // a mouse or a pen turns the heading (across) and the pitch (up and down); a finger scrolls
+  // the page, as on every 3D figure it does not start on a handle
+  drag(host, e) {
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    return { h: within(host.state.h + e.dx * 0.6), p: within(host.state.p + e.dy * 0.4) };
+  },
+};
 
 export default widget;

@@ -27,4 +27,5 @@ export const MISTAKES = Object.freeze({
   'poids-inverses': 'poids de a et de b échangés',
   intervalles: 'images comptées au lieu des intervalles',
   'sans-wrappi': 'différence d’angles non ramenée par wrapPi',
+  'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
 });

@@ -21,6 +21,8 @@ import deriveMatrices from './derive-matrices.model.mjs';
 import blocageCardan from './blocage-cardan.model.mjs';
 import lerp from './lerp.model.mjs';
 import interpolationEuler from './interpolation-euler.model.mjs';
+import eulerAvantages from './euler-avantages.model.mjs';
+import aliasEuler from './alias-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -43,6 +45,8 @@ export const REGISTRY = [
   { id: 'blocage-cardan', model: blocageCardan, load: () => import('./blocage-cardan') },
   { id: 'lerp', model: lerp, load: () => import('./lerp') },
   { id: 'interpolation-euler', model: interpolationEuler, load: () => import('./interpolation-euler') },
+  { id: 'euler-avantages', model: eulerAvantages, load: () => import('./euler-avantages') },
+  { id: 'alias-euler', model: aliasEuler, load: () => import('./alias-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -3,13 +3,13 @@
 // and the determinant of the rings' axes, computed here through the bindings and formatted with
 // web/format.mjs; the deck's two sequences, played (at once under reduced motion), end on the
 // same matrix, compared through the core; a key on a slider pauses the animation; the turn
-// about the lost axis gives the core's triple; the URL hash restores a state; no axe violation
-// in the light and dark themes.
+// about the lost axis gives the core's triple; the URL hash restores a state
+// (axe in both themes: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { fr, frDeg } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_ = '/chapitre-2/blocage-cardan/';
 const ID = 'blocage-cardan';
@@ -191,14 +191,5 @@ describe('the page', () => {
   it('logged no console error and asked no other origin through all of the above', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
-  });
-
-  // last: injecting axe is refused by the page's CSP once (then evaluated), which logs an error
-  it('has no axe violation in the light and the dark theme', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(200);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
   });
 });

@@ -1,13 +1,13 @@
 // The lesson « Interpoler des positions et des angles d’Euler » and its two widgets: each draws
 // in WebGL, answers the keyboard (APG slider keys, French text entry) and its buttons with
 // readouts equal to the core's values for the same state, computed here through the core,
-// restores a state from the URL hash, and the page has no axe violation in either theme. One
+// restores a state from the URL hash, and axe in either theme is pages.test.ts’s. One
 // browser, one page.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr } from '../../web/format.mjs';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_PATH = '/chapitre-2/interpolation-euler/';
 const LERP = 'lerp';
@@ -186,15 +186,5 @@ describe('the lesson page', () => {
   it('logged no console error and made no request to another origin', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
-  });
-
-  // after the previous test: injecting axe under the page's CSP logs an error (then it is evaluated)
-  it('has no axe violation, light and dark', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(300);
-      const violations = await axeViolations(page);
-      expect(violations, `axe (${scheme})`).toEqual([]);
-    }
   });
 });

@@ -2,13 +2,12 @@
 // triple is an orientation; three numbers; the weaknesses previewed) and alias-euler (two ghost
 // planes for two triples, the canonical form step by step). Each draws in WebGL, answers the
 // keyboard and French typing with readouts equal to the core's values for the same state,
-// restores its state from the URL hash, and the page has no axe violation in the light and dark
-// themes. One site, one page for the checks, a second one only for the dark theme.
+// restores its state from the URL hash (axe in both themes: pages.test.ts). One site, one page.
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { fr, frDeg, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_LESSON = '/chapitre-2/limites-euler/';
 const V = 'euler-avantages';
@@ -200,16 +199,5 @@ describe('the lesson page', () => {
     expect(await readout(A, 'etat').textContent()).toBe('A, étape 3\u00a0: (50°\u00a0; −90°\u00a0; 0°)');
     expect(await field(A, 'pA').inputValue()).toBe('−90°');
     expect(watch.errors).toEqual([]);
-  });
-
-  it('has no axe violation, light and dark', async () => {
-    await scrollThrough(page);
-    expect(await axeViolations(page), 'axe (light)').toEqual([]);
-    // the same page in the dark theme (the site follows the reader's colour scheme)
-    const background = () => page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-    const light = await background();
-    await page.emulateMedia({ colorScheme: 'dark' });
-    await expect.poll(background, 'the dark theme is on').not.toBe(light);
-    expect(await axeViolations(page), 'axe (dark)').toEqual([]);
   });
 });

@@ -3,12 +3,12 @@
 // derive-matrices (the core's drift experiment, plotted on a log scale). Each draws with WebGL,
 // answers the keyboard with readouts equal to the core's values for the same state (computed
 // here with the core, formatted with web/format.mjs), restores its state from the URL hash
-// (hashchange, no reload), and the page passes axe in both themes. One browser, one page.
+// (hashchange, no reload); axe in both themes: pages.test.ts. One browser, one page.
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr, frSci } from '../../web/format.mjs';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_PATH = '/chapitre-2/matrices/';
 const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
@@ -167,16 +167,4 @@ describe('derive-matrices', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });
-});
-
-describe('the page', () => {
-  it('has no axe violation, light and dark', async () => {
-    expect(await axeViolations(page), 'axe (light)').toEqual([]);
-    const dark = await newPage(site, { bypassCSP: true, colorScheme: 'dark' });
-    await dark.page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-    await waitLive(dark.page, 'matrices');
-    await waitLive(dark.page, 'derive-matrices');
-    expect(await axeViolations(dark.page), 'axe (dark)').toEqual([]);
-    await dark.context.close();
-  }, 60_000);
 });

@@ -9,8 +9,13 @@ import { WASM_BINDGEN_VERSION } from './setup.mjs';
 const raw = path.join(root, 'target/wasm32-unknown-unknown/release/maths3d_wasm.wasm');
 export const pkg = path.join(root, 'crates/maths3d-wasm/pkg');
 const stamp = path.join(pkg, '.build-stamp');
+// --converge repeats -O3 until the module stops shrinking; the two strips drop custom sections
+// (tool names, target features) that no engine reads: same code, about 400 bytes less gzipped.
 const OPT_FLAGS = [
   '-O3',
+  '--converge',
+  '--strip-producers',
+  '--strip-target-features',
   '--enable-bulk-memory',
   '--enable-nontrapping-float-to-int',
   '--enable-sign-ext',

@@ -79,8 +79,8 @@ const IDENTITY = [1, 0, 0, 0, 1, 0, 0, 0, 1];
 
 /** Arguments that make the call succeed (buffers are made by `buffer(length, fill)`). */
 export function goodArgs(sig: Signature, buffer: (values: number[]) => unknown): unknown[] {
-  // parseValues: kind 2 reads a quaternion, `angles` is a bit mask
-  const counts = ['steps', 'samples', 'frames', 'k', 'renormalize_every', 'kind', 'angles'];
+  // parseValues: kind 2 reads a quaternion, `angles` is a bit mask; matrixToEulerOrder: order 2 (YXZ), frame 2
+  const counts = ['steps', 'samples', 'frames', 'k', 'renormalize_every', 'kind', 'angles', 'order', 'frame'];
   const into: Record<string, Record<string, number[]>> = {
     quatMultiplyInto: { a: [...Q, ...Q], b: [1, 0, 0, 0, ...Q], out: new Array(8).fill(0) },
     eulerToQuaternionInto: { eulers: [0.1, 0.2, 0.3, 1, 0, -1], out: new Array(8).fill(0) },

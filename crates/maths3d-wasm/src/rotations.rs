@@ -4,6 +4,7 @@ use crate::check::{Arr, Call, Code, Floats, Num, Res};
 use glam::DQuat;
 use maths3d::conversions as conv;
 use maths3d::euler::{self, Euler};
+use maths3d::orders::{self, Frame, Order};
 use maths3d::quaternion::{self as quat, to_wxyz};
 use maths3d::{matrix, scaled, three};
 use wasm_bindgen::prelude::*;
@@ -271,4 +272,36 @@ pub fn to_three_quaternion(q: &Arr) -> Res<Floats> {
 pub fn to_three_matrix(m: &Arr) -> Res<Floats> {
     let c = Call("toThreeMatrix");
     c.out(three::to_three_matrix(c.rotation_matrix("M", m)))
+}
+
+/// M (a rotation, the course's matrix) → the three angles, radians, of the same rotation in a
+/// Tait–Bryan `order` read in a library's `frame` (see `maths3d::orders`). `order` 0 to 5:
+/// intrinsic XYZ, XZY, YXZ, YZX, ZXY, ZYX (about the moving axes, as three.js's order strings
+/// and glam's `EulerRot::XYZ`…); 6 to 11: the same letters extrinsic (about the fixed axes, as
+/// glam's `…Ex`, Blender's modes). `frame` 0: the course's (and Unity's), 1: right-handed y up
+/// (three.js, Bevy), course (x, y, z) at (x, y, −z); 2: right-handed z up (Blender), at
+/// (x, z, y). The i-th angle is about the i-th letter's axis.
+#[wasm_bindgen(js_name = matrixToEulerOrder)]
+pub fn matrix_to_euler_order(m: &Arr, order: &Num, frame: &Num) -> Res<Floats> {
+    let c = Call("matrixToEulerOrder");
+    let q = conv::matrix_to_quaternion(c.rotation_matrix("M", m));
+    let n = c.count("order", order, 0, 11) as usize;
+    const AXES: [[usize; 3]; 6] = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
+    let frame = match c.count("frame", frame, 0, 2) {
+        0 => Frame::Course,
+        1 => Frame::YUpRight,
+        _ => Frame::ZUpRight,
+    };
+    let order = Order {
+        axes: AXES[n % 6],
+        extrinsic: n >= 6,
+    };
+    c.out(orders::quaternion_to_euler_order(q, frame, order))
 }

@@ -28,6 +28,7 @@ pub mod euler;
 pub mod input;
 pub mod interpolation;
 pub mod matrix;
+pub mod orders;
 pub mod polar;
 pub mod quaternion;
 pub mod scaled;

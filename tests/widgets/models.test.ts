@@ -110,12 +110,16 @@ describe.each(rows)('%s', (id, model) => {
     ).not.toMatch(/NaN/);
   });
 
-  it('its actions are a patch giving a valid state, or a timeline over known keys', () => {
+  it('its actions are a patch giving a valid state, a timeline over known keys, or a text to copy', () => {
     for (const a of model.actions ?? []) {
       expect(a.label).toMatch(/\S/);
       if ('patch' in a) {
         const next = { ...defaults(model.fields), ...a.patch(defaults(model.fields)) };
         expect(parseState(model.fields, next).errors, a.id).toEqual([]);
+      } else if ('copy' in a) {
+        const copied = a.copy(defaults(model.fields), c);
+        expect(copied.text, a.id).toMatch(/\S/);
+        expect(copied.refused, `${a.id}: the refused status holds the text`).toContain(copied.text);
       } else {
         expect(a.timeline.length, a.id).toBeGreaterThan(0);
         for (const s of a.timeline)

@@ -95,7 +95,7 @@ describe('encodeHash', () => {
 describe('parseState', () => {
   it('reports each bad value in French and keeps its default', () => {
     const { state, errors } = parseState(MODELS['euler-conventions'].fields, { h: 'abc', p: '500', x: '1' });
-    expect(state).toEqual({ h: 30, p: 45, b: 60 });
+    expect(state).toEqual({ h: 30, p: 45, b: 60, systeme: 'threejs', ordre: 'YXZ' });
     expect(errors).toEqual([
       '«\u00a0h\u00a0» doit être un nombre (reçu «\u00a0abc\u00a0»)',
       '«\u00a0p\u00a0» doit être entre −90 et 90 (reçu 500)',
@@ -108,7 +108,7 @@ describe('parseState', () => {
       MODELS['euler-conventions'].fields,
       JSON.parse('{"__proto__": "x", "constructor": "1", "toString": "1", "hasOwnProperty": "0"}'),
     );
-    expect(state).toEqual({ h: 30, p: 45, b: 60 });
+    expect(state).toEqual({ h: 30, p: 45, b: 60, systeme: 'threejs', ordre: 'YXZ' });
     expect(errors).toEqual(['__proto__', 'constructor', 'toString', 'hasOwnProperty'].map((k) => `paramètre inconnu «\u00a0${k}\u00a0»`));
   });
 

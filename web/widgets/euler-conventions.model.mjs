@@ -1,13 +1,15 @@
 // @ts-check
 // euler-conventions: heading, pitch, bank in the course's convention (left-handed, h about y,
 // p about x, b about z, applied h then p then b), with the matrix M = B·P·H and the
-// quaternion q = h·p·b beside, from the core.
+// quaternion q = h·p·b beside, from the core; and the convention switcher (euler-systems.mjs):
+// the same orientation's three numbers in three.js, glam, Unity and Blender.
 import { fr, frDeg, frQuat } from '../format.mjs';
+import { withConventions } from './euler-systems.mjs';
 import { planeOutline, planeSvg } from './plane.mjs';
 import { axes3d, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
-/** @typedef {{ h: number, p: number, b: number }} S  heading, pitch, bank in degrees */
+/** @typedef {{ h: number, p: number, b: number, systeme?: string, ordre?: string }} S  heading, pitch, bank in degrees; the convention read */
 
 /** (h, p, b) in radians. */
 export function radiansOf(/** @type {S} */ state, /** @type {Core} */ core) {
@@ -104,4 +106,4 @@ const model = {
   },
 };
 
-export default model;
+export default withConventions(model, (state, core) => model.compute(state, core).M);

@@ -1,6 +1,7 @@
 // euler-conventions: heading, pitch and bank of a plane, in the course's convention; the
 // three rotations played one by one with the plane's own axes moving; M and q beside.
 import { Scene } from 'three';
+import { conventionAxes } from './convention-switcher';
 import { partial, radiansOf } from './euler-conventions.model.mjs';
 import type { S as EulerState } from './euler-conventions.model.mjs';
 import { PLANE } from './plane.mjs';
@@ -14,6 +15,7 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
   let marker: ReturnType<typeof tube> | null = null;
   let markerColor = palette.accent;
   let markerRadius = 0.035 * palette.weight;
+  const switcher = conventionAxes();
   const build = (p: Palette) => {
     markerColor = p.accent;
     markerRadius = 0.035 * p.weight;
@@ -26,6 +28,7 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
     // the plane's own axes, named x′, y′, z′, turn with it
     body.add(axes(p, 1.9, ['x′', 'y′', 'z′']));
     scene.add(body);
+    scene.add(switcher.build(p));
     renderer.setClearColor(p.bg);
   };
   build(palette);
@@ -33,6 +36,7 @@ function createView({ core, renderer, palette }: ViewContext): View<EulerState> 
     render(state: EulerState, pose: Pose | null) {
       const q = pose ? partial(state, core, pose.stage, pose.s) : core.eulerToQuaternion(...radiansOf(state, core));
       orient(core, body, q);
+      switcher.show(state);
       if (marker) {
         scene.remove(marker);
         disposeScene(marker);

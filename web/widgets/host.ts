@@ -15,7 +15,22 @@ import { bindControls, type Controls } from './controls';
 import { escapeHtml } from '../html.mjs';
 import { encodeHash, serialize } from './state.mjs';
 import { svgDocument, text } from './svg.mjs';
-import type { Action, Change, DragEvent, Entry, HostApi, Model, Origin, Pose, Readout, Segment, State, View, WidgetModule } from './types';
+import type {
+  Action,
+  Change,
+  Copied,
+  DragEvent,
+  Entry,
+  HostApi,
+  Model,
+  Origin,
+  Pose,
+  Readout,
+  Segment,
+  State,
+  View,
+  WidgetModule,
+} from './types';
 
 const FALLBACK_WEBGL =
   'La vue 3D n’est pas disponible ici (WebGL est désactivé ou non pris en charge)\u00a0: le dessin ci-contre suit l’état, et les valeurs restent calculées en direct.';
@@ -267,6 +282,10 @@ export class Host implements HostApi {
     if ('patch' in action) {
       this.stop();
       this.set(action.patch(this.state) as State, action.reset ? 'reset' : origin, id);
+      return true;
+    }
+    if ('copy' in action) {
+      await this.copy(action.copy(this.state, this.core));
       return true;
     }
     return this.play(action, origin);
@@ -594,6 +613,16 @@ export class Host implements HostApi {
   }
 
   // ——— sharing ———
+
+  /** A model's text on the clipboard, with its French status (the text itself if refused). */
+  private async copy(c: Copied): Promise<void> {
+    try {
+      await navigator.clipboard.writeText(c.text);
+      this.status(c.done);
+    } catch {
+      this.status(c.refused);
+    }
+  }
 
   private async copyLink(): Promise<void> {
     const hash = encodeHash({ widgets: new Map([[this.id, serialize(this.model.fields, this.state)]]) });

@@ -43,11 +43,23 @@ export interface Segment<S = State> {
 
 /**
  * A button of the widget. Either a pure patch of the state (a reset, a random pick; `reset`
- * makes its origin `reset`), or a timeline; the runtime runs both, without the 3D view.
+ * makes its origin `reset`), or a timeline, or a text to copy (a line of code); the runtime
+ * runs them all, without the 3D view.
  */
 export type Action<S = State> =
   | { id: string; label: string; patch(state: S): Partial<S>; reset?: boolean }
-  | { id: string; label: string; timeline: Segment<S>[]; done?(state: S): string };
+  | { id: string; label: string; timeline: Segment<S>[]; done?(state: S): string }
+  | { id: string; label: string; copy(state: S, core: Core): Copied };
+
+/**
+ * What a copy action puts on the clipboard (`text`), and the French status shown when it is
+ * copied (`done`) or when the clipboard is refused (`refused`, which must hold the text).
+ */
+export interface Copied {
+  text: string;
+  done: string;
+  refused: string;
+}
 
 export interface Readout {
   key: string;

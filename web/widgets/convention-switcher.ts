@@ -7,7 +7,7 @@ import { FRAMES, systemOf } from './euler-systems.mjs';
 import { arrow, at, disposeScene, label, type Palette } from './scene';
 
 /** Where the chosen frame's axes stand, in the course's frame: beside the plane, on the floor. */
-const AT: [number, number, number] = [-2.2, 0, -1.6];
+const AT: [number, number, number] = [-4, 0, 1.5];
 
 /** The chosen system's axes (course frame directions from FRAMES), rebuilt when it changes. */
 export function conventionAxes() {
@@ -27,7 +27,7 @@ export function conventionAxes() {
       root.add(arrow(dir, 1.1, colors[i], 'XYZ'[i], p.text, { weight: p.weight, dash: dashes[i] }));
     });
     const title = label(`axes de ${systemOf(id).name.split(',')[0]}`, p.text, 0.24);
-    title.position.copy(at([0, -0.35, 0]));
+    title.position.copy(at([0, 1.5, 0]));
     root.add(title);
     shown = id;
   };

@@ -113,7 +113,7 @@ export const SYSTEMS = [
   },
   {
     id: 'glam',
-    name: 'glam, EulerRot::YXZ…',
+    name: 'glam, EulerRot intrinsèque',
     frame: 1,
     extrinsic: false,
     unit: 'rad',
@@ -122,7 +122,7 @@ export const SYSTEMS = [
   },
   {
     id: 'glam-ex',
-    name: 'glam, EulerRot::…Ex',
+    name: 'glam, EulerRot …Ex extrinsèque',
     frame: 1,
     extrinsic: true,
     unit: 'rad',
@@ -210,29 +210,30 @@ export const CONVENTION_FIELDS = {
 };
 
 /**
- * The readouts of the switcher: the table of every system's numbers (the chosen one active),
- * then the chosen system's line of code.
+ * The readouts of the switcher: each system's three numbers (a line each, which wraps on a
+ * phone), the chosen system's frame, and its line of code. Labels are fixed: the runtime
+ * updates the texts only.
  * @param {ConventionState} state
  * @param {Core} core
  * @param {Float64Array} M
  * @returns {Readout[]}
  */
 export function conventionReadouts(state, core, M) {
-  const rows = SYSTEMS.map((s) => {
+  const chosen = systemOf(state.systeme);
+  /** @type {Readout[]} */
+  const each = SYSTEMS.map((s) => {
     const a = systemAngles(core, M, s, state.ordre);
-    return [s.name, FRAMES[s.frame].label, howApplied(s, a.letters), shownValues(s, a.values, a.names)];
+    return {
+      key: `angles-${s.id}`,
+      label: s.name,
+      kind: 'value',
+      text: `${shownValues(s, a.values, a.names)} (${howApplied(s, a.letters)})`,
+    };
   });
   return [
-    {
-      key: 'conventions',
-      label: 'La même orientation dans chaque convention',
-      kind: 'table',
-      caption: 'Les trois angles de la même orientation selon chaque convention',
-      head: ['Convention', 'Repère', 'Rotations', 'Les trois nombres'],
-      rows,
-      active: SYSTEMS.indexOf(systemOf(state.systeme)),
-    },
-    { key: 'code', label: `Code (${systemOf(state.systeme).name})`, kind: 'value', text: codeLine(state, core, M) },
+    ...each,
+    { key: 'repere', label: 'Repère de la convention choisie', kind: 'value', text: `${chosen.name}\u00a0: ${FRAMES[chosen.frame].label}` },
+    { key: 'code', label: 'Sa ligne de code', kind: 'value', text: codeLine(state, core, M) },
   ];
 }
 
@@ -261,7 +262,11 @@ export function withConventions(model, matrixOf) {
   return {
     ...model,
     fields: { ...model.fields, ...CONVENTION_FIELDS },
-    groups: [...(model.groups ?? []), { legend: 'Les autres conventions', keys: Object.keys(CONVENTION_FIELDS) }],
+    // the model's own controls first, then the switcher's
+    groups: [
+      ...(model.groups ?? [{ legend: 'L’orientation', keys: Object.keys(model.fields) }]),
+      { legend: 'Les autres conventions', keys: Object.keys(CONVENTION_FIELDS) },
+    ],
     actions: [
       ...(model.actions ?? []),
       {

@@ -1,0 +1,172 @@
+// Lesson 05 of chapter 2 (angles-euler) and the convention switcher of its widget, on one page
+// of the built site: both figures draw in WebGL; a keyboard change (a slider, a radio) gives
+// readouts equal to the core's values, computed here through the bindings and formatted with
+// web/format.mjs; the three.js numbers shown, fed to three.js's own Euler and Quaternion, give
+// back the orientation drawn; « Copier le code » puts the line shown on the clipboard, or says
+// it in the status line when refused; the URL hash restores a state; no axe violation in the
+// light and dark themes.
+import type { BrowserContext, Page } from 'playwright-core';
+import { Euler, Quaternion } from 'three';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { fr } from '../../web/format.mjs';
+import { core } from '../helpers/core';
+import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+
+const URL_ = '/chapitre-2/angles-euler/';
+const IDS = ['euler-conventions'];
+const NBSP = '\u00a0';
+
+let site: Site;
+let context: BrowserContext;
+let page: Page;
+let w: Watch;
+
+beforeAll(async () => {
+  site = await openSite();
+  ({ context, page, w } = await newPage(site));
+  await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
+  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
+  for (const id of IDS) await waitLive(page, id);
+}, 120_000);
+afterAll(async () => {
+  await context?.close();
+  await site?.close();
+});
+
+const r = (deg: number) => core.radians(deg);
+const fig = (id: string) => page.locator(`figure[data-instance="${id}"]`);
+const readout = (id: string, key: string) => fig(id).locator(`[data-key="${key}"]`);
+const M = (h: number, p: number, b: number) => core.eulerToMatrix(r(h), r(p), r(b));
+/** The core's angles (radians) of the course's (h, p, b) in an order code and a frame code. */
+const angles = (hpb: [number, number, number], order: number, frame: number) =>
+  Array.from(core.matrixToEulerOrder(M(...hpb), order, frame));
+/** How the widget writes three radians named x, y, z: `x = −0,7854 rad ; …`. */
+const radiansText = (v: number[], names: string[]) => v.map((x, i) => `${names[i]} = ${fr(x, 4)}${NBSP}rad`).join(`${NBSP}; `);
+/** A number as a line of code writes it (6 decimals, a point). */
+const code6 = (x: number) => {
+  const s = x.toFixed(6);
+  return /^-0\.0+$/.test(s) ? s.slice(1) : s;
+};
+
+async function link(hash: string) {
+  await page.evaluate((h) => {
+    location.hash = h;
+  }, hash);
+  await page.waitForTimeout(150);
+}
+
+describe('the figure draws', () => {
+  it.each(IDS)('%s: its canvas shows a drawing, not a blank or black square', async (id) => {
+    await fig(id).scrollIntoViewIfNeeded();
+    expect(await fig(id).locator('.widget-poster').isVisible()).toBe(false);
+    const { ink, colors } = await stagePixels(page, id);
+    expect(ink, `${id}: share of drawn pixels`).toBeGreaterThan(0.01);
+    expect(ink, `${id}: share of drawn pixels (a uniform canvas fails)`).toBeLessThan(0.9);
+    expect(colors, `${id}: distinct colours`).toBeGreaterThan(12);
+  });
+});
+
+describe('the keyboard', () => {
+  it('ArrowRight on the heading: every convention’s numbers are the core’s for (31° ; 45° ; 60°)', async () => {
+    const h = fig('euler-conventions').locator('input[type="range"]').first();
+    await h.focus();
+    await page.keyboard.press('ArrowRight');
+    // three.js, 'YXZ' in three.js's frame: the core lists y, x, z; the widget shows x, y, z
+    const [y, x, z] = angles([31, 45, 60], 2, 1);
+    await expect
+      .poll(() => readout('euler-conventions', 'angles-threejs').textContent())
+      .toBe(`${radiansText([x, y, z], ['x', 'y', 'z'])} (intrinsèques (axes de l’objet)${NBSP}: Y puis X puis Z)`);
+    // Unity: extrinsic Z, X, Y in the course's frame, in degrees, shown x, y, z
+    const [uz, ux, uy] = angles([31, 45, 60], 10, 0).map((a) => core.degrees(a));
+    expect(await readout('euler-conventions', 'angles-unity').textContent()).toBe(
+      `x = ${fr(ux, 2)}°${NBSP}; y = ${fr(uy, 2)}°${NBSP}; z = ${fr(uz, 2)}° (extrinsèques (axes fixes)${NBSP}: Z puis X puis Y)`,
+    );
+    await page.keyboard.press('ArrowLeft');
+  });
+
+  it('the arrow keys move through the conventions: Blender’s line of code is the core’s', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=30&p=45&b=60&systeme=unity&ordre=YXZ`);
+    await fig(id).locator('input[data-field="systeme"]:checked').focus();
+    await page.keyboard.press('ArrowRight');
+    expect(await fig(id).locator('input[value="blender"]').isChecked()).toBe(true);
+    // Blender, mode 'YXZ' (the order field), extrinsic, z up: the core lists y, x, z
+    const [y, x, z] = angles([30, 45, 60], 8, 2);
+    await expect
+      .poll(() => readout(id, 'code').textContent())
+      .toBe(`obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
+    expect(await readout(id, 'repere').textContent()).toBe(`Blender${NBSP}: main droite, z vers le haut, y vers l’avant`);
+  });
+});
+
+describe('three.js itself', () => {
+  it.each(['XYZ', 'YXZ', 'ZYX'])("the numbers of « new THREE.Euler(…, '%s') » give back the orientation drawn", async (order) => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=-120&p=89&b=33&systeme=threejs&ordre=${order}`);
+    const line = (await readout(id, 'code').textContent()) ?? '';
+    const m = line.match(/^new THREE\.Euler\((-?[\d.]+), (-?[\d.]+), (-?[\d.]+), '(\w+)'\);$/);
+    expect(m, line).not.toBeNull();
+    const [x, y, z] = m!.slice(1, 4).map(Number);
+    expect(m![4]).toBe(order);
+    const t = new Quaternion().setFromEuler(new Euler(x, y, z, order as 'XYZ'));
+    const drawn = core.toThreeQuaternion(core.eulerToQuaternion(r(-120), r(89), r(33)));
+    const gap = Math.min(
+      Math.max(...[t.x, t.y, t.z, t.w].map((v, i) => Math.abs(v - drawn[i]))),
+      Math.max(...[t.x, t.y, t.z, t.w].map((v, i) => Math.abs(v + drawn[i]))),
+    );
+    // the line writes 6 decimals: the rotation agrees to that precision
+    expect(gap, `${line} → ${[t.x, t.y, t.z, t.w]}, drawn ±${Array.from(drawn)}`).toBeLessThan(1e-5);
+  });
+});
+
+describe('« Copier le code »', () => {
+  it('puts the line shown on the clipboard and says so', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=10&p=20&b=30&systeme=glam-ex&ordre=ZXY`);
+    const [a, b, c] = angles([10, 20, 30], 10, 1);
+    const expected = `DQuat::from_euler(EulerRot::ZXYEx, ${code6(a)}, ${code6(b)}, ${code6(c)});`;
+    await expect.poll(() => readout(id, 'code').textContent()).toBe(expected);
+    await fig(id).locator('button[data-action="copier-code"]').click();
+    await expect.poll(() => fig(id).locator('.widget-status').textContent()).toMatch(/^Code glam, EulerRot …Ex extrinsèque copié/);
+    expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(expected);
+  });
+
+  it('when the clipboard is refused, the status line holds the line to copy', async () => {
+    const id = 'euler-conventions';
+    await page.evaluate(() => {
+      navigator.clipboard.writeText = () => Promise.reject(new DOMException('refusé', 'NotAllowedError'));
+    });
+    await fig(id).locator('button[data-action="copier-code"]').click();
+    const line = (await readout(id, 'code').textContent()) ?? '';
+    await expect.poll(() => fig(id).locator('.widget-status').textContent()).toContain(`copiez cette ligne`);
+    expect(await fig(id).locator('.widget-status').textContent()).toContain(line);
+  });
+});
+
+describe('the URL hash', () => {
+  it('restores the convention, the order and the angles', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=0&p=90&b=0&systeme=unity&ordre=XYZ`);
+    expect(await fig(id).locator('input[value="unity"]').isChecked()).toBe(true);
+    expect(await fig(id).locator('input[value="XYZ"]').isChecked()).toBe(true);
+    const [z, x, y] = angles([0, 90, 0], 10, 0).map((a) => core.degrees(a));
+    await expect
+      .poll(() => readout(id, 'code').textContent())
+      .toBe(`Quaternion.Euler(${x.toFixed(4)}f, ${y.toFixed(4)}f, ${z.toFixed(4)}f);`);
+  });
+});
+
+describe('the page', () => {
+  it('logged no console error and asked no other origin', () => {
+    expect(w.errors).toEqual([]);
+    expect(w.external).toEqual([]);
+  });
+
+  it('has no axe violation in the light and the dark theme', async () => {
+    for (const scheme of ['light', 'dark'] as const) {
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.waitForTimeout(200);
+      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
+    }
+  });
+});

@@ -73,13 +73,11 @@ describe('the keyboard', () => {
     await page.keyboard.press('ArrowRight');
     // three.js, 'YXZ' in three.js's frame: the core lists y, x, z; the widget shows x, y, z
     const [y, x, z] = angles([31, 45, 60], 2, 1);
-    await expect
-      .poll(() => readout('euler-conventions', 'angles-threejs').textContent())
-      .toBe(`${radiansText([x, y, z], ['x', 'y', 'z'])} (intrinsèques (axes de l’objet)${NBSP}: Y puis X puis Z)`);
+    await expect.poll(() => readout('euler-conventions', 'angles-threejs').textContent()).toBe(radiansText([x, y, z], ['x', 'y', 'z']));
     // Unity: extrinsic Z, X, Y in the course's frame, in degrees, shown x, y, z
     const [uz, ux, uy] = angles([31, 45, 60], 10, 0).map((a) => core.degrees(a));
     expect(await readout('euler-conventions', 'angles-unity').textContent()).toBe(
-      `x = ${fr(ux, 2)}°${NBSP}; y = ${fr(uy, 2)}°${NBSP}; z = ${fr(uz, 2)}° (extrinsèques (axes fixes)${NBSP}: Z puis X puis Y)`,
+      `x = ${fr(ux, 2)}°${NBSP}; y = ${fr(uy, 2)}°${NBSP}; z = ${fr(uz, 2)}°`,
     );
     await page.keyboard.press('ArrowLeft');
   });
@@ -96,6 +94,7 @@ describe('the keyboard', () => {
       .poll(() => readout(id, 'code').textContent())
       .toBe(`obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
     expect(await readout(id, 'repere').textContent()).toBe(`Blender${NBSP}: main droite, z vers le haut, y vers l’avant`);
+    expect(await readout(id, 'rotations').textContent()).toBe(`extrinsèques (axes fixes)${NBSP}: Y puis X puis Z`);
   });
 });
 

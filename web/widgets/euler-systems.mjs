@@ -227,12 +227,13 @@ export function conventionReadouts(state, core, M) {
       key: `angles-${s.id}`,
       label: s.name,
       kind: 'value',
-      text: `${shownValues(s, a.values, a.names)} (${howApplied(s, a.letters)})`,
+      text: shownValues(s, a.values, a.names),
     };
   });
   return [
     ...each,
     { key: 'repere', label: 'Repère de la convention choisie', kind: 'value', text: `${chosen.name}\u00a0: ${FRAMES[chosen.frame].label}` },
+    { key: 'rotations', label: 'Ses rotations', kind: 'value', text: howApplied(chosen, lettersOf(chosen, state.ordre)) },
     { key: 'code', label: 'Sa ligne de code', kind: 'value', text: codeLine(state, core, M) },
   ];
 }

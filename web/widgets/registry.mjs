@@ -16,6 +16,8 @@ import aliasSpheriques from './alias-spheriques.model.mjs';
 import vecteursPolaires from './vecteurs-polaires.model.mjs';
 import polaireVersCartesien from './polaire-vers-cartesien.model.mjs';
 import atan2 from './atan2.model.mjs';
+import orientationDirection from './orientation-direction.model.mjs';
+import deplacementAngulaire from './deplacement-angulaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -33,6 +35,8 @@ export const REGISTRY = [
   { id: 'vecteurs-polaires', model: vecteursPolaires, load: () => import('./vecteurs-polaires') },
   { id: 'polaire-vers-cartesien', model: polaireVersCartesien, load: () => import('./polaire-vers-cartesien') },
   { id: 'atan2', model: atan2, load: () => import('./atan2') },
+  { id: 'orientation-direction', model: orientationDirection, load: () => import('./orientation-direction') },
+  { id: 'deplacement-angulaire', model: deplacementAngulaire, load: () => import('./deplacement-angulaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -1,0 +1,117 @@
+// deplacement-angulaire: the plane in orientation A and in orientation B (ghosts, named), the
+// plane at the fraction t of the displacement d (opaque), the axis n̂ of d as an arrow from the
+// origin, and the arc the nose follows from A to B, ending in an arrowhead: the displacement
+// drawn the way a vector joins two points. The course's left-handed frame (y up, z forward)
+// through `at`; every position and orientation from the core.
+import { ConeGeometry, type Group, Mesh, MeshLambertMaterial, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { AXIS, pathOf, solve } from './deplacement-angulaire.model.mjs';
+import type { S as DisplacementState } from './deplacement-angulaire.model.mjs';
+import { PLANE } from './plane.mjs';
+import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
+import { coursePoints, dashed, Layer, narrowGrow, path, pinned } from './spheres';
+import type { View, ViewContext, WidgetModule } from './types';
+
+const UP = new Vector3(0, 1, 0);
+
+/** A cone at the end of a path of three.js points, along its last stretch: the arc's arrowhead. */
+function head(points: Vector3[], color: Palette['accent'], size: number): Mesh {
+  const end = points[points.length - 1];
+  const before = points[Math.max(0, points.length - 4)];
+  const cone = new Mesh(new ConeGeometry(size * 0.45, size * 1.3, 16), new MeshLambertMaterial({ color }));
+  const dir = end.clone().sub(before);
+  cone.position.copy(end);
+  if (dir.lengthSq() > 1e-12) cone.quaternion.setFromUnitVectors(UP, dir.normalize());
+  return cone;
+}
+
+function createView({ core, renderer, palette }: ViewContext): View<DisplacementState> {
+  let p: Palette = palette;
+  let camera: PerspectiveCamera = courseCamera(core, -35, 22, 8.8, [0, 0.4, 0]);
+  const scene = new Scene();
+  const fixed = new Layer();
+  const live = new Layer();
+  scene.add(fixed, live);
+  lights(scene);
+  let small = 1;
+  let ghostA: Group;
+  let ghostB: Group;
+  let body: Group;
+
+  const build = () => {
+    fixed.reset();
+    fixed.add(grid(p), axes(p, 2.2));
+    ghostA = plane(p, { ghost: true });
+    ghostB = plane(p, { ghost: true });
+    body = plane(p);
+    // A and B named ahead of each ghost's nose (the course's +z is drawn at three.js −z)
+    const [nx, ny, nz] = PLANE.nose;
+    for (const [ghost, name] of [
+      [ghostA, 'A'],
+      [ghostB, 'B'],
+    ] as const) {
+      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      tag.material.sizeAttenuation = false;
+      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
+      ghost.add(tag);
+    }
+    fixed.add(ghostA, ghostB, body);
+    const narrow = small > 1.5;
+    const grow = narrow ? 1.4 : 1;
+    const lines = narrow
+      ? ['main gauche, y en haut', 'A, B en transparence']
+      : ['main gauche, y vers le haut, z vers l’avant', 'A et B en transparence, n̂ : l’axe de d'];
+    lines.forEach((t, i) => fixed.add(pinned(t, p.text, camera, [-0.96, 0.9 - i * (narrow ? 0.1 : 0.075)], 0.2 * grow)));
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: DisplacementState) {
+      const s = solve(state, core);
+      orient(core, ghostA, s.qa);
+      orient(core, ghostB, s.qb);
+      orient(core, body, s.qt);
+      live.reset();
+      const thick = 0.03 * p.weight;
+      if (!s.none) {
+        const weight = { weight: p.weight };
+        // the axis n̂ of d, from the origin, and its line continued behind (dashed)
+        live.add(arrow(s.axis, AXIS, p.accent, 'n̂', p.accent, weight));
+        live.add(dashed(new Vector3(), at(s.axis).multiplyScalar(-AXIS * 0.8), p.accent, 0.012 * p.weight, 0.12));
+        // the nose from A to B (an arrow of rotation) and the right wing tip, thinner
+        const nose = coursePoints(pathOf(state, core, PLANE.nose));
+        live.add(path(nose, p.accent2, thick), head(nose, p.accent2, 0.22 * Math.sqrt(p.weight)));
+        const tip = coursePoints(pathOf(state, core, PLANE.rightWingTip));
+        live.add(path(tip, p.muted, thick * 0.5), head(tip, p.muted, 0.15 * Math.sqrt(p.weight)));
+      }
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      small = narrowGrow(w);
+      const next = courseCamera(core, -35, 22, w / h < 0.9 ? 11 : 8.8, [0, 0.4, 0]);
+      next.aspect = w / h;
+      next.updateProjectionMatrix();
+      camera = next;
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule<DisplacementState> = {
+  createView,
+  drag(host, e) {
+    // a finger scrolls the page; a mouse or a pen drags t along the displacement
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
+    return { t: Math.round(t * 100) / 100 };
+  },
+};
+
+export default widget;

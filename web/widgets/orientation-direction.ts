@@ -1,0 +1,104 @@
+// orientation-direction: two views side by side, seen from the same camera. Left, an arrow
+// along the direction (h ; p), twisted by b about its own axis: it looks the same whatever b.
+// Right, the plane along the same direction, twisted by the same b: its wings turn (the
+// untwisted plane stays as a ghost). The twist arc rides on the axis in both. The course's
+// left-handed frame (y up, z forward) is drawn through `at`; orientations through the core.
+import { Group, type PerspectiveCamera, Scene } from 'three';
+import { ARROW, orientationsOf, twistOf } from './orientation-direction.model.mjs';
+import type { S as TwistState } from './orientation-direction.model.mjs';
+import { arrow, axes, courseCamera, disposeScene, grid, lights, orient, plane, type Palette } from './scene';
+import { coursePoints, dot, Layer, nameAt, narrowGrow, path, pinned, sideBySide } from './spheres';
+import type { View, ViewContext, WidgetModule } from './types';
+
+function createView({ core, renderer, palette }: ViewContext): View<TwistState> {
+  let p: Palette = palette;
+  let camera: PerspectiveCamera = courseCamera(core, -35, 22, 8.6, [0, 0.4, 0]);
+  const left = new Scene();
+  const right = new Scene();
+  const fixed = { left: new Layer(), right: new Layer() };
+  const live = { left: new Layer(), right: new Layer() };
+  left.add(fixed.left, live.left);
+  right.add(fixed.right, live.right);
+  lights(left);
+  lights(right);
+  let size = { w: 2, h: 1 };
+  let small = 1;
+  // the arrow and the planes, rebuilt on a theme change, oriented at each render
+  let shaft = new Group();
+  let body = new Group();
+  let ghost = new Group();
+
+  const build = () => {
+    fixed.left.reset();
+    fixed.right.reset();
+    fixed.left.add(grid(p), axes(p, 2.4));
+    fixed.right.add(grid(p), axes(p, 2.4));
+    shaft = new Group();
+    shaft.add(arrow([0, 0, 1], ARROW, p.accent2, undefined, undefined, { weight: p.weight }));
+    fixed.left.add(shaft);
+    ghost = plane(p, { ghost: true });
+    body = plane(p);
+    // the plane's own axes turn with it: the twist moves x′ and y′, not z′
+    body.add(axes(p, 1.7, ['x′', 'y′', 'z′']));
+    fixed.right.add(ghost, body);
+    const narrow = small > 1.5;
+    const grow = narrow ? 1.4 : 1;
+    const step = narrow ? 0.19 : 0.13;
+    const titles = (layer: Layer, texts: string[]) =>
+      texts.forEach((t, i) => layer.add(pinned(t, p.text, camera, [-0.94, 0.88 - (i ? step * (i + 0.2) : 0)], (i ? 0.22 : 0.3) * grow)));
+    titles(
+      fixed.left,
+      narrow
+        ? ['Flèche', '2 nombres', 'main gauche, y en haut']
+        : ['Une flèche', 'une direction : 2 nombres (h ; p)', 'main gauche, y vers le haut'],
+    );
+    titles(
+      fixed.right,
+      narrow
+        ? ['Avion', '3 nombres', 'fantôme : b = 0°']
+        : ['Un avion', 'une orientation : 3 nombres (h ; p ; b)', 'en transparence : b = 0°'],
+    );
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: TwistState) {
+      const { q, untwisted } = orientationsOf(state, core);
+      orient(core, shaft, q);
+      orient(core, body, q);
+      orient(core, ghost, untwisted);
+      const thick = 0.025 * p.weight;
+      const grow = (1 + (p.weight - 1) * 0.3) * small;
+      const twist = coursePoints(twistOf(state, core));
+      for (const layer of [live.left, live.right]) {
+        layer.reset();
+        layer.add(path(twist, p.accent, thick));
+        layer.add(dot(twist[twist.length - 1], p.accent, 0.07 * grow));
+        if (Math.abs(state.b) >= 10) nameAt(layer, 'b', p.accent, twist[20], grow, 0.3);
+      }
+      sideBySide(renderer, [left, right], camera, size.w, size.h, p.muted, p.bg);
+    },
+    resize(w, h) {
+      size = { w, h };
+      small = narrowGrow(w / 2);
+      const next = courseCamera(core, -35, 22, w / 2 / h < 0.75 ? 11 : 8.6, [0, 0.4, 0]);
+      next.aspect = w / 2 / h;
+      next.updateProjectionMatrix();
+      camera = next;
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(left);
+      disposeScene(right);
+    },
+  };
+}
+
+const widget: WidgetModule<TwistState> = { createView };
+
+export default widget;

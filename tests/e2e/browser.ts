@@ -110,6 +110,7 @@ export const PAGES = [
   '/chapitre-1/cartesiennes-atan2/',
   '/chapitre-1/polaires-3d/',
   '/chapitre-1/spheriques-jeu/',
+  '/chapitre-2/orientation/',
   '/chapitre-2/angles-euler/',
   '/chapitre-2/slerp/',
 ];

@@ -136,11 +136,11 @@ const model = {
 
   poster(state, core) {
     const s = solve(state, core);
-    const project = view3d(core, { scale: 58, cx: 190, cy: 160 });
+    const project = view3d(core, { scale: 52, cx: 190, cy: 175 });
     let body = axes3d(project, 1.7);
     if (!s.none) {
       const o = project([0, 0, 0]);
-      const tip = project(Array.from(s.axis, (v) => v * AXIS));
+      const tip = project(Array.from(s.axis, (v) => v * 2));
       body += line(o, tip, 'radius') + text([tip[0] + 6, tip[1] - 6], 'n̂');
       body += flatPolyline(project, pathOf(state, core, PLANE.nose, 32), 'trail');
     }

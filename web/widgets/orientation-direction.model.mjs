@@ -12,8 +12,8 @@ import { axes3d, circle, line, svgDocument, text, view3d } from './svg.mjs';
 /** @typedef {{ h: number, p: number, b: number }} S  heading, pitch, twist (bank) in degrees */
 
 /** The arrow's length, and where the twist arc rides on the axis (course units). */
-export const ARROW = 2.2;
-export const TWIST = { radius: 0.55, along: 1.5 };
+export const ARROW = 2.4;
+export const TWIST = { radius: 0.75, along: 1.4 };
 
 const deg = (/** @type {number} */ x) => frDeg(x, 0);
 const tuple = (/** @type {ArrayLike<number>} */ v) => frTuple(v, 4, { fixed: true });
@@ -141,9 +141,9 @@ const model = {
   },
 };
 
-/** The twist arc of a state (course points), for the view. */
-export const twistOf = (/** @type {S} */ state, /** @type {Core} */ core) =>
-  twistArc(core, state.h, state.p, state.b, TWIST.radius, TWIST.along);
+/** The twist arc of a state (course points), for the view; `whole`: the full circle of every twist. */
+export const twistOf = (/** @type {S} */ state, /** @type {Core} */ core, whole = false) =>
+  twistArc(core, state.h, state.p, whole ? 360 : state.b, TWIST.radius, TWIST.along);
 
 /** The orientations of the view: twisted and untwisted. */
 export const orientationsOf = (/** @type {S} */ state, /** @type {Core} */ core) => {

@@ -12,7 +12,7 @@ import type { View, ViewContext, WidgetModule } from './types';
 
 function createView({ core, renderer, palette }: ViewContext): View<TwistState> {
   let p: Palette = palette;
-  let camera: PerspectiveCamera = courseCamera(core, -35, 22, 8.6, [0, 0.4, 0]);
+  let camera: PerspectiveCamera = courseCamera(core, -35, 22, 9, [0, 1, 0]);
   const left = new Scene();
   const right = new Scene();
   const fixed = { left: new Layer(), right: new Layer() };
@@ -34,7 +34,8 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
     fixed.left.add(grid(p), axes(p, 2.4));
     fixed.right.add(grid(p), axes(p, 2.4));
     shaft = new Group();
-    shaft.add(arrow([0, 0, 1], ARROW, p.accent2, undefined, undefined, { weight: p.weight }));
+    // thick, so that it reads as a solid arrow: symmetric about its axis, it cannot show a twist
+    shaft.add(arrow([0, 0, 1], ARROW, p.accent2, undefined, undefined, { weight: 2.5 * p.weight }));
     fixed.left.add(shaft);
     ghost = plane(p, { ghost: true });
     body = plane(p);
@@ -68,11 +69,14 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
       orient(core, shaft, q);
       orient(core, body, q);
       orient(core, ghost, untwisted);
-      const thick = 0.025 * p.weight;
+      const thick = 0.045 * p.weight;
       const grow = (1 + (p.weight - 1) * 0.3) * small;
       const twist = coursePoints(twistOf(state, core));
+      const circle = coursePoints(twistOf(state, core, true));
       for (const layer of [live.left, live.right]) {
         layer.reset();
+        // every twist lies on this circle about the axis; the arc is the one applied
+        layer.add(path(circle, p.muted, thick * 0.3));
         layer.add(path(twist, p.accent, thick));
         layer.add(dot(twist[twist.length - 1], p.accent, 0.07 * grow));
         if (Math.abs(state.b) >= 10) nameAt(layer, 'b', p.accent, twist[20], grow, 0.3);
@@ -82,7 +86,7 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
     resize(w, h) {
       size = { w, h };
       small = narrowGrow(w / 2);
-      const next = courseCamera(core, -35, 22, w / 2 / h < 0.75 ? 11 : 8.6, [0, 0.4, 0]);
+      const next = courseCamera(core, -35, 22, w / 2 / h < 0.75 ? 11.5 : 9, [0, 1, 0]);
       next.aspect = w / 2 / h;
       next.updateProjectionMatrix();
       camera = next;

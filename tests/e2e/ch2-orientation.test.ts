@@ -132,7 +132,7 @@ describe('orientation-direction', () => {
 
 describe('deplacement-angulaire', () => {
   const id = 'deplacement-angulaire';
-  const base = { ha: -40, pa: 10, ba: 0, hb: 60, pb: -25, bb: 30, t: 1 };
+  const base = { ha: -60, pa: 20, ba: 0, hb: 40, pb: -30, bb: 60, t: 1 };
   const hash = (s: Record<string, number>) =>
     `#${id}?${Object.entries(s)
       .map(([k, v]) => `${k}=${v}`)
@@ -142,8 +142,8 @@ describe('deplacement-angulaire', () => {
     await link(hash(base));
     await slider(id, 3).focus();
     await page.keyboard.press('ArrowRight');
-    const qa = q(-40, 10, 0);
-    const qb = q(61, -25, 30);
+    const qa = q(-60, 20, 0);
+    const qb = q(41, -30, 60);
     const d = shortest(qa, qb);
     const aa = core.quatToAxisAngle(d);
     await expect.poll(() => readout(id, 'd').textContent()).toBe(quat(d));
@@ -156,15 +156,15 @@ describe('deplacement-angulaire', () => {
   it('t typed « 0,5 »: the opaque plane is d^½·q(A), the core’s quatPow', async () => {
     await link(hash(base));
     await typeIn(id, 6, '0,5');
-    const qa = q(-40, 10, 0);
-    const d = shortest(qa, q(60, -25, 30));
+    const qa = q(-60, 20, 0);
+    const d = shortest(qa, q(40, -30, 60));
     await expect.poll(() => readout(id, 'qt').textContent()).toBe(quat(core.quatMultiply(core.quatPow(d, 0.5), qa)));
   });
 
   it('« A = orientation de référence »: d is the quaternion of B', async () => {
     await link(hash(base));
     await fig(id).getByRole('button', { name: 'A = orientation de référence' }).click();
-    const qb = q(60, -25, 30);
+    const qb = q(40, -30, 60);
     await expect.poll(() => readout(id, 'd').textContent()).toBe(quat(qb[0] < 0 ? core.quatNegate(qb) : qb));
     expect(await readout(id, 'qa').textContent()).toBe(quat(q(0, 0, 0)));
   });

@@ -865,11 +865,11 @@ const SITUATIONS = [
   { what: 'un avion de ligne en vol, ailes comprises', answer: 'orientation' },
   { what: 'une manette de jeu tenue à la main, dont on suit chaque mouvement du poignet', answer: 'orientation' },
   { what: 'le casque de réalité virtuelle d’un joueur qui penche la tête', answer: 'orientation' },
-  { what: 'un dé posé sur la table : quelle face est en haut, et comment elle est tournée', answer: 'orientation' },
+  { what: 'un dé posé sur la table : quelle face est en haut, et comment elle est tournée', answer: 'orientation' },
 ];
 const KINDS_OF = /** @type {Record<string, string>} */ ({
-  direction: 'une direction : 2 nombres (par exemple un cap et un tangage)',
-  orientation: 'une orientation : 3 nombres (par exemple un cap, un tangage et un roulis)',
+  direction: 'une direction : 2 nombres (par exemple un cap et un tangage)',
+  orientation: 'une orientation : 3 nombres (par exemple un cap, un tangage et un roulis)',
 });
 
 /** @type {Generator} */
@@ -877,7 +877,7 @@ export const directionOuOrientation = {
   id: 'direction-ou-orientation',
   topic: 'orientation-direction',
   chapter: 2,
-  title: 'Une direction ou une orientation ?',
+  title: 'Une direction ou une orientation ?',
   kind: 'choice',
   make(seed) {
     const g = rng(seed);
@@ -885,20 +885,20 @@ export const directionOuOrientation = {
     const values = g.shuffle(['direction', 'orientation']);
     const why =
       s.answer === 'direction'
-        ? 'tourner l’objet autour de son propre axe ne change rien à ce qu’il faut décrire : deux angles, un cap et un tangage, fixent son axe.'
-        : 'l’objet n’est pas symétrique autour de son axe : après le cap et le tangage, il faut encore dire de combien il est tourné autour de cet axe, un troisième angle.';
+        ? 'tourner l’objet autour de son propre axe ne change rien à ce qu’il faut décrire : deux angles, un cap et un tangage, fixent son axe.'
+        : 'l’objet n’est pas symétrique autour de son axe : après le cap et le tangage, il faut encore dire de combien il est tourné autour de cet axe, un troisième angle.';
     return {
-      statement: `Pour décrire ${s.what}, faut-il une direction ou une orientation, et combien de nombres au minimum ?`,
+      statement: `Pour décrire ${s.what}, faut-il une direction ou une orientation, et combien de nombres au minimum ?`,
       expected: s.answer,
       options: {},
       choices: values.map((v) => ({ value: v, label: KINDS_OF[v] })),
       format: 'un choix parmi deux',
       answer: KINDS_OF[s.answer],
       hints: [
-        'Imaginez que vous tordez l’objet autour de son propre axe : voit-on une différence ?',
-        'Une flèche tordue autour d’elle-même ne change pas ; un avion, si.',
+        'Imaginez que vous tordez l’objet autour de son propre axe : voit-on une différence ?',
+        'Une flèche tordue autour d’elle-même ne change pas ; un avion, si.',
       ],
-      solution: `${KINDS_OF[s.answer][0].toUpperCase()}${KINDS_OF[s.answer].slice(1)} : ${why}`,
+      solution: `${KINDS_OF[s.answer][0].toUpperCase()}${KINDS_OF[s.answer].slice(1)} : ${why}`,
       mistakes: [],
       checks: { accepted: [s.answer], rejected: values.filter((v) => v !== s.answer), mistakes: [] },
     };
@@ -938,32 +938,32 @@ export const deplacementEntreOrientations = {
     const qb = euler(core, B);
     const raw = core.quatDifference(qa, qb);
     // the short way: w ≥ 0 (−d is the same rotation)
-    const d = raw[0] < 0 ? core.quatNegate(raw) : raw;
+    const d = raw[0] < 0 ? core.quatNegate(raw) : raw;
     const [nx, ny, nz, theta] = core.quatToAxisAngle(d);
     const left = core.quatMultiply(core.quatConjugate(qa), qb);
     const back = core.quatConjugate(d);
     const hint = [
-      'Seul le cap change : $\\mathbf{d}$ tourne autour de l’axe vertical $y$ du monde, de $h_B - h_A$.',
-      'Seul le tangage change : $\\mathbf{d}$ tourne autour de l’axe des ailes de l’avion dans l’orientation A, exprimé dans le monde (la première ligne de la matrice de A).',
+      'Seul le cap change : $\\mathbf{d}$ tourne autour de l’axe vertical $y$ du monde, de $h_B - h_A$.',
+      'Seul le tangage change : $\\mathbf{d}$ tourne autour de l’axe des ailes de l’avion dans l’orientation A, exprimé dans le monde (la première ligne de la matrice de A).',
       'Seul le cap change, et le cap tourne autour de l’axe vertical $y$ du monde, quel que soit le tangage déjà pris.',
     ][kind];
     return {
-      statement: `L’avion passe de l’orientation A, $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(A, 0)}$, à l’orientation B, $${eulerTex(B, 0)}$. Donnez le quaternion unitaire du déplacement angulaire $\\mathbf{d}$ qui mène de A à B, au sens $\\mathbf{d}\\,\\mathbf{q}_A = \\mathbf{q}_B$ : la rotation appliquée après A, autour d’un axe du monde.`,
+      statement: `L’avion passe de l’orientation A, $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(A, 0)}$, à l’orientation B, $${eulerTex(B, 0)}$. Donnez le quaternion unitaire du déplacement angulaire $\\mathbf{d}$ qui mène de A à B, au sens $\\mathbf{d}\\,\\mathbf{q}_A = \\mathbf{q}_B$ : la rotation appliquée après A, autour d’un axe du monde.`,
       expected: d,
       options: { form: 'quaternion', tolRad: core.radians(1) },
-      format: '[w ; x ; y ; z] ou [w (x y z)]',
+      format: '[w ; x ; y ; z] ou [w (x y z)]',
       answer: txtQuat(d),
       hints: [
         '$\\mathbf{d} = \\mathbf{q}_B\\,\\mathbf{q}_A^{-1}$, et pour un quaternion unitaire, $\\mathbf{q}_A^{-1} = \\mathbf{q}_A^*$.',
         hint,
       ],
-      solution: `$\\mathbf{q}_A = ${quat(qa)}$ et $\\mathbf{q}_B = ${quat(qb)}$, donc $\\mathbf{d} = \\mathbf{q}_B\\,\\mathbf{q}_A^* = ${quat(d)}$ (ou son opposé) : la rotation de $${deg(core.degrees(theta))}$ autour de l’axe $${tuple([nx, ny, nz])}$ du monde.`,
+      solution: `$\\mathbf{q}_A = ${quat(qa)}$ et $\\mathbf{q}_B = ${quat(qb)}$, donc $\\mathbf{d} = \\mathbf{q}_B\\,\\mathbf{q}_A^* = ${quat(d)}$ (ou son opposé) : la rotation de $${deg(core.degrees(theta))}$ autour de l’axe $${tuple([nx, ny, nz])}$ du monde.`,
       mistakes: [
-        { value: back, reason: 'conjugue', message: 'C’est le déplacement inverse, de B vers A : d = q_B q_A⁻¹, et non q_A q_B⁻¹.' },
+        { value: back, reason: 'conjugue', message: 'C’est le déplacement inverse, de B vers A : d = q_B q_A⁻¹, et non q_A q_B⁻¹.' },
         {
           value: left,
           reason: 'ordre',
-          message: 'C’est q_A⁻¹ q_B, le déplacement exprimé dans les axes de l’avion A : au sens d q_A = q_B, d = q_B q_A⁻¹.',
+          message: 'C’est q_A⁻¹ q_B, le déplacement exprimé dans les axes de l’avion A : au sens d q_A = q_B, d = q_B q_A⁻¹.',
         },
       ],
       compare: eulerView(core),

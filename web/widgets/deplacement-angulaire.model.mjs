@@ -51,12 +51,12 @@ const model = {
   id: 'deplacement-angulaire',
   title: 'Deux orientations et le déplacement angulaire qui les joint',
   fields: {
-    ha: angle('h, cap de A', -40),
-    pa: angle('p, tangage de A', 10, -90, 90),
+    ha: angle('h, cap de A', -60),
+    pa: angle('p, tangage de A', 20, -90, 90),
     ba: angle('b, roulis de A', 0),
-    hb: angle('h, cap de B', 60),
-    pb: angle('p, tangage de B', -25, -90, 90),
-    bb: angle('b, roulis de B', 30),
+    hb: angle('h, cap de B', 40),
+    pb: angle('p, tangage de B', -30, -90, 90),
+    bb: angle('b, roulis de B', 60),
     t: { kind: 'range', label: 't, fraction du déplacement appliquée à A', min: 0, max: 1, step: 0.01, default: 1, unit: '' },
   },
   groups: [

@@ -8,7 +8,8 @@ import { AXIS, pathOf, solve } from './deplacement-angulaire.model.mjs';
 import type { S as DisplacementState } from './deplacement-angulaire.model.mjs';
 import { PLANE } from './plane.mjs';
 import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
-import { coursePoints, dashed, Layer, narrowGrow, path, pinned } from './spheres';
+import { coursePoints, dashed, Layer, narrowGrow, path } from './spheres';
+import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
 
 const UP = new Vector3(0, 1, 0);
@@ -26,13 +27,15 @@ function head(points: Vector3[], color: Palette['accent'], size: number): Mesh {
 
 function createView({ core, renderer, palette }: ViewContext): View<DisplacementState> {
   let p: Palette = palette;
-  let camera: PerspectiveCamera = courseCamera(core, -35, 22, 8.8, [0, 0.4, 0]);
+  let camera: PerspectiveCamera = courseCamera(core, -20, 30, 7.8, [0, 0.5, 0]);
   const scene = new Scene();
   const fixed = new Layer();
   const live = new Layer();
   scene.add(fixed, live);
   lights(scene);
   let small = 1;
+  let width = 2;
+  let height = 1;
   let ghostA: Group;
   let ghostB: Group;
   let body: Group;
@@ -55,12 +58,11 @@ function createView({ core, renderer, palette }: ViewContext): View<Displacement
       ghost.add(tag);
     }
     fixed.add(ghostA, ghostB, body);
-    const narrow = small > 1.5;
-    const grow = narrow ? 1.4 : 1;
+    const narrow = width < 480;
     const lines = narrow
-      ? ['main gauche, y en haut', 'A, B en transparence']
-      : ['main gauche, y vers le haut, z vers l’avant', 'A et B en transparence, n̂ : l’axe de d'];
-    lines.forEach((t, i) => fixed.add(pinned(t, p.text, camera, [-0.96, 0.9 - i * (narrow ? 0.1 : 0.075)], 0.2 * grow)));
+      ? ['main gauche, y en haut', 'A, B en transparence ; n̂ : axe de d']
+      : ['main gauche, y vers le haut, z vers l’avant', 'A et B en transparence ; n̂ : l’axe de d'];
+    titleLines(fixed, lines, p.text, camera, height, false);
     renderer.setClearColor(p.bg);
   };
   build();
@@ -87,8 +89,11 @@ function createView({ core, renderer, palette }: ViewContext): View<Displacement
       renderer.render(scene, camera);
     },
     resize(w, h) {
+      width = w;
+      height = h;
       small = narrowGrow(w);
-      const next = courseCamera(core, -35, 22, w / h < 0.9 ? 11 : 8.8, [0, 0.4, 0]);
+      // a phone's view is small: the camera steps back a little and looks higher, under the titles
+      const next = courseCamera(core, -20, 30, w < 480 ? 8.6 : 7.8, [0, w < 480 ? 0.9 : 0.5, 0]);
       next.aspect = w / h;
       next.updateProjectionMatrix();
       camera = next;

@@ -7,7 +7,8 @@ import { Group, type PerspectiveCamera, Scene } from 'three';
 import { ARROW, orientationsOf, twistOf } from './orientation-direction.model.mjs';
 import type { S as TwistState } from './orientation-direction.model.mjs';
 import { arrow, axes, courseCamera, disposeScene, grid, lights, orient, plane, type Palette } from './scene';
-import { coursePoints, dot, Layer, nameAt, narrowGrow, path, pinned, sideBySide } from './spheres';
+import { coursePoints, dot, Layer, nameAt, narrowGrow, path, sideBySide } from './spheres';
+import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
 
 function createView({ core, renderer, palette }: ViewContext): View<TwistState> {
@@ -23,6 +24,9 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
   lights(right);
   let size = { w: 2, h: 1 };
   let small = 1;
+  // a narrow stage (a phone) stacks the two views, one above the other
+  let stacked = false;
+  let partHeight = 1;
   // the arrow and the planes, rebuilt on a theme change, oriented at each render
   let shaft = new Group();
   let body = new Group();
@@ -42,21 +46,17 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
     // the plane's own axes turn with it: the twist moves x′ and y′, not z′
     body.add(axes(p, 1.7, ['x′', 'y′', 'z′']));
     fixed.right.add(ghost, body);
-    const narrow = small > 1.5;
-    const grow = narrow ? 1.4 : 1;
-    const step = narrow ? 0.19 : 0.13;
-    const titles = (layer: Layer, texts: string[]) =>
-      texts.forEach((t, i) => layer.add(pinned(t, p.text, camera, [-0.94, 0.88 - (i ? step * (i + 0.2) : 0)], (i ? 0.22 : 0.3) * grow)));
+    const titles = (layer: Layer, lines: string[]) => titleLines(layer, lines, p.text, camera, partHeight);
     titles(
       fixed.left,
-      narrow
-        ? ['Flèche', '2 nombres', 'main gauche, y en haut']
+      stacked
+        ? ['Flèche : 2 nombres', 'main gauche, y en haut']
         : ['Une flèche', 'une direction : 2 nombres (h ; p)', 'main gauche, y vers le haut'],
     );
     titles(
       fixed.right,
-      narrow
-        ? ['Avion', '3 nombres', 'fantôme : b = 0°']
+      stacked
+        ? ['Avion : 3 nombres', 'en transparence : b = 0°']
         : ['Un avion', 'une orientation : 3 nombres (h ; p ; b)', 'en transparence : b = 0°'],
     );
     renderer.setClearColor(p.bg);
@@ -81,13 +81,16 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
         layer.add(dot(twist[twist.length - 1], p.accent, 0.07 * grow));
         if (Math.abs(state.b) >= 10) nameAt(layer, 'b', p.accent, twist[20], grow, 0.3);
       }
-      sideBySide(renderer, [left, right], camera, size.w, size.h, p.muted, p.bg);
+      sideBySide(renderer, [left, right], camera, size.w, size.h, p.muted, p.bg, stacked);
     },
     resize(w, h) {
       size = { w, h };
-      small = narrowGrow(w / 2);
-      const next = courseCamera(core, -35, 22, w / 2 / h < 0.75 ? 11.5 : 9, [0, 1, 0]);
-      next.aspect = w / 2 / h;
+      stacked = w / h < 1.3;
+      const [pw, ph] = stacked ? [w, h / 2] : [w / 2, h];
+      partHeight = ph;
+      small = narrowGrow(pw);
+      const next = courseCamera(core, -35, 22, stacked ? 6.4 : pw / ph < 0.75 ? 11.5 : 9, [0, stacked ? 0.9 : 1, 0]);
+      next.aspect = pw / ph;
       next.updateProjectionMatrix();
       camera = next;
       build();

@@ -117,7 +117,8 @@ export class Layer extends Group {
 
 /**
  * Renders `scenes` side by side (left to right) in the canvas of `width × height` CSS pixels,
- * each with `camera` (its aspect set for one part), a thin separator between them.
+ * each with `camera` (its aspect set for one part), a thin separator between them; `stacked`:
+ * one above the other (top to bottom) instead, for a narrow canvas.
  */
 export function sideBySide(
   renderer: WebGLRenderer,
@@ -127,16 +128,21 @@ export function sideBySide(
   height: number,
   separator: Color,
   background: Color,
+  stacked = false,
 ): void {
-  const part = width / scenes.length;
+  const n = scenes.length;
+  // part i as [x, y, w, h] (WebGL's y goes up: the first scene stacked is the top one)
+  const part = (i: number) => (stacked ? [0, ((n - 1 - i) * height) / n, width, height / n] : [(i * width) / n, 0, width / n, height]);
   renderer.setScissorTest(true);
   scenes.forEach((scene, i) => {
-    renderer.setViewport(i * part, 0, part, height);
-    renderer.setScissor(i * part, 0, part, height);
+    const [x, y, w, h] = part(i);
+    renderer.setViewport(x, y, w, h);
+    renderer.setScissor(x, y, w, h);
     renderer.setClearColor(background);
     renderer.render(scene, camera as Camera);
     if (i > 0) {
-      renderer.setScissor(i * part - 1, 0, 2, height);
+      if (stacked) renderer.setScissor(0, y + h - 1, width, 2);
+      else renderer.setScissor(x - 1, 0, 2, height);
       renderer.setClearColor(separator);
       renderer.clear(true, false, false);
     }

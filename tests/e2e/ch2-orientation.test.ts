@@ -101,9 +101,7 @@ describe('orientation-direction', () => {
     await page.keyboard.press('End');
     await expect.poll(() => readout(id, 'aile').textContent()).toBe(tuple(core.quatRotateVector(q(30, -20, 180), X)));
     expect(await readout(id, 'fleche').textContent(), 'the arrow is the same').toBe(before);
-    expect(await readout(id, 'fleche').textContent(), 'the arrow is the untwisted one').toBe(
-      await readout(id, 'fleche0').textContent(),
-    );
+    expect(await readout(id, 'fleche').textContent(), 'the arrow is the untwisted one').toBe(await readout(id, 'fleche0').textContent());
     expect(await readout(id, 'nez').textContent()).toBe(tuple(core.sphericalHpToCartesian(1, r(30), r(-20))));
     expect(await readout(id, 'torsion').textContent()).toContain(frDeg(core.degrees(core.quatAngle(q(30, -20, 180), q(30, -20, 0))), 1));
     expect(await slider(id, 2).getAttribute('aria-valuetext')).toBe('180 degrés');

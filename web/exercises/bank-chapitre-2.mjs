@@ -938,7 +938,7 @@ export const deplacementEntreOrientations = {
     const qb = euler(core, B);
     const raw = core.quatDifference(qa, qb);
     // the short way: w ≥ 0 (−d is the same rotation)
-    const d = raw[0] < 0 ? core.quatNegate(raw) : raw;
+    const d = raw[0] < 0 ? core.quatNegate(raw) : raw;
     const [nx, ny, nz, theta] = core.quatToAxisAngle(d);
     const left = core.quatMultiply(core.quatConjugate(qa), qb);
     const back = core.quatConjugate(d);

@@ -113,7 +113,7 @@ const model = {
       { key: 'qt', label: 'L’avion opaque, à la fraction t\u00a0: dᵗ·q(A)', kind: 'value', text: quat(s.qt) },
       {
         key: 'depuis-reference',
-        label: 'B vue comme un déplacement depuis l’orientation de référence',
+        label: 'Le déplacement de l’orientation de référence à B',
         kind: 'value',
         text: own.none
           ? 'aucun déplacement\u00a0: B est l’orientation de référence'

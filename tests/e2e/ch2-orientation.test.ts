@@ -135,9 +135,24 @@ describe('deplacement-angulaire', () => {
     `#${id}?${Object.entries(s)
       .map(([k, v]) => `${k}=${v}`)
       .join('&')}`;
+  /** Links to the base state until the widget shows it (a previous change may write its own hash a moment later). */
+  async function toBase() {
+    const want = quat(q(base.hb, base.pb, base.bb));
+    await link(hash(base));
+    await expect
+      .poll(async () => {
+        if (
+          (await readout(id, 'qb').textContent()) !== want ||
+          (await readout(id, 'qa').textContent()) !== quat(q(base.ha, base.pa, base.ba))
+        )
+          await link(hash(base));
+        return readout(id, 'qb').textContent();
+      })
+      .toBe(want);
+  }
 
   it('ArrowRight on the heading of B: d, its axis and angle are the core’s, and d·q(A) = q(B)', async () => {
-    await link(hash(base));
+    await toBase();
     await slider(id, 3).focus();
     await page.keyboard.press('ArrowRight');
     const qa = q(-60, 20, 0);
@@ -152,7 +167,7 @@ describe('deplacement-angulaire', () => {
   });
 
   it('t typed « 0,5 »: the opaque plane is d^½·q(A), the core’s quatPow', async () => {
-    await link(hash(base));
+    await toBase();
     await typeIn(id, 6, '0,5');
     const qa = q(-60, 20, 0);
     const d = shortest(qa, q(40, -30, 60));
@@ -160,7 +175,7 @@ describe('deplacement-angulaire', () => {
   });
 
   it('« A = orientation de référence »: d is the quaternion of B', async () => {
-    await link(hash(base));
+    await toBase();
     await fig(id).getByRole('button', { name: 'A = orientation de référence' }).click();
     const qb = q(40, -30, 60);
     await expect.poll(() => readout(id, 'd').textContent()).toBe(quat(qb[0] < 0 ? core.quatNegate(qb) : qb));

@@ -23,6 +23,8 @@ import lerp from './lerp.model.mjs';
 import interpolationEuler from './interpolation-euler.model.mjs';
 import eulerAvantages from './euler-avantages.model.mjs';
 import aliasEuler from './alias-euler.model.mjs';
+import orientationDirection from './orientation-direction.model.mjs';
+import deplacementAngulaire from './deplacement-angulaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -47,6 +49,8 @@ export const REGISTRY = [
   { id: 'interpolation-euler', model: interpolationEuler, load: () => import('./interpolation-euler') },
   { id: 'euler-avantages', model: eulerAvantages, load: () => import('./euler-avantages') },
   { id: 'alias-euler', model: aliasEuler, load: () => import('./alias-euler') },
+  { id: 'orientation-direction', model: orientationDirection, load: () => import('./orientation-direction') },
+  { id: 'deplacement-angulaire', model: deplacementAngulaire, load: () => import('./deplacement-angulaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -2,12 +2,12 @@
 // view draws in WebGL; keyboard changes and typed French values give the core's numbers,
 // computed here through the bindings and formatted with web/format.mjs; twisting leaves the
 // arrow unchanged and turns the plane; the displacement d satisfies d·q(A) = q(B); the URL
-// hash restores a state; no axe violation in the light and dark themes.
+// hash restores a state (axe in both themes: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { frDeg, frQuat, frTuple, fr } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_ = '/chapitre-2/orientation/';
 const IDS = ['orientation-direction', 'deplacement-angulaire'];
@@ -196,14 +196,5 @@ describe('the page', () => {
   it('logged no console error and asked no other origin through all of the above', () => {
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
-  });
-
-  // last: injecting axe is refused by the page's CSP once (then evaluated), which logs an error
-  it('has no axe violation in the light and the dark theme', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(200);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
   });
 });

@@ -41,7 +41,8 @@ const M = (h: number, p: number, b: number) => core.eulerToMatrix(r(h), r(p), r(
 const angles = (hpb: [number, number, number], order: number, frame: number) =>
   Array.from(core.matrixToEulerOrder(M(...hpb), order, frame));
 /** How the widget writes three radians named x, y, z: `x = −0,7854 rad ; …`. */
-const radiansText = (v: number[], names: string[]) => v.map((x, i) => `${names[i]} = ${fr(x, 4)}${NBSP}rad`).join(`${NBSP}; `);
+const radiansText = (v: number[], names: string[]) =>
+  v.map((x, i) => `${names[i]} = ${fr(x, 4, { fixed: true })}${NBSP}rad`).join(`${NBSP}; `);
 /** A number as a line of code writes it (6 decimals, a point). */
 const code6 = (x: number) => {
   const s = x.toFixed(6);
@@ -77,7 +78,7 @@ describe('the keyboard', () => {
     // Unity: extrinsic Z, X, Y in the course's frame, in degrees, shown x, y, z
     const [uz, ux, uy] = angles([31, 45, 60], 10, 0).map((a) => core.degrees(a));
     expect(await readout('euler-conventions', 'angles-unity').textContent()).toBe(
-      `x = ${fr(ux, 2)}°${NBSP}; y = ${fr(uy, 2)}°${NBSP}; z = ${fr(uz, 2)}°`,
+      `x = ${fr(ux, 2, { fixed: true })}°${NBSP}; y = ${fr(uy, 2, { fixed: true })}°${NBSP}; z = ${fr(uz, 2, { fixed: true })}°`,
     );
     await page.keyboard.press('ArrowLeft');
   });
@@ -92,7 +93,7 @@ describe('the keyboard', () => {
     const [y, x, z] = angles([30, 45, 60], 8, 2);
     await expect
       .poll(() => readout(id, 'code').textContent())
-      .toBe(`obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
+      .toBe(`obj = bpy.context.object; obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
     expect(await readout(id, 'repere').textContent()).toBe(`Blender${NBSP}: main droite, z vers le haut, y vers l’avant`);
     expect(await readout(id, 'rotations').textContent()).toBe(`extrinsèques (axes fixes)${NBSP}: Y puis X puis Z`);
   });

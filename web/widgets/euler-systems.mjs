@@ -146,7 +146,7 @@ export const SYSTEMS = [
     extrinsic: true,
     unit: 'rad',
     byAxis: true,
-    code: (v, order) => `obj.rotation_mode = '${order}'; obj.rotation_euler = (${list(v)})`,
+    code: (v, order) => `obj = bpy.context.object; obj.rotation_mode = '${order}'; obj.rotation_euler = (${list(v)})`,
   },
 ];
 
@@ -185,11 +185,11 @@ export function howApplied(/** @type {System} */ system, /** @type {string} */ l
   return system.extrinsic ? `extrinsèques (axes fixes)\u00a0: ${seq}` : `intrinsèques (axes de l’objet)\u00a0: ${seq}`;
 }
 
-/** The three numbers as the table shows them: `x = −0,7854 rad`, `h = 30°`. */
+/** The three numbers as the table shows them: `x = −0,7854 rad`, `h = 30,00°` (fixed decimals). */
 function shownValues(/** @type {System} */ system, /** @type {number[]} */ values, /** @type {string[]} */ names) {
   const unit = system.unit === 'deg' ? '°' : '\u00a0rad';
   const digits = system.unit === 'deg' ? 2 : 4;
-  return values.map((v, i) => `${names[i]} = ${fr(v, digits)}${unit}`).join('\u00a0; ');
+  return values.map((v, i) => `${names[i]} = ${fr(v, digits, { fixed: true })}${unit}`).join('\u00a0; ');
 }
 
 /** The fields a convention switcher adds to a model. */

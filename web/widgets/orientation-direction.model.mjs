@@ -52,7 +52,7 @@ const model = {
   },
   groups: [
     { legend: 'La direction commune (2 nombres)', keys: ['h', 'p'] },
-    { legend: 'La torsion (le 3e nombre)', keys: ['b'] },
+    { legend: 'La torsion (le 3ᵉ nombre)', keys: ['b'] },
   ],
   actions: [
     {

@@ -93,7 +93,7 @@ describe('the keyboard', () => {
     const [y, x, z] = angles([30, 45, 60], 8, 2);
     await expect
       .poll(() => readout(id, 'code').textContent())
-      .toBe(`obj = bpy.context.object; obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
+      .toBe(`obj.rotation_mode = 'YXZ'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`);
     expect(await readout(id, 'repere').textContent()).toBe(`Blender${NBSP}: main droite, z vers le haut, y vers l’avant`);
     expect(await readout(id, 'rotations').textContent()).toBe(`extrinsèques (axes fixes)${NBSP}: Y puis X puis Z`);
   });

@@ -146,7 +146,7 @@ export const SYSTEMS = [
     extrinsic: true,
     unit: 'rad',
     byAxis: true,
-    code: (v, order) => `obj = bpy.context.object; obj.rotation_mode = '${order}'; obj.rotation_euler = (${list(v)})`,
+    code: (v, order) => `obj.rotation_mode = '${order}'; obj.rotation_euler = (${list(v)})`,
   },
 ];
 

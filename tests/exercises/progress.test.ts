@@ -95,6 +95,11 @@ describe('progress', () => {
     expect(load(store({ [KEY]: JSON.stringify(bad) })).notice).toContain('illisible');
   });
 
+  it('refuses counts too large to be counts (1e308 attempts would be shown as « 1e+308 »)', () => {
+    const huge = { version: 1, generators: { g: { attempts: 1e308, successes: 1, last: [true] } } };
+    expect(load(store({ [KEY]: JSON.stringify(huge) })).notice).toContain('illisible');
+  });
+
   it('a full storage: unreadable data that cannot be set aside stays untouched, and saving says it failed', () => {
     const s = store({ [KEY]: '{bad' });
     const full = {

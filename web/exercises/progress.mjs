@@ -27,7 +27,7 @@ export const SEEDS_KEPT = 64;
 /** A fresh, empty progress. */
 export const empty = () => /** @type {Progress} */ ({ version: 1, generators: {} });
 
-/** Whether a value has the shape of a progress of version 1 (every count a non-negative integer). */
+/** Whether a value has the shape of a progress of version 1 (every count a non-negative safe integer: 1e308 is not a count). */
 export function isProgress(/** @type {unknown} */ v) {
   const p = /** @type {Progress} */ (v);
   if (!p || typeof p !== 'object' || p.version !== 1 || !p.generators || typeof p.generators !== 'object' || Array.isArray(p.generators))
@@ -35,8 +35,8 @@ export function isProgress(/** @type {unknown} */ v) {
   return Object.values(p.generators).every(
     (e) =>
       e &&
-      Number.isInteger(e.attempts) &&
-      Number.isInteger(e.successes) &&
+      Number.isSafeInteger(e.attempts) &&
+      Number.isSafeInteger(e.successes) &&
       e.attempts >= 0 &&
       e.successes >= 0 &&
       e.successes <= e.attempts &&
@@ -44,7 +44,7 @@ export function isProgress(/** @type {unknown} */ v) {
       e.last.length <= MASTERY.window &&
       e.last.every((x) => typeof x === 'boolean') &&
       (e.seeds === undefined ||
-        (Array.isArray(e.seeds) && e.seeds.length <= SEEDS_KEPT && e.seeds.every((x) => Number.isInteger(x) && x >= 0))),
+        (Array.isArray(e.seeds) && e.seeds.length <= SEEDS_KEPT && e.seeds.every((x) => Number.isSafeInteger(x) && x >= 0))),
   );
 }
 

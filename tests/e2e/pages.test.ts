@@ -64,6 +64,9 @@ describe('every page', () => {
       for (const width of [360, 412]) {
         await page.setViewportSize({ width, height: 800 });
         expect(await overgrownSections(page), `sections plus hautes que prévu sur ${url}`).toEqual([]);
+        // nothing wider than a phone: a sideways scroll also pushes a pinned figure off the screen
+        const wide = await page.evaluate(() => ({ page: document.documentElement.scrollWidth, screen: innerWidth }));
+        expect(wide.page, `${url} défile de côté à ${width} px`).toBeLessThanOrEqual(wide.screen);
       }
       await page.setViewportSize({ width: 1280, height: 900 });
       // axe is injected by evaluate once the page's CSP refuses its script tag (an error, logged after the checks above)

@@ -177,6 +177,9 @@ export function segment(a: Vector3, b: Vector3, radius: number, material: MeshBa
   return m;
 }
 
+/** The most pieces a dashed or dotted line is drawn with, however long it is. */
+export const MAX_PIECES = 400;
+
 /** The shaft of an arrow from the origin to `end`: solid, dashed (long pieces) or dotted (beads). */
 function shaft(end: Vector3, radius: number, material: MeshLambertMaterial, dash: Dash): Group {
   const g = new Group();
@@ -187,9 +190,12 @@ function shaft(end: Vector3, radius: number, material: MeshLambertMaterial, dash
     g.add(segment(point(0), point(len), radius, material));
     return g;
   }
-  // pieces sized from the radius, so that the pattern reads at every thickness
-  const on = dash === 'dashed' ? Math.max(0.1, 5 * radius) : 0;
-  const period = dash === 'dashed' ? on * 1.7 : Math.max(0.07, 5 * radius);
+  // pieces sized from the radius, so that the pattern reads at every thickness; at most
+  // MAX_PIECES of them (a link's 10⁶-long row made millions and froze the page)
+  if (!Number.isFinite(len)) return g;
+  const stretch = Math.max(1, len / (MAX_PIECES * (dash === 'dashed' ? 1.7 * Math.max(0.1, 5 * radius) : Math.max(0.07, 5 * radius))));
+  const on = dash === 'dashed' ? Math.max(0.1, 5 * radius) * stretch : 0;
+  const period = dash === 'dashed' ? on * 1.7 : Math.max(0.07, 5 * radius) * stretch;
   const bead = new SphereGeometry(radius * 1.5, 10, 8);
   for (let s = 0; s < len; s += period) {
     if (dash === 'dashed') g.add(segment(point(s), point(Math.min(len, s + on)), radius, material));

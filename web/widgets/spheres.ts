@@ -19,7 +19,7 @@ import {
   Vector3,
   type WebGLRenderer,
 } from 'three';
-import { at, atZUp, disposeScene, label, segment } from './scene';
+import { MAX_PIECES, at, atZUp, disposeScene, label, segment } from './scene';
 
 /** Flat [x, y, z, …] course points at their three.js positions. */
 export function coursePoints(flat: ArrayLike<number>): Vector3[] {
@@ -49,8 +49,11 @@ export function dashed(a: Vector3, b: Vector3, color: Color, radius: number, on 
   const g = new Group();
   const material = new MeshBasicMaterial({ color, transparent: opacity < 1, opacity });
   const len = a.distanceTo(b);
-  for (let s = 0; s < len; s += on * 1.8) {
-    g.add(segment(a.clone().lerp(b, s / len), a.clone().lerp(b, Math.min(len, s + on) / len), radius, material));
+  if (!Number.isFinite(len)) return g;
+  // at most MAX_PIECES dashes, however long the line (their length grows instead)
+  const piece = Math.max(on, len / (1.8 * MAX_PIECES));
+  for (let s = 0; s < len; s += piece * 1.8) {
+    g.add(segment(a.clone().lerp(b, s / len), a.clone().lerp(b, Math.min(len, s + piece) / len), radius, material));
   }
   return g;
 }

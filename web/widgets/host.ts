@@ -31,9 +31,12 @@ type NoticeKind = 'info' | 'link' | 'error';
 /** Lets the browser paint and handle input between two pieces of work. */
 const yieldToBrowser = () => new Promise<void>((r) => setTimeout(r, 0));
 
-/** The French notice for a state the widget cannot show. */
+/**
+ * The French notice for a state the widget cannot show: the core's sentence without the name of
+ * its function (« orthonormalize : » means nothing to a reader).
+ */
 const drawError = (e: unknown) =>
-  `Cet état ne peut pas être dessiné (${(e as Error)?.message ?? String(e)})\u00a0; la figure reprendra dès que l’état le permettra.`;
+  `Cet état ne peut pas être dessiné (${String((e as Error)?.message ?? e).replace(/^[A-Za-z][A-Za-z0-9]*\u00a0: /, '')})\u00a0; la figure reprendra dès que l’état le permettra.`;
 
 /** The value of a field after an animation step: rounded to the field's step (no 0,35000000000000003). */
 function onStep(model: Model, key: string, x: number): number {

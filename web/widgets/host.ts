@@ -192,14 +192,9 @@ export class Host implements HostApi {
     for (const r of this.model.readouts(this.state, this.core)) {
       const target = this.readoutsEl.querySelector<HTMLElement>(`[data-key="${r.key}"]`);
       if (!target) continue;
-      // a label may follow the state too (« M telle que saisie » / « M réparée… »); it is the
-      // model's own markup, as in the static HTML (static.mjs)
+      // a label may follow the state too (« M telle que saisie » / « M réparée… »): plain text
       const dt = target.closest('.readout')?.querySelector<HTMLElement>(':scope > dt');
-      // (compared with the last label written, not with innerHTML, which serializes U+00A0 as &nbsp;)
-      if (dt && (dt.dataset.label ?? dt.innerHTML) !== r.label) {
-        dt.innerHTML = r.label;
-        dt.dataset.label = r.label;
-      }
+      if (dt && dt.textContent !== r.label) dt.textContent = r.label;
       if (r.kind === 'matrix') target.querySelectorAll<HTMLElement>('td').forEach((td, i) => (td.textContent = r.cells![i]));
       else if (r.kind === 'table') this.updateTable(target, r);
       else {

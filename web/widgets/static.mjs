@@ -9,7 +9,7 @@ import { controlsHtml } from './controls-html.mjs';
 
 /** One readout as HTML; the runtime updates the elements marked with data-key. */
 export function readoutHtml(/** @type {import('./types').Readout} */ r) {
-  const label = `<dt>${r.label}</dt>`;
+  const label = `<dt>${escapeHtml(r.label)}</dt>`;
   if (r.kind === 'matrix') {
     // row and column headers for screen readers ("ligne 2, colonne 3"), hidden on screen
     const head = `<thead class="visually-hidden"><tr><th scope="col">ligne</th>${[1, 2, 3].map((j) => `<th scope="col">colonne ${j}</th>`).join('')}</tr></thead>`;

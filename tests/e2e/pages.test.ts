@@ -23,11 +23,12 @@ const pages = builtPages()
  */
 async function overgrownSections(page: import('playwright-core').Page): Promise<string[]> {
   return page.evaluate(() => {
-    const wide = matchMedia('(min-width: 60rem)').matches;
     const out: string[] = [];
     for (const el of document.querySelectorAll<HTMLElement>('.lesson-section, .lesson > .quiz')) {
-      const estimate = Number(el.style.getPropertyValue('--cv-h')) * (wide ? 0.65 : 1);
-      if (getComputedStyle(el).contentVisibility !== 'auto') continue;
+      const style = getComputedStyle(el);
+      if (style.contentVisibility !== 'auto') continue;
+      // the placeholder height the stylesheet derives from --cv-h at this width (« auto 5100px »)
+      const estimate = Number.parseFloat(style.containIntrinsicHeight.replace('auto', ''));
       el.style.contentVisibility = 'visible';
       const real = el.getBoundingClientRect().height;
       el.style.contentVisibility = '';

@@ -95,11 +95,7 @@ function createView({ core, renderer, palette }: ViewContext): TurnableView<CylS
     caption: () => caption,
     draw,
     build,
-    dispose() {
-      disposeScene(scene);
-      caption.dispose();
-      dot.dispose();
-    },
+    disposables: [dot],
   });
 }
 

@@ -38,19 +38,18 @@ const yieldToBrowser = () => new Promise<void>((r) => setTimeout(r, 0));
 const drawError = (e: unknown) =>
   `Cet état ne peut pas être dessiné (${String((e as Error)?.message ?? e).replace(/^[A-Za-z][A-Za-z0-9]*\u00a0: /, '')})\u00a0; la figure reprendra dès que l’état le permettra.`;
 
+/** How many decimals a slider's step has (0,1 → 1; 1 → 0). */
+const stepDecimals = (step: number) => (String(step).split('.')[1] ?? '').length;
+
 /** The value of a field after an animation step: rounded to the field's step (no 0,35000000000000003). */
 function onStep(model: Model, key: string, x: number): number {
   const f = model.fields[key];
   if (f?.kind !== 'range') return x;
-  const decimals = (String(f.step).split('.')[1] ?? '').length;
-  return Number((Math.round(x / f.step) * f.step).toFixed(decimals));
+  return Number((Math.round(x / f.step) * f.step).toFixed(stepDecimals(f.step)));
 }
 
 /** `x` rounded one decimal finer than `step` (step 0,1 → 2 decimals; step 1 → 1). */
-function finer(step: number, x: number): number {
-  const decimals = (String(step).split('.')[1] ?? '').length + 1;
-  return Number(x.toFixed(decimals));
-}
+const finer = (step: number, x: number) => Number(x.toFixed(stepDecimals(step) + 1));
 
 export class Host implements HostApi {
   core!: Core;

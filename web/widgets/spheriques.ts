@@ -120,11 +120,7 @@ function createView({ core, renderer, palette }: ViewContext): TurnableView<SphS
     caption: () => caption,
     draw,
     build,
-    dispose() {
-      disposeScene(scene);
-      caption.dispose();
-      dot.dispose();
-    },
+    disposables: [dot],
   });
 }
 

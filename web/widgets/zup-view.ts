@@ -167,7 +167,8 @@ export type TurnableView<S> = View<S> & { turn(dx: number, dy: number): void };
 /**
  * The frame, resize, repaint and turn of a turnable z-up view, around its own drawing: `scene`
  * and `caption` are read at each frame (a theme change builds them anew), `draw` puts the
- * state's objects in the scene, `build` the palette's fixed ones.
+ * state's objects in the scene, `build` the palette's fixed ones; `dispose` frees the scene, the
+ * caption and the view's own `disposables` (shared geometries).
  */
 export function turnableView<S>(parts: {
   renderer: WebGLRenderer;
@@ -176,7 +177,7 @@ export function turnableView<S>(parts: {
   caption(): Caption;
   draw(state: S): void;
   build(palette: Palette): void;
-  dispose(): void;
+  disposables: { dispose(): void }[];
 }): TurnableView<S> {
   const { renderer, view } = parts;
   let last: S | null = null;
@@ -208,7 +209,11 @@ export function turnableView<S>(parts: {
       view.turn(dx, dy);
       frame();
     },
-    dispose: parts.dispose,
+    dispose() {
+      disposeScene(parts.scene());
+      parts.caption().dispose();
+      for (const d of parts.disposables) d.dispose();
+    },
   };
 }
 

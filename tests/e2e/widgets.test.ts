@@ -386,6 +386,18 @@ describe('the URL hash', () => {
     await page.evaluate(() => (location.hash = '#euler-conventions?h=11&p=20&b=30'));
     await expect.poll(() => page.locator('.page-notice').isVisible()).toBe(false);
     expect(await page.locator('.page-notice').textContent()).toBe('');
+    // a reader's change whose hash is not yet written (250 ms), then a new hash whose hashchange
+    // comes after that write is due (a loaded tab): the write must not put the old states back
+    await page.evaluate(() => {
+      const hosts = (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets;
+      hosts.get('euler-conventions')!.set({ h: 40 }, 'user');
+      history.replaceState(history.state, '', '#euler-conventions?h=12&p=20&b=30');
+      setTimeout(() => dispatchEvent(new HashChangeEvent('hashchange')), 400);
+    });
+    await page.waitForTimeout(300);
+    expect(new URL(page.url()).hash, 'the pending write is dropped').toBe('#euler-conventions?h=12&p=20&b=30');
+    await expect.poll(() => slider(page, 'euler-conventions', 0).inputValue()).toBe('12');
+    expect(new URL(page.url()).hash).toBe('#euler-conventions?h=12&p=20&b=30');
     await context.close();
   });
 

@@ -62,6 +62,8 @@ class Page {
 
   /** The states a link asks for, validated; a bad one gets a French notice and the lesson's state. */
   fromHash(): void {
+    // a link wins over a reader's change still waiting to be written
+    clearTimeout(this.timer);
     const target = decodeHash(location.hash);
     // a new link: the notices of the previous one go
     pageNotice('');
@@ -105,7 +107,11 @@ class Page {
   changed(id: string): void {
     this.linked.add(id);
     clearTimeout(this.timer);
+    const before = location.hash;
     this.timer = window.setTimeout(() => {
+      // the hash changed meanwhile (a link whose hashchange is not yet handled, an exercise's
+      // seed): it is not overwritten with the states from before it
+      if (location.hash !== before) return;
       const widgets = new Map<string, string>();
       for (const [i, h] of this.hosts) if (this.linked.has(i)) widgets.set(i, serialize(h.model.fields, h.state));
       history.replaceState(history.state, '', encodeHash({ slide: this.slide, widgets }) || location.pathname);

@@ -15,6 +15,8 @@ export default defineConfig({
             'tests/exercises/**/*.test.ts',
             'tests/slides/**/*.test.ts',
           ],
+          // the slow files are node-bound (astro builds, generators, grammalecte): one per core
+          maxWorkers: 2,
           testTimeout: 180_000,
         },
       },
@@ -23,7 +25,10 @@ export default defineConfig({
           name: 'e2e',
           include: ['tests/e2e/**/*.test.ts'],
           exclude: ['tests/e2e/engines/**'],
-          fileParallelism: false,
+          // two files at a time: each waits on its browser's CPU drawing part of the time (760 s
+          // one file at a time, 550 s with two, 513 s with three but the CPU saturated and a
+          // timing test failing)
+          maxWorkers: 2,
           testTimeout: 120_000,
           // a readout on a loaded 2-core machine can take more than the default second to follow
           expect: { poll: { timeout: 5_000 } },

@@ -433,12 +433,27 @@ describe('presenter and audience windows', () => {
   });
 
   it('an animation started in one window plays in the other', async () => {
+    // every t the audience's widget takes, as it takes it (a poll can miss a short animation on a
+    // loaded machine)
+    await audience.evaluate(() => {
+      const w = window as unknown as {
+        maths3dWidgets: Map<string, { subscribe(fn: (c: { patch: { t?: number } }) => void): void }>;
+        __t: number[];
+      };
+      w.__t = [];
+      w.maths3dWidgets.get('slerp')!.subscribe((c) => {
+        if (typeof c.patch.t === 'number') w.__t.push(c.patch.t);
+      });
+    });
     await presenter.locator('.deck-viewport .slide:not([hidden]) button[data-action="animer"]').click();
-    // the audience's t leaves 1,00 (the animation runs t from 0 to 1) and keeps growing
-    const tOf = () => readT(audience).then((t) => Number(t?.replace(',', '.')));
-    await expect.poll(tOf, { timeout: 2000, interval: 20 }).toBeLessThan(1);
-    const first = await tOf();
-    await expect.poll(tOf, { timeout: 3000, interval: 50 }).toBeGreaterThan(first);
+    const seen = () => audience.evaluate(() => (window as unknown as { __t: number[] }).__t);
+    // the animation runs t from 0 to 1: the audience's t ends at 1 after values in between, growing
+    await expect.poll(async () => (await seen()).at(-1), { timeout: 10_000 }).toBe(1);
+    const ts = await seen();
+    const inside = ts.filter((t) => t > 0 && t < 1);
+    expect(inside.length, `values of t strictly between 0 and 1 in ${JSON.stringify(ts)}`).toBeGreaterThan(1);
+    const drops = ts.slice(1).filter((t, i) => t < ts[i] && ts[i] !== 1);
+    expect(drops, `t only grows after its start, in ${JSON.stringify(ts)}`).toEqual([]);
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });

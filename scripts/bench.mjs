@@ -105,6 +105,14 @@ for (const p of pages.filter((x) => x.includes(only))) {
       onlyCategories: ['performance', 'accessibility', 'best-practices'],
     });
     const c = result.lhr.categories;
+    // BENCH_DETAILS=1 also prints each run's metrics, to see which one moves the score
+    if (details) {
+      const m = (id) => result.lhr.audits[id];
+      const ms = (id) => `${Math.round(m(id).numericValue)} ms (${Math.round(m(id).score * 100)})`;
+      console.log(
+        `  essai ${i + 1} : FCP ${ms('first-contentful-paint')} · LCP ${ms('largest-contentful-paint')} · TBT ${ms('total-blocking-time')} · SI ${ms('speed-index')} · CLS ${m('cumulative-layout-shift').numericValue.toFixed(3)}`,
+      );
+    }
     for (const k of Object.keys(scores)) scores[k].push(Math.round((c[k]?.score ?? 0) * 100));
     for (const a of Object.values(result.lhr.audits))
       if (a.score !== null && a.score < 1 && a.scoreDisplayMode === 'binary') {

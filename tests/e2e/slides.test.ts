@@ -475,6 +475,21 @@ describe('presenter and audience windows', () => {
     const third = await context.newPage();
     listen(third, w);
     await third.goto(`${site.url}/`, { waitUntil: 'load' });
+    // what the audience applies: each slide change and each change of its widget from the channel
+    await audience.evaluate(() => {
+      const w = window as unknown as {
+        maths3dDeck: { onChange(fn: (n: number, origin: string) => void): void };
+        maths3dWidgets: Map<string, { subscribe(fn: (c: { origin: string }) => void): void }>;
+        __applied: { slides: number; widget: number };
+      };
+      w.__applied = { slides: 0, widget: 0 };
+      w.maths3dDeck.onChange((_n, origin) => {
+        if (origin === 'remote') w.__applied.slides++;
+      });
+      w.maths3dWidgets.get('slerp')!.subscribe((c) => {
+        if (c.origin === 'remote') w.__applied.widget++;
+      });
+    });
     const started = Date.now();
     await third.evaluate((slide) => {
       const c = new BroadcastChannel('maths3d-diapos:chapitre-2/slerp');
@@ -485,7 +500,11 @@ describe('presenter and audience windows', () => {
     await expect.poll(() => shown(audience), 'the last slide of the flood').toBe(slerpSlide);
     await expect.poll(() => readT(audience), 'the last state of the flood').toBe('0,99');
     const took = Date.now() - started;
-    expect(took, `the flood was applied in ${took} ms`).toBeLessThan(5_000);
+    // 20,001 messages, a handful of updates (the bursts the channel delivers between two tasks);
+    // the time is only a bound against a hang: it depends on the machine's load
+    const applied = await audience.evaluate(() => (window as unknown as { __applied: { slides: number; widget: number } }).__applied);
+    expect(applied.slides + applied.widget, `updates applied for 20,001 messages: ${JSON.stringify(applied)}`).toBeLessThanOrEqual(3);
+    expect(took, `the flood was applied in ${took} ms`).toBeLessThan(15_000);
     expect(await audience.locator('.slide:not([hidden]) input[value="long"]').isChecked(), 'a list is not a choice: way stays').toBe(false);
     await third.close();
   });

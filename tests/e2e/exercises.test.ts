@@ -225,4 +225,34 @@ describe('exercises', () => {
     expect(w.errors).toEqual([]);
     await context.close();
   });
+
+  it('a lesson’s quiz loads when it nears the screen, when a link names one of its exercises, or at the first Tab', async () => {
+    const { context, page, w } = await newPage(site);
+    const quizRequests: string[] = [];
+    page.on('request', (r) => /\/quiz\.[\w-]+\.js$/.test(r.url()) && quizRequests.push(r.url()));
+    await page.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
+    await page.waitForTimeout(500);
+    const state = () => page.evaluate(() => document.documentElement.dataset.quiz ?? 'absent');
+    expect(await state(), 'at the top of the lesson, the quiz waits').toBe('absent');
+    expect(quizRequests, 'its module is not fetched').toEqual([]);
+    // the cards read without it
+    expect(await page.locator('article.exercise[data-generateur] .exercise-statement').first().textContent()).not.toBe('');
+    await page.locator('.lesson > .quiz').scrollIntoViewIfNeeded();
+    await ready(page);
+    expect(quizRequests.length).toBe(1);
+    // a link to an exercise of the page, followed from the top: the quiz comes and shows it
+    const second = await context.newPage();
+    await second.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
+    const id = await second.locator('article.exercise[data-generateur]').first().getAttribute('data-generateur');
+    await second.evaluate((g) => (location.hash = `#${g}?graine=7`), id);
+    await ready(second);
+    await expect.poll(() => second.locator(`#exercice-${id}`).getAttribute('data-graine')).toBe('7');
+    // a keyboard reader: the first Tab brings the cards alive
+    const third = await context.newPage();
+    await third.goto(`${site.url}/chapitre-1/polaires-plan/`, { waitUntil: 'networkidle' });
+    await third.keyboard.press('Tab');
+    await ready(third);
+    expect(w.errors).toEqual([]);
+    await context.close();
+  });
 });

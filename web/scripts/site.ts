@@ -20,8 +20,16 @@ if (document.querySelector('figure.widget[data-widget]')) {
   );
 }
 
-// the exercises (and the progress they record), only on pages that have them
-if (document.querySelector('article.exercise[data-generateur]')) {
+// the exercises (and the progress they record), only on pages that have them; a lesson's quiz,
+// at the end of its page, comes when it nears the screen (its cards read without it: statement,
+// hints, solution), so that the page's first seconds are the lesson's own
+const cards = [...document.querySelectorAll<HTMLElement>('article.exercise[data-generateur]')];
+if (cards.length) whenQuizNeeded(cards, startExercises);
+else if (document.querySelector('[data-progress-summary]')) {
+  import('../exercises/progress-ui').then((m) => m.startProgress());
+}
+
+function startExercises(): void {
   import('../exercises/quiz').then(
     (m) => m.startQuiz(),
     () => {
@@ -30,6 +38,38 @@ if (document.querySelector('article.exercise[data-generateur]')) {
       }
     },
   );
-} else if (document.querySelector('[data-progress-summary]')) {
-  import('../exercises/progress-ui').then((m) => m.startProgress());
+}
+
+/**
+ * Calls `start` once, as soon as the exercises are needed: at once on a self-test page or for a
+ * link to an exercise (`#<generateur>?graine=…`); otherwise when a card comes within a screen of
+ * the viewport, when a link to one is followed, or at the reader's first Tab (a keyboard reader
+ * meets live cards).
+ */
+function whenQuizNeeded(cards: HTMLElement[], start: () => void): void {
+  const ids = new Set(cards.map((c) => c.dataset.generateur));
+  const linked = () => {
+    try {
+      return ids.has(decodeURIComponent(location.hash.slice(1).split('?')[0] ?? ''));
+    } catch {
+      return false; // a mangled hash names no exercise
+    }
+  };
+  if (document.querySelector('.self-test') || linked() || typeof IntersectionObserver !== 'function') return start();
+  let done = false;
+  const once = () => {
+    if (done) return;
+    done = true;
+    near.disconnect();
+    removeEventListener('hashchange', onHash);
+    removeEventListener('keydown', onTab, true);
+    start();
+  };
+  const near = new IntersectionObserver((entries) => entries.some((e) => e.isIntersecting) && once(), { rootMargin: '100% 0px' });
+  // the quiz itself, not its cards: a quiz not yet laid out (content-visibility) has a box, its cards not
+  for (const t of new Set(cards.map((c) => c.closest<HTMLElement>('.quiz') ?? c))) near.observe(t);
+  const onHash = () => linked() && once();
+  const onTab = (e: KeyboardEvent) => e.key === 'Tab' && once();
+  addEventListener('hashchange', onHash);
+  addEventListener('keydown', onTab, true);
 }

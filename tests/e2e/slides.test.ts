@@ -433,12 +433,27 @@ describe('presenter and audience windows', () => {
   });
 
   it('an animation started in one window plays in the other', async () => {
+    // every t the audience's widget takes, as it takes it (a poll can miss a short animation on a
+    // loaded machine)
+    await audience.evaluate(() => {
+      const w = window as unknown as {
+        maths3dWidgets: Map<string, { subscribe(fn: (c: { patch: { t?: number } }) => void): void }>;
+        __t: number[];
+      };
+      w.__t = [];
+      w.maths3dWidgets.get('slerp')!.subscribe((c) => {
+        if (typeof c.patch.t === 'number') w.__t.push(c.patch.t);
+      });
+    });
     await presenter.locator('.deck-viewport .slide:not([hidden]) button[data-action="animer"]').click();
-    // the audience's t leaves 1,00 (the animation runs t from 0 to 1) and keeps growing
-    const tOf = () => readT(audience).then((t) => Number(t?.replace(',', '.')));
-    await expect.poll(tOf, { timeout: 2000, interval: 20 }).toBeLessThan(1);
-    const first = await tOf();
-    await expect.poll(tOf, { timeout: 3000, interval: 50 }).toBeGreaterThan(first);
+    const seen = () => audience.evaluate(() => (window as unknown as { __t: number[] }).__t);
+    // the animation runs t from 0 to 1: the audience's t ends at 1 after values in between, growing
+    await expect.poll(async () => (await seen()).at(-1), { timeout: 10_000 }).toBe(1);
+    const ts = await seen();
+    const inside = ts.filter((t) => t > 0 && t < 1);
+    expect(inside.length, `values of t strictly between 0 and 1 in ${JSON.stringify(ts)}`).toBeGreaterThan(1);
+    const drops = ts.slice(1).filter((t, i) => t < ts[i] && ts[i] !== 1);
+    expect(drops, `t only grows after its start, in ${JSON.stringify(ts)}`).toEqual([]);
     expect(w.errors).toEqual([]);
     expect(w.external).toEqual([]);
   });
@@ -460,6 +475,21 @@ describe('presenter and audience windows', () => {
     const third = await context.newPage();
     listen(third, w);
     await third.goto(`${site.url}/`, { waitUntil: 'load' });
+    // what the audience applies: each slide change and each change of its widget from the channel
+    await audience.evaluate(() => {
+      const w = window as unknown as {
+        maths3dDeck: { onChange(fn: (n: number, origin: string) => void): void };
+        maths3dWidgets: Map<string, { subscribe(fn: (c: { origin: string }) => void): void }>;
+        __applied: { slides: number; widget: number };
+      };
+      w.__applied = { slides: 0, widget: 0 };
+      w.maths3dDeck.onChange((_n, origin) => {
+        if (origin === 'remote') w.__applied.slides++;
+      });
+      w.maths3dWidgets.get('slerp')!.subscribe((c) => {
+        if (c.origin === 'remote') w.__applied.widget++;
+      });
+    });
     const started = Date.now();
     await third.evaluate((slide) => {
       const c = new BroadcastChannel('maths3d-diapos:chapitre-2/slerp');
@@ -470,7 +500,11 @@ describe('presenter and audience windows', () => {
     await expect.poll(() => shown(audience), 'the last slide of the flood').toBe(slerpSlide);
     await expect.poll(() => readT(audience), 'the last state of the flood').toBe('0,99');
     const took = Date.now() - started;
-    expect(took, `the flood was applied in ${took} ms`).toBeLessThan(5_000);
+    // 20,001 messages, a handful of updates (the bursts the channel delivers between two tasks);
+    // the time is only a bound against a hang: it depends on the machine's load
+    const applied = await audience.evaluate(() => (window as unknown as { __applied: { slides: number; widget: number } }).__applied);
+    expect(applied.slides + applied.widget, `updates applied for 20,001 messages: ${JSON.stringify(applied)}`).toBeLessThanOrEqual(3);
+    expect(took, `the flood was applied in ${took} ms`).toBeLessThan(15_000);
     expect(await audience.locator('.slide:not([hidden]) input[value="long"]').isChecked(), 'a list is not a choice: way stays').toBe(false);
     await third.close();
   });

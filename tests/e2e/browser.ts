@@ -120,19 +120,32 @@ const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-co
  * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
  * lists selectors left out (hidden slides). The page is left with axe injected.
  */
-export async function axeViolations(page: Page, exclude: string[] = []): Promise<string[]> {
-  await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
-  return page.evaluate(async (ex) => {
-    // @ts-expect-error axe is global once injected
-    const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, { resultTypes: ['violations'] });
-    return r.violations.map(
-      (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
-        `${v.id}: ${v.help} → ${v.nodes
-          .map((n) => n.target.join(' '))
-          .slice(0, 3)
-          .join(' | ')}`,
-    );
-  }, exclude);
+/** The axe rules (of the default set) whose result depends on the colours: all a second theme needs checked again. */
+export const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
+
+export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[]): Promise<string[]> {
+  const injected = await page.evaluate(() => 'axe' in window);
+  if (!injected) await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
+  return page.evaluate(
+    async ({ ex, rules }) => {
+      // @ts-expect-error axe is global once injected
+      const known = new Set(axe.getRules().map((r: { ruleId: string }) => r.ruleId));
+      const only = rules?.filter((r) => known.has(r));
+      // @ts-expect-error axe is global once injected
+      const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, {
+        resultTypes: ['violations'],
+        ...(only ? { runOnly: { type: 'rule', values: only } } : {}),
+      });
+      return r.violations.map(
+        (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
+          `${v.id}: ${v.help} → ${v.nodes
+            .map((n) => n.target.join(' '))
+            .slice(0, 3)
+            .join(' | ')}`,
+      );
+    },
+    { ex: exclude, rules },
+  );
 }
 
 /**

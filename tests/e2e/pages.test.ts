@@ -1,7 +1,7 @@
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { builtPages, pageUrl } from '../helpers/lessons';
 import { visibleTextProblems } from './visible-text';
-import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, axeViolations } from './browser';
+import { newPage, openSite, scrollThrough, stagePixels, waitLive, type Site, axeViolations, COLOUR_RULES } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -70,11 +70,12 @@ describe('every page', () => {
         expect(wide.page, `${url} défile de côté à ${width} px`).toBeLessThanOrEqual(wide.screen);
       }
       await page.setViewportSize({ width: 1280, height: 900 });
-      // axe is injected by evaluate once the page's CSP refuses its script tag (an error, logged after the checks above)
+      // axe is injected by evaluate once the page's CSP refuses its script tag (an error, logged after the checks above);
+      // every rule in the light theme, then again in the dark one the rules that read colours
       for (const scheme of ['light', 'dark'] as const) {
         await page.emulateMedia({ colorScheme: scheme });
         await page.waitForTimeout(150);
-        expect(await axeViolations(page), `axe (${scheme}) sur ${url}`).toEqual([]);
+        expect(await axeViolations(page, [], scheme === 'dark' ? COLOUR_RULES : undefined), `axe (${scheme}) sur ${url}`).toEqual([]);
       }
       await context.close();
     },

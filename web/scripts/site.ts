@@ -55,7 +55,10 @@ function whenQuizNeeded(cards: HTMLElement[], start: () => void): void {
       return false; // a mangled hash names no exercise
     }
   };
-  if (document.querySelector('.self-test') || linked() || typeof IntersectionObserver !== 'function') return start();
+  if (document.querySelector('.self-test') || linked() || typeof IntersectionObserver !== 'function') {
+    start();
+    return;
+  }
   let done = false;
   const once = () => {
     if (done) return;

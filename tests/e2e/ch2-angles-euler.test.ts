@@ -1,16 +1,19 @@
 // Lesson 05 of chapter 2 (angles-euler) and the convention switcher of its widget, on one page
-// of the built site: both figures draw in WebGL; a keyboard change (a slider, a radio) gives
-// readouts equal to the core's values, computed here through the bindings and formatted with
-// web/format.mjs; the three.js numbers shown, fed to three.js's own Euler and Quaternion, give
-// back the orientation drawn; « Copier le code » puts the line shown on the clipboard, or says
-// it in the status line when refused; the URL hash restores a state; no axe violation in the
-// light and dark themes.
+// of the built site (the shared fixture of lesson.ts): the figure draws in WebGL; a keyboard
+// change (a slider, a radio) gives readouts equal to the core's values, computed here through
+// the bindings and formatted with web/format.mjs; the three.js numbers shown, fed to three.js's
+// own Euler and Quaternion, give back the orientation drawn; « Copier le code » puts the chosen
+// convention's line on the clipboard and says so in French, or says it in the status line when
+// refused; a new choice brings its result on screen; garbage typed in an angle field gets a French
+// message and changes nothing; the URL hash restores a state, and two windows keep their own
+// choice; no axe violation in the light and dark themes.
 import type { BrowserContext, Page } from 'playwright-core';
 import { Euler, Quaternion } from 'three';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it } from 'vitest';
 import { fr } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { axeViolations, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/angles-euler/';
 const IDS = ['euler-conventions'];
@@ -20,17 +23,11 @@ let site: Site;
 let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
+useLessonPage(URL_, IDS, (l) => {
+  ({ site, context, page, w } = l);
+});
 beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
   await context.grantPermissions(['clipboard-read', 'clipboard-write'], { origin: new URL(site.url).origin });
-  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
-  for (const id of IDS) await waitLive(page, id);
-}, 120_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
 });
 
 const r = (deg: number) => core.radians(deg);
@@ -127,7 +124,23 @@ describe('« Copier le code »', () => {
     const expected = `DQuat::from_euler(EulerRot::ZXYEx, ${code6(a)}, ${code6(b)}, ${code6(c)});`;
     await expect.poll(() => readout(id, 'code').textContent()).toBe(expected);
     await fig(id).locator('button[data-action="copier-code"]').click();
-    await expect.poll(() => fig(id).locator('.widget-status').textContent()).toMatch(/^Code glam, EulerRot …Ex extrinsèque copié/);
+    await expect
+      .poll(() => fig(id).locator('.widget-status').textContent())
+      .toBe(`Code glam, EulerRot …Ex extrinsèque copié${NBSP}: ${expected}`);
+    expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(expected);
+  });
+
+  it('after a keyboard change of system, copies the new system’s line, the core’s', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=10&p=20&b=30&systeme=unity&ordre=ZXY`);
+    await fig(id).locator('input[data-field="systeme"]:checked').focus();
+    // Unity → Blender, mode 'ZXY' (the order field), extrinsic, z up: the core lists z, x, y
+    await page.keyboard.press('ArrowRight');
+    const [z, x, y] = angles([10, 20, 30], 10, 2);
+    const expected = `obj.rotation_mode = 'ZXY'; obj.rotation_euler = (${code6(x)}, ${code6(y)}, ${code6(z)})`;
+    await expect.poll(() => readout(id, 'code').textContent()).toBe(expected);
+    await fig(id).locator('button[data-action="copier-code"]').click();
+    await expect.poll(() => fig(id).locator('.widget-status').textContent()).toBe(`Code Blender copié${NBSP}: ${expected}`);
     expect(await page.evaluate(() => navigator.clipboard.readText())).toBe(expected);
   });
 
@@ -140,6 +153,103 @@ describe('« Copier le code »', () => {
     const line = (await readout(id, 'code').textContent()) ?? '';
     await expect.poll(() => fig(id).locator('.widget-status').textContent()).toContain(`copiez cette ligne`);
     expect(await fig(id).locator('.widget-status').textContent()).toContain(line);
+  });
+});
+
+describe('a new choice of convention', () => {
+  /** Top and bottom of an element of the figure, in the viewport. */
+  const span = (sel: string) =>
+    fig('euler-conventions')
+      .locator(sel)
+      .evaluate((e) => {
+        const r = e.getBoundingClientRect();
+        return { top: Math.round(r.top), bottom: Math.round(r.bottom), vh: innerHeight };
+      });
+  const onScreen = (b: { top: number; bottom: number; vh: number }) => b.top >= 0 && b.bottom <= b.vh;
+
+  it.each([
+    [390, 844, 'reduce', 20],
+    [1280, 900, 'no-preference', 25],
+  ] as const)(
+    'at %i×%i (motion: %s), its numbers and its line of code come on screen, the radio stays',
+    async (width, height, motion, h) => {
+      const id = 'euler-conventions';
+      await page.setViewportSize({ width, height });
+      await page.emulateMedia({ reducedMotion: motion });
+      // a heading of its own: a link equal to the hash in place would not be followed
+      await link(`#${id}?h=${h}&p=45&b=60&systeme=cours&ordre=YXZ`);
+      // the reader is at the radios, in the middle of the screen; the results lie below it
+      const radio = fig(id).locator('input[data-field="systeme"]:checked');
+      await radio.evaluate((e) => e.scrollIntoView({ block: 'center' }));
+      expect(onScreen(await span('[data-key="code"]')), 'the line of code starts off screen').toBe(false);
+      await radio.focus();
+      await page.keyboard.press('ArrowRight');
+      expect(await fig(id).locator('input[value="threejs"]').isChecked()).toBe(true);
+      const [yy, xx, zz] = angles([h, 45, 60], 2, 1);
+      await expect.poll(() => readout(id, 'choisie').textContent()).toBe(`three.js${NBSP}: ${radiansText([xx, yy, zz], ['x', 'y', 'z'])}`);
+      await expect.poll(async () => onScreen(await span('[data-key="code"]')), { timeout: 3000 }).toBe(true);
+      const where = {
+        choisie: await span('[data-key="choisie"]'),
+        code: await span('[data-key="code"]'),
+        radio: await span('input[data-field="systeme"]:checked'),
+      };
+      expect(onScreen(where.choisie), `the chosen convention's numbers on screen: ${JSON.stringify(where)}`).toBe(true);
+      expect(onScreen(where.radio), `the radio just pressed stays on screen: ${JSON.stringify(where)}`).toBe(true);
+      await page.setViewportSize({ width: 1280, height: 900 });
+      await page.emulateMedia({ reducedMotion: 'no-preference' });
+    },
+  );
+});
+
+describe('bad input', () => {
+  it('garbage typed in an angle field gets a French message and changes nothing', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=30&p=45&b=60&systeme=unity&ordre=YXZ`);
+    const before = await fig(id).locator('.widget-readouts').textContent();
+    const field = fig(id).locator('.control input[type="text"]').first();
+    await field.fill('trente degrés');
+    await field.press('Enter');
+    const error = fig(id).locator('.control-error').first();
+    await expect.poll(() => error.textContent()).not.toBe('');
+    // the parser's French sentence, which names the character it could not read
+    expect(await error.textContent()).toBe(
+      `Le texte saisi ne se lit pas comme un nombre${NBSP}: le caractère «${NBSP}t${NBSP}» n’a pas de sens ici (caractère 1).`,
+    );
+    expect(await field.getAttribute('aria-invalid')).toBe('true');
+    expect(await fig(id).locator('.widget-readouts').textContent(), 'the readouts did not change').toBe(before);
+    expect(await field.inputValue(), 'the entry stays, to be corrected').toBe('trente degrés');
+    await field.fill('30');
+    await field.press('Enter');
+    await expect.poll(() => field.getAttribute('aria-invalid')).not.toBe('true');
+  });
+});
+
+describe('two windows', () => {
+  it('two pages of one context keep their own choice, each in its own URL, and restore it', async () => {
+    const id = 'euler-conventions';
+    await link(`#${id}?h=30&p=45&b=60&systeme=unity&ordre=YXZ`);
+    const other = await context.newPage();
+    const errors: string[] = [];
+    other.on('pageerror', (e) => errors.push(e.message));
+    other.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+    await other.goto(`${site.url}${URL_}#${id}?h=30&p=45&b=60&systeme=glam&ordre=XYZ`, { waitUntil: 'networkidle' });
+    await waitLive(other, id);
+    const otherFig = other.locator(`figure[data-instance="${id}"]`);
+    // a choice in each window
+    await fig(id).locator('input[data-field="systeme"]:checked').focus();
+    await page.keyboard.press('ArrowRight');
+    await otherFig.locator('input[data-field="systeme"]:checked').focus();
+    await other.keyboard.press('ArrowLeft');
+    await expect.poll(() => new URL(page.url()).hash).toContain('systeme=blender');
+    await expect.poll(() => new URL(other.url()).hash).toContain('systeme=threejs');
+    expect(await fig(id).locator('input[value="blender"]').isChecked(), 'the first window kept its own choice').toBe(true);
+    expect(await readout(id, 'choisie').textContent()).toMatch(/^Blender/);
+    await other.reload({ waitUntil: 'networkidle' });
+    await expect.poll(() => otherFig.locator('input[value="threejs"]').isChecked()).toBe(true);
+    expect(await otherFig.locator('input[value="XYZ"]').isChecked()).toBe(true);
+    expect(await fig(id).locator('input[value="blender"]').isChecked(), 'a reload of the other window leaves this one').toBe(true);
+    expect(errors).toEqual([]);
+    await other.close();
   });
 });
 

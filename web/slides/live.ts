@@ -29,6 +29,10 @@ function foldCaptions(deck: Deck): void {
     });
     cap.after(b);
   }
+  // the buttons take room: a fit measured without them (a slide shown before the runtime came)
+  // no longer holds
+  for (const s of deck.root.querySelectorAll<HTMLElement>('.deck-stage > .slide[data-zoom]')) delete s.dataset.zoom;
+  deck.refit();
 }
 
 /**

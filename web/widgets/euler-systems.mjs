@@ -210,32 +210,34 @@ export const CONVENTION_FIELDS = {
 };
 
 /**
- * The readouts of the switcher: each system's three numbers (a line each, which wraps on a
- * phone), the chosen system's frame, and its line of code. Labels are fixed: the runtime
- * updates the texts only.
+ * The readouts of the switcher: `chosen`, the chosen system's result (its three numbers, its
+ * line of code, its frame, its rotations), which the panel shows first, next to the controls that
+ * choose it; `table`, every system's three numbers (a line each, which wraps on a phone), after
+ * the model's own readouts. Labels are fixed: the runtime updates the texts only.
  * @param {ConventionState} state
  * @param {Core} core
  * @param {Float64Array} M
- * @returns {Readout[]}
+ * @returns {{ chosen: Readout[], table: Readout[] }}
  */
 export function conventionReadouts(state, core, M) {
   const chosen = systemOf(state.systeme);
+  const shown = new Map(
+    SYSTEMS.map((s) => {
+      const a = systemAngles(core, M, s, state.ordre);
+      return [s.id, shownValues(s, a.values, a.names)];
+    }),
+  );
   /** @type {Readout[]} */
-  const each = SYSTEMS.map((s) => {
-    const a = systemAngles(core, M, s, state.ordre);
-    return {
-      key: `angles-${s.id}`,
-      label: s.name,
-      kind: 'value',
-      text: shownValues(s, a.values, a.names),
-    };
-  });
-  return [
-    ...each,
-    { key: 'repere', label: 'Repère de la convention choisie', kind: 'value', text: `${chosen.name}\u00a0: ${FRAMES[chosen.frame].label}` },
-    { key: 'rotations', label: 'Ses rotations', kind: 'value', text: howApplied(chosen, lettersOf(chosen, state.ordre)) },
-    { key: 'code', label: 'Sa ligne de code', kind: 'value', text: codeLine(state, core, M) },
-  ];
+  const each = SYSTEMS.map((s) => ({ key: `angles-${s.id}`, label: s.name, kind: 'value', text: shown.get(s.id) }));
+  return {
+    chosen: [
+      { key: 'choisie', label: 'Convention choisie', kind: 'value', text: `${chosen.name}\u00a0: ${shown.get(chosen.id)}` },
+      { key: 'code', label: 'Sa ligne de code', kind: 'value', text: codeLine(state, core, M) },
+      { key: 'repere', label: 'Son repère', kind: 'value', text: `${chosen.name}\u00a0: ${FRAMES[chosen.frame].label}` },
+      { key: 'rotations', label: 'Ses rotations', kind: 'value', text: howApplied(chosen, lettersOf(chosen, state.ordre)) },
+    ],
+    table: each,
+  };
 }
 
 /**
@@ -284,9 +286,11 @@ export function withConventions(model, matrixOf) {
         },
       },
     ],
-    readouts: (/** @type {any} */ state, /** @type {Core} */ core) => [
-      ...model.readouts(state, core),
-      ...conventionReadouts(state, core, matrixOf(state, core)),
-    ],
+    // a new choice of system or order: its result, first of the readouts, comes on screen if it is not
+    reveal: (/** @type {any} */ patch) => ('systeme' in patch || 'ordre' in patch ? 'code' : model.reveal?.(patch)),
+    readouts: (/** @type {any} */ state, /** @type {Core} */ core) => {
+      const { chosen, table } = conventionReadouts(state, core, matrixOf(state, core));
+      return [...chosen, ...model.readouts(state, core), ...table];
+    },
   };
 }

@@ -164,10 +164,27 @@ export class Host implements HostApi {
       this.figure.querySelector<HTMLElement>('.widget-controls')!,
       this.model.fields,
       this.core,
-      (key, value) => this.set({ [key]: value }, 'user'),
+      (key, value) => {
+        this.set({ [key]: value }, 'user');
+        this.reveal({ [key]: value });
+      },
       (id) => (id === 'copier-lien' ? this.copyLink() : id === 'copier-integration' ? this.copyEmbed() : void this.run(id)),
       () => this.model.angleUnit?.(this.state) ?? 'deg',
     );
+  }
+
+  /**
+   * Brings the readout that shows the effect of a reader's change on screen (the model's
+   * `reveal`), only if it is not wholly visible: the least scroll that shows it, smooth unless
+   * the reader asked for reduced motion.
+   */
+  private reveal(patch: State): void {
+    const key = this.model.reveal?.(patch);
+    const target = key ? this.readoutsEl.querySelector<HTMLElement>(`[data-key="${key}"]`) : null;
+    if (!target) return;
+    const r = target.getBoundingClientRect();
+    if (r.top >= 0 && r.bottom <= innerHeight) return;
+    target.scrollIntoView({ block: 'nearest', behavior: this.reducedMotion ? 'auto' : 'smooth' });
   }
 
   /** Shows the state everywhere: controls, readouts, description, view or drawing. */

@@ -114,6 +114,12 @@ export interface Model<S = State, C extends Computed = Computed> {
    * shows a « calcul en cours » state, and the host shows the state again once it resolves.
    */
   pending?(state: S, core: Core): Promise<unknown> | null;
+  /**
+   * The readout (its key) that shows the effect of a reader's change, when it may lie far below
+   * the control (a choice whose result is at the end of a long panel): the host scrolls it into
+   * view after the change, only if it is not on screen already.
+   */
+  reveal?(patch: Partial<S>): string | undefined;
 }
 
 /** What `Model.compute` returns: named numbers and arrays of numbers (a quaternion, a matrix). */

@@ -281,7 +281,7 @@ describe('observable state', () => {
     await page.keyboard.press('ArrowRight');
     await expect.poll(seen).toEqual(['user {"h":31}']);
     // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
-    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60');
+    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=31&p=45&b=60&systeme=threejs&ordre=YXZ');
     await page.evaluate(() =>
       (window as unknown as { maths3dWidgets: Map<string, { set(p: object, o: string): void }> }).maths3dWidgets
         .get('euler-conventions')!
@@ -289,7 +289,9 @@ describe('observable state', () => {
     );
     await page.waitForTimeout(400);
     expect(await seen()).toEqual(['user {"h":31}', 'remote {"b":10}']);
-    expect(new URL(page.url()).hash, 'a remote change is not written to the URL').toBe('#euler-conventions?h=31&p=45&b=60');
+    expect(new URL(page.url()).hash, 'a remote change is not written to the URL').toBe(
+      '#euler-conventions?h=31&p=45&b=60&systeme=threejs&ordre=YXZ',
+    );
     await page.getByRole('button', { name: 'Remettre à zéro' }).click();
     await expect.poll(seen).toContain('reset:zero {"h":0,"p":0,"b":0}');
     await page.evaluate(() => (location.hash = '#euler-conventions?h=5&p=6&b=7'));
@@ -333,7 +335,7 @@ describe('the URL hash', () => {
     await slider(page, 'euler-conventions', 2).focus();
     await page.keyboard.press('ArrowLeft');
     // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
-    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=10&p=20&b=29');
+    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions?h=10&p=20&b=29&systeme=threejs&ordre=YXZ');
     await page.reload({ waitUntil: 'networkidle' });
     await waitLive(page, 'euler-conventions');
     const m2 = core.eulerToMatrix(r(10), r(20), r(29));
@@ -365,7 +367,9 @@ describe('the URL hash', () => {
     // the hash is written a moment (250 ms) after the change: wait for it, however loaded the machine
     await expect
       .poll(() => new URL(page.url()).hash, 'the slide number stays')
-      .toBe('#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60');
+      .toBe(
+        '#2&euler-conventions.h=10&euler-conventions.p=46&euler-conventions.b=60&euler-conventions.systeme=threejs&euler-conventions.ordre=YXZ',
+      );
     expect(w.errors).toEqual([]);
     await context.close();
   });
@@ -442,11 +446,30 @@ describe('the same widget twice on one page', () => {
     '::widget[La seconde figure.]{#slerp t=0.8 way=long}',
     '',
   ].join('\n');
+  /** The convention switcher twice, far apart (the figures start one at a time, as the reader scrolls). */
+  const EULER = [
+    '---',
+    'title: "Deux fois les conventions"',
+    'chapter: 2',
+    'order: 2',
+    'topics: [euler-conventions]',
+    'summary: "Une page d’essai avec deux figures du sélecteur de conventions."',
+    '---',
+    '## Les conventions {#euler-conventions}',
+    '',
+    '::widget[La première figure.]{#euler-conventions h=30 p=45 b=60}',
+    '',
+    ...Array.from({ length: 40 }, (_, i) => `Un paragraphe entre les deux figures, le ${i + 1}ᵉ, pour les éloigner l’une de l’autre.\n`),
+    '::widget[La seconde figure.]{#euler-conventions h=-40 p=10 b=0 systeme=unity ordre=XYZ}',
+    '',
+  ].join('\n');
+  let eulerUrl = '';
 
   beforeAll(async () => {
     const content = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-deux-'));
     fs.mkdirSync(path.join(content, 'chapitre-2'));
     fs.writeFileSync(path.join(content, 'chapitre-2', '01-deux-slerp.md'), LESSON);
+    fs.writeFileSync(path.join(content, 'chapitre-2', '02-deux-euler.md'), EULER);
     out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-deux-dist-'));
     // the project's own build (site and service worker) of a second content folder
     const b = spawnSync('node', ['scripts/build.mjs'], {
@@ -457,9 +480,12 @@ describe('the same widget twice on one page', () => {
     });
     fs.rmSync(content, { recursive: true, force: true });
     if (b.status !== 0) throw new Error(`fixture build failed:\n${b.stdout.slice(-1500)}\n${b.stderr.slice(-1500)}`);
-    // the fixture's lesson (the chapter's self-test page is built beside it)
-    const page = fs.readdirSync(path.join(out, 'chapitre-2')).find((d) => d !== 'auto-evaluation');
+    // the fixture's lessons (the chapter's self-test page is built beside them)
+    const lessons = fs.readdirSync(path.join(out, 'chapitre-2'));
+    const page = lessons.find((d) => d.includes('slerp'));
+    const euler = lessons.find((d) => d.includes('euler'));
     ({ server, url } = (await serve({ dir: out, port: 0 })) as { server: Server; url: string });
+    eulerUrl = `${url.replace(/\/$/, '')}/chapitre-2/${euler}/`;
     url = `${url.replace(/\/$/, '')}/chapitre-2/${page}/`;
     browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_FLAGS });
   });
@@ -528,6 +554,37 @@ describe('the same widget twice on one page', () => {
     await page.reload({ waitUntil: 'networkidle' });
     await expect.poll(() => fig(page, 'slerp').locator('[data-key="t"]').textContent()).toBe('0,36');
     await expect.poll(() => fig(page, 'slerp-2').locator('[data-key="t"]').textContent()).toBe('0,79');
+    await context.close();
+  });
+
+  it('the convention switcher twice, far apart: each starts, draws and keeps its own choice', async () => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 900 } });
+    const page = await context.newPage();
+    const w = await watch(context, page, new URL(eulerUrl).origin);
+    await page.goto(eulerUrl, { waitUntil: 'networkidle' });
+    const ids = ['euler-conventions', 'euler-conventions-2'];
+    // down to the second figure, back to the first, down again: each comes live every time
+    for (const id of [...ids, ...ids]) await waitLive(page, id);
+    const code = (id: string) => fig(page, id).locator('[data-key="code"]').textContent();
+    const M = (h: number, p: number, b: number) => core.eulerToMatrix(r(h), r(p), r(b));
+    // a line of code writes no −0
+    const deg4 = (x: number) =>
+      core
+        .degrees(x)
+        .toFixed(4)
+        .replace(/^-(0\.0+)$/, '$1');
+    // Unity: extrinsic Z, X, Y in the course's frame (core order 10, frame 0), written x, y, z
+    const [uz, ux, uy] = core.matrixToEulerOrder(M(-40, 10, 0), 10, 0);
+    expect(await code('euler-conventions-2')).toBe(`Quaternion.Euler(${deg4(ux)}f, ${deg4(uy)}f, ${deg4(uz)}f);`);
+    await fig(page, 'euler-conventions-2').locator('input[value="blender"]').check();
+    // Blender, mode 'XYZ', extrinsic, z up (core order 6, frame 2)
+    const [bx, by, bz] = Array.from(core.matrixToEulerOrder(M(-40, 10, 0), 6, 2), (x) => x.toFixed(6).replace(/^-(0\.0+)$/, '$1'));
+    await expect.poll(() => code('euler-conventions-2')).toBe(`obj.rotation_mode = 'XYZ'; obj.rotation_euler = (${bx}, ${by}, ${bz})`);
+    // the first figure kept its lesson state: three.js, 'YXZ'
+    expect(await fig(page, 'euler-conventions').locator('input[value="threejs"]').isChecked()).toBe(true);
+    expect(await code('euler-conventions')).toMatch(/^new THREE\.Euler\(/);
+    await expect.poll(() => new URL(page.url()).hash).toBe('#euler-conventions-2?h=-40&p=10&b=0&systeme=blender&ordre=XYZ');
+    expect(w.errors).toEqual([]);
     await context.close();
   });
 

@@ -120,5 +120,14 @@ export function frSci(x, digits = 1, { math = false } = {}) {
   const [m, e] = x.toExponential(digits).split('e');
   const exp = String(Number(e));
   if (math) return `${frMath(Number(m), digits, { fixed: true })} \\times 10^{${exp}}`;
-  return `${fr(Number(m), digits, { fixed: true })}\u00a0×\u00a010${[...exp].map((c) => SUPERSCRIPT[c]).join('')}`;
+  return `${fr(Number(m), digits, { fixed: true })}\u00a0×\u00a010${superscript(Number(exp))}`;
+}
+
+/**
+ * An integer written in superscript digits (−4 → `⁻⁴`): the exponent of `frSci`, and of a
+ * log scale's ticks (`10⁻⁴`).
+ * @param {number} e
+ */
+export function superscript(e) {
+  return [...String(e)].map((c) => SUPERSCRIPT[c]).join('');
 }

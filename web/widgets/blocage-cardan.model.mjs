@@ -57,6 +57,30 @@ const AFTER = [
   { h: 45, p: 90, b: 0, h2: 0, p2: 90, b2: -45 },
 ];
 
+/**
+ * The readout of the lost axis, at left: locked, the triple a turn of NUDGE_DEG about it asks
+ * for and the jump; not locked (the core's determinant away from 0), that no axis is lost.
+ * @param {S} state
+ * @param {{ target: Float64Array, jump: number }} c  the model's compute
+ * @param {boolean} locked
+ * @param {Core} core
+ */
+export function lostReadout(state, c, locked, core) {
+  if (!locked)
+    return {
+      key: 'perdu',
+      label: 'Axe perdu, à gauche',
+      kind: /** @type {const} */ ('value'),
+      text: `aucun (tangage à ${deg(state.p)}, pas à ±90°)`,
+    };
+  return {
+    key: 'perdu',
+    label: `${NUDGE_DEG}° autour de l’axe perdu demandent, à gauche`,
+    kind: /** @type {const} */ ('value'),
+    text: `${tripleText(core, c.target)}, un saut de ${deg(core.degrees(c.jump))}`,
+  };
+}
+
 /** @type {import('./types').Model<S, { angle: number, det: number, jump: number, ML: Float64Array, MR: Float64Array, target: Float64Array }>} */
 const model = {
   id: 'blocage-cardan',
@@ -150,12 +174,7 @@ const model = {
           locked ? 'cap et roulis confondus, un degré de liberté perdu' : 'trois axes indépendants'
         }`,
       },
-      {
-        key: 'perdu',
-        label: `${NUDGE_DEG}° autour de l’axe perdu demandent, à gauche`,
-        kind: 'value',
-        text: `${tripleText(core, c.target)}, un saut de ${deg(core.degrees(c.jump))}`,
-      },
+      lostReadout(state, c, locked, core),
     ];
   },
 

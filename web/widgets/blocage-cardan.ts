@@ -2,7 +2,7 @@
 // middle = pitch, about the outer ring's x; inner = bank, about the middle ring's z) carrying
 // the plane. Each ring is oriented by the core's quaternion of the rotations done so far
 // (gimbal.mjs); at the lock, the lost axis is drawn and the two coplanar rings are named.
-import { Group, Mesh, MeshLambertMaterial, type PerspectiveCamera, Scene, TorusGeometry } from 'three';
+import { type Color, Group, Mesh, MeshLambertMaterial, type PerspectiveCamera, Scene, Sprite, SpriteMaterial, TorusGeometry } from 'three';
 import { isLocked, triples } from './blocage-cardan.model.mjs';
 import type { S as GimbalState } from './blocage-cardan.model.mjs';
 import { lockInfo, RINGS, ringQuaternions } from './gimbal.mjs';
@@ -20,6 +20,20 @@ interface Gimbal {
   body: Group;
   fixed: Layer;
   marks: Layer;
+}
+
+/**
+ * A label on a patch of the background: the rings and axes that cross it stay behind, so that
+ * a ring's name reads even where the rings crowd (a phone's half is some 170 pixels wide).
+ */
+function padded(text: string, color: Color, bg: Color, height: number): Group {
+  const g = new Group();
+  const name = label(text, color, height);
+  const pad = new Sprite(new SpriteMaterial({ color: bg, depthTest: false, transparent: true, opacity: 0.85 }));
+  pad.scale.set(name.scale.x * 0.96, name.scale.y * 0.78, 1);
+  pad.renderOrder = 9;
+  g.add(pad, name);
+  return g;
 }
 
 function createView({ core, renderer, palette }: ViewContext): View<GimbalState> {
@@ -57,7 +71,7 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
       core.quatFromAxisAngle(new Float64Array(r.normal), core.radians(i === 2 ? 135 : 45)),
       new Float64Array(r.start),
     );
-    const name = label(r.name, color, 0.3 * small);
+    const name = padded(r.name, color, p.bg, 0.3 * small);
     name.position.copy(at(Array.from(where, (v) => v * (r.radius + 0.25))));
     g.add(name);
     return g;
@@ -99,18 +113,21 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
     const { lost } = lockInfo(core, e);
     const reach = STAND - 0.35;
     g.marks.add(arrow(lost, reach, p.accent, undefined, undefined, { weight: p.weight, dash: 'dashed' }));
-    // a phone's half is some 170 pixels wide: the names grow more than the drawing
+    // a phone's half is some 170 pixels wide: there the arrow's name joins the note pinned under
+    // the rings, clear of the rings' names and the axes' (it crowded them beside the arrow)
     const narrow = small > 1.5;
-    const name = label('axe perdu', p.text, narrow ? 0.5 : 0.26);
-    name.position.copy(at(Array.from(lost, (v) => v * (reach + 0.1)))).add(at([0, 0.35, 0]));
-    g.marks.add(name);
-    const note = label(
-      narrow ? 'cap et tangage\u00a0: même plan' : 'anneaux du cap et du tangage\u00a0: un même plan',
-      p.text,
-      narrow ? 0.42 : 0.22,
-    );
-    note.position.copy(at([0, -STAND - 0.45, 0]));
-    g.marks.add(note);
+    if (!narrow) {
+      const name = padded('axe perdu', p.text, p.bg, 0.26);
+      name.position.copy(at(Array.from(lost, (v) => v * (reach + 0.1)))).add(at([0, 0.5, 0]));
+      g.marks.add(name);
+    }
+    const lines = narrow
+      ? ['tirets\u00a0: l’axe perdu', 'cap et tangage\u00a0: même plan']
+      : ['anneaux du cap et du tangage\u00a0: un même plan'];
+    lines.forEach((t, k) => {
+      const note = pinned(t, p.text, camera, [-0.92, -0.9 + 0.12 * (lines.length - 1 - k)], narrow ? 0.2 : 0.12);
+      g.marks.add(note);
+    });
   };
 
   return {

@@ -5,7 +5,7 @@
 // f32 and f64 frames whose right angle closes by the matrices' error (magnified, as the legend
 // says). Every number from the core.
 import { fr, frSci } from '../format.mjs';
-import { BOX, MAGNIFY, PLOT, SERIES, curve, skewedFrame, spread, ticks } from './drift-plot.mjs';
+import { BOX, MAGNIFY, PLOT, SERIES, WIDE, curve, skewedFrame, spread, ticks } from './drift-plot.mjs';
 import { line, polygon, polyline, svgDocument, text } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
@@ -243,11 +243,13 @@ const model = {
 /**
  * Everything the figure draws, in its box's units: curves (current ones, and the uncorrected
  * ones faded when there is a correction), their end labels, ticks, the two skewed frames and
- * the legend.
+ * the legend, placed by `layout` (WIDE or NARROW of drift-plot.mjs).
  * @param {S} state
  * @param {Core} core
+ * @param {import('./drift-plot.mjs').Layout} [layout]
  */
-export function figure(state, core) {
+export function figure(state, core, layout = WIDE) {
+  const { plot } = layout;
   const e = experiment(state, core);
   const col = state.mesure === 'forme' ? 'forme' : 'angle';
   const steps = 10 ** state.n;
@@ -257,7 +259,7 @@ export function figure(state, core) {
       curves: [],
       tags: [],
       frames: [],
-      ticks: ticks(steps),
+      ticks: ticks(steps, plot),
       yTitle,
       legend: [`Calcul de ${fr(steps, 0)} produits`, 'en arrière-plan…'],
     };
@@ -265,21 +267,26 @@ export function figure(state, core) {
   const curves = [];
   if (e.fixed)
     for (const s of SERIES)
-      curves.push({ key: `old-${s.key}`, points: curve(e.plain, s[col], e.steps), cls: `curve-old curve-${s.precision}` });
+      curves.push({ key: `old-${s.key}`, points: curve(e.plain, s[col], e.steps, plot), cls: `curve-old curve-${s.precision}` });
   const now = current(e);
-  for (const s of SERIES) curves.push({ key: s.key, points: curve(now, s[col], e.steps), cls: `curve-${s.kind} curve-${s.precision}` });
+  for (const s of SERIES)
+    curves.push({ key: s.key, points: curve(now, s[col], e.steps, plot), cls: `curve-${s.kind} curve-${s.precision}` });
   const ends = curves.slice(-4).map((c) => c.points[c.points.length - 1][1]);
-  const tags = spread(ends).map((y, i) => ({ key: SERIES[i].key, text: SERIES[i].name, at: [PLOT.x1 + 0.15, y - 0.15] }));
+  const tags = spread(ends, layout.gap, plot.y0 + 0.15).map((y, i) => ({
+    key: SERIES[i].key,
+    text: SERIES[i].name,
+    at: [plot.x1 + 0.15, y - 0.15],
+  }));
   const m = last(now);
   const frames = [
-    { name: 'matrice f32', ...skewedFrame(core, m[1], [1.2, 5.6]) },
-    { name: 'matrice f64', ...skewedFrame(core, m[2], [1.2, 1.6]) },
+    { name: 'matrice f32', ...skewedFrame(core, m[1], layout.frames[0]) },
+    { name: 'matrice f64', ...skewedFrame(core, m[2], layout.frames[1]) },
   ];
   return {
     curves,
     tags,
     frames,
-    ticks: ticks(e.steps),
+    ticks: ticks(e.steps, plot),
     yTitle,
     legend: [
       `Repères x′, y′ après N produits,`,

@@ -17,6 +17,9 @@ export const TOLERANCE = 1e-3;
 /** A rotation with exact decimals: a pitch and a heading whose cosine is 0,8 and sine 0,6. */
 const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
 
+/** What « Cisailler » adds to m₂₁: enough for the plane's back to lean visibly towards its right wing. */
+export const SHEAR = 0.8;
+
 /** The three.js frame is the course's with z flipped: S = diag(1, 1, −1). */
 const FLIP_Z = new Float64Array([1, 0, 0, 0, 1, 0, 0, 0, -1]);
 
@@ -39,6 +42,24 @@ export function inUse(state, core) {
 export function shown(state, core) {
   const A = inUse(state, core);
   return state.apres === 'transposee' ? core.matrixMultiply(A, core.matrixTranspose(A)) : A;
+}
+
+/**
+ * What a rotation would draw, faint behind a matrix that is not one (so that the shear shows
+ * at a glance): the shown matrix with M repaired by Gram-Schmidt; null when M is a rotation,
+ * already repaired, or cannot be repaired (parallel or zero rows).
+ * @param {S} state
+ * @param {Core} core
+ */
+export function ghost(state, core) {
+  if (state.gs) return null;
+  const M = new Float64Array(state.M);
+  if (core.matrixOrthonormalityError(M) < TOLERANCE && core.matrixDeterminant(M) > 0) return null;
+  try {
+    return shown({ ...state, gs: true }, core);
+  } catch {
+    return null;
+  }
 }
 
 /**
@@ -85,8 +106,8 @@ const model = {
   actions: [
     {
       id: 'cisailler',
-      label: 'Cisailler\u00a0: ajouter 0,3 à m₂₁',
-      patch: (s) => ({ M: s.M.map((v, i) => (i === 3 ? Math.round((v + 0.3) * 1e6) / 1e6 : v)), gs: false }),
+      label: `Cisailler\u00a0: ajouter ${fr(SHEAR, 1)} à m₂₁`,
+      patch: (s) => ({ M: s.M.map((v, i) => (i === 3 ? Math.round((v + SHEAR) * 1e6) / 1e6 : v)), gs: false }),
     },
     { id: 'depart', label: 'Revenir à la rotation de départ', reset: true, patch: () => ({ M: START, gs: false, apres: 'rien' }) },
   ],

@@ -89,7 +89,9 @@ function createView({ core, renderer, palette }: ViewContext): View<TwistState> 
       const [pw, ph] = stacked ? [w, h / 2] : [w / 2, h];
       partHeight = ph;
       small = narrowGrow(pw);
-      const next = courseCamera(core, -35, 22, stacked ? 6.4 : pw / ph < 0.75 ? 11.5 : 9, stacked ? [-1.2, 0.9, 0] : [0, 1, 0]);
+      // stacked: the origin sits low and right of centre, so that the y axis and its name rise clear
+      // of the two title lines at the top left
+      const next = courseCamera(core, -35, 22, stacked ? 7.4 : pw / ph < 0.75 ? 11.5 : 9, stacked ? [-2, 1.15, 0] : [0, 1, 0]);
       next.aspect = pw / ph;
       next.updateProjectionMatrix();
       camera = next;

@@ -5,30 +5,21 @@
 // same matrix, compared through the core; a key on a slider pauses the animation; the turn
 // about the lost axis gives the core's triple; the URL hash restores a state
 // (axe in both themes: pages.test.ts).
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { fr, frDeg } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/blocage-cardan/';
 const ID = 'blocage-cardan';
 const NBSP = '\u00a0';
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
-  await waitLive(page, ID);
-}, 120_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_, [ID], (l) => {
+  ({ page, w } = l);
 });
 
 type Triple = [number, number, number];
@@ -83,9 +74,11 @@ describe('blocage-cardan', () => {
     expect(colors, 'distinct colours').toBeGreaterThan(12);
   });
 
-  it('End on the left pitch locks the gimbal: M is the core’s, the determinant of the rings’ axes is the core’s 0', async () => {
+  it('End on the left pitch locks the gimbal: M is the core’s, the determinant of the rings’ axes is the core’s 0, and an axis is lost only then', async () => {
     await link({ h: 30, p: 40, b: 20, h2: 0, p2: 0, b2: 0 });
     expect(await readout('det').textContent()).toBe(`${fr(det([30, 40, 20]), 4, { fixed: true })}${NBSP}: trois axes indépendants`);
+    // away from the lock no axis is lost, and the readout says so rather than a turn's triple
+    expect(await readout('perdu').textContent()).toBe('aucun (tangage à 40°, pas à ±90°)');
     await slider(1).focus();
     await page.keyboard.press('End');
     await expect.poll(() => readout('gauche').textContent()).toBe(tripleText([30, 90, 20]));

@@ -3,30 +3,21 @@
 // readouts equal to the core's values for the same state, computed here through the core,
 // restores a state from the URL hash, and axe in either theme is pages.test.ts’s. One
 // browser, one page.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr } from '../../web/format.mjs';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/interpolation-euler/';
 const LERP = 'lerp';
 const IE = 'interpolation-euler';
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-  await waitLive(page, LERP);
-}, 60_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_PATH, [LERP], (l) => {
+  ({ page, w } = l);
 });
 
 const readout = (id: string, key: string) => page.locator(`figure[data-instance="${id}"] [data-key="${key}"]`);

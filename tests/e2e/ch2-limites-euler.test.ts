@@ -3,11 +3,12 @@
 // planes for two triples, the canonical form step by step). Each draws in WebGL, answers the
 // keyboard and French typing with readouts equal to the core's values for the same state,
 // restores its state from the URL hash (axe in both themes: pages.test.ts). One site, one page.
-import type { BrowserContext, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { fr, frDeg, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_LESSON = '/chapitre-2/limites-euler/';
 const V = 'euler-avantages';
@@ -23,19 +24,10 @@ const tripleRad = (r: ArrayLike<number>, digits = 0) =>
   );
 const fixed4 = (x: number) => fr(x, 4, { fixed: true });
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let watch: Watch;
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w: watch } = await newPage(site, { bypassCSP: true }));
-  await page.goto(site.url + URL_LESSON, { waitUntil: 'networkidle' });
-  await waitLive(page, V);
-});
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_LESSON, [V], (l) => {
+  ({ page, w: watch } = l);
 });
 
 const readout = (id: string, key: string) => page.locator(`figure[data-instance="${id}"] [data-key="${key}"]`);

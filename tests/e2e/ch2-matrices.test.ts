@@ -4,29 +4,20 @@
 // answers the keyboard with readouts equal to the core's values for the same state (computed
 // here with the core, formatted with web/format.mjs), restores its state from the URL hash
 // (hashchange, no reload); axe in both themes: pages.test.ts. One browser, one page.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { core } from '../helpers/core';
 import { fr, frSci } from '../../web/format.mjs';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/matrices/';
 const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site, { bypassCSP: true }));
-  await page.goto(site.url + URL_PATH, { waitUntil: 'networkidle' });
-  await waitLive(page, 'matrices');
-  await waitLive(page, 'derive-matrices');
-}, 60_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+useLessonPage(URL_PATH, ['matrices', 'derive-matrices'], (l) => {
+  ({ page, w } = l);
 });
 
 const fig = (id: string) => page.locator(`figure[data-instance="${id}"]`);

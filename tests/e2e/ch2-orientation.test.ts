@@ -3,33 +3,28 @@
 // computed here through the bindings and formatted with web/format.mjs; twisting leaves the
 // arrow unchanged and turns the plane; the displacement d satisfies d·q(A) = q(B); the URL
 // hash restores a state (axe in both themes: pages.test.ts).
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { beforeAll, describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { frDeg, frQuat, frTuple, fr } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/orientation/';
 const IDS = ['orientation-direction', 'deplacement-angulaire'];
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
+useLessonPage(URL_, [], (l) => {
+  ({ page, w } = l);
+});
+// the figures are brought on screen one by one (content-visibility), then waited for
 beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
   for (const id of IDS) {
     await reach(id);
     await waitLive(page, id);
   }
 }, 120_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
-});
 
 const r = (deg: number) => core.radians(deg);
 const q = (h: number, p: number, b: number) => core.eulerToQuaternion(r(h), r(p), r(b));

@@ -60,12 +60,21 @@ async function reach(id: string) {
   }
 }
 
-/** Sets a widget's state through the URL hash, as a shared link does. */
+/**
+ * Sets a widget's state through the URL hash, as a shared link does, and returns once the
+ * runtime has handled the hashchange (its listener runs before this one), not after a guess of
+ * a delay; a hash equal to the current one fires no event, hence the bound.
+ */
 async function link(hash: string) {
-  await page.evaluate((h) => {
-    location.hash = h;
-  }, hash);
-  await page.waitForTimeout(150);
+  await page.evaluate(
+    (h) =>
+      new Promise<void>((done) => {
+        addEventListener('hashchange', () => done(), { once: true });
+        setTimeout(done, 1000);
+        location.hash = h;
+      }),
+    hash,
+  );
 }
 
 async function typeIn(id: string, n: number, text: string) {

@@ -151,7 +151,8 @@ const model = {
   describe(state, core) {
     const c = model.compute(state, core);
     const what = verdict(c.error, c.det).rotation ? 'est une rotation' : 'n’est pas une rotation, l’avion est déformé';
-    return `L’avion transformé par ${state.apres === 'transposee' ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram-Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}.`;
+    const faint = ghost(state, core) ? '\u00a0; en transparence, l’avion et les axes de la rotation que Gram-Schmidt en tire' : '';
+    return `L’avion transformé par ${state.apres === 'transposee' ? 'M puis sa transposée' : 'la matrice M'}${state.gs ? ' réparée par Gram-Schmidt' : ''}, et les lignes de M dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)\u00a0: M ${what}, de déterminant ${fr(c.det, 2)}${faint}.`;
   },
 
   poster(state, core) {

@@ -30,8 +30,8 @@ const NOTE_PX = 16;
  */
 function addNotes(layer: Layer, p: Palette, camera: PerspectiveCamera, w: number, h: number, faint: boolean): void {
   const narrow = w < 520;
-  const lines = [narrow ? 'main gauche, y vers le haut' : 'repère main gauche, y vers le haut'];
-  if (faint) lines.push(narrow ? 'pâle\u00a0: la rotation de Gram-Schmidt' : 'en transparence\u00a0: la rotation que Gram-Schmidt en tire');
+  const lines = [narrow ? 'main gauche, y en haut' : 'repère main gauche, y vers le haut'];
+  if (faint) lines.push(narrow ? 'pâle\u00a0: M réparée' : 'en transparence\u00a0: la rotation que Gram-Schmidt en tire');
   // `pinned` sizes a label in world units at a depth of 6 in front of the camera
   const perPixel = (2 * 6 * Math.tan((camera.fov * Math.PI) / 360)) / h;
   lines.forEach((t, i) => {
@@ -45,7 +45,9 @@ const matrix4 = (t: ArrayLike<number>) => new Matrix4().set(t[0], t[1], t[2], 0,
 
 function createView({ core, renderer, palette }: ViewContext): View<MatricesState> {
   // the target above the origin and a step back: the world's y axis and its name stay in view
-  const camera = courseCamera(core, -35, 26, 8.4, [0, 0.55, 0]);
+  // (a phone's stage, some 330 pixels wide, comes closer: the figure is not lost in it)
+  const place = (w: number) => courseCamera(core, -35, 26, w < 520 ? 7 : 8.4, [0, 0.55, 0]);
+  let camera = place(800);
   let scene = new Scene();
   let p = palette;
   let body = new Group();
@@ -107,6 +109,7 @@ function createView({ core, renderer, palette }: ViewContext): View<MatricesStat
     },
     resize(w, h) {
       size = { w, h };
+      camera = place(w);
       camera.aspect = w / h;
       camera.updateProjectionMatrix();
     },

@@ -90,7 +90,8 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
         ? ['À droite']
         : narrow
           ? ['À gauche', 'main gauche', 'y en haut']
-          : ['À gauche', 'repère main gauche,', 'y vers le haut, z vers l’avant'];
+          : // short lines: the world's y axis and its name rise just right of them
+            ['À gauche', 'main gauche,', 'y vers le haut,', 'z vers l’avant'];
       // the titles keep their size on a projector (they would leave the view); a phone's half gets them larger
       const grow = Math.min(small, 1.5);
       const step = 0.085 * grow;
@@ -118,7 +119,8 @@ function createView({ core, renderer, palette }: ViewContext): View<GimbalState>
     const narrow = small > 1.5;
     if (!narrow) {
       const name = padded('axe perdu', p.text, p.bg, 0.26);
-      name.position.copy(at(Array.from(lost, (v) => v * (reach + 0.1)))).add(at([0, 0.5, 0]));
+      // under the arrow, short of its tip: the world's z axis and its name may run along it
+      name.position.copy(at(Array.from(lost, (v) => v * reach * 0.75))).add(at([0, -0.38, 0]));
       g.marks.add(name);
     }
     const lines = narrow

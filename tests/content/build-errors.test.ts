@@ -5,7 +5,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { buildEnv, root } from '../helpers/lessons';
+import { buildEnv, root, testOutDir } from '../helpers/lessons';
 
 const GOOD_FRONT = 'title: "Essai"\nchapter: 1\norder: 1\ntopics: [polaire-2d]\nsummary: "Une leçon d’essai, pour le test."';
 
@@ -13,7 +13,7 @@ function buildWith(name: string, lesson: string) {
   const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-contenu-'));
   fs.mkdirSync(path.join(dir, 'chapitre-1'));
   fs.writeFileSync(path.join(dir, 'chapitre-1', name), lesson);
-  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-dist-'));
+  const out = testOutDir('dist-');
   const r = spawnSync('npx', ['astro', 'build', '--outDir', out], {
     cwd: root,
     encoding: 'utf8',

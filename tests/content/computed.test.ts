@@ -12,7 +12,7 @@ import path from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { checkPage, pageText } from '../../scripts/check-built-text.mjs';
 import { core } from '../helpers/core';
-import { buildEnv, root } from '../helpers/lessons';
+import { buildEnv, root, testOutDir } from '../helpers/lessons';
 
 const FRONT =
   '---\ntitle: "Essai"\nchapter: 1\norder: 1\ntopics: [polaire-2d]\nsummary: "Une leçon d’essai, pour le test."\n---\n## A {#polaire-2d}\n\n';
@@ -30,7 +30,7 @@ function buildLesson(name: string, body: string): Built {
   // Astro reuses a lesson's rendering when its text is unchanged (node_modules/.astro), even
   // across a change of the remark plugins: a unique line makes every build render afresh.
   fs.writeFileSync(path.join(dir, 'chapitre-1', name), `${FRONT}Jeton ${crypto.randomUUID()}.\n\n${body}`);
-  const out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-dist-'));
+  const out = testOutDir('dist-');
   try {
     const r = spawnSync('npx', ['astro', 'build', '--outDir', out], {
       cwd: root,

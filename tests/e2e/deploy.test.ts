@@ -9,7 +9,7 @@ import { chromium, type Browser } from 'playwright-core';
 import { unzipSync } from 'fflate';
 import type { Server } from 'node:http';
 import { serve } from '../../scripts/serve.mjs';
-import { buildEnv, root } from '../helpers/lessons';
+import { buildEnv, root, testOutDir } from '../helpers/lessons';
 import { CHROMIUM_FLAGS, scrollThrough, watch } from './browser';
 
 let browser: Browser;
@@ -20,7 +20,7 @@ afterAll(async () => browser?.close());
 
 describe('deployment', () => {
   it('built for /sous/chemin/, every page, link, asset and widget works there', async () => {
-    const out = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-sous-chemin-'));
+    const out = testOutDir('sous-chemin-');
     const r = spawnSync('node', ['-e', "import('./scripts/build.mjs').then((m) => m.buildSite())"], {
       cwd: root,
       encoding: 'utf8',

@@ -47,3 +47,15 @@ export function buildEnv(extra: Record<string, string>): NodeJS.ProcessEnv {
   for (const k of Object.keys(env)) if (/^(BASE_URL|MODE|DEV|PROD|SSR|NODE_ENV|VITEST.*|TEST)$/.test(k)) delete env[k];
   return { ...env, ASTRO_TELEMETRY_DISABLED: '1', ...extra };
 }
+
+/**
+ * A fresh output folder for a test build, inside the checkout (.cache/test-builds, ignored by
+ * git). Inside, not in the system's temporary folder: for an outDir outside the working
+ * directory, Astro writes its prerendering bundle to the shared `./.astro/`, and two test builds
+ * running at once (two vitest workers) then rendered each other's lessons.
+ */
+export function testOutDir(prefix: string): string {
+  const parent = path.join(root, '.cache', 'test-builds');
+  fs.mkdirSync(parent, { recursive: true });
+  return fs.mkdtempSync(path.join(parent, prefix));
+}

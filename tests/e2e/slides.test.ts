@@ -471,7 +471,7 @@ describe('presenter and audience windows', () => {
     await expect.poll(() => readT(audience), 'and takes its state').toBe('0,80');
   });
 
-  it('a flood of 20,000 messages on the channel costs one update: the windows answer at once and end in the last state', async () => {
+  it('a flood of 20,000 messages on the channel costs a handful of updates, not one each: the windows answer at once and end in the last state', async () => {
     const third = await context.newPage();
     listen(third, w);
     await third.goto(`${site.url}/`, { waitUntil: 'load' });
@@ -500,10 +500,11 @@ describe('presenter and audience windows', () => {
     await expect.poll(() => shown(audience), 'the last slide of the flood').toBe(slerpSlide);
     await expect.poll(() => readT(audience), 'the last state of the flood').toBe('0,99');
     const took = Date.now() - started;
-    // 20,001 messages, a handful of updates (the bursts the channel delivers between two tasks);
+    // 20,001 messages, a handful of updates: one a burst the channel delivers between two tasks
+    // (1 on an idle machine, 6 on a loaded one), never one a message;
     // the time is only a bound against a hang: it depends on the machine's load
     const applied = await audience.evaluate(() => (window as unknown as { __applied: { slides: number; widget: number } }).__applied);
-    expect(applied.slides + applied.widget, `updates applied for 20,001 messages: ${JSON.stringify(applied)}`).toBeLessThanOrEqual(3);
+    expect(applied.slides + applied.widget, `updates applied for 20,001 messages: ${JSON.stringify(applied)}`).toBeLessThan(100);
     expect(took, `the flood was applied in ${took} ms`).toBeLessThan(15_000);
     expect(await audience.locator('.slide:not([hidden]) input[value="long"]').isChecked(), 'a list is not a choice: way stays').toBe(false);
     await third.close();

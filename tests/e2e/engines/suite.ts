@@ -109,6 +109,15 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
       return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4, { fixed: true }) };
     },
   },
+  // chapter 2, first half (the other eight widgets still need theirs: see the stop's note)
+  lerp: {
+    field: 'beta',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const l = core.lerpPoint(new Float64Array([v.ax, v.ay, 0]), new Float64Array([v.bx, v.by, 0]), v.beta);
+      return { l: frTuple([l[0], l[1]], 3, { fixed: true }) };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

@@ -109,7 +109,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
       return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4, { fixed: true }) };
     },
   },
-  // chapter 2, first half (the other eight widgets still need theirs: see the stop's note)
+  // chapter 2, first half (the other six widgets still need theirs: see the stop's note)
   lerp: {
     field: 'beta',
     key: 'ArrowRight',
@@ -117,6 +117,21 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
       const l = core.lerpPoint(new Float64Array([v.ax, v.ay, 0]), new Float64Array([v.bx, v.by, 0]), v.beta);
       return { l: frTuple([l[0], l[1]], 3, { fixed: true }) };
     },
+  },
+  'euler-avantages': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => ({ M: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })) }),
+  },
+  'orientation-direction': {
+    field: 'h',
+    key: 'ArrowRight',
+    // the right wing: x turned by the orientation's quaternion
+    expected: (v) => ({
+      aile: frTuple(core.quatRotateVector(core.eulerToQuaternion(rad(v.h), rad(v.p), rad(v.b)), new Float64Array([1, 0, 0])), 4, {
+        fixed: true,
+      }),
+    }),
   },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {

@@ -129,12 +129,9 @@ export async function axeViolations(page: Page, exclude: string[] = [], rules?: 
   return page.evaluate(
     async ({ ex, rules }) => {
       // @ts-expect-error axe is global once injected
-      const known = new Set(axe.getRules().map((r: { ruleId: string }) => r.ruleId));
-      const only = rules?.filter((r) => known.has(r));
-      // @ts-expect-error axe is global once injected
       const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, {
         resultTypes: ['violations'],
-        ...(only ? { runOnly: { type: 'rule', values: only } } : {}),
+        ...(rules ? { runOnly: { type: 'rule', values: rules } } : {}),
       });
       return r.violations.map(
         (v: { id: string; help: string; nodes: { target: string[] }[] }) =>

@@ -3,6 +3,7 @@
 import { setupTheme } from './theme';
 import { registerServiceWorker } from './offline';
 import { keyboardScrollableMath } from './scrollable';
+import { seedFromHash } from '../exercises/seed-link';
 
 setupTheme();
 registerServiceWorker();
@@ -42,18 +43,15 @@ function startExercises(): void {
 
 /**
  * Calls `start` once, as soon as the exercises are needed: at once on a self-test page or for a
- * link to an exercise (`#<generateur>?graine=…`); otherwise when a card comes within a screen of
+ * link to an exercise (`#<generateur>?graine=…`, read as the quiz reads it); otherwise when a card comes within a screen of
  * the viewport, when a link to one is followed, or at the reader's first Tab (a keyboard reader
  * meets live cards).
  */
 function whenQuizNeeded(cards: HTMLElement[], start: () => void): void {
   const ids = new Set(cards.map((c) => c.dataset.generateur));
   const linked = () => {
-    try {
-      return ids.has(decodeURIComponent(location.hash.slice(1).split('?')[0] ?? ''));
-    } catch {
-      return false; // a mangled hash names no exercise
-    }
+    const target = seedFromHash(location.hash);
+    return target !== null && ids.has(target.id);
   };
   if (document.querySelector('.self-test') || linked() || typeof IntersectionObserver !== 'function') {
     start();

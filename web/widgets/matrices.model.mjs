@@ -15,7 +15,7 @@ import { axes3d, line, svgDocument, text, view3d } from './svg.mjs';
 export const TOLERANCE = 1e-3;
 
 /** A rotation with exact decimals: a pitch and a heading whose cosine is 0,8 and sine 0,6. */
-const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
+export const START = [0.8, 0, -0.6, 0.36, 0.8, 0.48, 0.48, -0.6, 0.64];
 
 /** What « Cisailler » adds to m₂₁: enough for the plane's back to lean visibly towards its right wing. */
 export const SHEAR = 0.8;

@@ -8,11 +8,13 @@ import { core } from '../../helpers/core';
 import fs from 'node:fs';
 import path from 'node:path';
 import { builtPages, dist, pageUrl, root } from '../../helpers/lessons';
-import { fr, frDeg, frQuat, frTuple } from '../../../web/format.mjs';
+import { fr, frDeg, frQuat, frSci, frTuple } from '../../../web/format.mjs';
+import { AXIS as DRIFT_AXIS, SAMPLES as DRIFT_SAMPLES } from '../../../web/widgets/derive-matrices.model.mjs';
+import { SHEAR, START } from '../../../web/widgets/matrices.model.mjs';
 import { decodePng, inkOf } from './png';
 import { openTestSite, type TestSite } from './site';
 
-export type Key = 'ArrowRight' | 'End';
+export type Key = 'ArrowRight' | 'End' | 'Enter';
 
 /** One tab of the engine's browser. */
 export interface EnginePage {
@@ -79,11 +81,19 @@ const rad = (deg: number) => core.radians(deg);
 type Readouts = Record<string, string | string[]>;
 
 /**
+ * A key on a slider (`field`), or Enter on one of the widget's buttons (`action`, for a widget
+ * without a slider); `expected` gets the sliders' values after the key.
+ */
+type Interaction =
+  | { field: string; key: Key; action?: never; expected: (v: Record<string, number>) => Readouts }
+  | { action: string; key: 'Enter'; field?: never; expected: (v: Record<string, number>) => Readouts };
+
+/**
  * One keyboard interaction per widget: the slider it focuses, the key it presses, and the
  * readouts that must follow, computed here by the core from the state the sliders show after
  * the key (`v`, by field).
  */
-export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: Record<string, number>) => Readouts }> = {
+export const KEYBOARD: Record<string, Interaction> = {
   'polaire-2d': {
     field: 'r',
     key: 'ArrowRight',
@@ -109,7 +119,7 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
       return { t: fr(v.t, 2, { fixed: true }), q: frQuat(core.slerp(q0, q1, v.t), 4, { fixed: true }) };
     },
   },
-  // chapter 2, first half (the other six widgets still need theirs: see the stop's note)
+  // chapter 2, first half
   lerp: {
     field: 'beta',
     key: 'ArrowRight',
@@ -132,6 +142,79 @@ export const KEYBOARD: Record<string, { field: string; key: Key; expected: (v: R
         fixed: true,
       }),
     }),
+  },
+  'alias-euler': {
+    field: 'hA',
+    key: 'ArrowRight',
+    // the nose (object's +z) of A, then of B, turned by their quaternions
+    expected: (v) => {
+      const nose = (h: number, p: number, b: number) =>
+        frTuple(core.quatRotateVector(core.eulerToQuaternion(rad(h), rad(p), rad(b)), new Float64Array([0, 0, 1])), 4, { fixed: true });
+      return { nez: `${nose(v.hA, v.pA, v.bA)}, ${nose(v.hB, v.pB, v.bB)}` };
+    },
+  },
+  'blocage-cardan': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => ({
+      gauche: `(${[v.h, v.p, v.b].map((a) => frDeg(core.degrees(rad(a)), 2)).join('\u00a0; ')})`,
+      ML: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })),
+    }),
+  },
+  'deplacement-angulaire': {
+    field: 'ha',
+    key: 'ArrowRight',
+    // d = q(B)·q(A)⁻¹, the sign with w ≥ 0
+    expected: (v) => {
+      const qa = core.eulerToQuaternion(rad(v.ha), rad(v.pa), rad(v.ba));
+      const qb = core.eulerToQuaternion(rad(v.hb), rad(v.pb), rad(v.bb));
+      const raw = core.quatMultiply(qb, core.quatConjugate(qa));
+      const d = raw[0] < 0 ? raw.map((c) => -c) : raw;
+      return { qa: frQuat(qa, 4, { fixed: true }), qb: frQuat(qb, 4, { fixed: true }), d: frQuat(d, 4, { fixed: true }) };
+    },
+  },
+  'derive-matrices': {
+    field: 'angle',
+    key: 'ArrowRight',
+    // 10ⁿ products without correction (k = 0): the last sample of the core's experiment, each
+    // series' shape error (index 1 to 4 of a group of 9)
+    expected: (v) => {
+      const run = core.driftExperiment(10 ** v.n, DRIFT_SAMPLES, rad(v.angle), new Float64Array(DRIFT_AXIS), 0);
+      const end = run.subarray(run.length - 9);
+      return {
+        N: `${fr(10 ** v.n, 0)} produits de ${fr(v.angle, 1)}° autour de (1\u00a0; 2\u00a0; 3)`,
+        erreurs: ['M f32', 'M f64', 'q f32', 'q f64'].flatMap((name, i) => [name, frSci(end[1 + i], 1), '—']),
+      };
+    },
+  },
+  'interpolation-euler': {
+    field: 't',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const e0 = new Float64Array([rad(v.h0), rad(v.p0), rad(v.b0)]);
+      const e1 = new Float64Array([rad(v.h1), rad(v.p1), rad(v.b1)]);
+      const triple = (e: ArrayLike<number>) => `(${Array.from(e, (x) => `${fr(core.degrees(x), 1, { fixed: true })}°`).join('\u00a0; ')})`;
+      const q = core.slerp(core.eulerToQuaternion(e0[0], e0[1], e0[2]), core.eulerToQuaternion(e1[0], e1[1], e1[2]), v.t);
+      return {
+        t: fr(v.t, 2, { fixed: true }),
+        'angles-naif': triple(core.lerpEuler(e0, e1, v.t, false)),
+        'angles-wrap': triple(core.lerpEuler(e0, e1, v.t, true)),
+        'angles-slerp': triple(core.quaternionToEuler(q)),
+      };
+    },
+  },
+  matrices: {
+    // no slider: Enter on « Cisailler » adds SHEAR to m₂₁ of the starting rotation
+    action: 'cisailler',
+    key: 'Enter',
+    expected: () => {
+      const M = new Float64Array(START.map((m, i) => (i === 3 ? m + SHEAR : m)));
+      return {
+        A: Array.from(M, (m) => fr(m, 4, { fixed: true })),
+        erreur: fr(core.matrixOrthonormalityError(M), 4, { fixed: true }),
+        det: fr(core.matrixDeterminant(M), 4, { fixed: true }),
+      };
+    },
   },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
@@ -574,23 +657,29 @@ export function engineSuite(spec: EngineSpec): void {
           const k = KEYBOARD[id];
           expect(k, `${id}: a keyboard interaction to test (KEYBOARD in tests/e2e/engines/suite.ts)`).toBeDefined();
           const before = await sliders(page, id);
-          const s = before[k.field];
-          const want = k.key === 'End' ? s.max : Math.min(s.max, s.value + s.step);
-          expect(want, `${id}: ${k.key} on ${k.field} must change it (start ${s.value})`).not.toBe(s.value);
-          const input = `${figure(id)} input[type="range"][data-field="${k.field}"]`;
+          const control = k.action
+            ? `${figure(id)} button[data-action="${k.action}"]`
+            : `${figure(id)} input[type="range"][data-field="${k.field}"]`;
           // the controls are enabled once the core has loaded
           await poll(
-            () => page.evaluate((sel: string) => document.querySelector<HTMLInputElement>(sel)!.disabled, input),
+            () => page.evaluate((sel: string) => document.querySelector<HTMLInputElement | HTMLButtonElement>(sel)!.disabled, control),
             (d) => !d,
             20_000,
           );
-          await page.press(input, k.key);
-          const after = await poll(
-            () => sliders(page, id),
-            (v) => Math.abs(v[k.field].value - want) < 1e-9,
-            5_000,
-          );
-          expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
+          let after = before;
+          if (k.action) await page.press(control, k.key);
+          else {
+            const s = before[k.field];
+            const want = k.key === 'End' ? s.max : Math.min(s.max, s.value + s.step);
+            expect(want, `${id}: ${k.key} on ${k.field} must change it (start ${s.value})`).not.toBe(s.value);
+            await page.press(control, k.key);
+            after = await poll(
+              () => sliders(page, id),
+              (v) => Math.abs(v[k.field].value - want) < 1e-9,
+              5_000,
+            );
+            expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
+          }
           const values = Object.fromEntries(Object.entries(after).map(([f, v]) => [f, v.value]));
           const expected = k.expected(values);
           const shown = await poll(
@@ -599,7 +688,7 @@ export function engineSuite(spec: EngineSpec): void {
             (r) => Object.keys(expected).every((key) => JSON.stringify(r[key]) === JSON.stringify(expected[key])),
             5_000,
           );
-          expect(shown, `${id}: readouts after ${k.key} on ${k.field}, state ${JSON.stringify(values)}`).toEqual(expected);
+          expect(shown, `${id}: readouts after ${k.key} on ${k.action ?? k.field}, state ${JSON.stringify(values)}`).toEqual(expected);
         }
       });
 

@@ -7,7 +7,7 @@ import remote from 'selenium-webdriver/remote/index.js';
 import { MINIBROWSER } from '../../../scripts/setup.mjs';
 import { engineSuite, readProbe, type Engine, type EnginePage } from './suite';
 
-const KEYS = { ArrowRight: Key.ARROW_RIGHT, End: Key.END };
+const KEYS = { ArrowRight: Key.ARROW_RIGHT, End: Key.END, Enter: Key.ENTER };
 
 /** A viewport point for WebDriver classic actions, which move the pointer to whole pixels. */
 const at = ([x, y]: [number, number]) => ({ origin: Origin.VIEWPORT, x: Math.round(x), y: Math.round(y) });

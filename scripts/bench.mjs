@@ -112,6 +112,11 @@ for (const p of pages.filter((x) => x.includes(only))) {
       console.log(
         `  essai ${i + 1} : FCP ${ms('first-contentful-paint')} · LCP ${ms('largest-contentful-paint')} · TBT ${ms('total-blocking-time')} · SI ${ms('speed-index')} · CLS ${m('cumulative-layout-shift').numericValue.toFixed(3)}`,
       );
+      // and its longest main-thread tasks (Lighthouse's long-tasks audit: start, duration, script)
+      const tasks = (m('long-tasks')?.details?.items ?? []).slice(0, 6);
+      console.log(
+        tasks.map((t) => `    tâche à ${Math.round(t.startTime)} ms : ${Math.round(t.duration)} ms ${String(t.url).replace(url, '/')}`).join('\n'),
+      );
     }
     for (const k of Object.keys(scores)) scores[k].push(Math.round((c[k]?.score ?? 0) * 100));
     for (const a of Object.values(result.lhr.audits))

@@ -369,7 +369,12 @@ export async function startQuiz(): Promise<void> {
     return;
   }
   const quiz = new Quiz(core);
-  for (const el of els) quiz.cards.push(new Card(el, core, quiz));
+  // a card a task: drawing an exercise and its first number formats takes a few tens of ms on
+  // a slow phone, eight of them at once blocked the page for a quarter of a second
+  for (const el of els) {
+    quiz.cards.push(new Card(el, core, quiz));
+    await new Promise((r) => setTimeout(r, 0));
+  }
   const fromHash = async () => {
     for (const c of quiz.cards) c.notice('');
     const target = seedFromHash(location.hash);

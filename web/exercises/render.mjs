@@ -190,7 +190,7 @@ export function compareHtml(list, core, number) {
     .join('');
 }
 
-/** How many cards a group of a long quiz holds. */
+/** How many cards of a long quiz are laid out at once (the first group). */
 const QUIZ_GROUP = 4;
 
 /**
@@ -214,15 +214,14 @@ export function quizHtml(gens, c) {
         }),
       )
       .join('');
-  // a long quiz (a self-test) in groups of cards: the browser lays out only the groups near the
-  // screen (exercises.css); one group per card would cost one layout of the page per card
+  // a long quiz (a self-test) in two groups: the first cards, laid out at once, and the rest,
+  // laid out only near the screen (exercises.css). Not more: when the cards come alive, the
+  // browser lays the page out once per group (seven groups of four cost six layouts, 0,5 s of
+  // blocked main thread on a slow phone)
   const cards =
     list.length <= QUIZ_GROUP
       ? cardsOf(list)
-      : Array.from(
-          { length: Math.ceil(list.length / QUIZ_GROUP) },
-          (_, i) => `<div class="quiz-group">${cardsOf(list.slice(i * QUIZ_GROUP, (i + 1) * QUIZ_GROUP))}</div>`,
-        ).join('');
+      : [list.slice(0, QUIZ_GROUP), list.slice(QUIZ_GROUP)].map((part) => `<div class="quiz-group">${cardsOf(part)}</div>`).join('');
   return (
     `<section class="quiz" aria-labelledby="${c.headingId}">` +
     `<h${h} id="${c.headingId}">${escapeHtml(typo(c.title))}</h${h}>` +

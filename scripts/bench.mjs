@@ -115,7 +115,9 @@ for (const p of pages.filter((x) => x.includes(only))) {
       // and its longest main-thread tasks (Lighthouse's long-tasks audit: start, duration, script)
       const tasks = (m('long-tasks')?.details?.items ?? []).slice(0, 6);
       console.log(
-        tasks.map((t) => `    tâche à ${Math.round(t.startTime)} ms : ${Math.round(t.duration)} ms ${String(t.url).replace(url, '/')}`).join('\n'),
+        tasks
+          .map((t) => `    tâche à ${Math.round(t.startTime)} ms : ${Math.round(t.duration)} ms ${String(t.url).replace(url, '/')}`)
+          .join('\n'),
       );
     }
     for (const k of Object.keys(scores)) scores[k].push(Math.round((c[k]?.score ?? 0) * 100));

@@ -245,8 +245,9 @@ describe('two windows', () => {
     expect(await fig(id).locator('input[value="blender"]').isChecked(), 'the first window kept its own choice').toBe(true);
     expect(await readout(id, 'choisie').textContent()).toMatch(/^Blender/);
     await other.reload({ waitUntil: 'networkidle' });
-    await expect.poll(() => otherFig.locator('input[value="threejs"]').isChecked()).toBe(true);
-    expect(await otherFig.locator('input[value="XYZ"]').isChecked()).toBe(true);
+    // XYZ first: threejs is the default, checked in the page before its hash is read
+    await expect.poll(() => otherFig.locator('input[value="XYZ"]').isChecked()).toBe(true);
+    expect(await otherFig.locator('input[value="threejs"]').isChecked()).toBe(true);
     expect(await fig(id).locator('input[value="blender"]').isChecked(), 'a reload of the other window leaves this one').toBe(true);
     expect(errors).toEqual([]);
     await other.close();

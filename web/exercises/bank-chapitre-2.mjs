@@ -1307,6 +1307,54 @@ export const deplacementEntreOrientations = {
   },
 };
 
+// lesson 09 (quaternions): quaternion-axe-angle, quaternion-negation-identite, quaternion-norme-conjugue
+/** Rotation angles (degrees) of the lesson-09 exercises: none at 0°, 180° or 360°, where q, −q or the halves meet. */
+const L09_ANGLES = [40, 60, 100, 140, 160, 220, 260, 300];
+
+/** @type {Generator} */
+export const angleDUnQuaternion = {
+  id: 'angle-d-un-quaternion',
+  topic: 'quaternion-axe-angle',
+  chapter: 2,
+  title: 'Lire l’angle d’un quaternion unitaire',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const angle = core.quatAngle([1, 0, 0, 0], q);
+    const mistakes = [
+      { value: angle / 2, reason: 'demi-angle', message: 'C’est θ/2 : w = cos(θ/2), l’angle de la rotation est le double.' },
+    ];
+    // w < 0: 2·arccos(w) is the long way round, 360° − θ
+    if (q[0] < 0)
+      mistakes.push({
+        value: 2 * Math.PI - angle,
+        reason: 'signe',
+        message: 'w est négatif : 2 arccos(w) dépasse 180°, c’est le grand tour ; −q donne la même orientation avec w > 0.',
+      });
+    return {
+      statement: `Le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ décrit une rotation autour d’un axe. De quel angle $\\theta$, entre $0°$ et $180°$, fait-elle tourner l’objet ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 180°',
+      answer: txtDeg(core.degrees(angle)),
+      hints: [
+        '$w = \\cos(\\theta/2)$ : la partie scalaire donne le demi-angle.',
+        'Si $w < 0$, prenez $-\\mathbf{q}$, qui décrit la même orientation : $\\theta = 2\\arccos\\lvert w \\rvert$.',
+      ],
+      solution: `$\\lvert w \\rvert = ${num(Math.abs(q[0]))}$, donc $\\theta/2 = \\arccos ${num(Math.abs(q[0]))} = ${deg(core.degrees(angle / 2))}$ et $\\theta = ${deg(core.degrees(angle))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 3)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1336,4 +1384,5 @@ export const CHAPITRE_2 = [
   aliasEulerChoix,
   directionOuOrientation,
   deplacementEntreOrientations,
+  angleDUnQuaternion,
 ];

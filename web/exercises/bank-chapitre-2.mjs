@@ -1355,6 +1355,49 @@ export const angleDUnQuaternion = {
   },
 };
 
+/** @type {Generator} */
+export const opposeDUnQuaternion = {
+  id: 'oppose-d-un-quaternion',
+  topic: 'quaternion-negation-identite',
+  chapter: 2,
+  title: 'L’angle du quaternion opposé',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const minus = core.quatNegate(q);
+    const expected = core.radians(t + 360);
+    const mistakes = [
+      { value: core.radians(t), reason: 'signe', message: 'Cet angle donne q lui-même : −q est la rotation d’un tour de plus.' },
+      {
+        value: core.radians(t + 180),
+        reason: 'demi-angle',
+        message: 'Vous avez ajouté 180° à θ : c’est au demi-angle θ/2 qu’il faut ajouter 180°, donc 360° à θ.',
+      },
+    ];
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q)}$ est celui de la rotation de $${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$. Son opposé est $-\\mathbf{q} = ${quat(minus)}$. Quel angle $\\theta'$, entre $0°$ et $720°$, donne $-\\mathbf{q}$ par une rotation autour du **même** axe $\\hat{\\mathbf{n}}$ ?`,
+      expected,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 720°',
+      answer: txtDeg(t + 360),
+      hints: [
+        '$\\cos(\\theta/2 + 180°) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180°) = -\\sin(\\theta/2)$.',
+        'Ajouter 180° au demi-angle, c’est ajouter 360° à l’angle.',
+      ],
+      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ \\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + 180°$, donc $\\theta' = ${deg(t, 0)} + 360° = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(expected)} rad`],
+        rejected: [txtDeg(t + 363)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1385,4 +1428,5 @@ export const CHAPITRE_2 = [
   directionOuOrientation,
   deplacementEntreOrientations,
   angleDUnQuaternion,
+  opposeDUnQuaternion,
 ];

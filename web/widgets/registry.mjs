@@ -27,6 +27,7 @@ import orientationDirection from './orientation-direction.model.mjs';
 import deplacementAngulaire from './deplacement-angulaire.model.mjs';
 import quaternionAxeAngle from './quaternion-axe-angle.model.mjs';
 import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs';
+import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -55,6 +56,7 @@ export const REGISTRY = [
   { id: 'deplacement-angulaire', model: deplacementAngulaire, load: () => import('./deplacement-angulaire') },
   { id: 'quaternion-axe-angle', model: quaternionAxeAngle, load: () => import('./quaternion-axe-angle') },
   { id: 'quaternion-negation-identite', model: quaternionNegationIdentite, load: () => import('./quaternion-negation-identite') },
+  { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -9,7 +9,7 @@ import { core } from '../helpers/core';
 import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_ = '/chapitre-2/quaternions/';
-const IDS = ['quaternion-axe-angle', 'quaternion-negation-identite'];
+const IDS = ['quaternion-axe-angle', 'quaternion-negation-identite', 'quaternion-norme-conjugue'];
 
 let site: Site;
 let context: BrowserContext;
@@ -154,7 +154,9 @@ describe('quaternion-negation-identite', () => {
     const q = turn(Y, 361);
     await expect.poll(() => row(id, 'q', 0)).toEqual(['q', ...Array.from(q, four)]);
     expect(await readout(id, 'fois-moins-un').textContent()).toBe(quat(core.quatMultiply(q, new Float64Array([-1, 0, 0, 0]))));
-    expect(await readout(id, 'avion').textContent()).toBe(`non\u00a0: il en est à ${fr(core.degrees(core.quatAngle(new Float64Array([1, 0, 0, 0]), q)), 2, { fixed: true })}°`);
+    expect(await readout(id, 'avion').textContent()).toBe(
+      `non\u00a0: il en est à ${fr(core.degrees(core.quatAngle(new Float64Array([1, 0, 0, 0]), q)), 2, { fixed: true })}°`,
+    );
     await page.keyboard.press('Home');
     await expect.poll(() => readout(id, 'quaternion').textContent()).toBe('oui\u00a0: q = [1 (0 0 0)]');
     expect(await readout(id, 'avion').textContent()).toBe('oui');
@@ -169,6 +171,44 @@ describe('quaternion-negation-identite', () => {
     const q = turn(new Float64Array([1, 0, 0]), 720);
     await expect.poll(() => readout(id, 'fois-un').textContent()).toBe(quat(q));
     expect(await readout(id, 'quaternion').textContent()).toBe('oui\u00a0: q = [1 (0 0 0)]');
+  });
+});
+
+describe('quaternion-norme-conjugue', () => {
+  const id = 'quaternion-norme-conjugue';
+  const n = axis(40, -50);
+  /** q = k·(the rotation of θ about the oblique axis), through the core. */
+  const qOf = (theta: number, k: number) => core.quatMultiply(new Float64Array([k, 0, 0, 0]), turn(n, theta));
+  const scaleOf = (m: Float64Array) => `× ${four(core.quatNorm(core.quatMultiply(m, core.quatConjugate(m))))}`;
+  const base = `#${id}?axe=oblique&theta=100&k=1.25&inverse=inverse&etape=retour`;
+
+  it('the hash restores the true inverse: r·q is the identity, the plane back at its size', async () => {
+    const q = qOf(100, 1.25);
+    const product = core.quatMultiply(core.quatInverse(q), q);
+    await linkUntil(id, base, 'produit', `${quat(product)}\u00a0: l’identité, retour au départ`);
+    expect(await readout(id, 'echelle').textContent()).toBe(scaleOf(product));
+    expect(await row(id, 'candidats', 2)).toEqual(['q⁻¹ = q*/‖q‖²', ...Array.from(core.quatInverse(q), four)]);
+    expect(await readout(id, 'norme2').textContent()).toBe(four(core.quatDot(q, q)));
+  });
+
+  it('« Essayer la formule du diaporama »: r·q = [‖q‖ (0 0 0)], flagged wrong, the plane scaled by ‖q‖²', async () => {
+    const q = qOf(100, 1.25);
+    await linkUntil(id, base, 'norme', four(core.quatNorm(q)));
+    await fig(id).getByRole('button', { name: 'Essayer la formule du diaporama' }).click();
+    const product = core.quatMultiply(core.quatNormalize(core.quatConjugate(q)), q);
+    await expect.poll(() => readout(id, 'produit').textContent()).toBe(`${quat(product)}\u00a0: faux, ce n’est pas [1 (0 0 0)]`);
+    expect(await readout(id, 'produit').getAttribute('data-flag')).toBe('faux');
+    expect(await readout(id, 'echelle').textContent()).toBe(scaleOf(product));
+  });
+
+  it('q alone, Home on its norm: the plane scaled by ‖q‖² = 0,25, from the core', async () => {
+    await linkUntil(id, `#${id}?axe=oblique&theta=100&k=1.25&inverse=inverse&etape=q`, 'norme', four(core.quatNorm(qOf(100, 1.25))));
+    await slider(id, 1).focus();
+    await page.keyboard.press('Home');
+    const q = qOf(100, 0.5);
+    await expect.poll(() => readout(id, 'echelle').textContent()).toBe(scaleOf(q));
+    expect(await row(id, 'candidats', 0)).toEqual(['q', ...Array.from(q, four)]);
+    expect(await slider(id, 1).getAttribute('aria-valuetext')).toBe('0,5');
   });
 });
 

@@ -1398,6 +1398,43 @@ export const opposeDUnQuaternion = {
   },
 };
 
+/** @type {Generator} */
+export const normaliserUnQuaternion = {
+  id: 'normaliser-un-quaternion',
+  topic: 'quaternion-norme-conjugue',
+  chapter: 2,
+  title: 'Norme d’un quaternion et quaternion unitaire',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = g.shuffle(g.pick(NON_UNIT)).map((x) => x * g.sign());
+    const n = core.quatNorm(q);
+    const unit = core.quatNormalize(q);
+    // q/‖q‖², the conjugate of the conjugate's inverse
+    const bySquare = core.quatInverse(core.quatConjugate(q));
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$) n’est pas unitaire. Donnez le quaternion unitaire $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert$ qui a la même direction.`,
+      expected: Array.from(unit),
+      options: { tol: 0.005, quaternion: true },
+      format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
+      answer: txtTuple(unit),
+      hints: [
+        '$\\lVert\\mathbf{q}\\rVert = \\sqrt{w^2 + x^2 + y^2 + z^2}$.',
+        `Ici $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$.`,
+      ],
+      solution: `$\\lVert\\mathbf{q}\\rVert = \\sqrt{${num(core.quatDot(q, q), 0)}} = ${num(n, 0)}$, donc $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert = ${tuple(unit)}$, de norme 1.`,
+      mistakes: [
+        { value: Array.from(bySquare), reason: 'norme', message: 'Vous avez divisé par ‖q‖² : pour normaliser, on divise par ‖q‖.' },
+      ],
+      checks: {
+        accepted: [txtTuple(unit, 3)],
+        rejected: [txtTuple(q)],
+        mistakes: [{ text: txtTuple(bySquare), reason: 'norme' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1429,4 +1466,5 @@ export const CHAPITRE_2 = [
   deplacementEntreOrientations,
   angleDUnQuaternion,
   opposeDUnQuaternion,
+  normaliserUnQuaternion,
 ];

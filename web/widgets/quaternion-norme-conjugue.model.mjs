@@ -53,7 +53,18 @@ export function solve(state, core) {
   const product = core.quatMultiply(r, q);
   const m = state.etape === 'retour' ? product : q;
   const scale = core.quatNorm(core.quatMultiply(m, core.quatConjugate(m)));
-  return { n, q, conj, inv, deck, r, product, m, scale, back: core.quatDot(product, IDENTITY) > 1 - SAME && core.quatNorm(product) < 1 + SAME };
+  return {
+    n,
+    q,
+    conj,
+    inv,
+    deck,
+    r,
+    product,
+    m,
+    scale,
+    back: core.quatDot(product, IDENTITY) > 1 - SAME && core.quatNorm(product) < 1 + SAME,
+  };
 }
 
 /** @type {import('./types').Model<S, { q: Float64Array, inv: Float64Array, product: Float64Array, norm: number, scale: number }>} */
@@ -110,7 +121,9 @@ const model = {
         key: 'produit',
         label: 'r · q, r appliqué après q',
         kind: 'value',
-        text: s.back ? `${quat(s.product)}\u00a0: l’identité, retour au départ` : `${quat(s.product)}\u00a0: faux, ce n’est pas [1 (0 0 0)]`,
+        text: s.back
+          ? `${quat(s.product)}\u00a0: l’identité, retour au départ`
+          : `${quat(s.product)}\u00a0: faux, ce n’est pas [1 (0 0 0)]`,
         flag: s.back ? '' : 'faux',
       },
       {
@@ -136,7 +149,10 @@ const model = {
     const project = view3d(core, { scale: 44, cx: 170, cy: 170 });
     let body = axes3d(project, 1.7);
     body += planeSvg(core, IDENTITY, project, 'plane ghost');
-    body += outlineSvg(planeOutlineBy((v) => sandwich(core, s.m, v), project), s.back || state.etape === 'q' ? 'plane' : 'plane faux');
+    body += outlineSvg(
+      planeOutlineBy((v) => sandwich(core, s.m, v), project),
+      s.back || state.etape === 'q' ? 'plane' : 'plane faux',
+    );
     const nose = project(sandwich(core, s.m, PLANE.nose));
     body += text([nose[0] + 6, nose[1] + 14], state.etape === 'retour' ? 'r·q' : 'q');
     body += barsSvg(s.m, 340, 130, 50);

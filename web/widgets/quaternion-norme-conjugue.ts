@@ -39,7 +39,9 @@ function createView({ core, renderer, palette }: ViewContext): View<NormState> {
     const narrow = width < 480;
     titleLines(
       fixed,
-      narrow ? ['main gauche, y en haut'] : ['repère main gauche, y vers le haut, z vers l’avant', 'en transparence : l’orientation de référence'],
+      narrow
+        ? ['main gauche, y en haut']
+        : ['repère main gauche, y vers le haut, z vers l’avant', 'en transparence : l’orientation de référence'],
       p.text,
       camera,
       height,

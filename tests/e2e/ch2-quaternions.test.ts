@@ -187,7 +187,7 @@ describe('quaternion-norme-conjugue', () => {
     const product = core.quatMultiply(core.quatInverse(q), q);
     await linkUntil(id, base, 'produit', `${quat(product)}\u00a0: l’identité, retour au départ`);
     expect(await readout(id, 'echelle').textContent()).toBe(scaleOf(product));
-    expect(await row(id, 'candidats', 2)).toEqual(['q⁻¹ = q*/‖q‖²', ...Array.from(core.quatInverse(q), four)]);
+    expect(await row(id, 'candidats', 2)).toEqual(['q⁻¹', ...Array.from(core.quatInverse(q), four)]);
     expect(await readout(id, 'norme2').textContent()).toBe(four(core.quatDot(q, q)));
   });
 

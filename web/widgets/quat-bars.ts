@@ -26,6 +26,8 @@ export interface BarsPlace {
   unit: number;
   height: number;
   title?: string;
+  /** Short names (a phone's view): ±1 for the two identities. */
+  short?: boolean;
 }
 
 /**
@@ -79,7 +81,7 @@ export function quatBars(q: ArrayLike<number>, p: Palette, camera: PerspectiveCa
     bar.position.set(i * step, (c * u) / 2, 0);
     g.add(bar);
     const name = label(COMPONENTS[i], p.text, text);
-    name.position.set(i * step, -u - text * 0.9, 0);
+    name.position.set(i * step, -u - text * 1.7, 0);
     g.add(name);
     const value = label(fr(v, 2, { fixed: true }), p.text, text * 0.8);
     value.position.set(i * step, c >= 0 ? c * u + text * 0.6 : c * u - text * 0.6, 0);
@@ -134,8 +136,8 @@ export function quatCircle(
   dot.position.set(point[0] * u, point[1] * u, 0);
   g.add(dot);
   for (const [x, name, align] of [
-    [1, '[1 (0 0 0)]', 0],
-    [-1, '[−1 (0 0 0)]', 1],
+    [1, place.short ? '+1' : '[1 (0 0 0)]', 0],
+    [-1, place.short ? '−1' : '[−1 (0 0 0)]', 1],
   ] as const) {
     const l = label(name, p.text, text);
     l.center.set(align, 1.2);

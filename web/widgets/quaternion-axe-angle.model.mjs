@@ -66,7 +66,7 @@ const model = {
       { key: 'demi', label: 'Demi-angle θ/2', kind: 'value', text: deg(state.theta / 2) },
       { key: 'cos', label: 'w = cos(θ/2)', kind: 'value', text: fr(s.q[0], 4, { fixed: true }) },
       { key: 'sin', label: 'sin(θ/2)', kind: 'value', text: fr(s.sinHalf, 4, { fixed: true }) },
-      { key: 'q', label: 'q = [cos(θ/2) ; sin(θ/2) n̂]', kind: 'value', text: quat(s.q) },
+      { key: 'q', label: 'q = [cos(θ/2)\u00a0; sin(θ/2) n̂]', kind: 'value', text: quat(s.q) },
       componentsTable('composantes', 'Les quatre composantes (les barres de la figure)', [['q', s.q]]),
       { key: 'norme', label: '‖q‖', kind: 'value', text: fr(core.quatNorm(s.q), 4, { fixed: true }) },
       {

@@ -45,7 +45,7 @@ export function circlePoint(/** @type {Core} */ core, /** @type {Float64Array} *
 /** @type {import('./types').Model<S, { q: Float64Array, minus: Float64Array, turned: number }>} */
 const model = {
   id: 'quaternion-negation-identite',
-  title: 'De 0° à 720° : q, −q et les deux quaternions identité',
+  title: 'De 0° à 720°\u00a0: q, −q et les deux quaternions identité',
   fields: {
     theta: { kind: 'range', label: 'θ, angle de la rotation', min: 0, max: 720, step: 1, default: 300, unit: 'deg' },
     axe: axisField('y'),
@@ -60,7 +60,6 @@ const model = {
     { id: 'tour', label: 'θ = 360°', patch: () => ({ theta: 360 }) },
     { id: 'deux-tours', label: 'θ = 720°', patch: () => ({ theta: 720 }) },
   ],
-  layout: 'wide',
 
   compute(state, core) {
     const s = solve(state, core);

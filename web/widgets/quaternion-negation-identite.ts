@@ -17,7 +17,7 @@ import { titleLines } from './view-titles';
 /** The camera, aimed left of the origin so that the diagrams fit on the right. */
 function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
   const narrow = w < 480;
-  const c = courseCamera(core, -30, 24, narrow ? 9.6 : 8.6, narrow ? [2.4, 0.3, 0] : [1.6, 0.2, 0]);
+  const c = courseCamera(core, -30, 24, narrow ? 9.6 : 8.6, narrow ? [2.2, 0.3, 0] : [1.6, 0.2, 0]);
   c.aspect = w / h;
   c.updateProjectionMatrix();
   return c;
@@ -68,13 +68,15 @@ function createView({ core, renderer, palette }: ViewContext): View<NegationStat
       const run = arc((t) => [...circlePoint(core, s.n, t * s.theta), 0], 96);
       live.add(
         quatCircle(run, [s.q[0], s.sinHalf], p, camera, {
-          ndc: narrow ? [0.3, 0.35] : [0.42, 0.38],
+          ndc: narrow ? [0.55, 0.05] : [0.42, 0.38],
           unit,
           height,
           title: 'le point de q',
+          short: narrow,
         }),
       );
-      live.add(quatBars(s.q, p, camera, { ndc: narrow ? [0.2, -0.55] : [0.5, -0.5], unit: unit * 0.8, height }));
+      // on a phone the components are in the table under the figure
+      if (!narrow) live.add(quatBars(s.q, p, camera, { ndc: [0.5, -0.5], unit: unit * 0.8, height }));
       renderer.render(scene, camera);
     },
     resize(w, h) {

@@ -94,7 +94,6 @@ const model = {
     { id: 'unitaire', label: 'Rendre q unitaire (‖q‖ = 1)', patch: () => ({ k: 1 }) },
     { id: 'diaporama', label: 'Essayer la formule du diaporama', patch: () => ({ inverse: 'diaporama', etape: 'retour' }) },
   ],
-  layout: 'wide',
 
   compute(state, core) {
     const s = solve(state, core);
@@ -106,11 +105,11 @@ const model = {
     return [
       componentsTable(
         'candidats',
-        'q, son conjugué, son inverse et la formule du diaporama',
+        'q, son conjugué q*, son inverse q⁻¹ = q*/‖q‖² et la formule du diaporama q*/‖q‖',
         [
           ['q', s.q],
           ['q*', s.conj],
-          ['q⁻¹ = q*/‖q‖²', s.inv],
+          ['q⁻¹', s.inv],
           ['q*/‖q‖', s.deck],
         ],
         state.inverse === 'conjugue' ? 1 : state.inverse === 'diaporama' ? 3 : 2,

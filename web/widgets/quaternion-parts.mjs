@@ -35,7 +35,7 @@ export function componentsTable(key, label, rows, active = 0) {
     key,
     label,
     kind: 'table',
-    head: ['quaternion', ...COMPONENTS],
+    head: ['nom', ...COMPONENTS],
     rows: rows.map(([name, q]) => [name, ...Array.from(q, (v) => fr(v, 4, { fixed: true }))]),
     active,
   };

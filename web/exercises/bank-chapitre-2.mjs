@@ -1307,6 +1307,134 @@ export const deplacementEntreOrientations = {
   },
 };
 
+// lesson 09 (quaternions): quaternion-axe-angle, quaternion-negation-identite, quaternion-norme-conjugue
+/** Rotation angles (degrees) of the lesson-09 exercises: none at 0°, 180° or 360°, where q, −q or the halves meet. */
+const L09_ANGLES = [40, 60, 100, 140, 160, 220, 260, 300];
+
+/** @type {Generator} */
+export const angleDUnQuaternion = {
+  id: 'angle-d-un-quaternion',
+  topic: 'quaternion-axe-angle',
+  chapter: 2,
+  title: 'Lire l’angle d’un quaternion unitaire',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const angle = core.quatAngle([1, 0, 0, 0], q);
+    const mistakes = [
+      { value: angle / 2, reason: 'demi-angle', message: 'C’est θ/2 : w = cos(θ/2), l’angle de la rotation est le double.' },
+    ];
+    // w < 0: 2·arccos(w) is the long way round, 360° − θ
+    if (q[0] < 0)
+      mistakes.push({
+        value: 2 * Math.PI - angle,
+        reason: 'signe',
+        message: 'w est négatif : 2 arccos(w) dépasse 180°, c’est le grand tour ; −q donne la même orientation avec w > 0.',
+      });
+    return {
+      statement: `Le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ décrit une rotation autour d’un axe. De quel angle $\\theta$, entre $0°$ et $180°$, fait-elle tourner l’objet ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 180°',
+      answer: txtDeg(core.degrees(angle)),
+      hints: [
+        '$w = \\cos(\\theta/2)$ : la partie scalaire donne le demi-angle.',
+        'Si $w < 0$, prenez $-\\mathbf{q}$, qui décrit la même orientation : $\\theta = 2\\arccos\\lvert w \\rvert$.',
+      ],
+      solution: `$\\lvert w \\rvert = ${num(Math.abs(q[0]))}$, donc $\\theta/2 = \\arccos ${num(Math.abs(q[0]))} = ${deg(core.degrees(angle / 2))}$ et $\\theta = ${deg(core.degrees(angle))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 3)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const opposeDUnQuaternion = {
+  id: 'oppose-d-un-quaternion',
+  topic: 'quaternion-negation-identite',
+  chapter: 2,
+  title: 'L’angle du quaternion opposé',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const minus = core.quatNegate(q);
+    const expected = core.radians(t + 360);
+    const mistakes = [
+      { value: core.radians(t), reason: 'signe', message: 'Cet angle donne q lui-même : −q est la rotation d’un tour de plus.' },
+      {
+        value: core.radians(t + 180),
+        reason: 'demi-angle',
+        message: 'Vous avez ajouté 180° à θ : c’est au demi-angle θ/2 qu’il faut ajouter 180°, donc 360° à θ.',
+      },
+    ];
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q)}$ est celui de la rotation de $${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$. Son opposé est $-\\mathbf{q} = ${quat(minus)}$. Quel angle $\\theta'$, entre $0°$ et $720°$, donne $-\\mathbf{q}$ par une rotation autour du **même** axe $\\hat{\\mathbf{n}}$ ?`,
+      expected,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 720°',
+      answer: txtDeg(t + 360),
+      hints: [
+        '$\\cos(\\theta/2 + 180°) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180°) = -\\sin(\\theta/2)$.',
+        'Ajouter 180° au demi-angle, c’est ajouter 360° à l’angle.',
+      ],
+      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ \\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + 180°$, donc $\\theta' = ${deg(t, 0)} + 360° = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(expected)} rad`],
+        rejected: [txtDeg(t + 363)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const normaliserUnQuaternion = {
+  id: 'normaliser-un-quaternion',
+  topic: 'quaternion-norme-conjugue',
+  chapter: 2,
+  title: 'Norme d’un quaternion et quaternion unitaire',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = g.shuffle(g.pick(NON_UNIT)).map((x) => x * g.sign());
+    const n = core.quatNorm(q);
+    const unit = core.quatNormalize(q);
+    // q/‖q‖², the conjugate of the conjugate's inverse
+    const bySquare = core.quatInverse(core.quatConjugate(q));
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$) n’est pas unitaire. Donnez le quaternion unitaire $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert$ qui a la même direction.`,
+      expected: Array.from(unit),
+      options: { tol: 0.005, quaternion: true },
+      format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
+      answer: txtTuple(unit),
+      hints: [
+        '$\\lVert\\mathbf{q}\\rVert = \\sqrt{w^2 + x^2 + y^2 + z^2}$.',
+        `Ici $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$.`,
+      ],
+      solution: `$\\lVert\\mathbf{q}\\rVert = \\sqrt{${num(core.quatDot(q, q), 0)}} = ${num(n, 0)}$, donc $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert = ${tuple(unit)}$, de norme 1.`,
+      mistakes: [
+        { value: Array.from(bySquare), reason: 'norme', message: 'Vous avez divisé par ‖q‖² : pour normaliser, on divise par ‖q‖.' },
+      ],
+      checks: {
+        accepted: [txtTuple(unit, 3)],
+        rejected: [txtTuple(q)],
+        mistakes: [{ text: txtTuple(bySquare), reason: 'norme' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1336,4 +1464,7 @@ export const CHAPITRE_2 = [
   aliasEulerChoix,
   directionOuOrientation,
   deplacementEntreOrientations,
+  angleDUnQuaternion,
+  opposeDUnQuaternion,
+  normaliserUnQuaternion,
 ];

@@ -25,6 +25,8 @@ import eulerAvantages from './euler-avantages.model.mjs';
 import aliasEuler from './alias-euler.model.mjs';
 import orientationDirection from './orientation-direction.model.mjs';
 import deplacementAngulaire from './deplacement-angulaire.model.mjs';
+import quaternionProduit from './quaternion-produit.model.mjs';
+import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -51,6 +53,8 @@ export const REGISTRY = [
   { id: 'alias-euler', model: aliasEuler, load: () => import('./alias-euler') },
   { id: 'orientation-direction', model: orientationDirection, load: () => import('./orientation-direction') },
   { id: 'deplacement-angulaire', model: deplacementAngulaire, load: () => import('./deplacement-angulaire') },
+  { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
+  { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -1,0 +1,102 @@
+// quaternion-rotation-vecteur: the vector v (grey), v₁ after a (dashed), v′ after b (solid), the
+// arcs its tip follows under a then b, a bead at the step t, the axes of a and b as thin lines
+// through the origin, and the result of the other order a·b (dotted): the single product b·a
+// lands on v′, a·b elsewhere. The course's left-handed frame (y up, z forward) through `at`;
+// every vector from the core.
+import { type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { solve, tipArc } from './quaternion-rotation-vecteur.model.mjs';
+import type { S as SandwichState } from './quaternion-rotation-vecteur.model.mjs';
+import { arrow, at, axes, courseCamera, disposeScene, grid, lights, type Palette } from './scene';
+import { coursePoints, dashed, dot, Layer, nameAt, narrowGrow, path } from './spheres';
+import { titleLines } from './view-titles';
+import type { View, ViewContext, WidgetModule } from './types';
+
+/** The length of the lines drawn along the axes of a and b (course units). */
+const AXIS = 2.2;
+
+function createView({ core, renderer, palette }: ViewContext): View<SandwichState> {
+  let p: Palette = palette;
+  let camera: PerspectiveCamera = courseCamera(core, -30, 25, 7.2, [0, 0.4, 0]);
+  const scene = new Scene();
+  const fixed = new Layer();
+  const live = new Layer();
+  scene.add(fixed, live);
+  lights(scene);
+  let width = 2;
+  let height = 1;
+  let small = 1;
+
+  const build = () => {
+    fixed.reset();
+    fixed.add(grid(p), axes(p, 2));
+    const lines =
+      width < 480
+        ? ['main gauche, y en haut', 'v → v₁ par a, → v′ par b', 'pointillé : a·b']
+        : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (b·a) p (b·a)⁻¹ ; pointillé : a·b'];
+    titleLines(fixed, lines, p.text, camera, height, false);
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: SandwichState) {
+      const s = solve(state, core);
+      live.reset();
+      const weight = { weight: p.weight };
+      const grow = (1 + (p.weight - 1) * 0.3) * small;
+      // the axes of a and b: thin lines through the origin, named at their ends
+      for (const [aa, name] of [
+        [state.a, 'n̂a'],
+        [state.b, 'n̂b'],
+      ] as const) {
+        const n = core.quatToAxisAngle(core.quatFromAxisAngle(new Float64Array(aa.slice(0, 3)), 1));
+        const end = at(n).multiplyScalar(AXIS);
+        live.add(dashed(end.clone().negate(), end, p.muted, 0.01 * p.weight, 0.1));
+        nameAt(live, name, p.muted, end, grow, 0.25);
+      }
+      if (!s.zero) {
+        const vec = (q: ArrayLike<number>) => [q[1], q[2], q[3]];
+        live.add(arrow(s.v, 1, p.muted, 'v', p.text, weight));
+        live.add(arrow(vec(s.p1), 1, p.accent, 'v₁', p.text, { ...weight, dash: 'dashed' }));
+        live.add(arrow(vec(s.other), 1, p.muted, 'a·b', p.text, { ...weight, dash: 'dotted' }));
+        live.add(arrow(vec(s.p2), 1, p.accent2, 'v′', p.text, { ...weight, weight: 1.6 * p.weight }));
+        const thick = 0.022 * p.weight;
+        live.add(path(coursePoints(tipArc(state, core, true)), p.accent, thick));
+        live.add(path(coursePoints(tipArc(state, core, false)), p.accent2, thick));
+        live.add(dot(at(s.now), p.text, 0.07 * grow));
+      } else {
+        live.add(dot(new Vector3(), p.text, 0.07 * grow));
+      }
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+      small = narrowGrow(w);
+      const next = courseCamera(core, -30, 25, w < 480 ? 7.8 : 7.2, [0, w < 480 ? 0.8 : 0.4, 0]);
+      next.aspect = w / h;
+      next.updateProjectionMatrix();
+      camera = next;
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule<SandwichState> = {
+  createView,
+  drag(host, e) {
+    // a finger scrolls the page; a mouse or a pen drags the step t
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    const t = Math.max(0, Math.min(2, host.state.t + e.dx / 200));
+    return { t: Math.round(t * 100) / 100 };
+  },
+};
+
+export default widget;

@@ -1307,6 +1307,93 @@ export const deplacementEntreOrientations = {
   },
 };
 
+// quaternion-produit and quaternion-rotation-vecteur (lesson 10): « a puis b » is the single
+// product b·a, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (b·a) p (b·a)⁻¹.
+
+/** Two rotations of the frame's axes that do not commute, with their TeX (lesson 10). */
+function twoTurns(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  const [i, j] = g.shuffle([0, 1, 2]);
+  const ta = g.pick([90, -90, 60, 120]);
+  const tb = g.pick([90, -90, 45, 180]);
+  return {
+    a: core.quatFromAxisAngle(AXES[i].n, core.radians(ta)),
+    b: core.quatFromAxisAngle(AXES[j].n, core.radians(tb)),
+    texA: `${deg(ta, 0)}\\text{ autour de }${AXES[i].tex}`,
+    texB: `${deg(tb, 0)}\\text{ autour de }${AXES[j].tex}`,
+  };
+}
+
+/** @type {Generator} */
+export const produitAPuisB = {
+  id: 'produit-a-puis-b',
+  topic: 'quaternion-produit',
+  chapter: 2,
+  title: 'Le quaternion de « a puis b »',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { a, b, texA, texB } = twoTurns(g, core);
+    const ba = core.quatMultiply(b, a);
+    const ab = core.quatMultiply(a, b);
+    return {
+      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b)}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
+      expected: ba,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z] ou [w (x y z)]',
+      answer: txtQuat(ba),
+      hints: [
+        'Avec $\\mathbf{p}\' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.',
+        '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
+      ],
+      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
+      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est a·b, qui applique b d’abord : « a puis b » est b·a.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const vecteurAPuisB = {
+  id: 'vecteur-a-puis-b',
+  topic: 'quaternion-rotation-vecteur',
+  chapter: 2,
+  title: 'Un vecteur tourné par a, puis par b',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const { a, b, texA, texB } = twoTurns(g, core);
+    const ba = core.quatMultiply(b, a);
+    const ab = core.quatMultiply(a, b);
+    // a vector that moves, and that the two orders send to different places
+    const near = (/** @type {ArrayLike<number>} */ p, /** @type {ArrayLike<number>} */ q) => Array.from(p).every((x, i) => Math.abs(x - q[i]) < 0.1);
+    let v = [0, 0, 0];
+    do v = [g.int(-2, 2), g.int(-2, 2), g.int(-2, 2)];
+    while (near(core.quatRotateVector(ba, v), core.quatRotateVector(ab, v)) || near(core.quatRotateVector(ba, v), v));
+    const w = core.quatRotateVector(ba, v);
+    const other = core.quatRotateVector(ab, v);
+    const first = core.quatRotateVector(a, v);
+    return {
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis par $\\mathbf{b} = ${quat(b)}$ ($${texB}$). Donnez le vecteur obtenu.`,
+      expected: Array.from(w),
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(w),
+      hints: [
+        `D’abord $\\mathbf{a}\\,[0\\ \\mathbf{v}]\\,\\mathbf{a}^{-1} = [0\\ ${tuple(first)}]$.`,
+        'Puis $\\mathbf{b}$ sur ce résultat ; ou d’un coup, avec le produit $\\mathbf{b}\\,\\mathbf{a}$.',
+      ],
+      solution: `$\\mathbf{a}$ envoie $\\mathbf{v}$ en $${tuple(first)}$, puis $\\mathbf{b}$ en $${tuple(w)}$ : c’est $(\\mathbf{b}\\,\\mathbf{a})\\,[0\\ \\mathbf{v}]\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$, avec $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
+      mistakes: [{ value: Array.from(other), reason: 'ordre', message: 'C’est b d’abord, puis a : le produit a·b. « a puis b » est b·a.' }],
+      checks: {
+        accepted: [txtTuple(w, 3)],
+        rejected: [txtTuple(v, 0)],
+        mistakes: [{ text: txtTuple(other), reason: 'ordre' }],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1336,4 +1423,6 @@ export const CHAPITRE_2 = [
   aliasEulerChoix,
   directionOuOrientation,
   deplacementEntreOrientations,
+  produitAPuisB,
+  vecteurAPuisB,
 ];

@@ -117,6 +117,7 @@ export const PAGES = [
   '/chapitre-2/matrices/',
   '/chapitre-2/blocage-cardan/',
   '/chapitre-2/interpolation-euler/',
+  '/chapitre-2/produit-quaternions/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

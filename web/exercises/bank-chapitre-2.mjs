@@ -1308,7 +1308,7 @@ export const deplacementEntreOrientations = {
 };
 
 // quaternion-produit and quaternion-rotation-vecteur (lesson 10): « a puis b » is the single
-// product b·a, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (b·a) p (b·a)⁻¹.
+// product ba, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (ba) p (ba)⁻¹.
 
 /** Two rotations of the frame's axes that do not commute, with their TeX (lesson 10). */
 function twoTurns(/** @type {Rng} */ g, /** @type {Core} */ core) {
@@ -1346,7 +1346,7 @@ export const produitAPuisB = {
         '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
       ],
       solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
-      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est a·b, qui applique b d’abord : « a puis b » est b·a.' }],
+      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est ab, qui applique b d’abord : « a puis b » est ba.' }],
       compare: eulerView(core),
       checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
     };
@@ -1384,7 +1384,7 @@ export const vecteurAPuisB = {
         'Puis $\\mathbf{b}$ sur ce résultat ; ou d’un coup, avec le produit $\\mathbf{b}\\,\\mathbf{a}$.',
       ],
       solution: `$\\mathbf{a}$ envoie $\\mathbf{v}$ en $${tuple(first)}$, puis $\\mathbf{b}$ en $${tuple(w)}$ : c’est $(\\mathbf{b}\\,\\mathbf{a})\\,[0\\ \\mathbf{v}]\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$, avec $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
-      mistakes: [{ value: Array.from(other), reason: 'ordre', message: 'C’est b d’abord, puis a : le produit a·b. « a puis b » est b·a.' }],
+      mistakes: [{ value: Array.from(other), reason: 'ordre', message: 'C’est b d’abord, puis a : le produit ab. « a puis b » est ba.' }],
       checks: {
         accepted: [txtTuple(w, 3)],
         rejected: [txtTuple(v, 0)],

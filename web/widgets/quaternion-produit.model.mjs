@@ -1,8 +1,8 @@
 // @ts-check
 // quaternion-produit: two quaternions a and b (an axis, an angle and a norm each), the products
-// a·b and b·a applied to two copies of the plane (they differ), associativity (ab)c = a(bc)
+// ab and ba applied to two copies of the plane (they differ), associativity (ab)c = a(bc)
 // with a third quaternion c typed as an axis and an angle, and ‖ab‖ = ‖a‖‖b‖. The course's
-// order: p′ = q p q⁻¹, so a·b applies b first, then a, about the world's axes. All from the core.
+// order: p′ = q p q⁻¹, so ab applies b first, then a, about the world's axes. All from the core.
 import { fr, frDeg } from '../format.mjs';
 import { planeSvg } from './plane.mjs';
 import { agree, angleField, axisField, num4, quat4, rotation, scaled } from './quaternion-products.mjs';
@@ -16,8 +16,8 @@ const norm = (/** @type {string} */ label) =>
   /** @type {import('./fields.mjs').RangeField} */ ({ kind: 'range', label, min: 0.5, max: 2, step: 0.1, default: 1, unit: '' });
 
 /**
- * a, b, c, the products a·b and b·a, (ab)c and a(bc), the norms, and the angle between the
- * orientations of a·b and b·a (0° when they commute).
+ * a, b, c, the products ab and ba, (ab)c and a(bc), the norms, and the angle between the
+ * orientations of ab and ba (0° when they commute).
  * @param {S} state
  * @param {Core} core
  */
@@ -47,7 +47,7 @@ export function solve(state, core) {
 /** @type {import('./types').Model<S, { a: Float64Array, b: Float64Array, ab: Float64Array, ba: Float64Array, abc1: Float64Array, abc2: Float64Array, normAb: number, gap: number }>} */
 const model = {
   id: 'quaternion-produit',
-  title: 'Le produit de deux quaternions\u00a0: a·b et b·a',
+  title: 'Le produit de deux quaternions\u00a0: ab et ba',
   fields: {
     axeA: axisField('Axe de a', 'y'),
     ta: angleField('θ, angle de a', 90),
@@ -79,24 +79,24 @@ const model = {
     return [
       { key: 'a', label: 'a', kind: 'value', text: quat4(s.a) },
       { key: 'b', label: 'b', kind: 'value', text: quat4(s.b) },
-      { key: 'ab', label: 'a·b (b d’abord, puis a, autour des axes du monde)', kind: 'value', text: quat4(s.ab) },
-      { key: 'ba', label: 'b·a (a d’abord, puis b, autour des axes du monde)', kind: 'value', text: quat4(s.ba) },
+      { key: 'ab', label: 'ab (b d’abord, puis a, autour des axes du monde)', kind: 'value', text: quat4(s.ab) },
+      { key: 'ba', label: 'ba (a d’abord, puis b, autour des axes du monde)', kind: 'value', text: quat4(s.ba) },
       {
         key: 'ecart',
-        label: 'Rotation qui sépare les orientations de a·b et de b·a',
+        label: 'Rotation qui sépare les orientations de ab et de ba',
         kind: 'value',
-        text: commute ? '0,00°\u00a0: ici a·b et b·a donnent la même orientation' : `${fr(core.degrees(s.gap), 2, { fixed: true })}°\u00a0: a·b ≠ b·a`,
+        text: commute ? '0,00°\u00a0: ici ab et ba donnent la même orientation' : `${fr(core.degrees(s.gap), 2, { fixed: true })}°\u00a0: ab ≠ ba`,
       },
-      { key: 'abc1', label: '(a·b)·c', kind: 'value', text: quat4(s.abc1) },
+      { key: 'abc1', label: '(ab)c', kind: 'value', text: quat4(s.abc1) },
       {
         key: 'abc2',
-        label: 'a·(b·c)',
+        label: 'a(bc)',
         kind: 'value',
-        text: `${quat4(s.abc2)}${assoc ? '\u00a0: égal à (a·b)·c' : '\u00a0: différent de (a·b)·c'}`,
+        text: `${quat4(s.abc2)}${assoc ? '\u00a0: égal à (ab)c' : '\u00a0: différent de (ab)c'}`,
         flag: assoc ? '' : 'faux',
       },
       { key: 'normes', label: '‖a‖ × ‖b‖', kind: 'value', text: `${num4(s.normA)} × ${num4(s.normB)} = ${num4(s.normA * s.normB)}` },
-      { key: 'normAb', label: '‖a·b‖', kind: 'value', text: num4(s.normAb) },
+      { key: 'normAb', label: '‖ab‖', kind: 'value', text: num4(s.normAb) },
     ];
   },
 
@@ -104,7 +104,7 @@ const model = {
     const s = solve(state, core);
     const same = s.gap < 1e-9;
     return (
-      `Repère main gauche, y vers le haut, z vers l’avant. À gauche, l’avion tourné par a·b (b d’abord, puis a)\u00a0; à droite, par b·a (a d’abord, puis b)\u00a0; ` +
+      `Repère main gauche, y vers le haut, z vers l’avant. À gauche, l’avion tourné par ab (b d’abord, puis a)\u00a0; à droite, par ba (a d’abord, puis b)\u00a0; ` +
       `en transparence, l’orientation de référence. a\u00a0: ${frDeg(state.ta, 0)} autour de ${state.axeA}\u00a0; b\u00a0: ${frDeg(state.tb, 0)} autour de ${state.axeB}. ` +
       (same ? 'Les deux avions ont la même orientation.' : `Les deux orientations diffèrent d’une rotation de ${frDeg(core.degrees(s.gap), 1)}.`)
     );
@@ -114,8 +114,8 @@ const model = {
     const s = solve(state, core);
     let body = '';
     for (const [q, cx, name] of /** @type {const} */ ([
-      [s.ab, 100, 'a·b\u00a0: b puis a'],
-      [s.ba, 300, 'b·a\u00a0: a puis b'],
+      [s.ab, 100, 'ab\u00a0: b puis a'],
+      [s.ba, 300, 'ba\u00a0: a puis b'],
     ])) {
       const project = view3d(core, { scale: 42, cx, cy: 150 });
       body += axes3d(project, 1.6);
@@ -123,7 +123,7 @@ const model = {
       body += text([cx - 60, 30], name);
     }
     body += text([12, 292], 'Repère main gauche, y vers le haut, z vers l’avant');
-    return svgDocument(400, 300, 'L’avion tourné par a·b à gauche et par b·a à droite', body);
+    return svgDocument(400, 300, 'L’avion tourné par ab à gauche et par ba à droite', body);
   },
 };
 

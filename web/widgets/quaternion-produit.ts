@@ -1,5 +1,5 @@
 // quaternion-produit: two views side by side (stacked on a narrow stage), seen from the same
-// camera. Left, the plane turned by a·b; right, by b·a; the reference orientation as a ghost in
+// camera. Left, the plane turned by ab; right, by ba; the reference orientation as a ghost in
 // both. The course's left-handed frame (y up, z forward) through `at`; orientations from the
 // core (a non-unit product turns the plane as its normalized quaternion does: q p q⁻¹ does not
 // see the norm).
@@ -39,8 +39,8 @@ function createView({ core, renderer, palette }: ViewContext): View<ProductState
       body.add(axes(p, 1.5, ['x′', 'y′', 'z′']));
     }
     const titles = (layer: Layer, lines: string[]) => titleLines(layer, lines, p.text, camera, partHeight);
-    titles(fixed.left, stacked ? ['a·b : b puis a', 'main gauche, y en haut'] : ['a·b', 'b d’abord, puis a (axes du monde)', 'main gauche, y vers le haut']);
-    titles(fixed.right, stacked ? ['b·a : a puis b', 'transparent : référence'] : ['b·a', 'a d’abord, puis b (axes du monde)', 'en transparence : la référence']);
+    titles(fixed.left, stacked ? ['ab : b puis a', 'main gauche, y en haut'] : ['ab', 'b d’abord, puis a (axes du monde)', 'main gauche, y vers le haut']);
+    titles(fixed.right, stacked ? ['ba : a puis b', 'transparent : référence'] : ['ba', 'a d’abord, puis b (axes du monde)', 'en transparence : la référence']);
     renderer.setClearColor(p.bg);
   };
   build();

@@ -1,7 +1,7 @@
 // @ts-check
 // quaternion-rotation-vecteur: a vector v turned by p′ = q p q⁻¹ (p = [0 v]), first by a, then by
-// b; the single product b·a gives the same vector in one sandwich (the course's order: a·b
-// applies b first), a·b gives another. The step t from 0 to 2 plays a (0 → 1) then b (1 → 2).
+// b; the single product ba gives the same vector in one sandwich (the course's order: ab
+// applies b first), ab gives another. The step t from 0 to 2 plays a (0 → 1) then b (1 → 2).
 // Every number from the core.
 import { arc, axes3d, line, svgDocument, text, view3d } from './svg.mjs';
 import { flatPolyline } from './orientations.mjs';
@@ -24,8 +24,8 @@ const vec = (/** @type {ArrayLike<number>} */ q) => new Float64Array([q[1], q[2]
 const part = (core, aa, f = 1) => rotation(core, aa.slice(0, 3), f * aa[3]);
 
 /**
- * a, b, the steps v → v₁ = a p a⁻¹ → v′ = b p₁ b⁻¹, the single products b·a and a·b and what
- * each does to v, the check v · M(b·a), and the vector at the step t.
+ * a, b, the steps v → v₁ = a p a⁻¹ → v′ = b p₁ b⁻¹, the single products ba and ab and what
+ * each does to v, the check v · M(ba), and the vector at the step t.
  * @param {S} state
  * @param {Core} core
  */
@@ -84,7 +84,7 @@ const model = {
       id: 'jouer',
       label: 'Jouer a puis b (t de 0 à 2)',
       timeline: [{ ms: 4000, state: { t: [0, 2] }, steps: [0, 0.5, 1, 1.5, 2] }],
-      done: () => 'a puis b appliqués\u00a0: le vecteur est en v′ = (b·a) p (b·a)⁻¹.',
+      done: () => 'a puis b appliqués\u00a0: le vecteur est en v′ = (ba) p (ba)⁻¹.',
     },
   ],
   layout: 'wide',
@@ -104,21 +104,21 @@ const model = {
       { key: 'p', label: 'p = [0 v]', kind: 'value', text: quat4([0, ...s.v]) },
       { key: 'p1', label: 'p₁ = a p a⁻¹ (v tourné par a)', kind: 'value', text: quat4(s.p1) },
       { key: 'p2', label: 'p₂ = b p₁ b⁻¹ (puis par b)', kind: 'value', text: quat4(s.p2) },
-      { key: 'ba', label: 'b·a, le produit de «\u00a0a puis b\u00a0»', kind: 'value', text: quat4(s.ba) },
+      { key: 'ba', label: 'ba, le produit de «\u00a0a puis b\u00a0»', kind: 'value', text: quat4(s.ba) },
       {
         key: 'single',
-        label: '(b·a) p (b·a)⁻¹, en un seul produit',
+        label: '(ba) p (ba)⁻¹, en un seul produit',
         kind: 'value',
         text: `${quat4(s.single)}${same ? '\u00a0: égal à p₂' : '\u00a0: différent de p₂'}`,
         flag: same ? '' : 'faux',
       },
       {
         key: 'other',
-        label: '(a·b) p (a·b)⁻¹, l’autre ordre',
+        label: '(ab) p (ab)⁻¹, l’autre ordre',
         kind: 'value',
         text: `${quat4(s.other)}${differs ? '\u00a0: un autre vecteur' : '\u00a0: ici le même (a et b commutent)'}`,
       },
-      { key: 'matrice', label: 'Vérification\u00a0: v · M(b·a)', kind: 'value', text: tuple4(s.byMatrix) },
+      { key: 'matrice', label: 'Vérification\u00a0: v · M(ba)', kind: 'value', text: tuple4(s.byMatrix) },
       { key: 'now', label: 'Le vecteur à l’étape t', kind: 'value', text: tuple4(s.now) },
     ];
   },
@@ -127,7 +127,7 @@ const model = {
     const s = solve(state, core);
     return (
       `Repère main gauche, y vers le haut, z vers l’avant. Le vecteur v ${tuple4(s.v)} tourné par a devient v₁ ${tuple4(vec(s.p1))}, ` +
-      `puis par b, v′ ${tuple4(vec(s.p2))}\u00a0; les arcs suivent sa pointe. En pointillé, le résultat de a·b, l’autre ordre\u00a0: ${tuple4(vec(s.other))}.`
+      `puis par b, v′ ${tuple4(vec(s.p2))}\u00a0; les arcs suivent sa pointe. En pointillé, le résultat de ab, l’autre ordre\u00a0: ${tuple4(vec(s.other))}.`
     );
   },
 
@@ -142,14 +142,14 @@ const model = {
         [s.v, 'v', 'radius'],
         [vec(s.p1), 'v₁', 'radius'],
         [vec(s.p2), 'v′', 'radius'],
-        [vec(s.other), 'a·b', 'arc'],
+        [vec(s.other), 'ab', 'arc'],
       ])) {
         const tip = project(w);
         body += line(o, tip, cls) + text([tip[0] + 6, tip[1] - 6], name);
       }
     }
     body += text([12, 312], 'Repère main gauche, y vers le haut, z vers l’avant');
-    return svgDocument(340, 320, 'Le vecteur v tourné par a puis par b, et par le produit a·b', body);
+    return svgDocument(340, 320, 'Le vecteur v tourné par a puis par b, et par le produit ab', body);
   },
 };
 

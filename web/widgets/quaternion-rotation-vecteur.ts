@@ -1,7 +1,7 @@
 // quaternion-rotation-vecteur: the vector v (grey), v₁ after a (dashed), v′ after b (solid), the
 // arcs its tip follows under a then b, a bead at the step t, the axes of a and b as thin lines
-// through the origin, and the result of the other order a·b (dotted): the single product b·a
-// lands on v′, a·b elsewhere. The course's left-handed frame (y up, z forward) through `at`;
+// through the origin, and the result of the other order ab (dotted): the single product ba
+// lands on v′, ab elsewhere. The course's left-handed frame (y up, z forward) through `at`;
 // every vector from the core.
 import { type PerspectiveCamera, Scene, Vector3 } from 'three';
 import { solve, tipArc } from './quaternion-rotation-vecteur.model.mjs';
@@ -31,8 +31,8 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
     fixed.add(grid(p), axes(p, 2));
     const lines =
       width < 480
-        ? ['main gauche, y en haut', 'v → v₁ par a, → v′ par b', 'pointillé : a·b']
-        : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (b·a) p (b·a)⁻¹ ; pointillé : a·b'];
+        ? ['main gauche, y en haut', 'v → v₁ par a, → v′ par b', 'pointillé : ab']
+        : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (ba) p (ba)⁻¹ ; pointillé : ab'];
     titleLines(fixed, lines, p.text, camera, height, false);
     renderer.setClearColor(p.bg);
   };
@@ -58,7 +58,7 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
         const vec = (q: ArrayLike<number>) => [q[1], q[2], q[3]];
         live.add(arrow(s.v, 1, p.muted, 'v', p.text, weight));
         live.add(arrow(vec(s.p1), 1, p.accent, 'v₁', p.text, { ...weight, dash: 'dashed' }));
-        live.add(arrow(vec(s.other), 1, p.muted, 'a·b', p.text, { ...weight, dash: 'dotted' }));
+        live.add(arrow(vec(s.other), 1, p.muted, 'ab', p.text, { ...weight, dash: 'dotted' }));
         live.add(arrow(vec(s.p2), 1, p.accent2, 'v′', p.text, { ...weight, weight: 1.6 * p.weight }));
         const thick = 0.022 * p.weight;
         live.add(path(coursePoints(tipArc(state, core, true)), p.accent, thick));

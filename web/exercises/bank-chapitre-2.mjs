@@ -1342,7 +1342,7 @@ export const produitAPuisB = {
       format: '[w ; x ; y ; z] ou [w (x y z)]',
       answer: txtQuat(ba),
       hints: [
-        'Avec $\\mathbf{p}\' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.',
+        "Avec $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.",
         '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
       ],
       solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
@@ -1366,7 +1366,8 @@ export const vecteurAPuisB = {
     const ba = core.quatMultiply(b, a);
     const ab = core.quatMultiply(a, b);
     // a vector that moves, and that the two orders send to different places
-    const near = (/** @type {ArrayLike<number>} */ p, /** @type {ArrayLike<number>} */ q) => Array.from(p).every((x, i) => Math.abs(x - q[i]) < 0.1);
+    const near = (/** @type {ArrayLike<number>} */ p, /** @type {ArrayLike<number>} */ q) =>
+      Array.from(p).every((x, i) => Math.abs(x - q[i]) < 0.1);
     let v = [0, 0, 0];
     do v = [g.int(-2, 2), g.int(-2, 2), g.int(-2, 2)];
     while (near(core.quatRotateVector(ba, v), core.quatRotateVector(ab, v)) || near(core.quatRotateVector(ba, v), v));

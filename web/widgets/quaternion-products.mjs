@@ -26,7 +26,15 @@ export function axisField(/** @type {string} */ label, /** @type {AxisName} */ d
 
 /** A range field of an angle in degrees, −180° to 180°. */
 export function angleField(/** @type {string} */ label, /** @type {number} */ def) {
-  return /** @type {import('./fields.mjs').RangeField} */ ({ kind: 'range', label, min: -180, max: 180, step: 1, default: def, unit: 'deg' });
+  return /** @type {import('./fields.mjs').RangeField} */ ({
+    kind: 'range',
+    label,
+    min: -180,
+    max: 180,
+    step: 1,
+    default: def,
+    unit: 'deg',
+  });
 }
 
 /**

@@ -85,7 +85,9 @@ const model = {
         key: 'ecart',
         label: 'Rotation qui sépare les orientations de ab et de ba',
         kind: 'value',
-        text: commute ? '0,00°\u00a0: ici ab et ba donnent la même orientation' : `${fr(core.degrees(s.gap), 2, { fixed: true })}°\u00a0: ab ≠ ba`,
+        text: commute
+          ? '0,00°\u00a0: ici ab et ba donnent la même orientation'
+          : `${fr(core.degrees(s.gap), 2, { fixed: true })}°\u00a0: ab ≠ ba`,
       },
       { key: 'abc1', label: '(ab)c', kind: 'value', text: quat4(s.abc1) },
       {
@@ -106,7 +108,9 @@ const model = {
     return (
       `Repère main gauche, y vers le haut, z vers l’avant. À gauche, l’avion tourné par ab (b d’abord, puis a)\u00a0; à droite, par ba (a d’abord, puis b)\u00a0; ` +
       `en transparence, l’orientation de référence. a\u00a0: ${frDeg(state.ta, 0)} autour de ${state.axeA}\u00a0; b\u00a0: ${frDeg(state.tb, 0)} autour de ${state.axeB}. ` +
-      (same ? 'Les deux avions ont la même orientation.' : `Les deux orientations diffèrent d’une rotation de ${frDeg(core.degrees(s.gap), 1)}.`)
+      (same
+        ? 'Les deux avions ont la même orientation.'
+        : `Les deux orientations diffèrent d’une rotation de ${frDeg(core.degrees(s.gap), 1)}.`)
     );
   },
 

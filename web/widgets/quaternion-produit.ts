@@ -24,6 +24,7 @@ function createView({ core, renderer, palette }: ViewContext): View<ProductState
   let size = { w: 2, h: 1 };
   let stacked = false;
   let partHeight = 1;
+  let partWidth = 2;
   let bodies = { ab: new Group(), ba: new Group() };
 
   const build = () => {
@@ -39,8 +40,10 @@ function createView({ core, renderer, palette }: ViewContext): View<ProductState
       body.add(axes(p, 1.5, ['x′', 'y′', 'z′']));
     }
     const titles = (layer: Layer, lines: string[]) => titleLines(layer, lines, p.text, camera, partHeight);
-    titles(fixed.left, stacked ? ['ab : b puis a', 'main gauche, y en haut'] : ['ab', 'b d’abord, puis a (axes du monde)', 'main gauche, y vers le haut']);
-    titles(fixed.right, stacked ? ['ba : a puis b', 'transparent : référence'] : ['ba', 'a d’abord, puis b (axes du monde)', 'en transparence : la référence']);
+    // a part narrower than a phone's half keeps short lines, each inside its own half
+    const narrow = partWidth < 340;
+    titles(fixed.left, narrow ? ['ab : b puis a'] : ['ab', 'b d’abord, puis a (axes du monde)', 'main gauche, y vers le haut']);
+    titles(fixed.right, narrow ? ['ba : a puis b'] : ['ba', 'a d’abord, puis b (axes du monde)', 'en transparence : la référence']);
     renderer.setClearColor(p.bg);
   };
   build();
@@ -57,6 +60,7 @@ function createView({ core, renderer, palette }: ViewContext): View<ProductState
       stacked = w / h < 1.3;
       const [pw, ph] = stacked ? [w, h / 2] : [w / 2, h];
       partHeight = ph;
+      partWidth = pw;
       const next = courseCamera(core, -35, 22, stacked ? 7.4 : pw / ph < 0.75 ? 11.5 : 9, stacked ? [-1.6, 0.9, 0] : [0, 0.8, 0]);
       next.aspect = pw / ph;
       next.updateProjectionMatrix();

@@ -72,7 +72,7 @@ const model = {
   title: 'Tourner un vecteur\u00a0: p′ = q p q⁻¹',
   fields: {
     vx: coord('x de v', 0),
-    vy: coord('y de v', 0),
+    vy: coord('y de v', 1),
     vz: coord('z de v', 1),
     a: { kind: 'axis-angle', label: 'a, la première rotation (axe et angle)', default: [0, 1, 0, 90] },
     b: { kind: 'axis-angle', label: 'b, la seconde rotation (axe et angle)', default: [0, 0, 1, 90] },
@@ -137,7 +137,8 @@ const model = {
     const o = project([0, 0, 0]);
     let body = axes3d(project, 1.7);
     if (!s.zero) {
-      body += flatPolyline(project, tipArc(state, core, true, 24), 'trail') + flatPolyline(project, tipArc(state, core, false, 24), 'trail');
+      body +=
+        flatPolyline(project, tipArc(state, core, true, 24), 'trail') + flatPolyline(project, tipArc(state, core, false, 24), 'trail');
       for (const [w, name, cls] of /** @type {const} */ ([
         [s.v, 'v', 'radius'],
         [vec(s.p1), 'v₁', 'radius'],

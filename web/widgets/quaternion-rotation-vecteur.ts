@@ -12,7 +12,7 @@ import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
 
 /** The length of the lines drawn along the axes of a and b (course units). */
-const AXIS = 2.2;
+const AXIS = 2.3;
 
 function createView({ core, renderer, palette }: ViewContext): View<SandwichState> {
   let p: Palette = palette;
@@ -31,7 +31,7 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
     fixed.add(grid(p), axes(p, 2));
     const lines =
       width < 480
-        ? ['main gauche, y en haut', 'v → v₁ par a, → v′ par b', 'pointillé : ab']
+        ? ['main gauche, y en haut', 'v → v₁ (a) → v′ (b)']
         : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (ba) p (ba)⁻¹ ; pointillé : ab'];
     titleLines(fixed, lines, p.text, camera, height, false);
     renderer.setClearColor(p.bg);
@@ -52,7 +52,8 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
         const n = core.quatToAxisAngle(core.quatFromAxisAngle(new Float64Array(aa.slice(0, 3)), 1));
         const end = at(n).multiplyScalar(AXIS);
         live.add(dashed(end.clone().negate(), end, p.muted, 0.01 * p.weight, 0.1));
-        nameAt(live, name, p.muted, end, grow, 0.25);
+        // named at the far end of the line, away from the world axes' own names
+        nameAt(live, name, p.text, end.clone().negate(), grow, 0.25);
       }
       if (!s.zero) {
         const vec = (q: ArrayLike<number>) => [q[1], q[2], q[3]];

@@ -28,6 +28,8 @@ import deplacementAngulaire from './deplacement-angulaire.model.mjs';
 import quaternionAxeAngle from './quaternion-axe-angle.model.mjs';
 import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs';
 import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
+import quaternionProduit from './quaternion-produit.model.mjs';
+import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -57,6 +59,8 @@ export const REGISTRY = [
   { id: 'quaternion-axe-angle', model: quaternionAxeAngle, load: () => import('./quaternion-axe-angle') },
   { id: 'quaternion-negation-identite', model: quaternionNegationIdentite, load: () => import('./quaternion-negation-identite') },
   { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
+  { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
+  { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
 ];
 
 /** The entry of a widget id, or undefined. */

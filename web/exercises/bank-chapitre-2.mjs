@@ -1351,48 +1351,6 @@ export const angleDUnQuaternion = {
         rejected: [txtDeg(core.degrees(angle) + 3)],
         mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
       },
-// quaternion-produit and quaternion-rotation-vecteur (lesson 10): « a puis b » is the single
-// product ba, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (ba) p (ba)⁻¹.
-
-/** Two rotations of the frame's axes that do not commute, with their TeX (lesson 10). */
-function twoTurns(/** @type {Rng} */ g, /** @type {Core} */ core) {
-  const [i, j] = g.shuffle([0, 1, 2]);
-  const ta = g.pick([90, -90, 60, 120]);
-  const tb = g.pick([90, -90, 45, 180]);
-  return {
-    a: core.quatFromAxisAngle(AXES[i].n, core.radians(ta)),
-    b: core.quatFromAxisAngle(AXES[j].n, core.radians(tb)),
-    texA: `${deg(ta, 0)}\\text{ autour de }${AXES[i].tex}`,
-    texB: `${deg(tb, 0)}\\text{ autour de }${AXES[j].tex}`,
-  };
-}
-
-/** @type {Generator} */
-export const produitAPuisB = {
-  id: 'produit-a-puis-b',
-  topic: 'quaternion-produit',
-  chapter: 2,
-  title: 'Le quaternion de « a puis b »',
-  kind: 'orientation',
-  make(seed, core) {
-    const g = rng(seed);
-    const { a, b, texA, texB } = twoTurns(g, core);
-    const ba = core.quatMultiply(b, a);
-    const ab = core.quatMultiply(a, b);
-    return {
-      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b)}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
-      expected: ba,
-      options: { form: 'quaternion', tolRad: core.radians(1) },
-      format: '[w ; x ; y ; z] ou [w (x y z)]',
-      answer: txtQuat(ba),
-      hints: [
-        "Avec $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.",
-        '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
-      ],
-      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
-      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est ab, qui applique b d’abord : « a puis b » est ba.' }],
-      compare: eulerView(core),
-      checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
     };
   },
 };
@@ -1472,6 +1430,58 @@ export const normaliserUnQuaternion = {
         accepted: [txtTuple(unit, 3)],
         rejected: [txtTuple(q)],
         mistakes: [{ text: txtTuple(bySquare), reason: 'norme' }],
+      },
+    };
+  },
+};
+
+// quaternion-produit and quaternion-rotation-vecteur (lesson 10): « a puis b » is the single
+// product ba, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (ba) p (ba)⁻¹.
+
+/** Two rotations of the frame's axes that do not commute, with their TeX (lesson 10). */
+function twoTurns(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  const [i, j] = g.shuffle([0, 1, 2]);
+  const ta = g.pick([90, -90, 60, 120]);
+  const tb = g.pick([90, -90, 45, 180]);
+  return {
+    a: core.quatFromAxisAngle(AXES[i].n, core.radians(ta)),
+    b: core.quatFromAxisAngle(AXES[j].n, core.radians(tb)),
+    texA: `${deg(ta, 0)}\\text{ autour de }${AXES[i].tex}`,
+    texB: `${deg(tb, 0)}\\text{ autour de }${AXES[j].tex}`,
+  };
+}
+
+/** @type {Generator} */
+export const produitAPuisB = {
+  id: 'produit-a-puis-b',
+  topic: 'quaternion-produit',
+  chapter: 2,
+  title: 'Le quaternion de « a puis b »',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { a, b, texA, texB } = twoTurns(g, core);
+    const ba = core.quatMultiply(b, a);
+    const ab = core.quatMultiply(a, b);
+    return {
+      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b)}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
+      expected: ba,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z] ou [w (x y z)]',
+      answer: txtQuat(ba),
+      hints: [
+        "Avec $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.",
+        '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
+      ],
+      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
+      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est ab, qui applique b d’abord : « a puis b » est ba.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
 export const vecteurAPuisB = {
   id: 'vecteur-a-puis-b',
   topic: 'quaternion-rotation-vecteur',

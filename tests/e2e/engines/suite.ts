@@ -216,6 +216,69 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lessons 09 and 10, the quaternions
+  'quaternion-axe-angle': {
+    field: 'theta',
+    key: 'ArrowRight',
+    // n̂ from its heading and pitch, q = [cos(θ/2) ; sin(θ/2) n̂]
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(core.sphericalHpToCartesian(1, rad(v.ah), rad(v.ap)), rad(v.theta));
+      return { cos: fr(q[0], 4, { fixed: true }), q: frQuat(q, 4, { fixed: true }) };
+    },
+  },
+  'quaternion-negation-identite': {
+    field: 'theta',
+    key: 'ArrowRight',
+    // about the vertical axis (the default choice: heading 0°, pitch −90°), the nose turned by q and by −q
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(core.sphericalHpToCartesian(1, 0, rad(-90)), rad(v.theta));
+      const nose = (r: Float64Array) => frTuple(core.quatRotateVector(r, new Float64Array([0, 0, 1])), 4, { fixed: true });
+      return { 'nez-q': nose(q), 'nez-moins-q': nose(core.quatNegate(q)) };
+    },
+  },
+  'quaternion-norme-conjugue': {
+    field: 'k',
+    key: 'ArrowRight',
+    // q = k·(a unit quaternion): its norm and q · q do not depend on the axis
+    expected: (v) => {
+      const q = core.quatMultiply(new Float64Array([v.k, 0, 0, 0]), core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.theta)));
+      return { norme: fr(core.quatNorm(q), 4, { fixed: true }), norme2: fr(core.quatDot(q, q), 4, { fixed: true }) };
+    },
+  },
+  'quaternion-produit': {
+    field: 'na',
+    key: 'ArrowRight',
+    // a about y, b about z (the default choices), scaled to their norms
+    expected: (v) => {
+      const turn = (axis: number[], deg: number, k: number) =>
+        core.quatMultiply(new Float64Array([k, 0, 0, 0]), core.quatFromAxisAngle(new Float64Array(axis), rad(deg)));
+      const a = turn([0, 1, 0], v.ta, v.na);
+      const b = turn([0, 0, 1], v.tb, v.nb);
+      return {
+        a: frQuat(a, 4, { fixed: true }),
+        ab: frQuat(core.quatMultiply(a, b), 4, { fixed: true }),
+        ba: frQuat(core.quatMultiply(b, a), 4, { fixed: true }),
+        normAb: fr(core.quatNorm(core.quatMultiply(a, b)), 4, { fixed: true }),
+      };
+    },
+  },
+  'quaternion-rotation-vecteur': {
+    field: 'vx',
+    key: 'ArrowRight',
+    // a = 90° about y, b = 90° about z (the defaults); « a puis b » is ba
+    expected: (v) => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(90));
+      const b = core.quatFromAxisAngle(new Float64Array([0, 0, 1]), rad(90));
+      const p = new Float64Array([0, v.vx, v.vy, v.vz]);
+      const turned = (q: Float64Array, r: Float64Array) => core.quatMultiply(core.quatMultiply(q, r), core.quatInverse(q));
+      const p1 = turned(a, p);
+      return {
+        p1: frQuat(p1, 4, { fixed: true }),
+        p2: frQuat(turned(b, p1), 4, { fixed: true }),
+        ba: frQuat(core.quatMultiply(b, a), 4, { fixed: true }),
+      };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

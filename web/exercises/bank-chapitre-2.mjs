@@ -1523,6 +1523,128 @@ export const vecteurAPuisB = {
   },
 };
 
+// quaternion-log-exp-puissance (lesson 12, log-exp-puissance): the logarithm of a unit
+// quaternion, and the angle of a power qᵗ whose sign matters.
+/** The vector part (x ; y ; z) of a quaternion [w, x, y, z]. */
+const vectorPart = (/** @type {ArrayLike<number>} */ q) => [q[1], q[2], q[3]];
+/** The real quaternion [k (0 0 0)], to scale a quaternion by a product in the core. */
+const real = (/** @type {number} */ k) => new Float64Array([k, 0, 0, 0]);
+
+/** @type {Generator} */
+export const logarithmeQuaternion = {
+  id: 'logarithme-d-un-quaternion',
+  topic: 'quaternion-log-exp-puissance',
+  chapter: 2,
+  title: 'Le logarithme d’un quaternion unitaire',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const theta = g.pick([60, 90, 120, 150, 240, 300]);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(theta));
+    const log = core.quatLog(q);
+    const v = vectorPart(log);
+    const mistakes = [
+      {
+        value: vectorPart(core.quatMultiply(real(2), log)),
+        reason: 'demi-angle',
+        message: 'C’est θ n̂ : le logarithme porte le demi-angle, α = θ/2.',
+      },
+      {
+        value: vectorPart(core.quatMultiply(real(core.degrees(1)), log)),
+        reason: 'unite',
+        message: 'Le demi-angle est en degrés : le logarithme le veut en radians.',
+      },
+    ];
+    // w < 0: the half-angle is beyond 90°; the log of −q is the short way's, another vector
+    if (q[0] < 0)
+      mistakes.push({
+        value: vectorPart(core.quatLog(core.quatNegate(q))),
+        reason: 'signe',
+        message: 'C’est le logarithme de −q : ici w < 0, et le demi-angle de q dépasse 90°.',
+      });
+    const off = vectorPart(core.quatLog(core.quatFromAxisAngle(axis.n, core.radians(theta + 12))));
+    return {
+      statement: `Donnez le logarithme $\\log\\mathbf{q} = [0\\ ;\\ \\alpha\\,\\hat{\\mathbf{n}}]$ du quaternion unitaire $\\mathbf{q} = ${quat(q)}$ : écrivez le vecteur $\\alpha\\,\\hat{\\mathbf{n}}$, $\\alpha$ en radians.`,
+      expected: v,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(v),
+      hints: [
+        '$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ avec $0 \\le \\alpha \\le \\pi$ : lisez $\\alpha$ sur $w = \\cos\\alpha$.',
+        '$\\hat{\\mathbf{n}}$ est la partie vectorielle divisée par $\\sin\\alpha$ ; la longueur du logarithme est $\\alpha$, pas $\\theta$.',
+      ],
+      solution: `$w = ${num(q[0])} = \\cos\\alpha$, donc $\\alpha = ${num(core.quatNorm(log))}$ rad, la moitié de la rotation de $${deg(theta, 0)}$ autour de $${axis.tex}$ : $\\log\\mathbf{q} = [0\\ ;\\ ${tuple(v)}]$.`,
+      mistakes,
+      checks: {
+        accepted: [txtTuple(v, 3)],
+        rejected: [txtTuple(off)],
+        mistakes: mistakes.map((m) => ({ text: txtTuple(m.value), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const angleDUnePuissance = {
+  id: 'angle-d-une-puissance',
+  topic: 'quaternion-log-exp-puissance',
+  chapter: 2,
+  title: 'De quel angle tourne qᵗ ?',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const theta = g.pick([60, 90, 120, 150, 210, 240, 270, 300]);
+    const tt = g.pick([
+      { t: 1 / 3, tex: '\\tfrac{1}{3}' },
+      { t: 0.5, tex: '\\tfrac{1}{2}' },
+      { t: 0.25, tex: '\\tfrac{1}{4}' },
+      { t: -1 / 3, tex: '-\\tfrac{1}{3}' },
+      { t: -0.5, tex: '-\\tfrac{1}{2}' },
+    ]);
+    const positive = core.quatFromAxisAngle(axis.n, core.radians(theta));
+    // a third of the seeds write the orientation as −q: qᵗ depends on the sign of q
+    const q = g.next() < 1 / 3 ? core.quatNegate(positive) : positive;
+    const one = real(1);
+    const angle = core.quatAngle(one, core.quatPow(q, tt.t));
+    const [, , , turn] = core.quatToAxisAngle(q);
+    const candidates = [
+      {
+        value: core.quatAngle(one, core.quatPow(core.quatNegate(q), tt.t)),
+        reason: 'signe',
+        message: 'C’est la puissance de −q, le plus court chemin : qᵗ suit le quaternion tel qu’il est écrit.',
+      },
+      {
+        value: core.quatAngle(one, core.quatPow(q, tt.t / 2)),
+        reason: 'demi-angle',
+        message: 'Le demi-angle est pris deux fois : qᵗ tourne de t fois l’angle de q, pas de t fois son demi-angle.',
+      },
+    ];
+    // two mistakes that land on one angle would be told apart by neither: keep the first
+    const tol = core.radians(0.5);
+    const mistakes = candidates.filter((m, i) => candidates.slice(0, i).every((o) => Math.abs(o.value - m.value) > 3 * tol));
+    return {
+      statement: `Le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ est pris tel qu’il est écrit. De quel angle l’orientation $\\mathbf{q}^t$, pour $t = ${tt.tex}$, est-elle tournée par rapport à l’orientation de référence (en degrés, entre 0° et 180°) ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: tol },
+      format: 'un angle en degrés',
+      answer: txtDeg(core.degrees(angle)),
+      hints: [
+        '$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ avec $0 \\le \\alpha \\le 180^\\circ$ : si $w < 0$, $\\alpha > 90^\\circ$ et la rotation $2\\alpha$ dépasse 180°.',
+        '$\\mathbf{q}^t$ tourne de $t \\times 2\\alpha$ autour du même axe.',
+      ],
+      solution: `$\\mathbf{q}$ est la rotation de $${deg(core.degrees(turn))}$ autour de son axe ; $\\mathbf{q}^t$, de même axe, tourne de $t$ fois cet angle, soit $${deg(core.degrees(angle))}$, dans le sens ${tt.t > 0 ? 'de' : 'inverse de'} $\\mathbf{q}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 4)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1557,4 +1679,6 @@ export const CHAPITRE_2 = [
   normaliserUnQuaternion,
   produitAPuisB,
   vecteurAPuisB,
+  logarithmeQuaternion,
+  angleDUnePuissance,
 ];

@@ -30,6 +30,7 @@ import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs
 import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
 import quaternionProduit from './quaternion-produit.model.mjs';
 import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
+import quaternionLogExpPuissance from './quaternion-log-exp-puissance.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -61,6 +62,7 @@ export const REGISTRY = [
   { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
   { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
   { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
+  { id: 'quaternion-log-exp-puissance', model: quaternionLogExpPuissance, load: () => import('./quaternion-log-exp-puissance') },
 ];
 
 /** The entry of a widget id, or undefined. */

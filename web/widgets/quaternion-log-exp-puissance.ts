@@ -1,0 +1,108 @@
+// quaternion-log-exp-puissance: the plane turned by q (ghost) and by qᵗ (opaque), the arc its
+// nose follows through the powers q^(f·t), log q as an arrow from the origin along the axis
+// (length α = θ/2, scaled by LOG_SCALE), the axis as a dashed line, and the four components of
+// qᵗ as bars. The course's left-handed frame (y up, z forward) through `at`; every position
+// from the core.
+import { type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { logDirection, noseArc, solve } from './quaternion-log-exp-puissance.model.mjs';
+import type { S as PowerState } from './quaternion-log-exp-puissance.model.mjs';
+import { quatBars } from './quat-bars';
+import { arrow, at, axes, courseCamera, disposeScene, lights, orient, plane, type Palette } from './scene';
+import { coursePoints, dashed, dot, Layer, path } from './spheres';
+import type { View, ViewContext, WidgetModule } from './types';
+import { titleLines } from './view-titles';
+
+/** Course units drawn for one radian of log q (π, the longest, stays inside the view). */
+const LOG_SCALE = 0.8;
+
+/** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
+function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
+  const narrow = w < 480;
+  const c = courseCamera(core, -30, 24, narrow ? 9.8 : 8.8, narrow ? [1.6, 0.3, 0] : [1.4, 0.2, 0]);
+  c.aspect = w / h;
+  c.updateProjectionMatrix();
+  return c;
+}
+
+function createView({ core, renderer, palette }: ViewContext): View<PowerState> {
+  let p: Palette = palette;
+  let width = 2;
+  let height = 1;
+  let camera = cameraFor(core, width, height);
+  const scene = new Scene();
+  const fixed = new Layer();
+  const live = new Layer();
+  scene.add(fixed, live);
+  lights(scene);
+  let ghost = plane(p, { ghost: true });
+  let body = plane(p);
+
+  const build = () => {
+    fixed.reset();
+    ghost = plane(p, { ghost: true });
+    body = plane(p);
+    fixed.add(axes(p, 2.4), ghost, body);
+    const narrow = width < 480;
+    titleLines(
+      fixed,
+      narrow
+        ? ['main gauche, y en haut', 'plein : qᵗ ; transparent : q']
+        : ['repère main gauche, y vers le haut, z vers l’avant', 'en plein : qᵗ ; en transparence : q', 'flèche : log q = (θ/2) n̂'],
+      p.text,
+      camera,
+      height,
+      false,
+    );
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: PowerState) {
+      const s = solve(state, core);
+      orient(core, ghost, s.q);
+      orient(core, body, s.qt);
+      live.reset();
+      const dir = logDirection(core, s.log);
+      if (dir) {
+        const end = at(dir).multiplyScalar(2.6);
+        live.add(dashed(end.clone().negate(), end, p.muted, 0.01 * p.weight, 0.12));
+        live.add(arrow(dir, LOG_SCALE * s.alpha, p.accent, 'log q', p.text, { weight: 1.5 * p.weight }));
+      } else {
+        live.add(dot(new Vector3(), p.accent, 0.08 * Math.sqrt(p.weight)));
+      }
+      live.add(path(coursePoints(noseArc(core, s.q, state.t)), p.accent2, 0.03 * p.weight));
+      const narrow = width < 480;
+      if (!narrow) {
+        const unit = Math.min(60, 0.18 * height, 0.08 * width);
+        live.add(quatBars(s.qt, p, camera, { ndc: [0.5, -0.45], unit, height, title: 'qᵗ' }));
+      }
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+      camera = cameraFor(core, w, h);
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule<PowerState> = {
+  createView,
+  drag(host, e) {
+    // a finger scrolls the page; a mouse or a pen drags the exponent t
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    const t = Math.max(-1, Math.min(3, host.state.t + e.dx / 150));
+    return { t: Math.round(t * 100) / 100 };
+  },
+};
+
+export default widget;

@@ -1,13 +1,13 @@
 // quaternion-log-exp-puissance: the plane turned by q (ghost) and by qᵗ (opaque), the arc its
 // nose follows through the powers q^(f·t), log q as an arrow from the origin along the axis
-// (length α = θ/2, scaled by LOG_SCALE), the axis as a dashed line, and the four components of
+// (a thick rod of length α = θ/2, scaled by LOG_SCALE), the axis as a dashed line, and the four components of
 // qᵗ as bars. The course's left-handed frame (y up, z forward) through `at`; every position
 // from the core.
-import { type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { MeshLambertMaterial, type PerspectiveCamera, Scene, Vector3 } from 'three';
 import { logDirection, noseArc, solve } from './quaternion-log-exp-puissance.model.mjs';
 import type { S as PowerState } from './quaternion-log-exp-puissance.model.mjs';
 import { quatBars } from './quat-bars';
-import { arrow, at, axes, courseCamera, disposeScene, lights, orient, plane, type Palette } from './scene';
+import { at, axes, courseCamera, disposeScene, label, lights, orient, plane, segment, type Palette } from './scene';
 import { coursePoints, dashed, dot, Layer, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { titleLines } from './view-titles';
@@ -18,7 +18,7 @@ const LOG_SCALE = 0.8;
 /** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
 function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
   const narrow = w < 480;
-  const c = courseCamera(core, -30, 24, narrow ? 9.8 : 8.8, narrow ? [1.6, 0.3, 0] : [1.4, 0.2, 0]);
+  const c = courseCamera(core, -30, 24, narrow ? 6.6 : 8.2, narrow ? [0, 0.5, 0] : [1.3, 0.5, 0]);
   c.aspect = w / h;
   c.updateProjectionMatrix();
   return c;
@@ -65,9 +65,16 @@ function createView({ core, renderer, palette }: ViewContext): View<PowerState> 
       live.reset();
       const dir = logDirection(core, s.log);
       if (dir) {
-        const end = at(dir).multiplyScalar(2.6);
+        const end = at(dir).multiplyScalar(2.2);
         live.add(dashed(end.clone().negate(), end, p.muted, 0.01 * p.weight, 0.12));
-        live.add(arrow(dir, LOG_SCALE * s.alpha, p.accent, 'log q', p.text, { weight: 1.5 * p.weight }));
+        // a thick rod with a bead at its tip, wider than the world's axes it may lie along
+        const tip = at(dir).multiplyScalar(LOG_SCALE * s.alpha);
+        const rod = new MeshLambertMaterial({ color: p.accent });
+        live.add(segment(new Vector3(), tip, 0.05 * p.weight, rod), dot(tip, p.accent, 0.1 * Math.sqrt(p.weight)));
+        const name = label('log q', p.text, 0.3 * (1 + (p.weight - 1) * 0.3));
+        name.center.set(0, 0.5);
+        name.position.copy(tip).add(new Vector3(0.18, 0, 0));
+        live.add(name);
       } else {
         live.add(dot(new Vector3(), p.accent, 0.08 * Math.sqrt(p.weight)));
       }

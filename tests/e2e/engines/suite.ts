@@ -216,6 +216,16 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 12 (log-exp-puissance): the exponent t, about the page's axis y with the sign +q
+  'quaternion-log-exp-puissance': {
+    field: 't',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.theta));
+      const quat = (x: ArrayLike<number>) => frQuat(x, 4, { fixed: true });
+      return { log: quat(core.quatLog(q)), qt: quat(core.quatPow(q, v.t)), autre: quat(core.quatPow(core.quatNegate(q), v.t)) };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

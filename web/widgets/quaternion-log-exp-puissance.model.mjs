@@ -101,7 +101,7 @@ function logText(/** @type {S} */ state, /** @type {ReturnType<typeof solve>} */
 /** @type {import('./types').Model<S, { q: Float64Array, log: Float64Array, qt: Float64Array, otherT: Float64Array, alpha: number, angle: number, gap: number }>} */
 const model = {
   id: 'quaternion-log-exp-puissance',
-  title: 'Logarithme, exponentielle et puissance\u00a0: qᵗ = exp(t log q)',
+  title: 'Logarithme, exponentielle et puissance d’un quaternion',
   fields: {
     axe: axisField('Axe n̂ de q', 'y'),
     theta: { ...angleField('θ, angle de q', 120), min: 0, max: 360 },
@@ -137,7 +137,7 @@ const model = {
     const exact = agree(s.byExp, s.qt, 1e-12);
     return [
       { key: 'q', label: state.signe === 'moins' ? 'q (ici l’opposé −q)' : 'q', kind: 'value', text: quat4(s.q) },
-      { key: 'log', label: 'log q = [0 ; α n̂]', kind: 'value', text: logText(state, s) },
+      { key: 'log', label: 'log q = [0\u00a0; α n̂]', kind: 'value', text: logText(state, s) },
       { key: 'alpha', label: 'α = ‖log q‖, le demi-angle', kind: 'value', text: radDeg(core, s.alpha) },
       { key: 'tlog', label: 't log q', kind: 'value', text: quat4(s.tlog) },
       {

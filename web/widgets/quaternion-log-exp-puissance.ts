@@ -18,7 +18,7 @@ const LOG_SCALE = 0.8;
 /** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
 function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
   const narrow = w < 480;
-  const c = courseCamera(core, -30, 24, narrow ? 6.6 : 8.2, narrow ? [0, 0.5, 0] : [1.3, 0.5, 0]);
+  const c = courseCamera(core, -30, 24, narrow ? 7.6 : 8.2, narrow ? [0, 0.9, 0] : [1.3, 0.5, 0]);
   c.aspect = w / h;
   c.updateProjectionMatrix();
   return c;

@@ -72,8 +72,14 @@ function createView({ core, renderer, palette }: ViewContext): View<PowerState> 
         const rod = new MeshLambertMaterial({ color: p.accent });
         live.add(segment(new Vector3(), tip, 0.05 * p.weight, rod), dot(tip, p.accent, 0.1 * Math.sqrt(p.weight)));
         const name = label('log q', p.text, 0.3 * (1 + (p.weight - 1) * 0.3));
-        name.center.set(0, 0.5);
-        name.position.copy(tip).add(new Vector3(0.18, 0, 0));
+        // on a phone, above the bead (the world's z name sits at its right); beside it otherwise
+        if (width < 480) {
+          name.center.set(0.5, 0);
+          name.position.copy(tip).add(new Vector3(0, 0.16, 0));
+        } else {
+          name.center.set(0, 0.5);
+          name.position.copy(tip).add(new Vector3(0.18, 0, 0));
+        }
         live.add(name);
       } else {
         live.add(dot(new Vector3(), p.accent, 0.08 * Math.sqrt(p.weight)));

@@ -62,13 +62,13 @@ async function expectPower(q: Float64Array, t: number) {
   const log = core.quatLog(q);
   const qt = core.quatPow(q, t);
   await expect.poll(() => readout('qt').textContent()).toBe(quat(qt));
-  expect(await readout('log').textContent()).toMatch(new RegExp(`^${escape(quat(log))}`));
+  expect(await readout('log').textContent()).toMatch(new RegExp(`^${escaped(quat(log))}`));
   const tlog = core.quatMultiply(new Float64Array([t, 0, 0, 0]), log);
   expect(await readout('tlog').textContent()).toBe(quat(tlog));
   expect(await readout('exp').textContent()).toBe(`${quat(core.quatExp(tlog))}\u00a0: égal à qᵗ`);
   expect(await readout('nez').textContent()).toBe(tuple(core.quatRotateVector(qt, new Float64Array([0, 0, 1]))));
 }
-const escape = (s: string) => s.replace(/[[\]()]/g, '\\$&');
+const escaped = (s: string) => s.replace(/[[\]()]/g, '\\$&');
 
 describe('the view draws', () => {
   it('its canvas shows a drawing, not a blank or black square', async () => {

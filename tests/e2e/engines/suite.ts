@@ -277,6 +277,8 @@ export const KEYBOARD: Record<string, Interaction> = {
         p2: frQuat(turned(b, p1), 4, { fixed: true }),
         ba: frQuat(core.quatMultiply(b, a), 4, { fixed: true }),
       };
+    },
+  },
   // lesson 12 (log-exp-puissance): the exponent t, about the page's axis y with the sign +q
   'quaternion-log-exp-puissance': {
     field: 't',

@@ -37,7 +37,7 @@ for (const r of runCoreBench()) {
     slerp.readouts(state, core);
     const [q0, q1] = slerpParts.ends(state, core);
     slerpParts.at(state, core);
-    core.slerpSamplesInto(q0, q1, false, samples);
+    core.slerpSamplesInto(q0, q1, false, false, samples);
     core.rotateVectorInto(samples, nose, points);
   }
   const perSlerp = ((performance.now() - t0) / N) * 1000;

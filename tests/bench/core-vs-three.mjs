@@ -61,7 +61,7 @@ const cases = {
     },
   },
   'slerp samples along one arc': {
-    wasm: () => (core.slerpSamplesInto(q0, q1, false, bufOut), view(bufOut)),
+    wasm: () => (core.slerpSamplesInto(q0, q1, false, false, bufOut), view(bufOut)),
     three: () => {
       const out = new Float64Array(4 * N);
       const qa = new THREE.Quaternion().fromArray(q0),

@@ -87,7 +87,7 @@ describe('zero-copy buffers', () => {
     const s = new core.Float64Buffer(4 * 5);
     const q0 = new Float64Array([1, 0, 0, 0]),
       q1 = core.eulerToQuaternion(1, 0, 0);
-    core.slerpSamplesInto(q0, q1, false, s);
+    core.slerpSamplesInto(q0, q1, false, false, s);
     for (let i = 0; i < 5; i++) expectClose(`sample ${i}`, view(s).slice(4 * i, 4 * i + 4), core.slerp(q0, q1, i / 4), 1e-15);
     for (const b of [e, q, qq, pts, s]) b.free();
   });

@@ -59,7 +59,7 @@ export function nosePath(state, core, n = 64) {
   const samples = new core.Float64Buffer(4 * n);
   const points = new core.Float64Buffer(3 * n);
   try {
-    core.slerpSamplesInto(q0, q1, state.way === 'long', samples);
+    core.slerpSamplesInto(q0, q1, state.way === 'long', false, samples);
     core.rotateVectorInto(samples, new Float64Array(PLANE.nose), points);
     return Float64Array.from(new Float64Array(core.memory.buffer, points.ptr, points.length));
   } finally {

@@ -57,7 +57,7 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
       const [q0, q1] = path(state, core);
       const key = `${q0.join()}|${q1.join()}|${state.way}`;
       if (key !== pathKey) {
-        core.slerpSamplesInto(q0, q1, state.way === 'long', samples);
+        core.slerpSamplesInto(q0, q1, state.way === 'long', false, samples);
         core.rotateVectorInto(samples, nose, points);
         scene.remove(parts.trail);
         disposeScene(parts.trail);

@@ -122,18 +122,27 @@ pub fn euler_to_quaternion_into(eulers: &Buf, out: &Buf) -> Res<()> {
     c.results(&o.data)
 }
 
-/// Fills `out` with `out.length / 4` slerp samples along one arc, t = i / (n − 1).
+/// Fills `out` with `out.length / 4` samples along one arc, t = i / (n − 1): slerp (the long
+/// way if `longWay`), or when `normalized` nlerp, each sample equal to `nlerp(q0, q1, t)`, the
+/// short way (`longWay` is then checked but has no effect).
 #[wasm_bindgen(js_name = slerpSamplesInto)]
-pub fn slerp_samples_into(q0: &Arr, q1: &Arr, long_way: &Flag, out: &Buf) -> Res<()> {
+pub fn slerp_samples_into(
+    q0: &Arr,
+    q1: &Arr,
+    long_way: &Flag,
+    normalized: &Flag,
+    out: &Buf,
+) -> Res<()> {
     let c = Call("slerpSamplesInto");
     let (q0, q1) = (c.rotation_quat("q0", q0), c.rotation_quat("q1", q1));
     let long_way = c.flag("longWay", long_way);
+    let normalized = c.flag("normalized", normalized);
     c.done()?;
     let mut o = output(c, out, &[])?;
     if o.data.len() % 4 != 0 {
         return Err(c.fail("out", Code::LengthNotMultiple, 4.0, 0.0, ""));
     }
-    batch::slerp_samples(q0, q1, long_way, &mut o.data);
+    batch::slerp_samples(q0, q1, long_way, normalized, &mut o.data);
     c.results(&o.data)
 }
 

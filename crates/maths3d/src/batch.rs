@@ -7,7 +7,7 @@
 
 use crate::conversions::hpb_with;
 use crate::euler::Euler;
-use crate::interpolation::Arc;
+use crate::interpolation::{nlerp, Arc};
 use crate::quaternion::{from_wxyz, normalize, to_wxyz};
 use crate::three::to_three_quaternion;
 use crate::trig::sin_cos_inline;
@@ -56,23 +56,37 @@ pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
     }
 }
 
-/// `n = out.len() / 4` samples of slerp along one arc, at `t = i / (n − 1)` (t = 0 when n = 1);
-/// the short way unless `long_way`. The arc is set up once, so each sample costs one sine and cosine.
+/// `n = out.len() / 4` samples along one arc, at `t = i / (n − 1)` (t = 0 when n = 1).
+/// Slerp samples, the short way unless `long_way`; or, when `normalized`, nlerp samples: each
+/// one is the scalar [`nlerp`]`(q0, q1, t)` (bit for bit), the short way whatever `long_way`
+/// says (nlerp has no long way in the course), the same path as slerp at a speed that is not
+/// constant. The slerp arc is set up once, so each slerp sample costs one sine and cosine, each
+/// nlerp sample a weighted sum and a square root. One export for both modes, so that the page
+/// can time them side by side over the same samples (and the .wasm keeps within its budget).
 ///
 /// ```
 /// use glam::DQuat;
 /// let mut out = [0.0; 12];
 /// let q1 = DQuat::from_rotation_y(1.0);
-/// maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, &mut out);
+/// maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, false, &mut out);
 /// assert!((out[4] - 0.25f64.cos()).abs() < 1e-15); // the middle one: half of 1 rad
+/// let mut lin = [0.0; 12];
+/// maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, true, &mut lin);
+/// assert!((lin[4] - out[4]).abs() < 1e-15); // nlerp and slerp agree at the middle
 /// ```
 #[inline(never)] // one copy, shared by the copying and the zero-copy exports
-pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, out: &mut [f64]) {
+pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, normalized: bool, out: &mut [f64]) {
     let arc = Arc::new(q0, q1, long_way);
     let n = out.len() / 4;
     let dt = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
     for (i, o) in out.chunks_exact_mut(4).enumerate() {
-        write_quat(arc.at(i as f64 * dt), o);
+        let t = i as f64 * dt;
+        let q = if normalized {
+            nlerp(q0, q1, t)
+        } else {
+            arc.at(t)
+        };
+        write_quat(q, o);
     }
 }
 

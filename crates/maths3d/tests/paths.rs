@@ -6,7 +6,7 @@ use common::*;
 use glam::{DMat3, DQuat, DVec3};
 use maths3d::conversions::*;
 use maths3d::euler::Euler;
-use maths3d::interpolation::{slerp, Arc};
+use maths3d::interpolation::{nlerp, slerp, Arc};
 use maths3d::matrix::{bank, course_rows, heading, pitch};
 use maths3d::quaternion::{self as quat, from_wxyz, pow};
 use maths3d::three::{to_three_matrix, to_three_quaternion};
@@ -181,7 +181,7 @@ fn slerp_samples_of_an_arc_match_slerp_one_by_one() {
     let q0 = euler_to_quaternion(Euler::from_degrees(10.0, 20.0, 30.0));
     let q1 = euler_to_quaternion(Euler::from_degrees(-120.0, 40.0, 5.0));
     let mut out = vec![0.0; 4 * 11];
-    maths3d::batch::slerp_samples(q0, q1, false, &mut out);
+    maths3d::batch::slerp_samples(q0, q1, false, false, &mut out);
     for (i, got) in out.chunks_exact(4).enumerate() {
         let t = i as f64 / 10.0;
         let expected = quat::to_wxyz(slerp(q0, q1, t));
@@ -189,12 +189,72 @@ fn slerp_samples_of_an_arc_match_slerp_one_by_one() {
     }
     let arc = Arc::new(q0, q1, true);
     let mut long = vec![0.0; 4 * 3];
-    maths3d::batch::slerp_samples(q0, q1, true, &mut long);
+    maths3d::batch::slerp_samples(q0, q1, true, false, &mut long);
     assert_slice_close(
         "long way middle",
         &quat::to_wxyz(arc.at(0.5)),
         &long[4..8],
         1e-15,
+    );
+}
+
+#[test]
+fn nlerp_samples_equal_the_scalar_nlerp_bit_for_bit_and_are_unit() {
+    // a pair whose dot product is negative, so that the sign of q1 is flipped, and a plain one
+    let pairs = [
+        (
+            Euler::from_degrees(170.0, 0.0, 0.0),
+            Euler::from_degrees(-170.0, 0.0, 0.0),
+        ),
+        (
+            Euler::from_degrees(10.0, 20.0, 30.0),
+            Euler::from_degrees(-120.0, 40.0, 5.0),
+        ),
+    ];
+    for (e0, e1) in pairs {
+        let (q0, q1) = (euler_to_quaternion(e0), euler_to_quaternion(e1));
+        let mut out = vec![0.0; 4 * 101];
+        maths3d::batch::slerp_samples(q0, q1, false, true, &mut out);
+        for (i, got) in out.chunks_exact(4).enumerate() {
+            // the batch's own t, i · (1 / (n − 1)), which may differ from i / (n − 1) by an ulp
+            let t = i as f64 * (1.0 / 100.0);
+            let expected = quat::to_wxyz(nlerp(q0, q1, t));
+            assert_eq!(
+                expected,
+                [got[0], got[1], got[2], got[3]],
+                "sample {i} (t = {t}): expected {expected:?}, got {got:?}"
+            );
+            let norm = got.iter().map(|c| c * c).sum::<f64>().sqrt();
+            assert!(
+                (norm - 1.0).abs() < 1e-15,
+                "sample {i}: norm {norm}, expected 1"
+            );
+        }
+    }
+}
+
+#[test]
+fn nlerp_samples_of_a_quarter_turn_match_reference_values() {
+    // identity to heading 90°, 5 samples: t = ¼ gives normalize([¾ + ¼ cos 45°, (0, ¼ sin 45°, 0)]),
+    // [0.9822903, 0, 0.1873656, 0] (w = (3 + √2/2) / √(10 + 3√2)), a rotation of 21.598°,
+    // the middle is slerp's heading 45°, [cos 22.5°, (0, sin 22.5°, 0)]
+    let q1 = euler_to_quaternion(Euler::from_degrees(90.0, 0.0, 0.0));
+    let mut out = vec![0.0; 4 * 5];
+    maths3d::batch::slerp_samples(DQuat::IDENTITY, q1, false, true, &mut out);
+    let s = std::f64::consts::FRAC_1_SQRT_2;
+    let w = (3.0 + s) / (10.0 + 6.0 * s).sqrt();
+    let y = s / (10.0 + 6.0 * s).sqrt();
+    assert_slice_close("t = 1/4", &[w, 0.0, y, 0.0], &out[4..8], 1e-15);
+    assert!((w - 0.982_290_26).abs() < 1e-8, "w at t = 1/4: {w}");
+    let c = 22.5f64.to_radians();
+    assert_slice_close("t = 1/2", &[c.cos(), 0.0, c.sin(), 0.0], &out[8..12], 1e-15);
+    assert_slice_close("t = 1", &quat::to_wxyz(q1), &out[16..20], 1e-15);
+    // the rotation at t = 1/4 is less than slerp's 22.5°: nlerp is slow near its ends
+    let angle = 2.0 * out[4].acos();
+    assert!(
+        angle < 22.5f64.to_radians(),
+        "nlerp at t = 1/4 turned {}°, expected less than 22.5°",
+        angle.to_degrees()
     );
 }
 

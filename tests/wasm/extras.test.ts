@@ -89,6 +89,8 @@ describe('zero-copy buffers', () => {
       q1 = core.eulerToQuaternion(1, 0, 0);
     core.slerpSamplesInto(q0, q1, false, false, s);
     for (let i = 0; i < 5; i++) expectClose(`sample ${i}`, view(s).slice(4 * i, 4 * i + 4), core.slerp(q0, q1, i / 4), 1e-15);
+    core.slerpSamplesInto(q0, q1, false, true, s);
+    for (let i = 0; i < 5; i++) expectClose(`nlerp sample ${i}`, view(s).slice(4 * i, 4 * i + 4), core.nlerp(q0, q1, i / 4), 1e-15);
     for (const b of [e, q, qq, pts, s]) b.free();
   });
 });

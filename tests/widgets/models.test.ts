@@ -133,12 +133,14 @@ describe.each(rows)('%s', (id, model) => {
     expect(carried, 'some change of mode carries keys').toBeGreaterThan(0);
   });
 
-  it('its actions are a patch giving a valid state, a timeline over known keys, or a text to copy', () => {
+  it('its actions are a patch giving a valid state, a timeline over known keys, a text to copy, or a measurement', () => {
     for (const a of model.actions ?? []) {
       expect(a.label).toMatch(/\S/);
       if ('patch' in a) {
         const next = { ...defaults(model.fields), ...a.patch(defaults(model.fields), c) };
         expect(parseState(model.fields, next).errors, a.id).toEqual([]);
+      } else if ('measure' in a) {
+        expect(a.measure(defaults(model.fields), c), a.id).toMatch(/\S/);
       } else if ('copy' in a) {
         const copied = a.copy(defaults(model.fields), c);
         expect(copied.text, a.id).toMatch(/\S/);

@@ -337,6 +337,10 @@ export class Host implements HostApi {
       await this.copy(action.copy(this.state, this.core));
       return true;
     }
+    if ('measure' in action) {
+      this.status(action.measure(this.state, this.core));
+      return true;
+    }
     return this.play(action, origin);
   }
 

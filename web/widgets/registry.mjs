@@ -5,6 +5,7 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import nlerp from './nlerp.model.mjs';
 import aliasPolaires from './alias-polaires.model.mjs';
 import formeCanoniquePolaire from './forme-canonique-polaire.model.mjs';
 import usagesPolaires from './usages-polaires.model.mjs';
@@ -61,6 +62,7 @@ export const REGISTRY = [
   { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
   { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
   { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
+  { id: 'nlerp', model: nlerp, load: () => import('./nlerp') },
 ];
 
 /** The entry of a widget id, or undefined. */

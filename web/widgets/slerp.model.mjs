@@ -2,22 +2,17 @@
 // slerp: two orientations q0 and q1 (given by Euler angles), the orientation slerp(q0, q1, t)
 // between them, the path of the nose, the short or the long way. All from the core.
 import { fr, frQuat } from '../format.mjs';
+import { angleField as angle, ends } from './orientation-pair.mjs';
 import { PLANE, planeOutline, planeSvg } from './plane.mjs';
 import { axes3d, polyline, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ h0: number, p0: number, b0: number, h1: number, p1: number, b1: number, t: number, way: 'court' | 'long' }} S  angles in degrees */
 
-const angle = (/** @type {string} */ label, /** @type {number} */ def, min = -180, max = 180) =>
-  /** @type {import('./fields.mjs').RangeField} */ ({ kind: 'range', label, min, max, step: 1, default: def, unit: 'deg' });
 /** A quaternion with exactly 4 decimals: `[0,9238 (0,0000 0,3827 0,0000)]`. */
 const quat = (/** @type {ArrayLike<number>} */ q) => frQuat(q, 4, { fixed: true });
 
-/** q0 and q1, unit quaternions [w, x, y, z], from the state's Euler angles (degrees). */
-export function ends(/** @type {S} */ state, /** @type {Core} */ core) {
-  const r = core.radians;
-  return [core.eulerToQuaternion(r(state.h0), r(state.p0), r(state.b0)), core.eulerToQuaternion(r(state.h1), r(state.p1), r(state.b1))];
-}
+export { ends };
 
 /** Below this angle (radians) between q0 and q1, the long way is not defined. */
 const SAME = 1e-6;

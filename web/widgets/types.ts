@@ -49,7 +49,9 @@ export interface Segment<S = State> {
 export type Action<S = State> =
   | { id: string; label: string; patch(state: S, core: Core): Partial<S>; reset?: boolean }
   | { id: string; label: string; timeline: Segment<S>[]; done?(state: S): string }
-  | { id: string; label: string; copy(state: S, core: Core): Copied };
+  | { id: string; label: string; copy(state: S, core: Core): Copied }
+  /** A measurement run when the reader asks (a timing): its French result goes to the status line. */
+  | { id: string; label: string; measure(state: S, core: Core): string };
 
 /**
  * What a copy action puts on the clipboard (`text`), and the French status shown when it is

@@ -7,7 +7,7 @@
 
 use crate::conversions::hpb_with;
 use crate::euler::Euler;
-use crate::interpolation::{nlerp, Arc};
+use crate::interpolation::{nlerp_unit, Arc};
 use crate::quaternion::{from_wxyz, normalize, to_wxyz};
 use crate::three::to_three_quaternion;
 use crate::trig::sin_cos_inline;
@@ -58,10 +58,11 @@ pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
 
 /// `n = out.len() / 4` samples along one arc, at `t = i / (n − 1)` (t = 0 when n = 1).
 /// Slerp samples, the short way unless `long_way`; or, when `normalized`, nlerp samples: each
-/// one is the scalar [`nlerp`]`(q0, q1, t)` (bit for bit), the short way whatever `long_way`
-/// says (nlerp has no long way in the course), the same path as slerp at a speed that is not
-/// constant. The slerp arc is set up once, so each slerp sample costs one sine and cosine, each
-/// nlerp sample a weighted sum and a square root. One export for both modes, so that the page
+/// one is the scalar [`nlerp`](crate::interpolation::nlerp)`(q0, q1, t)` (bit for bit), the
+/// short way whatever `long_way` says (nlerp has no long way in the course), the same path as
+/// slerp at a speed that is not constant. The arc (its ends normalized, the sign of q1 chosen)
+/// is set up once, so each slerp sample costs one sine and cosine, each nlerp sample a weighted
+/// sum and a normalization. One export for both modes, so that the page
 /// can time them side by side over the same samples (and the .wasm keeps within its budget).
 ///
 /// ```
@@ -76,13 +77,14 @@ pub fn euler_to_quaternion_many(eulers: &[f64], out: &mut [f64]) {
 /// ```
 #[inline(never)] // one copy, shared by the copying and the zero-copy exports
 pub fn slerp_samples(q0: DQuat, q1: DQuat, long_way: bool, normalized: bool, out: &mut [f64]) {
-    let arc = Arc::new(q0, q1, long_way);
+    // nlerp has no long way: its arc is the short one (both ends unit, q1's sign chosen)
+    let arc = Arc::new(q0, q1, long_way && !normalized);
     let n = out.len() / 4;
     let dt = if n > 1 { 1.0 / (n - 1) as f64 } else { 0.0 };
     for (i, o) in out.chunks_exact_mut(4).enumerate() {
         let t = i as f64 * dt;
         let q = if normalized {
-            nlerp(q0, q1, t)
+            nlerp_unit(arc.q0, arc.q1, t)
         } else {
             arc.at(t)
         };

@@ -269,6 +269,21 @@ pub fn nlerp(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
     if q0.dot(q1) < 0.0 {
         q1 = -q1;
     }
+    nlerp_unit(q0, q1, t)
+}
+
+/// [`nlerp`] of ends already unit and with `q0 · q1 ≥ 0` (the short way chosen), as an
+/// [`Arc`] holds them: the batch of nlerp samples calls it without normalizing its ends again.
+///
+/// ```
+/// use maths3d::interpolation::{nlerp, nlerp_unit, Arc};
+/// use glam::DQuat;
+/// let (a, b) = (DQuat::from_rotation_x(0.5), -DQuat::from_rotation_y(2.5));
+/// let arc = Arc::new(a, b, false);
+/// assert_eq!(nlerp_unit(arc.q0, arc.q1, 0.3), nlerp(a, b, 0.3));
+/// ```
+#[inline(never)] // one copy, shared by the scalar export and the batch
+pub fn nlerp_unit(q0: DQuat, q1: DQuat, t: f64) -> DQuat {
     if t.abs() <= 1.0 {
         return normalize(q0 * (1.0 - t) + q1 * t);
     }

@@ -1523,6 +1523,57 @@ export const vecteurAPuisB = {
   },
 };
 
+// ——— lesson 15 (nlerp): the ratio of nlerp's angular speeds, middle to ends ———
+
+/** @type {Generator} */
+export const nlerpVitesseMilieu = {
+  id: 'nlerp-vitesse-milieu',
+  topic: 'nlerp',
+  chapter: 2,
+  title: 'Nlerp : la vitesse au milieu et aux extrémités',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const total = g.pick([60, 90, 100, 120, 140, 150, 160, 180]);
+    const q0 = core.quatFromAxisAngle([1, 0, 0], 0);
+    const q1 = core.quatFromAxisAngle(axis.n, core.radians(total));
+    // the speeds measured by the core on a tiny step of t: the angle between two nlerp samples
+    const h = 1e-5;
+    const step = (/** @type {number} */ a) => core.quatAngle(core.nlerp(q0, q1, a), core.nlerp(q0, q1, a + 2 * h));
+    const ratio = step(0.5 - h) / step(0);
+    const noSquare = Math.sqrt(ratio);
+    return {
+      statement: `De $\\mathbf{q}_0 = ${quat(q0)}$ (l’identité) à $\\mathbf{q}_1 = ${quat(q1)}$, une rotation de $${deg(total, 0)}$ autour de $${axis.tex}$, l’objet est orienté par $\\operatorname{nlerp}(\\mathbf{q}_0, \\mathbf{q}_1, t)$. Combien de fois sa vitesse angulaire au milieu, en $t = \\tfrac12$, est-elle plus grande qu’au départ, en $t = 0$ ?`,
+      expected: ratio,
+      options: { tol: 0.01 },
+      format: 'un nombre sans unité (par exemple 1,5)',
+      answer: txt(ratio, 3),
+      hints: [
+        "Sur l’arc, nlerp avance à $\\varphi'(t) = \\sin\\omega / \\lVert (1-t)\\,\\mathbf{q}_0 + t\\,\\mathbf{q}_1 \\rVert^2$, où $\\cos\\omega = \\mathbf{q}_0 \\cdot \\mathbf{q}_1$.",
+        `Au départ la norme vaut 1 ; au milieu, $\\cos(\\omega/2)$. Et $\\omega$ est la moitié de la rotation : $${deg(total / 2, 0)}$.`,
+      ],
+      solution: `$\\omega = ${deg(total / 2, 0)}$, donc le rapport vaut $1/\\cos^2(\\omega/2) = 1/\\cos^2 ${deg(total / 4, 1)} \\approx ${num(ratio, 3)}$ : nlerp est plus lent aux extrémités qu’au milieu.`,
+      mistakes: [
+        { value: 1, reason: 'vitesse-constante', message: 'C’est la vitesse de slerp, constante ; celle de nlerp ne l’est pas.' },
+        {
+          value: noSquare,
+          reason: 'carre-oublie',
+          message: 'La vitesse est divisée par le carré de la norme de la corde, pas par la norme : $1/\\cos^2(\\omega/2)$.',
+        },
+      ],
+      checks: {
+        accepted: [txt(ratio, 3), txt(ratio, 2)],
+        rejected: [txt(ratio + 0.2, 3)],
+        mistakes: [
+          { text: '1', reason: 'vitesse-constante' },
+          { text: txt(noSquare, 3), reason: 'carre-oublie' },
+        ],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1557,4 +1608,5 @@ export const CHAPITRE_2 = [
   normaliserUnQuaternion,
   produitAPuisB,
   vecteurAPuisB,
+  nlerpVitesseMilieu,
 ];

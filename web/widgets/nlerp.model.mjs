@@ -130,7 +130,8 @@ const model = {
       body += axes3d(project, 1.4);
       const flat = samples(state, core, normalized, 11);
       const beads = [];
-      for (let i = 0; i < 11; i++) beads.push(project(core.quatRotateVector(flat.subarray(4 * i, 4 * i + 4), new Float64Array(PLANE.nose))));
+      for (let i = 0; i < 11; i++)
+        beads.push(project(core.quatRotateVector(flat.subarray(4 * i, 4 * i + 4), new Float64Array(PLANE.nose))));
       body += polyline(beads, 'trail') + beads.map((b) => circle(b, 3, 'dot')).join('');
       const q = normalized ? core.nlerp(q0, q1, state.t) : core.slerp(q0, q1, state.t);
       body += planeSvg(core, q0, project, 'plane ghost') + planeSvg(core, q1, project, 'plane ghost') + planeSvg(core, q, project, 'plane');

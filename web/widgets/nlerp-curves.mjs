@@ -58,10 +58,10 @@ export function speeds(state, core) {
 /** The index of the step [t, t + 0,01] (the last one at t = 1). */
 export const stepAt = (/** @type {number} */ t) => Math.min(CURVE_SAMPLES - 2, Math.max(0, Math.round(t * (CURVE_SAMPLES - 1))));
 
-/** The least of 1, 2, 5 × 10ᵏ that is ≥ x (x > 0), for the plot's scale. */
+/** The least round number (1, 1,5, 2, 2,5, 3, 4, 5, 6, 8 × 10ᵏ) that is ≥ x (x > 0), for the plot's scale. */
 function niceCeil(/** @type {number} */ x) {
   const k = 10 ** Math.floor(Math.log10(x));
-  return ([1, 2, 5, 10].find((m) => m * k >= x * (1 - 1e-12)) ?? 10) * k;
+  return ([1, 1.5, 2, 2.5, 3, 4, 5, 6, 8, 10].find((m) => m * k >= x * (1 - 1e-12)) ?? 10) * k;
 }
 
 /**

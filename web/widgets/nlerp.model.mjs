@@ -148,9 +148,10 @@ const model = {
     for (const tk of g.ticks.y) body += line(px([0, tk.at]), px([1, tk.at]), 'grid') + text([8, px([0, tk.at])[1] + 4], tk.text);
     body += polyline(g.curves[0].points.map(px), 'trail') + polyline(g.curves[1].points.map(px), 'curve');
     body += line(px([g.t, 0]), px([g.t, 1]), 'guide');
-    const sEnd = px(g.curves[0].points[g.curves[0].points.length - 1]);
-    const nMid = px(g.curves[1].points[g.curves[1].points.length >> 1]);
-    body += text([sEnd[0] - 90, sEnd[1] - 6], 'slerp, constante') + text([nMid[0] - 40, nMid[1] - 6], 'nlerp, plus rapide au milieu');
+    // slerp's name under its flat line in the middle, where nlerp runs above it; nlerp's above its peak
+    const flat = px([0.5, g.curves[0].points[0][1]]);
+    const peak = px(g.curves[1].points[g.curves[1].points.length >> 1]);
+    body += text([flat[0] - 50, flat[1] + 16], 'slerp, constante') + text([peak[0] - 90, peak[1] - 8], 'nlerp, plus rapide au milieu');
     body += text([box.x0, box.y1 - 10], 'vitesse angulaire (° par unité de t) en fonction de t');
     body += text([10, 475], 'Repère main gauche, y vers le haut, z vers l’avant');
     return svgDocument(W, 490, `Slerp et nlerp à t = ${fr(state.t, 2)} entre les mêmes orientations, et leur vitesse angulaire`, body);

@@ -17,12 +17,16 @@ const BEADS = 11;
 /** The least height of a label in CSS pixels. */
 const LABEL_PX = 15;
 /** Where each side's plane sits (three.js x). */
-const SIDE_X = 2.2;
+const SIDE_X = 2.1;
+/** The width (course units) the 3D part must show: both planes, their wings, a margin. */
+const SPAN = 8.2;
+/** The camera: heading and pitch (degrees), looking at the middle of both planes. */
+const LOOK = { heading: -20, pitch: 26, target: [0, 0.2, 0] as [number, number, number] };
 
 type Side = { root: Group; ghost0: Group; ghost1: Group; body: Group; extras: Group };
 
 function createView({ core, renderer, palette }: ViewContext): View<NlerpState> {
-  const camera = courseCamera(core, -20, 18, 11.5, [0, 0.5, 0]);
+  let camera = courseCamera(core, LOOK.heading, LOOK.pitch, 10, LOOK.target);
   const flat = new OrthographicCamera(-1, 1, 1, -1, -10, 10);
   flat.position.z = 5;
   const trailQ = new core.Float64Buffer(4 * TRAIL);
@@ -49,9 +53,9 @@ function createView({ core, renderer, palette }: ViewContext): View<NlerpState> 
       const root = new Group();
       root.position.x = (i === 0 ? -1 : 1) * SIDE_X;
       const side = { root, ghost0: plane(p, { ghost: true }), ghost1: plane(p, { ghost: true }), body: plane(p), extras: new Group() };
-      const tag = label(name, p.text, 0.07);
+      const tag = label(name, p.text, 0.05);
       tag.material.sizeAttenuation = false;
-      tag.position.set(0, 2.1, 0);
+      tag.position.set(0, 1.9, 0);
       root.add(axes(p, 1.3), side.ghost0, side.ghost1, side.body, side.extras, tag);
       scene.add(root);
       return side;
@@ -92,7 +96,7 @@ function createView({ core, renderer, palette }: ViewContext): View<NlerpState> 
     disposeScene(plot);
     plot = new Group();
     const [, , bw, bh] = parts.plot;
-    const m = { l: 62, r: 16, b: 44, t: 30 };
+    const m = { l: bw < 400 ? 50 : 62, r: 14, b: 44, t: 30 };
     const X = (x: number) => m.l + x * (bw - m.l - m.r) - bw / 2;
     const Y = (y: number) => m.b + y * (bh - m.b - m.t) - bh / 2;
     const band = (pts: number[][], color: Color, width: number, dash?: [number, number]) =>
@@ -146,10 +150,11 @@ function createView({ core, renderer, palette }: ViewContext): View<NlerpState> 
     );
     band(g.curves[0].points, p.accent2, 3);
     band(g.curves[1].points, p.accent, 3);
-    const end = g.curves[0].points[g.curves[0].points.length - 1];
-    const mid = g.curves[1].points[g.curves[1].points.length >> 1];
-    tag('slerp, constante', X(end[0]), Y(end[1]) - 14, p.text, 'end');
-    tag('nlerp, plus rapide au milieu', X(mid[0]), Y(Math.min(mid[1], 0.93)) + 14, p.text);
+    // slerp's name under its flat line in the middle, where nlerp runs above it; nlerp's above its peak
+    const flatY = g.curves[0].points[0][1];
+    const peak = g.curves[1].points[g.curves[1].points.length >> 1];
+    tag('slerp, constante', X(0.5), Y(flatY) - 13, p.text);
+    tag('nlerp, plus rapide au milieu', X(0.5), Y(Math.min(peak[1], 0.9)) + 14, p.text);
     tag('t', X(1), Y(0) - 30, p.text, 'end');
     tag('vitesse angulaire (° par unité de t)', X(0) - 50, Y(1) + 16, p.text, 'start');
     plotScene.add(plot);
@@ -182,10 +187,15 @@ function createView({ core, renderer, palette }: ViewContext): View<NlerpState> 
       size = { w, h };
       // a wide canvas: the planes on the left, the plot on the right; a phone: the plot under them
       const wide = w / h >= 1.25;
+      const split = Math.round((wide ? w : h) * (wide ? 0.58 : 0.5));
       parts = wide
-        ? { view: [0, 0, Math.round(w * 0.58), h], plot: [Math.round(w * 0.58), 0, w - Math.round(w * 0.58), h] }
-        : { view: [0, Math.round(h * 0.45), w, h - Math.round(h * 0.45)], plot: [0, 0, w, Math.round(h * 0.45)] };
-      camera.aspect = parts.view[2] / parts.view[3];
+        ? { view: [0, 0, split, h], plot: [split, 0, w - split, h] }
+        : { view: [0, h - split, w, split], plot: [0, 0, w, h - split] };
+      // far enough for both planes to fit the 3D part's width (fov 40° vertical)
+      const aspect = parts.view[2] / parts.view[3];
+      const distance = Math.max(8, SPAN / (2 * aspect * Math.tan((20 * Math.PI) / 180)));
+      camera = courseCamera(core, LOOK.heading, LOOK.pitch, distance, LOOK.target);
+      camera.aspect = aspect;
       camera.updateProjectionMatrix();
       const [, , pw, ph] = parts.plot;
       Object.assign(flat, { left: -pw / 2, right: pw / 2, top: ph / 2, bottom: -ph / 2 });

@@ -216,6 +216,24 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 15 (nlerp): ArrowRight on t, slerp and nlerp at the new t and the rotation each has done
+  nlerp: {
+    field: 't',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q0 = core.eulerToQuaternion(rad(v.h0), rad(v.p0), rad(v.b0));
+      const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
+      const qs = core.slerp(q0, q1, v.t);
+      const qn = core.nlerp(q0, q1, v.t);
+      const turned = (q: Float64Array) => `${fr(core.degrees(core.quatAngle(q0, q)), 2, { fixed: true })}°`;
+      return {
+        qs: frQuat(qs, 4, { fixed: true }),
+        qn: frQuat(qn, 4, { fixed: true }),
+        turnedS: turned(qs),
+        turnedN: turned(qn),
+      };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

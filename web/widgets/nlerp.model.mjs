@@ -112,7 +112,7 @@ const model = {
   describe(state) {
     return (
       `Repère main gauche, y vers le haut, z vers l’avant. Deux avions entre les mêmes orientations q₀ et q₁, représentées en transparence\u00a0: ` +
-      `à gauche slerp, à droite nlerp, à t = ${fr(state.t, 2)}. Les perles sur le chemin du nez marquent t = 0\u00a0; 0,1\u00a0; …\u00a0; 1. ` +
+      `à gauche slerp, à droite nlerp, à t = ${fr(state.t, 2)}. Les perles sur le chemin du nez marquent t de 0 à 1 par pas de 0,1. ` +
       'Le graphique donne la vitesse angulaire de chacun en fonction de t\u00a0: constante pour slerp, plus grande au milieu pour nlerp.'
     );
   },

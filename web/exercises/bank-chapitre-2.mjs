@@ -6,6 +6,7 @@
 // right one (two rotations about different axes do not commute, no half-turn where q* = −q).
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
+import { CELL_TERMS, formulaTex } from '../widgets/euler-cells.mjs';
 
 /** How a matrix is typed (the field is a three-line text area). */
 const MATRIX_FORMAT =
@@ -1523,6 +1524,119 @@ export const vecteurAPuisB = {
   },
 };
 
+// ——— lesson 17 (euler-matrice), topics euler-vers-matrice and matrice-vers-euler: one cell of
+// M = B·P·H from the angles, and one canonical angle read back from a matrix ———
+
+/** The TeX names of the nine cells, row-major. */
+const CELL_TEX = ['m_{11}', 'm_{12}', 'm_{13}', 'm_{21}', 'm_{22}', 'm_{23}', 'm_{31}', 'm_{32}', 'm_{33}'];
+/** The same names in plain text, for the mistakes' messages. */
+const CELL_TXT = ['m₁₁', 'm₁₂', 'm₁₃', 'm₂₁', 'm₂₂', 'm₂₃', 'm₃₁', 'm₃₂', 'm₃₃'];
+
+/** @type {Generator} */
+export const celluleDeM = {
+  id: 'cellule-de-m',
+  topic: 'euler-vers-matrice',
+  chapter: 2,
+  title: 'Une cellule de la matrice M = B·P·H',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    // an off-diagonal cell, clear of 0, of its transposed neighbour and of its opposite
+    let e, M, k, t;
+    do {
+      e = niceEuler(g);
+      M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
+      k = g.pick([1, 2, 3, 5, 6, 7]);
+      t = 3 * (k % 3) + Math.floor(k / 3);
+    } while (Math.abs(M[k]) < 0.05 || Math.abs(M[k] - M[t]) < 0.05 || Math.abs(M[k] + M[t]) < 0.05);
+    const [i, j] = [Math.floor(k / 3) + 1, (k % 3) + 1];
+    const formula = formulaTex(CELL_TERMS[k]);
+    return {
+      statement: `Pour l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ (angles du cours, repère main gauche, vecteurs-lignes, $M = B \\cdot P \\cdot H$), donnez la cellule $${CELL_TEX[k]}$ de $M$ (ligne ${i}, colonne ${j}), à 0,001 près.`,
+      expected: M[k],
+      options: { tol: 1e-3 },
+      format: 'un nombre décimal, par exemple −0,3536',
+      answer: txt(M[k]),
+      hints: [
+        `La ligne ${i} de $M$ est l’axe ${['x′', 'y′', 'z′'][i - 1]} de l’objet ; la colonne ${j} est sa composante sur l’axe $${'xyz'[j - 1]}$ du monde.`,
+        `$${CELL_TEX[k]} = ${formula}$.`,
+      ],
+      solution: `$${CELL_TEX[k]} = ${formula} = ${num(M[k])}$, d’après $M = ${mat(M)}$.`,
+      mistakes: [
+        {
+          value: M[t],
+          reason: 'transposee',
+          message: `C’est ${CELL_TXT[t]}, la cellule de la transposée : la ligne ${i} est l’axe de l’objet, la colonne ${j} l’axe du monde.`,
+        },
+      ],
+      checks: {
+        accepted: [txt(M[k], 3)],
+        rejected: [txt(M[k] + 0.1)],
+        mistakes: [{ text: txt(M[t]), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const angleDUneMatrice = {
+  id: 'angle-d-une-matrice',
+  topic: 'matrice-vers-euler',
+  chapter: 2,
+  title: 'Un angle d’Euler lu dans la matrice',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    // one seed in three at a pole, where the heading comes from m₁₃ and m₁₁ and b = 0
+    const pole = g.next() < 1 / 3;
+    const e = niceEuler(g, { gimbal: pole });
+    const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
+    const canon = core.matrixToEuler(M);
+    const T = core.matrixToEuler(core.matrixTranspose(M));
+    const which = pole || g.next() < 0.5 ? 0 : 2;
+    const x = canon[which];
+    const name = which === 0 ? 'cap $h$' : 'roulis $b$';
+    const formula = pole
+      ? '$h = \\operatorname{atan2}(-m_{13}, m_{11})$, et $b = 0$'
+      : which === 0
+        ? '$h = \\operatorname{atan2}(m_{31}, m_{33})$'
+        : '$b = \\operatorname{atan2}(m_{12}, m_{22})$';
+    const swapped = which === 0 ? core.atan2(M[8], M[6]) : core.atan2(M[4], M[1]);
+    const mistakes = [
+      { value: T[which], reason: 'transposee', message: 'C’est l’angle de la transposée de M : les lignes de M sont les axes de l’objet.' },
+      ...(pole
+        ? []
+        : [
+            {
+              value: swapped,
+              reason: 'atan2-arguments',
+              message: 'Les arguments d’atan2 sont échangés : atan2(y, x) prend le sinus d’abord.',
+            },
+          ]),
+    ];
+    return {
+      statement: `L’orientation d’un avion a pour matrice $M = ${mat(M)}$ (objet vers monde, vecteurs-lignes, $M = B \\cdot P \\cdot H$). Donnez son ${name} canonique, en degrés.${pole ? ' Regardez d’abord $m_{32}$.' : ''}`,
+      expected: x,
+      options: { modulo: true, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle, par exemple −30° (un nombre seul est lu en degrés)',
+      answer: txtDeg(core.degrees(x)),
+      hints: [
+        `$m_{32} = -\\sin p = ${num(M[7])}$ : ${pole ? 'le nez est vertical, c’est le blocage de cardan' : '$\\cos p > 0$, les formules générales s’appliquent'}.`,
+        `${formula}.`,
+      ],
+      solution: pole
+        ? `$\\lvert m_{32} \\rvert = 1$ : $p = ${deg(core.degrees(canon[1]), 0)}$, $b = 0$ et $h = \\operatorname{atan2}(-m_{13}, m_{11}) = \\operatorname{atan2}(${num(-M[2])}, ${num(M[0])}) = ${deg(core.degrees(x))}$.`
+        : `${formula} $= ${deg(core.degrees(x))}$ ; les trois angles canoniques sont $${eulerTex(Array.from(canon, (v) => core.degrees(v)))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(x)} rad`, txtDeg(core.degrees(x) + 360)],
+        rejected: [txtDeg(core.degrees(x) + 10)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1557,4 +1671,6 @@ export const CHAPITRE_2 = [
   normaliserUnQuaternion,
   produitAPuisB,
   vecteurAPuisB,
+  celluleDeM,
+  angleDUneMatrice,
 ];

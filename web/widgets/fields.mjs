@@ -19,7 +19,8 @@ import { escapeHtml } from '../html.mjs';
  * @typedef {{ kind: 'choice', label: string, values: string[], labels?: Record<string, string>, default: string }} ChoiceField
  * @typedef {{ kind: 'bool', label: string, default: boolean }} BoolField
  * @typedef {{ kind: 'text', label: string, default: string, maxLength?: number }} TextField
- * @typedef {{ kind: 'matrix', label: string, default: number[] }} MatrixField
+ * @typedef {{ kind: 'matrix', label: string, default: number[], check?: (values: number[], core: any) => void }} MatrixField
+ *   `check`: throws a French error when a typed matrix must be refused (not a rotation); the state is kept
  * @typedef {{ kind: 'quaternion', label: string, default: number[] }} QuaternionField
  * @typedef {{ kind: 'axis-angle', label: string, default: number[] }} AxisAngleField
  * @typedef {RangeField | ChoiceField | BoolField | TextField | MatrixField | QuaternionField | AxisAngleField} Field
@@ -274,12 +275,14 @@ function numbers(n, name, angle = -1) {
         .join('');
       return `<fieldset class="control-group control-numbers" data-count="${n}"><legend>${escapeHtml(f.label)}</legend><div class="control-row">${cells}</div>${errorLine(base.replace('@', 'err'), key)}</fieldset>`;
     },
-    bind(_f, { root, key, core, onChange }) {
+    bind(f, { root, key, core, onChange }) {
       const inputs = [...root.querySelectorAll(`input[data-field="${key}"]`)].map((i) => /** @type {HTMLInputElement} */ (i));
       const error = root.querySelector(`[data-error="${key}"]`);
       const setErrors = inputs.map((input) =>
         bindEntry(input, /** @type {HTMLElement | null} */ (error), () => {
-          onChange(inputs.map((c, i) => (i === angle ? core.degrees(core.parseAngle(c.value, true)) : core.parseNumber(c.value))));
+          const xs = inputs.map((c, i) => (i === angle ? core.degrees(core.parseAngle(c.value, true)) : core.parseNumber(c.value)));
+          f.check?.(xs, core);
+          onChange(xs);
           setErrors.forEach((s) => s(''));
         }),
       );

@@ -30,6 +30,8 @@ import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs
 import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
 import quaternionProduit from './quaternion-produit.model.mjs';
 import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
+import eulerVersMatrice from './euler-vers-matrice.model.mjs';
+import matriceVersEuler from './matrice-vers-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -61,6 +63,8 @@ export const REGISTRY = [
   { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
   { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
   { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
+  { id: 'euler-vers-matrice', model: eulerVersMatrice, load: () => import('./euler-vers-matrice') },
+  { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -63,6 +63,7 @@ const model = {
     { id: 'reference', label: 'Exemple (30°\u00a0; 45°\u00a0; 60°)', reset: true, patch: () => ({ h: 30, p: 45, b: 60 }) },
     { id: 'pole', label: 'Au pôle\u00a0: tangage de 90°', patch: () => ({ p: 90 }) },
   ],
+  layout: 'wide',
 
   compute(state, core) {
     const s = solve(state, core);
@@ -98,8 +99,8 @@ const model = {
       formulaTable(
         'formules',
         'Les neuf cellules de M',
-        ['cellule', 'formule', 'angles', 'valeur'],
-        CELL_TERMS.map((terms, i) => [CELL_NAMES[i], formulaText(terms), anglesUsed(terms).join(', '), f4(s.M[i])]),
+        ['cellule', 'formule'],
+        CELL_TERMS.map((terms, i) => [CELL_NAMES[i], formulaText(terms)]),
         k,
       ),
       {

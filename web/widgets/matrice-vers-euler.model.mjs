@@ -108,7 +108,7 @@ const model = {
     const angles = { h: s.e[0], p: s.e[1], b: s.e[2] };
     const active = Math.max(0, OUTPUTS.indexOf(state.sortie));
     return [
-      { key: 'defaut', label: 'Défaut d’orthonormalité de M saisie, max |MᵀM − I|', kind: 'value', text: f4(s.error) },
+      { key: 'defaut', label: 'Défaut de M saisie, max |MᵀM − I|', kind: 'value', text: f4(s.error) },
       {
         key: 'branche',
         label: 'Branche prise',
@@ -120,10 +120,11 @@ const model = {
       formulaTable(
         'formules',
         'Les trois angles, dans l’ordre du calcul',
-        ['angle', 'formule', 'cellules utilisées', 'valeur'],
-        OUTPUTS.map((o) => [o, branch[o].formula, cellsOf(branch[o].cells), deg(core.degrees(angles[o]))]),
+        ['angle', 'formule', 'valeur'],
+        OUTPUTS.map((o) => [o, branch[o].formula, deg(core.degrees(angles[o]))]),
         active,
       ),
+      { key: 'cellules', label: `Cellules utilisées par ${OUTPUTS[active]}`, kind: 'value', text: cellsOf(branch[OUTPUTS[active]].cells) },
       {
         key: 'angles',
         label: '(h\u00a0; p\u00a0; b) canoniques, du cœur',

@@ -1604,7 +1604,8 @@ export const angleDUneMatrice = {
     const swapped = which === 0 ? core.atan2(M[8], M[6]) : core.atan2(M[4], M[1]);
     const mistakes = [
       { value: T[which], reason: 'transposee', message: 'C’est l’angle de la transposée de M : les lignes de M sont les axes de l’objet.' },
-      ...(pole
+      // swapped arguments may give the transposed matrix's angle too: one reason for one value
+      ...(pole || Math.abs(core.wrapPi(swapped - T[which])) < core.radians(1)
         ? []
         : [
             {

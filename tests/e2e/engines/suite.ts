@@ -216,6 +216,22 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 17 (euler-matrice): the heading slider of euler-vers-matrice; Enter on « Au pôle »
+  // of matrice-vers-euler (no slider), which takes the gimbal-lock branch
+  'euler-vers-matrice': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => ({ M: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })) }),
+  },
+  'matrice-vers-euler': {
+    action: 'nord',
+    key: 'Enter',
+    expected: () => {
+      const typed = Array.from(core.eulerToMatrix(0, rad(90), rad(-45)), (m) => Math.round(m * 1e6) / 1e6 + 0);
+      const e = core.matrixToEuler(core.orthonormalize(new Float64Array(typed)));
+      return { angles: `(${Array.from(e, (x) => frDeg(core.degrees(x), 2)).join('\u00a0; ')})` };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

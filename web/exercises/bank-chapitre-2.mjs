@@ -1596,11 +1596,8 @@ export const angleDUneMatrice = {
     const which = pole || g.next() < 0.5 ? 0 : 2;
     const x = canon[which];
     const name = which === 0 ? 'cap $h$' : 'roulis $b$';
-    const formula = pole
-      ? '$h = \\operatorname{atan2}(-m_{13}, m_{11})$, et $b = 0$'
-      : which === 0
-        ? '$h = \\operatorname{atan2}(m_{31}, m_{33})$'
-        : '$b = \\operatorname{atan2}(m_{12}, m_{22})$';
+    const lhs = which === 0 ? 'h = \\operatorname{atan2}(m_{31}, m_{33})' : 'b = \\operatorname{atan2}(m_{12}, m_{22})';
+    const formula = pole ? '$h = \\operatorname{atan2}(-m_{13}, m_{11})$, et $b = 0$' : `$${lhs}$`;
     const swapped = which === 0 ? core.atan2(M[8], M[6]) : core.atan2(M[4], M[1]);
     const mistakes = [
       { value: T[which], reason: 'transposee', message: 'C’est l’angle de la transposée de M : les lignes de M sont les axes de l’objet.' },
@@ -1627,7 +1624,7 @@ export const angleDUneMatrice = {
       ],
       solution: pole
         ? `$\\lvert m_{32} \\rvert = 1$ : $p = ${deg(core.degrees(canon[1]), 0)}$, $b = 0$ et $h = \\operatorname{atan2}(-m_{13}, m_{11}) = \\operatorname{atan2}(${num(-M[2])}, ${num(M[0])}) = ${deg(core.degrees(x))}$.`
-        : `${formula} $= ${deg(core.degrees(x))}$ ; les trois angles canoniques sont $${eulerTex(Array.from(canon, (v) => core.degrees(v)))}$.`,
+        : `$${lhs} = ${deg(core.degrees(x))}$ ; les trois angles canoniques sont $${eulerTex(Array.from(canon, (v) => core.degrees(v)))}$.`,
       mistakes,
       checks: {
         accepted: [`${txt(x)} rad`, txtDeg(core.degrees(x) + 360)],

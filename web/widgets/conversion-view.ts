@@ -50,7 +50,7 @@ export function createConversionView<S extends State>(
   { core, renderer, palette }: ViewContext,
   frame: (state: S, core: Core) => ConversionFrame,
 ): View<S> {
-  const place = (w: number) => courseCamera(core, -35, 26, w < 520 ? 7.2 : 8.4, [0, 0.4, 0]);
+  const place = (w: number) => courseCamera(core, -35, 24, w < 520 ? 7.8 : 8.4, [0, 0.35, 0]);
   let camera = place(800);
   let scene = new Scene();
   let p = palette;

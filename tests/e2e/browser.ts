@@ -121,6 +121,7 @@ export const PAGES = [
   '/chapitre-2/produit-quaternions/',
   '/chapitre-2/log-exp-puissance/',
   '/chapitre-2/nlerp/',
+  '/chapitre-2/euler-matrice/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

@@ -32,6 +32,8 @@ import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
 import quaternionProduit from './quaternion-produit.model.mjs';
 import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
 import quaternionLogExpPuissance from './quaternion-log-exp-puissance.model.mjs';
+import eulerVersMatrice from './euler-vers-matrice.model.mjs';
+import matriceVersEuler from './matrice-vers-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -65,6 +67,8 @@ export const REGISTRY = [
   { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
   { id: 'quaternion-log-exp-puissance', model: quaternionLogExpPuissance, load: () => import('./quaternion-log-exp-puissance') },
   { id: 'nlerp', model: nlerp, load: () => import('./nlerp') },
+  { id: 'euler-vers-matrice', model: eulerVersMatrice, load: () => import('./euler-vers-matrice') },
+  { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

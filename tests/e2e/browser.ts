@@ -119,6 +119,7 @@ export const PAGES = [
   '/chapitre-2/interpolation-euler/',
   '/chapitre-2/quaternions/',
   '/chapitre-2/produit-quaternions/',
+  '/chapitre-2/difference-produit-scalaire/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

@@ -1523,6 +1523,46 @@ export const vecteurAPuisB = {
   },
 };
 
+// Lesson 11 (difference-produit-scalaire): quaternion-difference, quaternion-produit-scalaire
+
+/** Two rotations about two different axes of the frame, that do not commute (lesson 11). */
+function twoApart(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  for (;;) {
+    const { A, B } = twoRotations(g, core);
+    const d = core.quatDifference(A, B);
+    const e = core.quatMultiply(core.quatInverse(A), B);
+    if (core.quatAngle(d, e) > core.radians(10)) return { A, B, d, e };
+  }
+}
+
+/** @type {Generator} */
+export const differenceRepereObjet = {
+  id: 'difference-repere-objet',
+  topic: 'quaternion-difference',
+  chapter: 2,
+  title: 'Le déplacement dans les axes de l’objet',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B, d, e } = twoApart(g, core);
+    return {
+      statement: `L’avion est dans l’orientation $\\mathbf{a} = ${quat(A)}$ et doit prendre l’orientation $\\mathbf{b} = ${quat(B)}$. Donnez le quaternion $\\mathbf{e}$ de la rotation à faire **autour des axes de l’avion**, tels qu’ils sont dans l’orientation $\\mathbf{a}$ : $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$.`,
+      expected: e,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(e),
+      hints: [
+        'Multipliez $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$ à gauche par $\\mathbf{a}^{-1}$.',
+        'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$ ; le produit ne commute pas.',
+      ],
+      solution: `$\\mathbf{e} = \\mathbf{a}^{-1}\\mathbf{b} = ${quat(e)}$. Le quaternion $\\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ est le même déplacement autour des axes du monde : même angle, autre axe.`,
+      mistakes: [{ value: d, reason: 'ordre', message: 'C’est b·a⁻¹, le déplacement autour des axes du monde : dans les axes de l’avion, e = a⁻¹·b.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, e), mistakes: [{ text: txtQuat(d), reason: 'ordre' }] },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1557,4 +1597,5 @@ export const CHAPITRE_2 = [
   normaliserUnQuaternion,
   produitAPuisB,
   vecteurAPuisB,
+  differenceRepereObjet,
 ];

@@ -30,6 +30,8 @@ import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs
 import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
 import quaternionProduit from './quaternion-produit.model.mjs';
 import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
+import quaternionDifference from './quaternion-difference.model.mjs';
+import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -61,6 +63,8 @@ export const REGISTRY = [
   { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
   { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
   { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
+  { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
+  { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -1,0 +1,112 @@
+// quaternion-difference: the plane in orientations a and b (ghosts, named), the plane at the
+// fraction t of the displacement (opaque), the axis of the chosen sign of d (d or −d) as an
+// arrow from the origin, the arc its nose follows from a to b (solid, a bead at its end), and
+// the arc of the other sign (dotted): both arcs end on b, one the short way, one the long way.
+// The course's left-handed frame (y up, z forward) through `at`; every position and
+// orientation from the core.
+import { type Group, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { AXIS, pathOf, solve } from './quaternion-difference.model.mjs';
+import type { S as DifferenceState } from './quaternion-difference.model.mjs';
+import { PLANE } from './plane.mjs';
+import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
+import { coursePoints, dashed, dot, Layer, narrowGrow, path } from './spheres';
+import { titleLines } from './view-titles';
+import type { View, ViewContext, WidgetModule } from './types';
+
+function createView({ core, renderer, palette }: ViewContext): View<DifferenceState> {
+  let p: Palette = palette;
+  let camera: PerspectiveCamera = courseCamera(core, -20, 30, 7.8, [0, 0.5, 0]);
+  const scene = new Scene();
+  const fixed = new Layer();
+  const live = new Layer();
+  scene.add(fixed, live);
+  lights(scene);
+  let small = 1;
+  let width = 2;
+  let height = 1;
+  let ghostA: Group;
+  let ghostB: Group;
+  let body: Group;
+
+  const build = () => {
+    fixed.reset();
+    fixed.add(grid(p), axes(p, 2.2));
+    ghostA = plane(p, { ghost: true });
+    ghostB = plane(p, { ghost: true });
+    body = plane(p);
+    // a and b named ahead of each ghost's nose (the course's +z is drawn at three.js −z)
+    const [nx, ny, nz] = PLANE.nose;
+    for (const [ghost, name] of [
+      [ghostA, 'a'],
+      [ghostB, 'b'],
+    ] as const) {
+      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      tag.material.sizeAttenuation = false;
+      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
+      ghost.add(tag);
+    }
+    fixed.add(ghostA, ghostB, body);
+    const lines =
+      width < 480
+        ? ['main gauche, y en haut', 'a, b en transparence ; n̂ : axe']
+        : ['main gauche, y vers le haut, z vers l’avant', 'a et b en transparence ; n̂ : l’axe du déplacement', 'pointillé : le chemin de l’autre signe'];
+    titleLines(fixed, lines, p.text, camera, height, false);
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: DifferenceState) {
+      const s = solve(state, core);
+      orient(core, ghostA, s.qa);
+      orient(core, ghostB, s.qb);
+      orient(core, body, s.qt);
+      live.reset();
+      const thick = 0.03 * p.weight;
+      if (!s.ofUsed.none) {
+        const name = state.signe === 'moins-d' ? 'n̂ de −d' : 'n̂ de d';
+        live.add(arrow(s.ofUsed.axis, AXIS, p.accent, name, p.accent, { weight: p.weight }));
+        live.add(dashed(new Vector3(), at(s.ofUsed.axis).multiplyScalar(-AXIS * 0.8), p.accent, 0.012 * p.weight, 0.12));
+        const nose = coursePoints(pathOf(core, s.used, s.qa, PLANE.nose));
+        live.add(path(nose, p.accent2, thick), dot(nose[nose.length - 1], p.accent2, 0.08 * Math.sqrt(p.weight)));
+      }
+      const other = state.signe === 'moins-d' ? s.d : s.md;
+      const ofOther = state.signe === 'moins-d' ? s.ofD : s.ofMd;
+      if (!ofOther.none) {
+        const pts = coursePoints(pathOf(core, other, s.qa, PLANE.nose, 96));
+        for (let i = 0; i + 1 < pts.length; i += 3) live.add(dot(pts[i], p.muted, 0.025 * Math.sqrt(p.weight)));
+      }
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+      small = narrowGrow(w);
+      // a phone's view is small: the camera steps back a little and looks higher, under the titles
+      const next = courseCamera(core, -20, 30, w < 480 ? 8.6 : 7.8, [0, w < 480 ? 0.9 : 0.5, 0]);
+      next.aspect = w / h;
+      next.updateProjectionMatrix();
+      camera = next;
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule<DifferenceState> = {
+  createView,
+  drag(host, e) {
+    // a finger scrolls the page; a mouse or a pen drags t along the displacement
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
+    return { t: Math.round(t * 100) / 100 };
+  },
+};
+
+export default widget;

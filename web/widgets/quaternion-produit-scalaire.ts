@@ -1,0 +1,159 @@
+// quaternion-produit-scalaire: the plane in orientation a (ghost, named) and in orientation b
+// (opaque, named), the nose's path along slerp from a to b (the short way, whatever the sign of
+// a·b), and, pinned in a corner, the curve of a·b against b's angle (−360° to 360°) with the
+// zero line, the marks ±1 and the current point. The course's left-handed frame (y up, z
+// forward) through `at`; every number from the core through the model.
+import { CircleGeometry, type Group, Mesh, MeshBasicMaterial, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { curve, slerpPath, solve, SWEEP } from './quaternion-produit-scalaire.model.mjs';
+import type { S as DotState } from './quaternion-produit-scalaire.model.mjs';
+import { PLANE } from './plane.mjs';
+import { box, pinnedGroup } from './quat-bars';
+import { axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
+import { coursePoints, dot, Layer, narrowGrow } from './spheres';
+import { titleLines } from './view-titles';
+import type { View, ViewContext, WidgetModule } from './types';
+
+/** The plot of a·b against b's angle, pinned at `ndc` (its centre), `unit` CSS pixels for a·b = 1, `half` for 360°. */
+function dotPlot(
+  flat: ArrayLike<number>,
+  current: [number, number],
+  p: Palette,
+  camera: PerspectiveCamera,
+  place: { ndc: [number, number]; unit: number; half: number; height: number },
+): Group {
+  const { g, perPixel } = pinnedGroup(camera, { ndc: place.ndc, unit: place.unit, height: place.height });
+  const u = place.unit * perPixel;
+  const hx = place.half * perPixel;
+  const text = 14 * perPixel * (1 + (p.weight - 1) * 0.3);
+  const thin = (0.6 + 0.6 * p.weight) * perPixel;
+  const xy = (deg: number, v: number) => new Vector3((deg / SWEEP) * hx, v * u, 0);
+  const zero = box(2 * hx, thin * 1.2, p.text);
+  g.add(zero);
+  for (const s of [1, -1]) {
+    const tick = box(2 * hx, perPixel, p.muted);
+    tick.position.set(0, s * u, 0);
+    const mark = label(s > 0 ? '1' : '−1', p.muted, text * 0.85);
+    mark.center.set(1, 0.5);
+    mark.position.set(-hx - 3 * perPixel, s * u, 0);
+    g.add(tick, mark);
+  }
+  const mid = box(perPixel, 2 * u, p.muted);
+  g.add(mid);
+  for (let i = 0; i + 3 < flat.length; i += 2) {
+    const a = xy(flat[i], flat[i + 1]);
+    const b = xy(flat[i + 2], flat[i + 3]);
+    const d = b.clone().sub(a);
+    if (d.lengthSq() === 0) continue;
+    const piece = box(2.6 * thin, d.length() + thin, p.accent2);
+    piece.position.copy(a).add(b).multiplyScalar(0.5);
+    piece.rotation.z = Math.atan2(d.y, d.x) - Math.PI / 2;
+    g.add(piece);
+  }
+  const point = new Mesh(new CircleGeometry(6 * perPixel * Math.sqrt(p.weight), 24), new MeshBasicMaterial({ color: p.accent, depthTest: false }));
+  point.renderOrder = 11;
+  point.position.copy(xy(current[0], current[1]));
+  g.add(point);
+  for (const [deg, name] of [
+    [-SWEEP, '−360°'],
+    [0, '0°'],
+    [SWEEP, '360°'],
+  ] as const) {
+    const l = label(name, p.muted, text * 0.85);
+    l.position.copy(xy(deg, -1)).add(new Vector3(0, -text * 0.9, 0));
+    g.add(l);
+  }
+  const title = label('a·b selon l’angle de b', p.text, text);
+  title.center.set(0.5, 0.5);
+  title.position.set(0, u + text * 1.1, 0);
+  g.add(title);
+  return g;
+}
+
+function createView({ core, renderer, palette }: ViewContext): View<DotState> {
+  let p: Palette = palette;
+  let camera: PerspectiveCamera = courseCamera(core, -25, 25, 8, [1.2, 0.4, 0]);
+  const scene = new Scene();
+  const fixed = new Layer();
+  const live = new Layer();
+  scene.add(fixed, live);
+  lights(scene);
+  let small = 1;
+  let width = 2;
+  let height = 1;
+  let ghostA: Group;
+  let body: Group;
+
+  const build = () => {
+    fixed.reset();
+    fixed.add(grid(p), axes(p, 2.2));
+    ghostA = plane(p, { ghost: true });
+    body = plane(p);
+    // a and b named ahead of each plane's nose (the course's +z is drawn at three.js −z)
+    const [nx, ny, nz] = PLANE.nose;
+    for (const [group, name] of [
+      [ghostA, 'a'],
+      [body, 'b'],
+    ] as const) {
+      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      tag.material.sizeAttenuation = false;
+      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
+      group.add(tag);
+    }
+    fixed.add(ghostA, body);
+    const lines =
+      width < 480
+        ? ['main gauche, y en haut', 'a en transparence ; points : slerp']
+        : ['main gauche, y vers le haut, z vers l’avant', 'a en transparence, b opaque', 'points : le nez le long de slerp de a à b'];
+    titleLines(fixed, lines, p.text, camera, height, false);
+    renderer.setClearColor(p.bg);
+  };
+  build();
+
+  return {
+    render(state: DotState) {
+      const s = solve(state, core);
+      orient(core, ghostA, s.qa);
+      orient(core, body, core.quatNormalize(s.qb));
+      live.reset();
+      const pts = coursePoints(slerpPath(core, s.qa, s.qb, PLANE.nose, 24));
+      for (const pt of pts) live.add(dot(pt, p.accent2, 0.035 * Math.sqrt(p.weight)));
+      // the plot: at the right on a wide view, at the bottom on a narrow one
+      const narrow = width < 480;
+      const unit = Math.min(narrow ? 42 : 60, height * 0.16);
+      const half = Math.min(narrow ? width * 0.36 : 150, width * 0.2 + 60);
+      const ndc: [number, number] = narrow ? [0.1, -1 + (2 * (unit + 30)) / height] : [1 - (2 * (half + 24)) / width, -0.25];
+      live.add(dotPlot(curve(state, core), [state.tb, s.dot], p, camera, { ndc, unit, half, height }));
+      renderer.render(scene, camera);
+    },
+    resize(w, h) {
+      width = w;
+      height = h;
+      small = narrowGrow(w);
+      // wide: the planes on the left, the plot on the right; a phone: the planes above the plot
+      const next = courseCamera(core, -25, 25, w < 480 ? 10 : 8, w < 480 ? [0, -0.6, 0] : [1.6, 0.4, 0]);
+      next.aspect = w / h;
+      next.updateProjectionMatrix();
+      camera = next;
+      build();
+    },
+    repaint(next: Palette) {
+      p = next;
+      build();
+    },
+    dispose() {
+      disposeScene(scene);
+    },
+  };
+}
+
+const widget: WidgetModule<DotState> = {
+  createView,
+  drag(host, e) {
+    // a finger scrolls the page; a mouse or a pen turns b
+    if (e.first) return e.pointerType === 'touch' ? false : null;
+    const tb = Math.max(-SWEEP, Math.min(SWEEP, host.state.tb + e.dx));
+    return { tb: Math.round(tb) };
+  },
+};
+
+export default widget;

@@ -148,7 +148,7 @@ describe('quaternion-difference', () => {
     const md = core.quatNegate(core.quatDifference(a3, b3));
     await link(id, 'a=1,1,0,40&b=0,0,1,-100&signe=moins-d&t=0.5', 'qt', quat(core.quatMultiply(core.quatPow(md, 0.5), a3)));
     expect(await readout(id, 'qa').textContent()).toBe(quat(a3));
-    expect(await fig(id).locator('select').first().inputValue()).toBe('moins-d');
+    expect(await fig(id).locator('input[type="radio"][value="moins-d"]').isChecked(), 'the radio −d is checked').toBe(true);
     expect(await slider(id, 0).getAttribute('aria-valuetext')).toMatch(/^0,5/);
   });
 });

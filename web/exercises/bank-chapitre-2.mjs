@@ -1563,6 +1563,44 @@ export const differenceRepereObjet = {
   },
 };
 
+/** @type {Generator} */
+export const produitScalaireQuaternions = {
+  id: 'produit-scalaire-de-quaternions',
+  topic: 'quaternion-produit-scalaire',
+  chapter: 2,
+  title: 'Le produit scalaire de deux quaternions, et son signe',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B } = twoRotations(g, core);
+    // half the seeds turn b one more time: −b, the same orientation, a dot product of the other sign
+    const b = g.next() < 0.5 ? core.quatNegate(B) : B;
+    const dot = core.quatDot(A, b);
+    const vector = core.quatDot(new Float64Array([0, A[1], A[2], A[3]]), b);
+    const mistakes = [{ value: vector, reason: 'sans-w', message: 'Vous avez oublié w₁w₂ : le produit scalaire compte les quatre composantes.' }];
+    if (Math.abs(dot) > 1e-9)
+      mistakes.push({ value: -dot, reason: 'signe', message: 'Le signe compte : a·b et a·(−b) sont opposés, et c’est ce signe que lit slerp.' });
+    return {
+      statement: `Calculez le produit scalaire $\\mathbf{a}\\cdot\\mathbf{b}$ des quaternions $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(b)}$, avec son signe.`,
+      expected: dot,
+      options: { tol: 2e-3 },
+      format: 'un nombre, par exemple 0,5 ou −√2/2',
+      answer: txt(dot, 4),
+      hints: [
+        '$\\mathbf{a}\\cdot\\mathbf{b} = w_1 w_2 + x_1 x_2 + y_1 y_2 + z_1 z_2$, comme pour des vecteurs de dimension 4.',
+        'Un signe négatif veut dire que $-\\mathbf{b}$ est plus proche de $\\mathbf{a}$ : slerp le remplacerait.',
+      ],
+      solution: `$\\mathbf{a}\\cdot\\mathbf{b} = ${num(dot)}$ ; la rotation qui sépare les deux orientations vaut $2\\arccos|\\mathbf{a}\\cdot\\mathbf{b}| = ${deg(core.degrees(core.quatAngle(A, b)))}$.`,
+      mistakes,
+      checks: {
+        accepted: [txt(dot, 3)],
+        rejected: [txt(dot + 0.05, 4)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value, 4), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1598,4 +1636,5 @@ export const CHAPITRE_2 = [
   produitAPuisB,
   vecteurAPuisB,
   differenceRepereObjet,
+  produitScalaireQuaternions,
 ];

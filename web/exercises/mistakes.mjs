@@ -28,4 +28,5 @@ export const MISTAKES = Object.freeze({
   intervalles: 'images comptées au lieu des intervalles',
   'sans-wrappi': 'différence d’angles non ramenée par wrapPi',
   'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
+  'sans-w': 'partie réelle oubliée dans le produit scalaire',
 });

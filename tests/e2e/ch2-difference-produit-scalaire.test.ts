@@ -10,7 +10,7 @@ import { core } from '../helpers/core';
 import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 const URL_ = '/chapitre-2/difference-produit-scalaire/';
-const IDS = ['quaternion-difference'];
+const IDS = ['quaternion-difference', 'quaternion-produit-scalaire'];
 
 let site: Site;
 let context: BrowserContext;
@@ -150,6 +150,75 @@ describe('quaternion-difference', () => {
     expect(await readout(id, 'qa').textContent()).toBe(quat(a3));
     expect(await fig(id).locator('input[type="radio"][value="moins-d"]').isChecked(), 'the radio −d is checked').toBe(true);
     expect(await slider(id, 0).getAttribute('aria-valuetext')).toMatch(/^0,5/);
+  });
+});
+
+describe('quaternion-produit-scalaire', () => {
+  const id = 'quaternion-produit-scalaire';
+  const base = 'a=0,1,0,0&axeB=y&tb=90';
+  const a = rot([0, 1, 0], 0);
+  /** The readouts the model shows for b at `tb` degrees about `n`, computed here from the core. */
+  const expected = (qa: Float64Array, n: number[], tb: number) => {
+    const qb = rot(n, tb);
+    const dot = core.quatDot(qa, qb);
+    return {
+      qb: quat(qb),
+      dot: `${num(dot)}\u00a0: ${dot > 0 ? 'positif' : 'négatif'}`,
+      omega: deg2(core.quatNorm(core.quatLog(core.quatDifference(qa, qb)))),
+      theta: deg2(core.quatAngle(qa, qb)),
+      abs: num(Math.abs(dot)),
+      mid: quat(core.slerp(qa, qb, 0.5)),
+      dotValue: dot,
+      qbRaw: qb,
+    };
+  };
+
+  it('from the identity to 90° about y: a·b = √2/2, ω = 45°, θ = 90°, the core’s', async () => {
+    await reach(id);
+    const e = expected(a, [0, 1, 0], 90);
+    await link(id, base, 'qb', e.qb);
+    for (const key of ['dot', 'omega', 'theta', 'abs', 'mid'] as const) expect(await readout(id, key).textContent(), key).toBe(e[key]);
+    expect(await readout(id, 'omega').textContent()).toBe('45,00°');
+    expect(await readout(id, 'slerp').textContent()).toBe('b tel quel, car a·b ≥ 0');
+  });
+
+  it('End then ArrowLeft on θ: b at 359°, a·b < 0, slerp goes towards −b; the URL follows', async () => {
+    await link(id, base, 'qb', expected(a, [0, 1, 0], 90).qb);
+    const t = slider(id, 0);
+    await t.focus();
+    await page.keyboard.press('End');
+    await page.keyboard.press('ArrowLeft');
+    const e = expected(a, [0, 1, 0], 359);
+    await expect.poll(() => readout(id, 'dot').textContent()).toBe(e.dot);
+    expect(e.dotValue, 'b at 359° has a negative dot product with the identity').toBeLessThan(0);
+    expect(await readout(id, 'theta').textContent()).toBe(e.theta);
+    const minus = core.quatNegate(e.qbRaw);
+    expect(await readout(id, 'slerp').textContent()).toBe(`−b = ${quat(minus)}, car a·b < 0\u00a0; a·(−b) = ${num(core.quatDot(a, minus))}`);
+    await expect.poll(() => new URL(page.url()).hash).toContain('tb=359');
+  });
+
+  it('a typed French angle « 170 » for a and θ = −170 from the hash: a·b = cos 170°, 20° apart', async () => {
+    await link(id, 'a=0,1,0,0&axeB=y&tb=-170', 'qb', expected(a, [0, 1, 0], -170).qb);
+    const angle = entry(id, 'a', 3);
+    await angle.fill('170');
+    await angle.press('Enter');
+    const a2 = rot([0, 1, 0], 170);
+    const e = expected(a2, [0, 1, 0], -170);
+    await expect.poll(() => readout(id, 'dot').textContent()).toBe(e.dot);
+    expect(await readout(id, 'theta').textContent()).toBe(e.theta);
+    expect(await readout(id, 'theta').textContent()).toBe('20,00°');
+    expect(await readout(id, 'mid').textContent()).toBe(e.mid);
+  });
+
+  it('the action « Remplacer b par −b » flips the sign of a·b and keeps θ', async () => {
+    const a3 = rot([1, 0, 0], 30);
+    const e = expected(a3, [1, 1, 1], 120);
+    await link(id, 'a=1,0,0,30&axeB=d&tb=120', 'dot', e.dot);
+    await fig(id).locator('button[data-action="oppose"]').click();
+    const f = expected(a3, [1, 1, 1], -240);
+    await expect.poll(() => readout(id, 'dot').textContent()).toBe(f.dot);
+    expect(f.dotValue, 'the dot product changes sign').toBeCloseTo(-e.dotValue, 12);
+    expect(await readout(id, 'theta').textContent()).toBe(e.theta);
   });
 });
 

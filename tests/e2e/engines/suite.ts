@@ -216,6 +216,33 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 11 (difference-produit-scalaire): the widgets' starting states as the lesson writes them
+  'quaternion-difference': {
+    // a = 90° about y becomes the reference orientation: d = b a⁻¹ is then b (90° about x)
+    action: 'reference',
+    key: 'Enter',
+    expected: () => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), 0);
+      const b = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
+      const q = (x: ArrayLike<number>) => frQuat(x, 4, { fixed: true });
+      return { qa: q(a), d: q(core.quatDifference(a, b)), verif: `${q(core.quatMultiply(core.quatDifference(a, b), a))} = b` };
+    },
+  },
+  'quaternion-produit-scalaire': {
+    // a is the identity, b turns about y by θ
+    field: 'tb',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), 0);
+      const b = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.tb));
+      const dot = core.quatDot(a, b);
+      return {
+        qb: frQuat(b, 4, { fixed: true }),
+        dot: `${fr(dot, 4, { fixed: true })}\u00a0: ${dot > 0 ? 'positif' : 'négatif'}`,
+        theta: `${fr(core.degrees(core.quatAngle(a, b)), 2, { fixed: true })}°`,
+      };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

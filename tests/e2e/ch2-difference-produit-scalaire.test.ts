@@ -193,7 +193,9 @@ describe('quaternion-produit-scalaire', () => {
     expect(e.dotValue, 'b at 359° has a negative dot product with the identity').toBeLessThan(0);
     expect(await readout(id, 'theta').textContent()).toBe(e.theta);
     const minus = core.quatNegate(e.qbRaw);
-    expect(await readout(id, 'slerp').textContent()).toBe(`−b = ${quat(minus)}, car a·b < 0\u00a0; a·(−b) = ${num(core.quatDot(a, minus))}`);
+    expect(await readout(id, 'slerp').textContent()).toBe(
+      `−b = ${quat(minus)}, car a·b < 0\u00a0; a·(−b) = ${num(core.quatDot(a, minus))}`,
+    );
     await expect.poll(() => new URL(page.url()).hash).toContain('tb=359');
   });
 

@@ -1556,7 +1556,13 @@ export const differenceRepereObjet = {
         'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$ ; le produit ne commute pas.',
       ],
       solution: `$\\mathbf{e} = \\mathbf{a}^{-1}\\mathbf{b} = ${quat(e)}$. Le quaternion $\\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ est le même déplacement autour des axes du monde : même angle, autre axe.`,
-      mistakes: [{ value: d, reason: 'ordre', message: 'C’est b·a⁻¹, le déplacement autour des axes du monde : dans les axes de l’avion, e = a⁻¹·b.' }],
+      mistakes: [
+        {
+          value: d,
+          reason: 'ordre',
+          message: 'C’est b·a⁻¹, le déplacement autour des axes du monde : dans les axes de l’avion, e = a⁻¹·b.',
+        },
+      ],
       compare: eulerView(core),
       checks: { ...quatChecks(core, e), mistakes: [{ text: txtQuat(d), reason: 'ordre' }] },
     };
@@ -1577,9 +1583,15 @@ export const produitScalaireQuaternions = {
     const b = g.next() < 0.5 ? core.quatNegate(B) : B;
     const dot = core.quatDot(A, b);
     const vector = core.quatDot(new Float64Array([0, A[1], A[2], A[3]]), b);
-    const mistakes = [{ value: vector, reason: 'sans-w', message: 'Vous avez oublié w₁w₂ : le produit scalaire compte les quatre composantes.' }];
+    const mistakes = [
+      { value: vector, reason: 'sans-w', message: 'Vous avez oublié w₁w₂ : le produit scalaire compte les quatre composantes.' },
+    ];
     if (Math.abs(dot) > 1e-9)
-      mistakes.push({ value: -dot, reason: 'signe', message: 'Le signe compte : a·b et a·(−b) sont opposés, et c’est ce signe que lit slerp.' });
+      mistakes.push({
+        value: -dot,
+        reason: 'signe',
+        message: 'Le signe compte : a·b et a·(−b) sont opposés, et c’est ce signe que lit slerp.',
+      });
     return {
       statement: `Calculez le produit scalaire $\\mathbf{a}\\cdot\\mathbf{b}$ des quaternions $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(b)}$, avec son signe.`,
       expected: dot,

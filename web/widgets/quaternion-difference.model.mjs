@@ -15,7 +15,7 @@ import { arc, axes3d, line, svgDocument, text, view3d } from './svg.mjs';
 /** @typedef {{ a: number[], b: number[], signe: 'd' | 'moins-d', t: number }} S  a and b: [nx, ny, nz, θ°] */
 
 /** The length of the axis arrow (course units). */
-export const AXIS = 2.6;
+export const AXIS = 2.2;
 
 /**
  * The axis n̂ and angle θ (radians, 0 … 2π) of a quaternion, from the core; `none` when it is
@@ -122,7 +122,12 @@ const model = {
       { key: 'qb', label: 'b', kind: 'value', text: quat4(s.qb) },
       { key: 'd', label: 'd = b a⁻¹', kind: 'value', text: quat4(s.d) },
       { key: 'axe-d', label: 'd, en axe et angle (repère du monde)', kind: 'value', text: turnText(core, s.ofD) },
-      { key: 'verif', label: 'Vérification\u00a0: d a', kind: 'value', text: `${quat4(s.check)}${agree(s.check, s.qb, 1e-12) ? ' = b' : ''}` },
+      {
+        key: 'verif',
+        label: 'Vérification\u00a0: d a',
+        kind: 'value',
+        text: `${quat4(s.check)}${agree(s.check, s.qb, 1e-12) ? ' = b' : ''}`,
+      },
       { key: 'md', label: '−d', kind: 'value', text: quat4(s.md) },
       { key: 'axe-md', label: '−d, en axe et angle', kind: 'value', text: turnText(core, s.ofMd) },
       {

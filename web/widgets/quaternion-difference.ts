@@ -48,8 +48,12 @@ function createView({ core, renderer, palette }: ViewContext): View<DifferenceSt
     fixed.add(ghostA, ghostB, body);
     const lines =
       width < 480
-        ? ['main gauche, y en haut', 'a, b en transparence ; n̂ : axe']
-        : ['main gauche, y vers le haut, z vers l’avant', 'a et b en transparence ; n̂ : l’axe du déplacement', 'pointillé : le chemin de l’autre signe'];
+        ? ['main gauche, y en haut', 'a, b en transparence\u00a0; n̂\u00a0: axe']
+        : [
+            'main gauche, y vers le haut, z vers l’avant',
+            'a et b en transparence\u00a0; n̂\u00a0: l’axe du déplacement',
+            'pointillé\u00a0: le chemin de l’autre signe',
+          ];
     titleLines(fixed, lines, p.text, camera, height, false);
     renderer.setClearColor(p.bg);
   };
@@ -83,7 +87,7 @@ function createView({ core, renderer, palette }: ViewContext): View<DifferenceSt
       height = h;
       small = narrowGrow(w);
       // a phone's view is small: the camera steps back a little and looks higher, under the titles
-      const next = courseCamera(core, -20, 30, w < 480 ? 8.6 : 7.8, [0, w < 480 ? 0.9 : 0.5, 0]);
+      const next = courseCamera(core, -20, 30, w < 480 ? 9 : 8.4, [0, w < 480 ? 0.6 : 0.1, 0]);
       next.aspect = w / h;
       next.updateProjectionMatrix();
       camera = next;

@@ -6,7 +6,7 @@
 // what slerp does with it (it replaces b by −b when a·b < 0), and the curve of a·b as b turns.
 // Every number from the core.
 import { fr, frDeg } from '../format.mjs';
-import { PLANE, planeOutline, planeSvg } from './plane.mjs';
+import { planeOutline, planeSvg } from './plane.mjs';
 import { axisField, num4, quat4, rotation } from './quaternion-products.mjs';
 import { arc, axes3d, circle, line, polyline, svgDocument, text, view3d } from './svg.mjs';
 
@@ -120,10 +120,7 @@ const model = {
         key: 'slerp',
         label: 'slerp de a vers b part vers',
         kind: 'value',
-        text:
-          s.dot < 0
-            ? `−b = ${quat4(s.target)}, car a·b < 0\u00a0; a·(−b) = ${num4(s.dotTarget)}`
-            : `b tel quel, car a·b ≥ 0`,
+        text: s.dot < 0 ? `−b = ${quat4(s.target)}, car a·b < 0\u00a0; a·(−b) = ${num4(s.dotTarget)}` : `b tel quel, car a·b ≥ 0`,
       },
       { key: 'mid', label: 'slerp(a, b, ½), à mi-chemin', kind: 'value', text: quat4(s.mid) },
     ];

@@ -24,7 +24,7 @@ function dotPlot(
   const { g, perPixel } = pinnedGroup(camera, { ndc: place.ndc, unit: place.unit, height: place.height });
   const u = place.unit * perPixel;
   const hx = place.half * perPixel;
-  const text = 14 * perPixel * (1 + (p.weight - 1) * 0.3);
+  const text = 16 * perPixel * (1 + (p.weight - 1) * 0.3);
   const thin = (0.6 + 0.6 * p.weight) * perPixel;
   const xy = (deg: number, v: number) => new Vector3((deg / SWEEP) * hx, v * u, 0);
   const zero = box(2 * hx, thin * 1.2, p.text);
@@ -49,7 +49,10 @@ function dotPlot(
     piece.rotation.z = Math.atan2(d.y, d.x) - Math.PI / 2;
     g.add(piece);
   }
-  const point = new Mesh(new CircleGeometry(6 * perPixel * Math.sqrt(p.weight), 24), new MeshBasicMaterial({ color: p.accent, depthTest: false }));
+  const point = new Mesh(
+    new CircleGeometry(6 * perPixel * Math.sqrt(p.weight), 24),
+    new MeshBasicMaterial({ color: p.accent, depthTest: false }),
+  );
   point.renderOrder = 11;
   point.position.copy(xy(current[0], current[1]));
   g.add(point);
@@ -62,7 +65,7 @@ function dotPlot(
     l.position.copy(xy(deg, -1)).add(new Vector3(0, -text * 0.9, 0));
     g.add(l);
   }
-  const title = label('a·b selon l’angle de b', p.text, text);
+  const title = label(place.half < 100 ? 'a·b' : 'a·b selon l’angle de b', p.text, text);
   title.center.set(0.5, 0.5);
   title.position.set(0, u + text * 1.1, 0);
   g.add(title);
@@ -102,8 +105,8 @@ function createView({ core, renderer, palette }: ViewContext): View<DotState> {
     fixed.add(ghostA, body);
     const lines =
       width < 480
-        ? ['main gauche, y en haut', 'a en transparence ; points : slerp']
-        : ['main gauche, y vers le haut, z vers l’avant', 'a en transparence, b opaque', 'points : le nez le long de slerp de a à b'];
+        ? ['main gauche, y en haut', 'a\u00a0: transparent\u00a0; b\u00a0: opaque']
+        : ['main gauche, y vers le haut, z vers l’avant', 'a en transparence, b opaque', 'points\u00a0: le nez le long de slerp de a à b'];
     titleLines(fixed, lines, p.text, camera, height, false);
     renderer.setClearColor(p.bg);
   };
@@ -117,11 +120,10 @@ function createView({ core, renderer, palette }: ViewContext): View<DotState> {
       live.reset();
       const pts = coursePoints(slerpPath(core, s.qa, s.qb, PLANE.nose, 24));
       for (const pt of pts) live.add(dot(pt, p.accent2, 0.035 * Math.sqrt(p.weight)));
-      // the plot: at the right on a wide view, at the bottom on a narrow one
-      const narrow = width < 480;
-      const unit = Math.min(narrow ? 42 : 60, height * 0.16);
-      const half = Math.min(narrow ? width * 0.36 : 150, width * 0.2 + 60);
-      const ndc: [number, number] = narrow ? [0.1, -1 + (2 * (unit + 30)) / height] : [1 - (2 * (half + 24)) / width, -0.25];
+      // the plot at the right of the view, the planes on its left (the camera looks to their right)
+      const unit = Math.min(60, height * 0.2);
+      const half = Math.min(150, width * 0.2);
+      const ndc: [number, number] = [1 - (2 * (half + 24)) / width, -0.3];
       live.add(dotPlot(curve(state, core), [state.tb, s.dot], p, camera, { ndc, unit, half, height }));
       renderer.render(scene, camera);
     },
@@ -130,7 +132,7 @@ function createView({ core, renderer, palette }: ViewContext): View<DotState> {
       height = h;
       small = narrowGrow(w);
       // wide: the planes on the left, the plot on the right; a phone: the planes above the plot
-      const next = courseCamera(core, -25, 25, w < 480 ? 10 : 8, w < 480 ? [0, -0.6, 0] : [1.6, 0.4, 0]);
+      const next = courseCamera(core, -25, 25, w < 480 ? 9.5 : 8, w < 480 ? [2.4, 0.2, 0] : [1.6, 0.4, 0]);
       next.aspect = w / h;
       next.updateProjectionMatrix();
       camera = next;

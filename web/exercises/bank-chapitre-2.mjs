@@ -445,7 +445,7 @@ export const differenceOrientations = {
   id: 'difference-d-orientations',
   topic: 'quaternion-difference',
   chapter: 2,
-  title: 'La « différence » de deux orientations',
+  title: 'La «\u00a0différence\u00a0» de deux orientations',
   kind: 'orientation',
   make(seed, core) {
     const g = rng(seed);

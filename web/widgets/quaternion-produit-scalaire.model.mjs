@@ -80,7 +80,7 @@ export function signOf(/** @type {number} */ dot) {
 /** @type {import('./types').Model<S, { qa: Float64Array, qb: Float64Array, dot: number, omega: number, theta: number, target: Float64Array }>} */
 const model = {
   id: 'quaternion-produit-scalaire',
-  title: 'Le produit scalaire de deux quaternions\u00a0: a·b = cos ω',
+  title: 'Le produit scalaire de deux quaternions\u00a0: a·b = cos(ω)',
   fields: {
     a: { kind: 'axis-angle', label: 'a, orientation fixe (axe et angle)', default: [0, 1, 0, 0] },
     axeB: axisField('Axe de b', 'y'),
@@ -113,7 +113,7 @@ const model = {
       { key: 'qa', label: 'a', kind: 'value', text: quat4(s.qa) },
       { key: 'qb', label: 'b', kind: 'value', text: quat4(s.qb) },
       { key: 'dot', label: 'a·b = w₁w₂ + x₁x₂ + y₁y₂ + z₁z₂', kind: 'value', text: `${num4(s.dot)}\u00a0: ${signOf(s.dot)}` },
-      { key: 'omega', label: 'ω, l’angle entre les quaternions (cos ω = a·b)', kind: 'value', text: deg2(s.omega) },
+      { key: 'omega', label: 'ω, l’angle entre les quaternions (cos(ω) = a·b)', kind: 'value', text: deg2(s.omega) },
       { key: 'abs', label: '|a·b| = cos(θ/2)', kind: 'value', text: num4(Math.abs(s.dot)) },
       { key: 'theta', label: 'θ, la rotation qui sépare les deux orientations', kind: 'value', text: deg2(s.theta) },
       {

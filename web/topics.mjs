@@ -30,7 +30,7 @@ export const TOPICS = [
   { id: 'quaternion-norme-conjugue', chapter: 2, title: 'Norme, conjugué et inverse' },
   { id: 'quaternion-produit', chapter: 2, title: 'Le produit de Hamilton' },
   { id: 'quaternion-rotation-vecteur', chapter: 2, title: 'Faire tourner un vecteur' },
-  { id: 'quaternion-difference', chapter: 2, title: 'La «\u00a0différence\u00a0» de deux orientations' },
+  { id: 'quaternion-difference', chapter: 2, title: 'La «\u00a0différence\u00a0» d’une orientation à l’autre' },
   { id: 'quaternion-produit-scalaire', chapter: 2, title: 'Le produit scalaire' },
   { id: 'quaternion-log-exp-puissance', chapter: 2, title: 'Logarithme, exponentielle et puissance' },
   { id: 'slerp', chapter: 2, title: 'Slerp, l’interpolation sphérique' },

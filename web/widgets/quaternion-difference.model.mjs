@@ -86,8 +86,8 @@ const model = {
   id: 'quaternion-difference',
   title: 'La différence de deux orientations\u00a0: d = b a⁻¹',
   fields: {
-    a: { kind: 'axis-angle', label: 'a, orientation de départ (axe et angle)', default: [0, 1, 0, 60] },
-    b: { kind: 'axis-angle', label: 'b, orientation d’arrivée (axe et angle)', default: [1, 0, 0, -70] },
+    a: { kind: 'axis-angle', label: 'a, orientation de départ (axe et angle)', default: [0, 1, 0, 90] },
+    b: { kind: 'axis-angle', label: 'b, orientation d’arrivée (axe et angle)', default: [1, 0, 0, 90] },
     signe: {
       kind: 'choice',
       label: 'Quaternion appliqué à a',

@@ -446,7 +446,7 @@ export const differenceOrientations = {
   id: 'difference-d-orientations',
   topic: 'quaternion-difference',
   chapter: 2,
-  title: 'La « différence » de deux orientations',
+  title: 'La «\u00a0différence\u00a0» de deux orientations',
   kind: 'orientation',
   make(seed, core) {
     const g = rng(seed);
@@ -1808,6 +1808,96 @@ export const angleDUneMatrice = {
   },
 };
 
+// Lesson 11 (difference-produit-scalaire): quaternion-difference, quaternion-produit-scalaire
+
+/** Two rotations about two different axes of the frame, that do not commute (lesson 11). */
+function twoApart(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  for (;;) {
+    const { A, B } = twoRotations(g, core);
+    const d = core.quatDifference(A, B);
+    const e = core.quatMultiply(core.quatInverse(A), B);
+    if (core.quatAngle(d, e) > core.radians(10)) return { A, B, d, e };
+  }
+}
+
+/** @type {Generator} */
+export const differenceRepereObjet = {
+  id: 'difference-repere-objet',
+  topic: 'quaternion-difference',
+  chapter: 2,
+  title: 'Le déplacement dans les axes de l’objet',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B, d, e } = twoApart(g, core);
+    return {
+      statement: `L’avion est dans l’orientation $\\mathbf{a} = ${quat(A)}$ et doit prendre l’orientation $\\mathbf{b} = ${quat(B)}$. Donnez le quaternion $\\mathbf{e}$ de la rotation à faire **autour des axes de l’avion**, tels qu’ils sont dans l’orientation $\\mathbf{a}$ : $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$.`,
+      expected: e,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(e),
+      hints: [
+        'Multipliez $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$ à gauche par $\\mathbf{a}^{-1}$.',
+        'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$ ; le produit ne commute pas.',
+      ],
+      solution: `$\\mathbf{e} = \\mathbf{a}^{-1}\\mathbf{b} = ${quat(e)}$. Le quaternion $\\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ est le même déplacement autour des axes du monde : même angle, autre axe.`,
+      mistakes: [
+        {
+          value: d,
+          reason: 'ordre',
+          message: 'C’est b·a⁻¹, le déplacement autour des axes du monde : dans les axes de l’avion, e = a⁻¹·b.',
+        },
+      ],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, e), mistakes: [{ text: txtQuat(d), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const produitScalaireQuaternions = {
+  id: 'produit-scalaire-de-quaternions',
+  topic: 'quaternion-produit-scalaire',
+  chapter: 2,
+  title: 'Le produit scalaire de deux quaternions, et son signe',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B } = twoRotations(g, core);
+    // half the seeds turn b one more time: −b, the same orientation, a dot product of the other sign
+    const b = g.next() < 0.5 ? core.quatNegate(B) : B;
+    const dot = core.quatDot(A, b);
+    const vector = core.quatDot(new Float64Array([0, A[1], A[2], A[3]]), b);
+    const mistakes = [
+      { value: vector, reason: 'sans-w', message: 'Vous avez oublié w₁w₂ : le produit scalaire compte les quatre composantes.' },
+    ];
+    if (Math.abs(dot) > 1e-9)
+      mistakes.push({
+        value: -dot,
+        reason: 'signe',
+        message: 'Le signe compte : a·b et a·(−b) sont opposés, et c’est ce signe que lit slerp.',
+      });
+    return {
+      statement: `Calculez le produit scalaire $\\mathbf{a}\\cdot\\mathbf{b}$ des quaternions $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(b)}$, avec son signe.`,
+      expected: dot,
+      options: { tol: 2e-3 },
+      format: 'un nombre, par exemple 0,5 ou −√2/2',
+      answer: txt(dot, 4),
+      hints: [
+        '$\\mathbf{a}\\cdot\\mathbf{b} = w_1 w_2 + x_1 x_2 + y_1 y_2 + z_1 z_2$, comme pour des vecteurs de dimension 4.',
+        'Un signe négatif veut dire que $-\\mathbf{b}$ est plus proche de $\\mathbf{a}$ : slerp le remplacerait.',
+      ],
+      solution: `$\\mathbf{a}\\cdot\\mathbf{b} = ${num(dot)}$ ; la rotation qui sépare les deux orientations vaut $2\\arccos|\\mathbf{a}\\cdot\\mathbf{b}| = ${deg(core.degrees(core.quatAngle(A, b)))}$.`,
+      mistakes,
+      checks: {
+        accepted: [txt(dot, 3)],
+        rejected: [txt(dot + 0.05, 4)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value, 4), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1847,4 +1937,6 @@ export const CHAPITRE_2 = [
   nlerpVitesseMilieu,
   celluleDeM,
   angleDUneMatrice,
+  differenceRepereObjet,
+  produitScalaireQuaternions,
 ];

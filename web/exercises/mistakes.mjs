@@ -29,4 +29,5 @@ export const MISTAKES = Object.freeze({
   'sans-wrappi': 'différence d’angles non ramenée par wrapPi',
   'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
   'carre-oublie': 'norme de la corde au lieu de son carré',
+  'sans-w': 'partie réelle oubliée dans le produit scalaire',
 });

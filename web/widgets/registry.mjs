@@ -34,6 +34,8 @@ import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
 import quaternionLogExpPuissance from './quaternion-log-exp-puissance.model.mjs';
 import eulerVersMatrice from './euler-vers-matrice.model.mjs';
 import matriceVersEuler from './matrice-vers-euler.model.mjs';
+import quaternionDifference from './quaternion-difference.model.mjs';
+import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -69,6 +71,8 @@ export const REGISTRY = [
   { id: 'nlerp', model: nlerp, load: () => import('./nlerp') },
   { id: 'euler-vers-matrice', model: eulerVersMatrice, load: () => import('./euler-vers-matrice') },
   { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
+  { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
+  { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -448,7 +448,9 @@ describe('presenter and audience windows', () => {
     await presenter.locator('.deck-viewport .slide:not([hidden]) button[data-action="animer"]').click();
     const seen = () => audience.evaluate(() => (window as unknown as { __t: number[] }).__t);
     // the animation runs t from 0 to 1: the audience's t ends at 1 after values in between, growing
-    await expect.poll(async () => (await seen()).at(-1), { timeout: 10_000 }).toBe(1);
+    // (a frame advances it by 100 ms at most, so that a stalled page does not jump: on a loaded
+    // machine, frames a second apart make the animation last tens of seconds)
+    await expect.poll(async () => (await seen()).at(-1), { timeout: 60_000 }).toBe(1);
     const ts = await seen();
     const inside = ts.filter((t) => t > 0 && t < 1);
     expect(inside.length, `values of t strictly between 0 and 1 in ${JSON.stringify(ts)}`).toBeGreaterThan(1);

@@ -229,7 +229,7 @@ export function format(value, spec = '', math = false) {
     }
     case 'tuple':
       return math
-        ? `(${Array.from(/** @type {Numbers} */ (value), one).join(';\\ ')})`
+        ? `(${Array.from(/** @type {Numbers} */ (value), one).join('\\ ;\\ ')})`
         : frTuple(/** @type {Numbers} */ (value), digits, { fixed });
     case 'quat':
       return math

@@ -89,8 +89,8 @@ const model = {
         text: s.planeBack ? 'oui' : `non\u00a0: il en est à ${fr(core.degrees(s.turned), 2, { fixed: true })}°`,
       },
       { key: 'quaternion', label: 'Le quaternion est-il revenu à [1 (0 0 0)]\u00a0?', kind: 'value', text: quatState },
-      { key: 'fois-un', label: 'q · [1 (0 0 0)]', kind: 'value', text: quat(core.quatMultiply(s.q, IDENTITY)) },
-      { key: 'fois-moins-un', label: 'q · [−1 (0 0 0)]', kind: 'value', text: quat(core.quatMultiply(s.q, MINUS_IDENTITY)) },
+      { key: 'fois-un', label: 'q [1 (0 0 0)]', kind: 'value', text: quat(core.quatMultiply(s.q, IDENTITY)) },
+      { key: 'fois-moins-un', label: 'q [−1 (0 0 0)]', kind: 'value', text: quat(core.quatMultiply(s.q, MINUS_IDENTITY)) },
     ];
   },
 

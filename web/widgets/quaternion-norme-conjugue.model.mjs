@@ -1,8 +1,8 @@
 // @ts-check
 // quaternion-norme-conjugue: a quaternion q = k·[cos(θ/2) ; sin(θ/2) n̂] of norm k, its
 // conjugate q*, its inverse q⁻¹ = q*/‖q‖² and the deck's q*/‖q‖; the one chosen, r, is applied
-// after q (the product r·q), and the plane is drawn by the sandwich v ↦ m v m* of what is
-// applied, m = q or r·q: a unit m turns the plane, a non-unit one also scales it by ‖m‖².
+// after q (the product r q), and the plane is drawn by the sandwich v ↦ m v m* of what is
+// applied, m = q or r q: a unit m turns the plane, a non-unit one also scales it by ‖m‖².
 // Only the true inverse brings the plane back to the start whatever k. Every number from the core.
 import { fr, frQuat } from '../format.mjs';
 import { PLANE, outlineSvg, planeOutlineBy, planeSvg } from './plane.mjs';
@@ -37,7 +37,7 @@ export function sandwich(core, m, v) {
 }
 
 /**
- * q, its conjugate, its inverse, the chosen candidate r, the product r·q, and m, the
+ * q, its conjugate, its inverse, the chosen candidate r, the product r q, and m, the
  * quaternion applied at this step, with the scale ‖m‖² it gives the plane.
  * @param {S} state
  * @param {Core} core
@@ -86,7 +86,7 @@ const model = {
       kind: 'choice',
       label: 'Ce que montre l’avion opaque',
       values: ['q', 'retour'],
-      labels: { q: 'q seul', retour: 'q, puis r\u00a0: le produit r·q' },
+      labels: { q: 'q seul', retour: 'q, puis r\u00a0: le produit r q' },
       default: 'retour',
     },
   },
@@ -118,7 +118,7 @@ const model = {
       { key: 'norme2', label: '‖q‖² = q · q', kind: 'value', text: fr(core.quatDot(s.q, s.q), 4, { fixed: true }) },
       {
         key: 'produit',
-        label: 'r · q, r appliqué après q',
+        label: 'r q, r appliqué après q',
         kind: 'value',
         text: s.back
           ? `${quat(s.product)}\u00a0: l’identité, retour au départ`
@@ -153,7 +153,7 @@ const model = {
       s.back || state.etape === 'q' ? 'plane' : 'plane faux',
     );
     const nose = project(sandwich(core, s.m, PLANE.nose));
-    body += text([nose[0] + 6, nose[1] + 14], state.etape === 'retour' ? 'r·q' : 'q');
+    body += text([nose[0] + 6, nose[1] + 14], state.etape === 'retour' ? 'r q' : 'q');
     body += barsSvg(s.m, 340, 130, 50);
     body += text([12, 312], 'Repère main gauche, y vers le haut, z vers l’avant');
     return svgDocument(460, 320, `L’avion après ${state.etape === 'retour' ? 'q puis r' : 'q'}, agrandi ${fr(s.scale, 2)} fois`, body);

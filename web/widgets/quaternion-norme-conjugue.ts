@@ -1,5 +1,5 @@
 // quaternion-norme-conjugue: the plane in the upright orientation (ghost) and after what is
-// applied, m = q or r·q (opaque): turned by m and scaled by ‖m‖², the sandwich m v m*; the
+// applied, m = q or r q (opaque): turned by m and scaled by ‖m‖², the sandwich m v m*; the
 // bars of m's components. The course's left-handed frame (y up, z forward) through `at`; every
 // number from the core (the scale too).
 import { type PerspectiveCamera, Scene } from 'three';
@@ -64,7 +64,7 @@ function createView({ core, renderer, palette }: ViewContext): View<NormState> {
           ndc: narrow ? [0.25, -0.1] : [0.5, -0.05],
           unit,
           height,
-          title: state.etape === 'retour' ? 'r·q = [w (x y z)]' : 'q = [w (x y z)]',
+          title: state.etape === 'retour' ? 'r q = [w (x y z)]' : 'q = [w (x y z)]',
         }),
       );
       renderer.render(scene, camera);

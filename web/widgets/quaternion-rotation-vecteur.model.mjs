@@ -25,7 +25,7 @@ const part = (core, aa, f = 1) => rotation(core, aa.slice(0, 3), f * aa[3]);
 
 /**
  * a, b, the steps v → v₁ = a p a⁻¹ → v′ = b p₁ b⁻¹, the single products ba and ab and what
- * each does to v, the check v · M(ba), and the vector at the step t.
+ * each does to v, the check v M(ba), and the vector at the step t.
  * @param {S} state
  * @param {Core} core
  */
@@ -118,7 +118,7 @@ const model = {
         kind: 'value',
         text: `${quat4(s.other)}${differs ? '\u00a0: un autre vecteur' : '\u00a0: ici le même (a et b commutent)'}`,
       },
-      { key: 'matrice', label: 'Vérification\u00a0: v · M(ba)', kind: 'value', text: tuple4(s.byMatrix) },
+      { key: 'matrice', label: 'Vérification\u00a0: v M(ba)', kind: 'value', text: tuple4(s.byMatrix) },
       { key: 'now', label: 'Le vecteur à l’étape t', kind: 'value', text: tuple4(s.now) },
     ];
   },

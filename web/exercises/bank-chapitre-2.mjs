@@ -298,7 +298,7 @@ export const quaternionAxeAngle = {
         '$\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]$ : c’est le demi-angle.',
         `Ici $\\theta/2 = ${deg(t, 0)}/2$.`,
       ],
-      solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0])}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]])}$, donc $\\mathbf{q} = ${quat(q)}$ ($-\\mathbf{q}$ donne la même orientation).`,
+      solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0], 4, { fixed: true })}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]], 4, { fixed: true })}$, donc $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ ($-\\mathbf{q}$ donne la même orientation).`,
       mistakes: [{ value: full, reason: 'demi-angle', message: 'Vous avez pris l’angle entier : le quaternion utilise θ/2.' }],
       compare: eulerView(core),
       checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(full), reason: 'demi-angle' }] },
@@ -321,26 +321,41 @@ export const produitQuaternions = {
   topic: 'quaternion-produit',
   chapter: 2,
   title: 'Le produit de deux quaternions, et son ordre',
-  kind: 'orientation',
+  kind: 'vector',
   make(seed, core) {
     const g = rng(seed);
     const { A, B } = twoRotations(g, core);
     const ab = core.quatMultiply(A, B),
       ba = core.quatMultiply(B, A);
     return {
-      statement: `Calculez le produit de Hamilton $\\mathbf{a}\\,\\mathbf{b}$ pour $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(B)}$.`,
-      expected: ab,
-      options: { form: 'quaternion', tolRad: core.radians(1) },
-      format: '[w ; x ; y ; z]',
+      statement: `Calculez le produit de Hamilton $\\mathbf{a}\\,\\mathbf{b}$ pour $\\mathbf{a} = ${quat(A, 4, { fixed: true })}$ et $\\mathbf{b} = ${quat(B, 4, { fixed: true })}$. Le produit est un quaternion bien déterminé : son signe compte.`,
+      expected: Array.from(ab),
+      // the product is one quaternion: −ab is the same orientation, not the same product
+      options: { tol: 0.005, quaternion: true },
+      format: '[w (x y z)] ou [w ; x ; y ; z]',
       answer: txtQuat(ab),
       hints: [
-        '$[w_1\\ \\mathbf{v}_1][w_2\\ \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2\\ ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]$.',
+        '$[w_1\\ ;\\ \\mathbf{v}_1][w_2\\ ;\\ \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2\\ ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]$.',
         'Le produit vectoriel ne commute pas : l’ordre compte.',
       ],
-      solution: `Partie réelle et partie vectorielle selon la formule : $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, alors que $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
-      mistakes: [{ value: ba, reason: 'ordre', message: 'C’est b·a : le produit de Hamilton ne commute pas.' }],
+      solution: `Partie réelle et partie vectorielle selon la formule : $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab, 4, { fixed: true })}$, alors que $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$. Son opposé $-\\mathbf{a}\\,\\mathbf{b}$ décrit la même orientation, mais ce n’est pas le produit demandé.`,
+      mistakes: [
+        { value: Array.from(ba), reason: 'ordre', message: 'C’est ba : le produit de Hamilton ne commute pas.' },
+        {
+          value: Array.from(core.quatNegate(ab)),
+          reason: 'signe',
+          message: 'C’est −ab : la même orientation, mais pas le même quaternion. Le produit de Hamilton est unique, son signe compte.',
+        },
+      ],
       compare: eulerView(core),
-      checks: { ...quatChecks(core, ab), mistakes: [{ text: txtQuat(ba), reason: 'ordre' }] },
+      checks: {
+        accepted: [txtQuat(ab, 3)],
+        rejected: [txtQuat(core.quatNegate(ab)), ...quatChecks(core, ab).rejected],
+        mistakes: [
+          { text: txtQuat(ba), reason: 'ordre' },
+          { text: txtQuat(core.quatNegate(ab)), reason: 'signe' },
+        ],
+      },
     };
   },
 };
@@ -371,16 +386,16 @@ export const inverseQuaternion = {
     const inv = core.quatInverse(q);
     const byNorm = core.quatNormalize(conj);
     return {
-      statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$ ; il n’est pas unitaire).`,
+      statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${quat(q, 0)}$, qui n’est pas unitaire.`,
       expected: Array.from(inv),
       options: { tol: 0.005, quaternion: true },
       format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
-      answer: txtTuple(inv),
+      answer: txtQuat(inv),
       hints: [
         '$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.',
         `Ici $\\lVert\\mathbf{q}\\rVert = ${num(n)}$.`,
       ],
-      solution: `$\\mathbf{q}^* = ${tuple(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${tuple(inv)}$.`,
+      solution: `$\\mathbf{q}^* = ${quat(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = \\mathbf{q}\\cdot\\mathbf{q} = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${quat(inv, 4, { fixed: true })}$.`,
       mistakes: [
         {
           value: Array.from(conj),
@@ -420,7 +435,7 @@ export const rotationVecteur = {
     const w = core.quatRotateVector(q, v);
     const back = core.quatRotateVector(core.quatConjugate(q), v);
     return {
-      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par le quaternion $\\mathbf{q} = ${quat(q)}$ : donnez $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1}$.`,
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par le quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ : donnez $\\mathbf{q}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{q}^{-1}$.`,
       expected: Array.from(w),
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
@@ -429,7 +444,7 @@ export const rotationVecteur = {
         `$\\mathbf{q}$ est la rotation de $${deg(t, 0)}$ autour de $${axis.tex}$.`,
         'Dans le repère main gauche, une rotation positive suit la règle de la main gauche.',
       ],
-      solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = [0\\ ${tuple(w)}]$.`,
+      solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = ${quat([0, ...w], 4, { fixed: true })}$.`,
       mistakes: [{ value: Array.from(back), reason: 'conjugue', message: 'C’est q⁻¹ v q : la rotation dans l’autre sens.' }],
       checks: {
         accepted: [txtTuple(w, 3)],
@@ -1378,7 +1393,7 @@ export const opposeDUnQuaternion = {
       },
     ];
     return {
-      statement: `Le quaternion $\\mathbf{q} = ${quat(q)}$ est celui de la rotation de $${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$. Son opposé est $-\\mathbf{q} = ${quat(minus)}$. Quel angle $\\theta'$, entre $0°$ et $720°$, donne $-\\mathbf{q}$ par une rotation autour du **même** axe $\\hat{\\mathbf{n}}$ ?`,
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ est celui de la rotation de $${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$. Son opposé est $-\\mathbf{q} = ${quat(minus, 4, { fixed: true })}$. Quel angle $\\theta'$, entre $${deg(0, 0)}$ et $${deg(720, 0)}$, donne $-\\mathbf{q}$ par une rotation autour de ce même axe $\\hat{\\mathbf{n}}$ ?`,
       expected,
       options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
       format: 'un angle en degrés, entre 0° et 720°',
@@ -1387,7 +1402,7 @@ export const opposeDUnQuaternion = {
         '$\\cos(\\theta/2 + 180°) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180°) = -\\sin(\\theta/2)$.',
         'Ajouter 180° au demi-angle, c’est ajouter 360° à l’angle.',
       ],
-      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ \\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + 180°$, donc $\\theta' = ${deg(t, 0)} + 360° = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
+      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ ;\\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + 180°$, donc $\\theta' = ${deg(t, 0)} + 360° = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
       mistakes,
       checks: {
         accepted: [`${txt(expected)} rad`],
@@ -1413,16 +1428,16 @@ export const normaliserUnQuaternion = {
     // q/‖q‖², the conjugate of the conjugate's inverse
     const bySquare = core.quatInverse(core.quatConjugate(q));
     return {
-      statement: `Le quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$) n’est pas unitaire. Donnez le quaternion unitaire $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert$ qui a la même direction.`,
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q, 0)}$ n’est pas unitaire. Donnez le quaternion unitaire $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert$ qui a la même direction.`,
       expected: Array.from(unit),
       options: { tol: 0.005, quaternion: true },
       format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
-      answer: txtTuple(unit),
+      answer: txtQuat(unit),
       hints: [
         '$\\lVert\\mathbf{q}\\rVert = \\sqrt{w^2 + x^2 + y^2 + z^2}$.',
         `Ici $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$.`,
       ],
-      solution: `$\\lVert\\mathbf{q}\\rVert = \\sqrt{${num(core.quatDot(q, q), 0)}} = ${num(n, 0)}$, donc $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert = ${tuple(unit)}$, de norme 1.`,
+      solution: `$\\lVert\\mathbf{q}\\rVert = \\sqrt{${num(core.quatDot(q, q), 0)}} = ${num(n, 0)}$, donc $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert = ${quat(unit, 4, { fixed: true })}$, de norme 1.`,
       mistakes: [
         { value: Array.from(bySquare), reason: 'norme', message: 'Vous avez divisé par ‖q‖² : pour normaliser, on divise par ‖q‖.' },
       ],
@@ -1464,7 +1479,7 @@ export const produitAPuisB = {
     const ba = core.quatMultiply(b, a);
     const ab = core.quatMultiply(a, b);
     return {
-      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b)}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
+      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a, 4, { fixed: true })}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b, 4, { fixed: true })}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
       expected: ba,
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z] ou [w (x y z)]',
@@ -1473,7 +1488,7 @@ export const produitAPuisB = {
         "Avec $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.",
         '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
       ],
-      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, donne une autre orientation.`,
+      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab, 4, { fixed: true })}$, donne une autre orientation.`,
       mistakes: [{ value: ab, reason: 'ordre', message: 'C’est ab, qui applique b d’abord : « a puis b » est ba.' }],
       compare: eulerView(core),
       checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
@@ -1503,16 +1518,16 @@ export const vecteurAPuisB = {
     const other = core.quatRotateVector(ab, v);
     const first = core.quatRotateVector(a, v);
     return {
-      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par $\\mathbf{a} = ${quat(a)}$ ($${texA}$), puis par $\\mathbf{b} = ${quat(b)}$ ($${texB}$). Donnez le vecteur obtenu.`,
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par $\\mathbf{a} = ${quat(a, 4, { fixed: true })}$ ($${texA}$), puis par $\\mathbf{b} = ${quat(b, 4, { fixed: true })}$ ($${texB}$). Donnez le vecteur obtenu.`,
       expected: Array.from(w),
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
       answer: txtTuple(w),
       hints: [
-        `D’abord $\\mathbf{a}\\,[0\\ \\mathbf{v}]\\,\\mathbf{a}^{-1} = [0\\ ${tuple(first)}]$.`,
+        `D’abord $\\mathbf{a}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{a}^{-1} = ${quat([0, ...first], 4, { fixed: true })}$.`,
         'Puis $\\mathbf{b}$ sur ce résultat ; ou d’un coup, avec le produit $\\mathbf{b}\\,\\mathbf{a}$.',
       ],
-      solution: `$\\mathbf{a}$ envoie $\\mathbf{v}$ en $${tuple(first)}$, puis $\\mathbf{b}$ en $${tuple(w)}$ : c’est $(\\mathbf{b}\\,\\mathbf{a})\\,[0\\ \\mathbf{v}]\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$, avec $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
+      solution: `$\\mathbf{a}$ envoie $\\mathbf{v}$ en $${tuple(first)}$, puis $\\mathbf{b}$ en $${tuple(w)}$ : c’est $(\\mathbf{b}\\,\\mathbf{a})\\,[0\\ ;\\ \\mathbf{v}]\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$, avec $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$.`,
       mistakes: [{ value: Array.from(other), reason: 'ordre', message: 'C’est b d’abord, puis a : le produit ab. « a puis b » est ba.' }],
       checks: {
         accepted: [txtTuple(w, 3)],

@@ -4,8 +4,8 @@
 // out (what a student would type). Display only: every number comes from the core.
 import { fr, frMath, frMatrixTex } from '../format.mjs';
 
-/** A number in TeX: `-0{,}7071`. */
-export const num = (/** @type {number} */ x, digits = 4) => frMath(x, digits);
+/** A number in TeX: `-0{,}7071`; `fixed` keeps every decimal (`0{,}5000`). */
+export const num = (/** @type {number} */ x, digits = 4, { fixed = false } = {}) => frMath(x, digits, { fixed });
 
 /** TeX in parentheses when it starts with a minus sign. */
 const signed = (/** @type {string} */ tex) => (tex.startsWith('-') ? `(${tex})` : tex);
@@ -19,13 +19,13 @@ export const deg = (/** @type {number} */ x, digits = 2) => `${frMath(x, digits)
 /** An angle in degrees as the argument of cos or sin, in parentheses when negative: `\cos(-60^\circ)`. */
 export const degArg = (/** @type {number} */ x, digits = 2) => signed(deg(x, digits));
 
-/** Components in TeX: `(1{,}5\ ;\ -2)`. */
-export const tuple = (/** @type {ArrayLike<number | string>} */ values, digits = 4) =>
-  `(${Array.from(values, (v) => (typeof v === 'string' ? v : frMath(v, digits))).join('\\ ;\\ ')})`;
+/** Components in TeX: `(1{,}5\ ;\ -2)`; `fixed` keeps every decimal. */
+export const tuple = (/** @type {ArrayLike<number | string>} */ values, digits = 4, { fixed = false } = {}) =>
+  `(${Array.from(values, (v) => (typeof v === 'string' ? v : frMath(v, digits, { fixed }))).join('\\ ;\\ ')})`;
 
-/** A quaternion in TeX as the course writes it: `[0{,}7071\ (0\ \ 0{,}7071\ \ 0)]`. */
-export const quat = (/** @type {ArrayLike<number>} */ q, digits = 4) => {
-  const [w, x, y, z] = Array.from(q, (v) => frMath(v, digits));
+/** A quaternion in TeX as the course writes it: `[0{,}7071\ (0\ \ 0{,}7071\ \ 0)]`; `fixed` keeps every decimal. */
+export const quat = (/** @type {ArrayLike<number>} */ q, digits = 4, { fixed = false } = {}) => {
+  const [w, x, y, z] = Array.from(q, (v) => frMath(v, digits, { fixed }));
   return `[${w}\\ (${x}\\ \\ ${y}\\ \\ ${z})]`;
 };
 

@@ -182,7 +182,7 @@ describe('quaternion-norme-conjugue', () => {
   const scaleOf = (m: Float64Array) => `× ${four(core.quatNorm(core.quatMultiply(m, core.quatConjugate(m))))}`;
   const base = `#${id}?axe=oblique&theta=100&k=1.25&inverse=inverse&etape=retour`;
 
-  it('the hash restores the true inverse: r·q is the identity, the plane back at its size', async () => {
+  it('the hash restores the true inverse: r q is the identity, the plane back at its size', async () => {
     const q = qOf(100, 1.25);
     const product = core.quatMultiply(core.quatInverse(q), q);
     await linkUntil(id, base, 'produit', `${quat(product)}\u00a0: l’identité, retour au départ`);
@@ -191,7 +191,7 @@ describe('quaternion-norme-conjugue', () => {
     expect(await readout(id, 'norme2').textContent()).toBe(four(core.quatDot(q, q)));
   });
 
-  it('« Essayer la formule du diaporama »: r·q = [‖q‖ (0 0 0)], flagged wrong, the plane scaled by ‖q‖²', async () => {
+  it('« Essayer la formule du diaporama »: r q = [‖q‖ (0 0 0)], flagged wrong, the plane scaled by ‖q‖²', async () => {
     const q = qOf(100, 1.25);
     await linkUntil(id, base, 'norme', four(core.quatNorm(q)));
     await fig(id).getByRole('button', { name: 'Essayer la formule du diaporama' }).click();
@@ -209,6 +209,17 @@ describe('quaternion-norme-conjugue', () => {
     await expect.poll(() => readout(id, 'echelle').textContent()).toBe(scaleOf(q));
     expect(await row(id, 'candidats', 0)).toEqual(['q', ...Array.from(q, four)]);
     expect(await slider(id, 1).getAttribute('aria-valuetext')).toBe('0,5');
+  });
+});
+
+describe('the notation of the products', () => {
+  it('writes the Hamilton product by juxtaposition in the widgets: the dot only in the dot product q · q', async () => {
+    for (const id of ['quaternion-negation-identite', 'quaternion-norme-conjugue']) {
+      const text = (await fig(id).innerText()).replace(/‖q‖² = q · q/g, '');
+      expect(text.match(/.{0,12}·.{0,12}/g), `${id} : un point hors du produit scalaire`).toBeNull();
+    }
+    expect(await fig('quaternion-negation-identite').innerText()).toContain('q [−1 (0 0 0)]');
+    expect(await fig('quaternion-norme-conjugue').innerText()).toContain('r q, r appliqué après q');
   });
 });
 

@@ -1399,10 +1399,10 @@ export const opposeDUnQuaternion = {
       format: 'un angle en degrés, entre 0° et 720°',
       answer: txtDeg(t + 360),
       hints: [
-        '$\\cos(\\theta/2 + 180°) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180°) = -\\sin(\\theta/2)$.',
+        '$\\cos(\\theta/2 + 180^\\circ) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180^\\circ) = -\\sin(\\theta/2)$.',
         'Ajouter 180° au demi-angle, c’est ajouter 360° à l’angle.',
       ],
-      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ ;\\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + 180°$, donc $\\theta' = ${deg(t, 0)} + 360° = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
+      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ ;\\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + ${deg(180, 0)}$, donc $\\theta' = ${deg(t, 0)} + ${deg(360, 0)} = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
       mistakes,
       checks: {
         accepted: [`${txt(expected)} rad`],

@@ -36,12 +36,13 @@ function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0 }) {
  * over-estimate of its height on a 390 px phone, so that a section not yet laid out never lies
  * over the next one for a tool that measures the page whole (axe, Lighthouse). Fitted on the
  * lessons of both chapters at 390 px (height ≈ 0,47 px a character + 80 a display formula + 1 000
- * a figure + 45 a block, within −33 %/+23 %), then × 1,5; checked in tests/e2e/pages.test.ts.
+ * a figure + 45 a block, within −33 %/+23 %), then × 1,5; a figure now counts 1 100, for the phone
+ * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200); checked in tests/e2e/pages.test.ts.
  * @param {Node[]} nodes
  */
 export function heightEstimate(nodes) {
   const m = measure(nodes);
-  const fit = 0.47 * m.chars + 80 * m.displays + 1000 * m.figures + 45 * m.blocks;
+  const fit = 0.47 * m.chars + 80 * m.displays + 1100 * m.figures + 45 * m.blocks;
   return Math.max(500, Math.ceil((1.5 * fit) / 100) * 100);
 }
 

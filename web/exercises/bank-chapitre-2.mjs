@@ -501,7 +501,7 @@ export const angleEntreOrientations = {
     if (core.quatDot(q0, q1) > 0 === g.next() < 0.5) q1 = core.quatNegate(q1);
     const dot = core.quatDot(q0, q1);
     const angle = core.quatAngle(q0, q1);
-    const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est ω, l’angle entre les quaternions : la rotation vaut 2ω.' }];
+    const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est θ/2 = arccos |q₀·q₁|, la moitié de la rotation : la rotation vaut le double.' }];
     // without |…|: 2·arccos of a negative dot product, the long way round (2π − angle)
     if (dot < 0)
       mistakes.push({
@@ -516,10 +516,10 @@ export const angleEntreOrientations = {
       format: 'un angle en degrés',
       answer: txtDeg(core.degrees(angle)),
       hints: [
-        '$\\cos\\omega = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne l’angle $\\omega$ entre les quaternions.',
-        'La rotation vaut le double : $2\\omega$.',
+        '$\\cos(\\theta/2) = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne $\\theta/2$, la moitié de la rotation entre les orientations (la valeur absolue choisit le plus court chemin).',
+        'La rotation vaut le double : $\\theta = 2\\arccos|\\mathbf{q}_0\\cdot\\mathbf{q}_1|$.',
       ],
-      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\omega = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $2\\omega = ${deg(core.degrees(angle))}$.`,
+      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\theta/2 = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $\\theta = ${deg(core.degrees(angle))}$.`,
       mistakes,
       checks: {
         accepted: [`${txt(angle)} rad`],
@@ -1846,7 +1846,7 @@ export const differenceRepereObjet = {
     const g = rng(seed);
     const { A, B, d, e } = twoApart(g, core);
     return {
-      statement: `L’avion est dans l’orientation $\\mathbf{a} = ${quat(A)}$ et doit prendre l’orientation $\\mathbf{b} = ${quat(B)}$. Donnez le quaternion $\\mathbf{e}$ de la rotation à faire **autour des axes de l’avion**, tels qu’ils sont dans l’orientation $\\mathbf{a}$ : $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$.`,
+      statement: `L’avion est dans l’orientation $\\mathbf{a} = ${quat(A)}$ et doit prendre l’orientation $\\mathbf{b} = ${quat(B)}$. Donnez le quaternion $\\mathbf{e}$ de la rotation à faire autour des axes de l’avion, tels qu’ils sont dans l’orientation $\\mathbf{a}$ : $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$.`,
       expected: e,
       options: { form: 'quaternion', tolRad: core.radians(1) },
       format: '[w ; x ; y ; z]',

@@ -84,7 +84,7 @@ const model = {
   fields: {
     a: { kind: 'axis-angle', label: 'a, orientation fixe (axe et angle)', default: [0, 1, 0, 0] },
     axeB: axisField('Axe de b', 'y'),
-    tb: { kind: 'range', label: 'θ, angle de b', min: -SWEEP, max: SWEEP, step: 1, default: 90, unit: 'deg' },
+    tb: { kind: 'range', label: 'α, angle de b autour de son axe', min: -SWEEP, max: SWEEP, step: 1, default: 90, unit: 'deg' },
   },
   actions: [
     {
@@ -151,7 +151,7 @@ const model = {
     for (let i = 0; i + 1 < c.length; i += 2) pts.push(place(c[i], c[i + 1]));
     body += line(place(-SWEEP, 0), place(SWEEP, 0), 'grid') + line(place(0, -1), place(0, 1), 'grid');
     body += polyline(pts, 'trail') + circle(place(state.tb, s.dot), 5, 'point');
-    body += text([x0 - half, y0 - unit - 10], 'a·b') + text([x0 + half - 40, y0 + 16], 'θ de b');
+    body += text([x0 - half, y0 - unit - 10], 'a·b') + text([x0 + half - 40, y0 + 16], 'α de b');
     body += text([12, 292], 'Repère main gauche, y vers le haut, z vers l’avant');
     return svgDocument(400, 300, 'L’avion dans les orientations a et b, et la courbe du produit scalaire a·b', body);
   },

@@ -501,7 +501,13 @@ export const angleEntreOrientations = {
     if (core.quatDot(q0, q1) > 0 === g.next() < 0.5) q1 = core.quatNegate(q1);
     const dot = core.quatDot(q0, q1);
     const angle = core.quatAngle(q0, q1);
-    const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est θ/2 = arccos |q₀·q₁|, la moitié de la rotation : la rotation vaut le double.' }];
+    const mistakes = [
+      {
+        value: angle / 2,
+        reason: 'demi-angle',
+        message: 'C’est θ/2 = arccos |q₀·q₁|, la moitié de la rotation : la rotation vaut le double.',
+      },
+    ];
     // without |…|: 2·arccos of a negative dot product, the long way round (2π − angle)
     if (dot < 0)
       mistakes.push({

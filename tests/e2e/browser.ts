@@ -117,6 +117,12 @@ export const PAGES = [
   '/chapitre-2/matrices/',
   '/chapitre-2/blocage-cardan/',
   '/chapitre-2/interpolation-euler/',
+  '/chapitre-2/quaternions/',
+  '/chapitre-2/produit-quaternions/',
+  '/chapitre-2/log-exp-puissance/',
+  '/chapitre-2/nlerp/',
+  '/chapitre-2/euler-matrice/',
+  '/chapitre-2/difference-produit-scalaire/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

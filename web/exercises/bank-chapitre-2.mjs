@@ -6,6 +6,7 @@
 // right one (two rotations about different axes do not commute, no half-turn where q* = −q).
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
+import { CELL_TERMS, formulaTex } from '../widgets/euler-cells.mjs';
 
 /** How a matrix is typed (the field is a three-line text area). */
 const MATRIX_FORMAT =
@@ -298,7 +299,7 @@ export const quaternionAxeAngle = {
         '$\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]$ : c’est le demi-angle.',
         `Ici $\\theta/2 = ${deg(t, 0)}/2$.`,
       ],
-      solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0])}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]])}$, donc $\\mathbf{q} = ${quat(q)}$ ($-\\mathbf{q}$ donne la même orientation).`,
+      solution: `$\\cos(${deg(t, 0)}/2) = ${num(q[0], 4, { fixed: true })}$ et $\\sin(${deg(t, 0)}/2)\\,\\hat{\\mathbf{n}} = ${tuple([q[1], q[2], q[3]], 4, { fixed: true })}$, donc $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ ($-\\mathbf{q}$ donne la même orientation).`,
       mistakes: [{ value: full, reason: 'demi-angle', message: 'Vous avez pris l’angle entier : le quaternion utilise θ/2.' }],
       compare: eulerView(core),
       checks: { ...quatChecks(core, q), mistakes: [{ text: txtQuat(full), reason: 'demi-angle' }] },
@@ -321,26 +322,41 @@ export const produitQuaternions = {
   topic: 'quaternion-produit',
   chapter: 2,
   title: 'Le produit de deux quaternions, et son ordre',
-  kind: 'orientation',
+  kind: 'vector',
   make(seed, core) {
     const g = rng(seed);
     const { A, B } = twoRotations(g, core);
     const ab = core.quatMultiply(A, B),
       ba = core.quatMultiply(B, A);
     return {
-      statement: `Calculez le produit de Hamilton $\\mathbf{a}\\,\\mathbf{b}$ pour $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(B)}$.`,
-      expected: ab,
-      options: { form: 'quaternion', tolRad: core.radians(1) },
-      format: '[w ; x ; y ; z]',
+      statement: `Calculez le produit de Hamilton $\\mathbf{a}\\,\\mathbf{b}$ pour $\\mathbf{a} = ${quat(A, 4, { fixed: true })}$ et $\\mathbf{b} = ${quat(B, 4, { fixed: true })}$. Le produit est un quaternion bien déterminé : son signe compte.`,
+      expected: Array.from(ab),
+      // the product is one quaternion: −ab is the same orientation, not the same product
+      options: { tol: 0.005, quaternion: true },
+      format: '[w (x y z)] ou [w ; x ; y ; z]',
       answer: txtQuat(ab),
       hints: [
-        '$[w_1\\ \\mathbf{v}_1][w_2\\ \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2\\ ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]$.',
+        '$[w_1\\ ;\\ \\mathbf{v}_1][w_2\\ ;\\ \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2\\ ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]$.',
         'Le produit vectoriel ne commute pas : l’ordre compte.',
       ],
-      solution: `Partie réelle et partie vectorielle selon la formule : $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab)}$, alors que $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba)}$.`,
-      mistakes: [{ value: ba, reason: 'ordre', message: 'C’est b·a : le produit de Hamilton ne commute pas.' }],
+      solution: `Partie réelle et partie vectorielle selon la formule : $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab, 4, { fixed: true })}$, alors que $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$. Son opposé $-\\mathbf{a}\\,\\mathbf{b}$ décrit la même orientation, mais ce n’est pas le produit demandé.`,
+      mistakes: [
+        { value: Array.from(ba), reason: 'ordre', message: 'C’est ba : le produit de Hamilton ne commute pas.' },
+        {
+          value: Array.from(core.quatNegate(ab)),
+          reason: 'signe',
+          message: 'C’est −ab : la même orientation, mais pas le même quaternion. Le produit de Hamilton est unique, son signe compte.',
+        },
+      ],
       compare: eulerView(core),
-      checks: { ...quatChecks(core, ab), mistakes: [{ text: txtQuat(ba), reason: 'ordre' }] },
+      checks: {
+        accepted: [txtQuat(ab, 3)],
+        rejected: [txtQuat(core.quatNegate(ab)), ...quatChecks(core, ab).rejected],
+        mistakes: [
+          { text: txtQuat(ba), reason: 'ordre' },
+          { text: txtQuat(core.quatNegate(ab)), reason: 'signe' },
+        ],
+      },
     };
   },
 };
@@ -371,16 +387,16 @@ export const inverseQuaternion = {
     const inv = core.quatInverse(q);
     const byNorm = core.quatNormalize(conj);
     return {
-      statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${tuple(q, 0)}$ (composantes $w, x, y, z$ ; il n’est pas unitaire).`,
+      statement: `Donnez l’inverse $\\mathbf{q}^{-1}$ du quaternion $\\mathbf{q} = ${quat(q, 0)}$, qui n’est pas unitaire.`,
       expected: Array.from(inv),
       options: { tol: 0.005, quaternion: true },
       format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
-      answer: txtTuple(inv),
+      answer: txtQuat(inv),
       hints: [
         '$\\mathbf{q}^{-1} = \\mathbf{q}^*/\\lVert\\mathbf{q}\\rVert^2$ : le conjugué, divisé par le carré de la norme.',
         `Ici $\\lVert\\mathbf{q}\\rVert = ${num(n)}$.`,
       ],
-      solution: `$\\mathbf{q}^* = ${tuple(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${tuple(inv)}$.`,
+      solution: `$\\mathbf{q}^* = ${quat(conj, 0)}$ et $\\lVert\\mathbf{q}\\rVert^2 = \\mathbf{q}\\cdot\\mathbf{q} = ${num(core.quatDot(q, q), 0)}$, donc $\\mathbf{q}^{-1} = ${quat(inv, 4, { fixed: true })}$.`,
       mistakes: [
         {
           value: Array.from(conj),
@@ -420,7 +436,7 @@ export const rotationVecteur = {
     const w = core.quatRotateVector(q, v);
     const back = core.quatRotateVector(core.quatConjugate(q), v);
     return {
-      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par le quaternion $\\mathbf{q} = ${quat(q)}$ : donnez $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1}$.`,
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par le quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ : donnez $\\mathbf{q}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{q}^{-1}$.`,
       expected: Array.from(w),
       options: { tol: 0.01 },
       format: '(x ; y ; z)',
@@ -429,7 +445,7 @@ export const rotationVecteur = {
         `$\\mathbf{q}$ est la rotation de $${deg(t, 0)}$ autour de $${axis.tex}$.`,
         'Dans le repère main gauche, une rotation positive suit la règle de la main gauche.',
       ],
-      solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = [0\\ ${tuple(w)}]$.`,
+      solution: `$\\mathbf{q} = [\\cos(${deg(t, 0)}/2)\\ ;\\ \\sin(${deg(t, 0)}/2)\\,${axis.tex}]$ fait tourner de $${deg(t, 0)}$ autour de $${axis.tex}$ : $\\mathbf{q}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{q}^{-1} = ${quat([0, ...w], 4, { fixed: true })}$.`,
       mistakes: [{ value: Array.from(back), reason: 'conjugue', message: 'C’est q⁻¹ v q : la rotation dans l’autre sens.' }],
       checks: {
         accepted: [txtTuple(w, 3)],
@@ -445,7 +461,7 @@ export const differenceOrientations = {
   id: 'difference-d-orientations',
   topic: 'quaternion-difference',
   chapter: 2,
-  title: 'La « différence » de deux orientations',
+  title: 'La «\u00a0différence\u00a0» de deux orientations',
   kind: 'orientation',
   make(seed, core) {
     const g = rng(seed);
@@ -485,7 +501,13 @@ export const angleEntreOrientations = {
     if (core.quatDot(q0, q1) > 0 === g.next() < 0.5) q1 = core.quatNegate(q1);
     const dot = core.quatDot(q0, q1);
     const angle = core.quatAngle(q0, q1);
-    const mistakes = [{ value: angle / 2, reason: 'demi-angle', message: 'C’est ω, l’angle entre les quaternions : la rotation vaut 2ω.' }];
+    const mistakes = [
+      {
+        value: angle / 2,
+        reason: 'demi-angle',
+        message: 'C’est θ/2 = arccos |q₀·q₁|, la moitié de la rotation : la rotation vaut le double.',
+      },
+    ];
     // without |…|: 2·arccos of a negative dot product, the long way round (2π − angle)
     if (dot < 0)
       mistakes.push({
@@ -500,10 +522,10 @@ export const angleEntreOrientations = {
       format: 'un angle en degrés',
       answer: txtDeg(core.degrees(angle)),
       hints: [
-        '$\\cos\\omega = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne l’angle $\\omega$ entre les quaternions.',
-        'La rotation vaut le double : $2\\omega$.',
+        '$\\cos(\\theta/2) = |\\mathbf{q}_0\\cdot\\mathbf{q}_1|$ donne $\\theta/2$, la moitié de la rotation entre les orientations (la valeur absolue choisit le plus court chemin).',
+        'La rotation vaut le double : $\\theta = 2\\arccos|\\mathbf{q}_0\\cdot\\mathbf{q}_1|$.',
       ],
-      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\omega = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $2\\omega = ${deg(core.degrees(angle))}$.`,
+      solution: `$\\mathbf{q}_0\\cdot\\mathbf{q}_1 = ${num(dot)}$, donc $\\theta/2 = \\arccos ${num(Math.abs(dot))} = ${deg(core.degrees(angle / 2))}$ et la rotation vaut $\\theta = ${deg(core.degrees(angle))}$.`,
       mistakes,
       checks: {
         accepted: [`${txt(angle)} rad`],
@@ -1307,6 +1329,596 @@ export const deplacementEntreOrientations = {
   },
 };
 
+// lesson 09 (quaternions): quaternion-axe-angle, quaternion-negation-identite, quaternion-norme-conjugue
+/** Rotation angles (degrees) of the lesson-09 exercises: none at 0°, 180° or 360°, where q, −q or the halves meet. */
+const L09_ANGLES = [40, 60, 100, 140, 160, 220, 260, 300];
+
+/** @type {Generator} */
+export const angleDUnQuaternion = {
+  id: 'angle-d-un-quaternion',
+  topic: 'quaternion-axe-angle',
+  chapter: 2,
+  title: 'Lire l’angle d’un quaternion unitaire',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const angle = core.quatAngle([1, 0, 0, 0], q);
+    const mistakes = [
+      { value: angle / 2, reason: 'demi-angle', message: 'C’est θ/2 : w = cos(θ/2), l’angle de la rotation est le double.' },
+    ];
+    // w < 0: 2·arccos(w) is the long way round, 360° − θ
+    if (q[0] < 0)
+      mistakes.push({
+        value: 2 * Math.PI - angle,
+        reason: 'signe',
+        message: 'w est négatif : 2 arccos(w) dépasse 180°, c’est le grand tour ; −q donne la même orientation avec w > 0.',
+      });
+    return {
+      statement: `Le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ décrit une rotation autour d’un axe. De quel angle $\\theta$, entre $0°$ et $180°$, fait-elle tourner l’objet ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 180°',
+      answer: txtDeg(core.degrees(angle)),
+      hints: [
+        '$w = \\cos(\\theta/2)$ : la partie scalaire donne le demi-angle.',
+        'Si $w < 0$, prenez $-\\mathbf{q}$, qui décrit la même orientation : $\\theta = 2\\arccos\\lvert w \\rvert$.',
+      ],
+      solution: `$\\lvert w \\rvert = ${num(Math.abs(q[0]))}$, donc $\\theta/2 = \\arccos ${num(Math.abs(q[0]))} = ${deg(core.degrees(angle / 2))}$ et $\\theta = ${deg(core.degrees(angle))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 3)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const opposeDUnQuaternion = {
+  id: 'oppose-d-un-quaternion',
+  topic: 'quaternion-negation-identite',
+  chapter: 2,
+  title: 'L’angle du quaternion opposé',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const t = g.pick(L09_ANGLES);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(t));
+    const minus = core.quatNegate(q);
+    const expected = core.radians(t + 360);
+    const mistakes = [
+      { value: core.radians(t), reason: 'signe', message: 'Cet angle donne q lui-même : −q est la rotation d’un tour de plus.' },
+      {
+        value: core.radians(t + 180),
+        reason: 'demi-angle',
+        message: 'Vous avez ajouté 180° à θ : c’est au demi-angle θ/2 qu’il faut ajouter 180°, donc 360° à θ.',
+      },
+    ];
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$ est celui de la rotation de $${deg(t, 0)}$ autour de l’axe $\\hat{\\mathbf{n}} = ${axis.tex}$. Son opposé est $-\\mathbf{q} = ${quat(minus, 4, { fixed: true })}$. Quel angle $\\theta'$, entre $${deg(0, 0)}$ et $${deg(720, 0)}$, donne $-\\mathbf{q}$ par une rotation autour de ce même axe $\\hat{\\mathbf{n}}$ ?`,
+      expected,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle en degrés, entre 0° et 720°',
+      answer: txtDeg(t + 360),
+      hints: [
+        '$\\cos(\\theta/2 + 180^\\circ) = -\\cos(\\theta/2)$ et $\\sin(\\theta/2 + 180^\\circ) = -\\sin(\\theta/2)$.',
+        'Ajouter 180° au demi-angle, c’est ajouter 360° à l’angle.',
+      ],
+      solution: `$-\\mathbf{q} = [\\cos(\\theta'/2)\\ ;\\ \\sin(\\theta'/2)\\,\\hat{\\mathbf{n}}]$ avec $\\theta'/2 = ${deg(t / 2, 0)} + ${deg(180, 0)}$, donc $\\theta' = ${deg(t, 0)} + ${deg(360, 0)} = ${deg(t + 360, 0)}$ : la même orientation que $\\mathbf{q}$, un tour plus loin.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(expected)} rad`],
+        rejected: [txtDeg(t + 363)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const normaliserUnQuaternion = {
+  id: 'normaliser-un-quaternion',
+  topic: 'quaternion-norme-conjugue',
+  chapter: 2,
+  title: 'Norme d’un quaternion et quaternion unitaire',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const q = g.shuffle(g.pick(NON_UNIT)).map((x) => x * g.sign());
+    const n = core.quatNorm(q);
+    const unit = core.quatNormalize(q);
+    // q/‖q‖², the conjugate of the conjugate's inverse
+    const bySquare = core.quatInverse(core.quatConjugate(q));
+    return {
+      statement: `Le quaternion $\\mathbf{q} = ${quat(q, 0)}$ n’est pas unitaire. Donnez le quaternion unitaire $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert$ qui a la même direction.`,
+      expected: Array.from(unit),
+      options: { tol: 0.005, quaternion: true },
+      format: '[w (x y z)] ou [w ; x ; y ; z], par exemple [0,5 (0,5 −0,5 0,5)]',
+      answer: txtQuat(unit),
+      hints: [
+        '$\\lVert\\mathbf{q}\\rVert = \\sqrt{w^2 + x^2 + y^2 + z^2}$.',
+        `Ici $\\lVert\\mathbf{q}\\rVert^2 = ${num(core.quatDot(q, q), 0)}$.`,
+      ],
+      solution: `$\\lVert\\mathbf{q}\\rVert = \\sqrt{${num(core.quatDot(q, q), 0)}} = ${num(n, 0)}$, donc $\\mathbf{q}/\\lVert\\mathbf{q}\\rVert = ${quat(unit, 4, { fixed: true })}$, de norme 1.`,
+      mistakes: [
+        { value: Array.from(bySquare), reason: 'norme', message: 'Vous avez divisé par ‖q‖² : pour normaliser, on divise par ‖q‖.' },
+      ],
+      checks: {
+        accepted: [txtTuple(unit, 3)],
+        rejected: [txtTuple(q)],
+        mistakes: [{ text: txtTuple(bySquare), reason: 'norme' }],
+      },
+    };
+  },
+};
+
+// quaternion-produit and quaternion-rotation-vecteur (lesson 10): « a puis b » is the single
+// product ba, about the world's axes; on a vector, b (a p a⁻¹) b⁻¹ = (ba) p (ba)⁻¹.
+
+/** Two rotations of the frame's axes that do not commute, with their TeX (lesson 10). */
+function twoTurns(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  const [i, j] = g.shuffle([0, 1, 2]);
+  const ta = g.pick([90, -90, 60, 120]);
+  const tb = g.pick([90, -90, 45, 180]);
+  return {
+    a: core.quatFromAxisAngle(AXES[i].n, core.radians(ta)),
+    b: core.quatFromAxisAngle(AXES[j].n, core.radians(tb)),
+    texA: `${deg(ta, 0)}\\text{ autour de }${AXES[i].tex}`,
+    texB: `${deg(tb, 0)}\\text{ autour de }${AXES[j].tex}`,
+  };
+}
+
+/** @type {Generator} */
+export const produitAPuisB = {
+  id: 'produit-a-puis-b',
+  topic: 'quaternion-produit',
+  chapter: 2,
+  title: 'Le quaternion de « a puis b »',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { a, b, texA, texB } = twoTurns(g, core);
+    const ba = core.quatMultiply(b, a);
+    const ab = core.quatMultiply(a, b);
+    return {
+      statement: `On applique à l’avion la rotation $\\mathbf{a} = ${quat(a, 4, { fixed: true })}$ ($${texA}$), puis la rotation $\\mathbf{b} = ${quat(b, 4, { fixed: true })}$ ($${texB}$), toutes deux autour des axes du monde. Donnez le quaternion unitaire de la rotation unique qui fait les deux.`,
+      expected: ba,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z] ou [w (x y z)]',
+      answer: txtQuat(ba),
+      hints: [
+        "Avec $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^{-1}$, le facteur de droite agit le premier.",
+        '$\\mathbf{b}\\,(\\mathbf{a}\\,\\mathbf{p}\\,\\mathbf{a}^{-1})\\,\\mathbf{b}^{-1} = (\\mathbf{b}\\,\\mathbf{a})\\,\\mathbf{p}\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$.',
+      ],
+      solution: `« $\\mathbf{a}$ puis $\\mathbf{b}$ » est le produit $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$ (ou son opposé). L’autre ordre, $\\mathbf{a}\\,\\mathbf{b} = ${quat(ab, 4, { fixed: true })}$, donne une autre orientation.`,
+      mistakes: [{ value: ab, reason: 'ordre', message: 'C’est ab, qui applique b d’abord : « a puis b » est ba.' }],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, ba), mistakes: [{ text: txtQuat(ab), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const vecteurAPuisB = {
+  id: 'vecteur-a-puis-b',
+  topic: 'quaternion-rotation-vecteur',
+  chapter: 2,
+  title: 'Un vecteur tourné par a, puis par b',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const { a, b, texA, texB } = twoTurns(g, core);
+    const ba = core.quatMultiply(b, a);
+    const ab = core.quatMultiply(a, b);
+    // a vector that moves, and that the two orders send to different places
+    const near = (/** @type {ArrayLike<number>} */ p, /** @type {ArrayLike<number>} */ q) =>
+      Array.from(p).every((x, i) => Math.abs(x - q[i]) < 0.1);
+    let v = [0, 0, 0];
+    do v = [g.int(-2, 2), g.int(-2, 2), g.int(-2, 2)];
+    while (near(core.quatRotateVector(ba, v), core.quatRotateVector(ab, v)) || near(core.quatRotateVector(ba, v), v));
+    const w = core.quatRotateVector(ba, v);
+    const other = core.quatRotateVector(ab, v);
+    const first = core.quatRotateVector(a, v);
+    return {
+      statement: `Faites tourner le vecteur $\\mathbf{v} = ${tuple(v, 0)}$ par $\\mathbf{a} = ${quat(a, 4, { fixed: true })}$ ($${texA}$), puis par $\\mathbf{b} = ${quat(b, 4, { fixed: true })}$ ($${texB}$). Donnez le vecteur obtenu.`,
+      expected: Array.from(w),
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(w),
+      hints: [
+        `D’abord $\\mathbf{a}\\,[0\\ ;\\ \\mathbf{v}]\\,\\mathbf{a}^{-1} = ${quat([0, ...first], 4, { fixed: true })}$.`,
+        'Puis $\\mathbf{b}$ sur ce résultat ; ou d’un coup, avec le produit $\\mathbf{b}\\,\\mathbf{a}$.',
+      ],
+      solution: `$\\mathbf{a}$ envoie $\\mathbf{v}$ en $${tuple(first)}$, puis $\\mathbf{b}$ en $${tuple(w)}$ : c’est $(\\mathbf{b}\\,\\mathbf{a})\\,[0\\ ;\\ \\mathbf{v}]\\,(\\mathbf{b}\\,\\mathbf{a})^{-1}$, avec $\\mathbf{b}\\,\\mathbf{a} = ${quat(ba, 4, { fixed: true })}$.`,
+      mistakes: [{ value: Array.from(other), reason: 'ordre', message: 'C’est b d’abord, puis a : le produit ab. « a puis b » est ba.' }],
+      checks: {
+        accepted: [txtTuple(w, 3)],
+        rejected: [txtTuple(v, 0)],
+        mistakes: [{ text: txtTuple(other), reason: 'ordre' }],
+      },
+    };
+  },
+};
+
+// quaternion-log-exp-puissance (lesson 12, log-exp-puissance): the logarithm of a unit
+// quaternion, and the angle of a power qᵗ whose sign matters.
+/** The vector part (x ; y ; z) of a quaternion [w, x, y, z]. */
+const vectorPart = (/** @type {ArrayLike<number>} */ q) => [q[1], q[2], q[3]];
+/** The real quaternion [k (0 0 0)], to scale a quaternion by a product in the core. */
+const real = (/** @type {number} */ k) => new Float64Array([k, 0, 0, 0]);
+
+/** @type {Generator} */
+export const logarithmeQuaternion = {
+  id: 'logarithme-d-un-quaternion',
+  topic: 'quaternion-log-exp-puissance',
+  chapter: 2,
+  title: 'Le logarithme d’un quaternion unitaire',
+  kind: 'vector',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const theta = g.pick([60, 90, 120, 150, 240, 300]);
+    const q = core.quatFromAxisAngle(axis.n, core.radians(theta));
+    const log = core.quatLog(q);
+    const v = vectorPart(log);
+    const mistakes = [
+      {
+        value: vectorPart(core.quatMultiply(real(2), log)),
+        reason: 'demi-angle',
+        message: 'C’est θ n̂ : le logarithme porte le demi-angle, α = θ/2.',
+      },
+      {
+        value: vectorPart(core.quatMultiply(real(core.degrees(1)), log)),
+        reason: 'unite',
+        message: 'Le demi-angle est en degrés : le logarithme le veut en radians.',
+      },
+    ];
+    // w < 0: the half-angle is beyond 90°; the log of −q is the short way's, another vector
+    if (q[0] < 0)
+      mistakes.push({
+        value: vectorPart(core.quatLog(core.quatNegate(q))),
+        reason: 'signe',
+        message: 'C’est le logarithme de −q : ici w < 0, et le demi-angle de q dépasse 90°.',
+      });
+    const off = vectorPart(core.quatLog(core.quatFromAxisAngle(axis.n, core.radians(theta + 12))));
+    return {
+      statement: `Donnez le logarithme $\\log\\mathbf{q} = [0\\ ;\\ \\alpha\\,\\hat{\\mathbf{n}}]$ du quaternion unitaire $\\mathbf{q} = ${quat(q)}$ : écrivez le vecteur $\\alpha\\,\\hat{\\mathbf{n}}$, $\\alpha$ en radians.`,
+      expected: v,
+      options: { tol: 0.01 },
+      format: '(x ; y ; z)',
+      answer: txtTuple(v),
+      hints: [
+        '$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ avec $0 \\le \\alpha \\le \\pi$ : lisez $\\alpha$ sur $w = \\cos\\alpha$.',
+        '$\\hat{\\mathbf{n}}$ est la partie vectorielle divisée par $\\sin\\alpha$ ; la longueur du logarithme est $\\alpha$, pas $\\theta$.',
+      ],
+      solution: `$w = ${num(q[0])} = \\cos\\alpha$, donc $\\alpha = ${num(core.quatNorm(log))}$ rad, la moitié de la rotation de $${deg(theta, 0)}$ autour de $${axis.tex}$ : $\\log\\mathbf{q} = [0\\ ;\\ ${tuple(v)}]$.`,
+      mistakes,
+      checks: {
+        accepted: [txtTuple(v, 3)],
+        rejected: [txtTuple(off)],
+        mistakes: mistakes.map((m) => ({ text: txtTuple(m.value), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const angleDUnePuissance = {
+  id: 'angle-d-une-puissance',
+  topic: 'quaternion-log-exp-puissance',
+  chapter: 2,
+  title: 'De quel angle tourne qᵗ ?',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const theta = g.pick([60, 90, 120, 150, 210, 240, 270, 300]);
+    const tt = g.pick([
+      { t: 1 / 3, tex: '\\tfrac{1}{3}' },
+      { t: 0.5, tex: '\\tfrac{1}{2}' },
+      { t: 0.25, tex: '\\tfrac{1}{4}' },
+      { t: -1 / 3, tex: '-\\tfrac{1}{3}' },
+      { t: -0.5, tex: '-\\tfrac{1}{2}' },
+    ]);
+    const positive = core.quatFromAxisAngle(axis.n, core.radians(theta));
+    // a third of the seeds write the orientation as −q: qᵗ depends on the sign of q
+    const q = g.next() < 1 / 3 ? core.quatNegate(positive) : positive;
+    const one = real(1);
+    const angle = core.quatAngle(one, core.quatPow(q, tt.t));
+    const [, , , turn] = core.quatToAxisAngle(q);
+    const candidates = [
+      {
+        value: core.quatAngle(one, core.quatPow(core.quatNegate(q), tt.t)),
+        reason: 'signe',
+        message: 'C’est la puissance de −q, le plus court chemin : qᵗ suit le quaternion tel qu’il est écrit.',
+      },
+      {
+        value: core.quatAngle(one, core.quatPow(q, tt.t / 2)),
+        reason: 'demi-angle',
+        message: 'Le demi-angle est pris deux fois : qᵗ tourne de t fois l’angle de q, pas de t fois son demi-angle.',
+      },
+    ];
+    // two mistakes that land on one angle would be told apart by neither: keep the first
+    const tol = core.radians(0.5);
+    const mistakes = candidates.filter((m, i) => candidates.slice(0, i).every((o) => Math.abs(o.value - m.value) > 3 * tol));
+    return {
+      statement: `Le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ est pris tel qu’il est écrit. De quel angle l’orientation $\\mathbf{q}^t$, pour $t = ${tt.tex}$, est-elle tournée par rapport à l’orientation de référence (en degrés, entre 0° et 180°) ?`,
+      expected: angle,
+      options: { modulo: false, unit: 'deg', tolRad: tol },
+      format: 'un angle en degrés',
+      answer: txtDeg(core.degrees(angle)),
+      hints: [
+        '$\\mathbf{q} = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]$ avec $0 \\le \\alpha \\le 180^\\circ$ : si $w < 0$, $\\alpha > 90^\\circ$ et la rotation $2\\alpha$ dépasse 180°.',
+        '$\\mathbf{q}^t$ tourne de $t \\times 2\\alpha$ autour du même axe.',
+      ],
+      solution: `$\\mathbf{q}$ est la rotation de $${deg(core.degrees(turn))}$ autour de son axe ; $\\mathbf{q}^t$, de même axe, tourne de $t$ fois cet angle, soit $${deg(core.degrees(angle))}$, dans le sens ${tt.t > 0 ? 'de' : 'inverse de'} $\\mathbf{q}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(angle)} rad`],
+        rejected: [txtDeg(core.degrees(angle) + 4)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+// ——— lesson 15 (nlerp): the ratio of nlerp's angular speeds, middle to ends ———
+
+/** @type {Generator} */
+export const nlerpVitesseMilieu = {
+  id: 'nlerp-vitesse-milieu',
+  topic: 'nlerp',
+  chapter: 2,
+  title: 'Nlerp : la vitesse au milieu et aux extrémités',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const axis = g.pick(AXES);
+    const total = g.pick([60, 90, 100, 120, 140, 150, 160, 180]);
+    const q0 = core.quatFromAxisAngle([1, 0, 0], 0);
+    const q1 = core.quatFromAxisAngle(axis.n, core.radians(total));
+    // the speeds measured by the core on a tiny step of t: the angle between two nlerp samples
+    const h = 1e-5;
+    const step = (/** @type {number} */ a) => core.quatAngle(core.nlerp(q0, q1, a), core.nlerp(q0, q1, a + 2 * h));
+    const ratio = step(0.5 - h) / step(0);
+    const noSquare = Math.sqrt(ratio);
+    return {
+      statement: `De $\\mathbf{q}_0 = ${quat(q0)}$ (l’identité) à $\\mathbf{q}_1 = ${quat(q1)}$, une rotation de $${deg(total, 0)}$ autour de $${axis.tex}$, l’objet est orienté par $\\operatorname{nlerp}(\\mathbf{q}_0, \\mathbf{q}_1, t)$. Combien de fois sa vitesse angulaire au milieu, en $t = \\tfrac12$, est-elle plus grande qu’au départ, en $t = 0$ ?`,
+      expected: ratio,
+      options: { tol: 0.01 },
+      format: 'un nombre sans unité (par exemple 1,5)',
+      answer: txt(ratio, 3),
+      hints: [
+        "Sur l’arc, nlerp avance à $\\varphi'(t) = \\sin\\omega / \\lVert (1-t)\\,\\mathbf{q}_0 + t\\,\\mathbf{q}_1 \\rVert^2$, où $\\cos\\omega = \\mathbf{q}_0 \\cdot \\mathbf{q}_1$.",
+        `Au départ la norme vaut 1 ; au milieu, $\\cos(\\omega/2)$. Et $\\omega$ est la moitié de la rotation : $${deg(total / 2, 0)}$.`,
+      ],
+      solution: `$\\omega = ${deg(total / 2, 0)}$, donc le rapport vaut $1/\\cos^2(\\omega/2) = 1/\\cos^2 ${deg(total / 4, 1)} \\approx ${num(ratio, 3)}$ : nlerp est plus lent aux extrémités qu’au milieu.`,
+      mistakes: [
+        { value: 1, reason: 'vitesse-constante', message: 'C’est la vitesse de slerp, constante ; celle de nlerp ne l’est pas.' },
+        {
+          value: noSquare,
+          reason: 'carre-oublie',
+          message: 'La vitesse est divisée par le carré de la norme de la corde, pas par la norme : $1/\\cos^2(\\omega/2)$.',
+        },
+      ],
+      checks: {
+        accepted: [txt(ratio, 3), txt(ratio, 2)],
+        rejected: [txt(ratio + 0.2, 3)],
+        mistakes: [
+          { text: '1', reason: 'vitesse-constante' },
+          { text: txt(noSquare, 3), reason: 'carre-oublie' },
+        ],
+      },
+    };
+  },
+};
+
+// ——— lesson 17 (euler-matrice), topics euler-vers-matrice and matrice-vers-euler: one cell of
+// M = B·P·H from the angles, and one canonical angle read back from a matrix ———
+
+/** The TeX names of the nine cells, row-major. */
+const CELL_TEX = ['m_{11}', 'm_{12}', 'm_{13}', 'm_{21}', 'm_{22}', 'm_{23}', 'm_{31}', 'm_{32}', 'm_{33}'];
+/** The same names in plain text, for the mistakes' messages. */
+const CELL_TXT = ['m₁₁', 'm₁₂', 'm₁₃', 'm₂₁', 'm₂₂', 'm₂₃', 'm₃₁', 'm₃₂', 'm₃₃'];
+
+/** @type {Generator} */
+export const celluleDeM = {
+  id: 'cellule-de-m',
+  topic: 'euler-vers-matrice',
+  chapter: 2,
+  title: 'Une cellule de la matrice M = B·P·H',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    // an off-diagonal cell, clear of 0, of its transposed neighbour and of its opposite
+    let e, M, k, t;
+    do {
+      e = niceEuler(g);
+      M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
+      k = g.pick([1, 2, 3, 5, 6, 7]);
+      t = 3 * (k % 3) + Math.floor(k / 3);
+    } while (Math.abs(M[k]) < 0.05 || Math.abs(M[k] - M[t]) < 0.05 || Math.abs(M[k] + M[t]) < 0.05);
+    const [i, j] = [Math.floor(k / 3) + 1, (k % 3) + 1];
+    const formula = formulaTex(CELL_TERMS[k]);
+    return {
+      statement: `Pour l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ (angles du cours, repère main gauche, vecteurs-lignes, $M = B \\cdot P \\cdot H$), donnez la cellule $${CELL_TEX[k]}$ de $M$ (ligne ${i}, colonne ${j}), à 0,001 près.`,
+      expected: M[k],
+      options: { tol: 1e-3 },
+      format: 'un nombre décimal, par exemple −0,3536',
+      answer: txt(M[k]),
+      hints: [
+        `La ligne ${i} de $M$ est l’axe ${['x′', 'y′', 'z′'][i - 1]} de l’objet ; la colonne ${j} est sa composante sur l’axe $${'xyz'[j - 1]}$ du monde.`,
+        `$${CELL_TEX[k]} = ${formula}$.`,
+      ],
+      solution: `$${CELL_TEX[k]} = ${formula} = ${num(M[k])}$, d’après $M = ${mat(M)}$.`,
+      mistakes: [
+        {
+          value: M[t],
+          reason: 'transposee',
+          message: `C’est ${CELL_TXT[t]}, la cellule de la transposée : la ligne ${i} est l’axe de l’objet, la colonne ${j} l’axe du monde.`,
+        },
+      ],
+      checks: {
+        accepted: [txt(M[k], 3)],
+        rejected: [txt(M[k] + 0.1)],
+        mistakes: [{ text: txt(M[t]), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const angleDUneMatrice = {
+  id: 'angle-d-une-matrice',
+  topic: 'matrice-vers-euler',
+  chapter: 2,
+  title: 'Un angle d’Euler lu dans la matrice',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    // one seed in three at a pole, where the heading comes from m₁₃ and m₁₁ and b = 0
+    const pole = g.next() < 1 / 3;
+    const e = niceEuler(g, { gimbal: pole });
+    const M = core.eulerToMatrix(.../** @type {[number, number, number]} */ (e.map((x) => core.radians(x))));
+    const canon = core.matrixToEuler(M);
+    const T = core.matrixToEuler(core.matrixTranspose(M));
+    const which = pole || g.next() < 0.5 ? 0 : 2;
+    const x = canon[which];
+    const name = which === 0 ? 'cap $h$' : 'roulis $b$';
+    const lhs = which === 0 ? 'h = \\operatorname{atan2}(m_{31}, m_{33})' : 'b = \\operatorname{atan2}(m_{12}, m_{22})';
+    const formula = pole ? '$h = \\operatorname{atan2}(-m_{13}, m_{11})$, et $b = 0$' : `$${lhs}$`;
+    const swapped = which === 0 ? core.atan2(M[8], M[6]) : core.atan2(M[4], M[1]);
+    const mistakes = [
+      { value: T[which], reason: 'transposee', message: 'C’est l’angle de la transposée de M : les lignes de M sont les axes de l’objet.' },
+      // swapped arguments may give the transposed matrix's angle too: one reason for one value
+      ...(pole || Math.abs(core.wrapPi(swapped - T[which])) < core.radians(1)
+        ? []
+        : [
+            {
+              value: swapped,
+              reason: 'atan2-arguments',
+              message: 'Les arguments d’atan2 sont échangés : atan2(y, x) prend le sinus d’abord.',
+            },
+          ]),
+    ];
+    return {
+      statement: `L’orientation d’un avion a pour matrice $M = ${mat(M)}$ (objet vers monde, vecteurs-lignes, $M = B \\cdot P \\cdot H$). Donnez son ${name} canonique, en degrés.${pole ? ' Regardez d’abord $m_{32}$.' : ''}`,
+      expected: x,
+      options: { modulo: true, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle, par exemple −30° (un nombre seul est lu en degrés)',
+      answer: txtDeg(core.degrees(x)),
+      hints: [
+        `$m_{32} = -\\sin p = ${num(M[7])}$ : ${pole ? 'le nez est vertical, c’est le blocage de cardan' : '$\\cos p > 0$, les formules générales s’appliquent'}.`,
+        `${formula}.`,
+      ],
+      solution: pole
+        ? `$\\lvert m_{32} \\rvert = 1$ : $p = ${deg(core.degrees(canon[1]), 0)}$, $b = 0$ et $h = \\operatorname{atan2}(-m_{13}, m_{11}) = \\operatorname{atan2}(${num(-M[2])}, ${num(M[0])}) = ${deg(core.degrees(x))}$.`
+        : `$${lhs} = ${deg(core.degrees(x))}$ ; les trois angles canoniques sont $${eulerTex(Array.from(canon, (v) => core.degrees(v)))}$.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(x)} rad`, txtDeg(core.degrees(x) + 360)],
+        rejected: [txtDeg(core.degrees(x) + 10)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
+// Lesson 11 (difference-produit-scalaire): quaternion-difference, quaternion-produit-scalaire
+
+/** Two rotations about two different axes of the frame, that do not commute (lesson 11). */
+function twoApart(/** @type {Rng} */ g, /** @type {Core} */ core) {
+  for (;;) {
+    const { A, B } = twoRotations(g, core);
+    const d = core.quatDifference(A, B);
+    const e = core.quatMultiply(core.quatInverse(A), B);
+    if (core.quatAngle(d, e) > core.radians(10)) return { A, B, d, e };
+  }
+}
+
+/** @type {Generator} */
+export const differenceRepereObjet = {
+  id: 'difference-repere-objet',
+  topic: 'quaternion-difference',
+  chapter: 2,
+  title: 'Le déplacement dans les axes de l’objet',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B, d, e } = twoApart(g, core);
+    return {
+      statement: `L’avion est dans l’orientation $\\mathbf{a} = ${quat(A)}$ et doit prendre l’orientation $\\mathbf{b} = ${quat(B)}$. Donnez le quaternion $\\mathbf{e}$ de la rotation à faire autour des axes de l’avion, tels qu’ils sont dans l’orientation $\\mathbf{a}$ : $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$.`,
+      expected: e,
+      options: { form: 'quaternion', tolRad: core.radians(1) },
+      format: '[w ; x ; y ; z]',
+      answer: txtQuat(e),
+      hints: [
+        'Multipliez $\\mathbf{a}\\,\\mathbf{e} = \\mathbf{b}$ à gauche par $\\mathbf{a}^{-1}$.',
+        'Pour un quaternion unitaire, $\\mathbf{a}^{-1} = \\mathbf{a}^*$ ; le produit ne commute pas.',
+      ],
+      solution: `$\\mathbf{e} = \\mathbf{a}^{-1}\\mathbf{b} = ${quat(e)}$. Le quaternion $\\mathbf{b}\\,\\mathbf{a}^{-1} = ${quat(d)}$ est le même déplacement autour des axes du monde : même angle, autre axe.`,
+      mistakes: [
+        {
+          value: d,
+          reason: 'ordre',
+          message: 'C’est b·a⁻¹, le déplacement autour des axes du monde : dans les axes de l’avion, e = a⁻¹·b.',
+        },
+      ],
+      compare: eulerView(core),
+      checks: { ...quatChecks(core, e), mistakes: [{ text: txtQuat(d), reason: 'ordre' }] },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const produitScalaireQuaternions = {
+  id: 'produit-scalaire-de-quaternions',
+  topic: 'quaternion-produit-scalaire',
+  chapter: 2,
+  title: 'Le produit scalaire de deux quaternions, et son signe',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const { A, B } = twoRotations(g, core);
+    // half the seeds turn b one more time: −b, the same orientation, a dot product of the other sign
+    const b = g.next() < 0.5 ? core.quatNegate(B) : B;
+    const dot = core.quatDot(A, b);
+    const vector = core.quatDot(new Float64Array([0, A[1], A[2], A[3]]), b);
+    const mistakes = [
+      { value: vector, reason: 'sans-w', message: 'Vous avez oublié w₁w₂ : le produit scalaire compte les quatre composantes.' },
+    ];
+    if (Math.abs(dot) > 1e-9)
+      mistakes.push({
+        value: -dot,
+        reason: 'signe',
+        message: 'Le signe compte : a·b et a·(−b) sont opposés, et c’est ce signe que lit slerp.',
+      });
+    return {
+      statement: `Calculez le produit scalaire $\\mathbf{a}\\cdot\\mathbf{b}$ des quaternions $\\mathbf{a} = ${quat(A)}$ et $\\mathbf{b} = ${quat(b)}$, avec son signe.`,
+      expected: dot,
+      options: { tol: 2e-3 },
+      format: 'un nombre, par exemple 0,5 ou −√2/2',
+      answer: txt(dot, 4),
+      hints: [
+        '$\\mathbf{a}\\cdot\\mathbf{b} = w_1 w_2 + x_1 x_2 + y_1 y_2 + z_1 z_2$, comme pour des vecteurs de dimension 4.',
+        'Un signe négatif veut dire que $-\\mathbf{b}$ est plus proche de $\\mathbf{a}$ : slerp le remplacerait.',
+      ],
+      solution: `$\\mathbf{a}\\cdot\\mathbf{b} = ${num(dot)}$ ; la rotation qui sépare les deux orientations vaut $2\\arccos|\\mathbf{a}\\cdot\\mathbf{b}| = ${deg(core.degrees(core.quatAngle(A, b)))}$.`,
+      mistakes,
+      checks: {
+        accepted: [txt(dot, 3)],
+        rejected: [txt(dot + 0.05, 4)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value, 4), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1336,4 +1948,16 @@ export const CHAPITRE_2 = [
   aliasEulerChoix,
   directionOuOrientation,
   deplacementEntreOrientations,
+  angleDUnQuaternion,
+  opposeDUnQuaternion,
+  normaliserUnQuaternion,
+  produitAPuisB,
+  vecteurAPuisB,
+  logarithmeQuaternion,
+  angleDUnePuissance,
+  nlerpVitesseMilieu,
+  celluleDeM,
+  angleDUneMatrice,
+  differenceRepereObjet,
+  produitScalaireQuaternions,
 ];

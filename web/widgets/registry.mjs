@@ -5,6 +5,7 @@
 import polaire2d from './polaire-2d.model.mjs';
 import eulerConventions from './euler-conventions.model.mjs';
 import slerp from './slerp.model.mjs';
+import nlerp from './nlerp.model.mjs';
 import aliasPolaires from './alias-polaires.model.mjs';
 import formeCanoniquePolaire from './forme-canonique-polaire.model.mjs';
 import usagesPolaires from './usages-polaires.model.mjs';
@@ -25,6 +26,16 @@ import eulerAvantages from './euler-avantages.model.mjs';
 import aliasEuler from './alias-euler.model.mjs';
 import orientationDirection from './orientation-direction.model.mjs';
 import deplacementAngulaire from './deplacement-angulaire.model.mjs';
+import quaternionAxeAngle from './quaternion-axe-angle.model.mjs';
+import quaternionNegationIdentite from './quaternion-negation-identite.model.mjs';
+import quaternionNormeConjugue from './quaternion-norme-conjugue.model.mjs';
+import quaternionProduit from './quaternion-produit.model.mjs';
+import quaternionRotationVecteur from './quaternion-rotation-vecteur.model.mjs';
+import quaternionLogExpPuissance from './quaternion-log-exp-puissance.model.mjs';
+import eulerVersMatrice from './euler-vers-matrice.model.mjs';
+import matriceVersEuler from './matrice-vers-euler.model.mjs';
+import quaternionDifference from './quaternion-difference.model.mjs';
+import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -51,6 +62,17 @@ export const REGISTRY = [
   { id: 'alias-euler', model: aliasEuler, load: () => import('./alias-euler') },
   { id: 'orientation-direction', model: orientationDirection, load: () => import('./orientation-direction') },
   { id: 'deplacement-angulaire', model: deplacementAngulaire, load: () => import('./deplacement-angulaire') },
+  { id: 'quaternion-axe-angle', model: quaternionAxeAngle, load: () => import('./quaternion-axe-angle') },
+  { id: 'quaternion-negation-identite', model: quaternionNegationIdentite, load: () => import('./quaternion-negation-identite') },
+  { id: 'quaternion-norme-conjugue', model: quaternionNormeConjugue, load: () => import('./quaternion-norme-conjugue') },
+  { id: 'quaternion-produit', model: quaternionProduit, load: () => import('./quaternion-produit') },
+  { id: 'quaternion-rotation-vecteur', model: quaternionRotationVecteur, load: () => import('./quaternion-rotation-vecteur') },
+  { id: 'quaternion-log-exp-puissance', model: quaternionLogExpPuissance, load: () => import('./quaternion-log-exp-puissance') },
+  { id: 'nlerp', model: nlerp, load: () => import('./nlerp') },
+  { id: 'euler-vers-matrice', model: eulerVersMatrice, load: () => import('./euler-vers-matrice') },
+  { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
+  { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
+  { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -216,6 +216,140 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lessons 09 and 10, the quaternions
+  'quaternion-axe-angle': {
+    field: 'theta',
+    key: 'ArrowRight',
+    // n̂ from its heading and pitch, q = [cos(θ/2) ; sin(θ/2) n̂]
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(core.sphericalHpToCartesian(1, rad(v.ah), rad(v.ap)), rad(v.theta));
+      return { cos: fr(q[0], 4, { fixed: true }), q: frQuat(q, 4, { fixed: true }) };
+    },
+  },
+  'quaternion-negation-identite': {
+    field: 'theta',
+    key: 'ArrowRight',
+    // about the vertical axis (the default choice: heading 0°, pitch −90°), the nose turned by q and by −q
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(core.sphericalHpToCartesian(1, 0, rad(-90)), rad(v.theta));
+      const nose = (r: Float64Array) => frTuple(core.quatRotateVector(r, new Float64Array([0, 0, 1])), 4, { fixed: true });
+      return { 'nez-q': nose(q), 'nez-moins-q': nose(core.quatNegate(q)) };
+    },
+  },
+  'quaternion-norme-conjugue': {
+    field: 'k',
+    key: 'ArrowRight',
+    // q = k·(a unit quaternion): its norm and q · q do not depend on the axis
+    expected: (v) => {
+      const q = core.quatMultiply(new Float64Array([v.k, 0, 0, 0]), core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.theta)));
+      return { norme: fr(core.quatNorm(q), 4, { fixed: true }), norme2: fr(core.quatDot(q, q), 4, { fixed: true }) };
+    },
+  },
+  'quaternion-produit': {
+    field: 'na',
+    key: 'ArrowRight',
+    // a about y, b about z (the default choices), scaled to their norms
+    expected: (v) => {
+      const turn = (axis: number[], deg: number, k: number) =>
+        core.quatMultiply(new Float64Array([k, 0, 0, 0]), core.quatFromAxisAngle(new Float64Array(axis), rad(deg)));
+      const a = turn([0, 1, 0], v.ta, v.na);
+      const b = turn([0, 0, 1], v.tb, v.nb);
+      return {
+        a: frQuat(a, 4, { fixed: true }),
+        ab: frQuat(core.quatMultiply(a, b), 4, { fixed: true }),
+        ba: frQuat(core.quatMultiply(b, a), 4, { fixed: true }),
+        normAb: fr(core.quatNorm(core.quatMultiply(a, b)), 4, { fixed: true }),
+      };
+    },
+  },
+  'quaternion-rotation-vecteur': {
+    field: 'vx',
+    key: 'ArrowRight',
+    // a = 90° about y, b = 90° about z (the defaults); « a puis b » is ba
+    expected: (v) => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(90));
+      const b = core.quatFromAxisAngle(new Float64Array([0, 0, 1]), rad(90));
+      const p = new Float64Array([0, v.vx, v.vy, v.vz]);
+      const turned = (q: Float64Array, r: Float64Array) => core.quatMultiply(core.quatMultiply(q, r), core.quatInverse(q));
+      const p1 = turned(a, p);
+      return {
+        p1: frQuat(p1, 4, { fixed: true }),
+        p2: frQuat(turned(b, p1), 4, { fixed: true }),
+        ba: frQuat(core.quatMultiply(b, a), 4, { fixed: true }),
+      };
+    },
+  },
+  // lesson 12 (log-exp-puissance): the exponent t, about the page's axis y with the sign +q
+  'quaternion-log-exp-puissance': {
+    field: 't',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.theta));
+      const quat = (x: ArrayLike<number>) => frQuat(x, 4, { fixed: true });
+      return { log: quat(core.quatLog(q)), qt: quat(core.quatPow(q, v.t)), autre: quat(core.quatPow(core.quatNegate(q), v.t)) };
+    },
+  },
+  // lesson 15 (nlerp): ArrowRight on t, slerp and nlerp at the new t and the rotation each has done
+  nlerp: {
+    field: 't',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q0 = core.eulerToQuaternion(rad(v.h0), rad(v.p0), rad(v.b0));
+      const q1 = core.eulerToQuaternion(rad(v.h1), rad(v.p1), rad(v.b1));
+      const qs = core.slerp(q0, q1, v.t);
+      const qn = core.nlerp(q0, q1, v.t);
+      const turned = (q: Float64Array) => `${fr(core.degrees(core.quatAngle(q0, q)), 2, { fixed: true })}°`;
+      return {
+        qs: frQuat(qs, 4, { fixed: true }),
+        qn: frQuat(qn, 4, { fixed: true }),
+        turnedS: turned(qs),
+        turnedN: turned(qn),
+      };
+    },
+  },
+  // lesson 17 (euler-matrice): the heading slider of euler-vers-matrice; Enter on « Au pôle »
+  // of matrice-vers-euler (no slider), which takes the gimbal-lock branch
+  'euler-vers-matrice': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => ({ M: Array.from(core.eulerToMatrix(rad(v.h), rad(v.p), rad(v.b)), (m) => fr(m, 4, { fixed: true })) }),
+  },
+  'matrice-vers-euler': {
+    action: 'nord',
+    key: 'Enter',
+    expected: () => {
+      const typed = Array.from(core.eulerToMatrix(0, rad(90), rad(-45)), (m) => Math.round(m * 1e6) / 1e6 + 0);
+      const e = core.matrixToEuler(core.orthonormalize(new Float64Array(typed)));
+      return { angles: `(${Array.from(e, (x) => frDeg(core.degrees(x), 2)).join('\u00a0; ')})` };
+    },
+  },
+  // lesson 11 (difference-produit-scalaire): the widgets' starting states as the lesson writes them
+  'quaternion-difference': {
+    // a = 90° about y becomes the reference orientation: d = b a⁻¹ is then b (90° about x)
+    action: 'reference',
+    key: 'Enter',
+    expected: () => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), 0);
+      const b = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
+      const q = (x: ArrayLike<number>) => frQuat(x, 4, { fixed: true });
+      return { qa: q(a), d: q(core.quatDifference(a, b)), verif: `${q(core.quatMultiply(core.quatDifference(a, b), a))} = b` };
+    },
+  },
+  'quaternion-produit-scalaire': {
+    // a is the identity, b turns about y by θ
+    field: 'tb',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const a = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), 0);
+      const b = core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(v.tb));
+      const dot = core.quatDot(a, b);
+      return {
+        qb: frQuat(b, 4, { fixed: true }),
+        dot: `${fr(dot, 4, { fixed: true })}\u00a0: ${dot > 0 ? 'positif' : 'négatif'}`,
+        theta: `${fr(core.degrees(core.quatAngle(a, b)), 2, { fixed: true })}°`,
+      };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

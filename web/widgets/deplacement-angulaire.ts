@@ -11,6 +11,7 @@ import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orien
 import { coursePoints, dashed, Layer, narrowGrow, path } from './spheres';
 import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 const UP = new Vector3(0, 1, 0);
 
@@ -111,12 +112,11 @@ function createView({ core, renderer, palette }: ViewContext): View<Displacement
 
 const widget: WidgetModule<DisplacementState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen drags t along the displacement
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen drags t along the displacement
+  drag: mouseDrag((host, e) => {
     const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
     return { t: Math.round(t * 100) / 100 };
-  },
+  }),
 };
 
 export default widget;

@@ -9,6 +9,7 @@ import { solidTrail, tripleView } from './euler-triple-view';
 import { PLANE } from './plane.mjs';
 import { axes, orient, plane } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 /**
  * The plane is drawn this much larger than plane.mjs's, with thick edges, so that it reads at a
@@ -47,10 +48,9 @@ const widget: WidgetModule<AvantagesState> = {
   createView,
   // a mouse or a pen turns the heading (across) and the pitch (up and down); a finger scrolls
   // the page, as on every 3D figure it does not start on a handle
-  drag(host, e) {
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  drag: mouseDrag((host, e) => {
     return { h: within(host.state.h + e.dx * 0.6), p: within(host.state.p + e.dy * 0.4) };
-  },
+  }),
 };
 
 export default widget;

@@ -11,6 +11,7 @@ import { ends } from './orientation-pair.mjs';
 import { PLANE } from './plane.mjs';
 import { at, axes, courseCamera, disposeScene, label, lights, orient, type Palette, plane, ribbon, tube } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 const TRAIL = 64;
 const BEADS = 11;
@@ -213,12 +214,11 @@ function createView({ core, renderer, palette }: ViewContext): View<NlerpState> 
 
 const widget: WidgetModule<NlerpState> = {
   createView,
-  drag(host, e) {
-    // a finger on the figure scrolls the page (the slider moves t); a mouse or a pen drags t
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger on the figure scrolls the page (the slider moves t); a mouse or a pen drags t
+  drag: mouseDrag((host, e) => {
     const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
     return { t: Math.round(t * 100) / 100 };
-  },
+  }),
 };
 
 export default widget;

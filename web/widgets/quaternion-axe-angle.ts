@@ -11,6 +11,7 @@ import { quatBars } from './quat-bars';
 import { arrow, at, axes, courseCamera, disposeScene, lights, orient, plane, type Palette } from './scene';
 import { coursePoints, dashed, dot, Layer, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 import { titleLines } from './view-titles';
 
 /** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
@@ -99,14 +100,13 @@ function createView({ core, renderer, palette }: ViewContext): View<AxisAngleSta
 
 const widget: WidgetModule<AxisAngleState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen moves the axis on the sphere
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen moves the axis on the sphere
+  drag: mouseDrag((host, e) => {
     const c = host.core;
     const ah = Math.round(c.degrees(c.wrapPi(c.radians(host.state.ah + e.dx * 0.6))));
     const ap = Math.round(Math.max(-90, Math.min(90, host.state.ap + e.dy * 0.6)));
     return { ah, ap };
-  },
+  }),
 };
 
 export default widget;

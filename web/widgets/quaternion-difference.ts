@@ -12,6 +12,7 @@ import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orien
 import { coursePoints, dashed, dot, Layer, narrowGrow, path } from './spheres';
 import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 function createView({ core, renderer, palette }: ViewContext): View<DifferenceState> {
   let p: Palette = palette;
@@ -105,12 +106,11 @@ function createView({ core, renderer, palette }: ViewContext): View<DifferenceSt
 
 const widget: WidgetModule<DifferenceState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen drags t along the displacement
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen drags t along the displacement
+  drag: mouseDrag((host, e) => {
     const t = Math.max(0, Math.min(1, host.state.t + e.dx / 300));
     return { t: Math.round(t * 100) / 100 };
-  },
+  }),
 };
 
 export default widget;

@@ -10,6 +10,7 @@ import { quatBars } from './quat-bars';
 import { at, axes, courseCamera, disposeScene, label, lights, orient, plane, segment, type Palette } from './scene';
 import { coursePoints, dashed, dot, Layer, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 import { titleLines } from './view-titles';
 
 /** Course units drawn for one radian of log q (π, the longest, stays inside the view). */
@@ -110,12 +111,11 @@ function createView({ core, renderer, palette }: ViewContext): View<PowerState> 
 
 const widget: WidgetModule<PowerState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen drags the exponent t
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen drags the exponent t
+  drag: mouseDrag((host, e) => {
     const t = Math.max(-1, Math.min(3, host.state.t + e.dx / 150));
     return { t: Math.round(t * 100) / 100 };
-  },
+  }),
 };
 
 export default widget;

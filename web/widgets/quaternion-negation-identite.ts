@@ -12,7 +12,8 @@ import { arc } from './svg.mjs';
 import { arrow, at, orient } from './scene';
 import { coursePoints, dashed, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
-import { mouseDrag, uprightView } from './upright-stage';
+import { mouseDrag } from './mouse-drag';
+import { uprightView } from './upright-stage';
 
 function createView(ctx: ViewContext): View<NegationState> {
   const { core } = ctx;

@@ -7,7 +7,8 @@ import type { S as NormState } from './quaternion-norme-conjugue.model.mjs';
 import { quatBars } from './quat-bars';
 import { orient } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
-import { mouseDrag, uprightView } from './upright-stage';
+import { mouseDrag } from './mouse-drag';
+import { uprightView } from './upright-stage';
 
 function createView(ctx: ViewContext): View<NormState> {
   const { core } = ctx;

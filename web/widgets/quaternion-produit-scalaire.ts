@@ -12,6 +12,7 @@ import { axes, courseCamera, disposeScene, grid, label, lights, orient, plane, t
 import { coursePoints, dot, Layer, narrowGrow } from './spheres';
 import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 /** The plot of a·b against b's angle, pinned at `ndc` (its centre), `unit` CSS pixels for a·b = 1, `half` for 360°. */
 function dotPlot(
@@ -150,12 +151,11 @@ function createView({ core, renderer, palette }: ViewContext): View<DotState> {
 
 const widget: WidgetModule<DotState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen turns b
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen turns b
+  drag: mouseDrag((host, e) => {
     const tb = Math.max(-SWEEP, Math.min(SWEEP, host.state.tb + e.dx));
     return { tb: Math.round(tb) };
-  },
+  }),
 };
 
 export default widget;

@@ -10,6 +10,7 @@ import { arrow, at, axes, courseCamera, disposeScene, grid, lights, type Palette
 import { coursePoints, dashed, dot, Layer, nameAt, narrowGrow, path } from './spheres';
 import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
+import { mouseDrag } from './mouse-drag';
 
 /** The length of the lines drawn along the axes of a and b (course units). */
 const AXIS = 2.3;
@@ -92,12 +93,11 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
 
 const widget: WidgetModule<SandwichState> = {
   createView,
-  drag(host, e) {
-    // a finger scrolls the page; a mouse or a pen drags the step t
-    if (e.first) return e.pointerType === 'touch' ? false : null;
+  // a finger scrolls the page; a mouse or a pen drags the step t
+  drag: mouseDrag((host, e) => {
     const t = Math.max(0, Math.min(2, host.state.t + e.dx / 200));
     return { t: Math.round(t * 100) / 100 };
-  },
+  }),
 };
 
 export default widget;

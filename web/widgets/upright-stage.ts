@@ -5,7 +5,7 @@
 import { type Group, type PerspectiveCamera, Scene } from 'three';
 import { axes, courseCamera, disposeScene, lights, plane, type Palette } from './scene';
 import { Layer } from './spheres';
-import type { DragEvent, HostApi, View, ViewContext } from './types';
+import type { View, ViewContext } from './types';
 import { titleLines } from './view-titles';
 
 /** What a view draws with, each frame: its palette, size, camera, the plane and the live layer. */
@@ -82,11 +82,4 @@ export function uprightView<S>(
       disposeScene(scene);
     },
   };
-}
-
-/** A drag for a mouse or a pen only: a finger scrolls the page (the touch rule of the course's views). */
-export function mouseDrag<S>(
-  patch: (host: HostApi<S>, e: DragEvent) => Partial<S> | null,
-): (host: HostApi<S>, e: DragEvent) => Partial<S> | null | false {
-  return (host, e) => (e.first ? (e.pointerType === 'touch' ? false : null) : patch(host, e));
 }

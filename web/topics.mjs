@@ -52,3 +52,41 @@ export const CHAPTERS = [
   { number: 1, title: 'Coordonnées polaires' },
   { number: 2, title: 'Rotations et orientation en 3D' },
 ];
+
+/**
+ * The stages of the path through the course, as the home page shows it: a chapter's lessons
+ * whose `order` lies in [from, to] form one stage, read in that order.
+ */
+export const PARTS = [
+  {
+    chapter: 1,
+    from: 1,
+    to: 3,
+    title: 'Dans le plan',
+    goal: 'repérer un point par une distance et un angle, et revenir aux coordonnées cartésiennes',
+  },
+  {
+    chapter: 1,
+    from: 4,
+    to: 99,
+    title: 'Dans l’espace',
+    goal: 'les coordonnées cylindriques et sphériques, celles des jeux et leurs alias',
+  },
+  { chapter: 2, from: 1, to: 2, title: 'Décrire une orientation', goal: 'ce qu’est une orientation, et la matrice qui la porte' },
+  {
+    chapter: 2,
+    from: 3,
+    to: 8,
+    title: 'Les angles d’Euler',
+    goal: 'trois angles lisibles, leurs alias, le blocage de cardan et leur interpolation',
+  },
+  {
+    chapter: 2,
+    from: 9,
+    to: 12,
+    title: 'Les quaternions',
+    goal: 'quatre nombres pour une rotation : produit, inverse, différence, puissance',
+  },
+  { chapter: 2, from: 13, to: 15, title: 'Interpoler des orientations', goal: 'slerp et nlerp, de deux orientations à une animation' },
+  { chapter: 2, from: 16, to: 99, title: 'Comparer et convertir', goal: 'choisir une représentation et passer de l’une à l’autre' },
+];

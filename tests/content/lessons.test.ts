@@ -1,6 +1,6 @@
 // Every lesson parses; its topics are known ids with a section each; its widgets exist; it has
-// speaker notes for its slides, in every `##` section; every topic of chapter 1 has its section
-// and its widget; a coverage report of the 41 topics (informational for chapter 2).
+// speaker notes for its slides, in every `##` section; every one of the 41 topics has its section
+// and its widget; a coverage report of the 41 topics.
 import { describe, expect, it } from 'vitest';
 import { TOPIC_IDS, TOPICS } from '../../web/topics.mjs';
 import { WIDGET_IDS } from '../../web/widgets/ids.mjs';
@@ -62,9 +62,9 @@ describe('lessons', () => {
     expect(bare, `${l.file}: sections sans notes`).toEqual([]);
   });
 
-  it('every chapter-1 topic has a section in a lesson and a widget of its id in that section', () => {
+  it('every one of the 41 topics has a section in a lesson and a widget of its id in that section', () => {
     const missing: string[] = [];
-    for (const { id } of TOPICS.filter((t: { chapter: number }) => t.chapter === 1)) {
+    for (const { id } of TOPICS) {
       const lesson = lessons.find((l) => (l.front.topics as string[]).includes(id));
       if (!lesson) {
         missing.push(`${id} : aucune leçon ne la couvre`);
@@ -80,7 +80,7 @@ describe('lessons', () => {
       else if (!new RegExp(`::widget(?:\\[[^\\]]*\\])?\\{#${id}[\\s}]`).test(section))
         missing.push(`${id} : le widget n’est pas dans sa section (${lesson.file})`);
     }
-    expect(missing, 'notions du chapitre 1 sans section ou sans widget').toEqual([]);
+    expect(missing, 'notions sans section ou sans widget').toEqual([]);
   });
 
   it('no topic is covered twice, and the coverage report is printed', () => {

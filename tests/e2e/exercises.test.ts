@@ -127,6 +127,11 @@ describe('exercises', () => {
     await ready(page);
     const status = page.locator(`[data-progress] li[data-generateur="${ex.id}"] .progress-status`);
     await expect.poll(() => status.textContent()).toBe('en cours (2 réussites sur 2 essais)');
+    // the home page's path: the slerp lesson's step says its quiz was tried, in words
+    await page.goto(`${site.url}/`, { waitUntil: 'networkidle' });
+    const step = page.locator('.path li', { has: page.locator('a[href$="/chapitre-2/slerp/"]') });
+    await expect.poll(() => step.locator('[data-lesson-progress]').textContent()).toBe('Quiz\u00a0: aucun maîtrisé sur 1, 1 essayé.');
+    expect(await step.getAttribute('data-status')).toBe('en-cours');
     expect(w.errors).toEqual([]);
     await context.close();
   });

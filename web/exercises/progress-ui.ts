@@ -1,7 +1,8 @@
 // The progress on the page: each panel (`[data-progress]`, on a chapter's self-test) lists the
 // chapter's exercise types with their status, states the mastery rule, and exports or imports
 // the progress as a JSON file; each summary (`[data-progress-summary]`, on the home page) says
-// how many types are mastered. Notices (data set aside, a bad import) are in French.
+// how many types are mastered, and each lesson's line there (`[data-lesson-progress]`) the same
+// for the lesson's own types. Notices (data set aside, a bad import) are in French.
 import { KEY, exportText, importText, load, mastered, status, type Progress } from './progress.mjs';
 
 let current: Progress | null = null;
@@ -76,7 +77,24 @@ export function showProgress(progress: Progress, notice: string): void {
     const done = n === 0 ? 'aucun type d’exercice maîtrisé' : `${n} type${n > 1 ? 's' : ''} d’exercice maîtrisé${n > 1 ? 's' : ''}`;
     s.textContent = `Votre progression\u00a0: ${done} sur ${ids.length}, ${tried === 0 ? 'aucun' : tried} essayé${tried > 1 ? 's' : ''}.`;
   }
+  for (const s of document.querySelectorAll<HTMLElement>('[data-lesson-progress]')) showLessonProgress(s, progress);
   if (notice) notify(notice);
+}
+
+/** A lesson's line on the home page: how many of its exercise types are mastered, tried, new. */
+function showLessonProgress(s: HTMLElement, progress: Progress): void {
+  const ids = (s.dataset.ids ?? '').split(' ').filter(Boolean);
+  const n = ids.filter((id) => mastered(progress.generators[id])).length;
+  const tried = ids.filter((id) => progress.generators[id]?.attempts).length;
+  const types = `${ids.length} type${ids.length > 1 ? 's' : ''} d’exercice`;
+  s.textContent =
+    n === ids.length
+      ? `Quiz maîtrisé (${types}).`
+      : tried === 0
+        ? `Quiz\u00a0: ${types}, pas encore essayé${ids.length > 1 ? 's' : ''}.`
+        : `Quiz\u00a0: ${n === 0 ? 'aucun' : n} maîtrisé${n > 1 ? 's' : ''} sur ${ids.length}, ${tried} essayé${tried > 1 ? 's' : ''}.`;
+  const item = s.closest('li');
+  if (item) item.dataset.status = n === ids.length ? 'maitrise' : tried ? 'en-cours' : 'nouveau';
 }
 
 /** Calls `then` with the progress read again each time another tab saves it. */

@@ -7,7 +7,7 @@ import { ConeGeometry, type Group, Mesh, MeshLambertMaterial, type PerspectiveCa
 import { AXIS, pathOf, solve } from './deplacement-angulaire.model.mjs';
 import type { S as DisplacementState } from './deplacement-angulaire.model.mjs';
 import { PLANE } from './plane.mjs';
-import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
+import { arrow, at, axes, courseCamera, disposeScene, grid, lights, noseTag, orient, plane, type Palette } from './scene';
 import { coursePoints, dashed, Layer, narrowGrow, path } from './spheres';
 import { titleLines } from './view-titles';
 import type { View, ViewContext, WidgetModule } from './types';
@@ -48,16 +48,11 @@ function createView({ core, renderer, palette }: ViewContext): View<Displacement
     ghostB = plane(p, { ghost: true });
     body = plane(p);
     // A and B named ahead of each ghost's nose (the course's +z is drawn at three.js −z)
-    const [nx, ny, nz] = PLANE.nose;
     for (const [ghost, name] of [
       [ghostA, 'A'],
       [ghostB, 'B'],
-    ] as const) {
-      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
-      tag.material.sizeAttenuation = false;
-      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
-      ghost.add(tag);
-    }
+    ] as const)
+      noseTag(ghost, name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
     fixed.add(ghostA, ghostB, body);
     const narrow = width < 480;
     const lines = narrow

@@ -6,7 +6,7 @@ import { Mesh, MeshBasicMaterial, PerspectiveCamera, Quaternion, Scene, SphereGe
 import { METHODS, ends, orientation, pathOf, viewPitch } from './interpolation-euler.model.mjs';
 import type { S } from './interpolation-euler.model.mjs';
 import { PLANE } from './plane.mjs';
-import { at, axes, disposeScene, label, lights, orient, plane, tube, type Palette } from './scene';
+import { at, axes, disposeScene, lights, noseTag, orient, plane, tube, type Palette } from './scene';
 import { pinned, sideBySide } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 
@@ -78,11 +78,7 @@ function createView({ core, renderer, palette }: ViewContext): View<S> {
         [part.ghost0, 't = 0', -0.32],
         [part.ghost1, 't = 1', 0.32],
       ] as const) {
-        const tag = label(name, p.text, 0.032 * (1 + (p.weight - 1) * 0.3));
-        tag.material.sizeAttenuation = false;
-        const [nx, ny, nz] = PLANE.nose;
-        tag.position.set(nx * 1.15, ny * 1.15 + dy, -nz * 1.15);
-        ghost.add(tag);
+        noseTag(ghost, name, p.text, 0.032 * (1 + (p.weight - 1) * 0.3), 1.15, dy);
       }
       scene.add(sphere, axes(p, AXES), part.ghost0, part.ghost1, part.trail, part.body);
       return part;

@@ -57,7 +57,10 @@ export function box(w: number, h: number, color: Color): Mesh {
  * w in the accent colour, x, y, z in their axes' colours; each named and valued in French.
  */
 export function quatBars(q: ArrayLike<number>, p: Palette, camera: PerspectiveCamera, place: BarsPlace): Group {
-  const { g, perPixel } = pinnedGroup(camera, place);
+  // the last bar and its value stay inside the view: the group moves left if the view is narrow
+  const reach = 2.25 * place.unit + 24 * (1 + (p.weight - 1) * 0.3);
+  const right = 1 - (2 * reach) / (camera.aspect * place.height);
+  const { g, perPixel } = pinnedGroup(camera, { ...place, ndc: [Math.min(place.ndc[0], right), place.ndc[1]] });
   const u = place.unit * perPixel;
   const colors = [p.accent, p.axisX, p.axisY, p.axisZ];
   const step = 0.75 * u;

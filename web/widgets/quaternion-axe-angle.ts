@@ -2,76 +2,48 @@
 // it with a mouse or a pen), the plane in the upright orientation (ghost) and turned by q
 // (opaque), the arc of its nose about n̂, and the four components of q as bars. The course's
 // left-handed frame (y up, z forward) through `at`; every position from the core.
-import { Mesh, MeshBasicMaterial, type PerspectiveCamera, Scene, SphereGeometry, Vector3 } from 'three';
+import { Mesh, MeshBasicMaterial, SphereGeometry, Vector3 } from 'three';
 import { PLANE } from './plane.mjs';
 import { SPHERE, solve } from './quaternion-axe-angle.model.mjs';
 import type { S as AxisAngleState } from './quaternion-axe-angle.model.mjs';
 import { turnArc } from './quaternion-parts.mjs';
 import { quatBars } from './quat-bars';
-import { arrow, at, axes, courseCamera, disposeScene, lights, orient, plane, type Palette } from './scene';
-import { coursePoints, dashed, dot, Layer, path } from './spheres';
+import { arrow, at, orient } from './scene';
+import { coursePoints, dashed, dot, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
-import { titleLines } from './view-titles';
+import { uprightView } from './upright-stage';
 
-/** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
-function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
-  const narrow = w < 480;
-  const c = courseCamera(core, -30, 24, narrow ? 9.6 : 8.6, narrow ? [2.2, 0.4, 0] : [1.2, 0.2, 0]);
-  c.aspect = w / h;
-  c.updateProjectionMatrix();
-  return c;
-}
-
-function createView({ core, renderer, palette }: ViewContext): View<AxisAngleState> {
-  let p: Palette = palette;
-  let width = 2;
-  let height = 1;
-  let camera = cameraFor(core, width, height);
-  const scene = new Scene();
-  const fixed = new Layer();
-  const live = new Layer();
-  scene.add(fixed, live);
-  lights(scene);
-  let ghost = plane(p, { ghost: true });
-  let body = plane(p);
-
-  const build = () => {
-    fixed.reset();
-    fixed.add(axes(p, 2.4));
-    const sphere = new Mesh(
-      new SphereGeometry(SPHERE, 32, 16),
-      new MeshBasicMaterial({ color: p.grid, wireframe: true, transparent: true, opacity: 0.35 }),
-    );
-    ghost = plane(p, { ghost: true });
-    body = plane(p);
-    fixed.add(sphere, ghost, body);
-    const narrow = width < 480;
-    titleLines(
-      fixed,
-      narrow
-        ? ['main gauche, y en haut', 'transparent : référence']
-        : ['repère main gauche, y vers le haut, z vers l’avant', 'en transparence : l’orientation de référence'],
-      p.text,
-      camera,
-      height,
-      false,
-    );
-    renderer.setClearColor(p.bg);
-  };
-  build();
-
-  return {
-    render(state: AxisAngleState) {
+function createView(ctx: ViewContext): View<AxisAngleState> {
+  const { core } = ctx;
+  return uprightView<AxisAngleState>(
+    ctx,
+    {
+      // aimed left of the origin so that the bars fit on the right, a little further on a phone
+      distance: [9.6, 8.6],
+      target: [
+        [2.2, 0.4, 0],
+        [1.2, 0.2, 0],
+      ],
+      titles: [
+        ['main gauche, y en haut', 'transparent : référence'],
+        ['repère main gauche, y vers le haut, z vers l’avant', 'en transparence : l’orientation de référence'],
+      ],
+      extras: (p) => [
+        new Mesh(
+          new SphereGeometry(SPHERE, 32, 16),
+          new MeshBasicMaterial({ color: p.grid, wireframe: true, transparent: true, opacity: 0.35 }),
+        ),
+      ],
+    },
+    (state, { p, width, height, narrow, camera, body, live }) => {
       const s = solve(state, core);
       orient(core, body, s.q);
-      live.reset();
       const weight = { weight: p.weight };
       live.add(arrow(s.n, SPHERE, p.accent, 'n̂', p.accent, weight));
       live.add(dashed(new Vector3(), at(s.n).multiplyScalar(-SPHERE), p.accent, 0.012 * p.weight, 0.12));
       live.add(dot(at(s.n).multiplyScalar(SPHERE), p.accent, 0.11 * Math.sqrt(p.weight)));
       live.add(path(coursePoints(turnArc(core, s.n, s.theta, PLANE.nose)), p.accent2, 0.03 * p.weight));
-      const narrow = width < 480;
       live.add(
         quatBars(s.q, p, camera, {
           ndc: narrow ? [0.22, -0.2] : [0.52, -0.1],
@@ -80,22 +52,8 @@ function createView({ core, renderer, palette }: ViewContext): View<AxisAngleSta
           title: 'q = [w (x y z)]',
         }),
       );
-      renderer.render(scene, camera);
     },
-    resize(w, h) {
-      width = w;
-      height = h;
-      camera = cameraFor(core, w, h);
-      build();
-    },
-    repaint(next: Palette) {
-      p = next;
-      build();
-    },
-    dispose() {
-      disposeScene(scene);
-    },
-  };
+  );
 }
 
 const widget: WidgetModule<AxisAngleState> = {

@@ -4,69 +4,47 @@
 // the arc of the other sign (dotted): both arcs end on b, one the short way, one the long way.
 // The course's left-handed frame (y up, z forward) through `at`; every position and
 // orientation from the core.
-import { type Group, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { type Group, Vector3 } from 'three';
 import { AXIS, pathOf, solve } from './quaternion-difference.model.mjs';
 import type { S as DifferenceState } from './quaternion-difference.model.mjs';
 import { PLANE } from './plane.mjs';
-import { arrow, at, axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
-import { coursePoints, dashed, dot, Layer, narrowGrow, path } from './spheres';
-import { titleLines } from './view-titles';
+import { layeredView } from './layered-stage';
+import { arrow, at, axes, courseCamera, grid, noseTag, orient, plane } from './scene';
+import { coursePoints, dashed, dot, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
 
-function createView({ core, renderer, palette }: ViewContext): View<DifferenceState> {
-  let p: Palette = palette;
-  let camera: PerspectiveCamera = courseCamera(core, -20, 30, 7.8, [0, 0.5, 0]);
-  const scene = new Scene();
-  const fixed = new Layer();
-  const live = new Layer();
-  scene.add(fixed, live);
-  lights(scene);
-  let small = 1;
-  let width = 2;
-  let height = 1;
+function createView(ctx: ViewContext): View<DifferenceState> {
+  const { core } = ctx;
   let ghostA: Group;
   let ghostB: Group;
   let body: Group;
-
-  const build = () => {
-    fixed.reset();
-    fixed.add(grid(p), axes(p, 2.2));
-    ghostA = plane(p, { ghost: true });
-    ghostB = plane(p, { ghost: true });
-    body = plane(p);
-    // a and b named ahead of each ghost's nose (the course's +z is drawn at three.js −z)
-    const [nx, ny, nz] = PLANE.nose;
-    for (const [ghost, name] of [
-      [ghostA, 'a'],
-      [ghostB, 'b'],
-    ] as const) {
-      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
-      tag.material.sizeAttenuation = false;
-      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
-      ghost.add(tag);
-    }
-    fixed.add(ghostA, ghostB, body);
-    const lines =
-      width < 480
+  return layeredView<DifferenceState>(ctx, {
+    // a phone's view is small: the camera steps back a little and looks higher, under the titles
+    camera: (c, w) => courseCamera(c, -20, 30, w < 480 ? 9 : 8.4, [0, w < 480 ? 0.6 : 0.1, 0]),
+    titles: ({ narrow }) =>
+      narrow
         ? ['main gauche, y en haut', 'a, b en transparence\u00a0; n̂\u00a0: axe']
         : [
             'main gauche, y vers le haut, z vers l’avant',
             'a et b en transparence\u00a0; n̂\u00a0: l’axe du déplacement',
             'pointillé\u00a0: le chemin de l’autre signe',
-          ];
-    titleLines(fixed, lines, p.text, camera, height, false);
-    renderer.setClearColor(p.bg);
-  };
-  build();
-
-  return {
-    render(state: DifferenceState) {
+          ],
+    build({ p, small, fixed }) {
+      fixed.add(grid(p), axes(p, 2.2));
+      ghostA = plane(p, { ghost: true });
+      ghostB = plane(p, { ghost: true });
+      body = plane(p);
+      // a and b named ahead of each ghost's nose
+      noseTag(ghostA, 'a', p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      noseTag(ghostB, 'b', p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      fixed.add(ghostA, ghostB, body);
+    },
+    draw(state, { p, live }) {
       const s = solve(state, core);
       orient(core, ghostA, s.qa);
       orient(core, ghostB, s.qb);
       orient(core, body, s.qt);
-      live.reset();
       const thick = 0.03 * p.weight;
       if (!s.ofUsed.none) {
         const name = state.signe === 'moins-d' ? 'n̂ de −d' : 'n̂ de d';
@@ -81,27 +59,8 @@ function createView({ core, renderer, palette }: ViewContext): View<DifferenceSt
         const pts = coursePoints(pathOf(core, other, s.qa, PLANE.nose, 96));
         for (let i = 0; i + 1 < pts.length; i += 3) live.add(dot(pts[i], p.muted, 0.025 * Math.sqrt(p.weight)));
       }
-      renderer.render(scene, camera);
     },
-    resize(w, h) {
-      width = w;
-      height = h;
-      small = narrowGrow(w);
-      // a phone's view is small: the camera steps back a little and looks higher, under the titles
-      const next = courseCamera(core, -20, 30, w < 480 ? 9 : 8.4, [0, w < 480 ? 0.6 : 0.1, 0]);
-      next.aspect = w / h;
-      next.updateProjectionMatrix();
-      camera = next;
-      build();
-    },
-    repaint(next: Palette) {
-      p = next;
-      build();
-    },
-    dispose() {
-      disposeScene(scene);
-    },
-  };
+  });
 }
 
 const widget: WidgetModule<DifferenceState> = {

@@ -3,67 +3,39 @@
 // (a thick rod of length α = θ/2, scaled by LOG_SCALE), the axis as a dashed line, and the four components of
 // qᵗ as bars. The course's left-handed frame (y up, z forward) through `at`; every position
 // from the core.
-import { MeshLambertMaterial, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { MeshLambertMaterial, Vector3 } from 'three';
 import { logDirection, noseArc, solve } from './quaternion-log-exp-puissance.model.mjs';
 import type { S as PowerState } from './quaternion-log-exp-puissance.model.mjs';
 import { quatBars } from './quat-bars';
-import { at, axes, courseCamera, disposeScene, label, lights, orient, plane, segment, type Palette } from './scene';
-import { coursePoints, dashed, dot, Layer, path } from './spheres';
+import { at, label, orient, segment } from './scene';
+import { coursePoints, dashed, dot, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
-import { titleLines } from './view-titles';
+import { uprightView } from './upright-stage';
 
 /** Course units drawn for one radian of log q (π, the longest, stays inside the view). */
 const LOG_SCALE = 0.8;
 
-/** The camera, aimed left of the origin so that the bars fit on the right, a little further on a narrow view. */
-function cameraFor(core: ViewContext['core'], w: number, h: number): PerspectiveCamera {
-  const narrow = w < 480;
-  const c = courseCamera(core, -30, 24, narrow ? 7.6 : 8.2, narrow ? [0, 0.9, 0] : [1.3, 0.5, 0]);
-  c.aspect = w / h;
-  c.updateProjectionMatrix();
-  return c;
-}
-
-function createView({ core, renderer, palette }: ViewContext): View<PowerState> {
-  let p: Palette = palette;
-  let width = 2;
-  let height = 1;
-  let camera = cameraFor(core, width, height);
-  const scene = new Scene();
-  const fixed = new Layer();
-  const live = new Layer();
-  scene.add(fixed, live);
-  lights(scene);
-  let ghost = plane(p, { ghost: true });
-  let body = plane(p);
-
-  const build = () => {
-    fixed.reset();
-    ghost = plane(p, { ghost: true });
-    body = plane(p);
-    fixed.add(axes(p, 2.4), ghost, body);
-    const narrow = width < 480;
-    titleLines(
-      fixed,
-      narrow
-        ? ['main gauche, y en haut', 'plein : qᵗ ; transparent : q']
-        : ['repère main gauche, y vers le haut, z vers l’avant', 'en plein : qᵗ ; en transparence : q', 'flèche : log q = (θ/2) n̂'],
-      p.text,
-      camera,
-      height,
-      false,
-    );
-    renderer.setClearColor(p.bg);
-  };
-  build();
-
-  return {
-    render(state: PowerState) {
+function createView(ctx: ViewContext): View<PowerState> {
+  const { core } = ctx;
+  return uprightView<PowerState>(
+    ctx,
+    {
+      // aimed left of the origin so that the bars fit on the right; higher on a phone (no bars)
+      distance: [7.6, 8.2],
+      target: [
+        [0, 0.9, 0],
+        [1.3, 0.5, 0],
+      ],
+      titles: [
+        ['main gauche, y en haut', 'plein : qᵗ ; transparent : q'],
+        ['repère main gauche, y vers le haut, z vers l’avant', 'en plein : qᵗ ; en transparence : q', 'flèche : log q = (θ/2) n̂'],
+      ],
+    },
+    (state, { p, width, height, narrow, camera, body, ghost, live }) => {
       const s = solve(state, core);
       orient(core, ghost, s.q);
       orient(core, body, s.qt);
-      live.reset();
       const dir = logDirection(core, s.log);
       if (dir) {
         const end = at(dir).multiplyScalar(2.2);
@@ -74,7 +46,7 @@ function createView({ core, renderer, palette }: ViewContext): View<PowerState> 
         live.add(segment(new Vector3(), tip, 0.05 * p.weight, rod), dot(tip, p.accent, 0.1 * Math.sqrt(p.weight)));
         const name = label('log q', p.text, 0.3 * (1 + (p.weight - 1) * 0.3));
         // on a phone, above the bead (the world's z name sits at its right); beside it otherwise
-        if (width < 480) {
+        if (narrow) {
           name.center.set(0.5, 0);
           name.position.copy(tip).add(new Vector3(0, 0.16, 0));
         } else {
@@ -86,27 +58,12 @@ function createView({ core, renderer, palette }: ViewContext): View<PowerState> 
         live.add(dot(new Vector3(), p.accent, 0.08 * Math.sqrt(p.weight)));
       }
       live.add(path(coursePoints(noseArc(core, s.q, state.t)), p.accent2, 0.03 * p.weight));
-      const narrow = width < 480;
       if (!narrow) {
         const unit = Math.min(60, 0.18 * height, 0.08 * width);
         live.add(quatBars(s.qt, p, camera, { ndc: [0.5, -0.45], unit, height, title: 'qᵗ' }));
       }
-      renderer.render(scene, camera);
     },
-    resize(w, h) {
-      width = w;
-      height = h;
-      camera = cameraFor(core, w, h);
-      build();
-    },
-    repaint(next: Palette) {
-      p = next;
-      build();
-    },
-    dispose() {
-      disposeScene(scene);
-    },
-  };
+  );
 }
 
 const widget: WidgetModule<PowerState> = {

@@ -19,7 +19,7 @@ function createView(ctx: ViewContext): View<NegationState> {
   const { core } = ctx;
   return uprightView<NegationState>(
     ctx,
-    { distance: [9.6, 8.6], targetX: 2.2 },
+    { distance: [9.6, 8.6], target: [2.2] },
     (state, { p, width, height, narrow, camera, body, live }) => {
       const s = solve(state, core);
       orient(core, body, s.q);

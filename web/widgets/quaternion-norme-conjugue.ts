@@ -12,7 +12,7 @@ import { uprightView } from './upright-stage';
 
 function createView(ctx: ViewContext): View<NormState> {
   const { core } = ctx;
-  return uprightView<NormState>(ctx, { distance: [10.5, 9.2], targetX: 2.6 }, (state, { p, width, height, narrow, camera, body, live }) => {
+  return uprightView<NormState>(ctx, { distance: [10.5, 9.2], target: [2.6] }, (state, { p, width, height, narrow, camera, body, live }) => {
     const s = solve(state, core);
     orient(core, body, core.quatNormalize(s.m));
     body.scale.setScalar(s.scale);

@@ -3,14 +3,14 @@
 // a·b), and, pinned in a corner, the curve of a·b against b's angle (−360° to 360°) with the
 // zero line, the marks ±1 and the current point. The course's left-handed frame (y up, z
 // forward) through `at`; every number from the core through the model.
-import { CircleGeometry, type Group, Mesh, MeshBasicMaterial, type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { CircleGeometry, type Group, Mesh, MeshBasicMaterial, type PerspectiveCamera, Vector3 } from 'three';
 import { curve, slerpPath, solve, SWEEP } from './quaternion-produit-scalaire.model.mjs';
 import type { S as DotState } from './quaternion-produit-scalaire.model.mjs';
 import { PLANE } from './plane.mjs';
 import { box, pinnedGroup } from './quat-bars';
-import { axes, courseCamera, disposeScene, grid, label, lights, orient, plane, type Palette } from './scene';
-import { coursePoints, dot, Layer, narrowGrow } from './spheres';
-import { titleLines } from './view-titles';
+import { layeredView } from './layered-stage';
+import { axes, courseCamera, grid, label, noseTag, orient, plane, type Palette } from './scene';
+import { coursePoints, dot } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
 
@@ -73,52 +73,30 @@ function dotPlot(
   return g;
 }
 
-function createView({ core, renderer, palette }: ViewContext): View<DotState> {
-  let p: Palette = palette;
-  let camera: PerspectiveCamera = courseCamera(core, -25, 25, 8, [1.2, 0.4, 0]);
-  const scene = new Scene();
-  const fixed = new Layer();
-  const live = new Layer();
-  scene.add(fixed, live);
-  lights(scene);
-  let small = 1;
-  let width = 2;
-  let height = 1;
+function createView(ctx: ViewContext): View<DotState> {
+  const { core } = ctx;
   let ghostA: Group;
   let body: Group;
-
-  const build = () => {
-    fixed.reset();
-    fixed.add(grid(p), axes(p, 2.2));
-    ghostA = plane(p, { ghost: true });
-    body = plane(p);
-    // a and b named ahead of each plane's nose (the course's +z is drawn at three.js −z)
-    const [nx, ny, nz] = PLANE.nose;
-    for (const [group, name] of [
-      [ghostA, 'a'],
-      [body, 'b'],
-    ] as const) {
-      const tag = label(name, p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
-      tag.material.sizeAttenuation = false;
-      tag.position.set(nx * 1.3, ny * 1.3 + 0.25, -nz * 1.3);
-      group.add(tag);
-    }
-    fixed.add(ghostA, body);
-    const lines =
-      width < 480
+  return layeredView<DotState>(ctx, {
+    // wide: the planes on the left, the plot on the right; a phone: the planes above the plot
+    camera: (c, w) => courseCamera(c, -25, 25, w < 480 ? 9.5 : 8, w < 480 ? [2.4, 0.2, 0] : [1.6, 0.4, 0]),
+    titles: ({ narrow }) =>
+      narrow
         ? ['main gauche, y en haut', 'a\u00a0: transparent\u00a0; b\u00a0: opaque']
-        : ['main gauche, y vers le haut, z vers l’avant', 'a en transparence, b opaque', 'points\u00a0: le nez le long de slerp de a à b'];
-    titleLines(fixed, lines, p.text, camera, height, false);
-    renderer.setClearColor(p.bg);
-  };
-  build();
-
-  return {
-    render(state: DotState) {
+        : ['main gauche, y vers le haut, z vers l’avant', 'a en transparence, b opaque', 'points\u00a0: le nez le long de slerp de a à b'],
+    build({ p, small, fixed }) {
+      fixed.add(grid(p), axes(p, 2.2));
+      ghostA = plane(p, { ghost: true });
+      body = plane(p);
+      // a and b named ahead of each plane's nose
+      noseTag(ghostA, 'a', p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      noseTag(body, 'b', p.text, 0.05 * (1 + (p.weight - 1) * 0.3) * small);
+      fixed.add(ghostA, body);
+    },
+    draw(state, { p, width, height, camera, live }) {
       const s = solve(state, core);
       orient(core, ghostA, s.qa);
       orient(core, body, core.quatNormalize(s.qb));
-      live.reset();
       const pts = coursePoints(slerpPath(core, s.qa, s.qb, PLANE.nose, 24));
       for (const pt of pts) live.add(dot(pt, p.accent2, 0.035 * Math.sqrt(p.weight)));
       // the plot at the right of the view, the planes on its left (the camera looks to their right)
@@ -126,27 +104,8 @@ function createView({ core, renderer, palette }: ViewContext): View<DotState> {
       const half = Math.min(150, width * 0.2);
       const ndc: [number, number] = [1 - (2 * (half + 24)) / width, -0.3];
       live.add(dotPlot(curve(state, core), [state.tb, s.dot], p, camera, { ndc, unit, half, height }));
-      renderer.render(scene, camera);
     },
-    resize(w, h) {
-      width = w;
-      height = h;
-      small = narrowGrow(w);
-      // wide: the planes on the left, the plot on the right; a phone: the planes above the plot
-      const next = courseCamera(core, -25, 25, w < 480 ? 9.5 : 8, w < 480 ? [2.4, 0.2, 0] : [1.6, 0.4, 0]);
-      next.aspect = w / h;
-      next.updateProjectionMatrix();
-      camera = next;
-      build();
-    },
-    repaint(next: Palette) {
-      p = next;
-      build();
-    },
-    dispose() {
-      disposeScene(scene);
-    },
-  };
+  });
 }
 
 const widget: WidgetModule<DotState> = {

@@ -3,46 +3,31 @@
 // through the origin, and the result of the other order ab (dotted): the single product ba
 // lands on v′, ab elsewhere. The course's left-handed frame (y up, z forward) through `at`;
 // every vector from the core.
-import { type PerspectiveCamera, Scene, Vector3 } from 'three';
+import { Vector3 } from 'three';
 import { solve, tipArc } from './quaternion-rotation-vecteur.model.mjs';
 import type { S as SandwichState } from './quaternion-rotation-vecteur.model.mjs';
-import { arrow, at, axes, courseCamera, disposeScene, grid, lights, type Palette } from './scene';
-import { coursePoints, dashed, dot, Layer, nameAt, narrowGrow, path } from './spheres';
-import { titleLines } from './view-titles';
+import { layeredView } from './layered-stage';
+import { arrow, at, axes, courseCamera, grid } from './scene';
+import { coursePoints, dashed, dot, nameAt, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
 
 /** The length of the lines drawn along the axes of a and b (course units). */
 const AXIS = 2.3;
 
-function createView({ core, renderer, palette }: ViewContext): View<SandwichState> {
-  let p: Palette = palette;
-  let camera: PerspectiveCamera = courseCamera(core, -30, 25, 7.2, [0, 0.4, 0]);
-  const scene = new Scene();
-  const fixed = new Layer();
-  const live = new Layer();
-  scene.add(fixed, live);
-  lights(scene);
-  let width = 2;
-  let height = 1;
-  let small = 1;
-
-  const build = () => {
-    fixed.reset();
-    fixed.add(grid(p), axes(p, 2));
-    const lines =
-      width < 480
+function createView(ctx: ViewContext): View<SandwichState> {
+  const { core } = ctx;
+  return layeredView<SandwichState>(ctx, {
+    camera: (c, w) => courseCamera(c, -30, 25, w < 480 ? 7.8 : 7.2, [0, w < 480 ? 0.8 : 0.4, 0]),
+    titles: ({ narrow }) =>
+      narrow
         ? ['main gauche, y en haut', 'v → v₁ (a) → v′ (b)']
-        : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (ba) p (ba)⁻¹ ; pointillé : ab'];
-    titleLines(fixed, lines, p.text, camera, height, false);
-    renderer.setClearColor(p.bg);
-  };
-  build();
-
-  return {
-    render(state: SandwichState) {
+        : ['main gauche, y vers le haut, z vers l’avant', 'v → v₁ par a, puis v₁ → v′ par b', 'v′ = (ba) p (ba)⁻¹ ; pointillé : ab'],
+    build({ p, fixed }) {
+      fixed.add(grid(p), axes(p, 2));
+    },
+    draw(state, { p, small, live }) {
       const s = solve(state, core);
-      live.reset();
       const weight = { weight: p.weight };
       const grow = (1 + (p.weight - 1) * 0.3) * small;
       // the axes of a and b: thin lines through the origin, named at their ends
@@ -69,26 +54,8 @@ function createView({ core, renderer, palette }: ViewContext): View<SandwichStat
       } else {
         live.add(dot(new Vector3(), p.text, 0.07 * grow));
       }
-      renderer.render(scene, camera);
     },
-    resize(w, h) {
-      width = w;
-      height = h;
-      small = narrowGrow(w);
-      const next = courseCamera(core, -30, 25, w < 480 ? 7.8 : 7.2, [0, w < 480 ? 0.8 : 0.4, 0]);
-      next.aspect = w / h;
-      next.updateProjectionMatrix();
-      camera = next;
-      build();
-    },
-    repaint(next: Palette) {
-      p = next;
-      build();
-    },
-    dispose() {
-      disposeScene(scene);
-    },
-  };
+  });
 }
 
 const widget: WidgetModule<SandwichState> = {

@@ -261,6 +261,20 @@ function triangles(points: number[][], faces: number[][]): BufferGeometry {
   return g;
 }
 
+/**
+ * Names a plane (a ghost, an end of an interpolation) with a label carried ahead of its nose:
+ * `ahead` times the nose of plane.mjs, raised by `dy` (course units), the same size on screen
+ * however near the camera it is (`size`: the sprite's height without attenuation).
+ */
+export function noseTag(g: Group, name: string, color: Color, size: number, ahead = 1.3, dy = 0.25): void {
+  const tag = label(name, color, size);
+  tag.material.sizeAttenuation = false;
+  const [nx, ny, nz] = PLANE.nose;
+  // the course's +z is drawn at three.js −z
+  tag.position.set(nx * ahead, ny * ahead + dy, -nz * ahead);
+  g.add(tag);
+}
+
 /** The plane of plane.mjs: wings, fin, body, and a coloured nose. */
 export function plane(p: Palette, { ghost = false } = {}): Group {
   const g = new Group();

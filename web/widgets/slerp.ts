@@ -5,7 +5,7 @@ import { view as wasmView } from '../core/index';
 import { PLANE } from './plane.mjs';
 import { at as slerpAt, path } from './slerp.model.mjs';
 import type { S as SlerpState } from './slerp.model.mjs';
-import { axes, courseCamera, disposeScene, grid, label, lights, orient, plane, tube, type Palette } from './scene';
+import { axes, courseCamera, disposeScene, grid, lights, noseTag, orient, plane, tube, type Palette } from './scene';
 import type { View, ViewContext, WidgetModule } from './types';
 
 const SAMPLES = 96;
@@ -34,17 +34,13 @@ function createView({ core, renderer, palette }: ViewContext): View<SlerpState> 
     trailRadius = 0.025 * p.weight;
     parts = { ghost0: plane(p, { ghost: true }), ghost1: plane(p, { ghost: true }), body: plane(p), trail: tube(p.accent2, []) };
     // the two ends named, not told apart by their place alone: q₀ and q₁ ride ahead of each
-    // ghost's nose (the course's +z is drawn at three.js −z)
-    const [nx, ny, nz] = PLANE.nose;
+    // ghost’s nose
     for (const [ghost, name] of [
       [parts.ghost0, 'q₀'],
       [parts.ghost1, 'q₁'],
     ] as const) {
-      const tag = label(name, p.text, 0.05);
       // the same size on screen for both ends, however near the camera each one is
-      tag.material.sizeAttenuation = false;
-      tag.position.set(nx * 1.35, ny * 1.35 + 0.25, -nz * 1.35);
-      ghost.add(tag);
+      noseTag(ghost, name, p.text, 0.05, 1.35);
     }
     scene.add(grid(p), axes(p, 1.6), parts.ghost0, parts.ghost1, parts.trail, parts.body);
     renderer.setClearColor(p.bg);

@@ -85,6 +85,17 @@ describe('polaire-2d', () => {
     expect(await theta.getAttribute('aria-invalid')).toBe('true');
     expect(await readout(page, 'polaire-2d', 'theta').textContent(), 'unchanged').toBe(`${fr(core.degrees(1.5), 1)}°`);
     expect(await theta.inputValue(), 'the entry stays, to be corrected').toBe('45 tours');
+    // corrected, then set back to what the field showed before the error: both apply, and the
+    // field shows them the way it writes them (a valid entry typed over an error was once skipped)
+    const before = `${fr(core.degrees(1.5), 2)}°`;
+    await theta.fill('--0');
+    await theta.press('Enter');
+    await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe('0°');
+    expect(await theta.inputValue()).toBe('0°');
+    await theta.fill(before);
+    await theta.press('Enter');
+    await expect.poll(() => readout(page, 'polaire-2d', 'theta').textContent()).toBe(`${fr(core.degrees(1.5), 1)}°`);
+    expect(await theta.getAttribute('aria-invalid')).toBe('false');
     await context.close();
   });
 

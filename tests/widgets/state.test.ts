@@ -97,9 +97,20 @@ describe('parseState', () => {
     const { state, errors } = parseState(MODELS['euler-conventions'].fields, { h: 'abc', p: '500', x: '1' });
     expect(state).toEqual({ h: 30, p: 45, b: 60, systeme: 'threejs', ordre: 'YXZ' });
     expect(errors).toEqual([
-      '«\u00a0h\u00a0» doit être un nombre (reçu «\u00a0abc\u00a0»)',
+      '«\u00a0h\u00a0» doit être un nombre décimal sans exposant (reçu «\u00a0abc\u00a0»)',
       '«\u00a0p\u00a0» doit être entre −90 et 90 (reçu 500)',
       'paramètre inconnu «\u00a0x\u00a0»',
+    ]);
+  });
+
+  it('refuses an entry of a quaternion or an axis and angle beyond a million (a link would need an exponent), keeping the default', () => {
+    const fields = MODELS['quaternion-rotation-vecteur'].fields;
+    const { state, errors } = parseState(fields, { a: '10000000,1,0,90', b: '0,0,1,1e30' });
+    expect(state.a).toEqual(fields.a.default);
+    expect(state.b).toEqual(fields.b.default);
+    expect(errors).toEqual([
+      '«\u00a0a\u00a0»\u00a0: chaque nombre doit être entre −1\u00a0000\u00a0000 et 1\u00a0000\u00a0000 (reçu «\u00a010000000,1,0,90\u00a0»)',
+      '«\u00a0b\u00a0» doit être une liste de 4 nombres décimaux sans exposant, séparés par des virgules (reçu «\u00a00,0,1,1e30\u00a0»)',
     ]);
   });
 

@@ -10,7 +10,8 @@ import { KINDS, fieldBase } from './fields.mjs';
 export { shown, spoken } from './fields.mjs';
 
 /**
- * Every control of the model, grouped as it says, then the action buttons.
+ * Every control of the model in the order of its fields (a group where its first field comes),
+ * then the action buttons.
  * @param {import('./types').Model} model
  * @param {import('./types').State} state
  * @param {import('./fields.mjs').EntryCore} core
@@ -24,13 +25,17 @@ export function controlsHtml(model, state, core, n = 1) {
     const name = `${model.id}-${key}${n > 1 ? `-${n}` : ''}`;
     return KINDS[f.kind].html(f, { base, name, key, value: state[key], core, unit });
   };
-  const grouped = new Set((model.groups ?? []).flatMap((g) => g.keys));
-  let html = (model.groups ?? [])
-    .map((g) => `<fieldset class="control-group"><legend>${escapeHtml(g.legend)}</legend>${g.keys.map(one).join('')}</fieldset>`)
-    .join('');
-  html += Object.keys(model.fields)
-    .filter((k) => !grouped.has(k))
-    .map(one)
+  // the fields in their order, a group where its first field comes
+  const groupOf = new Map((model.groups ?? []).flatMap((g) => g.keys.map((k) => [k, g])));
+  const shown = new Set();
+  const html = Object.keys(model.fields)
+    .map((k) => {
+      const g = groupOf.get(k);
+      if (!g) return one(k);
+      if (shown.has(g)) return '';
+      shown.add(g);
+      return `<fieldset class="control-group"><legend>${escapeHtml(g.legend)}</legend>${g.keys.map(one).join('')}</fieldset>`;
+    })
     .join('');
   const buttons = [
     ...(model.actions ?? []),

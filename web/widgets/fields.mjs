@@ -39,6 +39,13 @@ const q = (/** @type {string} */ s) => `«${NBSP}${s}${NBSP}»`;
 const shownRaw = (/** @type {unknown} */ v) => String(v).slice(0, 30);
 const round6 = (/** @type {number} */ x) => String(Math.round(x * 1e6) / 1e6);
 
+/**
+ * The largest magnitude of an entry of a matrix, a quaternion or an axis and angle: beyond it a
+ * link would have to write an exponent (refused), and no rotation of the course needs it.
+ */
+const ENTRY_BOUND = 1e6;
+const boundText = `chaque nombre doit être entre −1${NBSP}000${NBSP}000 et 1${NBSP}000${NBSP}000`;
+
 /** A plain decimal as links and lessons write it: no hexadecimal, exponent, `Infinity` or blank. */
 const DECIMAL = /^[-−]?\d+(?:[.,]\d+)?$/;
 
@@ -132,7 +139,7 @@ const errorLine = (/** @type {string} */ id, /** @type {string} */ key) =>
 const range = {
   read(/** @type {RangeField} */ f, raw) {
     const x = rawNumber(raw);
-    if (!Number.isFinite(x)) return { error: `${q('KEY')} doit être un nombre (reçu ${q(shownRaw(raw))})` };
+    if (!Number.isFinite(x)) return { error: `${q('KEY')} doit être un nombre décimal sans exposant (reçu ${q(shownRaw(raw))})` };
     if (x < f.min || x > f.max) return { error: `${q('KEY')} doit être entre ${fr(f.min, 6)} et ${fr(f.max, 6)} (reçu ${shownRaw(raw)})` };
     if (f.integer && !Number.isInteger(x)) return { error: `${q('KEY')} doit être un nombre entier (reçu ${shownRaw(raw)})` };
     return { value: x };
@@ -165,6 +172,9 @@ const range = {
       }
       if (f.integer && !Number.isInteger(value)) throw new Error(`Choisissez un nombre entier entre ${fr(f.min)} et ${fr(f.max)}.`);
       onChange(value);
+      // the field now shows the value read, the way the field writes it (« --1 » becomes « 1 »):
+      // the state's setter leaves a field alone while it is marked invalid
+      text.value = written = shown(f, value, core, unit());
     });
     slider.addEventListener('input', () => {
       setError('');
@@ -254,24 +264,31 @@ const textKind = {
  * @param {number} n
  * @param {(i: number) => string} name  the spoken name of entry i
  * @param {number} [angle]
+ * @param {string[]} [shown]  the visible names of the entries, if any (a matrix's grid needs none)
  * @returns {Kind}
  */
-function numbers(n, name, angle = -1) {
+function numbers(n, name, angle = -1, shown = []) {
   const cellText = (/** @type {number} */ v, /** @type {number} */ i) => (i === angle ? `${fr(v, 2)}°` : fr(v, 4));
   return {
     read(_f, raw) {
       const parts = Array.isArray(raw) ? raw : String(raw).split(/[;,]/);
       const xs = parts.map(rawNumber);
       if (xs.length !== n || !xs.every(Number.isFinite)) {
-        return { error: `${q('KEY')} doit être une liste de ${n} nombres séparés par des virgules (reçu ${q(shownRaw(raw))})` };
+        return {
+          error: `${q('KEY')} doit être une liste de ${n} nombres décimaux sans exposant, séparés par des virgules (reçu ${q(shownRaw(raw))})`,
+        };
       }
+      if (xs.some((x) => Math.abs(x) > ENTRY_BOUND)) return { error: `${q('KEY')}${NBSP}: ${boundText} (reçu ${q(shownRaw(raw))})` };
       return { value: xs };
     },
     write: (_f, v) => v.map(round6).join(','),
     html(f, { base, key, value }) {
       const xs = /** @type {number[]} */ (value);
       const cells = xs
-        .map((v, i) => entryInput(base.replace('@', `${i}`), key, `${f.label}, ${name(i)}`, cellText(v, i), base.replace('@', 'err')))
+        .map((v, i) => {
+          const input = entryInput(base.replace('@', `${i}`), key, `${f.label}, ${name(i)}`, cellText(v, i), base.replace('@', 'err'));
+          return shown[i] ? `<label class="control-entry"><span aria-hidden="true">${escapeHtml(shown[i])}</span>${input}</label>` : input;
+        })
         .join('');
       return `<fieldset class="control-group control-numbers" data-count="${n}"><legend>${escapeHtml(f.label)}</legend><div class="control-row">${cells}</div>${errorLine(base.replace('@', 'err'), key)}</fieldset>`;
     },
@@ -281,6 +298,8 @@ function numbers(n, name, angle = -1) {
       const setErrors = inputs.map((input) =>
         bindEntry(input, /** @type {HTMLElement | null} */ (error), () => {
           const xs = inputs.map((c, i) => (i === angle ? core.degrees(core.parseAngle(c.value, true)) : core.parseNumber(c.value)));
+          const far = xs.findIndex((x) => Math.abs(x) > ENTRY_BOUND);
+          if (far >= 0) throw new Error(`Entrée ${q(name(far))}${NBSP}: ${boundText}.`);
           f.check?.(xs, core);
           onChange(xs);
           setErrors.forEach((s) => s(''));
@@ -301,8 +320,8 @@ export const KINDS = /** @type {Record<Field['kind'], Kind>} */ ({
   bool,
   text: textKind,
   matrix: numbers(9, (i) => `ligne ${Math.floor(i / 3) + 1}, colonne ${(i % 3) + 1}`),
-  quaternion: numbers(4, (i) => ['w', 'x', 'y', 'z'][i]),
-  'axis-angle': numbers(4, (i) => ['axe, x', 'axe, y', 'axe, z', 'angle'][i], 3),
+  quaternion: numbers(4, (i) => ['w', 'x', 'y', 'z'][i], -1, ['w', 'x', 'y', 'z']),
+  'axis-angle': numbers(4, (i) => ['axe, x', 'axe, y', 'axe, z', 'angle'][i], 3, ['axe x', 'axe y', 'axe z', 'angle']),
 });
 
 /**

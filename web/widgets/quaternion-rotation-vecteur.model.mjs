@@ -71,12 +71,13 @@ const model = {
   id: 'quaternion-rotation-vecteur',
   title: 'Tourner un vecteur\u00a0: p′ = q p q⁻¹',
   fields: {
+    // t first: the key control, next to the figure on every screen
+    t: { kind: 'range', label: 't, étape (0 → 1\u00a0: a\u00a0; 1 → 2\u00a0: b)', min: 0, max: 2, step: 0.01, default: 2, unit: '' },
+    a: { kind: 'axis-angle', label: 'a, la première rotation (axe et angle)', default: [0, 1, 0, 90] },
+    b: { kind: 'axis-angle', label: 'b, la seconde rotation (axe et angle)', default: [0, 0, 1, 90] },
     vx: coord('x de v', 0),
     vy: coord('y de v', 1),
     vz: coord('z de v', 1),
-    a: { kind: 'axis-angle', label: 'a, la première rotation (axe et angle)', default: [0, 1, 0, 90] },
-    b: { kind: 'axis-angle', label: 'b, la seconde rotation (axe et angle)', default: [0, 0, 1, 90] },
-    t: { kind: 'range', label: 't, étape (0 → 1\u00a0: a\u00a0; 1 → 2\u00a0: b)', min: 0, max: 2, step: 0.01, default: 2, unit: '' },
   },
   groups: [{ legend: 'Le vecteur v', keys: ['vx', 'vy', 'vz'] }],
   actions: [

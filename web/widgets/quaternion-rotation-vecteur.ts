@@ -12,8 +12,8 @@ import { coursePoints, dashed, dot, nameAt, path } from './spheres';
 import type { View, ViewContext, WidgetModule } from './types';
 import { mouseDrag } from './mouse-drag';
 
-/** The length of the lines drawn along the axes of a and b (course units). */
-const AXIS = 2.3;
+/** The length of the lines drawn along the axes of a and b, on their positive side (course units). */
+const AXIS = 2.5;
 
 function createView(ctx: ViewContext): View<SandwichState> {
   const { core } = ctx;
@@ -36,10 +36,11 @@ function createView(ctx: ViewContext): View<SandwichState> {
         [state.b, 'n̂b'],
       ] as const) {
         const n = core.quatToAxisAngle(core.quatFromAxisAngle(new Float64Array(aa.slice(0, 3)), 1));
+        // named at its positive end, set off to the right of the line so that a world axis's
+        // own name (the line may run along it) stays readable
         const end = at(n).multiplyScalar(AXIS);
-        live.add(dashed(end.clone().negate(), end, p.muted, 0.01 * p.weight, 0.1));
-        // named at the far end of the line, away from the world axes' own names
-        nameAt(live, name, p.text, end.clone().negate(), grow, 0.25);
+        live.add(dashed(end.clone().multiplyScalar(-0.8), end, p.muted, 0.01 * p.weight, 0.1));
+        nameAt(live, name, p.text, end.clone().add(new Vector3(0.45 * grow, 0.1, 0)), grow, 0);
       }
       if (!s.zero) {
         const vec = (q: ArrayLike<number>) => [q[1], q[2], q[3]];

@@ -158,7 +158,8 @@ describe('quaternion-rotation-vecteur', () => {
 
   it('Home and End on the step t: the vector at t = 0 is v, at t = 2 it is v′', async () => {
     await link(id, base, 'ba', quat(ba));
-    const t = slider(id, 3);
+    // t is the first slider: the key control, next to the figure
+    const t = slider(id, 0);
     await t.focus();
     await page.keyboard.press('Home');
     await expect.poll(() => readout(id, 'now').textContent()).toBe(tuple(core.quatRotateVector(rot(AXIS.y, 0), v)));
@@ -170,7 +171,7 @@ describe('quaternion-rotation-vecteur', () => {
 
   it('ArrowRight on x of v and a typed French angle « 45,5 » for a give the core’s vectors', async () => {
     await link(id, base, 'ba', quat(ba));
-    await slider(id, 0).focus();
+    await slider(id, 1).focus();
     await page.keyboard.press('ArrowRight');
     const angle = entry(id, 'a', 3);
     await angle.fill('45,5');

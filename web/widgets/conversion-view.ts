@@ -4,15 +4,20 @@
 // from the tip of row i to its component on the world's axis j, a ball there named m_ij. The
 // frame's hand and up axis are written in the figure. Draw only: every number from the core.
 import { Group, type PerspectiveCamera, Scene } from 'three';
+import { quatBars } from './quat-bars';
 import { CELL_NAMES, cellGeometry, matrixRow, ROW_LENGTH } from './conversion.mjs';
 import { arrow, at, axes, courseCamera, disposeScene, grid, lights, orient, plane, type Palette } from './scene';
 import { dashed, dot, Layer, nameAt, narrowGrow, pinned } from './spheres';
 import type { Core, State, View, ViewContext } from './types';
 
-/** What a conversion widget shows of a state: the rotation M (row-major) and the cells to mark. */
+/**
+ * What a conversion widget shows of a state: the rotation M (row-major), the cells to mark, and
+ * optionally a quaternion drawn as four bars in a corner (w, x, y, z, named and valued).
+ */
 export interface ConversionFrame {
   M: Float64Array;
   cells: number[];
+  bars?: { q: ArrayLike<number>; title: string };
 }
 
 const DASHES = ['solid', 'dashed', 'dotted'] as const;
@@ -70,12 +75,17 @@ export function createConversionView<S extends State>(
   build(palette);
   return {
     render(state: S) {
-      const { M, cells } = frame(state, core);
+      const { M, cells, bars } = frame(state, core);
       orient(core, body, core.matrixToQuaternion(M));
       layer.reset();
       addRows(layer, p, M, new Set(cells.map((c) => Math.floor(c / 3))));
       addCells(layer, p, M, cells, narrowGrow(size.w) * (1 + (p.weight - 1) * 0.3));
       addNote(layer, p, camera, size.w, size.h);
+      if (bars) {
+        const narrow = size.w < 520;
+        const unit = Math.min(56, 0.2 * size.h, 0.1 * size.w);
+        layer.add(quatBars(bars.q, p, camera, { ndc: narrow ? [0.3, 0.55] : [0.55, 0.5], unit, height: size.h, title: bars.title }));
+      }
       renderer.render(scene, camera);
     },
     resize(w, h) {

@@ -7,6 +7,7 @@
 // state is left as it was. Pure (no three.js); every number from the core.
 import { fr, frSci } from '../format.mjs';
 import { outlineSvg, planeOutlineBy } from './plane.mjs';
+import { barsSvg } from './quaternion-parts.mjs';
 import { axes3d, circle, line, svgDocument, text, view3d } from './svg.mjs';
 
 /** @typedef {import('./types').Core} Core */
@@ -24,6 +25,10 @@ export const f4 = (/** @type {number} */ x) => fr(x, 4, { fixed: true });
 
 /** A matrix's 9 cells as the readouts show them. */
 export const cellsText = (/** @type {ArrayLike<number>} */ m) => Array.from(m, f4);
+
+/** « h et p », « h, p et b », « w, x, y et z »: a list of names, spoken. */
+export const spokenList = (/** @type {readonly string[]} */ xs) =>
+  xs.length < 2 ? xs.join('') : `${xs.slice(0, -1).join(', ')} et ${xs.at(-1)}`;
 
 /** A typed matrix is taken as a rotation up to this orthonormality error (4 typed decimals). */
 export const TYPED_TOLERANCE = 1e-3;
@@ -93,6 +98,56 @@ export function typedRotation(core, values) {
 }
 
 /**
+ * Why a typed quaternion stands for no rotation, in French, or '' when it stands for one: the
+ * zero quaternion is the only one (any other is normalized by the core).
+ * @param {Core} core
+ * @param {ArrayLike<number>} values
+ */
+export function notRotationQuaternion(core, values) {
+  try {
+    core.quatNormalize(new Float64Array(values));
+    return '';
+  } catch {
+    return `Le quaternion nul [0 (0 0 0)] ne représente aucune rotation${NBSP}: sa norme vaut 0 et on ne peut pas le normaliser. Il est refusé${NBSP}; la figure garde le quaternion précédent.`;
+  }
+}
+
+/**
+ * A quaternion field whose entry must stand for a rotation: the zero quaternion is refused with
+ * the French reason (the controls show it and keep the state); any other is normalized.
+ * @param {string} label
+ * @param {number[]} start
+ */
+export function rotationQuaternionField(label, start) {
+  return {
+    kind: /** @type {const} */ ('quaternion'),
+    label,
+    default: start,
+    /** @param {number[]} values @param {Core} core */
+    check(values, core) {
+      const why = notRotationQuaternion(core, values);
+      if (why) throw new Error(why);
+    },
+  };
+}
+
+/**
+ * The rotation a typed quaternion stands for: its norm and the unit quaternion, from the core.
+ * Throws the French reason for the zero quaternion (a link may carry one).
+ * @param {Core} core
+ * @param {ArrayLike<number>} values
+ */
+export function typedQuaternion(core, values) {
+  const why = notRotationQuaternion(core, values);
+  if (why) throw new Error(why);
+  const typed = new Float64Array(values);
+  return { q: core.quatNormalize(typed), norm: core.quatNorm(typed) };
+}
+
+/** A 6-decimal copy of a matrix, what a link keeps (the matrix field writes 6 decimals). */
+export const sixDecimals = (/** @type {ArrayLike<number>} */ M) => Array.from(M, (v) => Math.round(v * 1e6) / 1e6 + 0);
+
+/**
  * The largest gap, entry by entry, between two arrays of numbers (the round trip's check).
  * @param {ArrayLike<number>} a
  * @param {ArrayLike<number>} b
@@ -101,6 +156,19 @@ export function largestGap(a, b) {
   let g = 0;
   for (let i = 0; i < a.length; i++) g = Math.max(g, Math.abs(a[i] - b[i]));
   return g;
+}
+
+/**
+ * The largest gap between two quaternions up to sign (q and −q are one rotation), and whether
+ * `b` is closer to −a than to a (the negation is the core's).
+ * @param {Core} core
+ * @param {ArrayLike<number>} a
+ * @param {ArrayLike<number>} b
+ */
+export function gapUpToSign(core, a, b) {
+  const same = largestGap(a, b);
+  const opposite = largestGap(core.quatNegate(new Float64Array(a)), b);
+  return { gap: Math.min(same, opposite), negated: opposite < same };
 }
 
 /** A round trip's gap as the readouts write it: `0` or `2,2 × 10⁻¹⁶`. */
@@ -156,8 +224,9 @@ export function cellGeometry(M, cell) {
  * @param {Float64Array} M
  * @param {number[]} cells
  * @param {string} title
+ * @param {ArrayLike<number>} [q]  a quaternion drawn as four bars at the top right
  */
-export function conversionPoster(core, M, cells, title) {
+export function conversionPoster(core, M, cells, title, q) {
   const project = view3d(core, { scale: 62, cx: 170, cy: 160 });
   let body = `<g class="faint">${axes3d(project, 1.7)}</g>`;
   body += outlineSvg(
@@ -175,6 +244,7 @@ export function conversionPoster(core, M, cells, title) {
     const b = project(g.foot);
     body += line(a, b, 'trail') + circle(b, 4, 'point') + text([b[0] + 6, b[1] - 6], CELL_NAMES[c]);
   }
+  if (q) body += barsSvg(q, 232, 70, 36);
   body += text([10, 290], 'Repère main gauche, y vers le haut');
   return svgDocument(340, 300, title, body);
 }

@@ -6,14 +6,22 @@
 // the object's axis (row i) along the world's axis j. The round trip matrixToEuler(M) gives the
 // canonical angles back. Every number from the core.
 import { frDeg } from '../format.mjs';
-import { CELL_KEYS, CELL_NAMES, cellsText, conversionPoster, f4, focusField, formulaTable, gapText, largestGap } from './conversion.mjs';
+import {
+  CELL_KEYS,
+  CELL_NAMES,
+  cellsText,
+  conversionPoster,
+  f4,
+  focusField,
+  formulaTable,
+  gapText,
+  largestGap,
+  spokenList,
+} from './conversion.mjs';
 import { anglesUsed, CELL_TERMS, formulaText } from './euler-cells.mjs';
 
 /** @typedef {import('./types').Core} Core */
 /** @typedef {{ h: number, p: number, b: number, cellule: string }} S  angles in degrees */
-
-/** « h et p », « h, p et b », « p ». */
-const spokenList = (/** @type {string[]} */ xs) => (xs.length < 2 ? xs.join('') : `${xs.slice(0, -1).join(', ')} et ${xs.at(-1)}`);
 
 /**
  * The cosine and sine of each angle, from the core (the point of angle a on the unit circle).

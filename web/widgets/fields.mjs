@@ -21,7 +21,8 @@ import { escapeHtml } from '../html.mjs';
  * @typedef {{ kind: 'text', label: string, default: string, maxLength?: number }} TextField
  * @typedef {{ kind: 'matrix', label: string, default: number[], check?: (values: number[], core: any) => void }} MatrixField
  *   `check`: throws a French error when a typed matrix must be refused (not a rotation); the state is kept
- * @typedef {{ kind: 'quaternion', label: string, default: number[] }} QuaternionField
+ * @typedef {{ kind: 'quaternion', label: string, default: number[], check?: (values: number[], core: any) => void }} QuaternionField
+ *   `check`: throws a French error when a typed quaternion must be refused (the zero quaternion)
  * @typedef {{ kind: 'axis-angle', label: string, default: number[] }} AxisAngleField
  * @typedef {RangeField | ChoiceField | BoolField | TextField | MatrixField | QuaternionField | AxisAngleField} Field
  * @typedef {number | string | boolean | number[]} Value

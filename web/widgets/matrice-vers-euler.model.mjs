@@ -17,6 +17,7 @@ import {
   gapText,
   largestGap,
   rotationField,
+  sixDecimals,
   typedRotation,
 } from './conversion.mjs';
 
@@ -76,7 +77,7 @@ const deg = (/** @type {number} */ x) => frDeg(x, 2);
  * @param {number} b
  */
 function matrixOf(core, h, p, b) {
-  return Array.from(core.eulerToMatrix(core.radians(h), core.radians(p), core.radians(b)), (v) => Math.round(v * 1e6) / 1e6 + 0);
+  return sixDecimals(core.eulerToMatrix(core.radians(h), core.radians(p), core.radians(b)));
 }
 
 /** @type {import('./types').Model<S, { M: Float64Array, e: Float64Array, gap: number }>} */

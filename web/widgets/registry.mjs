@@ -36,6 +36,8 @@ import eulerVersMatrice from './euler-vers-matrice.model.mjs';
 import matriceVersEuler from './matrice-vers-euler.model.mjs';
 import quaternionDifference from './quaternion-difference.model.mjs';
 import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
+import quaternionVersMatrice from './quaternion-vers-matrice.model.mjs';
+import matriceVersQuaternion from './matrice-vers-quaternion.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -73,6 +75,8 @@ export const REGISTRY = [
   { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
   { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
   { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
+  { id: 'quaternion-vers-matrice', model: quaternionVersMatrice, load: () => import('./quaternion-vers-matrice') },
+  { id: 'matrice-vers-quaternion', model: matriceVersQuaternion, load: () => import('./matrice-vers-quaternion') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -7,6 +7,7 @@
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
 import { CELL_TERMS, formulaTex } from '../widgets/euler-cells.mjs';
+import { Q_CELLS, Q_NAMES, readCandidates } from '../widgets/quaternion-cells.mjs';
 
 /** How a matrix is typed (the field is a three-line text area). */
 const MATRIX_FORMAT =
@@ -1920,6 +1921,116 @@ export const produitScalaireQuaternions = {
 };
 
 /** The bank of chapter 2, in the order of the course. */
+
+// ——— lesson 18 (quaternion-matrice), topics quaternion-vers-matrice and matrice-vers-quaternion:
+// one cell of the matrix of a quaternion, and the component the largest-component method roots ———
+
+/** Unit axes (normalized by the core) and their TeX, for the rotations of lesson 18. */
+const AXES_18 = [
+  { n: [1, 0, 0], tex: '(1\\ ;\\ 0\\ ;\\ 0)' },
+  { n: [0, 1, 0], tex: '(0\\ ;\\ 1\\ ;\\ 0)' },
+  { n: [0, 0, 1], tex: '(0\\ ;\\ 0\\ ;\\ 1)' },
+  { n: [1, 1, 0], tex: '(1\\ ;\\ 1\\ ;\\ 0)' },
+  { n: [0, 1, 1], tex: '(0\\ ;\\ 1\\ ;\\ 1)' },
+  { n: [1, 0, -1], tex: '(1\\ ;\\ 0\\ ;\\ -1)' },
+  { n: [1, 1, 1], tex: '(1\\ ;\\ 1\\ ;\\ 1)' },
+];
+
+/** @type {Generator} */
+export const celluleDUnQuaternion = {
+  id: 'cellule-d-un-quaternion',
+  topic: 'quaternion-vers-matrice',
+  chapter: 2,
+  title: 'Une cellule de la matrice d’un quaternion',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    // an off-diagonal cell, clear of its transposed neighbour (whose w term has the other sign)
+    let q, M, k, t;
+    do {
+      q = euler(core, niceEuler(g));
+      M = core.quaternionToMatrix(q);
+      k = g.pick([1, 2, 3, 5, 6, 7]);
+      t = 3 * (k % 3) + Math.floor(k / 3);
+    } while (Math.abs(M[k] - M[t]) < 0.05);
+    const [i, j] = [Math.floor(k / 3) + 1, (k % 3) + 1];
+    const formula = Q_CELLS[k].tex;
+    return {
+      statement: `Pour le quaternion unitaire $\\mathbf{q} = ${quat(q)}$ (repère main gauche, vecteurs-lignes), donnez la cellule $${CELL_TEX[k]}$ de sa matrice $M$ (ligne ${i}, colonne ${j}), à 0,001 près.`,
+      expected: M[k],
+      options: { tol: 1e-3 },
+      format: 'un nombre décimal, par exemple −0,3536',
+      answer: txt(M[k]),
+      hints: [
+        'Hors de la diagonale, chaque cellule est le double d’un produit de deux composantes parmi $x$, $y$, $z$, plus ou moins le double d’un produit par $w$.',
+        `$${CELL_TEX[k]} = ${formula}$.`,
+      ],
+      solution: `$${CELL_TEX[k]} = ${formula} = ${num(M[k])}$, d’après $M = ${mat(M)}$.`,
+      mistakes: [
+        {
+          value: M[t],
+          reason: 'transposee',
+          message: `C’est ${CELL_TXT[t]}, la cellule de la transposée (la matrice des vecteurs-colonnes, celle de q*) : le terme en w y a l’autre signe.`,
+        },
+      ],
+      checks: {
+        accepted: [txt(M[k], 3)],
+        rejected: [txt(M[k] + 0.1)],
+        mistakes: [{ text: txt(M[t]), reason: 'transposee' }],
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const plusGrandCarre = {
+  id: 'plus-grand-carre',
+  topic: 'matrice-vers-quaternion',
+  chapter: 2,
+  title: 'La composante choisie par la méthode du plus grand carré',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    // one seed in two close to a half turn, where the trace's w is small or zero
+    const axis = g.pick(AXES_18);
+    const theta = g.next() < 0.5 ? g.pick([150, 160, 170, 180]) : g.pick([40, 60, 90, 120]);
+    const q = core.quatFromAxisAngle(new Float64Array(axis.n), core.radians(theta));
+    const M = core.quaternionToMatrix(q);
+    const c = readCandidates(core.matrixToQuaternionCandidates(M));
+    const chosen = core.matrixToQuaternion(M);
+    const name = Q_NAMES[c.chosen];
+    const value = Math.abs(chosen[c.chosen]);
+    const traceW = Math.abs(chosen[0]);
+    const trap = c.chosen !== 0 && Math.abs(traceW - value) > 0.05;
+    return {
+      statement: `Par la méthode du plus grand carré, on convertit en quaternion la matrice de rotation $M = ${mat(M)}$ (vecteurs-lignes). Quelle composante prend-on pour racine, et que vaut-elle ? Donnez sa valeur, positive, à 0,001 près.`,
+      expected: value,
+      options: { tol: 1e-3 },
+      format: 'un nombre décimal, par exemple 0,9659',
+      answer: txt(value),
+      hints: [
+        '$4w^2 = m_{11} + m_{22} + m_{33} + 1$, $4x^2 = m_{11} - m_{22} - m_{33} + 1$, $4y^2 = -m_{11} + m_{22} - m_{33} + 1$, $4z^2 = -m_{11} - m_{22} + m_{33} + 1$.',
+        'Prenez le plus grand des quatre carrés, puis sa racine.',
+      ],
+      solution: `Les quatre carrés valent $w^2 = ${num(c.squares[0])}$, $x^2 = ${num(c.squares[1])}$, $y^2 = ${num(c.squares[2])}$, $z^2 = ${num(c.squares[3])}$ ; le plus grand est $${name}^2$, donc $${name} = ${num(value)}$ (rotation de $${deg(theta, 0)}$ autour de $${axis.tex}$).`,
+      mistakes: trap
+        ? [
+            {
+              value: traceW,
+              reason: 'trace-seule',
+              message: 'C’est w, tiré de la trace : il faut d’abord comparer les quatre carrés et prendre le plus grand.',
+            },
+          ]
+        : [],
+      checks: {
+        accepted: [txt(value, 3)],
+        rejected: [txt(value + 0.1)],
+        mistakes: trap ? [{ text: txt(traceW), reason: 'trace-seule' }] : [],
+      },
+    };
+  },
+};
+
 export const CHAPITRE_2 = [
   nezAvion,
   orienterAvion,
@@ -1960,4 +2071,6 @@ export const CHAPITRE_2 = [
   angleDUneMatrice,
   differenceRepereObjet,
   produitScalaireQuaternions,
+  celluleDUnQuaternion,
+  plusGrandCarre,
 ];

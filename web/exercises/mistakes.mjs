@@ -30,4 +30,5 @@ export const MISTAKES = Object.freeze({
   'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
   'carre-oublie': 'norme de la corde au lieu de son carré',
   'sans-w': 'partie réelle oubliée dans le produit scalaire',
+  'trace-seule': 'composante tirée de la trace sans chercher le plus grand carré',
 });

@@ -145,7 +145,7 @@ const model = {
 
   describe(state, core) {
     const s = solve(state, core);
-    return `L’avion orienté par la matrice M, ses lignes dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut), les cellules diagonales m₁₁, m₂₂ et m₃₃ qui donnent les quatre carrés tracées en pointillé\u00a0; les barres montrent q = ${quat4(s.q)}, tiré de la branche ${Q_NAMES[s.chosen]}.`;
+    return `L’avion orienté par la matrice M, ses lignes dessinées comme ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut), les cellules diagonales m₁₁, m₂₂ et m₃₃ qui donnent les quatre carrés tracées en pointillé\u00a0; les barres montrent q = ${quat4(s.q)}, tiré de la branche ${Q_NAMES[s.chosen]}\u00a0; candidat suivi\u00a0: ${Q_NAMES[focusIndex(state)]}.`;
   },
 
   poster(state, core) {

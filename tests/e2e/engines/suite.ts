@@ -350,6 +350,28 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 18 (quaternion-matrice): Enter on « −q » of quaternion-vers-matrice (no slider), which
+  // keeps M and turns the round trip's sign; Enter on « Demi-tour autour de y » of
+  // matrice-vers-quaternion (no slider), where only the y candidate exists
+  'quaternion-vers-matrice': {
+    action: 'oppose',
+    key: 'Enter',
+    expected: () => {
+      const minus = core.quatNegate(new Float64Array([0.8, 0.4, 0.2, 0.4]));
+      return {
+        M: Array.from(core.quaternionToMatrix(minus), (m) => fr(m, 4, { fixed: true })),
+        unitaire: frQuat(core.quatNormalize(minus), 4, { fixed: true }),
+      };
+    },
+  },
+  'matrice-vers-quaternion': {
+    action: 'demi-tour',
+    key: 'Enter',
+    expected: () => {
+      const M = core.orthonormalize(new Float64Array([-1, 0, 0, 0, 1, 0, 0, 0, -1]));
+      return { q: frQuat(core.matrixToQuaternion(M), 4, { fixed: true }) };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

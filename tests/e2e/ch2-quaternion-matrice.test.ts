@@ -82,7 +82,7 @@ async function mqShown() {
     .locator('[data-key="candidats"] tbody tr')
     .evaluateAll((trs) => trs.map((r) => Array.from(r.children, (c) => c.textContent ?? '')));
   return {
-    chosen: rows.findIndex((r) => r[5] === 'oui'),
+    chosen: rows.findIndex((r) => r[4] === 'oui'),
     squares: rows.map((r) => r[2]),
     q: await text(MQ, 'q'),
     retour: await cells(MQ, 'retour'),
@@ -132,10 +132,13 @@ describe('quaternion-vers-matrice', () => {
   });
 
   it('refuses the zero quaternion in French and keeps the state', async () => {
+    // from [0 (0 1 0)], one typed 0 makes the zero quaternion (no valid state on the way)
+    await hash(`#${QM}?q=0,0,1,0&cellule=m12`);
+    await expect.poll(qmShown).toEqual(qmExpected([0, 0, 1, 0]));
     const before = await qmShown();
     const entries = fig(QM).locator('input[type="text"][data-field="q"]');
-    for (let i = 0; i < 4; i++) await entries.nth(i).fill('0');
-    await entries.nth(3).press('Enter');
+    await entries.nth(2).fill('0');
+    await entries.nth(2).press('Enter');
     await expect.poll(() => fig(QM).locator('[data-error="q"]').textContent()).toContain('quaternion nul');
     expect(await qmShown()).toEqual(before);
   });

@@ -81,10 +81,10 @@ export function createConversionView<S extends State>(
       addRows(layer, p, M, new Set(cells.map((c) => Math.floor(c / 3))));
       addCells(layer, p, M, cells, narrowGrow(size.w) * (1 + (p.weight - 1) * 0.3));
       addNote(layer, p, camera, size.w, size.h);
-      if (bars) {
-        const narrow = size.w < 520;
+      // on a phone the bars would cover the plane: the readouts give the same four numbers
+      if (bars && size.w >= 520) {
         const unit = Math.min(56, 0.2 * size.h, 0.1 * size.w);
-        layer.add(quatBars(bars.q, p, camera, { ndc: narrow ? [0.3, 0.55] : [0.55, 0.5], unit, height: size.h, title: bars.title }));
+        layer.add(quatBars(bars.q, p, camera, { ndc: [0.55, 0.5], unit, height: size.h, title: bars.title }));
       }
       renderer.render(scene, camera);
     },

@@ -108,10 +108,9 @@ const model = {
     const branch = s.branches[k];
     const rows = Q_BRANCHES.map((b, i) => [
       b.name,
-      b.square,
+      b.square.split(' = ')[1],
       small(s.squares[i]),
-      s.branches[i] ? quat4(/** @type {Float64Array} */ (s.branches[i])) : `aucun\u00a0: ${b.name} = 0, division par 0`,
-      s.branches[i] ? gapShown(s.gaps[i]) : '—',
+      s.branches[i] ? gapShown(s.gaps[i]) : 'impossible',
       i === s.chosen ? 'oui' : 'non',
     ]);
     return [
@@ -119,7 +118,7 @@ const model = {
       formulaTable(
         'candidats',
         'Les quatre candidats, un par composante',
-        ['c', 'sous la racine, 4c²', 'c²', 'quaternion de la branche', 'écart au choisi', 'choisi'],
+        ['c', '4c², sous la racine', 'c²', 'écart au choisi', 'choisi'],
         rows,
         k,
       ),

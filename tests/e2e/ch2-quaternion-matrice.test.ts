@@ -58,8 +58,8 @@ async function qmShown() {
     M: await cells(QM, 'M'),
     oppose: await text(QM, 'oppose'),
     transposee: await cells(QM, 'transposee'),
-    retour: await text(QM, 'retour'),
-    negated: (await text(QM, 'signe'))!.startsWith('−q'),
+    retour: (await text(QM, 'retour'))!.split(', soit')[0],
+    negated: (await text(QM, 'retour'))!.includes('soit −q'),
   };
 }
 
@@ -128,7 +128,9 @@ describe('quaternion-vers-matrice', () => {
     for (let i = 0; i < 4; i++) await entries.nth(i).fill(typed[i]);
     await entries.nth(3).press('Enter');
     await expect.poll(qmShown).toEqual(qmExpected([1, 0, 1, 0]));
-    expect(await text(QM, 'norme')).toBe(f4(core.quatNorm(new Float64Array([1, 0, 1, 0]))));
+    expect(await fig(QM).locator('.widget-readouts').textContent()).toContain(
+      `‖q‖ saisi = ${f4(core.quatNorm(new Float64Array([1, 0, 1, 0])))}`,
+    );
   });
 
   it('refuses the zero quaternion in French and keeps the state', async () => {

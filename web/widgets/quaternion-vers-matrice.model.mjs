@@ -81,8 +81,7 @@ const model = {
     const cell = Q_CELLS[k];
     const used = cell.uses.map((c) => `${c} = ${f4(s.q[Q_NAMES.indexOf(/** @type {'w'} */ (c))])}`).join('\u00a0; ');
     return [
-      { key: 'norme', label: '‖q‖ saisi', kind: 'value', text: f4(s.norm) },
-      { key: 'unitaire', label: 'q unitaire (quatNormalize)', kind: 'value', text: quat4(s.q) },
+      { key: 'unitaire', label: `q unitaire (quatNormalize), ‖q‖ saisi = ${f4(s.norm)}`, kind: 'value', text: quat4(s.q) },
       {
         key: 'M',
         label: 'M (quaternionToMatrix)',
@@ -110,12 +109,11 @@ const model = {
         kind: 'matrix',
         cells: cellsText(s.T),
       },
-      { key: 'retour', label: 'Retour\u00a0: matrixToQuaternion(M)', kind: 'value', text: quat4(s.back) },
       {
-        key: 'signe',
-        label: 'Le retour est',
+        key: 'retour',
+        label: 'Retour\u00a0: matrixToQuaternion(M)',
         kind: 'value',
-        text: `${s.trip.negated ? '−q (même rotation, signe opposé)' : 'q'}, à ${gapText(s.trip.gap)} près`,
+        text: `${quat4(s.back)}, soit ${s.trip.negated ? '−q (même rotation, signe opposé)' : 'q'} à ${gapText(s.trip.gap)} près`,
       },
     ];
   },

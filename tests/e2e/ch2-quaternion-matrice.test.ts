@@ -56,7 +56,7 @@ async function qmShown() {
   return {
     unitaire: await text(QM, 'unitaire'),
     M: await cells(QM, 'M'),
-    oppose: await text(QM, 'oppose'),
+    oppose: (await text(QM, 'retour'))!.split('à M\u00a0: ')[1],
     transposee: await cells(QM, 'transposee'),
     retour: (await text(QM, 'retour'))!.split(', soit')[0],
     negated: (await text(QM, 'retour'))!.includes('soit −q'),

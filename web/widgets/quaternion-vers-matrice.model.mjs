@@ -102,10 +102,9 @@ const model = {
         Q_CELLS.map((c, i) => [CELL_NAMES[i], c.text, f4(s.M[i])]),
         k,
       ),
-      { key: 'oppose', label: 'Écart maximal entre M et la matrice de −q', kind: 'value', text: gapText(s.minusGap) },
       {
         key: 'transposee',
-        label: 'Mᵀ, la matrice des livres à vecteurs-colonnes = matrice de q*, la rotation inverse',
+        label: 'Mᵀ (vecteurs-colonnes) = matrice de q*',
         kind: 'matrix',
         cells: cellsText(s.T),
       },
@@ -113,7 +112,7 @@ const model = {
         key: 'retour',
         label: 'Retour\u00a0: matrixToQuaternion(M)',
         kind: 'value',
-        text: `${quat4(s.back)}, soit ${s.trip.negated ? '−q (même rotation, signe opposé)' : 'q'} à ${gapText(s.trip.gap)} près`,
+        text: `${quat4(s.back)}, soit ${s.trip.negated ? '−q (même rotation, signe opposé)' : 'q'} à ${gapText(s.trip.gap)} près\u00a0; écart de M(−q) à M\u00a0: ${gapText(s.minusGap)}`,
       },
     ];
   },

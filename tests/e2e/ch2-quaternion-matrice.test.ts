@@ -55,7 +55,9 @@ function qmExpected(typed: number[]) {
 async function qmShown() {
   return {
     unitaire: await text(QM, 'unitaire'),
-    M: await cells(QM, 'M'),
+    M: await fig(QM)
+      .locator('[data-key="formules"] tbody tr')
+      .evaluateAll((rows) => rows.map((r) => r.lastElementChild?.textContent ?? '')),
     oppose: (await text(QM, 'retour'))!.split('à M\u00a0: ')[1],
     transposee: await cells(QM, 'transposee'),
     retour: (await text(QM, 'retour'))!.split(', soit')[0],

@@ -83,13 +83,6 @@ const model = {
     return [
       { key: 'unitaire', label: `q unitaire (quatNormalize), ‖q‖ saisi = ${f4(s.norm)}`, kind: 'value', text: quat4(s.q) },
       {
-        key: 'M',
-        label: 'M (quaternionToMatrix)',
-        kind: 'matrix',
-        caption: 'Matrice objet vers monde, lignes = axes x′, y′, z′ de l’objet',
-        cells: cellsText(s.M),
-      },
-      {
         key: 'cellule',
         label: `${CELL_NAMES[k]} = ${cell.text}, qui utilise ${spokenList(cell.uses)}`,
         kind: 'value',
@@ -97,7 +90,7 @@ const model = {
       },
       formulaTable(
         'formules',
-        'Les neuf cellules de M en w, x, y, z',
+        'M (quaternionToMatrix)\u00a0: ses neuf cellules en w, x, y, z',
         ['cellule', 'formule', 'valeur'],
         Q_CELLS.map((c, i) => [CELL_NAMES[i], c.text, f4(s.M[i])]),
         k,

@@ -358,10 +358,7 @@ export const KEYBOARD: Record<string, Interaction> = {
     key: 'Enter',
     expected: () => {
       const minus = core.quatNegate(new Float64Array([0.8, 0.4, 0.2, 0.4]));
-      return {
-        M: Array.from(core.quaternionToMatrix(minus), (m) => fr(m, 4, { fixed: true })),
-        unitaire: frQuat(core.quatNormalize(minus), 4, { fixed: true }),
-      };
+      return { unitaire: frQuat(core.quatNormalize(minus), 4, { fixed: true }) };
     },
   },
   'matrice-vers-quaternion': {

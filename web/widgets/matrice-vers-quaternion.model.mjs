@@ -115,18 +115,12 @@ const model = {
     ]);
     return [
       { key: 'defaut', label: 'Défaut de M saisie, max |MᵀM − I|', kind: 'value', text: f4(s.error) },
-      formulaTable(
-        'candidats',
-        'Les quatre candidats, un par composante',
-        ['c', '4c², sous la racine', 'c²', 'écart au choisi', 'choisi'],
-        rows,
-        k,
-      ),
+      formulaTable('candidats', 'Les quatre candidats, un par composante', ['c', '4c²', 'c²', 'écart', 'choisi'], rows, k),
       {
         key: 'choix',
         label: 'Branche choisie',
         kind: 'value',
-        text: `${name}, car ${name}² = ${small(s.squares[s.chosen])} est le plus grand des quatre carrés (leur somme vaut 1, donc il vaut au moins 0,25)\u00a0: on divise par 4${name}, au moins 2, sans perte de précision`,
+        text: `${name}, car ${name}² = ${small(s.squares[s.chosen])} est le plus grand carré (au moins 0,25, leur somme valant 1)\u00a0: on divise par 4${name} ≥ 2`,
       },
       {
         key: 'suivi',

@@ -36,6 +36,8 @@ import eulerVersMatrice from './euler-vers-matrice.model.mjs';
 import matriceVersEuler from './matrice-vers-euler.model.mjs';
 import quaternionDifference from './quaternion-difference.model.mjs';
 import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
+import eulerVersQuaternion from './euler-vers-quaternion.model.mjs';
+import quaternionVersEuler from './quaternion-vers-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -73,6 +75,8 @@ export const REGISTRY = [
   { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
   { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
   { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
+  { id: 'euler-vers-quaternion', model: eulerVersQuaternion, load: () => import('./euler-vers-quaternion') },
+  { id: 'quaternion-vers-euler', model: quaternionVersEuler, load: () => import('./quaternion-vers-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

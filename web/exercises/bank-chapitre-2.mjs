@@ -7,6 +7,7 @@
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
 import { CELL_TERMS, formulaTex } from '../widgets/euler-cells.mjs';
+import { componentTex, Q_TERMS } from '../widgets/quaternion-cells.mjs';
 
 /** How a matrix is typed (the field is a three-line text area). */
 const MATRIX_FORMAT =
@@ -1919,6 +1920,107 @@ export const produitScalaireQuaternions = {
   },
 };
 
+// ——— lesson 19 (euler-quaternion), topics euler-vers-quaternion and quaternion-vers-euler: one
+// component of q = h·p·b from the angles, and the pitch read back from a quaternion ———
+
+/** @type {Generator} */
+export const composanteDeQ = {
+  id: 'composante-de-q',
+  topic: 'euler-vers-quaternion',
+  chapter: 2,
+  title: 'Une composante du quaternion q = h·p·b',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    // a component clear of 0, of the reversed order's and of the full angles' (each mistake its own value)
+    let e, q, c, wrongOrder, fullAngles;
+    do {
+      e = niceEuler(g);
+      q = euler(core, e);
+      c = g.pick([0, 1, 2, 3]);
+      wrongOrder = reversed(core, e)[c];
+      fullAngles = euler(core, e.map((x) => 2 * x))[c];
+    } while (
+      Math.abs(q[c]) < 0.05 ||
+      Math.abs(q[c] - wrongOrder) < 0.02 ||
+      Math.abs(q[c] - fullAngles) < 0.02 ||
+      Math.abs(wrongOrder - fullAngles) < 0.02
+    );
+    const name = ['w', 'x', 'y', 'z'][c];
+    const formula = componentTex(Q_TERMS[c]);
+    const mistakes = [
+      { value: wrongOrder, reason: 'ordre', message: `C’est la composante ${name} de b·p·h : le quaternion du cours est q = h·p·b.` },
+      {
+        value: fullAngles,
+        reason: 'demi-angle',
+        message: 'Les cosinus et sinus sont ceux des angles entiers : le quaternion prend les demi-angles, cos(h/2), sin(h/2)…',
+      },
+    ];
+    return {
+      statement: `Pour l’orientation $(h\\ ;\\ p\\ ;\\ b) = ${eulerTex(e, 0)}$ (angles du cours, repère main gauche), donnez la composante $${name}$ du quaternion $\\mathbf{q} = \\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$, à 0,001 près.`,
+      expected: q[c],
+      options: { tol: 1e-3 },
+      format: 'un nombre décimal, par exemple −0,3536',
+      answer: txt(q[c]),
+      hints: [
+        'Notez $c_h = \\cos(h/2)$, $s_h = \\sin(h/2)$, et de même pour $p$ et $b$ : ce sont des demi-angles.',
+        `$${name} = ${formula}$.`,
+      ],
+      solution: `$${name} = ${formula} = ${num(q[c])}$, d’après $\\mathbf{q} = ${quat(q)}$.`,
+      mistakes,
+      checks: {
+        accepted: [txt(q[c], 3)],
+        rejected: [txt(q[c] + 0.1)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const tangageDUnQuaternion = {
+  id: 'tangage-d-un-quaternion',
+  topic: 'quaternion-vers-euler',
+  chapter: 2,
+  title: 'Le tangage lu dans un quaternion',
+  kind: 'angle',
+  make(seed, core) {
+    const g = rng(seed);
+    // one seed in three shows −q: same orientation, same pitch
+    const opposite = g.next() < 1 / 3;
+    const e = niceEuler(g);
+    const q0 = euler(core, e);
+    const q = opposite ? core.quatNegate(q0) : q0;
+    const p = core.quaternionToEuler(q)[1];
+    const pConj = core.quaternionToEuler(core.quatConjugate(q))[1];
+    const mistakes = [
+      { value: -p, reason: 'signe-tangage', message: 'C’est −p : sin p = 2(wx − yz) = −m₃₂, et non 2(yz − wx).' },
+      // the inverse rotation's pitch, when it is neither p nor −p
+      ...(Math.min(Math.abs(pConj - p), Math.abs(pConj + p)) > core.radians(2)
+        ? [{ value: pConj, reason: 'conjugue', message: 'C’est le tangage de q*, la rotation inverse (monde vers objet).' }]
+        : []),
+    ];
+    return {
+      statement: `L’orientation d’un avion a pour quaternion $\\mathbf{q} = ${quat(q)}$ (repère main gauche du cours, $\\mathbf{q} = \\mathbf{h}\\,\\mathbf{p}\\,\\mathbf{b}$). Donnez son tangage $p$, en degrés.`,
+      expected: p,
+      options: { modulo: false, unit: 'deg', tolRad: core.radians(0.5) },
+      format: 'un angle, par exemple −30° (un nombre seul est lu en degrés)',
+      answer: txtDeg(core.degrees(p)),
+      hints: [
+        'Le tangage vient de la cellule $m_{32} = -\\sin p$ de la matrice, écrite avec les composantes : $m_{32} = 2(yz - wx)$.',
+        `$\\sin p = 2(wx - yz) = ${num(core.polarToCartesian(1, p)[1])}$.`,
+      ],
+      solution: `$\\sin p = 2(wx - yz) = ${num(core.polarToCartesian(1, p)[1])}$, donc $p = ${deg(core.degrees(p))}$${opposite ? ' ; les signes de $\\mathbf{q}$ ne comptent pas, car chaque terme est un produit de deux composantes' : ''}.`,
+      mistakes,
+      checks: {
+        accepted: [`${txt(p)} rad`, txtDeg(core.degrees(p) + 0.2)],
+        rejected: [txtDeg(core.degrees(p) + 10)],
+        mistakes: mistakes.map((m) => ({ text: txtDeg(core.degrees(m.value)), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1960,4 +2062,6 @@ export const CHAPITRE_2 = [
   angleDUneMatrice,
   differenceRepereObjet,
   produitScalaireQuaternions,
+  composanteDeQ,
+  tangageDUnQuaternion,
 ];

@@ -350,6 +350,25 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 19 (euler-quaternion): the heading slider of euler-vers-quaternion (q = h·p·b and its
+  // round trip); Enter on « Au pôle » of quaternion-vers-euler (no slider), the gimbal-lock branch
+  'euler-vers-quaternion': {
+    field: 'h',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q = core.eulerToQuaternion(rad(v.h), rad(v.p), rad(v.b));
+      return { retour: `(${Array.from(core.quaternionToEuler(q), (x) => frDeg(core.degrees(x), 2)).join('\u00a0; ')})` };
+    },
+  },
+  'quaternion-vers-euler': {
+    action: 'nord',
+    key: 'Enter',
+    expected: () => {
+      const typed = Array.from(core.eulerToQuaternion(rad(20), rad(90), rad(50)), (x) => Math.round(x * 1e6) / 1e6 + 0);
+      const e = core.quaternionToEuler(new Float64Array(typed));
+      return { angles: `(${Array.from(e, (x) => frDeg(core.degrees(x), 2)).join('\u00a0; ')})` };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

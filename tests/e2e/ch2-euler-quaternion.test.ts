@@ -106,10 +106,15 @@ describe('euler-vers-quaternion', () => {
     expect(await eqShown()).toEqual(eqExpected(30, 45, 60));
     const q = core.eulerToQuaternion(rad(30), rad(45), rad(60));
     const hpb = core.quatMultiply(
-      core.quatMultiply(core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(30)), core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(45))),
+      core.quatMultiply(
+        core.quatFromAxisAngle(new Float64Array([0, 1, 0]), rad(30)),
+        core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(45)),
+      ),
       core.quatFromAxisAngle(new Float64Array([0, 0, 1]), rad(60)),
     );
-    const rows = await fig(EQ).locator('[data-key="produit"] tbody tr').evaluateAll((rs) => rs.map((r) => [...r.children].slice(1).map((c) => c.textContent)));
+    const rows = await fig(EQ)
+      .locator('[data-key="produit"] tbody tr')
+      .evaluateAll((rs) => rs.map((r) => [...r.children].slice(1).map((c) => c.textContent)));
     expect(rows[3], 'h·p·b (quatMultiply)').toEqual(Array.from(hpb, f4));
     expect(rows[4], 'eulerToQuaternion').toEqual(Array.from(q, f4));
     expect(await text(EQ, 'ecart-produit')).toBe(frSci(gap(hpb, q), 1));
@@ -183,7 +188,9 @@ describe('quaternion-vers-euler', () => {
     const typed = [1.6, 0.4, 0.2, 0.4];
     await expect.poll(qeShown).toEqual({ ...qeExpected(typed), pole: false });
     const u = core.quatNormalize(new Float64Array(typed));
-    expect(await text(QE, 'norme')).toBe(`${f4(core.quatNorm(new Float64Array(typed)))}\u00a0: q n’est pas unitaire, le calcul prend q/‖q‖ = ${q4(u)}`);
+    expect(await text(QE, 'norme')).toBe(
+      `${f4(core.quatNorm(new Float64Array(typed)))}\u00a0: q n’est pas unitaire, le calcul prend q/‖q‖ = ${q4(u)}`,
+    );
     await hash(`#${QE}?q=1.6,0.8,0.4,0.8&sortie=h`);
     await expect.poll(qeShown).toEqual({ ...qeExpected([1.6, 0.8, 0.4, 0.8]), pole: false });
     expect((await qeShown()).angles, '2q has the angles of q').toBe(qeExpected(START).angles);

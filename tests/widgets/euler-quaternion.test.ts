@@ -13,7 +13,12 @@ const ANGLES = [-180, -135, -90, -60, -30, 0, 20, 45, 90, 120, 180];
 
 describe('euler-vers-quaternion: the four components', () => {
   it('spells w, x, y, z as the lesson writes them', () => {
-    expect(Q_TERMS.map(componentText)).toEqual(['ch cp cb + sh sp sb', 'ch sp cb + sh cp sb', 'sh cp cb − ch sp sb', 'ch cp sb − sh sp cb']);
+    expect(Q_TERMS.map(componentText)).toEqual([
+      'ch cp cb + sh sp sb',
+      'ch sp cb + sh cp sb',
+      'sh cp cb − ch sp sb',
+      'ch cp sb − sh sp cb',
+    ]);
   });
 
   it('sums each component’s two terms (read from the core) to the core’s component, for many angles', () => {

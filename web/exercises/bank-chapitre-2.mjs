@@ -1939,7 +1939,10 @@ export const composanteDeQ = {
       q = euler(core, e);
       c = g.pick([0, 1, 2, 3]);
       wrongOrder = reversed(core, e)[c];
-      fullAngles = euler(core, e.map((x) => 2 * x))[c];
+      fullAngles = euler(
+        core,
+        e.map((x) => 2 * x),
+      )[c];
     } while (
       Math.abs(q[c]) < 0.05 ||
       Math.abs(q[c] - wrongOrder) < 0.02 ||

@@ -43,7 +43,8 @@ export function solve(state, core) {
   return { parts, product, q, productGap: largestGap(product, q), back, trip: roundTrip(core, back, q) };
 }
 
-const triple = (/** @type {S} */ s) => `(${[s.h, s.p, s.b].map((x) => `${String(x).replace('-', '−').replace('.', ',')}°`).join('\u00a0; ')})`;
+const triple = (/** @type {S} */ s) =>
+  `(${[s.h, s.p, s.b].map((x) => `${String(x).replace('-', '−').replace('.', ',')}°`).join('\u00a0; ')})`;
 
 /** @type {import('./types').Model<S, { q: Float64Array, product: Float64Array, back: Float64Array, gap: number }>} */
 const model = {
@@ -101,7 +102,12 @@ const model = {
         kind: 'value',
         text: `${values.join('\u00a0; ')}\u00a0; donc ${PARTS[c]} = ${f4(s.q[c])}`,
       },
-      { key: 'retour', label: 'Retour\u00a0: les angles canoniques de q (quaternionToEuler)', kind: 'value', text: anglesText(core, s.back) },
+      {
+        key: 'retour',
+        label: 'Retour\u00a0: les angles canoniques de q (quaternionToEuler)',
+        kind: 'value',
+        text: anglesText(core, s.back),
+      },
       {
         key: 'retour-q',
         label: 'Et leur quaternion (eulerToQuaternion)',

@@ -27,9 +27,7 @@ export const AXIS_OF = /** @type {const} */ ({ h: [0, 1, 0], p: [1, 0, 0], b: [0
 /** Shorthand for the cosine and sine of half an angle: ch = cos(h/2), sb = sin(b/2). */
 const term = (/** @type {1 | -1} */ sign, /** @type {string} */ spec) => ({
   sign,
-  factors: /** @type {Factor[]} */ (
-    spec.split(' ').map((f) => [f[0] === 'c' ? 'cos' : 'sin', /** @type {Angle} */ (f[1])])
-  ),
+  factors: /** @type {Factor[]} */ (spec.split(' ').map((f) => [f[0] === 'c' ? 'cos' : 'sin', /** @type {Angle} */ (f[1])])),
 });
 
 /**
@@ -98,7 +96,7 @@ export function termValue(core, q, t, c) {
 /** The six half-angle factors as text, from the elementary quaternions: `ch = cos(h/2) = 0,9659`. */
 export function factorsText(/** @type {Record<Angle, Float64Array>} */ q) {
   const axis = { h: 2, p: 1, b: 3 };
-  return (/** @type {Angle[]} */ (['h', 'p', 'b']))
+  return /** @type {Angle[]} */ (['h', 'p', 'b'])
     .flatMap((a) => [`c${a} = cos(${a}/2) = ${f4(q[a][0])}`, `s${a} = sin(${a}/2) = ${f4(q[a][axis[a]])}`])
     .join(`${NBSP}; `);
 }

@@ -112,11 +112,8 @@ describe('euler-vers-quaternion', () => {
       ),
       core.quatFromAxisAngle(new Float64Array([0, 0, 1]), rad(60)),
     );
-    const rows = await fig(EQ)
-      .locator('[data-key="produit"] tbody tr')
-      .evaluateAll((rs) => rs.map((r) => [...r.children].slice(1).map((c) => c.textContent)));
-    expect(rows[3], 'h·p·b (quatMultiply)').toEqual(Array.from(hpb, f4));
-    expect(rows[4], 'eulerToQuaternion').toEqual(Array.from(q, f4));
+    expect(await text(EQ, 'hpb'), 'h·p·b (quatMultiply)').toBe(q4(hpb));
+    expect(await text(EQ, 'q'), 'eulerToQuaternion').toBe(q4(q));
     expect(await text(EQ, 'ecart-produit')).toBe(frSci(gap(hpb, q), 1));
     const shown = (await text(EQ, 'composante'))!;
     expect(shown.endsWith(`donc w = ${f4(q[0])}`), shown).toBe(true);

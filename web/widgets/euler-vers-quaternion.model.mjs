@@ -20,7 +20,6 @@ import {
   termText,
   termValue,
 } from './quaternion-cells.mjs';
-import { componentsTable } from './quaternion-parts.mjs';
 import { quat4 } from './quaternion-products.mjs';
 
 /** @typedef {import('./types').Core} Core */
@@ -75,24 +74,17 @@ const model = {
     const values = terms.map((t) => `${t.sign < 0 ? '−' : ''}${termText(t)} = ${f4(termValue(core, s.parts, t, c))}`);
     return [
       { key: 'angles', label: '(h\u00a0; p\u00a0; b)', kind: 'value', text: triple(state) },
-      componentsTable(
-        'produit',
-        'Les trois rotations et leur produit (le cœur)',
-        [
-          ['h, autour de y', s.parts.h],
-          ['p, autour de x', s.parts.p],
-          ['b, autour de z', s.parts.b],
-          ['h·p·b (quatMultiply)', s.product],
-          ['eulerToQuaternion', s.q],
-        ],
-        4,
-      ),
+      { key: 'h', label: 'h, autour de y', kind: 'value', text: quat4(s.parts.h) },
+      { key: 'p', label: 'p, autour de x', kind: 'value', text: quat4(s.parts.p) },
+      { key: 'b', label: 'b, autour de z', kind: 'value', text: quat4(s.parts.b) },
+      { key: 'hpb', label: 'h·p·b, par quatMultiply', kind: 'value', text: quat4(s.product) },
+      { key: 'q', label: 'q, par eulerToQuaternion', kind: 'value', text: quat4(s.q) },
       { key: 'ecart-produit', label: 'Écart maximal entre h·p·b et eulerToQuaternion', kind: 'value', text: gapText(s.productGap) },
       { key: 'facteurs', label: 'Les demi-angles', kind: 'value', text: factorsText(s.parts) },
       formulaTable(
         'formules',
         'Les quatre composantes de q',
-        ['composante', 'formule', 'valeur'],
+        ['', 'formule', 'valeur'],
         Q_TERMS.map((t, i) => [PARTS[i], componentText(t), f4(s.q[i])]),
         c,
       ),

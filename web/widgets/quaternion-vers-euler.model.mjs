@@ -26,17 +26,17 @@ export const OUTPUTS = /** @type {const} */ (['p', 'h', 'b']);
  */
 export const BRANCHES = {
   general: {
-    p: { formula: 'asin(2(wx − yz)) = asin(−m₃₂)', uses: 'w, x, y, z' },
-    h: { formula: 'atan2(2(xz + wy), 1 − 2(x² + y²)) = atan2(m₃₁, m₃₃)', uses: 'w, x, y, z' },
-    b: { formula: 'atan2(2(xy + wz), 1 − 2(x² + z²)) = atan2(m₁₂, m₂₂)', uses: 'w, x, y, z' },
+    p: { formula: 'asin(2(wx − yz))', uses: 'w, x, y, z' },
+    h: { formula: 'atan2(m₃₁, m₃₃)', uses: 'w, x, y, z' },
+    b: { formula: 'atan2(m₁₂, m₂₂)', uses: 'w, x, y, z' },
   },
   north: {
-    p: { formula: '2(wx − yz) = 1, donc p = 90°', uses: 'w, x, y, z' },
+    p: { formula: 'sin p = 1, p = 90°', uses: 'w, x, y, z' },
     h: { formula: '2 atan2(y − z, w + x)', uses: 'w + x et y − z' },
     b: { formula: '0, par choix', uses: 'rien' },
   },
   south: {
-    p: { formula: '2(wx − yz) = −1, donc p = −90°', uses: 'w, x, y, z' },
+    p: { formula: 'sin p = −1, p = −90°', uses: 'w, x, y, z' },
     h: { formula: '2 atan2(y + z, w − x)', uses: 'w − x et y + z' },
     b: { formula: '0, par choix', uses: 'rien' },
   },

@@ -15,7 +15,7 @@ const widget: WidgetModule<EulerQuatState> = {
   createView: (ctx: ViewContext) =>
     createQuaternionEulerView<EulerQuatState>(ctx, (state, core) => ({
       q: solve(state, core).q,
-      title: `q = h·p·b, suivie\u00a0: ${PARTS[focusIndex(state)]}`,
+      title: `q = h·p·b, ${PARTS[focusIndex(state)]} suivie`,
     })),
   drag: mouseDrag((host, e) => ({ h: clamp(host.state.h + e.dx, -180, 180), p: clamp(host.state.p + e.dy, -90, 90) })),
 };

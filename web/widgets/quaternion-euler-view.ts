@@ -13,11 +13,14 @@ export interface QuaternionFrame {
   title: string;
 }
 
-/** A view of the plane turned by `frame(state).q`, its components as bars on the right. */
-export function createQuaternionEulerView<S extends State>(ctx: ViewContext, frame: (state: S, core: Core) => QuaternionFrame): View<S> {
+/** A view of the plane turned by `frame(state).q`, its components as bars on the right (`narrow`: a phone's view, short titles). */
+export function createQuaternionEulerView<S extends State>(
+  ctx: ViewContext,
+  frame: (state: S, core: Core, narrow: boolean) => QuaternionFrame,
+): View<S> {
   const { core } = ctx;
   return uprightView<S>(ctx, { distance: [10.5, 9.2], targetX: 2.6 }, (state, { p, width, height, narrow, camera, body, live }) => {
-    const { q, title } = frame(state, core);
+    const { q, title } = frame(state, core, narrow);
     orient(core, body, q);
     const unit = Math.min(70, 0.22 * height, 0.11 * width);
     live.add(quatBars(q, p, camera, { ndc: narrow ? [0.25, -0.1] : [0.5, -0.05], unit, height, title }));

@@ -8,9 +8,9 @@ import type { ViewContext, WidgetModule } from './types';
 
 const widget: WidgetModule<QuatEulerState> = {
   createView: (ctx: ViewContext) =>
-    createQuaternionEulerView<QuatEulerState>(ctx, (state, core) => {
+    createQuaternionEulerView<QuatEulerState>(ctx, (state, core, narrow) => {
       const s = solve(state, core);
-      return { q: s.u, title: s.pole ? 'q/‖q‖, blocage de cardan' : 'q/‖q‖ = [w (x y z)]' };
+      return { q: s.u, title: s.pole ? (narrow ? 'q/‖q‖, au pôle' : 'q/‖q‖, blocage de cardan') : 'q/‖q‖ = [w (x y z)]' };
     }),
 };
 

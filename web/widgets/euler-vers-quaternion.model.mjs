@@ -84,7 +84,7 @@ const model = {
       formulaTable(
         'formules',
         'Les quatre composantes de q',
-        ['', 'formule', 'valeur'],
+        ['nom', 'formule', 'valeur'],
         Q_TERMS.map((t, i) => [PARTS[i], componentText(t), f4(s.q[i])]),
         c,
       ),

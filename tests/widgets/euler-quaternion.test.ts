@@ -6,7 +6,7 @@
 import { describe, expect, it } from 'vitest';
 import { core } from '../helpers/core';
 import eulerVersQuaternion, { solve as solveEQ } from '../../web/widgets/euler-vers-quaternion.model.mjs';
-import { componentText, elementary, notOrientation, Q_TERMS, termValue } from '../../web/widgets/quaternion-cells.mjs';
+import { componentText, elementary, notOrientation, Q_TERMS, termValue } from '../../web/widgets/euler-quaternion-terms.mjs';
 import quaternionVersEuler, { BRANCHES, quaternionOf, START, solve as solveQE } from '../../web/widgets/quaternion-vers-euler.model.mjs';
 
 const ANGLES = [-180, -135, -90, -60, -30, 0, 20, 45, 90, 120, 180];

@@ -7,7 +7,7 @@
 import { rng } from './rng.mjs';
 import { deg, mat, num, quat, shownCanonical, tuple, txt, txtDeg, txtMat, txtQuat, txtTuple } from './tex.mjs';
 import { CELL_TERMS, formulaTex } from '../widgets/euler-cells.mjs';
-import { componentTex, Q_TERMS } from '../widgets/quaternion-cells.mjs';
+import { componentTex, Q_TERMS } from '../widgets/euler-quaternion-terms.mjs';
 
 /** How a matrix is typed (the field is a three-line text area). */
 const MATRIX_FORMAT =

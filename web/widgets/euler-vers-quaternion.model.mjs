@@ -19,7 +19,7 @@ import {
   roundTrip,
   termText,
   termValue,
-} from './quaternion-cells.mjs';
+} from './euler-quaternion-terms.mjs';
 import { quat4 } from './quaternion-products.mjs';
 
 /** @typedef {import('./types').Core} Core */

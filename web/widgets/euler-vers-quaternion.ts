@@ -5,7 +5,7 @@
 import { focusIndex, solve } from './euler-vers-quaternion.model.mjs';
 import type { S as EulerQuatState } from './euler-vers-quaternion.model.mjs';
 import { mouseDrag } from './mouse-drag';
-import { PARTS } from './quaternion-cells.mjs';
+import { PARTS } from './euler-quaternion-terms.mjs';
 import { createQuaternionEulerView } from './quaternion-euler-view';
 import type { ViewContext, WidgetModule } from './types';
 

@@ -8,7 +8,7 @@
 // The round trip back to a quaternion may give −q. Every number from the core.
 import { frDeg } from '../format.mjs';
 import { f4, focusField, formulaTable } from './conversion.mjs';
-import { anglesText, notOrientation, orientationField, quaternionPoster, roundTrip } from './quaternion-cells.mjs';
+import { anglesText, notOrientation, orientationField, quaternionPoster, roundTrip } from './euler-quaternion-terms.mjs';
 import { quat4, scaled } from './quaternion-products.mjs';
 
 /** @typedef {import('./types').Core} Core */

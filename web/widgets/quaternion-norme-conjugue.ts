@@ -12,20 +12,24 @@ import { uprightView } from './upright-stage';
 
 function createView(ctx: ViewContext): View<NormState> {
   const { core } = ctx;
-  return uprightView<NormState>(ctx, { distance: [10.5, 9.2], target: [2.6] }, (state, { p, width, height, narrow, camera, body, live }) => {
-    const s = solve(state, core);
-    orient(core, body, core.quatNormalize(s.m));
-    body.scale.setScalar(s.scale);
-    const unit = Math.min(70, 0.22 * height, 0.11 * width);
-    live.add(
-      quatBars(s.m, p, camera, {
-        ndc: narrow ? [0.25, -0.1] : [0.5, -0.05],
-        unit,
-        height,
-        title: state.etape === 'retour' ? 'r q = [w (x y z)]' : 'q = [w (x y z)]',
-      }),
-    );
-  });
+  return uprightView<NormState>(
+    ctx,
+    { distance: [10.5, 9.2], target: [2.6] },
+    (state, { p, width, height, narrow, camera, body, live }) => {
+      const s = solve(state, core);
+      orient(core, body, core.quatNormalize(s.m));
+      body.scale.setScalar(s.scale);
+      const unit = Math.min(70, 0.22 * height, 0.11 * width);
+      live.add(
+        quatBars(s.m, p, camera, {
+          ndc: narrow ? [0.25, -0.1] : [0.5, -0.05],
+          unit,
+          height,
+          title: state.etape === 'retour' ? 'r q = [w (x y z)]' : 'q = [w (x y z)]',
+        }),
+      );
+    },
+  );
 }
 
 const widget: WidgetModule<NormState> = {

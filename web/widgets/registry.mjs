@@ -38,6 +38,8 @@ import quaternionDifference from './quaternion-difference.model.mjs';
 import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
 import quaternionVersMatrice from './quaternion-vers-matrice.model.mjs';
 import matriceVersQuaternion from './matrice-vers-quaternion.model.mjs';
+import eulerVersQuaternion from './euler-vers-quaternion.model.mjs';
+import quaternionVersEuler from './quaternion-vers-euler.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -77,6 +79,8 @@ export const REGISTRY = [
   { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
   { id: 'quaternion-vers-matrice', model: quaternionVersMatrice, load: () => import('./quaternion-vers-matrice') },
   { id: 'matrice-vers-quaternion', model: matriceVersQuaternion, load: () => import('./matrice-vers-quaternion') },
+  { id: 'euler-vers-quaternion', model: eulerVersQuaternion, load: () => import('./euler-vers-quaternion') },
+  { id: 'quaternion-vers-euler', model: quaternionVersEuler, load: () => import('./quaternion-vers-euler') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -1919,6 +1919,67 @@ export const produitScalaireQuaternions = {
   },
 };
 
+// ——— lesson 20 (convertisseur), topic convertisseur: one number of the three.js line the
+// converter writes, `object.quaternion.set(x, y, z, w)`, from the course's quaternion ———
+
+const THREE_SLOTS = ['x', 'y', 'z', 'w'];
+
+/** @type {Generator} */
+export const quaternionVersThreejs = {
+  id: 'quaternion-vers-threejs',
+  topic: 'convertisseur',
+  chapter: 2,
+  title: 'Le quaternion du cours écrit pour three.js',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const h = g.pick([-150, -120, -60, -30, 30, 60, 120, 150]);
+    const p = g.pick([-60, -30, 30, 60]);
+    const b = g.pick([-120, -45, 45, 120]);
+    const q = core.eulerToQuaternion(core.radians(h), core.radians(p), core.radians(b));
+    const three = core.toThreeQuaternion(q);
+    const k = g.int(0, 3);
+    const expected = three[k];
+    const slot = THREE_SLOTS[k];
+    const candidates = [
+      {
+        value: [q[1], q[2], q[3], q[0]][k],
+        reason: 'sans-miroir',
+        message: 'C’est la composante du cours telle quelle : dans le repère main droite de three.js, le z du cours devient −z, ce qui change le signe de x et de y.',
+      },
+      {
+        value: [q[0], -q[1], -q[2], q[3]][k],
+        reason: 'ordre-composantes',
+        message: 'Le cours écrit [w (x y z)], w en premier ; three.js écrit (x, y, z, w), w en dernier. Vous avez pris la composante de même rang dans la mauvaise liste.',
+      },
+    ];
+    /** @type {{ value: number, reason: string, message: string }[]} */
+    const mistakes = [];
+    for (const m of candidates) {
+      const far = Math.abs(m.value - expected) > 0.01 && mistakes.every((o) => Math.abs(o.value - m.value) > 0.01);
+      if (far) mistakes.push(m);
+    }
+    return {
+      statement: `Dans le repère du cours (main gauche, $y$ en haut, $z$ vers l’avant), une orientation a pour quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$, celui de $(h\\ ;\\ p\\ ;\\ b) = (${deg(h, 0)}\\ ;\\ ${deg(p, 0)}\\ ;\\ ${deg(b, 0)})$. three.js dessine le point $(x\\ ;\\ y\\ ;\\ z)$ du cours en $(x\\ ;\\ y\\ ;\\ -z)$ de son repère main droite. Que vaut le nombre $${slot}$ de la ligne \`object.quaternion.set(x, y, z, w)\` qui donne la même orientation ?`,
+      expected,
+      options: { tol: 2e-3 },
+      format: 'un nombre, par exemple −0,25',
+      answer: txt(expected, 4),
+      hints: [
+        'Un miroir qui retourne l’axe z change le sens des rotations autour de x et de y, pas autour de z.',
+        'Le quaternion three.js de [w (x y z)] est (−x, −y, z, w), dans l’ordre x, y, z, w.',
+      ],
+      solution: `Le miroir $z \\to -z$ donne le quaternion $(-x, -y, z, w)$ ; avec $\\mathbf{q}$, c’est $(${Array.from(three, (v) => num(v, 4)).join('\\ ;\\ ')})$, donc $${slot} = ${num(expected, 4)}$.`,
+      mistakes,
+      checks: {
+        accepted: [txt(expected, 3)],
+        rejected: [txt(expected + 0.05, 4)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value, 4), reason: m.reason })),
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1960,4 +2021,6 @@ export const CHAPITRE_2 = [
   angleDUneMatrice,
   differenceRepereObjet,
   produitScalaireQuaternions,
+  quaternionVersThreejs,
 ];
+

@@ -30,4 +30,6 @@ export const MISTAKES = Object.freeze({
   'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
   'carre-oublie': 'norme de la corde au lieu de son carré',
   'sans-w': 'partie réelle oubliée dans le produit scalaire',
+  'sans-miroir': 'repère main droite de three.js oublié (le z du cours non retourné)',
+  'ordre-composantes': 'ordre [w (x y z)] du cours confondu avec (x, y, z, w)',
 });

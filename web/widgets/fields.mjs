@@ -21,8 +21,9 @@ import { escapeHtml } from '../html.mjs';
  * @typedef {{ kind: 'text', label: string, default: string, maxLength?: number }} TextField
  * @typedef {{ kind: 'matrix', label: string, default: number[], check?: (values: number[], core: any) => void }} MatrixField
  *   `check`: throws a French error when a typed matrix must be refused (not a rotation); the state is kept
- * @typedef {{ kind: 'quaternion', label: string, default: number[] }} QuaternionField
- * @typedef {{ kind: 'axis-angle', label: string, default: number[] }} AxisAngleField
+ * @typedef {{ kind: 'quaternion', label: string, default: number[], check?: (values: number[], core: any) => void }} QuaternionField
+ * @typedef {{ kind: 'axis-angle', label: string, default: number[], check?: (values: number[], core: any) => void }} AxisAngleField
+ *   `check` (the three kinds of typed numbers): as for a matrix
  * @typedef {RangeField | ChoiceField | BoolField | TextField | MatrixField | QuaternionField | AxisAngleField} Field
  * @typedef {number | string | boolean | number[]} Value
  * @typedef {Record<string, Value>} State

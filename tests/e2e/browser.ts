@@ -123,6 +123,7 @@ export const PAGES = [
   '/chapitre-2/nlerp/',
   '/chapitre-2/euler-matrice/',
   '/chapitre-2/difference-produit-scalaire/',
+  '/chapitre-2/convertisseur/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

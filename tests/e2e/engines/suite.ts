@@ -350,6 +350,17 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 20 (convertisseur): ArrowRight on the first Euler angle (the course's heading h):
+  // the quaternion the lab keeps (6 decimals, normalized) and the canonical angles, from the core
+  convertisseur: {
+    field: 'a1',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const exact = core.eulerToQuaternion(rad(v.a1), rad(v.a2), rad(v.a3));
+      const q = core.quatNormalize(new Float64Array(Array.from(exact, (x) => Math.round(x * 1e6) / 1e6 + 0)));
+      return { q: frQuat(q, 4, { fixed: true }) };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

@@ -7,7 +7,7 @@
 // not a rotation, a zero quaternion, a zero axis or a malformed entry is refused in French and
 // changes nothing. Lines of code for three.js, glam and Unity are shown and copied.
 import { fr, frDeg, frQuat } from '../format.mjs';
-import { cellsText, conversionPoster, f4, gapText, notRotation } from './conversion.mjs';
+import { cellsText, conversionPoster, f4, formulaTable, gapText, notRotation } from './conversion.mjs';
 import { CONVENTION_FIELDS, conventionReadouts, howApplied, lettersOf, systemOf } from './euler-systems.mjs';
 import { glamCode, quatFromSystem, representations, roundTrips, systemDegrees, threeCode, unityCode } from './rotation-lab.mjs';
 
@@ -274,7 +274,7 @@ const model = {
         key: 'convention',
         label: 'Les trois angles, dans la convention choisie',
         kind: 'value',
-        text: `${system.name}, ${howApplied(system, lettersOf(system, state.ordre))}${NBSP}: ${[...letters].map((l, i) => `${l} ${deg2(degrees[i])}`).join(`${NBSP}; `)}`,
+        text: `${[...letters].map((l, i) => `${l} = ${deg2(degrees[i])}`).join(`${NBSP}; `)} (${system.name}, ${howApplied(system, lettersOf(system, state.ordre))})`,
       },
       {
         key: 'euler',
@@ -291,14 +291,13 @@ const model = {
         kind: 'value',
         text: `n̂ = (${r.axis.map((x) => f4(x)).join(`${NBSP}; `)}), θ = ${deg2(r.angle)}`,
       },
-      {
-        key: 'conversions',
-        label: 'D’où vient chaque représentation',
-        kind: 'table',
-        head: ['représentation', 'tirée de q par', 'saisie, donne q par', 'expliquée dans'],
-        rows: CONVERSIONS,
-        active: -1,
-      },
+      formulaTable(
+        'conversions',
+        'D’où vient chaque représentation (▶ la ligne des trois angles de la convention choisie)',
+        ['représentation', 'tirée de q par', 'saisie, donne q par', 'expliquée dans'],
+        CONVERSIONS,
+        system.id === 'cours' ? 1 : 2,
+      ),
       {
         key: 'retours',
         label: 'Allers-retours depuis q (écart maximal, au signe de q près)',
@@ -315,7 +314,10 @@ const model = {
   describe(state, core) {
     const { q } = orientationOf(state, core);
     const r = representations(core, q);
-    return `L’avion orienté par q = ${quatText(q)}, une rotation de ${deg2(r.angle)} autour de l’axe (${r.axis.map((x) => fr(x, 3)).join(`${NBSP}; `)}), ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut).`;
+    const system = systemOf(state.systeme);
+    const { letters, degrees } = systemDegrees(core, r.M, state.systeme, state.ordre);
+    const angles = [...letters].map((l, i) => `${l} ${deg2(degrees[i])}`).join(`${NBSP}; `);
+    return `L’avion orienté par q = ${quatText(q)}, une rotation de ${deg2(r.angle)} autour de l’axe (${r.axis.map((x) => fr(x, 3)).join(`${NBSP}; `)}), ses axes x′, y′, z′ devant les axes x, y, z du monde (repère main gauche, y vers le haut)${NBSP}; ses trois angles dans la convention ${system.name}${NBSP}: ${angles}.`;
   },
 
   poster(state, core) {

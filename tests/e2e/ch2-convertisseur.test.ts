@@ -86,7 +86,9 @@ describe('convertisseur', () => {
     await expect.poll(shown).toEqual(expected(atEuler(31, 90, -180)));
     // the other representations follow: the matrix fields hold the core's M
     const M = core.quaternionToMatrix(core.eulerToQuaternion(rad(31), rad(90), rad(-180)));
-    const typed = await fig().locator('input[data-field="M"]').evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value));
+    const typed = await fig()
+      .locator('input[data-field="M"]')
+      .evaluateAll((els) => els.map((e) => (e as HTMLInputElement).value));
     expect(typed).toEqual(Array.from(M, (m) => fr(Math.round(m * 1e6) / 1e6 + 0, 4)));
   });
 
@@ -164,7 +166,9 @@ describe('convertisseur', () => {
     );
     expect(await text('code-unity')).toContain(`new Quaternion(${code([q[1], q[2], q[3], q[0]], 'f')})`);
     await fig().locator('button[data-action="copier-unity"]').click();
-    await expect.poll(() => fig().locator('.widget-status').textContent()).toMatch(/^Copié\u00a0: le code Unity|presse-papiers est refusé.*new Quaternion\(/);
+    await expect
+      .poll(() => fig().locator('.widget-status').textContent())
+      .toMatch(/^Copié\u00a0: le code Unity|presse-papiers est refusé.*new Quaternion\(/);
   });
 
   it('restores a state from the URL hash: a half turn about y', async () => {
@@ -249,7 +253,12 @@ type Kind = (typeof KINDS)[number];
 
 /** A French number as the page writes it, read back. */
 function num(s: string): number {
-  return Number(s.replace(/\u2212/g, '-').replace(/[°\s\u00a0]/g, '').replace(',', '.'));
+  return Number(
+    s
+      .replace(/\u2212/g, '-')
+      .replace(/[°\s\u00a0]/g, '')
+      .replace(',', '.'),
+  );
 }
 /** Every number of a readout (« [0,8224 (0,4397 …)] », « (30° ; 45° ; 60°) »). */
 function numbers(s: string): number[] {

@@ -11,7 +11,7 @@ import { core } from '../helpers/core';
 /** Seeded unit quaternions, a pole and a half turn among them. */
 function samples(n: number): Float64Array[] {
   let a = 7;
-  const g = () => ((a = (a * 16807) % 2147483647) / 2147483647) - 0.5;
+  const g = () => (a = (a * 16807) % 2147483647) / 2147483647 - 0.5;
   const out = [core.eulerToQuaternion(0.4, Math.PI / 2, 0), core.quatFromAxisAngle(new Float64Array([0, 1, 0]), Math.PI)];
   while (out.length < n) out.push(core.quatNormalize(new Float64Array([g(), g(), g(), g()])));
   return out;

@@ -1945,12 +1945,14 @@ export const quaternionVersThreejs = {
       {
         value: [q[1], q[2], q[3], q[0]][k],
         reason: 'sans-miroir',
-        message: 'C’est la composante du cours telle quelle : dans le repère main droite de three.js, le z du cours devient −z, ce qui change le signe de x et de y.',
+        message:
+          'C’est la composante du cours telle quelle : dans le repère main droite de three.js, le z du cours devient −z, ce qui change le signe de x et de y.',
       },
       {
         value: [q[0], -q[1], -q[2], q[3]][k],
         reason: 'ordre-composantes',
-        message: 'Le cours écrit [w (x y z)], w en premier ; three.js écrit (x, y, z, w), w en dernier. Vous avez pris la composante de même rang dans la mauvaise liste.',
+        message:
+          'Le cours écrit [w (x y z)], w en premier ; three.js écrit (x, y, z, w), w en dernier. Vous avez pris la composante de même rang dans la mauvaise liste.',
       },
     ];
     /** @type {{ value: number, reason: string, message: string }[]} */
@@ -2023,4 +2025,3 @@ export const CHAPITRE_2 = [
   produitScalaireQuaternions,
   quaternionVersThreejs,
 ];
-

@@ -124,7 +124,12 @@ const named = (/** @type {string} */ t) => `leçon «${NBSP}${t}${NBSP}»`;
 const CONVERSIONS = [
   ['matrice M', 'quaternionToMatrix(q)', 'matrixToQuaternion(M), la plus grande composante', named('Quaternion et matrice')],
   ['angles du cours', 'quaternionToEuler(q)', 'eulerToQuaternion(h, p, b) = h·p·b', named('Angles d’Euler et quaternion')],
-  ['autres conventions', 'matrixToEulerOrder(M, ordre, repère)', 'produit des trois rotations autour des axes de la convention', named('Les angles d’Euler')],
+  [
+    'autres conventions',
+    'matrixToEulerOrder(M, ordre, repère)',
+    'produit des trois rotations autour des axes de la convention',
+    named('Les angles d’Euler'),
+  ],
   ['axe et angle', 'quatToAxisAngle(q)', `quatFromAxisAngle(n, θ) = [cos θ/2${NBSP}; sin θ/2 n̂]`, named('Les quaternions')],
 ];
 
@@ -202,7 +207,8 @@ const model = {
     },
     coller: {
       kind: 'text',
-      label: 'Coller une matrice (lignes séparées par «\u00a0|\u00a0», coefficients par «\u00a0;\u00a0» ou des espaces) ou un quaternion [w\u00a0; x\u00a0; y\u00a0; z] (virgule décimale)',
+      label:
+        'Coller une matrice (lignes séparées par «\u00a0|\u00a0», coefficients par «\u00a0;\u00a0» ou des espaces) ou un quaternion [w\u00a0; x\u00a0; y\u00a0; z] (virgule décimale)',
       default: '',
       maxLength: 200,
     },
@@ -306,7 +312,12 @@ const model = {
       },
       { key: 'code-three', label: 'three.js (repère main droite, z vers l’observateur)', kind: 'value', text: threeCode(core, q) },
       { key: 'code-glam', label: 'glam, Rust (repère de Bevy, main droite, y en haut)', kind: 'value', text: glamCode(core, q) },
-      { key: 'code-unity', label: 'Unity, C# (main gauche, y en haut, z vers l’avant, comme le cours)', kind: 'value', text: unityCode(core, q) },
+      {
+        key: 'code-unity',
+        label: 'Unity, C# (main gauche, y en haut, z vers l’avant, comme le cours)',
+        kind: 'value',
+        text: unityCode(core, q),
+      },
       ...table,
     ];
   },

@@ -21,9 +21,7 @@ import { FRAMES, ORDERS, lettersOf, systemAngles, systemOf } from './euler-syste
  */
 export function quatFromLetters(core, radians, letters, frame, extrinsic) {
   const sign = frame === 0 ? 1 : -1;
-  const qs = [...letters].map((l, i) =>
-    core.quatFromAxisAngle(new Float64Array(FRAMES[frame].axes['XYZ'.indexOf(l)]), sign * radians[i]),
-  );
+  const qs = [...letters].map((l, i) => core.quatFromAxisAngle(new Float64Array(FRAMES[frame].axes['XYZ'.indexOf(l)]), sign * radians[i]));
   const [a, b, c] = extrinsic ? [qs[2], qs[1], qs[0]] : qs;
   return core.quatMultiply(core.quatMultiply(a, b), c);
 }

@@ -7,7 +7,7 @@
 // not a rotation, a zero quaternion, a zero axis or a malformed entry is refused in French and
 // changes nothing. Lines of code for three.js, glam and Unity are shown and copied.
 import { fr, frDeg, frQuat } from '../format.mjs';
-import { cellsText, conversionPoster, f4, formulaTable, gapText, notRotation } from './conversion.mjs';
+import { cellsText, conversionPoster, f4, gapText, notRotation } from './conversion.mjs';
 import { CONVENTION_FIELDS, conventionReadouts, howApplied, lettersOf, systemOf } from './euler-systems.mjs';
 import { glamCode, quatFromSystem, representations, roundTrips, systemDegrees, threeCode, unityCode } from './rotation-lab.mjs';
 
@@ -122,15 +122,15 @@ const deg2 = (/** @type {number} */ x) => frDeg(x, 2);
 /** The conversion each representation comes from, and the lesson that explains it. */
 const named = (/** @type {string} */ t) => `leçon «${NBSP}${t}${NBSP}»`;
 const CONVERSIONS = [
-  ['matrice M', 'quaternionToMatrix(q)', 'matrixToQuaternion(M), la plus grande composante', named('Quaternion et matrice')],
-  ['angles du cours', 'quaternionToEuler(q)', 'eulerToQuaternion(h, p, b) = h·p·b', named('Angles d’Euler et quaternion')],
+  ['Matrice M', 'quaternionToMatrix(q)', 'matrixToQuaternion(M), la plus grande composante', named('Quaternion et matrice')],
+  ['Angles du cours', 'quaternionToEuler(q)', 'eulerToQuaternion(h, p, b) = h·p·b', named('Angles d’Euler et quaternion')],
   [
-    'autres conventions',
+    'Autres conventions',
     'matrixToEulerOrder(M, ordre, repère)',
-    'produit des trois rotations autour des axes de la convention',
+    'le produit des trois rotations autour des axes de la convention',
     named('Les angles d’Euler'),
   ],
-  ['axe et angle', 'quatToAxisAngle(q)', `quatFromAxisAngle(n, θ) = [cos θ/2${NBSP}; sin θ/2 n̂]`, named('Les quaternions')],
+  ['Axe et angle', 'quatToAxisAngle(q)', `quatFromAxisAngle(n, θ) = [cos θ/2${NBSP}; sin θ/2 n̂]`, named('Les quaternions')],
 ];
 
 /**
@@ -297,13 +297,12 @@ const model = {
         kind: 'value',
         text: `n̂ = (${r.axis.map((x) => f4(x)).join(`${NBSP}; `)}), θ = ${deg2(r.angle)}`,
       },
-      formulaTable(
-        'conversions',
-        'D’où vient chaque représentation (▶ la ligne des trois angles de la convention choisie)',
-        ['représentation', 'tirée de q par', 'saisie, donne q par', 'expliquée dans'],
-        CONVERSIONS,
-        system.id === 'cours' ? 1 : 2,
-      ),
+      {
+        key: 'conversions',
+        label: 'D’où vient chaque représentation',
+        kind: 'value',
+        text: `${CONVERSIONS.map((r) => `${r[0]}${NBSP}: ${r[1]}${NBSP}; en sens inverse, ${r[2]} (${r[3]})`).join('. ')}.`,
+      },
       {
         key: 'retours',
         label: 'Allers-retours depuis q (écart maximal, au signe de q près)',

@@ -1962,7 +1962,7 @@ export const quaternionVersThreejs = {
       if (far) mistakes.push(m);
     }
     return {
-      statement: `Dans le repère du cours (main gauche, $y$ en haut, $z$ vers l’avant), une orientation a pour quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$, celui de $(h\\ ;\\ p\\ ;\\ b) = (${deg(h, 0)}\\ ;\\ ${deg(p, 0)}\\ ;\\ ${deg(b, 0)})$. three.js dessine le point $(x\\ ;\\ y\\ ;\\ z)$ du cours en $(x\\ ;\\ y\\ ;\\ -z)$ de son repère main droite. Que vaut le nombre $${slot}$ de la ligne \`object.quaternion.set(x, y, z, w)\` qui donne la même orientation ?`,
+      statement: `Dans le repère du cours (main gauche, $y$ en haut, $z$ vers l’avant), une orientation a pour quaternion $\\mathbf{q} = ${quat(q, 4, { fixed: true })}$, celui de $(h\\ ;\\ p\\ ;\\ b) = (${deg(h, 0)}\\ ;\\ ${deg(p, 0)}\\ ;\\ ${deg(b, 0)})$. three.js dessine le point $(x\\ ;\\ y\\ ;\\ z)$ du cours en $(x\\ ;\\ y\\ ;\\ -z)$ de son repère main droite. Le quaternion three.js de la même orientation s’écrit dans l’ordre $(x, y, z, w)$. Que vaut sa composante $${slot}$ ?`,
       expected,
       options: { tol: 2e-3 },
       format: 'un nombre, par exemple −0,25',

@@ -143,7 +143,7 @@ const CONVERSIONS = [
 function copyCode(id, name, code) {
   return {
     id,
-    label: `Copier pour ${name} (point décimal)`,
+    label: `Copier pour ${name}`,
     copy(state, core) {
       const text = code(core, orientationOf(state, core).q);
       return {
@@ -218,7 +218,6 @@ const model = {
     { legend: 'Matrice, quaternion, axe et angle', keys: ['M', 'q', 'aa', 'coller'] },
   ],
   actions: [
-    { id: 'depart', label: 'Revenir à (30°\u00a0; 45°\u00a0; 60°)', reset: true, patch: (s, core) => atEuler(core, s, 30, 45, 60) },
     { id: 'pole', label: 'Un pôle\u00a0: tangage 90°', patch: (s, core) => atEuler(core, s, 40, 90, 0) },
     { id: 'demi-tour', label: 'Un demi-tour autour de y', patch: (s, core) => atEuler(core, s, 180, 0, 0) },
     {
@@ -309,11 +308,21 @@ const model = {
         kind: 'value',
         text: `matrice ${gapText(trips.matrix)}${NBSP}; angles ${gapText(trips.euler)}${NBSP}; axe et angle ${gapText(trips.axis)}`,
       },
-      { key: 'code-three', label: 'three.js (repère main droite, z vers l’observateur)', kind: 'value', text: threeCode(core, q) },
-      { key: 'code-glam', label: 'glam, Rust (repère de Bevy, main droite, y en haut)', kind: 'value', text: glamCode(core, q) },
+      {
+        key: 'code-three',
+        label: 'three.js, point décimal (repère main droite, z vers l’observateur)',
+        kind: 'value',
+        text: threeCode(core, q),
+      },
+      {
+        key: 'code-glam',
+        label: 'glam, Rust, point décimal (repère de Bevy, main droite, y en haut)',
+        kind: 'value',
+        text: glamCode(core, q),
+      },
       {
         key: 'code-unity',
-        label: 'Unity, C# (main gauche, y en haut, z vers l’avant, comme le cours)',
+        label: 'Unity, C#, point décimal (main gauche, y en haut, z vers l’avant, comme le cours)',
         kind: 'value',
         text: unityCode(core, q),
       },

@@ -180,7 +180,7 @@ const model = {
     a3: { kind: 'range', label: '3e angle, autour de la 3e lettre (degrés)', min: -180, max: 180, step: 1, default: 60, unit: 'deg' },
     M: {
       kind: 'matrix',
-      label: 'Matrice M (lignes = axes x′, y′, z′ de l’objet)',
+      label: 'Matrice M (lignes = axes de l’objet)',
       default: [0.739199, 0.612372, 0.28033, -0.573223, 0.353553, 0.739199, 0.353553, -0.707107, 0.612372],
       check(values, core) {
         const why = notRotation(core, values);
@@ -207,8 +207,7 @@ const model = {
     },
     coller: {
       kind: 'text',
-      label:
-        'Coller une matrice (lignes séparées par «\u00a0|\u00a0», coefficients par «\u00a0;\u00a0» ou des espaces) ou un quaternion [w\u00a0; x\u00a0; y\u00a0; z] (virgule décimale)',
+      label: 'Coller une matrice (lignes séparées par «\u00a0|\u00a0», nombres par «\u00a0;\u00a0») ou un quaternion',
       default: '',
       maxLength: 200,
     },

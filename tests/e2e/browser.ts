@@ -125,6 +125,7 @@ export const PAGES = [
   '/chapitre-2/difference-produit-scalaire/',
   '/chapitre-2/quaternion-matrice/',
   '/chapitre-2/euler-quaternion/',
+  '/chapitre-2/convertisseur/',
 ];
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');

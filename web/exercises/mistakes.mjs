@@ -31,4 +31,6 @@ export const MISTAKES = Object.freeze({
   'carre-oublie': 'norme de la corde au lieu de son carré',
   'sans-w': 'partie réelle oubliée dans le produit scalaire',
   'trace-seule': 'composante tirée de la trace sans chercher le plus grand carré',
+  'sans-miroir': 'repère main droite de three.js oublié (le z du cours non retourné)',
+  'ordre-composantes': 'ordre [w (x y z)] du cours confondu avec (x, y, z, w)',
 });

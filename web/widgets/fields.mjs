@@ -23,7 +23,8 @@ import { escapeHtml } from '../html.mjs';
  *   `check`: throws a French error when a typed matrix must be refused (not a rotation); the state is kept
  * @typedef {{ kind: 'quaternion', label: string, default: number[], check?: (values: number[], core: any) => void }} QuaternionField
  *   `check`: throws a French error when a typed quaternion must be refused (the zero quaternion)
- * @typedef {{ kind: 'axis-angle', label: string, default: number[] }} AxisAngleField
+ * @typedef {{ kind: 'axis-angle', label: string, default: number[], check?: (values: number[], core: any) => void }} AxisAngleField
+ *   `check`: as for a matrix (a zero axis)
  * @typedef {RangeField | ChoiceField | BoolField | TextField | MatrixField | QuaternionField | AxisAngleField} Field
  * @typedef {number | string | boolean | number[]} Value
  * @typedef {Record<string, Value>} State

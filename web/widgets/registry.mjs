@@ -40,6 +40,7 @@ import quaternionVersMatrice from './quaternion-vers-matrice.model.mjs';
 import matriceVersQuaternion from './matrice-vers-quaternion.model.mjs';
 import eulerVersQuaternion from './euler-vers-quaternion.model.mjs';
 import quaternionVersEuler from './quaternion-vers-euler.model.mjs';
+import convertisseur from './convertisseur.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -81,6 +82,7 @@ export const REGISTRY = [
   { id: 'matrice-vers-quaternion', model: matriceVersQuaternion, load: () => import('./matrice-vers-quaternion') },
   { id: 'euler-vers-quaternion', model: eulerVersQuaternion, load: () => import('./euler-vers-quaternion') },
   { id: 'quaternion-vers-euler', model: quaternionVersEuler, load: () => import('./quaternion-vers-euler') },
+  { id: 'convertisseur', model: convertisseur, load: () => import('./convertisseur') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -1919,6 +1919,90 @@ export const produitScalaireQuaternions = {
   },
 };
 
+// quaternion-avantages and comparaison (lesson 16): a quaternion that is not unit, used in
+// q p q* as if it were, scales the object by ‖q‖²; the inverse of an Euler triple is not the
+// opposite triple (the order of the three rotations reverses).
+
+/** Norm factors of a drifted quaternion, and readable orientations to drift (lesson 16). */
+const DRIFTS = [1.05, 1.1, 1.2, 1.25, 0.9, 0.8];
+
+/** @type {Generator} */
+export const quaternionNonNormalise = {
+  id: 'quaternion-non-normalise',
+  topic: 'quaternion-avantages',
+  chapter: 2,
+  title: 'Un quaternion non unitaire pris pour une rotation',
+  kind: 'number',
+  make(seed, core) {
+    const g = rng(seed);
+    const k = g.pick(DRIFTS);
+    const unit = euler(core, niceEuler(g));
+    const q = core.quatMultiply([k, 0, 0, 0], unit);
+    const square = core.quatDot(q, q);
+    const norm = core.quatNorm(q);
+    const mistakes = [
+      { value: norm, reason: 'norme', message: 'C’est ‖q‖ : q p q* multiplie par q à gauche et par q* à droite, chacun de norme ‖q‖, donc par ‖q‖².' },
+      { value: 1, reason: 'sans-normaliser', message: 'Seul q p q⁻¹ garde les longueurs : q* n’est l’inverse de q que si ‖q‖ = 1.' },
+    ];
+    return {
+      statement: `Un programme tourne les points par $\\mathbf{p}' = \\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^*$, une formule écrite pour des quaternions unitaires. Après une longue suite de produits, $\\mathbf{q} = ${quat(q)}$. Par quel nombre la longueur de chaque vecteur tourné est-elle multipliée ?`,
+      expected: square,
+      options: { tol: 2e-3 },
+      format: 'un nombre, par exemple 1,21',
+      answer: txt(square, 4),
+      hints: [
+        'La norme d’un produit est le produit des normes, et $\\lVert\\mathbf{q}^*\\rVert = \\lVert\\mathbf{q}\\rVert$.',
+        '$\\lVert\\mathbf{q}\\rVert^2 = w^2 + x^2 + y^2 + z^2$.',
+      ],
+      solution: `$\\lVert\\mathbf{q}\\,\\mathbf{p}\\,\\mathbf{q}^*\\rVert = \\lVert\\mathbf{q}\\rVert^2 \\lVert\\mathbf{p}\\rVert$, avec $\\lVert\\mathbf{q}\\rVert^2 = ${num(square)}$ : les vecteurs sont tournés et multipliés par $${num(square)}$. Diviser $\\mathbf{q}$ par sa norme, $${num(norm)}$, répare la dérive sans changer la rotation.`,
+      mistakes,
+      checks: {
+        accepted: [txt(square, 3)],
+        rejected: [txt(square + 0.05, 4)],
+        mistakes: mistakes.map((m) => ({ text: txt(m.value, 4), reason: m.reason })),
+      },
+    };
+  },
+};
+
+/** @type {Generator} */
+export const inverseEnEuler = {
+  id: 'inverse-en-euler',
+  topic: 'comparaison',
+  chapter: 2,
+  title: 'L’inverse d’une orientation en angles d’Euler',
+  kind: 'orientation',
+  make(seed, core) {
+    const g = rng(seed);
+    const e = niceEuler(g);
+    const q = euler(core, e);
+    const inverse = core.quatConjugate(q);
+    const canon = eulerOf(core, inverse);
+    const opposite = euler(core, [-e[0], -e[1], -e[2]]);
+    // the opposite triple is named only where it is another orientation than the answer
+    const far = core.quatAngle(opposite, inverse) > core.radians(5);
+    return {
+      statement: `L’avion est dans l’orientation $${eulerTex(e, 0)}$ (cap, tangage, roulis). Donnez des angles d’Euler $(h\\ ;\\ p\\ ;\\ b)$, en degrés, de la rotation inverse, celle qui le ramène à l’orientation de référence.`,
+      expected: inverse,
+      options: { form: 'euler', tolRad: core.radians(1) },
+      format: '(h ; p ; b) en degrés',
+      answer: eulerTxt(canon),
+      hints: [
+        'L’inverse de « h, puis p, puis b » est « −b, puis −p, puis −h » : l’ordre s’inverse, et le cours applique toujours h, puis p, puis b.',
+        'Passez par le quaternion : $\\mathbf{q}^{-1} = \\mathbf{q}^*$, puis revenez aux angles d’Euler.',
+      ],
+      solution: `$\\mathbf{q} = ${quat(q)}$, donc $\\mathbf{q}^* = ${quat(inverse)}$, dont les angles canoniques sont $${eulerTex(canon)}$. Le triplet opposé $${eulerTex([-e[0], -e[1], -e[2]], 0)}$ applique les trois rotations inverses dans le mauvais ordre.`,
+      mistakes: far ? [{ value: opposite, reason: 'triplet-oppose', message: 'Le triplet opposé garde l’ordre h, p, b : l’inverse demande l’ordre inverse, b, p, h.' }] : [],
+      compare: eulerView(core),
+      checks: {
+        accepted: [eulerTxt(canon, 1)],
+        rejected: [eulerTxt([canon[0], canon[1] + 10, canon[2]])],
+        mistakes: far ? [{ text: eulerTxt([-e[0], -e[1], -e[2]], 0), reason: 'triplet-oppose' }] : [],
+      },
+    };
+  },
+};
+
 /** The bank of chapter 2, in the order of the course. */
 export const CHAPITRE_2 = [
   nezAvion,
@@ -1960,4 +2044,6 @@ export const CHAPITRE_2 = [
   angleDUneMatrice,
   differenceRepereObjet,
   produitScalaireQuaternions,
+  quaternionNonNormalise,
+  inverseEnEuler,
 ];

@@ -30,4 +30,6 @@ export const MISTAKES = Object.freeze({
   'tangage-borne': 'tangage borné à ±90° au lieu d’être pris tel quel',
   'carre-oublie': 'norme de la corde au lieu de son carré',
   'sans-w': 'partie réelle oubliée dans le produit scalaire',
+  'sans-normaliser': 'quaternion non unitaire pris pour une rotation',
+  'triplet-oppose': 'angles opposés sans inverser l’ordre des rotations',
 });

@@ -36,6 +36,7 @@ import eulerVersMatrice from './euler-vers-matrice.model.mjs';
 import matriceVersEuler from './matrice-vers-euler.model.mjs';
 import quaternionDifference from './quaternion-difference.model.mjs';
 import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
+import quaternionAvantages from './quaternion-avantages.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -73,6 +74,7 @@ export const REGISTRY = [
   { id: 'matrice-vers-euler', model: matriceVersEuler, load: () => import('./matrice-vers-euler') },
   { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
   { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
+  { id: 'quaternion-avantages', model: quaternionAvantages, load: () => import('./quaternion-avantages') },
 ];
 
 /** The entry of a widget id, or undefined. */

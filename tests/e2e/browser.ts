@@ -121,6 +121,7 @@ export const PAGES = [
   '/chapitre-2/produit-quaternions/',
   '/chapitre-2/log-exp-puissance/',
   '/chapitre-2/nlerp/',
+  '/chapitre-2/avantages-comparaison/',
   '/chapitre-2/euler-matrice/',
   '/chapitre-2/difference-produit-scalaire/',
 ];

@@ -48,8 +48,8 @@ const gap = (/** @type {ArrayLike<number>} */ a, /** @type {ArrayLike<number>} *
 
 /**
  * What a demonstration computes: the two panels' quaternions (and a scale), and its readouts.
- * @typedef {{ left: Float64Array, right: Float64Array, scale: number, titles: [string, string, string, string], rows: [string, string, string | string[]][] }} Demo
- * A row's value is a text, or the nine cells of a matrix (row-major).
+ * @typedef {{ left: Float64Array, right: Float64Array, scale: number, titles: [string, string, string, string], rows: [string, string, string][] }} Demo
+ * Each demonstration has four rows and a summary, in this order (the readouts' keys r1…r4, bilan).
  */
 
 /** @type {Record<string, (s: number, core: Core) => Demo>} */
@@ -73,6 +73,7 @@ const RUN = {
       titles: ['slerp', 'l’arc le plus court, vitesse constante', 'Euler interpolés', 'angle par angle'],
       rows: [
         ['t', 't = s/100', fr(t, 2, { fixed: true })],
+        ['total', 'rotation totale, de l’orientation de référence à (120°\u00a0; 60°\u00a0; 150°)', deg1(core.degrees(whole))],
         ['slerp', 'slerp\u00a0: rotation faite depuis le départ', `${deg1(core.degrees(turnedS))}, ${share(turnedS)}`],
         ['euler', 'Euler interpolés\u00a0: rotation faite', `${deg1(core.degrees(turnedE))}, ${share(turnedE)}`],
         ['bilan', 'Ce que montre la démonstration', `slerp a fait la fraction t du trajet de ${deg1(core.degrees(whole))}, à vitesse constante\u00a0; les angles d’Euler interpolés ne suivent ni la même vitesse ni le même chemin`],
@@ -113,7 +114,7 @@ const RUN = {
       rows: [
         ['ab', 'a\u00a0: 90° autour de y\u00a0; b\u00a0: autour de x', deg1(tb)],
         ['q', '«\u00a0a puis b\u00a0»\u00a0: le produit b·a', quat4(ba)],
-        ['M', '«\u00a0a puis b\u00a0»\u00a0: Ma·Mb, lignes', Array.from(M, num4)],
+        ['M', '«\u00a0a puis b\u00a0»\u00a0: Ma·Mb, ligne par ligne', Array.from({ length: 3 }, (_, i) => tuple4(M.subarray(3 * i, 3 * i + 3))).join(' ')],
         ['agree', 'écart maximal entre la matrice de b·a et Ma·Mb', fr(gap(core.quaternionToMatrix(ba), M), 4, { fixed: true })],
         ['bilan', 'Ce que montre la démonstration', 'même orientation\u00a0; le quaternion la compose avec 16 multiplications au lieu de 27, et stocke le résultat en 4 nombres au lieu de 9'],
       ],
@@ -134,6 +135,7 @@ const RUN = {
       rows: [
         ['norme', 'norme du quaternion dérivé, puis réparé', `${num4(core.quatNorm(bad))} → ${num4(core.quatNorm(fixed))}`],
         ['angle', 'rotation entre q réparé et q d’origine', `${fr(core.degrees(core.quatAngle(fixed, q)), 2, { fixed: true })}°`],
+        ['cout', 'ce que coûte la réparation du quaternion', '4 carrés, 3 additions, une racine carrée, 4 divisions'],
         ['matrice', 'écart à l’orthonormalité de la matrice dérivée, puis réparée', `${num4(core.matrixOrthonormalityError(badM))} → ${num4(core.matrixOrthonormalityError(core.orthonormalize(badM)))}`],
         ['bilan', 'Ce que montre la démonstration', 'un quaternion dérivé se répare par une division par sa norme, sans changer la rotation\u00a0; une matrice demande une réorthonormalisation, qui choisit quel axe garder'],
       ],
@@ -151,7 +153,8 @@ const RUN = {
       rows: [
         ['euler', 'angles d’Euler\u00a0: 3 nombres', degrees3(e)],
         ['q', 'quaternion\u00a0: 4 nombres, une contrainte ‖q‖ = 1', quat4(q)],
-        ['M', 'matrice\u00a0: 9 nombres, six contraintes MᵀM = I', Array.from(M, num4)],
+        ['M', 'matrice\u00a0: 9 nombres, six contraintes MᵀM = I', Array.from(M, num4).join('\u00a0; ')],
+        ['octets', 'en nombres flottants de 4 octets', '12 octets, 16 octets, 36 octets'],
         ['bilan', 'Ce que montre la démonstration', 'la même orientation en 4 nombres au lieu de 9\u00a0: un tiers de plus que les angles d’Euler, moins de la moitié d’une matrice'],
       ],
     };
@@ -168,6 +171,7 @@ const RUN = {
       rows: [
         ['euler', 'angles d’Euler\u00a0: le cap se lit', degrees3([h, 0, 0])],
         ['q', 'quaternion du même cap', quat4(q)],
+        ['quelconque', '(30°\u00a0; 45°\u00a0; 60°) en quaternion', quat4(euler(core, [30, 45, 60]))],
         ['axe', 'ce qu’il faut calculer pour le lire\u00a0: axe et angle', `${tuple4(aa.subarray(0, 3))}, ${deg1(core.degrees(aa[3]))}`],
         ['bilan', 'Ce que montre la démonstration', 'le cap est un nombre dans le triplet\u00a0; dans q il est caché dans un cosinus et un sinus de sa moitié'],
       ],
@@ -206,7 +210,6 @@ const RUN = {
       titles: ['q p q⁻¹', 'la norme s’annule', 'q p q*', 'l’objet grandit de ‖q‖²'],
       rows: [
         ['norme', 'norme de q (non unitaire)', num4(n)],
-        ['inverse', 'nez par q p q⁻¹', tuple4(inverse)],
         ['star', 'nez par q p q* (q* pris pour q⁻¹)', tuple4(star.subarray(1))],
         ['longueurs', 'longueur du nez\u00a0: avant, par q p q⁻¹, par q p q*', `${length(v)}\u00a0; ${length(inverse)}\u00a0; ${length(star.subarray(1))}`],
         ['facteur', 'le facteur ‖q‖²', num4(core.quatDot(bad, bad))],
@@ -267,11 +270,14 @@ const model = {
   },
 
   readouts(state, core) {
-    return runDemo(state, core).rows.map(([key, label, value]) =>
-      typeof value === 'string'
-        ? { key, label, kind: /** @type {const} */ ('value'), text: value }
-        : { key, label, kind: /** @type {const} */ ('matrix'), cells: value, caption: 'Matrice objet vers monde, lignes = axes de l’objet' },
-    );
+    // a fixed shape for every demonstration (the page updates its readouts by key): four rows, then the summary
+    const rows = runDemo(state, core).rows;
+    return rows.map(([, label, text], i) => ({
+      key: i === rows.length - 1 ? 'bilan' : `r${i + 1}`,
+      label,
+      kind: /** @type {const} */ ('value'),
+      text,
+    }));
   },
 
   describe(state, core) {

@@ -350,6 +350,18 @@ export const KEYBOARD: Record<string, Interaction> = {
       };
     },
   },
+  // lesson 16 (avantages-comparaison): the slider s of the interpolation demonstration
+  'quaternion-avantages': {
+    field: 's',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const I = new Float64Array([1, 0, 0, 0]);
+      const q1 = core.eulerToQuaternion(rad(120), rad(60), rad(150));
+      const turned = core.quatAngle(I, core.slerp(I, q1, v.s / 100));
+      const share = fr((100 * turned) / core.quatAngle(I, q1), 1, { fixed: true });
+      return { r1: fr(v.s / 100, 2, { fixed: true }), r3: `${fr(core.degrees(turned), 1, { fixed: true })}°, ${share}\u00a0% du trajet` };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

@@ -1,0 +1,164 @@
+// Lesson 16 of chapter 2 (avantages-comparaison) and its widgets, on one page of the built site:
+// each view draws in WebGL; buttons, keys and typed French values give the core's numbers,
+// computed here through the bindings and formatted with web/format.mjs; the URL hash restores a
+// state; no axe violation in the light and dark themes.
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { BrowserContext, Page } from 'playwright-core';
+import { fr, frQuat, frTuple } from '../../web/format.mjs';
+import { core } from '../helpers/core';
+import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+
+const URL_ = '/chapitre-2/avantages-comparaison/';
+
+let site: Site;
+let context: BrowserContext;
+let page: Page;
+let w: Watch;
+
+beforeAll(async () => {
+  site = await openSite();
+  ({ context, page, w } = await newPage(site));
+  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
+}, 120_000);
+afterAll(async () => {
+  await context?.close();
+  await site?.close();
+});
+
+const rad = (d: number) => core.radians(d);
+const deg1 = (r: number) => `${fr(core.degrees(r), 1, { fixed: true })}°`;
+const quat4 = (q: ArrayLike<number>) => frQuat(q, 4, { fixed: true });
+const tuple4 = (v: ArrayLike<number>) => frTuple(v, 4, { fixed: true });
+const num4 = (x: number) => fr(x, 4, { fixed: true });
+const euler = (h: number, p: number, b: number) => core.eulerToQuaternion(rad(h), rad(p), rad(b));
+const I = new Float64Array([1, 0, 0, 0]);
+
+const fig = (id: string) => page.locator(`figure[data-instance="${id}"]`);
+const readout = (id: string, key: string) => fig(id).locator(`[data-key="${key}"]`);
+const slider = (id: string, key: string) => fig(id).locator(`input[type="range"][data-field="${key}"]`);
+const entry = (id: string, key: string) => fig(id).locator(`input[type="text"][data-field="${key}"]`);
+
+/** Brings the figure on screen (sections far away are laid out only when near: repeated). */
+async function reach(id: string) {
+  for (let i = 0; i < 8; i++) {
+    const top = await fig(id).evaluate((e) => {
+      e.scrollIntoView({ block: 'start' });
+      return e.getBoundingClientRect().top;
+    });
+    await page.waitForTimeout(120);
+    const now = await fig(id).evaluate((e) => e.getBoundingClientRect().top);
+    if (Math.abs(now - top) < 2 && Math.abs(now) < 50) return;
+  }
+}
+
+/** Sets a widget's state through the URL hash, as a shared link does, until `key` shows `want`. */
+async function link(id: string, params: string, key: string, want: string) {
+  const go = () =>
+    page.evaluate((h) => {
+      location.hash = h;
+    }, `#${id}?${params}`);
+  await go();
+  await expect
+    .poll(async () => {
+      const now = await readout(id, key).textContent();
+      if (now !== want) await go();
+      return now;
+    })
+    .toBe(want);
+}
+
+async function expectReadouts(id: string, want: Record<string, string>) {
+  for (const [key, text] of Object.entries(want)) expect(await readout(id, key).textContent(), key).toBe(text);
+}
+
+async function expectDrawn(id: string) {
+  await reach(id);
+  await waitLive(page, id);
+  expect(await fig(id).locator('.widget-poster').isVisible(), 'the poster is hidden once live').toBe(false);
+  const { ink, colors } = await stagePixels(page, id);
+  expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
+  expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
+  expect(colors, 'distinct colours').toBeGreaterThan(12);
+}
+
+describe('quaternion-avantages', () => {
+  const id = 'quaternion-avantages';
+  /** The interpolation demo at s: slerp and the Euler angles interpolated, from the core. */
+  const interpolation = (s: number) => {
+    const q1 = euler(120, 60, 150);
+    const whole = core.quatAngle(I, q1);
+    const e = core.lerpEuler(new Float64Array(3), new Float64Array([rad(120), rad(60), rad(150)]), s / 100, false);
+    const turnedS = core.quatAngle(I, core.slerp(I, q1, s / 100));
+    const turnedE = core.quatAngle(I, core.eulerToQuaternion(e[0], e[1], e[2]));
+    const share = (a: number) => `${fr((100 * a) / whole, 1, { fixed: true })}\u00a0% du trajet`;
+    return { r1: fr(s / 100, 2, { fixed: true }), r2: deg1(whole), r3: `${deg1(turnedS)}, ${share(turnedS)}`, r4: `${deg1(turnedE)}, ${share(turnedE)}` };
+  };
+
+  it('its canvas shows a drawing, not a blank or black square', async () => {
+    await expectDrawn(id);
+  });
+
+  it('ArrowRight, PageUp, Home and End on s give the core’s slerp and Euler interpolation', async () => {
+    await link(id, 'demo=interpolation&s=50', 'r3', interpolation(50).r3);
+    await expectReadouts(id, interpolation(50));
+    const s = slider(id, 's');
+    await s.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => readout(id, 'r3').textContent()).toBe(interpolation(51).r3);
+    await expectReadouts(id, interpolation(51));
+    await page.keyboard.press('PageUp');
+    await expect.poll(async () => Number(await s.inputValue())).toBeGreaterThan(51);
+    await expectReadouts(id, interpolation(Number(await s.inputValue())));
+    await page.keyboard.press('Home');
+    await expect.poll(() => readout(id, 'r1').textContent()).toBe('0,00');
+    await expectReadouts(id, interpolation(0));
+    await page.keyboard.press('End');
+    await expect.poll(() => readout(id, 'r1').textContent()).toBe('1,00');
+    await expectReadouts(id, interpolation(100));
+    await expect.poll(() => new URL(page.url()).hash).toMatch(/s=100/);
+  });
+
+  it('the button « pas de blocage de cardan » shows q moving by 2° while the canonical heading jumps', async () => {
+    await fig(id).locator('button[data-action="cardan"]').click();
+    const pole = euler(0, 90, 0);
+    const q = core.quatMultiply(core.quatFromAxisAngle(new Float64Array([0, 0, 1]), rad(2)), pole);
+    const e = core.quaternionToEuler(q);
+    await expect.poll(() => readout(id, 'r2').textContent()).toBe(quat4(q));
+    await expectReadouts(id, {
+      r3: deg1(core.quatAngle(pole, q)),
+      r4: `(${Array.from(e, (x) => deg1(x)).join('\u00a0; ')})`,
+    });
+    expect(Math.abs(core.degrees(e[0])), 'the heading jumps to ±90°').toBeGreaterThan(80);
+  });
+
+  it('a typed French value « 25 » for s in « normaliser » gives the lengths of q p q⁻¹ and q p q*', async () => {
+    await fig(id).locator('button[data-action="unitaire"]').click();
+    await expect.poll(() => readout(id, 'r4').textContent()).toBe(num4(core.quatDot(core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)), core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)))));
+    const text = entry(id, 's');
+    await text.fill('25');
+    await text.press('Enter');
+    const q = core.quatMultiply(new Float64Array([1.05, 0, 0, 0]), euler(30, 0, 0));
+    const nose = new Float64Array([0, 0, 0, 1.65]);
+    const star = core.quatMultiply(core.quatMultiply(q, nose), core.quatConjugate(q));
+    await expect.poll(() => readout(id, 'r4').textContent()).toBe(num4(core.quatDot(q, q)));
+    await expectReadouts(id, { r1: num4(core.quatNorm(q)), r2: tuple4(star.subarray(1)) });
+  });
+
+  it('the hash restores a state: q and −q, the same matrix, a dot product of −1', async () => {
+    const q = euler(3.6 * 30 - 180, 45, 60);
+    await link(id, 'demo=double&s=30', 'r1', quat4(q));
+    await expectReadouts(id, { r2: quat4(core.quatNegate(q)), r3: num4(core.quatDot(q, core.quatNegate(q))) });
+    expect(await fig(id).locator('input[data-field="demo"][value="double"]').isChecked()).toBe(true);
+  });
+});
+
+describe('the page', () => {
+  it('has no console error, and no axe violation in the light and dark themes', async () => {
+    expect(w.errors).toEqual([]);
+    for (const scheme of ['light', 'dark'] as const) {
+      await page.emulateMedia({ colorScheme: scheme });
+      await page.waitForTimeout(150);
+      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
+    }
+  });
+});

@@ -37,6 +37,7 @@ import matriceVersEuler from './matrice-vers-euler.model.mjs';
 import quaternionDifference from './quaternion-difference.model.mjs';
 import quaternionProduitScalaire from './quaternion-produit-scalaire.model.mjs';
 import quaternionAvantages from './quaternion-avantages.model.mjs';
+import comparaison from './comparaison.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -75,6 +76,7 @@ export const REGISTRY = [
   { id: 'quaternion-difference', model: quaternionDifference, load: () => import('./quaternion-difference') },
   { id: 'quaternion-produit-scalaire', model: quaternionProduitScalaire, load: () => import('./quaternion-produit-scalaire') },
   { id: 'quaternion-avantages', model: quaternionAvantages, load: () => import('./quaternion-avantages') },
+  { id: 'comparaison', model: comparaison, load: () => import('./comparaison') },
 ];
 
 /** The entry of a widget id, or undefined. */

@@ -152,6 +152,81 @@ describe('quaternion-avantages', () => {
   });
 });
 
+describe('comparaison', () => {
+  const id = 'comparaison';
+  const NB = '\u00a0';
+  const degrees3 = (e: ArrayLike<number>) => `(${Array.from(e, (x) => `${fr(x, 1, { fixed: true })}°`).join(`${NB}; `)})`;
+  const a = (s: number) => [s * 3.6 - 180, 30, 20];
+  /** The concatenation row at s: Ma·Mb, the sum of the triples, b·a; from the core. */
+  const concat = (s: number) => {
+    const e = a(s);
+    const qa = euler(e[0], e[1], e[2]);
+    const qb = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
+    const ba = core.quatMultiply(qb, qa);
+    const eb = core.quaternionToEuler(qb);
+    const sum = e.map((x, i) => core.degrees(rad(x) + eb[i]));
+    const qsum = euler(sum[0], sum[1], sum[2]);
+    return {
+      a: degrees3(e),
+      quaternion: quat4(ba),
+      euler: `${degrees3(sum)}, à ${fr(core.degrees(core.quatAngle(qsum, ba)), 1, { fixed: true })}° de la bonne`,
+    };
+  };
+
+  it('its canvas shows a drawing, not a blank or black square', async () => {
+    await expectDrawn(id);
+  });
+
+  it('the table is real HTML with the chosen row marked aria-current', async () => {
+    await link(id, 'tache=concatener&s=60', 'quaternion', concat(60).quaternion);
+    const rows = fig(id).locator('table[data-key="tableau"] tbody tr');
+    expect(await rows.count()).toBe(8);
+    expect(await rows.nth(1).getAttribute('aria-current')).toBe('true');
+    expect(await fig(id).locator('table[data-key="tableau"] tr[aria-current]').count()).toBe(1);
+  });
+
+  it('ArrowRight, Home and End on s give the core’s b·a and the wrong sum of the triples', async () => {
+    await link(id, 'tache=concatener&s=60', 'quaternion', concat(60).quaternion);
+    await expectReadouts(id, concat(60));
+    const s = slider(id, 's');
+    await s.focus();
+    await page.keyboard.press('ArrowRight');
+    await expect.poll(() => readout(id, 'quaternion').textContent()).toBe(concat(61).quaternion);
+    await expectReadouts(id, concat(61));
+    await page.keyboard.press('Home');
+    await expect.poll(() => readout(id, 'quaternion').textContent()).toBe(concat(0).quaternion);
+    await expectReadouts(id, concat(0));
+    await page.keyboard.press('End');
+    await expect.poll(() => readout(id, 'quaternion').textContent()).toBe(concat(100).quaternion);
+    await expectReadouts(id, concat(100));
+  });
+
+  it('the keyboard moves along the rows: ArrowDown on « Concaténer » chooses « Inverser » (q*, Mᵀ)', async () => {
+    await link(id, 'tache=concatener&s=60', 'quaternion', concat(60).quaternion);
+    await fig(id).locator('input[data-field="tache"][value="concatener"]').focus();
+    await page.keyboard.press('ArrowDown');
+    const q = euler(...(a(60) as [number, number, number]));
+    await expect.poll(() => readout(id, 'quaternion').textContent()).toBe(quat4(core.quatConjugate(q)));
+    const back = core.quaternionToEuler(core.quatConjugate(q));
+    expect(await readout(id, 'euler').textContent()).toBe(degrees3(Array.from(back, (x) => core.degrees(x))));
+    expect(await fig(id).locator('table[data-key="tableau"] tbody tr').nth(2).getAttribute('aria-current')).toBe('true');
+  });
+
+  it('a typed French value « 12,0 » for s, then the hash: validity, a matrix that is not a rotation', async () => {
+    await link(id, 'tache=validite&s=60', 'a', degrees3(a(60)));
+    const text = entry(id, 's');
+    await text.fill('12,0');
+    await text.press('Enter');
+    await expect.poll(() => readout(id, 'a').textContent()).toBe(degrees3(a(12)));
+    const e = a(12);
+    const M = core.quaternionToMatrix(euler(e[0], e[1], e[2]));
+    const bad = Float64Array.from(M, (x, i) => (i === 0 ? x + 0.2 : x));
+    expect(await readout(id, 'matrice').textContent()).toBe(
+      `${num4(core.matrixOrthonormalityError(bad))}, déterminant ${num4(core.matrixDeterminant(bad))}${NB}: plus une rotation`,
+    );
+  });
+});
+
 describe('the page', () => {
   it('has no console error, and no axe violation in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);

@@ -61,10 +61,12 @@ export function panelsView<S>({ core, renderer, palette }: ViewContext, panels: 
 
   const frame = () => {
     const n = Math.max(1, shown.length);
-    stacked = size.w / size.h < 0.75 * n;
+    // side by side, except two panels on a stage taller than wide
+    stacked = n === 2 && size.w < size.h;
     part = stacked ? { w: size.w, h: size.h / n } : { w: size.w / n, h: size.h };
-    const distance = stacked ? 8.5 : part.w / part.h < 0.75 ? 12 : 9;
-    camera = courseCamera(core, -35, 22, distance, [0, 0.6, 0]);
+    // a sphere of radius 2,6 about the target (the plane and its axes) fits the narrower side
+    const distance = 2.6 / Math.tan((20 * Math.PI) / 180) / Math.min(1, part.w / part.h);
+    camera = courseCamera(core, -35, 22, distance, [0, 0.4, 0]);
     camera.aspect = part.w / part.h;
     camera.updateProjectionMatrix();
   };

@@ -91,7 +91,12 @@ describe('quaternion-avantages', () => {
     const turnedS = core.quatAngle(I, core.slerp(I, q1, s / 100));
     const turnedE = core.quatAngle(I, core.eulerToQuaternion(e[0], e[1], e[2]));
     const share = (a: number) => `${fr((100 * a) / whole, 1, { fixed: true })}\u00a0% du trajet`;
-    return { r1: fr(s / 100, 2, { fixed: true }), r2: deg1(whole), r3: `${deg1(turnedS)}, ${share(turnedS)}`, r4: `${deg1(turnedE)}, ${share(turnedE)}` };
+    return {
+      r1: fr(s / 100, 2, { fixed: true }),
+      r2: deg1(whole),
+      r3: `${deg1(turnedS)}, ${share(turnedS)}`,
+      r4: `${deg1(turnedE)}, ${share(turnedE)}`,
+    };
   };
 
   it('its canvas shows a drawing, not a blank or black square', async () => {
@@ -133,7 +138,16 @@ describe('quaternion-avantages', () => {
 
   it('a typed French value « 25 » for s in « normaliser » gives the lengths of q p q⁻¹ and q p q*', async () => {
     await fig(id).locator('button[data-action="unitaire"]').click();
-    await expect.poll(() => readout(id, 'r4').textContent()).toBe(num4(core.quatDot(core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)), core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)))));
+    await expect
+      .poll(() => readout(id, 'r4').textContent())
+      .toBe(
+        num4(
+          core.quatDot(
+            core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)),
+            core.quatMultiply(new Float64Array([1.08, 0, 0, 0]), euler(30, 0, 0)),
+          ),
+        ),
+      );
     const text = entry(id, 's');
     await text.fill('25');
     await text.press('Enter');

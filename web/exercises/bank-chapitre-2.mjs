@@ -1941,7 +1941,11 @@ export const quaternionNonNormalise = {
     const square = core.quatDot(q, q);
     const norm = core.quatNorm(q);
     const mistakes = [
-      { value: norm, reason: 'norme', message: 'C’est ‖q‖ : q p q* multiplie par q à gauche et par q* à droite, chacun de norme ‖q‖, donc par ‖q‖².' },
+      {
+        value: norm,
+        reason: 'norme',
+        message: 'C’est ‖q‖ : q p q* multiplie par q à gauche et par q* à droite, chacun de norme ‖q‖, donc par ‖q‖².',
+      },
       { value: 1, reason: 'sans-normaliser', message: 'Seul q p q⁻¹ garde les longueurs : q* n’est l’inverse de q que si ‖q‖ = 1.' },
     ];
     return {
@@ -1992,7 +1996,15 @@ export const inverseEnEuler = {
         'Passez par le quaternion : $\\mathbf{q}^{-1} = \\mathbf{q}^*$, puis revenez aux angles d’Euler.',
       ],
       solution: `$\\mathbf{q} = ${quat(q)}$, donc $\\mathbf{q}^* = ${quat(inverse)}$, dont les angles canoniques sont $${eulerTex(canon)}$. Le triplet opposé $${eulerTex([-e[0], -e[1], -e[2]], 0)}$ applique les trois rotations inverses dans le mauvais ordre.`,
-      mistakes: far ? [{ value: opposite, reason: 'triplet-oppose', message: 'Le triplet opposé garde l’ordre h, p, b : l’inverse demande l’ordre inverse, b, p, h.' }] : [],
+      mistakes: far
+        ? [
+            {
+              value: opposite,
+              reason: 'triplet-oppose',
+              message: 'Le triplet opposé garde l’ordre h, p, b : l’inverse demande l’ordre inverse, b, p, h.',
+            },
+          ]
+        : [],
       compare: eulerView(core),
       checks: {
         accepted: [eulerTxt(canon, 1)],

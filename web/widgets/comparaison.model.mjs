@@ -78,7 +78,10 @@ const RUN = {
       notes: ['Ma·Mb', 'somme des angles : faux', 'b·a'],
       cells: [
         ['matrice : a puis b = Ma·Mb', rows3(M)],
-        ['Euler : la somme des triplets, une autre orientation', `${tripleDeg(core, sum)}, à ${fr(core.degrees(core.quatAngle(qsum, ba)), 1, { fixed: true })}° de la bonne`],
+        [
+          'Euler : la somme des triplets, une autre orientation',
+          `${tripleDeg(core, sum)}, à ${fr(core.degrees(core.quatAngle(qsum, ba)), 1, { fixed: true })}° de la bonne`,
+        ],
         ['quaternion : a puis b = b·a', quat4(ba)],
       ],
       bilan: `b est un quart de tour autour de x du monde ; la matrice et le quaternion composent en un produit, les angles d’Euler ne s’additionnent pas : il faut passer par M ou q, qui donnent ${tripleDeg(core, core.quaternionToEuler(ba))}`,
@@ -97,7 +100,19 @@ const RUN = {
         [`Euler : (−b${NB}; −p${NB}; −h) dans l’ordre b, p, h, réécrit en h, p, b`, tripleDeg(core, back)],
         ['quaternion : q*', quat4(inv)],
       ],
-      bilan: `la même rotation inverse trois fois ; le triplet opposé ${degrees3(e.map((x) => -x))} dans l’ordre h, p, b en est une autre, à ${fr(core.degrees(core.quatAngle(euler(core, e.map((x) => -x)), inv)), 1, { fixed: true })}°`,
+      bilan: `la même rotation inverse trois fois ; le triplet opposé ${degrees3(e.map((x) => -x))} dans l’ordre h, p, b en est une autre, à ${fr(
+        core.degrees(
+          core.quatAngle(
+            euler(
+              core,
+              e.map((x) => -x),
+            ),
+            inv,
+          ),
+        ),
+        1,
+        { fixed: true },
+      )}°`,
     };
   },
   interpoler(e, core) {
@@ -111,9 +126,18 @@ const RUN = {
       q: [core.matrixToQuaternion(core.orthonormalize(mid)), core.eulerToQuaternion(eMid[0], eMid[1], eMid[2]), qs],
       notes: ['dessinée après Gram-Schmidt', 'angle par angle', 'slerp'],
       cells: [
-        ['matrice : moyenne des cellules, écart à l’orthonormalité', `${num4(core.matrixOrthonormalityError(mid))}, déterminant ${num4(core.matrixDeterminant(mid))} : pas une rotation`],
-        ['Euler : milieu angle par angle, écart au milieu de slerp', `${tripleDeg(core, eMid)}, à ${fr(core.degrees(core.quatAngle(core.eulerToQuaternion(eMid[0], eMid[1], eMid[2]), qs)), 1, { fixed: true })}°`],
-        ['quaternion : slerp à t = ½, rotation faite', `${quat4(qs)}, ${fr(core.degrees(core.quatAngle(I, qs)), 1, { fixed: true })}° sur ${fr(core.degrees(core.quatAngle(I, q)), 1, { fixed: true })}°`],
+        [
+          'matrice : moyenne des cellules, écart à l’orthonormalité',
+          `${num4(core.matrixOrthonormalityError(mid))}, déterminant ${num4(core.matrixDeterminant(mid))} : pas une rotation`,
+        ],
+        [
+          'Euler : milieu angle par angle, écart au milieu de slerp',
+          `${tripleDeg(core, eMid)}, à ${fr(core.degrees(core.quatAngle(core.eulerToQuaternion(eMid[0], eMid[1], eMid[2]), qs)), 1, { fixed: true })}°`,
+        ],
+        [
+          'quaternion : slerp à t = ½, rotation faite',
+          `${quat4(qs)}, ${fr(core.degrees(core.quatAngle(I, qs)), 1, { fixed: true })}° sur ${fr(core.degrees(core.quatAngle(I, q)), 1, { fixed: true })}°`,
+        ],
       ],
       bilan: 'le milieu entre l’orientation de référence et a : seul slerp donne une rotation à mi-chemin',
     };
@@ -153,7 +177,10 @@ const RUN = {
       notes: ['une seule', 'un alias', '−q'],
       cells: [
         ['matrice : une seule pour cette orientation', rows3(core.quaternionToMatrix(q))],
-        ['Euler : un alias (h + 180° ; 180° − p ; b + 180°), même matrice à', `${degrees3(alias)}, ${num4(Math.max(...Array.from(core.quaternionToMatrix(qa), (x, i) => Math.abs(x - core.quaternionToMatrix(q)[i]))))} près`],
+        [
+          'Euler : un alias (h + 180° ; 180° − p ; b + 180°), même matrice à',
+          `${degrees3(alias)}, ${num4(Math.max(...Array.from(core.quaternionToMatrix(qa), (x, i) => Math.abs(x - core.quaternionToMatrix(q)[i]))))} près`,
+        ],
         ['quaternion : q et −q', `${quat4(q)} et ${quat4(core.quatNegate(q))}`],
       ],
       bilan: 'une orientation, une matrice ; une infinité de triplets (la forme canonique en choisit un) ; exactement deux quaternions',
@@ -169,11 +196,18 @@ const RUN = {
       q: [core.matrixToQuaternion(core.orthonormalize(bad)), euler(core, any), big],
       notes: ['m11 + 0,2', 'tout triplet', '‖q‖ = 1,1'],
       cells: [
-        ['matrice : m11 augmenté de 0,2, écart à l’orthonormalité', `${num4(core.matrixOrthonormalityError(bad))}, déterminant ${num4(core.matrixDeterminant(bad))} : plus une rotation`],
-        ['Euler : un triplet quelconque, écart de sa matrice', `${degrees3(any)}, ${num4(core.matrixOrthonormalityError(core.eulerToMatrix(core.radians(any[0]), core.radians(any[1]), core.radians(any[2]))))} : une rotation`],
+        [
+          'matrice : m11 augmenté de 0,2, écart à l’orthonormalité',
+          `${num4(core.matrixOrthonormalityError(bad))}, déterminant ${num4(core.matrixDeterminant(bad))} : plus une rotation`,
+        ],
+        [
+          'Euler : un triplet quelconque, écart de sa matrice',
+          `${degrees3(any)}, ${num4(core.matrixOrthonormalityError(core.eulerToMatrix(core.radians(any[0]), core.radians(any[1]), core.radians(any[2]))))} : une rotation`,
+        ],
         ['quaternion : 1,1 q, norme', `${num4(core.quatNorm(big))} : à diviser par sa norme`],
       ],
-      bilan: 'neuf nombres quelconques ne font presque jamais une rotation, quatre doivent être normalisés, trois sont toujours une orientation',
+      bilan:
+        'neuf nombres quelconques ne font presque jamais une rotation, quatre doivent être normalisés, trois sont toujours une orientation',
     };
   },
 };
@@ -184,7 +218,11 @@ export function runTask(/** @type {S} */ state, /** @type {Core} */ core) {
 }
 
 /** The index of the state's row in the table. */
-const rowOf = (/** @type {S} */ s) => Math.max(0, TASKS.findIndex((t) => t[0] === s.tache));
+const rowOf = (/** @type {S} */ s) =>
+  Math.max(
+    0,
+    TASKS.findIndex((t) => t[0] === s.tache),
+  );
 
 /** @type {import('./types').Model<S, { matrice: Float64Array, euler: Float64Array, quaternion: Float64Array }>} */
 const model = {
@@ -199,7 +237,15 @@ const model = {
       labels: Object.fromEntries(TASKS.map((t) => [t[0], t[1]])),
       default: 'tourner',
     },
-    s: { kind: 'range', label: 's, le cap h de l’orientation a = (h ; 30° ; 20°), de 0 à 100', min: 0, max: 100, step: 1, default: 60, integer: true },
+    s: {
+      kind: 'range',
+      label: 's, le cap h de l’orientation a = (h ; 30° ; 20°), de 0 à 100',
+      min: 0,
+      max: 100,
+      step: 1,
+      default: 60,
+      integer: true,
+    },
   },
 
   compute(state, core) {
@@ -220,7 +266,12 @@ const model = {
         active: rowOf(state),
       },
       { key: 'a', label: 'a = (h ; 30° ; 20°)'.replace(/ ;/g, `${NB};`), kind: 'value', text: degrees3(tripleOf(state)) },
-      ...['matrice', 'euler', 'quaternion'].map((key, i) => ({ key, label: run.cells[i][0], kind: /** @type {const} */ ('value'), text: run.cells[i][1] })),
+      ...['matrice', 'euler', 'quaternion'].map((key, i) => ({
+        key,
+        label: run.cells[i][0],
+        kind: /** @type {const} */ ('value'),
+        text: run.cells[i][1],
+      })),
       { key: 'bilan', label: 'Ce que montre la ligne', kind: 'value', text: run.bilan },
     ];
     return list.map((r) => ({ ...r, label: r.label.replace(/ ([:;])/g, `${NB}$1`), text: r.text?.replace(/ ([:;])/g, `${NB}$1`) }));
@@ -229,7 +280,9 @@ const model = {
   describe(state, core) {
     const run = runTask(state, core);
     const task = TASKS[rowOf(state)][1];
-    return `Tâche « ${task} » : trois avions côte à côte, tournés par la matrice (${run.notes[0]}), par les angles d’Euler (${run.notes[1]}) et par le quaternion (${run.notes[2]}). ${run.bilan}.`.replace(/ ([:;])/g, `${NB}$1`).replace(/« | »/g, (m) => (m === '« ' ? `«${NB}` : `${NB}»`));
+    return `Tâche « ${task} » : trois avions côte à côte, tournés par la matrice (${run.notes[0]}), par les angles d’Euler (${run.notes[1]}) et par le quaternion (${run.notes[2]}). ${run.bilan}.`
+      .replace(/ ([:;])/g, `${NB}$1`)
+      .replace(/« | »/g, (m) => (m === '« ' ? `«${NB}` : `${NB}»`));
   },
 
   poster(state, core) {

@@ -52,7 +52,13 @@ export function panelsView<S>({ core, renderer, palette }: ViewContext, panels: 
     }
     if (list.length > 0) {
       // the frame's hand and its up axis, once, under the last panel's titles
-      titleLines(layers[layers.length - 1], narrow ? ['', 'main gauche, y en haut'] : ['', '', 'main gauche, y vers le haut'], p.text, camera, part.h);
+      titleLines(
+        layers[layers.length - 1],
+        narrow ? ['', 'main gauche, y en haut'] : ['', '', 'main gauche, y vers le haut'],
+        p.text,
+        camera,
+        part.h,
+      );
     }
     renderer.setClearColor(p.bg);
   };

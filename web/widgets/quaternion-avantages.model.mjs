@@ -76,7 +76,11 @@ const RUN = {
         ['total', 'rotation totale, de l’orientation de référence à (120°\u00a0; 60°\u00a0; 150°)', deg1(core.degrees(whole))],
         ['slerp', 'slerp\u00a0: rotation faite depuis le départ', `${deg1(core.degrees(turnedS))}, ${share(turnedS)}`],
         ['euler', 'Euler interpolés\u00a0: rotation faite', `${deg1(core.degrees(turnedE))}, ${share(turnedE)}`],
-        ['bilan', 'Ce que montre la démonstration', `slerp a fait la fraction t du trajet de ${deg1(core.degrees(whole))}, à vitesse constante\u00a0; les angles d’Euler interpolés ne suivent ni la même vitesse ni le même chemin`],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          `slerp a fait la fraction t du trajet de ${deg1(core.degrees(whole))}, à vitesse constante\u00a0; les angles d’Euler interpolés ne suivent ni la même vitesse ni le même chemin`,
+        ],
       ],
     };
   },
@@ -96,7 +100,13 @@ const RUN = {
         ['q', 'q\u00a0: ses quatre nombres', quat4(q)],
         ['moved', 'écart de q au départ (angle de rotation)', deg1(core.degrees(core.quatAngle(pole, q)))],
         ['e', 'angles d’Euler canoniques (h\u00a0; p\u00a0; b)', tripleDeg(core, e)],
-        ['bilan', 'Ce que montre la démonstration', eps === 0 ? 'au pôle, h et b tournent autour du même axe\u00a0: réglez s pour quitter le pôle' : 'un petit pas de q fait sauter le cap et le roulis de 0° à ±90°\u00a0: le quaternion ne connaît pas de pôle'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          eps === 0
+            ? 'au pôle, h et b tournent autour du même axe\u00a0: réglez s pour quitter le pôle'
+            : 'un petit pas de q fait sauter le cap et le roulis de 0° à ±90°\u00a0: le quaternion ne connaît pas de pôle',
+        ],
       ],
     };
   },
@@ -114,9 +124,17 @@ const RUN = {
       rows: [
         ['ab', 'a\u00a0: 90° autour de y\u00a0; b\u00a0: autour de x', deg1(tb)],
         ['q', '«\u00a0a puis b\u00a0»\u00a0: le produit b·a', quat4(ba)],
-        ['M', '«\u00a0a puis b\u00a0»\u00a0: Ma·Mb, ligne par ligne', Array.from({ length: 3 }, (_, i) => tuple4(M.subarray(3 * i, 3 * i + 3))).join(' ')],
+        [
+          'M',
+          '«\u00a0a puis b\u00a0»\u00a0: Ma·Mb, ligne par ligne',
+          Array.from({ length: 3 }, (_, i) => tuple4(M.subarray(3 * i, 3 * i + 3))).join(' '),
+        ],
         ['agree', 'écart maximal entre la matrice de b·a et Ma·Mb', fr(gap(core.quaternionToMatrix(ba), M), 4, { fixed: true })],
-        ['bilan', 'Ce que montre la démonstration', 'même orientation\u00a0; le quaternion la compose avec 16 multiplications au lieu de 27, et stocke le résultat en 4 nombres au lieu de 9'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'même orientation\u00a0; le quaternion la compose avec 16 multiplications au lieu de 27, et stocke le résultat en 4 nombres au lieu de 9',
+        ],
       ],
     };
   },
@@ -136,8 +154,16 @@ const RUN = {
         ['norme', 'norme du quaternion dérivé, puis réparé', `${num4(core.quatNorm(bad))} → ${num4(core.quatNorm(fixed))}`],
         ['angle', 'rotation entre q réparé et q d’origine', `${fr(core.degrees(core.quatAngle(fixed, q)), 2, { fixed: true })}°`],
         ['cout', 'ce que coûte la réparation du quaternion', '4 carrés, 3 additions, une racine carrée, 4 divisions'],
-        ['matrice', 'écart à l’orthonormalité de la matrice dérivée, puis réparée', `${num4(core.matrixOrthonormalityError(badM))} → ${num4(core.matrixOrthonormalityError(core.orthonormalize(badM)))}`],
-        ['bilan', 'Ce que montre la démonstration', 'un quaternion dérivé se répare par une division par sa norme, sans changer la rotation\u00a0; une matrice demande une réorthonormalisation, qui choisit quel axe garder'],
+        [
+          'matrice',
+          'écart à l’orthonormalité de la matrice dérivée, puis réparée',
+          `${num4(core.matrixOrthonormalityError(badM))} → ${num4(core.matrixOrthonormalityError(core.orthonormalize(badM)))}`,
+        ],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'un quaternion dérivé se répare par une division par sa norme, sans changer la rotation\u00a0; une matrice demande une réorthonormalisation, qui choisit quel axe garder',
+        ],
       ],
     };
   },
@@ -155,7 +181,11 @@ const RUN = {
         ['q', 'quaternion\u00a0: 4 nombres, une contrainte ‖q‖ = 1', quat4(q)],
         ['M', 'matrice\u00a0: 9 nombres, six contraintes MᵀM = I', Array.from(M, num4).join('\u00a0; ')],
         ['octets', 'en nombres flottants de 4 octets', '12 octets, 16 octets, 36 octets'],
-        ['bilan', 'Ce que montre la démonstration', 'la même orientation en 4 nombres au lieu de 9\u00a0: un tiers de plus que les angles d’Euler, moins de la moitié d’une matrice'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'la même orientation en 4 nombres au lieu de 9\u00a0: un tiers de plus que les angles d’Euler, moins de la moitié d’une matrice',
+        ],
       ],
     };
   },
@@ -173,7 +203,11 @@ const RUN = {
         ['q', 'quaternion du même cap', quat4(q)],
         ['quelconque', '(30°\u00a0; 45°\u00a0; 60°) en quaternion', quat4(euler(core, [30, 45, 60]))],
         ['axe', 'ce qu’il faut calculer pour le lire\u00a0: axe et angle', `${tuple4(aa.subarray(0, 3))}, ${deg1(core.degrees(aa[3]))}`],
-        ['bilan', 'Ce que montre la démonstration', 'le cap est un nombre dans le triplet\u00a0; dans q il est caché dans un cosinus et un sinus de sa moitié'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'le cap est un nombre dans le triplet\u00a0; dans q il est caché dans un cosinus et un sinus de sa moitié',
+        ],
       ],
     };
   },
@@ -189,8 +223,16 @@ const RUN = {
         ['q', 'q', quat4(q)],
         ['moins', '−q', quat4(minus)],
         ['dot', 'produit scalaire q·(−q)', num4(core.quatDot(q, minus))],
-        ['matrices', 'écart maximal entre leurs matrices', fr(gap(core.quaternionToMatrix(q), core.quaternionToMatrix(minus)), 4, { fixed: true })],
-        ['bilan', 'Ce que montre la démonstration', 'deux quaternions opposés pour une seule orientation\u00a0: comparer deux orientations demande de comparer au signe près'],
+        [
+          'matrices',
+          'écart maximal entre leurs matrices',
+          fr(gap(core.quaternionToMatrix(q), core.quaternionToMatrix(minus)), 4, { fixed: true }),
+        ],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'deux quaternions opposés pour une seule orientation\u00a0: comparer deux orientations demande de comparer au signe près',
+        ],
       ],
     };
   },
@@ -211,9 +253,19 @@ const RUN = {
       rows: [
         ['norme', 'norme de q (non unitaire)', num4(n)],
         ['star', 'nez par q p q* (q* pris pour q⁻¹)', tuple4(star.subarray(1))],
-        ['longueurs', 'longueur du nez\u00a0: avant, par q p q⁻¹, par q p q*', `${length(v)}\u00a0; ${length(inverse)}\u00a0; ${length(star.subarray(1))}`],
+        [
+          'longueurs',
+          'longueur du nez\u00a0: avant, par q p q⁻¹, par q p q*',
+          `${length(v)}\u00a0; ${length(inverse)}\u00a0; ${length(star.subarray(1))}`,
+        ],
         ['facteur', 'le facteur ‖q‖²', num4(core.quatDot(bad, bad))],
-        ['bilan', 'Ce que montre la démonstration', n === 1 ? 'q est unitaire\u00a0: q* = q⁻¹\u00a0; réglez s pour le faire dériver' : 'une formule écrite pour un quaternion unitaire (q* au lieu de q⁻¹) déforme l’objet\u00a0: il faut normaliser avant'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          n === 1
+            ? 'q est unitaire\u00a0: q* = q⁻¹\u00a0; réglez s pour le faire dériver'
+            : 'une formule écrite pour un quaternion unitaire (q* au lieu de q⁻¹) déforme l’objet\u00a0: il faut normaliser avant',
+        ],
       ],
     };
   },
@@ -233,7 +285,11 @@ const RUN = {
         ['byQ', 'nez par q p q⁻¹', tuple4(byQ)],
         ['byM', 'nez par v·M', tuple4(byM)],
         ['agree', 'les deux résultats', agree(byQ, byM, 1e-12) ? 'égaux à 10⁻¹² près' : `écart ${fr(gap(byQ, byM), 4)}`],
-        ['bilan', 'Ce que montre la démonstration', 'même point\u00a0; pour tourner beaucoup de points, on convertit q en matrice une fois, puis 9 multiplications par point'],
+        [
+          'bilan',
+          'Ce que montre la démonstration',
+          'même point\u00a0; pour tourner beaucoup de points, on convertit q en matrice une fois, puis 9 multiplications par point',
+        ],
       ],
     };
   },

@@ -227,7 +227,7 @@ const rowOf = (/** @type {S} */ s) =>
 /** @type {import('./types').Model<S, { matrice: Float64Array, euler: Float64Array, quaternion: Float64Array }>} */
 const model = {
   id: 'comparaison',
-  title: 'Matrices, angles d’Euler, quaternions : chaque tâche sur les trois',
+  title: 'Matrices, angles d’Euler, quaternions\u00a0: chaque tâche sur les trois',
   layout: 'wide',
   fields: {
     tache: {
@@ -239,7 +239,7 @@ const model = {
     },
     s: {
       kind: 'range',
-      label: 's, le cap h de l’orientation a = (h ; 30° ; 20°), de 0 à 100',
+      label: 's, le cap h de l’orientation a = (h\u00a0; 30°\u00a0; 20°), de 0 à 100',
       min: 0,
       max: 100,
       step: 1,

@@ -33,4 +33,6 @@ export const MISTAKES = Object.freeze({
   'trace-seule': 'composante tirée de la trace sans chercher le plus grand carré',
   'sans-miroir': 'repère main droite de three.js oublié (le z du cours non retourné)',
   'ordre-composantes': 'ordre [w (x y z)] du cours confondu avec (x, y, z, w)',
+  'sans-normaliser': 'quaternion non unitaire pris pour une rotation',
+  'triplet-oppose': 'angles opposés sans inverser l’ordre des rotations',
 });

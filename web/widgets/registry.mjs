@@ -41,6 +41,8 @@ import matriceVersQuaternion from './matrice-vers-quaternion.model.mjs';
 import eulerVersQuaternion from './euler-vers-quaternion.model.mjs';
 import quaternionVersEuler from './quaternion-vers-euler.model.mjs';
 import convertisseur from './convertisseur.model.mjs';
+import quaternionAvantages from './quaternion-avantages.model.mjs';
+import comparaison from './comparaison.model.mjs';
 
 /** @type {import('./types').Entry[]} */
 export const REGISTRY = [
@@ -83,6 +85,8 @@ export const REGISTRY = [
   { id: 'euler-vers-quaternion', model: eulerVersQuaternion, load: () => import('./euler-vers-quaternion') },
   { id: 'quaternion-vers-euler', model: quaternionVersEuler, load: () => import('./quaternion-vers-euler') },
   { id: 'convertisseur', model: convertisseur, load: () => import('./convertisseur') },
+  { id: 'quaternion-avantages', model: quaternionAvantages, load: () => import('./quaternion-avantages') },
+  { id: 'comparaison', model: comparaison, load: () => import('./comparaison') },
 ];
 
 /** The entry of a widget id, or undefined. */

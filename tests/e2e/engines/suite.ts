@@ -399,6 +399,27 @@ export const KEYBOARD: Record<string, Interaction> = {
       return { q: frQuat(q, 4, { fixed: true }) };
     },
   },
+  // lesson 16 (avantages-comparaison): the slider s of the interpolation demonstration
+  'quaternion-avantages': {
+    field: 's',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const I = new Float64Array([1, 0, 0, 0]);
+      const q1 = core.eulerToQuaternion(rad(120), rad(60), rad(150));
+      const turned = core.quatAngle(I, core.slerp(I, q1, v.s / 100));
+      const share = fr((100 * turned) / core.quatAngle(I, q1), 1, { fixed: true });
+      return { r1: fr(v.s / 100, 2, { fixed: true }), r3: `${fr(core.degrees(turned), 1, { fixed: true })}°, ${share}\u00a0% du trajet` };
+    },
+  },
+  // comparaison: the row « Tourner des points » (the default), the slider s (the heading of a)
+  comparaison: {
+    field: 's',
+    key: 'ArrowRight',
+    expected: (v) => {
+      const q = core.eulerToQuaternion(rad(v.s * 3.6 - 180), rad(30), rad(20));
+      return { quaternion: frTuple(core.quatRotateVector(q, new Float64Array([0, 0, 1.65])), 4, { fixed: true }) };
+    },
+  },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
   'unites-angles': {
     field: 'r',

@@ -85,7 +85,7 @@ export const PARTS = [
     from: 9,
     to: 12,
     title: 'Les quaternions',
-    goal: 'quatre nombres pour une rotation : produit, inverse, différence, puissance',
+    goal: 'quatre nombres pour une rotation, leur produit, leur inverse, leur différence et leurs puissances',
   },
   { chapter: 2, from: 13, to: 15, title: 'Interpoler des orientations', goal: 'slerp et nlerp, de deux orientations à une animation' },
   { chapter: 2, from: 16, to: 99, title: 'Comparer et convertir', goal: 'choisir une représentation et passer de l’une à l’autre' },

@@ -23,7 +23,7 @@ export const TASKS = /** @type {const} */ ([
   ['lire', 'Lire par un humain', 'difficile', 'immédiat', 'très difficile'],
   ['stocker', 'Stocker', '9 nombres', '3 nombres', '4 nombres'],
   ['unicite', 'Unicité', 'oui', 'non, des alias', 'deux, q et −q'],
-  ['validite', 'Validité', 'peut être invalide', 'toujours valide', 'peut être invalide'],
+  ['validite', 'Validité', 'invalide hors des 6 contraintes', 'toujours valide', 'invalide si ‖q‖ ≠ 1'],
 ]);
 
 /** The second orientation of the concatenation: a quarter turn about the world's x axis. */

@@ -122,8 +122,8 @@ const deg2 = (/** @type {number} */ x) => frDeg(x, 2);
 /** The conversion each representation comes from, and the lesson that explains it. */
 const named = (/** @type {string} */ t) => `leçon «${NBSP}${t}${NBSP}»`;
 const CONVERSIONS = [
-  ['Matrice M', 'quaternionToMatrix(q)', 'matrixToQuaternion(M), la plus grande composante', named('Quaternion et matrice')],
-  ['Angles du cours', 'quaternionToEuler(q)', 'eulerToQuaternion(h, p, b) = h·p·b', named('Angles d’Euler et quaternion')],
+  ['Matrice M', 'quaternionToMatrix(q)', 'matrixToQuaternion(M), la plus grande composante', named('Du quaternion à la matrice')],
+  ['Angles du cours', 'quaternionToEuler(q)', 'eulerToQuaternion(h, p, b) = h·p·b', named('Des angles d’Euler au quaternion')],
   [
     'Autres conventions',
     'matrixToEulerOrder(M, ordre, repère)',

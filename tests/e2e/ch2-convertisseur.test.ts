@@ -139,7 +139,7 @@ describe('convertisseur', () => {
     await paste.press('Enter');
     const quarter = kept(core.matrixToQuaternion(core.orthonormalize(new Float64Array([0, 0, 1, 0, 1, 0, -1, 0, 0]))));
     await expect.poll(shown).toEqual(expected(quarter));
-    expect(await text('collage')).toContain('matrice lue et appliquée');
+    expect(await text('collage')).toContain('Matrice lue et appliquée');
   });
 
   it('choosing three.js (keyboard) rewrites the three angles in its convention; the orientation stays', async () => {

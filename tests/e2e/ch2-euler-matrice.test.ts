@@ -188,6 +188,15 @@ describe('matrice-vers-euler', () => {
     expect(await text(ME, 'angles')).toBe(triple([core.radians(50), core.radians(-90), 0]));
     expect(await activeRow(ME, 'formules')).toBe(0);
   });
+
+  it('refuses a link whose matrix is not a rotation, in French, and shows the lesson’s state (not « cannot be drawn »)', async () => {
+    await hash(`#${ME}?M=1,0,0,0,1,0,0,0,0`);
+    const status = fig(ME).locator('.widget-status');
+    await expect.poll(() => status.textContent()).toContain('Le lien ne décrit pas un état valide');
+    expect(await status.textContent()).toContain('n’est pas une rotation');
+    expect(await status.textContent()).not.toContain('ne peut pas être dessiné');
+    await expect.poll(meShown).toEqual({ ...meExpected(START), pole: false });
+  });
 });
 
 describe('the page', () => {

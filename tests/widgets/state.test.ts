@@ -1,7 +1,8 @@
 // The URL hash, read and written in one place (state.mjs): the historical one-widget form,
 // the multi form with a slide number, plain anchors, bad input; states validated field by field.
 import { describe, expect, it } from 'vitest';
-import { decodeHash, encodeHash, parseState, serialize } from '../../web/widgets/state.mjs';
+import { checkState, decodeHash, encodeHash, parseState, serialize } from '../../web/widgets/state.mjs';
+import { core } from '../helpers/core';
 import { MODELS } from '../../web/widgets/models.mjs';
 
 const slerp = MODELS.slerp.fields;
@@ -133,5 +134,17 @@ describe('parseState', () => {
 
   it('reads French decimals and the true minus sign', () => {
     expect(parseState(slerp, { t: '0,25', h0: '−30' }).state).toMatchObject({ t: 0.25, h0: -30 });
+  });
+});
+
+describe('checkState', () => {
+  it('names the typed numbers a link gives that their fields refuse, without the typed entry’s « la figure garde »', () => {
+    const fields = MODELS['matrice-vers-euler'].fields;
+    const ok = { ...Object.fromEntries(Object.entries(fields).map(([k, f]) => [k, f.default])) };
+    expect(checkState(fields, ok, core)).toEqual([]);
+    const errors = checkState(fields, { ...ok, M: [1, 0, 0, 0, 1, 0, 0, 0, 0] }, core);
+    expect(errors).toHaveLength(1);
+    expect(errors[0]).toMatch(/^«\u00a0M\u00a0»\u00a0: Cette matrice n’est pas une rotation/);
+    expect(errors[0]).not.toContain('garde');
   });
 });

@@ -239,7 +239,7 @@ const model = {
     },
     s: {
       kind: 'range',
-      label: 's, le cap h de l’orientation a = (h\u00a0; 30°\u00a0; 20°), de 0 à 100',
+      label: 's, de 0 à 100\u00a0: le cap h = 3,6 s − 180° de l’orientation a = (h\u00a0; 30°\u00a0; 20°)',
       min: 0,
       max: 100,
       step: 1,
@@ -294,7 +294,7 @@ const model = {
       body += text([20 + 150 * i, 24], name);
     });
     body += text([10, 270], 'Repère main gauche, y vers le haut');
-    return svgDocument(450, 280, `Tâche ${TASKS[rowOf(state)][1]} : matrice, Euler et quaternion côte à côte`, body);
+    return svgDocument(450, 280, `Tâche ${TASKS[rowOf(state)][1]}\u00a0: matrice, Euler et quaternion côte à côte`, body);
   },
 };
 

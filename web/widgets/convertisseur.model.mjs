@@ -64,6 +64,22 @@ export function fieldsOf(core, q, conv) {
 }
 
 /**
+ * What the readout says of a pasted text that was read: applied when the orientation is the
+ * pasted one (up to the sign of q), else read but not applied (a link's q comes first).
+ * @param {{ q: Float64Array, what: string }} pasted
+ * @param {Record<string, any>} state
+ * @param {Core} core
+ */
+function pastedText(pasted, state, core) {
+  const name = pasted.what === 'matrice' ? 'Matrice lue' : 'Quaternion lu';
+  const applied = core.quatAngle(pasted.q, core.quatNormalize(new Float64Array(state.q))) < 1e-6;
+  const done = pasted.what === 'matrice' ? 'appliquée' : 'appliqué';
+  return applied
+    ? `${name} et ${done}${NBSP}: les autres représentations suivent.`
+    : `${name}, mais non ${done}${NBSP}: l’orientation est celle du quaternion q du lien.`;
+}
+
+/**
  * A pasted text read by the core: a matrix (rows separated by « | », entries by « ; » or
  * spaces) when it has a « | », else a quaternion; the unit q it gives, or the French reason.
  * @param {Core} core
@@ -271,7 +287,7 @@ const model = {
             ? 'rien de collé'
             : 'error' in pasted
               ? pasted.error
-              : `${pasted.what} lue et appliquée${NBSP}: les autres représentations suivent.`,
+              : pastedText(pasted, state, core),
         flag: pasted && 'error' in pasted ? 'faux' : '',
       },
       {

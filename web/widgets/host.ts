@@ -13,7 +13,7 @@ import type { WebGLRenderer } from 'three';
 import { loadCore, type Core } from '../core/index';
 import { bindControls, type Controls } from './controls';
 import { escapeHtml } from '../html.mjs';
-import { encodeHash, serialize } from './state.mjs';
+import { checkState, encodeHash, serialize } from './state.mjs';
 import { svgDocument, text } from './svg.mjs';
 import type {
   Action,
@@ -153,10 +153,26 @@ export class Host implements HostApi {
         );
         throw e;
       }
+      this.refuseUnchecked();
       this.bindControls();
       this.update();
     })();
     return this.starting;
+  }
+
+  /**
+   * A state given before the core arrived (a link) whose typed numbers their fields refuse (a
+   * matrix that is not a rotation, a zero quaternion) gives way to the lesson's state, said in
+   * French, as a link refused at once would.
+   */
+  private refuseUnchecked(): void {
+    const errors = checkState(this.model.fields, this.state, this.core);
+    if (!errors.length) return;
+    this.replace(this.initial, 'link');
+    this.status(
+      `Le lien ne décrit pas un état valide de cette figure (${errors.join('\u00a0; ')})\u00a0: l’état de départ est rétabli.`,
+      'link',
+    );
   }
 
   private bindControls(): void {

@@ -279,7 +279,7 @@ const RUN = {
       left: q,
       right: core.matrixToQuaternion(M),
       scale: 1,
-      titles: ['q p q⁻¹', 'au moins 15 multiplications', 'v·M', '9 multiplications, 6 additions'],
+      titles: ['q p q⁻¹', '15 multiplications', 'v·M', '9 multiplications, 6 additions'],
       rows: [
         ['q', 'q', quat4(q)],
         ['byQ', 'nez par q p q⁻¹', tuple4(byQ)],

@@ -32,12 +32,12 @@ export const BRANCHES = {
   },
   north: {
     p: { formula: 'sin p = 1, p = 90°', uses: 'w, x, y, z' },
-    h: { formula: '2 atan2(y − z, w + x)', uses: 'w + x et y − z' },
+    h: { formula: 'wrapPi(2 atan2(y − z, w + x))', uses: 'w + x et y − z' },
     b: { formula: '0, par choix', uses: 'rien' },
   },
   south: {
     p: { formula: 'sin p = −1, p = −90°', uses: 'w, x, y, z' },
-    h: { formula: '2 atan2(y + z, w − x)', uses: 'w − x et y + z' },
+    h: { formula: 'wrapPi(2 atan2(y + z, w − x))', uses: 'w − x et y + z' },
     b: { formula: '0, par choix', uses: 'rien' },
   },
 };
@@ -115,7 +115,8 @@ const model = {
     const active = Math.max(0, OUTPUTS.indexOf(state.sortie));
     const out = OUTPUTS[active];
     const angles = { h: s.e[0], p: s.e[1], b: s.e[2] };
-    const unit = Math.abs(s.norm - 1) < 1e-9;
+    // unit up to the 4 decimals shown (a link writes 6 decimals: ‖q‖ may be 1,0000005)
+    const unit = Math.abs(s.norm - 1) < 5e-5;
     return [
       ...(s.refused
         ? [{ key: 'refus', label: 'Lien refusé', kind: /** @type {const} */ ('value'), text: notOrientation(core, state.q) }]

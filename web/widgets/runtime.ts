@@ -4,7 +4,7 @@
 // each widget when it nears the viewport, and keeps at most a few WebGL contexts alive
 // (browsers drop contexts past about 16), releasing those that scrolled away.
 import { entry } from './registry.mjs';
-import { decodeHash, encodeHash, parseState, serialize } from './state.mjs';
+import { checkState, decodeHash, encodeHash, parseState, serialize } from './state.mjs';
 import { Host, type Pool } from './host';
 
 const MAX_CONTEXTS = 3;
@@ -41,13 +41,16 @@ function pageNotice(message: string): void {
  */
 export function applyLink(host: Host, params: Record<string, string>, malformed: boolean): boolean {
   const { state, errors } = parseState(host.model.fields, params);
+  const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
+  // typed numbers the fields refuse (not a rotation, a zero quaternion): known once the core is
+  // here; a link read before it is checked by the host when it arrives (Host.start)
+  if (!errors.length && host.core) errors.push(...checkState(host.model.fields, { ...host.initial, ...given }, host.core));
   if (malformed || errors.length) {
     const why = malformed ? 'le lien est mal formé' : errors.join('\u00a0; ');
     host.replace(host.initial, 'link');
     host.status(`Le lien ne décrit pas un état valide de cette figure (${why})\u00a0: l’état de départ est rétabli.`, 'link');
     return false;
   }
-  const given = Object.fromEntries(Object.keys(params).map((k) => [k, state[k]]));
   host.replace({ ...host.initial, ...given }, 'link');
   return true;
 }

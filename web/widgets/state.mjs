@@ -68,6 +68,30 @@ export function parseState(fields, raw) {
   return { state, errors };
 }
 
+/**
+ * The French reasons why a state's typed numbers are refused by their fields' `check` (a
+ * matrix that is not a rotation, a zero quaternion or axis), as a link would be told: each
+ * names its key, without the typed entry's « la figure garde … » (a link's state is replaced).
+ * @param {Record<string, Field>} fields
+ * @param {State} state
+ * @param {unknown} core
+ * @returns {string[]}
+ */
+export function checkState(fields, state, core) {
+  const errors = [];
+  for (const [key, f] of Object.entries(fields)) {
+    const check = /** @type {{ check?: (v: unknown, core: unknown) => void }} */ (f).check;
+    if (!check) continue;
+    try {
+      check(state[key], core);
+    } catch (e) {
+      const why = String(/** @type {Error} */ (e)?.message ?? e).replace(/\s*(Elle|Il) est refusée?\u00a0;[^.]*\.\s*$/, '');
+      errors.push(`«\u00a0${key}\u00a0»\u00a0: ${why}`);
+    }
+  }
+  return errors;
+}
+
 /** How many unknown parameters a notice names one by one. */
 const MAX_UNKNOWN = 5;
 

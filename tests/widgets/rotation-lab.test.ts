@@ -7,6 +7,7 @@ import { describe, expect, it } from 'vitest';
 import { ORDERS, SYSTEMS } from '../../web/widgets/euler-systems.mjs';
 import { glamCode, quatFromSystem, quatGap, systemDegrees, unityCode } from '../../web/widgets/rotation-lab.mjs';
 import { core } from '../helpers/core';
+import { MODELS } from '../../web/widgets/models.mjs';
 
 /** Seeded unit quaternions, a pole and a half turn among them. */
 function samples(n: number): Float64Array[] {
@@ -54,5 +55,17 @@ describe('rotation-lab', () => {
       const back = quatFromSystem(core, 'unity', 'YXZ', [z, x, y]);
       expect(quatGap(q, back), 'Unity’s Euler line against q').toBeLessThan(5e-6);
     }
+  });
+});
+
+describe('the converter flags a hand-written link whose representations disagree with q', () => {
+  const model = MODELS.convertisseur;
+  const start = Object.fromEntries(Object.entries(model.fields).map(([k, f]) => [k, (f as { default: unknown }).default]));
+  it('says nothing for its own state, and names the matrix of a link that sets only M', () => {
+    const key = (state: Record<string, unknown>) =>
+      model.readouts(state as never, core as never).find((r: { key: string }) => r.key === 'desaccord');
+    expect(key(start)).toBeUndefined();
+    const r = key({ ...start, M: [0, 0, 1, 0, 1, 0, -1, 0, 0] });
+    expect(r?.text).toMatch(/^la matrice M du lien ne décrit pas l’orientation de q/);
   });
 });

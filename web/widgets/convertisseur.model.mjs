@@ -131,6 +131,25 @@ function patchedQuaternion(patch, state, core) {
   return null;
 }
 
+/**
+ * The representations of a state (a hand-written link) that do not describe q's orientation
+ * (up to 5 × 10⁻³ rad: the sliders carry angles to 0,1°): their French names. A refused one (checked by
+ * its field) is not listed here.
+ * @param {S} state
+ * @param {Float64Array} q
+ * @param {Core} core
+ */
+export function disagreeing(state, q, core) {
+  const off = (/** @type {Float64Array | null} */ r) => r !== null && core.quatAngle(r, q) > 5e-3;
+  const names = [];
+  if (!notRotation(core, state.M) && off(core.matrixToQuaternion(core.orthonormalize(new Float64Array(state.M)))))
+    names.push('la matrice M');
+  if (!notAxis(state.aa) && off(core.quatFromAxisAngle(new Float64Array(state.aa.slice(0, 3)), core.radians(state.aa[3]))))
+    names.push('l’axe et l’angle');
+  if (off(quatFromSystem(core, state.systeme, state.ordre, [state.a1, state.a2, state.a3]))) names.push('les trois angles');
+  return names;
+}
+
 /** A quaternion, 4 decimals, the course's way: [w (x y z)] with « ; ». */
 const quatText = (/** @type {ArrayLike<number>} */ q) => frQuat(q, 4, { fixed: true });
 const deg2 = (/** @type {number} */ x) => frDeg(x, 2);
@@ -276,7 +295,19 @@ const model = {
     const system = systemOf(state.systeme);
     const { letters, degrees } = systemDegrees(core, r.M, state.systeme, state.ordre);
     const { table } = conventionReadouts({ systeme: state.systeme, ordre: state.ordre }, core, r.M);
+    const apart = bad ? [] : disagreeing(state, q, core);
     return [
+      ...(apart.length
+        ? [
+            {
+              key: 'desaccord',
+              label: 'Lien incohérent',
+              kind: /** @type {const} */ ('value'),
+              text: `${apart.join(', ')} du lien ne ${apart.length > 1 ? 'décrivent' : 'décrit'} pas l’orientation de q${NBSP}: la figure suit q. Modifiez une écriture pour la reprendre.`,
+              flag: /** @type {const} */ ('faux'),
+            },
+          ]
+        : []),
       {
         key: 'collage',
         label: 'Texte collé',

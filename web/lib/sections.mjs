@@ -12,18 +12,27 @@ const BLOCKS = new Set(['p', 'li', 'h2', 'h3', 'h4', 'summary', 'tr']);
 const hasClass = (/** @type {Node} */ n, /** @type {string} */ c) =>
   n.type === 'element' && [n.properties?.className ?? []].flat().includes(c);
 
+/** The table rows under some nodes (a figure's readout tables, which run tall in a narrow column). */
+function tableRows(/** @type {Node[]} */ nodes) {
+  let k = 0;
+  for (const n of nodes) if (n.type === 'element') k += (n.tagName === 'tr' ? 1 : 0) + tableRows(n.children);
+  return k;
+}
+
 /**
  * What a run of nodes holds, for its height: characters of prose, display formulas, figures and
  * blocks (paragraphs, items, headings, rows); speaker notes (hidden on the page) left out.
  * @param {Node[]} nodes
  */
-function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0 }) {
+function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows: 0 }) {
   for (const n of nodes) {
     if (n.type === 'text') m.chars += n.value.replace(/\s+/g, ' ').length;
     if (n.type !== 'element' || hasClass(n, 'notes-orateur')) continue;
     if (hasClass(n, 'katex-display')) m.displays++;
-    else if (n.tagName === 'figure') m.figures++;
-    else {
+    else if (n.tagName === 'figure') {
+      m.figures++;
+      m.rows += tableRows(n.children);
+    } else {
       if (BLOCKS.has(n.tagName)) m.blocks++;
       measure(n.children, m);
     }
@@ -37,12 +46,14 @@ function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0 }) {
  * over the next one for a tool that measures the page whole (axe, Lighthouse). Fitted on the
  * lessons of both chapters at 390 px (height ≈ 0,47 px a character + 80 a display formula + 1 000
  * a figure + 45 a block, within −33 %/+23 %), then × 1,5; a figure now counts 1 100, for the phone
- * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200); checked in tests/e2e/pages.test.ts.
+ * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200), and 60 more a row of
+ * their readout tables (lesson 16's comparison table: 3 308 px for 3 185); checked in
+ * tests/e2e/pages.test.ts.
  * @param {Node[]} nodes
  */
 export function heightEstimate(nodes) {
   const m = measure(nodes);
-  const fit = 0.47 * m.chars + 80 * m.displays + 1100 * m.figures + 45 * m.blocks;
+  const fit = 0.47 * m.chars + 80 * m.displays + 1100 * m.figures + 60 * m.rows + 45 * m.blocks;
   return Math.max(500, Math.ceil((1.5 * fit) / 100) * 100);
 }
 

@@ -411,13 +411,15 @@ export const KEYBOARD: Record<string, Interaction> = {
       return { r1: fr(v.s / 100, 2, { fixed: true }), r3: `${fr(core.degrees(turned), 1, { fixed: true })}°, ${share}\u00a0% du trajet` };
     },
   },
-  // comparaison: the row « Tourner des points » (the default), the slider s (the heading of a)
+  // comparaison: the lesson's row « Concaténer » (tache=concatener), the slider s (the heading of a);
+  // « a puis b » with b a quarter turn about x is the product ba
   comparaison: {
     field: 's',
     key: 'ArrowRight',
     expected: (v) => {
-      const q = core.eulerToQuaternion(rad(v.s * 3.6 - 180), rad(30), rad(20));
-      return { quaternion: frTuple(core.quatRotateVector(q, new Float64Array([0, 0, 1.65])), 4, { fixed: true }) };
+      const a = core.eulerToQuaternion(rad(v.s * 3.6 - 180), rad(30), rad(20));
+      const b = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
+      return { quaternion: frQuat(core.quatMultiply(b, a), 4, { fixed: true }) };
     },
   },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings

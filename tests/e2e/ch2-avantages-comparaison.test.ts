@@ -2,27 +2,20 @@
 // each view draws in WebGL; buttons, keys and typed French values give the core's numbers,
 // computed here through the bindings and formatted with web/format.mjs; the URL hash restores a
 // state; no axe violation in the light and dark themes.
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import type { BrowserContext, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import type { Page } from 'playwright-core';
 import { fr, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { axeViolations, type Watch } from './browser';
+import { expectDrawn, useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/avantages-comparaison/';
 
-let site: Site;
-let context: BrowserContext;
 let page: Page;
 let w: Watch;
-
-beforeAll(async () => {
-  site = await openSite();
-  ({ context, page, w } = await newPage(site));
-  await page.goto(site.url + URL_, { waitUntil: 'networkidle' });
-}, 120_000);
-afterAll(async () => {
-  await context?.close();
-  await site?.close();
+// the figures lie far down the page: each test brings its own on screen (reach)
+useLessonPage(URL_, [], (l) => {
+  ({ page, w } = l);
 });
 
 const rad = (d: number) => core.radians(d);
@@ -71,16 +64,6 @@ async function expectReadouts(id: string, want: Record<string, string>) {
   for (const [key, text] of Object.entries(want)) expect(await readout(id, key).textContent(), key).toBe(text);
 }
 
-async function expectDrawn(id: string) {
-  await reach(id);
-  await waitLive(page, id);
-  expect(await fig(id).locator('.widget-poster').isVisible(), 'the poster is hidden once live').toBe(false);
-  const { ink, colors } = await stagePixels(page, id);
-  expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
-  expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
-  expect(colors, 'distinct colours').toBeGreaterThan(12);
-}
-
 describe('quaternion-avantages', () => {
   const id = 'quaternion-avantages';
   /** The interpolation demo at s: slerp and the Euler angles interpolated, from the core. */
@@ -100,7 +83,8 @@ describe('quaternion-avantages', () => {
   };
 
   it('its canvas shows a drawing, not a blank or black square', async () => {
-    await expectDrawn(id);
+    await reach(id);
+    await expectDrawn(page, id);
   });
 
   it('ArrowRight, PageUp, Home and End on s give the core’s slerp and Euler interpolation', async () => {
@@ -188,7 +172,8 @@ describe('comparaison', () => {
   };
 
   it('its canvas shows a drawing, not a blank or black square', async () => {
-    await expectDrawn(id);
+    await reach(id);
+    await expectDrawn(page, id);
   });
 
   it('the table is real HTML with the chosen row marked aria-current', async () => {

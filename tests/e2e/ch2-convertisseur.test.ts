@@ -10,8 +10,8 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { fr, frDeg, frQuat } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, stagePixels, waitLive, type Watch } from './browser';
-import { useLessonPage } from './lesson';
+import { axeViolations, type Watch } from './browser';
+import { expectDrawn, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/convertisseur/';
 const ID = 'convertisseur';
@@ -56,12 +56,7 @@ const atEuler = (h: number, p: number, b: number) => kept(core.eulerToQuaternion
 
 describe('convertisseur', () => {
   it('draws with WebGL: ink and many colours, the poster hidden', async () => {
-    await waitLive(page, ID);
-    expect(await fig().locator('.widget-poster').isVisible()).toBe(false);
-    const { ink, colors } = await stagePixels(page, ID);
-    expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
-    expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
-    expect(colors, 'distinct colours').toBeGreaterThan(12);
+    await expectDrawn(page, ID);
   });
 
   it('starts at (30° ; 45° ; 60°): q, M and the canonical angles are the core’s', async () => {

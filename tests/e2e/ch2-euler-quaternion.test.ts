@@ -11,7 +11,7 @@ import type { Page } from 'playwright-core';
 import { fr, frDeg, frQuat, frSci } from '../../web/format.mjs';
 import { core } from '../helpers/core';
 import { axeViolations, stagePixels, waitLive, type Watch } from './browser';
-import { useLessonPage } from './lesson';
+import { expectDrawn, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/euler-quaternion/';
 const EQ = 'euler-vers-quaternion';
@@ -94,12 +94,7 @@ const quatOf = (h: number, p: number, b: number) =>
 
 describe('euler-vers-quaternion', () => {
   it('draws with WebGL: ink and many colours, the poster hidden', async () => {
-    await waitLive(page, EQ);
-    expect(await fig(EQ).locator('.widget-poster').isVisible()).toBe(false);
-    const { ink, colors } = await stagePixels(page, EQ);
-    expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
-    expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
-    expect(colors, 'distinct colours').toBeGreaterThan(12);
+    await expectDrawn(page, EQ);
   });
 
   it('starts at (30° ; 45° ; 60°): q, h·p·b, the round trip are the core’s; w’s two terms sum to w', async () => {

@@ -11,7 +11,7 @@ import { describe, expect, it } from 'vitest';
 import { fr, frQuat, frSci } from '../../web/format.mjs';
 import { core } from '../helpers/core';
 import { axeViolations, stagePixels, waitLive, type Watch } from './browser';
-import { useLessonPage } from './lesson';
+import { expectDrawn, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/quaternion-matrice/';
 const QM = 'quaternion-vers-matrice';
@@ -100,12 +100,7 @@ const turn = (axis: number[], deg: number) =>
 
 describe('quaternion-vers-matrice', () => {
   it('draws with WebGL: ink and many colours, the poster hidden', async () => {
-    await waitLive(page, QM);
-    expect(await fig(QM).locator('.widget-poster').isVisible()).toBe(false);
-    const { ink, colors } = await stagePixels(page, QM);
-    expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
-    expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
-    expect(colors, 'distinct colours').toBeGreaterThan(12);
+    await expectDrawn(page, QM);
   });
 
   it('starts at [0,8 (0,4 0,2 0,4)]: M is lesson 17’s exact matrix, m₁₂ = 2xy + 2wz uses all four components', async () => {

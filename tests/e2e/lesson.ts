@@ -2,7 +2,7 @@
 // with its figures live, and the touch rule of the draggable 2D figures checked on a phone.
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, expect } from 'vitest';
-import { newPage, openSite, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 export interface LessonPage {
   site: Site;
@@ -29,6 +29,19 @@ export function useLessonPage(url: string, live: string[], use: (l: LessonPage) 
     await opened?.context.close();
     await opened?.site.close();
   });
+}
+
+/**
+ * A figure drawn by WebGL once live: its poster hidden, its canvas neither blank nor uniform
+ * (1 % to 90 % of its pixels inked) and in more than 12 colours.
+ */
+export async function expectDrawn(page: Page, id: string): Promise<void> {
+  await waitLive(page, id);
+  expect(await page.locator(`figure[data-instance="${id}"] .widget-poster`).isVisible(), 'the poster is hidden once live').toBe(false);
+  const { ink, colors } = await stagePixels(page, id);
+  expect(ink, 'share of drawn pixels').toBeGreaterThan(0.01);
+  expect(ink, 'share of drawn pixels (a black or uniform canvas fails)').toBeLessThan(0.9);
+  expect(colors, 'distinct colours').toBeGreaterThan(12);
 }
 
 /**

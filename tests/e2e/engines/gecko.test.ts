@@ -5,6 +5,28 @@
 import puppeteer, { type Page } from 'puppeteer-core';
 import { engineSuite, readProbe, type Engine, type EnginePage } from './suite';
 
+/** MathML elements with a fixed number of children, and that number. */
+const ARITY: Record<string, number> = { msub: 2, msup: 2, msubsup: 3, mfrac: 2, mroot: 2, munder: 2, mover: 2, munderover: 3 };
+
+/**
+ * The page's errors, less Gecko's « Invalid markup » MathML reports when the document's MathML
+ * is valid once loaded: Gecko lays out a large page while it is still parsing it, and reports an
+ * <msub> whose second child has not arrived yet (seen once in CI on the chapter-2 self-test,
+ * never reproduced here; the 34 000 formulas of the bank, rendered alone, raise none). If an
+ * element of the final DOM has the wrong number of children, the reports stay, with that element.
+ */
+async function withoutTransientMathml(page: Page, errors: string[]): Promise<string[]> {
+  if (!errors.some((e) => e.includes('Invalid markup'))) return [...errors];
+  const invalid = await page.evaluate((arity: Record<string, number>) => {
+    const bad: string[] = [];
+    for (const [tag, n] of Object.entries(arity))
+      for (const el of document.getElementsByTagName(tag))
+        if (el.children.length !== n) bad.push(`<${tag}> à ${el.children.length} enfants : ${el.outerHTML.slice(0, 200)}`);
+    return bad;
+  }, ARITY);
+  return invalid.length ? [...errors, ...invalid] : errors.filter((e) => !e.includes('Invalid markup'));
+}
+
 async function geckoPage(page: Page, origin: string): Promise<EnginePage> {
   const errors: string[] = [];
   const intercepted: string[] = [];
@@ -36,7 +58,7 @@ async function geckoPage(page: Page, origin: string): Promise<EnginePage> {
     },
     async problems() {
       const probe = await readProbe(self);
-      return { errors: [...errors], external: [...new Set([...intercepted, ...probe.external])] };
+      return { errors: await withoutTransientMathml(page, errors), external: [...new Set([...intercepted, ...probe.external])] };
     },
     moveMouse: (to) => page.mouse.move(...to),
     async drag(from, to) {

@@ -85,8 +85,9 @@ type Readouts = Record<string, string | string[]>;
  * without a slider); `expected` gets the sliders' values after the key.
  */
 type Interaction =
-  | { field: string; key: Key; action?: never; expected: (v: Record<string, number>) => Readouts }
-  | { action: string; key: 'Enter'; field?: never; expected: (v: Record<string, number>) => Readouts };
+  { field: string; key: Key; action?: never; expected: Expected } | { action: string; key: 'Enter'; field?: never; expected: Expected };
+/** The readouts after the key, from the sliders' values and the state the page configured the figure with (its data-state). */
+type Expected = (v: Record<string, number>, configured: Record<string, unknown>) => Readouts;
 
 /**
  * One keyboard interaction per widget: the slider it focuses, the key it presses, and the
@@ -411,15 +412,20 @@ export const KEYBOARD: Record<string, Interaction> = {
       return { r1: fr(v.s / 100, 2, { fixed: true }), r3: `${fr(core.degrees(turned), 1, { fixed: true })}°, ${share}\u00a0% du trajet` };
     },
   },
-  // comparaison: the lesson's row « Concaténer » (tache=concatener), the slider s (the heading of a);
-  // « a puis b » with b a quarter turn about x is the product ba
+  // comparaison: the slider s (the heading of a) on the row the page configured: the lesson's
+  // « Concaténer » (« a puis b » with b a quarter turn about x is the product ba), or the figure
+  // page's default « Tourner des points » (a applied to the point (0, 0, 1,65))
   comparaison: {
     field: 's',
     key: 'ArrowRight',
-    expected: (v) => {
+    expected: (v, configured) => {
       const a = core.eulerToQuaternion(rad(v.s * 3.6 - 180), rad(30), rad(20));
-      const b = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
-      return { quaternion: frQuat(core.quatMultiply(b, a), 4, { fixed: true }) };
+      if (configured.tache === 'concatener') {
+        const b = core.quatFromAxisAngle(new Float64Array([1, 0, 0]), rad(90));
+        return { quaternion: frQuat(core.quatMultiply(b, a), 4, { fixed: true }) };
+      }
+      expect(configured.tache, 'comparaison: a row this entry knows').toBe('tourner');
+      return { quaternion: frTuple(core.quatRotateVector(a, new Float64Array([0, 0, 1.65])), 4, { fixed: true }) };
     },
   },
   // chapter 1: each widget's first slider, and readouts computed here through the bindings
@@ -887,7 +893,11 @@ export function engineSuite(spec: EngineSpec): void {
             expect(after[k.field].value, `${id}: ${k.field} after ${k.key} (from ${s.value})`).toBeCloseTo(want, 9);
           }
           const values = Object.fromEntries(Object.entries(after).map(([f, v]) => [f, v.value]));
-          const expected = k.expected(values);
+          const configured = await page.evaluate(
+            (sel: string) => JSON.parse(document.querySelector<HTMLElement>(sel)!.dataset.state ?? '{}') as Record<string, unknown>,
+            figure(id),
+          );
+          const expected = k.expected(values, configured);
           const shown = await poll(
             () => readouts(page, id, Object.keys(expected)),
             // key by key: a driver may hand the object back with its keys in another order

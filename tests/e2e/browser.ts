@@ -59,13 +59,19 @@ export async function newPage(site: Site, options: BrowserContextOptions = {}): 
   return { context, page, w };
 }
 
-/** Scrolls to the bottom in steps, so that every widget nears the viewport once. */
+/**
+ * Scrolls to the bottom most of a screen at a time, 100 ms at each stop (the intersection
+ * observers run, each widget nears the viewport once), to the page's height as it grows (a
+ * section laid out as it comes near changes it). A timer, not animation frames: a frame of a
+ * page with live 3D figures takes long in a software renderer.
+ */
 export async function scrollThrough(page: Page): Promise<void> {
-  const height = await page.evaluate(() => document.body.scrollHeight);
-  for (let y = 0; y <= height; y += 600) {
-    await page.evaluate((top) => window.scrollTo(0, top), y);
-    await page.waitForTimeout(120);
-  }
+  await page.evaluate(async () => {
+    for (let y = 0; y <= document.body.scrollHeight; y += Math.max(300, innerHeight - 100)) {
+      window.scrollTo(0, y);
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  });
 }
 
 /** Waits until the widget draws with WebGL. */
@@ -138,13 +144,22 @@ const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-co
 /** The axe rules (of the default set) whose result depends on the colours: all a second theme needs checked again. */
 export const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
 
-export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[]): Promise<string[]> {
+/**
+ * axe-core's violations on the page (or only inside `include`'s elements), one line each:
+ * every rule, or only `rules`; `exclude`'s elements left out.
+ */
+export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[], include?: string[]): Promise<string[]> {
   const injected = await page.evaluate(() => 'axe' in window);
   if (!injected) await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
   return page.evaluate(
-    async ({ ex, rules }) => {
+    async ({ ex, rules, inc }) => {
+      const context = inc
+        ? { include: inc.map((s) => [s]), exclude: ex.map((s) => [s]) }
+        : ex.length
+          ? { exclude: ex.map((s) => [s]) }
+          : document;
       // @ts-expect-error axe is global once injected
-      const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, {
+      const r = await axe.run(context, {
         resultTypes: ['violations'],
         ...(rules ? { runOnly: { type: 'rule', values: rules } } : {}),
       });
@@ -156,7 +171,7 @@ export async function axeViolations(page: Page, exclude: string[] = [], rules?: 
             .join(' | ')}`,
       );
     },
-    { ex: exclude, rules },
+    { ex: exclude, rules, inc: include },
   );
 }
 

@@ -6,14 +6,14 @@
 // convention's line on the clipboard and says so in French, or says it in the status line when
 // refused; a new choice brings its result on screen; garbage typed in an angle field gets a French
 // message and changes nothing; the URL hash restores a state, and two windows keep their own
-// choice; no axe violation in the light and dark themes.
+// choice; no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import type { BrowserContext, Page } from 'playwright-core';
 import { Euler, Quaternion } from 'three';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { fr } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, stagePixels, waitLive, type Site, type Watch } from './browser';
-import { useLessonPage } from './lesson';
+import { stagePixels, waitLive, type Site, type Watch } from './browser';
+import { expectFiguresAccessible, useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/angles-euler/';
 const IDS = ['euler-conventions'];
@@ -273,11 +273,7 @@ describe('the page', () => {
     expect(w.external).toEqual([]);
   });
 
-  it('has no axe violation in the light and the dark theme', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(200);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+  it('has no axe violation in its figures, in the light and the dark theme', async () => {
+    await expectFiguresAccessible(page);
   });
 });

@@ -1,13 +1,13 @@
 // Lesson 16 of chapter 2 (avantages-comparaison) and its widgets, on one page of the built site:
 // each view draws in WebGL; buttons, keys and typed French values give the core's numbers,
 // computed here through the bindings and formatted with web/format.mjs; the URL hash restores a
-// state; no axe violation in the light and dark themes.
+// state; no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { fr, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, type Watch } from './browser';
-import { expectDrawn, useLessonPage } from './lesson';
+import type { Watch } from './browser';
+import { expectDrawn, expectFiguresAccessible, useLessonPage } from './lesson';
 
 const URL_ = '/chapitre-2/avantages-comparaison/';
 
@@ -227,12 +227,8 @@ describe('comparaison', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });

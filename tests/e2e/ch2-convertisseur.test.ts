@@ -5,13 +5,13 @@
 // why in French and change nothing; the URL hash restores a state; the three lines of code are
 // the core's numbers; 1,000 seeded orientations (poles, half turns, q and −q among them) typed in
 // turn into each representation come back through every other one as the core says; no console
-// error and no axe violation in the light and dark themes.
+// error and no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { fr, frDeg, frQuat } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, type Watch } from './browser';
-import { expectDrawn, useLessonPage } from './lesson';
+import type { Watch } from './browser';
+import { expectDrawn, expectFiguresAccessible, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/convertisseur/';
 const ID = 'convertisseur';
@@ -231,13 +231,9 @@ describe('convertisseur', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });
 

@@ -2,12 +2,13 @@
 // built site: each view draws in WebGL; keyboard changes and typed French values give the
 // core's numbers, computed here through the bindings and formatted with web/format.mjs; d·a = b
 // and (−d)·a = −b; the dot product, its sign and what slerp does with it; the URL hash restores
-// a state; no axe violation in the light and dark themes.
+// a state; no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { fr, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { expectFiguresAccessible } from './lesson';
 
 const URL_ = '/chapitre-2/difference-produit-scalaire/';
 const IDS = ['quaternion-difference', 'quaternion-produit-scalaire'];
@@ -225,13 +226,9 @@ describe('quaternion-produit-scalaire', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     // axe is injected by evaluate once the page's CSP refuses its script tag: errors first
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });

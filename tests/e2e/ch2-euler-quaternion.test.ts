@@ -5,13 +5,13 @@
 // non-unit one normalised). Each view draws with WebGL; keyboard changes and typed French values
 // give the core's numbers, computed here through the bindings and formatted with web/format.mjs;
 // the URL hash restores a state (hashchange, no reload); no console error and no axe violation
-// in the light and dark themes.
+// in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { describe, expect, it } from 'vitest';
 import type { Page } from 'playwright-core';
 import { fr, frDeg, frQuat, frSci } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, stagePixels, waitLive, type Watch } from './browser';
-import { expectDrawn, useLessonPage } from './lesson';
+import { stagePixels, waitLive, type Watch } from './browser';
+import { expectDrawn, expectFiguresAccessible, useLessonPage } from './lesson';
 
 const URL_PATH = '/chapitre-2/euler-quaternion/';
 const EQ = 'euler-vers-quaternion';
@@ -228,12 +228,8 @@ describe('quaternion-vers-euler', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });

@@ -3,12 +3,13 @@
 // typed French value and θ = 0 (the identity) give the core's log q, exp(t log q) and qᵗ,
 // computed here through the bindings and formatted with web/format.mjs; −q gives another qᵗ
 // and slerp follows the short way's sign; the URL hash restores a state; no axe violation in
-// the light and dark themes.
+// the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { fr, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { expectFiguresAccessible } from './lesson';
 
 const URL_ = '/chapitre-2/log-exp-puissance/';
 const id = 'quaternion-log-exp-puissance';
@@ -146,12 +147,8 @@ describe('quaternion-log-exp-puissance', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });

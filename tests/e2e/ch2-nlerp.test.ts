@@ -2,12 +2,13 @@
 // in WebGL; keyboard changes and a typed French value give the core's numbers (slerp and nlerp
 // at t, the rotation each has done, their speeds on a step of t), computed here through the
 // bindings and formatted with web/format.mjs; the URL hash restores a state; the timing runs
-// only on request and shows its sample count; no axe violation in the light and dark themes.
+// only on request and shows its sample count; no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { fr, frQuat } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { expectFiguresAccessible } from './lesson';
 
 const URL_ = '/chapitre-2/nlerp/';
 const id = 'nlerp';
@@ -161,12 +162,8 @@ describe('nlerp', () => {
 });
 
 describe('the page', () => {
-  it('has no console error, and no axe violation in the light and dark themes', async () => {
+  it('has no console error, and no axe violation in its figures, in the light and dark themes', async () => {
     expect(w.errors).toEqual([]);
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
+    await expectFiguresAccessible(page);
   });
 });

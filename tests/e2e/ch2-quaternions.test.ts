@@ -1,12 +1,13 @@
 // Lesson 09 of chapter 2 (quaternions) and its widgets, on one page of the built site: each
 // view draws in WebGL; keyboard changes and typed French values give the core's numbers,
 // computed here through the bindings and formatted with web/format.mjs; the URL hash restores
-// a state; no axe violation in the light and dark themes.
+// a state; no axe violation in the figures, after the interactions, in the light and dark themes (the whole page: pages.test.ts).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import type { BrowserContext, Page } from 'playwright-core';
 import { fr, frQuat, frTuple } from '../../web/format.mjs';
 import { core } from '../helpers/core';
-import { axeViolations, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { expectFiguresAccessible } from './lesson';
 
 const URL_ = '/chapitre-2/quaternions/';
 const IDS = ['quaternion-axe-angle', 'quaternion-negation-identite', 'quaternion-norme-conjugue'];
@@ -230,12 +231,7 @@ describe('the page', () => {
   });
 
   // after the console check: the page's CSP refuses axe's script tag, an error in the console
-  it('has no axe violation in the light and dark themes', async () => {
-    for (const scheme of ['light', 'dark'] as const) {
-      await page.emulateMedia({ colorScheme: scheme });
-      await page.waitForTimeout(150);
-      expect(await axeViolations(page), `axe (${scheme})`).toEqual([]);
-    }
-    await page.emulateMedia({ colorScheme: 'light' });
+  it('has no axe violation in its figures, in the light and dark themes', async () => {
+    await expectFiguresAccessible(page);
   });
 });

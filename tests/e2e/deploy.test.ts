@@ -50,7 +50,8 @@ describe('deployment', () => {
     await context.close();
     server.close();
     fs.rmSync(out, { recursive: true, force: true });
-  });
+    // a whole second build (up to 180 s on a loaded machine, the spawn's own limit), then the pages
+  }, 300_000);
 
   it('the zip unpacks, and « node serveur.mjs » serves the course', async () => {
     const zip = path.join(root, 'dist-zip/maths3d-cours.zip');

@@ -14,7 +14,7 @@ import { core } from '../helpers/core';
 import { dist } from '../helpers/lessons';
 import { fr } from '../../web/format.mjs';
 import { REGISTRY } from '../../web/widgets/registry.mjs';
-import { axeViolations, openSite, stagePixels, type Site } from './browser';
+import { axeViolations, COLOUR_RULES, openSite, stagePixels, type Site } from './browser';
 import { visibleTextProblems } from './visible-text';
 
 let site: Site;
@@ -188,7 +188,10 @@ describe('every widget alone at /figure/<id>/', () => {
       for (const scheme of ['light', 'dark'] as const) {
         await page.emulateMedia({ colorScheme: scheme });
         await page.waitForTimeout(150);
-        expect(await axeViolations(page), `axe (${scheme}) sur /figure/${id}/`).toEqual([]);
+        // every rule in the light theme; in the dark one, the rules that read colours
+        expect(await axeViolations(page, [], scheme === 'dark' ? COLOUR_RULES : undefined), `axe (${scheme}) sur /figure/${id}/`).toEqual(
+          [],
+        );
       }
       await w.context.close();
     },

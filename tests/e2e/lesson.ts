@@ -2,7 +2,7 @@
 // with its figures live, and the touch rule of the draggable 2D figures checked on a phone.
 import type { BrowserContext, Page } from 'playwright-core';
 import { afterAll, beforeAll, expect } from 'vitest';
-import { newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
+import { axeViolations, COLOUR_RULES, newPage, openSite, stagePixels, waitLive, type Site, type Watch } from './browser';
 
 export interface LessonPage {
   site: Site;
@@ -77,4 +77,19 @@ export async function touchRule(site: Site, url: string, id: string, hash: strin
   expect(swiped.text, 'a swipe away from the point leaves the state').toBe(dragged.text);
   expect(swiped.y, `a swipe away from the point scrolls the page (scrollY ${dragged.y} → ${swiped.y})`).toBeGreaterThan(dragged.y);
   await context.close();
+}
+
+/**
+ * No axe violation inside the page's figures in the state the file's tests left them (their
+ * messages, panels and readouts after the interactions): every rule in the light theme, the
+ * colour rules in the dark one. The whole page, in its first state, is pages.test.ts's.
+ */
+export async function expectFiguresAccessible(page: Page): Promise<void> {
+  for (const scheme of ['light', 'dark'] as const) {
+    await page.emulateMedia({ colorScheme: scheme });
+    await page.waitForTimeout(150);
+    const rules = scheme === 'dark' ? COLOUR_RULES : undefined;
+    expect(await axeViolations(page, [], rules, ['figure.widget']), `axe (${scheme}) in the figures`).toEqual([]);
+  }
+  await page.emulateMedia({ colorScheme: 'light' });
 }

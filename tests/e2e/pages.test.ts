@@ -32,7 +32,8 @@ async function overgrownSections(page: import('playwright-core').Page): Promise<
       el.style.contentVisibility = 'visible';
       const real = el.getBoundingClientRect().height;
       el.style.contentVisibility = '';
-      const title = el.querySelector('h2, h3')?.textContent?.slice(0, 40);
+      // a section's heading, or the first words of a chunk that continues one
+      const title = (el.querySelector('h2, h3')?.textContent ?? el.textContent ?? '').trim().slice(0, 40);
       if (!(real <= estimate))
         out.push(`« ${title} » : ${Math.round(real)} px pour ${Math.round(estimate)} px prévus (${innerWidth} px de large)`);
     }

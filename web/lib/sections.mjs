@@ -24,7 +24,7 @@ function tableRows(/** @type {Node[]} */ nodes) {
  * blocks (paragraphs, items, headings, rows); speaker notes (hidden on the page) left out.
  * @param {Node[]} nodes
  */
-function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows: 0 }) {
+function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows: 0, figureChars: 0 }) {
   for (const n of nodes) {
     if (n.type === 'text') m.chars += n.value.replace(/\s+/g, ' ').length;
     if (n.type !== 'element' || hasClass(n, 'notes-orateur')) continue;
@@ -32,6 +32,9 @@ function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows
     else if (n.tagName === 'figure') {
       m.figures++;
       m.rows += tableRows(n.children);
+      // its controls and readouts too: a figure with many runs taller on a phone
+      const inner = measure(n.children);
+      m.figureChars += inner.chars + inner.figureChars;
     } else {
       if (BLOCKS.has(n.tagName)) m.blocks++;
       measure(n.children, m);
@@ -46,27 +49,42 @@ function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows
  * over the next one for a tool that measures the page whole (axe, Lighthouse). Fitted on the
  * lessons of both chapters at 390 px (height ≈ 0,47 px a character + 80 a display formula + 1 000
  * a figure + 45 a block, within −33 %/+23 %), then × 1,5; a figure now counts 1 100, for the phone
- * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200), and 60 more a row of
- * their readout tables (lesson 16's comparison table: 3 308 px for 3 185); checked in
- * tests/e2e/pages.test.ts.
+ * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200), 60 more a row of
+ * their readout tables (lesson 16's comparison table: 3 308 px for 3 185) and 0,5 a character of
+ * its controls and readouts, plus 100 px: the chunks of a long section (about 2 400 px each) are
+ * short enough for one figure to be most of one (angles-euler: 2 517 px at 360 px for 2 100 from
+ * the figure count alone); checked in tests/e2e/pages.test.ts at 360, 412 and 1 280 px.
  * @param {Node[]} nodes
  */
 export function heightEstimate(nodes) {
   const m = measure(nodes);
-  const fit = 0.47 * m.chars + 80 * m.displays + 1100 * m.figures + 60 * m.rows + 45 * m.blocks;
-  return Math.max(500, Math.ceil((1.5 * fit) / 100) * 100);
+  const fit = 0.47 * m.chars + 80 * m.displays + 1100 * m.figures + 0.5 * m.figureChars + 60 * m.rows + 45 * m.blocks;
+  return Math.max(500, Math.ceil((1.5 * fit + 100) / 100) * 100);
 }
 
 /**
- * A section carries its estimate as `--cv-h` (px, phone), which global.css turns into its
- * `contain-intrinsic-size` (× 0,65 on a wide screen, where the text runs about half as tall).
+ * The same over-estimate on a wide screen (px): the prose runs about 0,65 as tall as on a
+ * phone, a figure and its readout tables no less (a wide figure beside its panel keeps its
+ * height: a chunk of the slerp lesson, 1 545 px at 1 280 px for 1 495 from 0,65 × the phone's).
+ * @param {Node[]} nodes
+ */
+export function wideHeightEstimate(nodes) {
+  const m = measure(nodes);
+  const prose = 0.47 * m.chars + 80 * m.displays + 45 * m.blocks;
+  const fit = 0.65 * prose + 1100 * m.figures + 0.5 * m.figureChars + 60 * m.rows;
+  return Math.max(400, Math.ceil((1.5 * fit) / 100) * 100);
+}
+
+/**
+ * A section carries its estimates as `--cv-h` (px, phone) and `--cv-w` (px, wide screen),
+ * which global.css turns into its `contain-intrinsic-size`.
  * A quiz, whose forms and keys weigh less than prose of the same length, takes 0,6 of it.
  * @param {import('hast').Element} section
  */
 const sized = (section) => {
   const quiz = hasClass(section, 'quiz');
   const h = heightEstimate(section.children);
-  section.properties.style = `--cv-h: ${quiz ? Math.ceil((0.6 * h) / 100) * 100 : h}`;
+  section.properties.style = quiz ? `--cv-h: ${Math.ceil((0.6 * h) / 100) * 100}` : `--cv-h: ${h}; --cv-w: ${wideHeightEstimate(section.children)}`;
   return section;
 };
 
@@ -92,6 +110,40 @@ export function sectionize(html) {
     if (current && !standsAlone(node)) current.children.push(node);
     else out.push(node);
   }
-  for (const node of out) if (node.type === 'element' && node.tagName === 'section') sized(node);
-  return toHtml({ type: 'root', children: out });
+  const chunked = out.flatMap((node) =>
+    node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],
+  );
+  for (const node of chunked) if (node.type === 'element' && (node.tagName === 'section' || hasClass(node, 'lesson-section'))) sized(node);
+  return toHtml({ type: 'root', children: chunked });
+}
+
+/** The estimated height (px, phone) past which a section goes on in a chunk of its own. */
+export const CHUNK_HEIGHT = 2400;
+
+/**
+ * A long section cut into chunks the browser lays out one by one (a two-topic lesson is two
+ * sections of 20 screens each, all laid out at load otherwise): the section keeps its heading and
+ * what follows up to about CHUNK_HEIGHT, each further run goes in a
+ * `<div class="lesson-section lesson-suite">` after it. Cuts fall between the section's own
+ * blocks only, never right after a heading nor before speaker notes (they stay with what they
+ * speak of).
+ * @param {import('hast').Element} section
+ * @returns {import('hast').Element[]}
+ */
+function chunks(section) {
+  /** @type {import('hast').Element[]} */
+  const out = [{ ...section, children: [] }];
+  let run = /** @type {Node[]} */ ([]);
+  for (const node of /** @type {Node[]} */ (section.children)) {
+    const last = out[out.length - 1];
+    const prev = /** @type {Node[]} */ (last.children).findLast((n) => n.type === 'element');
+    const canCut = prev !== undefined && !opens(prev) && !hasClass(node, 'notes-orateur') && node.type === 'element';
+    if (canCut && heightEstimate([...run, node]) > CHUNK_HEIGHT) {
+      out.push({ type: 'element', tagName: 'div', properties: { className: ['lesson-section', 'lesson-suite'] }, children: [] });
+      run = [];
+    }
+    out[out.length - 1].children.push(node);
+    run.push(node);
+  }
+  return out;
 }

@@ -11,6 +11,7 @@ import { remarkBaseLinks, remarkBlocks, remarkHeadingIds, remarkRestrictHtml } f
 import { remarkComputed } from './web/markdown/computed.mjs';
 import { remarkWidgets } from './web/markdown/widgets.mjs';
 import { remarkQuiz } from './web/markdown/quiz.mjs';
+import { rehypeGlossaryLinks } from './web/markdown/glossary-links.mjs';
 import { checkBuiltTextIntegration } from './scripts/check-built-text.mjs';
 
 // BASE_PATH=/cours/ npm run build serves the site under a sub-path.
@@ -27,7 +28,7 @@ const base = process.env.BASE_PATH ?? '/';
 function renderingFiles() {
   const dirs = ['web/markdown', 'web/widgets', 'web/exercises', 'web/core', 'crates/maths3d-wasm/pkg'];
   const files = dirs.flatMap((d) => (fs.existsSync(d) ? fs.readdirSync(d, { recursive: true }).map((f) => path.join(d, String(f))) : []));
-  return [...files, 'web/format.mjs', 'web/topics.mjs'].filter((f) => fs.existsSync(f) && fs.statSync(f).isFile()).sort();
+  return [...files, 'web/format.mjs', 'web/topics.mjs', 'web/glossary.mjs'].filter((f) => fs.existsSync(f) && fs.statSync(f).isFile()).sort();
 }
 function cacheKey(contentDir) {
   const h = crypto.createHash('sha256').update(path.resolve(contentDir));
@@ -64,7 +65,11 @@ export default defineConfig({
       remarkWidgets,
       [remarkBaseLinks, { base }],
     ],
-    rehypePlugins: [[rehypeKatex, { output: 'htmlAndMathml', strict: 'error', throwOnError: true }]],
+    // before KaTeX: the first use of each glossary term in a lesson links to /glossaire/
+    rehypePlugins: [
+      [rehypeGlossaryLinks, { base }],
+      [rehypeKatex, { output: 'htmlAndMathml', strict: 'error', throwOnError: true }],
+    ],
   },
   vite: {
     build: { assetsInlineLimit: 0, chunkSizeWarningLimit: 800 },

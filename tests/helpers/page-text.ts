@@ -1,6 +1,6 @@
 // The prose of a built page, as the French checkers (hunspell, grammalecte) should read it:
 // one paragraph per block element (the Piège, Exemple… blocks and the speaker notes included),
-// each formula replaced by a neutral token, no code, no figures, no widget internals (its
+// each formula (and each passage marked as another language) replaced by a neutral token, no code, no figures, no widget internals (its
 // caption stays), no navigation.
 import fs from 'node:fs';
 import path from 'node:path';
@@ -69,6 +69,13 @@ function walk(node: Nodes, out: string[], current: { text: string }): void {
       return;
     }
     if (SKIPPED.has(node.tagName) || cls.some((c) => SKIPPED_CLASSES.includes(c))) return;
+    // text marked as another language (the glossary's English names) is not French prose:
+    // the checkers see the neutral token in its place
+    const lang = node.properties?.lang;
+    if (typeof lang === 'string' && !lang.startsWith('fr')) {
+      current.text += FORMULA;
+      return;
+    }
     if (node.tagName === 'br') current.text += ' ';
   }
   const block = node.type === 'element' && BLOCKS.has(node.tagName);

@@ -1,0 +1,46 @@
+// The glossary's section references (`<lesson-slug>#<section-id>`) resolved at build time
+// against the rendered lessons: the lesson's title, the section's title and its URL. A reference
+// that names no lesson or no section fails the build, naming the term.
+import { render } from 'astro:content';
+import { lessonSlug, lessonsInOrder, lessonUrl } from './lessons';
+
+export interface SectionLink {
+  href: string;
+  section: string;
+  lesson: string;
+}
+
+/** Every section of every lesson, by `<lesson-slug>#<section-id>`. */
+async function sectionIndex(): Promise<Map<string, SectionLink>> {
+  const index = new Map<string, SectionLink>();
+  for (const lesson of await lessonsInOrder()) {
+    const { headings } = await render(lesson);
+    for (const h of headings.filter((h) => h.depth === 2 || h.depth === 3)) {
+      index.set(`${lessonSlug(lesson)}#${h.slug}`, { href: `${lessonUrl(lesson)}#${h.slug}`, section: h.text, lesson: lesson.data.title });
+    }
+  }
+  return index;
+}
+
+/**
+ * The links of each term's `sections`, by term id; throws, in French, on a reference that does
+ * not resolve.
+ */
+export async function resolveSections(terms: { id: string; term: string; sections: string[] }[]): Promise<Map<string, SectionLink[]>> {
+  const index = await sectionIndex();
+  const out = new Map<string, SectionLink[]>();
+  for (const t of terms) {
+    out.set(
+      t.id,
+      t.sections.map((ref) => {
+        const link = index.get(ref);
+        if (!link)
+          throw new Error(
+            `glossaire (web/glossary.mjs), terme « ${t.term} » : la section « ${ref} » n’existe pas (attendu : « chapitre-n/leçon#identifiant-de-section »)`,
+          );
+        return link;
+      }),
+    );
+  }
+  return out;
+}

@@ -28,7 +28,9 @@ const base = process.env.BASE_PATH ?? '/';
 function renderingFiles() {
   const dirs = ['web/markdown', 'web/widgets', 'web/exercises', 'web/core', 'crates/maths3d-wasm/pkg'];
   const files = dirs.flatMap((d) => (fs.existsSync(d) ? fs.readdirSync(d, { recursive: true }).map((f) => path.join(d, String(f))) : []));
-  return [...files, 'web/format.mjs', 'web/topics.mjs', 'web/glossary.mjs'].filter((f) => fs.existsSync(f) && fs.statSync(f).isFile()).sort();
+  return [...files, 'web/format.mjs', 'web/topics.mjs', 'web/glossary.mjs']
+    .filter((f) => fs.existsSync(f) && fs.statSync(f).isFile())
+    .sort();
 }
 function cacheKey(contentDir) {
   const h = crypto.createHash('sha256').update(path.resolve(contentDir));

@@ -1,17 +1,19 @@
 // @ts-check
 // The course's glossary: every notion, its French definition, the English names the tools use,
-// its notation (TeX) and the sections that teach it (`<lesson-slug>#<section-id>`). Plain data:
+// its notation (TeX; the definition may hold inline math too, `$…$`) and the sections that teach it (`<lesson-slug>#<section-id>`). Plain data:
 // the glossary page renders it (web/pages/glossaire/), the lessons link their first use of each
 // term to it (web/markdown/glossary-links.mjs), the search index reads its English names.
 // `forms` are the French spellings matched in the lessons' prose (whole words, the first letter
 // in either case): plural and variants, never a word so common it would link the wrong sense
-// (« inverse », « différence », « opposé » are left out for that reason).
+// (« inverse », « différence », « opposé » are left out for that reason); `not` lists phrases
+// that hold a form in another sense, never linked (« degrés de liberté »).
 
 /**
  * @typedef {{
  *   id: string,
  *   term: string,
  *   forms: string[],
+ *   not?: string[],
  *   english: string[],
  *   definition: string,
  *   notation?: string,
@@ -27,7 +29,7 @@ const TERMS = [
     forms: ['alias'],
     english: ['alias', 'aliasing'],
     definition:
-      'Une autre écriture du même point ou de la même orientation\u00a0: (−5\u00a0; −720°) et (5\u00a0; 180°) désignent le même point du plan. Coordonnées polaires, sphériques et angles d’Euler en ont une infinité\u00a0; un quaternion unitaire en a exactement deux, q et −q.',
+      'Une autre écriture du même point ou de la même orientation\u00a0: (−5\u00a0; −720°) et (5\u00a0; 180°) désignent le même point du plan. Coordonnées polaires, sphériques et angles d’Euler en ont une infinité\u00a0; un quaternion unitaire en a exactement deux, $\\mathbf{q}$ et $-\\mathbf{q}$.',
     sections: [
       'chapitre-1/alias-polaires#alias-polaires',
       'chapitre-1/spheriques-jeu#alias-spheriques',
@@ -41,7 +43,7 @@ const TERMS = [
     forms: ['angle canonique', 'angles canoniques'],
     english: ['wrapped angle', 'principal angle'],
     definition:
-      'Le représentant d’un angle dans l’intervalle ]−180°\u00a0; 180°], obtenu en retranchant un nombre entier de tours\u00a0; c’est ce que rend wrapPi. Plein ouest s’écrit 180°, jamais −180°.',
+      'Le représentant d’un angle dans l’intervalle $]-180°\\ ;\\ 180°]$, obtenu en retranchant un nombre entier de tours\u00a0; c’est ce que rend wrapPi. Plein ouest s’écrit 180°, jamais −180°.',
     notation: '\\operatorname{wrapPi}(\\theta) \\in\\ ]-\\pi\\ ;\\ \\pi]',
     sections: ['chapitre-1/alias-polaires#forme-canonique-polaire', 'chapitre-2/interpolation-euler#interpolation-euler'],
   },
@@ -51,7 +53,7 @@ const TERMS = [
     forms: ['angle zénithal', 'angles zénithaux'],
     english: ['zenith angle', 'polar angle', 'inclination'],
     definition:
-      'En coordonnées sphériques (convention mathématique, z vers le haut), l’angle entre l’axe z et le point, de 0° au pôle nord à 180° au pôle sud. La latitude vaut 90° moins l’angle zénithal.',
+      'En coordonnées sphériques (convention mathématique, z vers le haut), l’angle entre l’axe z et le point, de 0° au pôle Nord à 180° au pôle Sud. La latitude vaut 90° moins l’angle zénithal.',
     notation: '\\varphi \\in [0 ; \\pi]',
     sections: ['chapitre-1/polaires-3d#spheriques'],
   },
@@ -96,7 +98,7 @@ const TERMS = [
     forms: ['atan2'],
     english: ['atan2', 'two-argument arctangent'],
     definition:
-      'L’arc tangente à deux arguments\u00a0: atan2(y, x) donne l’angle polaire du point (x\u00a0; y), dans ]−180°\u00a0; 180°], en tenant compte du quadrant que arctan(y/x) confond. L’ordonnée s’écrit d’abord\u00a0; par convention du cours, atan2(0, 0) = 0.',
+      'L’arc tangente à deux arguments\u00a0: $\\operatorname{atan2}(y, x)$ donne l’angle polaire du point $(x\\ ;\\ y)$, dans $]-180°\\ ;\\ 180°]$, en tenant compte du quadrant que $\\arctan(y/x)$ confond. L’ordonnée s’écrit d’abord\u00a0; par convention du cours, $\\operatorname{atan2}(0, 0) = 0$.',
     notation: '\\theta = \\operatorname{atan2}(y, x)',
     sections: ['chapitre-1/cartesiennes-atan2#atan2', 'chapitre-1/cartesiennes-atan2#polaire-vers-cartesien'],
   },
@@ -184,8 +186,7 @@ const TERMS = [
     term: 'coordonnées cylindriques',
     forms: ['coordonnées cylindriques', 'cylindriques'],
     english: ['cylindrical coordinates'],
-    definition:
-      'Les coordonnées polaires du plan xy, plus la hauteur z\u00a0: une distance à l’axe, un angle et une hauteur.',
+    definition: 'Les coordonnées polaires du plan $xy$, plus la hauteur $z$\u00a0: une distance à l’axe, un angle et une hauteur.',
     notation: '(r\\ ;\\ \\theta\\ ;\\ z),\\ x = r\\cos\\theta,\\ y = r\\sin\\theta',
     sections: ['chapitre-1/polaires-3d#cylindriques'],
   },
@@ -197,7 +198,11 @@ const TERMS = [
     definition:
       'Repérer un point du plan par sa distance r au pôle et par l’angle θ de l’axe polaire à la demi-droite qui le porte, positif dans le sens trigonométrique\u00a0: on tourne de θ, puis on avance de r.',
     notation: '(r\\ ;\\ \\theta),\\ x = r\\cos\\theta,\\ y = r\\sin\\theta',
-    sections: ['chapitre-1/polaires-plan#polaire-2d', 'chapitre-1/cartesiennes-atan2#polaire-vers-cartesien', 'chapitre-1/spheriques-jeu#vecteurs-polaires'],
+    sections: [
+      'chapitre-1/polaires-plan#polaire-2d',
+      'chapitre-1/cartesiennes-atan2#polaire-vers-cartesien',
+      'chapitre-1/spheriques-jeu#vecteurs-polaires',
+    ],
   },
   {
     id: 'coordonnees-spheriques',
@@ -207,14 +212,20 @@ const TERMS = [
     definition:
       'Repérer un point de l’espace par une distance et deux angles. Convention mathématique (repère main droite, z vers le haut)\u00a0: l’azimut θ et l’angle zénithal φ\u00a0; convention des jeux (repère main gauche, y vers le haut)\u00a0: le cap h et le tangage p.',
     notation: '(r\\ ;\\ \\theta\\ ;\\ \\varphi)\\ \\text{ou}\\ (r\\ ;\\ h\\ ;\\ p)',
-    sections: ['chapitre-1/polaires-3d#spheriques', 'chapitre-1/spheriques-jeu#spheriques-jeu', 'chapitre-1/spheriques-jeu#alias-spheriques'],
+    sections: [
+      'chapitre-1/polaires-3d#spheriques',
+      'chapitre-1/spheriques-jeu#spheriques-jeu',
+      'chapitre-1/spheriques-jeu#alias-spheriques',
+    ],
   },
   {
     id: 'degre',
     term: 'degré',
     forms: ['degré', 'degrés'],
+    not: ['degré de liberté', 'degrés de liberté', 'second degré'],
     english: ['degree'],
-    definition: 'L’unité d’angle qui divise le tour en 360\u00a0; elle ne sert qu’à l’affichage et à la saisie, le cœur du cours calcule en radians.',
+    definition:
+      'L’unité d’angle qui divise le tour en 360\u00a0; elle ne sert qu’à l’affichage et à la saisie, le cœur du cours calcule en radians.',
     notation: '180° = \\pi\\ \\text{rad}',
     sections: ['chapitre-1/polaires-plan#unites-angles'],
   },
@@ -224,7 +235,7 @@ const TERMS = [
     forms: ['demi-angle', 'demi-angles'],
     english: ['half-angle'],
     definition:
-      'La moitié θ/2 de l’angle d’une rotation, qui apparaît dans son quaternion. C’est lui qui fait qu’un tour complet change q en −q, et que l’angle ω de slerp est la moitié de l’angle entre les deux orientations.',
+      'La moitié $\\theta/2$ de l’angle d’une rotation, qui apparaît dans son quaternion. C’est lui qui fait qu’un tour complet change $\\mathbf{q}$ en $-\\mathbf{q}$, et que l’angle $\\omega$ de slerp est la moitié de l’angle entre les deux orientations.',
     notation: '\\mathbf{q} = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]',
     sections: ['chapitre-2/quaternions#quaternion-axe-angle', 'chapitre-2/euler-quaternion#euler-vers-quaternion'],
   },
@@ -263,7 +274,7 @@ const TERMS = [
     forms: ['différence de deux orientations'],
     english: ['quaternion difference', 'relative rotation'],
     definition:
-      'Le quaternion d qui mène de l’orientation a à l’orientation b autour des axes du monde, tel que d a = b\u00a0; dans les axes de l’objet, c’est a⁻¹b.',
+      'Le quaternion d qui mène de l’orientation a à l’orientation b autour des axes du monde, tel que $\\mathbf{d}\\,\\mathbf{a} = \\mathbf{b}$\u00a0; dans les axes de l’objet, c’est $\\mathbf{a}^{-1}\\mathbf{b}$.',
     notation: '\\mathbf{d} = \\mathbf{b}\\,\\mathbf{a}^{-1}',
     sections: ['chapitre-2/difference-produit-scalaire#quaternion-difference'],
   },
@@ -283,7 +294,7 @@ const TERMS = [
     forms: ['exponentielle', 'exponentielles'],
     english: ['quaternion exponential', 'exp map'],
     definition:
-      'L’inverse du logarithme\u00a0: elle change le vecteur α n̂ en quaternion unitaire de demi-angle α autour de n̂. L’exponentielle du vecteur nul est l’identité.',
+      'L’inverse du logarithme\u00a0: elle change le vecteur $\\alpha\\,\\hat{\\mathbf{n}}$ en quaternion unitaire de demi-angle $\\alpha$ autour de $\\hat{\\mathbf{n}}$. L’exponentielle du vecteur nul est l’identité.',
     notation: '\\exp[0\\ ;\\ \\alpha\\,\\hat{\\mathbf{n}}] = [\\cos\\alpha\\ ;\\ \\sin\\alpha\\,\\hat{\\mathbf{n}}]',
     sections: ['chapitre-2/log-exp-puissance#quaternion-log-exp-puissance'],
   },
@@ -293,7 +304,7 @@ const TERMS = [
     forms: ['forme canonique', 'formes canoniques'],
     english: ['canonical form', 'canonical set'],
     definition:
-      'L’écriture choisie, une seule par point ou par orientation, parmi tous les alias. Polaires\u00a0: r ≥ 0, −180° < θ ≤ 180°, θ = 0 si r = 0. Angles d’Euler\u00a0: −180° < h ≤ 180°, −90° ≤ p ≤ 90°, −180° < b ≤ 180°, et b = 0 si |p| = 90°.',
+      'L’écriture choisie, une seule par point ou par orientation, parmi tous les alias. Polaires\u00a0: $r \\geq 0$, $-180° < \\theta \\leq 180°$, $\\theta = 0$ si $r = 0$. Angles d’Euler\u00a0: $-180° < h \\leq 180°$, $-90° \\leq p \\leq 90°$, $-180° < b \\leq 180°$, et $b = 0$ si $\\lvert p \\rvert = 90°$.',
     sections: [
       'chapitre-1/alias-polaires#forme-canonique-polaire',
       'chapitre-1/spheriques-jeu#alias-spheriques',
@@ -316,7 +327,7 @@ const TERMS = [
     forms: ['quaternion identité', 'identité'],
     english: ['identity', 'identity quaternion'],
     definition:
-      'La rotation nulle\u00a0: le quaternion [1 (0 0 0)], la matrice I. Le quaternion [−1 (0 0 0)] décrit la même orientation, mais n’est pas l’élément neutre du produit.',
+      'La rotation nulle\u00a0: le quaternion $[1\\ (0\\ 0\\ 0)]$, la matrice $I$. Le quaternion $[-1\\ (0\\ 0\\ 0)]$ décrit la même orientation, mais n’est pas l’élément neutre du produit.',
     notation: '\\mathbf{1} = [1\\ (0\\ 0\\ 0)]',
     sections: ['chapitre-2/quaternions#quaternion-negation-identite'],
   },
@@ -326,7 +337,7 @@ const TERMS = [
     forms: ['interpolation linéaire', 'lerp'],
     english: ['linear interpolation', 'lerp'],
     definition:
-      'Le point du segment de a à b qui en parcourt la fraction β\u00a0: β = 0 donne a, β = 1 donne b, à vitesse constante si β croît régulièrement. Appliquée angle par angle aux angles d’Euler, elle prend souvent le mauvais chemin.',
+      'Le point du segment de $\\mathbf{a}$ à $\\mathbf{b}$ qui en parcourt la fraction $\\beta$\u00a0: $\\beta = 0$ donne $\\mathbf{a}$, $\\beta = 1$ donne $\\mathbf{b}$, à vitesse constante si β croît régulièrement. Appliquée angle par angle aux angles d’Euler, elle prend souvent le mauvais chemin.',
     notation: '\\operatorname{lerp}(\\mathbf{a}, \\mathbf{b}, \\beta) = \\mathbf{a} + \\beta\\,(\\mathbf{b} - \\mathbf{a})',
     sections: ['chapitre-2/interpolation-euler#lerp', 'chapitre-2/interpolation-euler#interpolation-euler'],
   },
@@ -336,7 +347,7 @@ const TERMS = [
     forms: ['latitude', 'latitudes'],
     english: ['latitude'],
     definition:
-      'L’angle d’un point au-dessus de l’équateur, de −90° au pôle sud à 90° au pôle nord\u00a0: 90° moins l’angle zénithal. Le tangage des jeux en est l’opposé.',
+      'L’angle d’un point au-dessus de l’équateur, de −90° au pôle Sud à 90° au pôle Nord\u00a0: 90° moins l’angle zénithal. Le tangage des jeux en est l’opposé.',
     notation: '90° - \\varphi',
     sections: ['chapitre-1/polaires-3d#spheriques'],
   },
@@ -346,7 +357,7 @@ const TERMS = [
     forms: ['logarithme', 'logarithmes'],
     english: ['quaternion logarithm', 'log map'],
     definition:
-      'Le vecteur α n̂ tiré d’un quaternion unitaire de demi-angle α autour de n̂, écrit comme un quaternion de partie réelle nulle\u00a0; il rend possible de prendre une fraction de rotation.',
+      'Le vecteur $\\alpha\\,\\hat{\\mathbf{n}}$ tiré d’un quaternion unitaire de demi-angle $\\alpha$ autour de $\\hat{\\mathbf{n}}$, écrit comme un quaternion de partie réelle nulle\u00a0; il rend possible de prendre une fraction de rotation.',
     notation: '\\log\\mathbf{q} = [0\\ ;\\ \\alpha\\,\\hat{\\mathbf{n}}],\\ \\alpha = \\theta/2',
     sections: ['chapitre-2/log-exp-puissance#quaternion-log-exp-puissance'],
   },
@@ -355,7 +366,8 @@ const TERMS = [
     term: 'longitude',
     forms: ['longitude', 'longitudes'],
     english: ['longitude'],
-    definition: 'L’angle d’un méridien à l’est ou à l’ouest du méridien d’origine, dans ]−180°\u00a0; 180°]\u00a0: en coordonnées sphériques, l’azimut.',
+    definition:
+      'L’angle d’un méridien à l’est ou à l’ouest du méridien d’origine, dans $]-180°\\ ;\\ 180°]$\u00a0: en coordonnées sphériques, l’azimut.',
     notation: '\\theta',
     sections: ['chapitre-1/polaires-3d#spheriques'],
   },
@@ -375,9 +387,13 @@ const TERMS = [
     forms: ['matrice de rotation', 'matrices de rotation'],
     english: ['rotation matrix'],
     definition:
-      'La matrice 3×3 orthogonale de déterminant +1 qui fait passer du repère de l’objet au repère du monde\u00a0; avec les vecteurs-lignes du cours, sa ligne i est le i-ème axe de l’objet exprimé dans le monde.',
+      'La matrice $3 \\times 3$, orthogonale et de déterminant +1, qui fait passer du repère de l’objet au repère du monde\u00a0; avec les vecteurs-lignes du cours, sa ligne $i$ est l’axe $i$ de l’objet exprimé dans le monde.',
     notation: '\\mathbf{v}_{\\text{monde}} = \\mathbf{v}_{\\text{objet}}\\,M,\\quad M = B \\cdot P \\cdot H',
-    sections: ['chapitre-2/matrices#matrices', 'chapitre-2/euler-matrice#euler-vers-matrice', 'chapitre-2/quaternion-matrice#quaternion-vers-matrice'],
+    sections: [
+      'chapitre-2/matrices#matrices',
+      'chapitre-2/euler-matrice#euler-vers-matrice',
+      'chapitre-2/quaternion-matrice#quaternion-vers-matrice',
+    ],
   },
   {
     id: 'nlerp',
@@ -394,6 +410,7 @@ const TERMS = [
     id: 'norme',
     term: 'norme',
     forms: ['norme', 'normes'],
+    not: ['norme ISO'],
     english: ['norm', 'magnitude', 'length'],
     definition:
       'La longueur d’un vecteur ou d’un quaternion, racine de la somme des carrés de ses composantes. Un quaternion de rotation est de norme 1.',
@@ -415,7 +432,7 @@ const TERMS = [
     forms: ['orientation de référence'],
     english: ['upright orientation', 'identity orientation'],
     definition:
-      'L’orientation des axes du monde, d’où partent les rotations\u00a0: l’objet n’y est pas tourné, sa matrice est l’identité. On ne dit pas « droite », qui se confondrait avec la direction.',
+      'L’orientation des axes du monde, d’où partent les rotations\u00a0: l’objet n’y est pas tourné, sa matrice est l’identité. On ne dit pas «\u00a0droite\u00a0», qui se confondrait avec la direction.',
     sections: ['chapitre-2/orientation#deplacement-angulaire', 'chapitre-2/angles-euler#euler-conventions'],
   },
   {
@@ -424,17 +441,17 @@ const TERMS = [
     forms: ['partie réelle', 'partie vectorielle'],
     english: ['scalar part', 'real part', 'vector part', 'imaginary part'],
     definition:
-      'Les deux morceaux d’un quaternion [w\u00a0; v]\u00a0: le nombre w et le vecteur v = (x y z). Pour une rotation, w = cos(θ/2) et v = sin(θ/2) n̂.',
+      'Les deux morceaux d’un quaternion $[w\\ ;\\ \\mathbf{v}]$\u00a0: le nombre $w$ et le vecteur $\\mathbf{v} = (x\\ y\\ z)$. Pour une rotation, $w = \\cos(\\theta/2)$ et $\\mathbf{v} = \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}$.',
     notation: '\\mathbf{q} = [w\\ ;\\ \\mathbf{v}] = [w\\ (x\\ y\\ z)]',
     sections: ['chapitre-2/quaternions#quaternion-axe-angle'],
   },
   {
     id: 'plus-court-chemin',
     term: 'plus court chemin',
-    forms: ['plus court chemin', 'chemin le plus court'],
+    forms: ['plus court chemin'],
     english: ['shortest path', 'shortest arc'],
     definition:
-      'Des deux rotations qui mènent d’une orientation à une autre, celle de moins de 180°. Pour l’interpolation des quaternions, elle s’obtient en remplaçant q₁ par −q₁ quand q₀ · q₁ < 0.',
+      'Des deux rotations qui mènent d’une orientation à une autre, celle de moins de 180°. Pour l’interpolation des quaternions, elle s’obtient en remplaçant $\\mathbf{q}_1$ par $-\\mathbf{q}_1$ quand $\\mathbf{q}_0 \\cdot \\mathbf{q}_1 < 0$.',
     notation: '\\mathbf{q}_0 \\cdot \\mathbf{q}_1 \\geq 0',
     sections: ['chapitre-2/slerp#slerp', 'chapitre-2/difference-produit-scalaire#quaternion-produit-scalaire'],
   },
@@ -445,7 +462,11 @@ const TERMS = [
     english: ['pole', 'origin'],
     definition:
       'En coordonnées polaires, l’origine O d’où l’on mesure les distances\u00a0: l’angle n’y est pas défini. Sur la sphère, le haut ou le bas, où le cap n’a plus de sens\u00a0; pour les angles d’Euler, le tangage de ±90°, siège du blocage de cardan.',
-    sections: ['chapitre-1/polaires-plan#polaire-2d', 'chapitre-1/spheriques-jeu#alias-spheriques', 'chapitre-2/blocage-cardan#blocage-cardan'],
+    sections: [
+      'chapitre-1/polaires-plan#polaire-2d',
+      'chapitre-1/spheriques-jeu#alias-spheriques',
+      'chapitre-2/blocage-cardan#blocage-cardan',
+    ],
   },
   {
     id: 'produit-hamilton',
@@ -453,8 +474,9 @@ const TERMS = [
     forms: ['produit de Hamilton', 'produits de Hamilton'],
     english: ['Hamilton product', 'quaternion multiplication'],
     definition:
-      'Le produit de deux quaternions, associatif mais non commutatif\u00a0: le produit b a enchaîne la rotation a puis la rotation b autour des axes du monde, de droite à gauche.',
-    notation: '[w_1 ; \\mathbf{v}_1][w_2 ; \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2 ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]',
+      'Le produit de deux quaternions, associatif mais non commutatif\u00a0: le produit $\\mathbf{b}\\,\\mathbf{a}$ enchaîne la rotation $\\mathbf{a}$ puis la rotation $\\mathbf{b}$ autour des axes du monde, de droite à gauche.',
+    notation:
+      '[w_1 ; \\mathbf{v}_1][w_2 ; \\mathbf{v}_2] = [w_1 w_2 - \\mathbf{v}_1\\cdot\\mathbf{v}_2 ;\\ w_1\\mathbf{v}_2 + w_2\\mathbf{v}_1 + \\mathbf{v}_1\\times\\mathbf{v}_2]',
     sections: ['chapitre-2/produit-quaternions#quaternion-produit', 'chapitre-2/produit-quaternions#quaternion-rotation-vecteur'],
   },
   {
@@ -463,7 +485,7 @@ const TERMS = [
     forms: ['produit scalaire', 'produits scalaires'],
     english: ['quaternion dot product', 'inner product'],
     definition:
-      'La somme des produits des composantes de même rang, cos ω pour deux quaternions unitaires\u00a0: il mesure leur proximité. Son signe dit lequel de q₁ et −q₁ est le plus proche de q₀\u00a0; la rotation entre les deux orientations vaut 2 arccos |q₀ · q₁|.',
+      'La somme des produits des composantes de même rang, $\\cos\\omega$ pour deux quaternions unitaires\u00a0: il mesure leur proximité. Son signe dit lequel de $\\mathbf{q}_1$ et $-\\mathbf{q}_1$ est le plus proche de $\\mathbf{q}_0$\u00a0; la rotation entre les deux orientations vaut $2\\arccos\\lvert\\mathbf{q}_0 \\cdot \\mathbf{q}_1\\rvert$.',
     notation: '\\mathbf{a}\\cdot\\mathbf{b} = w_1 w_2 + x_1 x_2 + y_1 y_2 + z_1 z_2 = \\cos\\omega',
     sections: ['chapitre-2/difference-produit-scalaire#quaternion-produit-scalaire'],
   },
@@ -473,7 +495,7 @@ const TERMS = [
     forms: ['puissance d’un quaternion', 'puissance'],
     english: ['quaternion power', 'quaternion exponentiation'],
     definition:
-      'La fraction t d’une rotation\u00a0: même axe, angle t θ. Elle dépend du signe de q\u00a0: qᵗ et (−q)ᵗ diffèrent de t × 360°.',
+      'La fraction $t$ d’une rotation\u00a0: même axe, angle $t\\,\\theta$. Elle dépend du signe de $\\mathbf{q}$\u00a0: $\\mathbf{q}^t$ et $(-\\mathbf{q})^t$ diffèrent de $t \\times 360°$.',
     notation: '\\mathbf{q}^t = \\exp(t\\log\\mathbf{q})',
     sections: ['chapitre-2/log-exp-puissance#quaternion-log-exp-puissance'],
   },
@@ -483,7 +505,7 @@ const TERMS = [
     forms: ['quaternion', 'quaternions'],
     english: ['quaternion'],
     definition:
-      'Un nombre à quatre composantes, une partie réelle w et une partie vectorielle (x y z). Unitaire, il représente une rotation d’angle θ autour de l’axe n̂, avec le demi-angle\u00a0; q et −q sont la même orientation.',
+      'Un nombre à quatre composantes, une partie réelle $w$ et une partie vectorielle $(x\\ y\\ z)$. Unitaire, il représente une rotation d’angle $\\theta$ autour de l’axe $\\hat{\\mathbf{n}}$, avec le demi-angle\u00a0; $\\mathbf{q}$ et $-\\mathbf{q}$ sont la même orientation.',
     notation: '\\mathbf{q} = [w\\ (x\\ y\\ z)] = [\\cos(\\theta/2)\\ ;\\ \\sin(\\theta/2)\\,\\hat{\\mathbf{n}}]',
     sections: [
       'chapitre-2/quaternions#quaternion-axe-angle',
@@ -498,7 +520,7 @@ const TERMS = [
     forms: ['radian', 'radians'],
     english: ['radian'],
     definition:
-      'L’angle qui intercepte un arc de longueur égale au rayon\u00a0; un tour vaut 2π rad. En mathématiques, un angle sans unité est en radians, et le cœur du cours n’en connaît pas d’autre.',
+      'L’angle qui intercepte un arc de longueur égale au rayon\u00a0; un tour vaut $2\\pi$ rad. En mathématiques, un angle sans unité est en radians, et le cœur du cours n’en connaît pas d’autre.',
     notation: '\\theta_{\\text{rad}} = \\theta_{\\text{deg}} \\times \\pi/180',
     sections: ['chapitre-1/polaires-plan#unites-angles'],
   },
@@ -640,7 +662,7 @@ const TERMS = [
     forms: ['vecteurs-lignes', 'vecteur-ligne'],
     english: ['row vector'],
     definition:
-      'Un vecteur écrit en ligne, qui multiplie une matrice par la gauche\u00a0: v′ = v M. C’est la convention du cours (et de DirectX)\u00a0; avec des vecteurs-colonnes (OpenGL), la même rotation est la transposée.',
+      'Un vecteur écrit en ligne, qui multiplie une matrice par la gauche\u00a0: $\\mathbf{v}^{\\prime} = \\mathbf{v}\\,M$. C’est la convention du cours (et de DirectX)\u00a0; avec des vecteurs-colonnes (OpenGL), la même rotation est la transposée.',
     notation: "\\mathbf{v}' = \\mathbf{v}\\,M",
     sections: ['chapitre-2/matrices#matrices', 'chapitre-2/euler-matrice#euler-vers-matrice'],
   },
@@ -659,7 +681,7 @@ const TERMS = [
     forms: ['wrapPi'],
     english: ['wrapPi', 'wrap angle'],
     definition:
-      'La fonction qui ramène un angle dans ]−180°\u00a0; 180°] par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. wrapPi(180°) = wrapPi(−180°) = 180°.',
+      'La fonction qui ramène un angle dans $]-180°\\ ;\\ 180°]$ par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. On a $\\operatorname{wrapPi}(180°) = \\operatorname{wrapPi}(-180°) = 180°$.',
     notation: '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor',
     sections: ['chapitre-2/interpolation-euler#interpolation-euler'],
   },

@@ -8,6 +8,7 @@ import { fromHtml } from 'hast-util-from-html';
 import { toText as hastText } from 'hast-util-to-text';
 import type { Element, Nodes } from 'hast';
 import { describe, expect, it } from 'vitest';
+import { fixBody } from '../../scripts/typo-fr.mjs';
 import { GLOSSARY } from '../../web/glossary.mjs';
 import { builtPages, dist, lessonFiles, readLesson, root } from '../helpers/lessons';
 
@@ -106,8 +107,8 @@ describe('the glossary data', () => {
     expect(t.definition, `la définition de « ${t.term} » finit par un point`).toMatch(/\.$/);
     expect(t.english.length, `noms anglais de « ${t.term} »`).toBeGreaterThan(0);
     expect(t.sections.length, `sections de « ${t.term} »`).toBeGreaterThan(0);
-    // French typography: no plain space before : ; ? ! nor inside « »
-    expect(t.definition, `typographie de « ${t.term} »`).not.toMatch(/ [:;?!]|« | »/);
+    // French typography (no-break spaces before : ; ? ! and inside « »), as scripts/typo-fr.mjs puts them
+    expect(fixBody(t.definition), `typographie de « ${t.term} »`).toBe(t.definition);
   });
 
   it('covers every term of the terminology table of LESSONS.md', () => {
@@ -161,7 +162,15 @@ describe('the lessons’ glossary links', () => {
     const forbidden = (e: Element) =>
       /^(a|h[1-6]|code|pre|figure|summary)$/.test(e.tagName) ||
       [e.properties?.className ?? []].flat().some((c) => ['katex', 'notes-orateur', 'bloc-titre', 'widget', 'quiz'].includes(String(c)));
-    const misplaced = links.filter((l) => l.ancestors.some(forbidden)).map((l) => `${l.text} (dans ${l.ancestors.filter(forbidden).map((e) => e.tagName).join(', ')})`);
+    const misplaced = links
+      .filter((l) => l.ancestors.some(forbidden))
+      .map(
+        (l) =>
+          `${l.text} (dans ${l.ancestors
+            .filter(forbidden)
+            .map((e) => e.tagName)
+            .join(', ')})`,
+      );
     expect(misplaced, `liens du glossaire mal placés dans ${page}`).toEqual([]);
     // the link's text is one of the term's spellings
     const wrong = links.filter((l) => !inGlossary(l.text).includes(l.href.split('#')[1])).map((l) => `${l.text} → ${l.href}`);

@@ -135,6 +135,9 @@ const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-co
  * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
  * lists selectors left out (hidden slides). The page is left with axe injected.
  */
+/** Pages of a PDF, counted from its bytes: its `/Type /Page` objects (not `/Pages`). */
+export const pdfPages = (pdf: Buffer): number => (pdf.toString('latin1').match(/\/Type\s*\/Page(?![A-Za-z])/g) ?? []).length;
+
 /** The axe rules (of the default set) whose result depends on the colours: all a second theme needs checked again. */
 export const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
 

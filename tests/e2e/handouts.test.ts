@@ -6,7 +6,7 @@
 import type { Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { builtPages, pageUrl } from '../helpers/lessons';
-import { newPage, openSite, type Site } from './browser';
+import { newPage, openSite, pdfPages, type Site } from './browser';
 
 let site: Site;
 beforeAll(async () => {
@@ -38,9 +38,6 @@ function expectedPages(rows: string[]): number {
   }
   return pages;
 }
-
-/** Pages of a PDF, counted from its bytes: its `/Type /Page` objects (not `/Pages`). */
-const pdfPages = (pdf: Buffer) => (pdf.toString('latin1').match(/\/Type\s*\/Page(?![A-Za-z])/g) ?? []).length;
 
 /** A4 less the @page margins (14 mm top, 16 mm bottom), in CSS pixels. */
 const PAGE_HEIGHT_PX = ((297 - 30) * 96) / 25.4;

@@ -13,11 +13,42 @@ import { GLOSSARY } from '../glossary.mjs';
  * @typedef {import('hast').Element} Element
  * @typedef {import('hast').ElementContent} Content
  * @typedef {import('hast').Text} Text
- * @typedef {{ id: string, forms: string[] }} Term
+ * @typedef {{ id: string, forms: string[], not?: string[] }} Term
  */
 
-const SKIPPED_TAGS = new Set(['a', 'h1', 'h2', 'h3', 'h4', 'h5', 'h6', 'code', 'pre', 'script', 'style', 'svg', 'math', 'kbd', 'abbr', 'sup', 'sub', 'button', 'figure']);
-const SKIPPED_CLASSES = ['katex', 'katex-display', 'math', 'math-inline', 'math-display', 'notes-orateur', 'bloc-titre', 'widget', 'quiz', 'saut-diapo'];
+const SKIPPED_TAGS = new Set([
+  'a',
+  'h1',
+  'h2',
+  'h3',
+  'h4',
+  'h5',
+  'h6',
+  'code',
+  'pre',
+  'script',
+  'style',
+  'svg',
+  'math',
+  'kbd',
+  'abbr',
+  'sup',
+  'sub',
+  'button',
+  'figure',
+]);
+const SKIPPED_CLASSES = [
+  'katex',
+  'katex-display',
+  'math',
+  'math-inline',
+  'math-display',
+  'notes-orateur',
+  'bloc-titre',
+  'widget',
+  'quiz',
+  'saut-diapo',
+];
 
 /** A letter, digit or joiner: what may not touch a matched word on either side. */
 const WORD = '[\\p{L}\\p{N}_\\-]';
@@ -32,21 +63,25 @@ function formPattern(/** @type {string} */ form) {
 }
 
 /**
- * The matcher of the terms not yet linked: one regex, longest forms first, each alternative a
- * named group `t<index>` so that a match says its term.
+ * The matcher of the terms not yet linked: one regex, longest phrases first, each alternative a
+ * named group, `t<index>_<k>` for a form of the term at that index, `x<index>_<k>` for one of its
+ * exclusions (`not`: a phrase that holds a form in another sense, « degrés de liberté »), which
+ * is matched only to be passed over.
  * @param {Term[]} terms
  */
 export function termMatcher(terms) {
-  const forms = terms.flatMap((t, i) => t.forms.map((f) => ({ f, i }))).sort((a, b) => b.f.length - a.f.length);
-  if (!forms.length) return null;
-  const alts = forms.map(({ f, i }, k) => `(?<t${i}_${k}>${formPattern(f)})`);
+  const phrases = terms
+    .flatMap((t, i) => [...t.forms.map((f) => ({ f, g: `t${i}` })), ...(t.not ?? []).map((f) => ({ f, g: `x${i}` }))])
+    .sort((a, b) => b.f.length - a.f.length);
+  if (!phrases.length) return null;
+  const alts = phrases.map(({ f, g }, k) => `(?<${g}_${k}>${formPattern(f)})`);
   return new RegExp(`(?<!${WORD})(?:${alts.join('|')})(?!${WORD})`, 'u');
 }
 
-/** Which term a match of termMatcher found (its index in the list given to termMatcher). */
-function matchedTerm(/** @type {RegExpExecArray} */ m) {
+/** What a match of termMatcher found: the term's index in its list, and whether to link it. */
+function matched(/** @type {RegExpExecArray} */ m) {
   const name = Object.entries(m.groups ?? {}).find(([, v]) => v !== undefined)?.[0] ?? '';
-  return Number(name.slice(1).split('_')[0]);
+  return { index: Number(name.slice(1).split('_')[0]), link: name.startsWith('t') };
 }
 
 const classesOf = (/** @type {Element} */ e) => [e.properties?.className ?? []].flat().map(String);
@@ -70,9 +105,18 @@ export function linkFirstUses(tree, terms, href) {
     /** @type {Content[]} */
     const out = [];
     let text = node.value;
+    let kept = '';
     for (let m = matcher?.exec(text); m && matcher; m = matcher.exec(text)) {
-      const term = remaining[matchedTerm(m)];
-      if (m.index > 0) out.push({ type: 'text', value: text.slice(0, m.index) });
+      const { index, link } = matched(m);
+      if (!link) {
+        // an excluded phrase: kept as text, the search goes on after it
+        kept += text.slice(0, m.index + m[0].length);
+        text = text.slice(m.index + m[0].length);
+        continue;
+      }
+      const term = remaining[index];
+      if (kept || m.index > 0) out.push({ type: 'text', value: kept + text.slice(0, m.index) });
+      kept = '';
       out.push({
         type: 'element',
         tagName: 'a',
@@ -84,7 +128,7 @@ export function linkFirstUses(tree, terms, href) {
       remaining = remaining.filter((t) => t !== term);
       matcher = termMatcher(remaining);
     }
-    if (text) out.push({ type: 'text', value: text });
+    if (kept || text) out.push({ type: 'text', value: kept + text });
     return out;
   }
 

@@ -43,8 +43,8 @@ const TERMS = [
     forms: ['angle canonique', 'angles canoniques'],
     english: ['wrapped angle', 'principal angle'],
     definition:
-      'Le représentant d’un angle dans l’intervalle $]-180°\\ ;\\ 180°]$, obtenu en retranchant un nombre entier de tours\u00a0; c’est ce que rend wrapPi. Plein ouest s’écrit 180°, jamais −180°.',
-    notation: '\\operatorname{wrapPi}(\\theta) \\in\\ ]-\\pi\\ ;\\ \\pi]',
+      'Le représentant d’un angle dans l’intervalle $]{-180°}\\ ;\\ 180°]$, obtenu en retranchant un nombre entier de tours\u00a0; c’est ce que rend wrapPi. Plein ouest s’écrit 180°, jamais −180°.',
+    notation: '\\operatorname{wrapPi}(\\theta) \\in\\ ]{-\\pi}\\ ;\\ \\pi]',
     sections: ['chapitre-1/alias-polaires#forme-canonique-polaire', 'chapitre-2/interpolation-euler#interpolation-euler'],
   },
   {
@@ -98,7 +98,7 @@ const TERMS = [
     forms: ['atan2'],
     english: ['atan2', 'two-argument arctangent'],
     definition:
-      'L’arc tangente à deux arguments\u00a0: $\\operatorname{atan2}(y, x)$ donne l’angle polaire du point $(x\\ ;\\ y)$, dans $]-180°\\ ;\\ 180°]$, en tenant compte du quadrant que $\\arctan(y/x)$ confond. L’ordonnée s’écrit d’abord\u00a0; par convention du cours, $\\operatorname{atan2}(0, 0) = 0$.',
+      'L’arc tangente à deux arguments\u00a0: $\\operatorname{atan2}(y, x)$ donne l’angle polaire du point $(x\\ ;\\ y)$, dans $]{-180°}\\ ;\\ 180°]$, en tenant compte du quadrant que $\\arctan(y/x)$ confond. L’ordonnée s’écrit d’abord\u00a0; par convention du cours, $\\operatorname{atan2}(0, 0) = 0$.',
     notation: '\\theta = \\operatorname{atan2}(y, x)',
     sections: ['chapitre-1/cartesiennes-atan2#atan2', 'chapitre-1/cartesiennes-atan2#polaire-vers-cartesien'],
   },
@@ -367,7 +367,7 @@ const TERMS = [
     forms: ['longitude', 'longitudes'],
     english: ['longitude'],
     definition:
-      'L’angle d’un méridien à l’est ou à l’ouest du méridien d’origine, dans $]-180°\\ ;\\ 180°]$\u00a0: en coordonnées sphériques, l’azimut.',
+      'L’angle d’un méridien à l’est ou à l’ouest du méridien d’origine, dans $]{-180°}\\ ;\\ 180°]$\u00a0: en coordonnées sphériques, l’azimut.',
     notation: '\\theta',
     sections: ['chapitre-1/polaires-3d#spheriques'],
   },
@@ -681,7 +681,7 @@ const TERMS = [
     forms: ['wrapPi'],
     english: ['wrapPi', 'wrap angle'],
     definition:
-      'La fonction qui ramène un angle dans $]-180°\\ ;\\ 180°]$ par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. On a $\\operatorname{wrapPi}(180°) = \\operatorname{wrapPi}(-180°) = 180°$.',
+      'La fonction qui ramène un angle dans $]{-180°}\\ ;\\ 180°]$ par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. On a $\\operatorname{wrapPi}(180°) = \\operatorname{wrapPi}(-180°) = 180°$.',
     notation: '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor',
     sections: ['chapitre-2/interpolation-euler#interpolation-euler'],
   },

@@ -2,6 +2,7 @@
 // against the rendered lessons: the lesson's title, the section's title and its URL. A reference
 // that names no lesson or no section fails the build, naming the term.
 import { render } from 'astro:content';
+import type { MarkdownHeading } from 'astro';
 import { lessonSlug, lessonsInOrder, lessonUrl } from './lessons';
 
 export interface SectionLink {
@@ -15,7 +16,7 @@ async function sectionIndex(): Promise<Map<string, SectionLink>> {
   const index = new Map<string, SectionLink>();
   for (const lesson of await lessonsInOrder()) {
     const { headings } = await render(lesson);
-    for (const h of headings.filter((h) => h.depth === 2 || h.depth === 3)) {
+    for (const h of headings.filter((h: MarkdownHeading) => h.depth === 2 || h.depth === 3)) {
       index.set(`${lessonSlug(lesson)}#${h.slug}`, { href: `${lessonUrl(lesson)}#${h.slug}`, section: h.text, lesson: lesson.data.title });
     }
   }

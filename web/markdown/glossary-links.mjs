@@ -106,7 +106,7 @@ export function linkFirstUses(tree, terms, href) {
     const out = [];
     let text = node.value;
     let kept = '';
-    for (let m = matcher?.exec(text); m && matcher; m = matcher.exec(text)) {
+    for (let m = matcher?.exec(text); m; m = matcher?.exec(text)) {
       const { index, link } = matched(m);
       if (!link) {
         // an excluded phrase: kept as text, the search goes on after it

@@ -1,9 +1,12 @@
-// `npm run build`: the wasm core, then the site (Astro) into dist/, then the service worker
-// that precaches it, then dist-zip/maths3d-cours.zip for a lecture-hall machine.
+// `npm run build`: the wasm core, then the site (Astro) into dist/, then the whole course as one
+// PDF (dist/maths3d-cours.pdf), then the service worker that precaches the site (not the PDF),
+// then dist-zip/maths3d-cours.zip for a lecture-hall machine.
 // BASE_PATH=/cours/ serves the site under a sub-path.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
+import { CHROMIUM } from './chromium.mjs';
+import { linkCoursePdf, PDF_NAME, pdfFacts, writeCoursePdf } from './course-pdf.mjs';
 import { root, run, step } from './lib.mjs';
 
 // MATHS3D_OUT builds elsewhere (the sub-path test builds a second site beside dist/)
@@ -16,7 +19,8 @@ function files(dir, prefix = '') {
 }
 
 /**
- * Writes dist/sw.js: precache every page and asset (woff2 only among the fonts). The files that
+ * Writes dist/sw.js: precache every page and asset (woff2 only among the fonts; not the course's
+ * PDF, several megabytes that a reader fetches only to print: the home page says it needs the network). The files that
  * Vite writes to assets/ have content-hashed names (`name.<8 characters>.ext`): the worker may
  * take them from the HTTP cache or an older cache; the others (pages, theme.js, favicon.svg, the manifest) keep their names from build to build, so it
  * refetches them. The version hashes every precached file and the worker's template: any change
@@ -24,7 +28,7 @@ function files(dir, prefix = '') {
  */
 export function writeServiceWorker(base) {
   const all = files(dist)
-    .filter((f) => f !== 'sw.js' && !/\.(ttf|woff)$/.test(f))
+    .filter((f) => f !== 'sw.js' && f !== PDF_NAME && !/\.(ttf|woff)$/.test(f))
     .sort();
   const template = fs.readFileSync(path.join(root, 'web/offline/sw.template.js'), 'utf8');
   const hash = crypto.createHash('sha256').update(template);
@@ -70,6 +74,26 @@ export async function writeZip() {
   return out;
 }
 
+/**
+ * dist/maths3d-cours.pdf (course-pdf.mjs) and the home page's link that says its size. Skipped,
+ * and the links to it taken out, for a test build elsewhere (MATHS3D_OUT: the sub-path and
+ * content tests check the site, not the PDF, and their build time is budgeted) or without Chromium.
+ */
+export async function buildCoursePdf(base) {
+  const why = process.env.MATHS3D_OUT ? 'construction de test (MATHS3D_OUT)' : fs.existsSync(CHROMIUM) ? null : `${CHROMIUM} absent`;
+  if (why) {
+    console.log(`\n▶ PDF du cours non écrit : ${why} ; les liens vers lui sont retirés`);
+    linkCoursePdf(dist, null);
+    return null;
+  }
+  console.log('\n▶ PDF du cours (Chromium)');
+  const pdf = await writeCoursePdf(dist, base);
+  linkCoursePdf(dist, pdf);
+  if (pdf.missing.length) console.log(`  sans numéro de page dans le sommaire : ${pdf.missing.join(', ')}`);
+  console.log(`✓ ${PDF_NAME} : ${pdfFacts(pdf.pages, pdf.bytes)} (${(pdf.ms / 1000).toFixed(1)} s)`);
+  return pdf;
+}
+
 export async function buildSite() {
   const base = process.env.BASE_PATH ?? '/';
   // Astro caches rendered lessons; the widgets' static HTML and the computed values depend on
@@ -81,6 +105,7 @@ export async function buildSite() {
     for (const f of ['collections', 'content-assets.mjs', 'content-modules.mjs'])
       fs.rmSync(path.join(dist, f), { recursive: true, force: true });
   }
+  await buildCoursePdf(base.endsWith('/') ? base : `${base}/`);
   const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
   console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);
   if (process.env.MATHS3D_OUT) return;

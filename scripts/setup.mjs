@@ -1,5 +1,6 @@
 // Installs whatever is missing: npm packages, the wasm32 Rust target, the pinned wasm-bindgen
-// CLI, and (for the tests) Debian's Chromium, French hunspell and grammalecte, and the other engines: Firefox
+// CLI, and (for the tests) Debian's Chromium, French hunspell and grammalecte, poppler-utils (to read
+// the course's PDF back), and the other engines: Firefox
 // ESR (Gecko), WebKitGTK's WebDriver and MiniBrowser (WebKit), and Xvfb to run them headful.
 // Idempotent and quick when everything is there.
 import fs from 'node:fs';
@@ -52,6 +53,8 @@ function debianPackages() {
   if (!fs.existsSync('/usr/bin/hunspell')) missing.push('hunspell');
   if (!fs.existsSync('/usr/share/hunspell/fr_FR.dic')) missing.push('hunspell-fr');
   if (!fs.existsSync('/usr/bin/grammalecte-cli')) missing.push('grammalecte-cli');
+  // pdftotext and pdfinfo: the tests read the course's PDF back (tests/size/pdf.test.ts)
+  if (!fs.existsSync('/usr/bin/pdftotext') || !fs.existsSync('/usr/bin/pdfinfo')) missing.push('poppler-utils');
   if (!fs.existsSync('/usr/bin/firefox-esr')) missing.push('firefox-esr');
   // WebKitWebDriver; its dependency libwebkit2gtk-4.1-0 brings the MiniBrowser it drives
   if (!fs.existsSync('/usr/bin/WebKitWebDriver') || !fs.existsSync(MINIBROWSER)) missing.push('webkit2gtk-driver');

@@ -49,11 +49,26 @@ describe('every page', () => {
       const response = await page.goto(site.url + url, { waitUntil: 'networkidle' });
       expect(response?.status(), `HTTP status of ${url}`).toBe(url.includes('nexiste-pas') ? 404 : 200);
       await scrollThrough(page);
-      // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts)
+      // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts);
+      // the whole course (/cours-complet/) shows them as posters: no widget code, no WebGL context
+      const postersOnly = (await page.locator('[data-posters-only]').count()) > 0;
       const ids = await page.$$eval('figure.widget[data-widget]:not([data-hash="off"])', (fs) =>
         fs.map((f) => (f as HTMLElement).dataset.instance!),
       );
-      for (const id of ids) await waitLive(page, id);
+      if (postersOnly) {
+        const live = await page.evaluate(() => ({
+          canvases: document.querySelectorAll('canvas').length,
+          live: document.querySelectorAll('figure.widget.is-live').length,
+          posters: document.querySelectorAll('figure.widget .widget-poster svg').length,
+          wasm: performance.getEntriesByType('resource').filter((r) => r.name.endsWith('.wasm')).length,
+        }));
+        expect(live, `${url}: ${ids.length} figures as posters, none live, no canvas, no core loaded`).toEqual({
+          canvases: 0,
+          live: 0,
+          posters: ids.length,
+          wasm: 0,
+        });
+      } else for (const id of ids) await waitLive(page, id);
       await page.waitForTimeout(300);
       // (the 404 page's own status is logged as a failed load: that one is expected)
       const missing = url.includes('nexiste-pas');

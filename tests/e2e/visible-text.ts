@@ -27,12 +27,22 @@ function find(text: string, re: RegExp): string[] {
   return [...text.matchAll(re)].map((m) => text.slice(Math.max(0, m.index! - 30), m.index! + m[0].length + 30).replace(/\s+/g, ' '));
 }
 
+/** A text's build syntax left and broken values, one line each (empty: none). */
+export function textLeaks(text: string): string[] {
+  return LEAKS.flatMap(([what, re]) => find(text, re).map((hit) => `${what}: « ${hit} »`));
+}
+
+/** A text's raw TeX (a formula that did not render), one line each (empty: none). */
+export function rawTex(text: string): string[] {
+  return RAW_TEX.flatMap(([what, re]) => find(text, re).map((hit) => `raw TeX ${what}: « ${hit} »`));
+}
+
 /** What is wrong in the page's visible text, one line each (empty: nothing). */
 export async function visibleTextProblems(page: Page): Promise<string[]> {
   const text = await page.evaluate(() => document.body.innerText);
   const problems: string[] = [];
   if (text.length <= 100) problems.push(`la page ne montre presque pas de texte (${text.length} caractères)`);
-  for (const [what, re] of LEAKS) for (const hit of find(text, re)) problems.push(`${what}: « ${hit} »`);
+  problems.push(...textLeaks(text));
   // code may show TeX on purpose: the TeX check reads the text without code
   const prose = await page.evaluate(() => {
     const hidden = [...document.querySelectorAll<HTMLElement>('code, pre, kbd, samp')];
@@ -41,6 +51,6 @@ export async function visibleTextProblems(page: Page): Promise<string[]> {
     for (const el of hidden) el.style.display = '';
     return text;
   });
-  for (const [what, re] of RAW_TEX) for (const hit of find(prose, re)) problems.push(`raw TeX ${what}: « ${hit} »`);
+  problems.push(...rawTex(prose));
   return problems;
 }

@@ -9,7 +9,9 @@ setupTheme();
 registerServiceWorker();
 keyboardScrollableMath();
 
-if (document.querySelector('figure.widget[data-widget]')) {
+// a page marked `data-posters-only` (the whole course, /cours-complet/) shows its figures as
+// their posters and readouts: no widget code, no WebGL context
+if (document.querySelector('figure.widget[data-widget]') && !document.querySelector('[data-posters-only]')) {
   import('../widgets/runtime').then(
     (m) => m.startWidgets(),
     () => {

@@ -30,7 +30,8 @@ export const PRINT = {
 };
 
 /** PDF name escapes (`#25` is `%`) undone, then the URL encoding Chromium applies to ids. */
-const pdfName = (/** @type {string} */ raw) => decodeURIComponent(raw.replace(/#([0-9A-Fa-f]{2})/g, (_, h) => String.fromCharCode(Number.parseInt(h, 16))));
+const pdfName = (/** @type {string} */ raw) =>
+  decodeURIComponent(raw.replace(/#([0-9A-Fa-f]{2})/g, (_, h) => String.fromCharCode(Number.parseInt(h, 16))));
 
 /**
  * What a PDF written by Chromium (Skia) says of its pages: their number, and the page (from 1)
@@ -109,7 +110,9 @@ export async function writeCoursePdf(dist, base) {
     const hide = await page.addStyleTag({ content: UNPAINTED });
     const first = readPdfOutline(await page.pdf(PRINT));
     await hide.evaluate((el) => el.remove());
-    const targets = await page.$$eval('.course-toc a[href^="#"]', (as) => as.map((a) => decodeURIComponent(a.getAttribute('href')?.slice(1) ?? '')));
+    const targets = await page.$$eval('.course-toc a[href^="#"]', (as) =>
+      as.map((a) => decodeURIComponent(a.getAttribute('href')?.slice(1) ?? '')),
+    );
     const missing = targets.filter((t) => !first.destinations.has(t));
     await page.evaluate(fillPages, Object.fromEntries(first.destinations));
     const pdf = await page.pdf(PRINT);
@@ -126,7 +129,8 @@ export async function writeCoursePdf(dist, base) {
 }
 
 /** « 184 pages, 4,2 Mo » (1 Mo = 10⁶ octets, as a file manager says it). */
-export const pdfFacts = (/** @type {number} */ pages, /** @type {number} */ bytes) => `${pages}${NBSP}pages, ${fr(bytes / 1e6, 1)}${NBSP}Mo`;
+export const pdfFacts = (/** @type {number} */ pages, /** @type {number} */ bytes) =>
+  `${pages}${NBSP}pages, ${fr(bytes / 1e6, 1)}${NBSP}Mo`;
 
 const PDF_PARAGRAPHS = /<p\b[^>]*\bdata-course-pdf\b[^>]*>[\s\S]*?<\/p>/g;
 

@@ -14,7 +14,11 @@ import { builtPages, dist, lessonFiles, readLesson } from '../helpers/lessons';
 const pdf = path.join(dist, 'maths3d-cours.pdf');
 
 function poppler(cmd: string, args: string[]): string {
-  const r = spawnSync(cmd, [...args, pdf, '-'].filter((a) => !(cmd === 'pdfinfo' && a === '-')), { encoding: 'utf8', maxBuffer: 64 << 20 });
+  const r = spawnSync(
+    cmd,
+    [...args, pdf, '-'].filter((a) => !(cmd === 'pdfinfo' && a === '-')),
+    { encoding: 'utf8', maxBuffer: 64 << 20 },
+  );
   expect(r.error, `${cmd} is installed (npm test installs poppler-utils)`).toBeUndefined();
   expect(r.status, `${cmd} reads ${pdf}: ${r.stderr}`).toBe(0);
   return r.stdout;
@@ -29,7 +33,10 @@ const lessons = lessonFiles()
   .map(readLesson)
   .map((l) => ({
     ...(l.front as { title: string; chapter: number; order: number }),
-    slug: l.file.replace(/^content\//, '').replace(/\/\d+-/, '/').replace(/\.md$/, ''),
+    slug: l.file
+      .replace(/^content\//, '')
+      .replace(/\/\d+-/, '/')
+      .replace(/\.md$/, ''),
   }))
   .sort((a, b) => a.chapter - b.chapter || a.order - b.order);
 /** The lesson pages of the built site (not their slides, not the self-tests). */
@@ -91,13 +98,22 @@ describe('the course as one PDF', () => {
     const toc = norm(layout);
     const entry = (title: string, n: number) =>
       new RegExp(`(?:^| )${n}\\. ${norm(title).split(' ').map(escapeRe).join(' (?:(\\d+) )?')}(?: (\\d+))?(?: |$)`);
-    const listed = lessons.map((l, i) => Number(toc.match(entry(l.title, i + 1))?.slice(1).find(Boolean)));
+    const listed = lessons.map((l, i) =>
+      Number(
+        toc
+          .match(entry(l.title, i + 1))
+          ?.slice(1)
+          .find(Boolean),
+      ),
+    );
     expect(listed, 'pages the table of contents gives, lesson by lesson').toEqual(starts);
     for (const c of ['Chapitre 1 : Coordonnées polaires', 'Chapitre 2 : Rotations et orientation en 3D']) expect(toc).toContain(c);
   });
 
   it('numbers every page « page n sur N » in its footer', () => {
-    const wrong = pages.map((p, i) => (norm(p).includes(`page ${i + 1} sur ${count}`) ? null : `page ${i + 1}: « …${norm(p).slice(-60)} »`));
+    const wrong = pages.map((p, i) =>
+      norm(p).includes(`page ${i + 1} sur ${count}`) ? null : `page ${i + 1}: « …${norm(p).slice(-60)} »`,
+    );
     expect(wrong.filter(Boolean), `footers without « page n sur ${count} »`).toEqual([]);
   });
 
@@ -115,7 +131,10 @@ describe('the course as one PDF', () => {
     const slug = page.replace(/\/index\.html$/, '');
     const i = lessons.findIndex((l) => l.slug === slug);
     expect(i, `the lesson ${slug}`).toBeGreaterThanOrEqual(0);
-    const own = pages.slice(starts[i] - 1, (starts[i + 1] ?? count + 1) - 1).map(norm).join(' ');
+    const own = pages
+      .slice(starts[i] - 1, (starts[i + 1] ?? count + 1) - 1)
+      .map(norm)
+      .join(' ');
     expect(own, `the pages of ${slug} hold the readout « ${value} »`).toContain(norm(value));
   });
 
@@ -123,7 +142,9 @@ describe('the course as one PDF', () => {
     const home = fs.readFileSync(path.join(dist, 'index.html'), 'utf8');
     const size = `${(fs.statSync(pdf).size / 1e6).toFixed(1).replace('.', ',')}\u00a0Mo`;
     expect(home, 'the home page links to the PDF').toMatch(/href="\/maths3d-cours\.pdf"/);
-    expect(home, 'the link says the PDF’s length and weight').toContain(`Télécharger le cours complet (PDF<span data-pdf-facts>, ${count}\u00a0pages, ${size}</span>)`);
+    expect(home, 'the link says the PDF’s length and weight').toContain(
+      `Télécharger le cours complet (PDF<span data-pdf-facts>, ${count}\u00a0pages, ${size}</span>)`,
+    );
     expect(home, 'and the one-page version').toMatch(/href="\/cours-complet\/"/);
     expect(fs.readFileSync(path.join(dist, 'sw.js'), 'utf8'), 'the service worker leaves the PDF out').not.toContain('maths3d-cours.pdf');
   });

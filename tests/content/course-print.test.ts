@@ -40,7 +40,12 @@ describe('the whole course: a lesson’s HTML', () => {
 
   it('prefixes every id and every reference to one', () => {
     const ids = [...out.matchAll(/ id="([^"]+)"/g)].map((m) => m[1]);
-    expect(ids).toEqual(['chapitre-2-slerp--slerp', 'chapitre-2-slerp--widget-slerp', 'chapitre-2-slerp--widget-slerp-legende', 'chapitre-2-slerp--suite']);
+    expect(ids).toEqual([
+      'chapitre-2-slerp--slerp',
+      'chapitre-2-slerp--widget-slerp',
+      'chapitre-2-slerp--widget-slerp-legende',
+      'chapitre-2-slerp--suite',
+    ]);
     expect(out).toContain(`aria-labelledby="${courseId('chapitre-2/slerp', 'widget-slerp-legende')}"`);
     expect(out).toContain('href="#chapitre-1-polaires-plan--polaire-2d"');
     expect(out).toContain('href="#chapitre-2-slerp--suite"');
@@ -54,7 +59,16 @@ describe('the whole course: a lesson’s HTML', () => {
   });
 
   it('leaves out the speaker notes, the controls, the status line, <noscript> and the quiz', () => {
-    for (const gone of ['notes-orateur', 'Dire ceci', 'widget-controls', 'slerp-t', 'widget-status', 'noscript', 'Testez-vous', 'class="quiz"']) {
+    for (const gone of [
+      'notes-orateur',
+      'Dire ceci',
+      'widget-controls',
+      'slerp-t',
+      'widget-status',
+      'noscript',
+      'Testez-vous',
+      'class="quiz"',
+    ]) {
       expect(out, gone).not.toContain(gone);
     }
   });

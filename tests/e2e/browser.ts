@@ -131,22 +131,24 @@ export const PAGES = [
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
-/**
- * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
- * lists selectors left out (hidden slides). The page is left with axe injected.
- */
 /** The axe rules (of the default set) whose result depends on the colours: all a second theme needs checked again. */
 export const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
 
-export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[]): Promise<string[]> {
+/**
+ * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
+ * lists selectors left out (hidden slides), `rules` the only rules to run, `off` rules of the
+ * default set not to run. The page is left with axe injected.
+ */
+export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[], off: string[] = []): Promise<string[]> {
   const injected = await page.evaluate(() => 'axe' in window);
   if (!injected) await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
   return page.evaluate(
-    async ({ ex, rules }) => {
+    async ({ ex, rules, off }) => {
       // @ts-expect-error axe is global once injected
       const r = await axe.run(ex.length ? { exclude: ex.map((s) => [s]) } : document, {
         resultTypes: ['violations'],
         ...(rules ? { runOnly: { type: 'rule', values: rules } } : {}),
+        ...(off.length ? { rules: Object.fromEntries(off.map((id) => [id, { enabled: false }])) } : {}),
       });
       return r.violations.map(
         (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
@@ -156,7 +158,7 @@ export async function axeViolations(page: Page, exclude: string[] = [], rules?: 
             .join(' | ')}`,
       );
     },
-    { ex: exclude, rules },
+    { ex: exclude, rules, off },
   );
 }
 

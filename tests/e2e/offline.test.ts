@@ -9,6 +9,7 @@ import path from 'node:path';
 import type { Server } from 'node:http';
 import type { BrowserContext, Page, Worker } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { PDF_NAME } from '../../scripts/course-pdf.mjs';
 import { serve } from '../../scripts/serve.mjs';
 import { buildEnv, dist, root } from '../helpers/lessons';
 import { newPage, openSite, stagePixels, waitLive, watch, type Site } from './browser';
@@ -301,7 +302,8 @@ describe('offline', () => {
       others.stop();
       const named = fs
         .readdirSync(copy.dir, { recursive: true, withFileTypes: true })
-        .filter((e) => e.isFile() && !e.parentPath.includes('assets') && e.name !== 'sw.js');
+        // (the course's PDF is not precached: the home page says it needs the network)
+        .filter((e) => e.isFile() && !e.parentPath.includes('assets') && e.name !== 'sw.js' && e.name !== PDF_NAME);
       expect({ assets: assets.count, others: others.count }, 'requêtes au serveur pendant l’installation de la nouvelle version').toEqual({
         assets: 0,
         others: named.length,

@@ -12,8 +12,10 @@ afterAll(async () => site?.close());
 // the slide pages show one slide, and one widget, at a time: tests/e2e/slides.test.ts covers them
 // (the 404 page at an address that does not exist, with its status; each figure page, made for
 // another site's frame, is visited once by embeds.test.ts, with the same checks and its own)
+// (the whole course on one page, 240 000 px of every lesson again, has its own, lighter visit:
+// tests/e2e/course-print.test.ts)
 const pages = builtPages()
-  .filter((p) => !p.includes('/diapos/') && !p.startsWith('figure/'))
+  .filter((p) => !p.includes('/diapos/') && !p.startsWith('figure/') && !p.startsWith('cours-complet/'))
   .map((p) => (p === '404.html' ? '/cette-page-nexiste-pas/' : pageUrl(p)));
 
 /**

@@ -1,7 +1,12 @@
 // A lesson's HTML as a part of the whole course on one page (web/lib/course-print.mjs): ids
 // prefixed by the lesson's, with every reference to them; links to lessons made links within
-// the page; headings two levels down; notes, controls, status and quiz left out.
+// the page; headings two levels down; notes, controls, status and quiz left out. And the links
+// to the PDF the build writes (scripts/course-pdf.mjs), with its facts or taken out.
+import fs from 'node:fs';
+import os from 'node:os';
+import path from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { linkCoursePdf, pdfFacts } from '../../scripts/course-pdf.mjs';
 import { courseHref, courseId, printedLesson } from '../../web/lib/course-print.mjs';
 
 const slugs = new Set(['chapitre-1/polaires-plan', 'chapitre-2/slerp']);
@@ -71,5 +76,32 @@ describe('the whole course: a lesson’s HTML', () => {
     ]) {
       expect(out, gone).not.toContain(gone);
     }
+  });
+});
+
+describe('the links to the course’s PDF, after the build', () => {
+  const home = (dir: string) => fs.readFileSync(path.join(dir, 'index.html'), 'utf8');
+  const site = () => {
+    const dir = fs.mkdtempSync(path.join(os.tmpdir(), 'maths3d-pdf-link-'));
+    fs.writeFileSync(
+      path.join(dir, 'index.html'),
+      '<p>Avant.</p><p data-course-pdf>\n<a href="/maths3d-cours.pdf">Télécharger le cours complet (PDF<span data-pdf-facts></span>)</a> : hors ligne, non.\n</p><p>Après.</p>',
+    );
+    return dir;
+  };
+
+  it('say the pages and the size (10⁶ bytes a Mo, decimal comma) once it is written', () => {
+    const dir = site();
+    linkCoursePdf(dir, { pages: 185, bytes: 1_940_000 });
+    expect(home(dir)).toContain('(PDF<span data-pdf-facts>, 185\u00a0pages, 1,9\u00a0Mo</span>)');
+    expect(pdfFacts(3, 12_345_678)).toBe('3\u00a0pages, 12,3\u00a0Mo');
+    fs.rmSync(dir, { recursive: true });
+  });
+
+  it('are taken out, with their paragraph, when no PDF was written (a test build, no Chromium)', () => {
+    const dir = site();
+    linkCoursePdf(dir, null);
+    expect(home(dir)).toBe('<p>Avant.</p><p>Après.</p>');
+    fs.rmSync(dir, { recursive: true });
   });
 });

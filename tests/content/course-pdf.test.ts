@@ -110,6 +110,16 @@ describe('the course as one PDF', () => {
     for (const c of ['Chapitre 1 : Coordonnées polaires', 'Chapitre 2 : Rotations et orientation en 3D']) expect(toc).toContain(c);
   });
 
+  it('links each entry of its table to where it leads, and nothing to the build’s localhost', () => {
+    const raw = fs.readFileSync(pdf).toString('latin1');
+    const inside = [...raw.matchAll(/\/Subtype \/Link[^>]*?\/Dest \/([^\s>]+)/g)].map((m) => m[1]);
+    const outside = [...raw.matchAll(/\/URI \(([^)]*)\)/g)].map((m) => m[1]);
+    for (const [i, slug] of lessons.map((l) => l.slug).entries()) {
+      expect(inside, `a link to lesson ${i + 1} (${slug})`).toContain(slug.replace('/', '-'));
+    }
+    expect(outside, 'links out of the PDF').toEqual([]);
+  });
+
   it('numbers every page « page n sur N » in its footer', () => {
     const wrong = pages.map((p, i) =>
       norm(p).includes(`page ${i + 1} sur ${count}`) ? null : `page ${i + 1}: « …${norm(p).slice(-60)} »`,

@@ -59,9 +59,11 @@ const NOT_FOUND = '/page-inexistante/';
 
 /** Home, every lesson and the 404 page (asked for at a path that does not exist), with the widgets each one has. */
 // (the slide pages, which show one widget at a time, have a test of their own below, and the
-// whole of tests/e2e/slides.test.ts in Chromium); an exercise's figures (data-hash="off") are its own
+// whole of tests/e2e/slides.test.ts in Chromium); an exercise's figures (data-hash="off") are its own;
+// the whole course on one page (/cours-complet/) holds the lessons again as posters, no live widget
+// (tests/e2e/course-print.test.ts)
 export const ENGINE_PAGES = builtPages()
-  .filter((file) => !file.includes('/diapos/'))
+  .filter((file) => !file.includes('/diapos/') && !file.startsWith('cours-complet/'))
   .map((file) => ({
     url: file === '404.html' ? NOT_FOUND : pageUrl(file),
     widgets: [

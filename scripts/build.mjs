@@ -89,8 +89,7 @@ export async function buildCoursePdf(base) {
   console.log('\n▶ PDF du cours (Chromium)');
   const pdf = await writeCoursePdf(dist, base);
   linkCoursePdf(dist, pdf);
-  if (pdf.missing.length) console.log(`  sans numéro de page dans le sommaire : ${pdf.missing.join(', ')}`);
-  console.log(`✓ ${PDF_NAME} : ${pdfFacts(pdf.pages, pdf.bytes)} (${(pdf.ms / 1000).toFixed(1)} s)`);
+  console.log(`✓ ${PDF_NAME} : ${pdfFacts(pdf.pages, pdf.bytes)}, ${pdf.entries} entrées au sommaire (${(pdf.ms / 1000).toFixed(1)} s)`);
   return pdf;
 }
 

@@ -57,6 +57,7 @@ export function readPdfOutline(pdf) {
     for (const k of (o.match(/\/Kids \[([^\]]*)\]/)?.[1] ?? '').matchAll(/(\d+) 0 R/g)) walk(Number(k[1]));
   };
   walk(ref(catalog, 'Pages'));
+  if (order.length === 0) throw new Error('PDF sans pages lisibles');
   const index = new Map(order.map((n, i) => [n, i + 1]));
   const destinations = new Map();
   for (const m of (objects.get(ref(catalog, 'Dests')) ?? '').matchAll(/\/(\S+) \[(\d+) 0 R \/XYZ/g)) {
@@ -92,7 +93,8 @@ function fillPages(pages) {
 
 /**
  * Prints `<base>cours-complet/` of the site in `dist` to dist/maths3d-cours.pdf. Returns the
- * number of pages, the size in bytes, the table's entries that found no page, and the time.
+ * number of pages, the size in bytes, the number of entries of the table, and the time (ms).
+ * Throws (in French) if an entry of the table finds no page, or if the numbers moved a page.
  * @param {string} dist
  * @param {string} base  the site's base path, with its final slash
  */
@@ -114,6 +116,7 @@ export async function writeCoursePdf(dist, base) {
       as.map((a) => decodeURIComponent(a.getAttribute('href')?.slice(1) ?? '')),
     );
     const missing = targets.filter((t) => !first.destinations.has(t));
+    if (missing.length) throw new Error(`entrées du sommaire sans destination dans le PDF : ${missing.slice(0, 5).join(', ')}`);
     await page.evaluate(fillPages, Object.fromEntries(first.destinations));
     const pdf = await page.pdf(PRINT);
     const second = readPdfOutline(pdf);
@@ -121,7 +124,7 @@ export async function writeCoursePdf(dist, base) {
     const moved = targets.filter((t) => second.destinations.get(t) !== first.destinations.get(t));
     if (moved.length) throw new Error(`le sommaire du PDF a décalé les pages de : ${moved.slice(0, 5).join(', ')}`);
     fs.writeFileSync(path.join(dist, PDF_NAME), pdf);
-    return { pages: second.pages, bytes: pdf.length, missing, ms: Date.now() - started };
+    return { pages: second.pages, bytes: pdf.length, entries: targets.length, ms: Date.now() - started };
   } finally {
     await browser.close();
     await new Promise((r) => server.close(r));

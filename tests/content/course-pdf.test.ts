@@ -150,7 +150,8 @@ describe('the course as one PDF', () => {
 
   it('is linked from the home page with its real pages and size, and not precached', () => {
     const home = fs.readFileSync(path.join(dist, 'index.html'), 'utf8');
-    const size = `${(fs.statSync(pdf).size / 1e6).toFixed(1).replace('.', ',')}\u00a0Mo`;
+    // megabytes (10⁶ bytes) with at most one decimal, a decimal comma: « 1,9 Mo », « 2 Mo »
+    const size = `${String(Number((fs.statSync(pdf).size / 1e6).toFixed(1))).replace('.', ',')}\u00a0Mo`;
     expect(home, 'the home page links to the PDF').toMatch(/href="\/maths3d-cours\.pdf"/);
     expect(home, 'the link says the PDF’s length and weight').toContain(
       `Télécharger le cours complet (PDF<span data-pdf-facts>, ${count}\u00a0pages, ${size}</span>)`,

@@ -9,7 +9,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { rawTex, textLeaks } from '../e2e/visible-text';
-import { builtPages, dist, lessonFiles, readLesson } from '../helpers/lessons';
+import { builtPages, dist, lessonsInOrder } from '../helpers/lessons';
 
 const pdf = path.join(dist, 'maths3d-cours.pdf');
 
@@ -28,17 +28,7 @@ function poppler(cmd: string, args: string[]): string {
 const norm = (s: string) => s.replace(/\s+/g, ' ').trim();
 const escapeRe = (s: string) => s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
 
-/** The lessons in reading order, from their front matter, with their page's path (`chapitre-2/slerp`). */
-const lessons = lessonFiles()
-  .map(readLesson)
-  .map((l) => ({
-    ...(l.front as { title: string; chapter: number; order: number }),
-    slug: l.file
-      .replace(/^content\//, '')
-      .replace(/\/\d+-/, '/')
-      .replace(/\.md$/, ''),
-  }))
-  .sort((a, b) => a.chapter - b.chapter || a.order - b.order);
+const lessons = lessonsInOrder();
 /** The lesson pages of the built site (not their slides, not the self-tests). */
 const lessonPages = builtPages().filter((p) => /^chapitre-\d+\/[^/]+\/index\.html$/.test(p) && !p.includes('auto-evaluation'));
 

@@ -5,7 +5,7 @@
 // colour rules of both themes on the page's own parts (its head, its table, the first lesson of
 // each chapter: the lessons' content has the colours of their own pages, axed there).
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { lessonFiles, readLesson } from '../helpers/lessons';
+import { lessonsInOrder } from '../helpers/lessons';
 import { axeViolations, COLOUR_RULES, newPage, openSite, type Site } from './browser';
 import { visibleTextProblems } from './visible-text';
 
@@ -15,11 +15,7 @@ beforeAll(async () => {
 });
 afterAll(async () => site?.close());
 
-const titles = lessonFiles()
-  .map(readLesson)
-  .map((l) => l.front as { title: string; chapter: number; order: number })
-  .sort((a, b) => a.chapter - b.chapter || a.order - b.order)
-  .map((l) => l.title);
+const titles = lessonsInOrder().map((l) => l.title);
 /** What the colour rules skip: every lesson after a chapter's first. */
 const LATER_LESSONS = '.course-chapter > .course-lesson ~ .course-lesson';
 

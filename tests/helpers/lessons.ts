@@ -25,6 +25,20 @@ export function readLesson(file: string): LessonFile {
   return { file: path.relative(root, file), front: yaml.load(m[1]) as Record<string, unknown>, body: src.slice(m[0].length) };
 }
 
+/** The lessons in reading order (chapter, then order), from their front matter, with their page's path (`chapitre-2/slerp`). */
+export function lessonsInOrder(): { title: string; chapter: number; order: number; slug: string }[] {
+  return lessonFiles()
+    .map(readLesson)
+    .map((l) => ({
+      ...(l.front as { title: string; chapter: number; order: number }),
+      slug: l.file
+        .replace(/^content\//, '')
+        .replace(/\/\d+-/, '/')
+        .replace(/\.md$/, ''),
+    }))
+    .sort((a, b) => a.chapter - b.chapter || a.order - b.order);
+}
+
 export function builtPages(dir = dist, prefix = ''): string[] {
   return fs
     .readdirSync(dir, { withFileTypes: true })

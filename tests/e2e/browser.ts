@@ -137,10 +137,6 @@ export const PAGES = [
 
 const axeSource = fs.readFileSync(createRequire(import.meta.url).resolve('axe-core/axe.min.js'), 'utf8');
 
-/**
- * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
- * lists selectors left out (hidden slides). The page is left with axe injected.
- */
 /** Pages of a PDF, counted from its bytes: its `/Type /Page` objects (not `/Pages`). */
 export const pdfPages = (pdf: Buffer): number => (pdf.toString('latin1').match(/\/Type\s*\/Page(?![A-Za-z])/g) ?? []).length;
 
@@ -148,14 +144,21 @@ export const pdfPages = (pdf: Buffer): number => (pdf.toString('latin1').match(/
 export const COLOUR_RULES = ['color-contrast', 'link-in-text-block'];
 
 /**
- * axe-core's violations on the page (or only inside `include`'s elements), one line each:
- * every rule, or only `rules`; `exclude`'s elements left out.
+ * axe-core's violations on the page, one line each (`rule: help → up to 3 targets`); `exclude`
+ * lists selectors left out (hidden slides), `rules` the only rules to run; `include` limits the
+ * run to some elements, `off` lists rules of the default set not to run. The page is left with
+ * axe injected.
  */
-export async function axeViolations(page: Page, exclude: string[] = [], rules?: string[], include?: string[]): Promise<string[]> {
+export async function axeViolations(
+  page: Page,
+  exclude: string[] = [],
+  rules?: string[],
+  { include, off = [] }: { include?: string[]; off?: string[] } = {},
+): Promise<string[]> {
   const injected = await page.evaluate(() => 'axe' in window);
   if (!injected) await page.addScriptTag({ content: axeSource }).catch(() => page.evaluate(axeSource));
   return page.evaluate(
-    async ({ ex, rules, inc }) => {
+    async ({ ex, rules, inc, off }) => {
       const context = inc
         ? { include: inc.map((s) => [s]), exclude: ex.map((s) => [s]) }
         : ex.length
@@ -165,6 +168,7 @@ export async function axeViolations(page: Page, exclude: string[] = [], rules?: 
       const r = await axe.run(context, {
         resultTypes: ['violations'],
         ...(rules ? { runOnly: { type: 'rule', values: rules } } : {}),
+        ...(off.length ? { rules: Object.fromEntries(off.map((id) => [id, { enabled: false }])) } : {}),
       });
       return r.violations.map(
         (v: { id: string; help: string; nodes: { target: string[] }[] }) =>
@@ -174,7 +178,7 @@ export async function axeViolations(page: Page, exclude: string[] = [], rules?: 
             .join(' | ')}`,
       );
     },
-    { ex: exclude, rules, inc: include },
+    { ex: exclude, rules, inc: include, off },
   );
 }
 

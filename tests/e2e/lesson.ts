@@ -89,7 +89,7 @@ export async function expectFiguresAccessible(page: Page): Promise<void> {
     await page.emulateMedia({ colorScheme: scheme });
     await page.waitForTimeout(150);
     const rules = scheme === 'dark' ? COLOUR_RULES : undefined;
-    expect(await axeViolations(page, [], rules, ['figure.widget']), `axe (${scheme}) in the figures`).toEqual([]);
+    expect(await axeViolations(page, [], rules, { include: ['figure.widget'] }), `axe (${scheme}) in the figures`).toEqual([]);
   }
   await page.emulateMedia({ colorScheme: 'light' });
 }

@@ -12,8 +12,10 @@ afterAll(async () => site?.close());
 // the slide pages show one slide, and one widget, at a time: tests/e2e/slides.test.ts covers them
 // (the 404 page at an address that does not exist, with its status; each figure page, made for
 // another site's frame, is visited once by embeds.test.ts, with the same checks and its own)
+// (the whole course on one page, 240 000 px of every lesson again, has its own, lighter visit:
+// tests/e2e/course-print.test.ts)
 const pages = builtPages()
-  .filter((p) => !p.includes('/diapos/') && !p.startsWith('figure/'))
+  .filter((p) => !p.includes('/diapos/') && !p.startsWith('figure/') && !p.startsWith('cours-complet/'))
   .map((p) => (p === '404.html' ? '/cette-page-nexiste-pas/' : pageUrl(p)));
 
 /**
@@ -50,11 +52,26 @@ describe('every page', () => {
       const response = await page.goto(site.url + url, { waitUntil: 'networkidle' });
       expect(response?.status(), `HTTP status of ${url}`).toBe(url.includes('nexiste-pas') ? 404 : 200);
       await scrollThrough(page);
-      // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts)
+      // the lesson's figures (an exercise's answer and comparison figures are tested in exercises.test.ts);
+      // the whole course (/cours-complet/) shows them as posters: no widget code, no WebGL context
+      const postersOnly = (await page.locator('[data-posters-only]').count()) > 0;
       const ids = await page.$$eval('figure.widget[data-widget]:not([data-hash="off"])', (fs) =>
         fs.map((f) => (f as HTMLElement).dataset.instance!),
       );
-      for (const id of ids) await waitLive(page, id);
+      if (postersOnly) {
+        const live = await page.evaluate(() => ({
+          canvases: document.querySelectorAll('canvas').length,
+          live: document.querySelectorAll('figure.widget.is-live').length,
+          posters: document.querySelectorAll('figure.widget .widget-poster svg').length,
+          wasm: performance.getEntriesByType('resource').filter((r) => r.name.endsWith('.wasm')).length,
+        }));
+        expect(live, `${url}: ${ids.length} figures as posters, none live, no canvas, no core loaded`).toEqual({
+          canvases: 0,
+          live: 0,
+          posters: ids.length,
+          wasm: 0,
+        });
+      } else for (const id of ids) await waitLive(page, id);
       await page.waitForTimeout(300);
       // (the 404 page's own status is logged as a failed load: that one is expected)
       const missing = url.includes('nexiste-pas');

@@ -84,7 +84,9 @@ export function wideHeightEstimate(nodes) {
 const sized = (section) => {
   const quiz = hasClass(section, 'quiz');
   const h = heightEstimate(section.children);
-  section.properties.style = quiz ? `--cv-h: ${Math.ceil((0.6 * h) / 100) * 100}` : `--cv-h: ${h}; --cv-w: ${wideHeightEstimate(section.children)}`;
+  section.properties.style = quiz
+    ? `--cv-h: ${Math.ceil((0.6 * h) / 100) * 100}`
+    : `--cv-h: ${h}; --cv-w: ${wideHeightEstimate(section.children)}`;
   return section;
 };
 

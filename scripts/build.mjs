@@ -1,19 +1,14 @@
 // `npm run build`: the wasm core, then the site (Astro) into dist/, then the service worker
-// that precaches it, then dist-zip/maths3d-cours.zip for a lecture-hall machine.
+// that precaches it (the search index included), then dist-zip/maths3d-cours.zip for a lecture-hall machine.
 // BASE_PATH=/cours/ serves the site under a sub-path.
 import crypto from 'node:crypto';
 import fs from 'node:fs';
 import path from 'node:path';
-import { root, run, step } from './lib.mjs';
+import { files, root, run, step } from './lib.mjs';
+import { writeSearchIndex } from './search-index.mjs';
 
 // MATHS3D_OUT builds elsewhere (the sub-path test builds a second site beside dist/)
 const dist = process.env.MATHS3D_OUT ? path.resolve(process.env.MATHS3D_OUT) : path.join(root, 'dist');
-
-function files(dir, prefix = '') {
-  return fs
-    .readdirSync(dir, { withFileTypes: true })
-    .flatMap((e) => (e.isDirectory() ? files(path.join(dir, e.name), `${prefix}${e.name}/`) : [`${prefix}${e.name}`]));
-}
 
 /**
  * Writes dist/sw.js: precache every page and asset (woff2 only among the fonts). The files that
@@ -81,6 +76,11 @@ export async function buildSite() {
     for (const f of ['collections', 'content-assets.mjs', 'content-modules.mjs'])
       fs.rmSync(path.join(dist, f), { recursive: true, force: true });
   }
+  // the search index, before the worker: precached, and part of its version
+  const search = await writeSearchIndex(dist);
+  console.log(
+    `  index de recherche : ${search.pages} pages, ${search.files} fichiers, ${(search.bytes / 1024).toFixed(0)} Kio (${(search.gzipped / 1024).toFixed(0)} Kio gzip)`,
+  );
   const sw = writeServiceWorker(base.endsWith('/') ? base : `${base}/`);
   console.log(`  service worker ${sw.version}: ${sw.count} fichiers précachés`);
   if (process.env.MATHS3D_OUT) return;

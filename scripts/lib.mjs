@@ -1,6 +1,7 @@
 // Small helpers shared by the project's scripts. Node built-ins only: these scripts run
 // before `npm ci` has installed anything.
 import { spawnSync } from 'node:child_process';
+import fs from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 
@@ -35,4 +36,11 @@ export function step(title, fn) {
   const out = fn();
   console.log(`✓ ${title} (${((Date.now() - started) / 1000).toFixed(1)} s)`);
   return out;
+}
+
+/** Every file under `dir`, as paths relative to it (`a/b.html`), depth first. */
+export function files(dir, prefix = '') {
+  return fs
+    .readdirSync(dir, { withFileTypes: true })
+    .flatMap((e) => (e.isDirectory() ? files(path.join(dir, e.name), `${prefix}${e.name}/`) : [`${prefix}${e.name}`]));
 }

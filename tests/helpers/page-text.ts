@@ -44,7 +44,8 @@ const SKIPPED = new Set([
   'select',
   'output',
 ]);
-const SKIPPED_CLASSES = ['widget-body', 'widget-status', 'widget-note', 'toc', 'breadcrumbs', 'lesson-nav', 'skip-link'];
+// `search-terms`: a section's other names for the search, hidden, a list of words (English among them), not prose
+const SKIPPED_CLASSES = ['search-terms', 'widget-body', 'widget-status', 'widget-note', 'toc', 'breadcrumbs', 'lesson-nav', 'skip-link'];
 
 function classes(e: Element): string[] {
   const c = e.properties?.className;

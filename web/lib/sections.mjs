@@ -5,6 +5,7 @@
 // on a phone. The slides cut the same rendered HTML without these sections (web/slides/split.mjs).
 import { fromHtml } from 'hast-util-from-html';
 import { toHtml } from 'hast-util-to-html';
+import { sectionTerms, termsSentence } from '../search-terms.mjs';
 
 /** @typedef {import('hast').ElementContent} Node */
 
@@ -74,11 +75,35 @@ const opens = (/** @type {Node} */ n) => n.type === 'element' && (n.tagName === 
 const standsAlone = (/** @type {Node} */ n) => n.type === 'element' && n.tagName === 'section';
 
 /**
- * The lesson's HTML with its heading-led runs wrapped in `<section class="lesson-section">`;
- * what comes before the first heading stays as it is.
- * @param {string} html
+ * The section's other names for the search (web/search-terms.mjs), after its heading: a hidden
+ * paragraph (not shown, not read aloud) that Pagefind indexes with its highest weight, above the
+ * headings (7 for the title, 6 for a section's heading, 1 for prose): a name given there says
+ * where the notion is taught, so `yaw` finds « Trois rotations, dans un ordre ». Null when the
+ * section has none.
+ * @param {string} lesson the lesson's slug, `chapitre-2/blocage-cardan`
+ * @param {Node} heading
+ * @returns {import('hast').Element | null}
  */
-export function sectionize(html) {
+function searchTerms(lesson, heading) {
+  const id = heading.type === 'element' ? heading.properties?.id : undefined;
+  const text = id ? termsSentence(sectionTerms(`${lesson}#${id}`)) : '';
+  if (!text) return null;
+  return {
+    type: 'element',
+    tagName: 'p',
+    properties: { className: ['search-terms'], hidden: true, dataPagefindWeight: '10' },
+    children: [{ type: 'text', value: text }],
+  };
+}
+
+/**
+ * The lesson's HTML with its heading-led runs wrapped in `<section class="lesson-section">`;
+ * what comes before the first heading stays as it is. With the lesson's slug, each section
+ * also carries its other names for the search, after its heading.
+ * @param {string} html
+ * @param {string} [lesson]
+ */
+export function sectionize(html, lesson) {
   const tree = fromHtml(html, { fragment: true });
   /** @type {import('hast').RootContent[]} */
   const out = [];
@@ -92,6 +117,11 @@ export function sectionize(html) {
     if (current && !standsAlone(node)) current.children.push(node);
     else out.push(node);
   }
-  for (const node of out) if (node.type === 'element' && node.tagName === 'section') sized(node);
+  for (const node of out) {
+    if (node.type !== 'element' || node.tagName !== 'section') continue;
+    sized(node);
+    const terms = lesson && opens(node.children[0]) ? searchTerms(lesson, node.children[0]) : null;
+    if (terms) node.children.splice(1, 0, terms);
+  }
   return toHtml({ type: 'root', children: out });
 }

@@ -1,13 +1,15 @@
-// What every page runs: the theme toggle, the offline cache, and — only on pages that have
+// What every page runs: the theme toggle, the offline cache, the search field, and — only on pages that have
 // widgets — the widget runtime, loaded on demand.
 import { setupTheme } from './theme';
 import { registerServiceWorker } from './offline';
 import { keyboardScrollableMath } from './scrollable';
 import { seedFromHash } from '../exercises/seed-link';
+import { setupSearch } from './search';
 
 setupTheme();
 registerServiceWorker();
 keyboardScrollableMath();
+setupSearch();
 
 if (document.querySelector('figure.widget[data-widget]')) {
   import('../widgets/runtime').then(

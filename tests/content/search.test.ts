@@ -6,7 +6,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { describe, expect, it } from 'vitest';
-import { rankSections } from '../../web/lib/search-results.mjs';
+import { rankSections, weakMatch, wordKey } from '../../web/lib/search-results.mjs';
 import { SEARCH_TERMS, sectionTerms, termsSentence } from '../../web/search-terms.mjs';
 import { dist, lessonFiles, readLesson, root } from '../helpers/lessons';
 
@@ -150,6 +150,36 @@ describe('ranking of sections', () => {
       Math.round(prose(1)),
     ]);
     expect(ranked[3]).toMatchObject({ section: 'C', lesson: 'C' });
+  });
+
+  it('a short word that merely begins a word of the query is noise; prefixes typed, plurals and accents are not', () => {
+    const weak = (word: string, query: string) => weakMatch(word, query.split(/[\s'’]+/).map(wordKey));
+    expect(
+      ['t', 'Math.cos', 'MathUtils.degToRad', 'XYZ', 'Or,'].map((w, i) =>
+        weak(w, ['trampoline', 'mathbf', 'mathbf', 'xyzzyqwf', 'ornithorynque'][i]),
+      ),
+    ).toEqual([true, true, true, true, true]);
+    const kept: [string, string][] = [
+      ['slerp', 'sl'],
+      ['quaternion,', 'Quaternions'],
+      ['Repère', 'repere'],
+      ['(Math.atan2(y,', 'atan2'],
+      ['d’Euler', 'angle d’euler'],
+      ['rotations', 'rotation'],
+    ];
+    expect(kept.filter(([w, q]) => weak(w, q))).toEqual([]);
+    // the ranking leaves them out: « trampoline » finds nothing though Pagefind matched `t`
+    const noise = page('/a/', 'A', [
+      [
+        'un',
+        [
+          ['t', 1],
+          ['t.', 1],
+        ],
+      ],
+    ]);
+    expect(rankSections([noise], { query: 'trampoline' })).toEqual([]);
+    expect(rankSections([noise], { query: 't' })).toHaveLength(1);
   });
 
   it('sections without a match are left out, and at most `limit` are kept', () => {

@@ -45,6 +45,12 @@ describe('deployment', () => {
     await Promise.all([page.waitForURL(/\/sous\/chemin\/$/), page.locator('.breadcrumbs a').first().click()]);
     await page.waitForLoadState('networkidle');
     expect(new URL(page.url()).pathname).toBe('/sous/chemin/');
+    // the search loads its index from the sub-path and opens its results there
+    await page.keyboard.press('/');
+    await page.keyboard.type('gimbal');
+    await page.locator('#recherche-resultats[data-query="gimbal"] a').first().waitFor({ timeout: 15_000 });
+    await Promise.all([page.waitForURL(/#blocage-cardan$/), page.keyboard.press('Enter')]);
+    expect(new URL(page.url()).pathname, 'a search result keeps the sub-path').toBe('/sous/chemin/chapitre-2/blocage-cardan/');
     expect(failed, 'requêtes en erreur sous le sous-chemin').toEqual([]);
     expect(w.errors).toEqual([]);
     await context.close();

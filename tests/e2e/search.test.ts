@@ -43,12 +43,13 @@ const EXPECTED: [string, string][] = [
 const field = (page: Page) => page.locator('#recherche');
 const results = (page: Page) => page.locator('#recherche-resultats a.search-result');
 
-/** Types a query into the (focused) field and waits for the status line to answer it. */
+/** Types a query into the field and waits until the results (and the status line) answer it. */
 async function search(page: Page, query: string): Promise<void> {
   await field(page).fill(query);
   await expect
-    .poll(() => page.locator('#recherche-etat').textContent(), { timeout: 15_000, message: `réponse à « ${query} »` })
-    .toMatch(/trouvées?|Aucun résultat/);
+    .poll(() => page.locator('#recherche-resultats').getAttribute('data-query'), { timeout: 15_000, message: `réponse à « ${query} »` })
+    .toBe(query);
+  await expect.poll(() => page.locator('#recherche-etat').textContent()).toMatch(/trouvées?|Aucun résultat/);
 }
 
 /** The results shown: path + anchor (decoded) and the section's title. */
@@ -101,13 +102,37 @@ describe('search', () => {
       if (got[0]?.url !== expected) wrong.push(`« ${query} » : attendu ${expected}, obtenu ${got.map((r) => r.url).join(', ') || 'rien'}`);
     }
     expect(wrong).toEqual([]);
-    await search(page, 'xyzzyqwf');
-    expect(await page.locator('#recherche-etat').textContent()).toBe('Aucun résultat pour «\u00a0xyzzyqwf\u00a0».');
-    // formulas and widget internals are not indexed: KaTeX's TeX (`\mathbf`), a readout's class
-    await search(page, 'mathbf');
-    expect(await shown(page), 'results for a TeX command').toEqual([]);
+    // a word the course never uses: Pagefind matches `t`, the list says there is nothing
+    await search(page, 'trampoline');
+    expect(await page.locator('#recherche-etat').textContent()).toBe('Aucun résultat pour «\u00a0trampoline\u00a0».');
+    expect(await shown(page)).toEqual([]);
+    // formulas are not indexed: KaTeX's TeX (`\mathbf`, `\theta`) finds nothing
+    for (const tex of ['mathbf', 'mathrm']) {
+      await search(page, tex);
+      expect(await shown(page), `results for the TeX command ${tex}`).toEqual([]);
+    }
     expect(w.external, 'requests to other origins').toEqual([]);
     expect(w.errors, 'console errors').toEqual([]);
+    await context.close();
+  });
+
+  it('two keystrokes after `/` find a notion: `sl`, `nl`, `qu`', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}${LESSON}`);
+    const wrong: string[] = [];
+    for (const [typed, expected] of [
+      ['sl', '/chapitre-2/slerp/#slerp'],
+      ['nl', '/chapitre-2/nlerp/#nlerp'],
+      ['qu', '/chapitre-2/quaternions/#quaternion-axe-angle'],
+    ]) {
+      await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+      await page.keyboard.press('/');
+      await page.keyboard.type(typed);
+      await expect.poll(() => page.locator('#recherche-resultats').getAttribute('data-query'), { timeout: 15_000 }).toBe(typed);
+      const got = (await shown(page))[0]?.url;
+      if (got !== expected) wrong.push(`« ${typed} » : attendu ${expected}, obtenu ${got}`);
+    }
+    expect(wrong).toEqual([]);
     await context.close();
   });
 

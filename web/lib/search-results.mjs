@@ -20,8 +20,8 @@ const PROSE_CAP = 8 * 512;
 /** What a repeat counts for, in one kind of place, beyond the first hit of each word. */
 const REPEAT = 0.1;
 
-/** A matched word as one query word: lower case, no accent, no punctuation, no plural mark. */
-const wordKey = (/** @type {string} */ w) =>
+/** A word as a key: lower case, no accent, letters and digits only, no plural mark. */
+export const wordKey = (/** @type {string} */ w) =>
   w
     .normalize('NFD')
     .replace(/[\u0300-\u036f]/g, '')
@@ -30,24 +30,51 @@ const wordKey = (/** @type {string} */ w) =>
     .replace(/[sx]$/, '');
 
 /**
+ * The tokens of a page's word, as Pagefind also splits it: at punctuation and inside camelCase
+ * (`Math.atan2(y,` → `math`, `atan2`, `y`; `MathUtils` → `math`, `util`).
+ */
+const tokens = (/** @type {string} */ w) =>
+  w
+    .split(/[^\p{L}\p{N}]+|(?<=\p{Ll})(?=\p{Lu})/u)
+    .map(wordKey)
+    .filter(Boolean);
+
+/**
+ * True for a match Pagefind makes on a short word that merely begins a word of the query (`t`
+ * for « trampoline », `Math` for « mathbf »): noise, not counted. A word that the query begins
+ * (`slerp` for « sl ») or that covers three quarters of it (`quaternion` for « quaternions »)
+ * counts, and so does a word that Pagefind matched otherwise (its stemming).
+ * @param {string} word the page's word at the match (`Math.cos`)
+ * @param {string[]} query the query's words (`wordKey`)
+ */
+export function weakMatch(word, query) {
+  const strong = (/** @type {string} */ t) => query.some((q) => t.startsWith(q) || (q.startsWith(t) && t.length >= 0.75 * q.length));
+  const related = tokens(word).filter((t) => query.some((q) => t.startsWith(q) || q.startsWith(t)));
+  return related.length > 0 && !related.some(strong);
+}
+
+/**
  * A section's score. In each kind of place above prose (names, title, headings), each word
  * matched counts in full once and a tenth for each repeat (three names that all hold
  * « quaternion » do not outweigh the section named « quaternion »; names that hold two words of
  * the query outweigh names that repeat one); prose hits are saturated.
  * @param {PagefindSubResult} sub
  * @param {string[]} [words] the page's words, by location (Pagefind's `content`, split on spaces)
+ * @param {string[]} [query] the query's words (`wordKey`); without them, every match counts
  */
-export function sectionScore(sub, words = []) {
+export function sectionScore(sub, words = [], query = []) {
   const seen = new Set();
   let prose = 0;
   let strong = 0;
   const locations = [...(sub.weighted_locations ?? [])].sort((x, y) => y.balanced_score - x.balanced_score);
   for (const l of locations) {
+    const word = words[l.location] ?? '';
+    if (query.length && weakMatch(word, query)) continue;
     if (l.weight <= 1) {
       prose += l.balanced_score;
       continue;
     }
-    const key = `${l.weight} ${wordKey(words[l.location] ?? '')}`;
+    const key = `${l.weight} ${wordKey(word)}`;
     strong += seen.has(key) ? REPEAT * l.balanced_score : l.balanced_score;
     seen.add(key);
   }
@@ -63,24 +90,28 @@ const INTRO = 0.5;
  * counts half for its first section, which introduces the lesson's notion (a page without
  * sections is one result).
  * @param {PagefindData[]} pages Pagefind's results' data, in its order
- * @param {{ limit?: number }} [options]
+ * @param {{ limit?: number, query?: string }} [options] `query`: what was typed, to leave out weak matches
  * @returns {SectionResult[]}
  */
-export function rankSections(pages, { limit = 8 } = {}) {
+export function rankSections(pages, { limit = 8, query = '' } = {}) {
   /** @type {SectionResult[]} */
   const out = [];
+  const keys = query
+    .split(/[\s'’]+/)
+    .map(wordKey)
+    .filter(Boolean);
   for (const page of pages) {
     const lesson = page.meta.title ?? '';
     const words = (page.content ?? '').split(/\s+/);
     const subs = page.sub_results ?? [];
     const anchored = subs.filter((s) => s.url.includes('#'));
-    const intro = subs.filter((s) => !s.url.includes('#')).reduce((n, s) => n + sectionScore(s, words), 0);
+    const intro = subs.filter((s) => !s.url.includes('#')).reduce((n, s) => n + sectionScore(s, words, keys), 0);
     if (!anchored.length) {
       out.push({ url: page.url, section: lesson, lesson, excerpt: page.excerpt, score: intro });
       continue;
     }
     anchored.forEach((s, i) => {
-      const score = sectionScore(s, words) + (i === 0 ? INTRO * intro : 0);
+      const score = sectionScore(s, words, keys) + (i === 0 ? INTRO * intro : 0);
       out.push({ url: s.url, section: s.title, lesson, excerpt: s.excerpt, score });
     });
   }

@@ -111,9 +111,11 @@ export function setupSearch(): void {
     if (mine !== asked || !found) return;
     const pages = await Promise.all(found.results.slice(0, PAGES).map((r) => r.data()));
     if (mine !== asked) return;
-    const sections = rankSections(pages, { limit: SHOWN });
+    const sections = rankSections(pages, { limit: SHOWN, query });
     list.replaceChildren(...sections.map(resultItem));
     list.hidden = sections.length === 0;
+    // the query these results answer (a test, or a tool, waits on it)
+    list.dataset.query = query;
     say(sections.length ? plural(sections.length) : `Aucun résultat pour «\u00a0${query}\u00a0».`);
   };
 

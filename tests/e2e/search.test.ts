@@ -185,6 +185,20 @@ describe('search', () => {
     await context.close();
   });
 
+  it('an index that does not load gives a French message in the status line, and the page goes on', async () => {
+    const { context, page } = await newPage(site, { serviceWorkers: 'block' });
+    await context.route('**/pagefind/**', (route) => route.abort());
+    await page.goto(`${site.url}${LESSON}`);
+    await page.keyboard.press('/');
+    await page.keyboard.type('slerp');
+    await expect
+      .poll(() => page.locator('#recherche-etat').textContent(), { timeout: 15_000 })
+      .toBe('La recherche n’a pas pu se charger (hors ligne avant une première visite\u00a0?)\u00a0: réessayez une fois connecté.');
+    expect(await results(page).count()).toBe(0);
+    expect(await page.locator('h1').textContent()).toContain('Coordonnées polaires');
+    await context.close();
+  });
+
   it('axe finds nothing with the results open, in both themes', async () => {
     const { context, page } = await newPage(site);
     await page.goto(`${site.url}${LESSON}`);

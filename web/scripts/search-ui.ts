@@ -92,7 +92,7 @@ export function startSearch(input: HTMLInputElement, list: HTMLOListElement, sta
       pf = await loadPagefind(base);
     } catch {
       if (mine === asked)
-        say('La recherche n’a pas pu se charger (hors ligne avant une première visite ?)\u00a0: réessayez une fois connecté.');
+        say('La recherche n’a pas pu se charger (hors ligne avant une première visite\u00a0?)\u00a0: réessayez une fois connecté.');
       return;
     }
     const found = await pf.search(query);

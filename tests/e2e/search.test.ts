@@ -162,6 +162,17 @@ describe('search', () => {
     await page.keyboard.press('ArrowUp');
     expect(await page.evaluate(() => document.activeElement?.id), 'ArrowUp from the first result').toBe('recherche');
     await Promise.all([page.waitForURL(/\/chapitre-2\/slerp\/#slerp$/), page.keyboard.press('Enter')]);
+    // a result on the page itself (another section of this lesson): the list folds away
+    await page.keyboard.press('/');
+    await search(page, 'petits angles');
+    const all = await shown(page);
+    const i = all.findIndex((r) => r.url.startsWith('/chapitre-2/slerp/#') && r.url !== '/chapitre-2/slerp/#slerp');
+    expect(i, `another section of this lesson among ${all.map((r) => r.url).join(', ')}`).toBeGreaterThanOrEqual(0);
+    const onPage = results(page).nth(i);
+    const here = all[i].url.slice('/chapitre-2/slerp/'.length);
+    await onPage.click();
+    await expect.poll(() => page.locator('#recherche-resultats').isHidden()).toBe(true);
+    expect(decodeURIComponent(new URL(page.url()).hash)).toBe(here);
     // the section's heading is on the screen, at its top
     await expect
       .poll(() => page.locator('h2#slerp').evaluate((h) => Math.round(h.getBoundingClientRect().top)), { timeout: 5_000 })

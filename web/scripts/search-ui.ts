@@ -10,8 +10,8 @@ interface Pagefind {
   search(q: string): Promise<{ results: { data(): Promise<PagefindData> }[] } | null>;
 }
 
-/** Pages whose sections are ranked: Pagefind's best pages hold the best sections. */
-const PAGES = 6;
+/** Pages whose sections are ranked (Pagefind's best pages hold the best sections), and sections shown. */
+const PAGES = 10;
 const SHOWN = 8;
 
 let loading: Promise<Pagefind> | null = null;
@@ -43,6 +43,7 @@ function excerptNodes(html: string): Node[] {
   });
 }
 
+/** One result: the section's title (the link), the lesson's title, the excerpt. */
 function resultItem(r: ReturnType<typeof rankSections>[number]): HTMLLIElement {
   const li = document.createElement('li');
   const a = document.createElement('a');
@@ -131,6 +132,10 @@ export function startSearch(input: HTMLInputElement, list: HTMLOListElement, sta
       e.preventDefault();
       links()[0]?.click();
     }
+  });
+  // a result on this page only scrolls to its section: fold the list away so that it shows
+  list.addEventListener('click', (e) => {
+    if (e.target instanceof Element && e.target.closest('a')) list.hidden = true;
   });
   list.addEventListener('keydown', (e) => {
     const all = links();

@@ -86,6 +86,7 @@ const standsAlone = (/** @type {Node} */ n) => n.type === 'element' && n.tagName
  */
 function searchTerms(lesson, heading) {
   const id = heading.type === 'element' ? heading.properties?.id : undefined;
+  // with the glossary (task G, web/glossary.mjs): sectionTerms(key, GLOSSARY)
   const text = id ? termsSentence(sectionTerms(`${lesson}#${id}`)) : '';
   if (!text) return null;
   return {

@@ -5,6 +5,8 @@
 // on a phone. The slides cut the same rendered HTML without these sections (web/slides/split.mjs).
 import { fromHtml } from 'hast-util-from-html';
 import { toHtml } from 'hast-util-to-html';
+import { GLOSSARY } from '../glossary.mjs';
+import { sectionTerms, termsSentence } from '../search-terms.mjs';
 
 /** @typedef {import('hast').ElementContent} Node */
 
@@ -94,11 +96,36 @@ const opens = (/** @type {Node} */ n) => n.type === 'element' && (n.tagName === 
 const standsAlone = (/** @type {Node} */ n) => n.type === 'element' && n.tagName === 'section';
 
 /**
- * The lesson's HTML with its heading-led runs wrapped in `<section class="lesson-section">`;
- * what comes before the first heading stays as it is.
- * @param {string} html
+ * The section's other names for the search (web/search-terms.mjs), after its heading: a hidden
+ * paragraph (not shown, not read aloud) that Pagefind indexes with its highest weight, above the
+ * headings (7 for the title, 6 for a section's heading, 1 for prose): a name given there says
+ * where the notion is taught, so `yaw` finds « Trois rotations, dans un ordre ». Null when the
+ * section has none.
+ * @param {string} lesson the lesson's slug, `chapitre-2/blocage-cardan`
+ * @param {Node} heading
+ * @returns {import('hast').Element | null}
  */
-export function sectionize(html) {
+function searchTerms(lesson, heading) {
+  const id = heading.type === 'element' ? heading.properties?.id : undefined;
+  // the section's own other names, and the glossary's terms that list it (French and English)
+  const text = id ? termsSentence(sectionTerms(`${lesson}#${id}`, GLOSSARY)) : '';
+  if (!text) return null;
+  return {
+    type: 'element',
+    tagName: 'p',
+    properties: { className: ['search-terms'], hidden: true, dataPagefindWeight: '10' },
+    children: [{ type: 'text', value: text }],
+  };
+}
+
+/**
+ * The lesson's HTML with its heading-led runs wrapped in `<section class="lesson-section">`;
+ * what comes before the first heading stays as it is. With the lesson's slug, each section
+ * also carries its other names for the search, after its heading.
+ * @param {string} html
+ * @param {string} [lesson]
+ */
+export function sectionize(html, lesson) {
   const tree = fromHtml(html, { fragment: true });
   /** @type {import('hast').RootContent[]} */
   const out = [];
@@ -111,6 +138,11 @@ export function sectionize(html) {
     } else if (standsAlone(node)) current = null;
     if (current && !standsAlone(node)) current.children.push(node);
     else out.push(node);
+  }
+  for (const node of out) {
+    if (node.type !== 'element' || node.tagName !== 'section') continue;
+    const terms = lesson && opens(node.children[0]) ? searchTerms(lesson, node.children[0]) : null;
+    if (terms) node.children.splice(1, 0, terms);
   }
   const chunked = out.flatMap((node) =>
     node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],
@@ -138,7 +170,8 @@ function chunks(section) {
   let run = /** @type {Node[]} */ ([]);
   for (const node of /** @type {Node[]} */ (section.children)) {
     const last = out[out.length - 1];
-    const prev = /** @type {Node[]} */ (last.children).findLast((n) => n.type === 'element');
+    // (the hidden line of a section's other names, for the search, sits after its heading)
+    const prev = /** @type {Node[]} */ (last.children).findLast((n) => n.type === 'element' && !n.properties?.hidden);
     const canCut = prev !== undefined && !opens(prev) && !hasClass(node, 'notes-orateur') && node.type === 'element';
     if (canCut && heightEstimate([...run, node]) > CHUNK_HEIGHT) {
       out.push({ type: 'element', tagName: 'div', properties: { className: ['lesson-section', 'lesson-suite'] }, children: [] });

@@ -99,7 +99,7 @@ export const SEARCH_TERMS = {
 
 /**
  * The other names of one section (`chapitre-2/blocage-cardan#blocage-cardan`): its own, then
- * those of every glossary term that lists the section (its French term and its English names),
+ * the English names of every glossary term whose first section it is,
  * each name once.
  * @param {string} key
  * @param {GlossaryTerm[]} [glossary]
@@ -107,11 +107,15 @@ export const SEARCH_TERMS = {
  */
 export function sectionTerms(key, glossary = []) {
   const own = SEARCH_TERMS[key] ?? {};
-  const listed = glossary.filter((t) => t.sections?.includes(key));
+  // a term goes to the section that teaches it, the first it lists (the others only use it:
+  // naming it there too would tie them with it)
+  const listed = glossary.filter((t) => t.sections?.[0] === key);
   const once = (/** @type {string[]} */ xs) => [...new Set(xs)];
   return {
     en: once([...(own.en ?? []), ...listed.flatMap((t) => t.english ?? [])]),
-    fr: once([...(own.fr ?? []), ...listed.map((t) => t.term)]),
+    // (the French term is in the section's own text already: named again with weight 10, a term
+    // like « logarithme de quaternion » put its section first for « quaternion »)
+    fr: once(own.fr ?? []),
   };
 }
 

@@ -55,8 +55,11 @@ describe('other names of the sections', () => {
     ];
     const t = sectionTerms('chapitre-2/blocage-cardan#blocage-cardan', glossary);
     expect(t.en).toEqual(['gimbal lock', 'gimbal', 'gimbals', 'gimbal lock (aviation)', 'ring']);
-    expect(t.fr).toEqual(['blocage de cardan', 'anneaux de cardan', 'anneau']);
+    // the glossary's French terms are in the sections' own text: only their English names are added
+    expect(t.fr).toEqual(['blocage de cardan', 'anneaux de cardan']);
     expect(sectionTerms('chapitre-9/absente#rien', glossary)).toEqual({ en: [], fr: [] });
+    // a term names only the section it lists first, the one that teaches it
+    expect(sectionTerms('chapitre-2/angles-euler#euler-conventions', glossary).en, 'a section that only uses « anneau »').not.toContain('ring');
   });
 
   it('the hidden line is French, with its no-break spaces', () => {

@@ -99,23 +99,37 @@ const standsAlone = (/** @type {Node} */ n) => n.type === 'element' && n.tagName
  * The section's other names for the search (web/search-terms.mjs), after its heading: a hidden
  * paragraph (not shown, not read aloud) that Pagefind indexes with its highest weight, above the
  * headings (7 for the title, 6 for a section's heading, 1 for prose): a name given there says
- * where the notion is taught, so `yaw` finds « Trois rotations, dans un ordre ». Null when the
- * section has none.
+ * where the notion is taught, so `yaw` finds « Trois rotations, dans un ordre »; then, weighed
+ * less, the English names of the glossary's terms it teaches. None when the section has none.
  * @param {string} lesson the lesson's slug, `chapitre-2/blocage-cardan`
  * @param {Node} heading
- * @returns {import('hast').Element | null}
+ * @returns {import('hast').Element[]}
  */
 function searchTerms(lesson, heading) {
   const id = heading.type === 'element' ? heading.properties?.id : undefined;
-  // the section's own other names, and the glossary's terms that list it (French and English)
-  const text = id ? termsSentence(sectionTerms(`${lesson}#${id}`, GLOSSARY)) : '';
-  if (!text) return null;
-  return {
-    type: 'element',
-    tagName: 'p',
-    properties: { className: ['search-terms'], hidden: true, dataPagefindWeight: '10' },
-    children: [{ type: 'text', value: text }],
-  };
+  if (!id) return [];
+  const key = `${lesson}#${id}`;
+  const own = sectionTerms(key);
+  // the English names of the glossary's terms taught here, at a lower weight: « quaternion
+  // logarithm » would otherwise put its section first for « quaternion »
+  const all = sectionTerms(key, GLOSSARY);
+  const more = { en: all.en.filter((t) => !own.en.includes(t)), fr: [] };
+  /** @type {import('hast').Element[]} */
+  const out = [];
+  for (const [terms, weight] of /** @type {const} */ ([
+    [own, '10'],
+    [more, '2'],
+  ])) {
+    const text = termsSentence(terms);
+    if (text)
+      out.push({
+        type: 'element',
+        tagName: 'p',
+        properties: { className: ['search-terms'], hidden: true, dataPagefindWeight: weight },
+        children: [{ type: 'text', value: text }],
+      });
+  }
+  return out;
 }
 
 /**
@@ -141,8 +155,7 @@ export function sectionize(html, lesson) {
   }
   for (const node of out) {
     if (node.type !== 'element' || node.tagName !== 'section') continue;
-    const terms = lesson && opens(node.children[0]) ? searchTerms(lesson, node.children[0]) : null;
-    if (terms) node.children.splice(1, 0, terms);
+    if (lesson && opens(node.children[0])) node.children.splice(1, 0, ...searchTerms(lesson, node.children[0]));
   }
   const chunked = out.flatMap((node) =>
     node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],

@@ -59,7 +59,9 @@ describe('other names of the sections', () => {
     expect(t.fr).toEqual(['blocage de cardan', 'anneaux de cardan']);
     expect(sectionTerms('chapitre-9/absente#rien', glossary)).toEqual({ en: [], fr: [] });
     // a term names only the section it lists first, the one that teaches it
-    expect(sectionTerms('chapitre-2/angles-euler#euler-conventions', glossary).en, 'a section that only uses « anneau »').not.toContain('ring');
+    expect(sectionTerms('chapitre-2/angles-euler#euler-conventions', glossary).en, 'a section that only uses « anneau »').not.toContain(
+      'ring',
+    );
   });
 
   it('the hidden line is French, with its no-break spaces', () => {

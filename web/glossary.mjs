@@ -127,7 +127,7 @@ const TERMS = [
     forms: ['azimut', 'azimuts'],
     english: ['azimuth'],
     definition:
-      'En coordonnées sphériques et cylindriques, l’angle de la projection du point dans le plan horizontal, mesuré depuis l’axe polaire. Il joue le rôle de la longitude.',
+      'En coordonnées sphériques et cylindriques, l’angle de la projection du point dans le plan horizontal, mesuré depuis l’axe polaire, l’axe des $x$. Il joue le rôle de la longitude.',
     notation: '\\theta',
     sections: ['chapitre-1/polaires-3d#spheriques', 'chapitre-1/polaires-3d#cylindriques'],
   },
@@ -284,7 +284,7 @@ const TERMS = [
     forms: ['direction', 'directions'],
     english: ['direction'],
     definition:
-      'Ce vers quoi pointe un vecteur, indépendamment de sa longueur\u00a0: deux nombres (deux angles, ou un vecteur unitaire). Une direction n’a pas d’orientation\u00a0: tordre une flèche autour d’elle-même ne la change pas.',
+      'Ce vers quoi pointe un vecteur, indépendamment de sa longueur\u00a0: deux nombres libres (deux angles, ou un vecteur unitaire, dont les trois composantes vérifient $\\lVert \\mathbf{u} \\rVert = 1$). Une direction n’a pas d’orientation\u00a0: tordre une flèche autour d’elle-même ne la change pas.',
     notation: '\\mathbf{u} = (\\cos p \\sin h\\ ;\\ -\\sin p\\ ;\\ \\cos p \\cos h)',
     sections: ['chapitre-2/orientation#orientation-direction', 'chapitre-1/spheriques-jeu#vecteurs-polaires'],
   },
@@ -451,7 +451,7 @@ const TERMS = [
     forms: ['plus court chemin'],
     english: ['shortest path', 'shortest arc'],
     definition:
-      'Des deux rotations qui mènent d’une orientation à une autre, celle de moins de 180°. Pour l’interpolation des quaternions, elle s’obtient en remplaçant $\\mathbf{q}_1$ par $-\\mathbf{q}_1$ quand $\\mathbf{q}_0 \\cdot \\mathbf{q}_1 < 0$.',
+      'Des deux rotations autour du même axe qui mènent d’une orientation à une autre, celle de moins de 180°. Pour l’interpolation des quaternions, elle s’obtient en remplaçant $\\mathbf{q}_1$ par $-\\mathbf{q}_1$ quand $\\mathbf{q}_0 \\cdot \\mathbf{q}_1 < 0$.',
     notation: '\\mathbf{q}_0 \\cdot \\mathbf{q}_1 \\geq 0',
     sections: ['chapitre-2/slerp#slerp', 'chapitre-2/difference-produit-scalaire#quaternion-produit-scalaire'],
   },
@@ -565,7 +565,7 @@ const TERMS = [
     id: 'repere-monde',
     term: 'repère du monde',
     forms: ['repère du monde', 'axes du monde'],
-    english: ['world space', 'upright space', 'global frame'],
+    english: ['world space', 'global frame'],
     definition:
       'Le repère fixe de la scène, commun à tous les objets\u00a0; on dit aussi repère global. Une rotation extrinsèque tourne autour de ses axes.',
     sections: ['chapitre-2/matrices#matrices', 'chapitre-2/produit-quaternions#quaternion-produit'],
@@ -621,7 +621,7 @@ const TERMS = [
     forms: ['slerp', 'interpolation sphérique'],
     english: ['slerp', 'spherical linear interpolation'],
     definition:
-      'L’interpolation sphérique de deux quaternions unitaires\u00a0: elle suit le grand arc de l’hypersphère à vitesse angulaire constante, donc la rotation la plus courte, une fois le signe choisi. ω est l’angle entre les quaternions, la moitié de celui de la rotation.',
+      'L’interpolation sphérique de deux quaternions unitaires\u00a0: elle suit le grand arc de l’hypersphère à vitesse angulaire constante\u00a0; le choix du signe en fait la rotation la plus courte. ω est l’angle entre les quaternions, la moitié de celui de la rotation.',
     notation:
       '\\operatorname{slerp}(\\mathbf{q}_0, \\mathbf{q}_1, t) = \\frac{\\sin((1-t)\\omega)}{\\sin\\omega}\\,\\mathbf{q}_0 + \\frac{\\sin(t\\omega)}{\\sin\\omega}\\,\\mathbf{q}_1',
     sections: ['chapitre-2/slerp#slerp', 'chapitre-2/log-exp-puissance#quaternion-log-exp-puissance'],
@@ -682,7 +682,7 @@ const TERMS = [
     english: ['wrapPi', 'wrap angle'],
     definition:
       'La fonction qui ramène un angle dans $]{-180°}\\ ;\\ 180°]$ par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. On a $\\operatorname{wrapPi}(180°) = \\operatorname{wrapPi}(-180°) = 180°$.',
-    notation: '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor',
+    notation: '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor,\\ \\text{puis}\\ {-\\pi} \\mapsto \\pi',
     sections: ['chapitre-2/interpolation-euler#interpolation-euler'],
   },
 ];

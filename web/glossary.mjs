@@ -682,7 +682,8 @@ const TERMS = [
     english: ['wrapPi', 'wrap angle'],
     definition:
       'La fonction qui ramène un angle dans $]{-180°}\\ ;\\ 180°]$ par des tours entiers\u00a0; appliquée à l’écart de deux angles, elle donne le plus court chemin, angle par angle. On a $\\operatorname{wrapPi}(180°) = \\operatorname{wrapPi}(-180°) = 180°$.',
-    notation: '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor,\\ \\text{puis}\\ {-\\pi} \\mapsto \\pi',
+    notation:
+      '\\operatorname{wrapPi}(x) = x - 2\\pi\\left\\lfloor \\frac{x + \\pi}{2\\pi} \\right\\rfloor,\\ \\text{puis}\\ {-\\pi} \\mapsto \\pi',
     sections: ['chapitre-2/interpolation-euler#interpolation-euler'],
   },
 ];

@@ -11,6 +11,13 @@ export interface SectionLink {
   lesson: string;
 }
 
+/**
+ * A test build from another content folder (MATHS3D_CONTENT: a lesson or two written for a
+ * test) has none of the course's sections: its glossary keeps the links that resolve, and the
+ * real build, with every lesson, refuses a reference that does not.
+ */
+const TEST_CONTENT = Boolean(process.env.MATHS3D_CONTENT);
+
 /** Every section of every lesson, by `<lesson-slug>#<section-id>`. */
 async function sectionIndex(): Promise<Map<string, SectionLink>> {
   const index = new Map<string, SectionLink>();
@@ -25,7 +32,7 @@ async function sectionIndex(): Promise<Map<string, SectionLink>> {
 
 /**
  * The links of each term's `sections`, by term id; throws, in French, on a reference that does
- * not resolve.
+ * not resolve (in a test build from another content folder, leaves it out).
  */
 export async function resolveSections(terms: { id: string; term: string; sections: string[] }[]): Promise<Map<string, SectionLink[]>> {
   const index = await sectionIndex();
@@ -33,14 +40,16 @@ export async function resolveSections(terms: { id: string; term: string; section
   for (const t of terms) {
     out.set(
       t.id,
-      t.sections.map((ref) => {
-        const link = index.get(ref);
-        if (!link)
-          throw new Error(
-            `glossaire (web/glossary.mjs), terme « ${t.term} » : la section « ${ref} » n’existe pas (attendu : « chapitre-n/leçon#identifiant-de-section »)`,
-          );
-        return link;
-      }),
+      t.sections
+        .map((ref) => {
+          const link = index.get(ref);
+          if (!link && !TEST_CONTENT)
+            throw new Error(
+              `glossaire (web/glossary.mjs), terme « ${t.term} » : la section « ${ref} » n’existe pas (attendu : « chapitre-n/leçon#identifiant-de-section »)`,
+            );
+          return link;
+        })
+        .filter((l): l is SectionLink => l !== undefined),
     );
   }
   return out;

@@ -38,6 +38,8 @@ const EXPECTED: [string, string][] = [
   ['atan2', '/chapitre-1/cartesiennes-atan2/#atan2'],
   ['sphériques', '/chapitre-1/polaires-3d/#spheriques'],
   ['matrice de rotation', '/chapitre-2/matrices/#matrices'],
+  // a hyphenated word of the course, split as Pagefind splits the page's words
+  ['demi-angle', '/chapitre-2/quaternions/#quaternion-axe-angle'],
 ];
 
 const field = (page: Page) => page.locator('#recherche');
@@ -49,7 +51,7 @@ async function search(page: Page, query: string): Promise<void> {
   await expect
     .poll(() => page.locator('#recherche-resultats').getAttribute('data-query'), { timeout: 15_000, message: `réponse à « ${query} »` })
     .toBe(query);
-  await expect.poll(() => page.locator('#recherche-etat').textContent()).toMatch(/trouvées?|Aucun résultat/);
+  await expect.poll(() => page.locator('#recherche-etat').textContent()).toMatch(/trouvées?|les plus proches|Aucun résultat/);
 }
 
 /** The results shown: path + anchor (decoded) and the section's title. */
@@ -146,6 +148,39 @@ describe('search', () => {
     expect(await first.locator('.search-result-lesson').textContent()).toBe('Le blocage de cardan');
     expect((await first.locator('.search-result-excerpt mark').allTextContents()).map((t) => t.toLowerCase())).toContain('gimbal');
     await context.close();
+  });
+
+  it('Enter opens the first result of what is typed: once it comes when typed fast, never the former query’s', async () => {
+    const { context, page } = await newPage(site);
+    await page.goto(`${site.url}${LESSON}`);
+    await page.keyboard.press('/');
+    await page.keyboard.type('gimbal');
+    await page.keyboard.press('Enter');
+    await page.waitForURL(/\/chapitre-2\/blocage-cardan\//, { timeout: 15_000 });
+    await page.keyboard.press('/');
+    await search(page, 'slerp');
+    await field(page).fill('atan2');
+    await page.keyboard.press('Enter');
+    await page.waitForURL(/\/chapitre-1\/cartesiennes-atan2\/#atan2$/, { timeout: 15_000 });
+    await context.close();
+  });
+
+  it('a pasted page of text neither widens a phone’s screen nor fills the status line; without JavaScript there is no field', async () => {
+    const { context, page } = await newPage(site, { viewport: { width: 390, height: 844 } });
+    await page.goto(`${site.url}${LESSON}`);
+    await field(page).focus();
+    await field(page).fill('x'.repeat(10_000));
+    await expect.poll(() => page.locator('#recherche-etat').textContent(), { timeout: 15_000 }).toMatch(/Aucun résultat|trouvée|proches/);
+    const status = (await page.locator('#recherche-etat').textContent()) ?? '';
+    expect(status.length, `the status line: ${status.slice(0, 80)}`).toBeLessThan(80);
+    const wide = await page.evaluate(() => ({ page: document.documentElement.scrollWidth, screen: innerWidth }));
+    expect(wide.page, 'the page scrolls sideways').toBeLessThanOrEqual(wide.screen);
+    await context.close();
+    const off = await site.browser.newContext({ javaScriptEnabled: false });
+    const plain = await off.newPage();
+    await plain.goto(`${site.url}${LESSON}`);
+    expect(await plain.locator('.site-search').isVisible(), 'the search field without JavaScript').toBe(false);
+    await off.close();
   });
 
   it('Enter opens the first result at its section; arrows walk the results', async () => {

@@ -96,10 +96,8 @@ const INTRO = 0.5;
 export function rankSections(pages, { limit = 8, query = '' } = {}) {
   /** @type {SectionResult[]} */
   const out = [];
-  const keys = query
-    .split(/[\s'’]+/)
-    .map(wordKey)
-    .filter(Boolean);
+  // split as the page's words are: « demi-angle » is « demi » and « angle » there too
+  const keys = query.split(/[\s'’]+/).flatMap(tokens);
   for (const page of pages) {
     const lesson = page.meta.title ?? '';
     const words = (page.content ?? '').split(/\s+/);

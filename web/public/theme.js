@@ -1,9 +1,11 @@
-// Applies the reader's chosen theme before the page paints (an external file: the CSP allows
+// Marks the page as scripted and applies the reader's chosen theme before the page paints (an external file: the CSP allows
 // no inline script). A missing or corrupt choice falls back to the system's preference.
 // Then the projector settings (web/slides/projector-state.mjs holds the same rules; a test
 // checks that both read every stored value alike): a corrupt value is ignored.
 (() => {
   const root = document.documentElement;
+  // scripts run: what needs them may show (the search field; without them it would be a dead control)
+  root.classList.add('js');
   try {
     const t = localStorage.getItem('maths3d:theme');
     if (t === 'clair' || t === 'sombre') root.dataset.theme = t;

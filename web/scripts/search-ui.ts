@@ -63,7 +63,10 @@ function resultItem(r: ReturnType<typeof rankSections>[number]): HTMLLIElement {
   return li;
 }
 
-const plural = (n: number) => (n > 1 ? `${n} sections trouvées` : '1 section trouvée');
+const plural = (n: number) => (n >= SHOWN ? `Les ${n} sections les plus proches` : n > 1 ? `${n} sections trouvées` : '1 section trouvée');
+
+/** The query as the status line repeats it: at most 40 characters (a pasted page is not read out whole). */
+const quoted = (q: string) => (q.length > 40 ? `${q.slice(0, 40)}…` : q);
 
 /**
  * Wires the header's search field (already focused, maybe with a query typed meanwhile): its
@@ -72,6 +75,8 @@ const plural = (n: number) => (n > 1 ? `${n} sections trouvées` : '1 section tr
 export function startSearch(input: HTMLInputElement, list: HTMLOListElement, status: HTMLElement): void {
   const base = document.body.dataset.base ?? '/';
   let asked = 0;
+  /** Enter came before the results of what is typed: open the first once they are shown. */
+  let openWhenShown = false;
 
   const say = (text: string) => {
     status.textContent = text;
@@ -86,6 +91,8 @@ export function startSearch(input: HTMLInputElement, list: HTMLOListElement, sta
   const run = async () => {
     const query = input.value.trim();
     const mine = ++asked;
+    // the shown results answer another query from now on: Enter waits for this one's
+    delete list.dataset.query;
     if (!query) return close();
     let pf: Pagefind;
     try {
@@ -105,7 +112,11 @@ export function startSearch(input: HTMLInputElement, list: HTMLOListElement, sta
     list.hidden = sections.length === 0;
     // the query these results answer (a test, or a tool, waits on it)
     list.dataset.query = query;
-    say(sections.length ? plural(sections.length) : `Aucun résultat pour «\u00a0${query}\u00a0».`);
+    say(sections.length ? plural(sections.length) : `Aucun résultat pour «\u00a0${quoted(query)}\u00a0».`);
+    if (openWhenShown) {
+      openWhenShown = false;
+      links()[0]?.click();
+    }
   };
 
   // coming back to a query shows its results again
@@ -130,7 +141,9 @@ export function startSearch(input: HTMLInputElement, list: HTMLOListElement, sta
       links()[0]?.focus();
     } else if (e.key === 'Enter') {
       e.preventDefault();
-      links()[0]?.click();
+      // the first result of what is typed: now if shown, or once it comes (never a former query's)
+      if (list.dataset.query === input.value.trim()) links()[0]?.click();
+      else openWhenShown = input.value.trim() !== '';
     }
   });
   // a result on this page only scrolls to its section: fold the list away so that it shows

@@ -69,14 +69,14 @@ const plural = (n: number) => (n >= SHOWN ? `Les ${n} sections les plus proches`
 const quoted = (q: string) => (q.length > 40 ? `${q.slice(0, 40)}…` : q);
 
 /**
- * Wires the header's search field (already focused, maybe with a query typed meanwhile): its
- * results, its keys, and Pagefind, which starts loading now.
+ * Wires the header's search field (already focused, maybe with a query typed meanwhile, and
+ * Enter pressed: `enterPressed`): its results, its keys, and Pagefind, which starts loading now.
  */
-export function startSearch(input: HTMLInputElement, list: HTMLOListElement, status: HTMLElement): void {
+export function startSearch(input: HTMLInputElement, list: HTMLOListElement, status: HTMLElement, enterPressed = false): void {
   const base = document.body.dataset.base ?? '/';
   let asked = 0;
-  /** Enter came before the results of what is typed: open the first once they are shown. */
-  let openWhenShown = false;
+  /** Enter came before the results of what is typed (maybe before this module): open the first once they are shown. */
+  let openWhenShown = enterPressed;
 
   const say = (text: string) => {
     status.textContent = text;

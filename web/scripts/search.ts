@@ -19,11 +19,23 @@ export function setupSearch(): void {
   const list = document.querySelector<HTMLOListElement>('#recherche-resultats');
   const status = document.querySelector<HTMLElement>('#recherche-etat');
   if (!input || !list || !status) return;
+  // an Enter typed before the search has loaded opens the first result once it comes
+  let early = false;
+  const enter = (e: KeyboardEvent) => {
+    if (e.key === 'Enter') {
+      e.preventDefault();
+      early = input.value.trim() !== '';
+    }
+  };
+  input.addEventListener('keydown', enter);
   input.addEventListener(
     'focus',
     () => {
       import('./search-ui').then(
-        (m) => m.startSearch(input, list, status),
+        (m) => {
+          input.removeEventListener('keydown', enter);
+          m.startSearch(input, list, status, early);
+        },
         () => {
           status.textContent = 'La recherche n’a pas pu se charger\u00a0: rechargez la page une fois connecté.';
         },

@@ -9,10 +9,13 @@ import { applySettings, DEFAULTS, KEY, LIMITS, percentText, readSettings } from 
 
 const themeJs = fs.readFileSync(path.resolve(import.meta.dirname, '../../web/public/theme.js'), 'utf8');
 
-/** A stand-in for <html>: its dataset and the custom properties of its style. */
+/** A stand-in for <html>: its dataset, its classes and the custom properties of its style. */
 function fakeRoot() {
   const props = new Map<string, string>();
+  const classes = new Set<string>();
   return {
+    classList: { add: (c: string) => void classes.add(c) },
+    classes,
     dataset: {} as Record<string, string>,
     style: {
       setProperty: (k: string, v: string) => void props.set(k, v),
@@ -89,6 +92,20 @@ describe('projector settings', () => {
 
   it('theme.js survives a storage that throws, and applies nothing', () => {
     expect(runThemeJs('{"on": true}', true)).toEqual({ dataset: {}, props: {} });
+  });
+
+  it('theme.js marks the page as scripted (class js: the search field shows only then), storage or not', () => {
+    for (const throwing of [false, true]) {
+      const root = fakeRoot();
+      const localStorage = {
+        getItem: () => {
+          if (throwing) throw new Error('SecurityError');
+          return null;
+        },
+      };
+      vm.runInNewContext(themeJs, { document: { documentElement: root }, localStorage });
+      expect([...root.classes], `classes of <html> (storage ${throwing ? 'throwing' : 'empty'})`).toEqual(['js']);
+    }
   });
 
   it('says percentages the French way, with a no-break space', () => {

@@ -215,12 +215,19 @@ describe('quaternion-norme-conjugue', () => {
 
 describe('the notation of the products', () => {
   it('writes the Hamilton product by juxtaposition in the widgets: the dot only in the dot product q · q', async () => {
+    // a figure far down is laid out only near the screen (content-visibility): its innerText is
+    // empty until then, so each is brought on screen and read once it has text
+    const shownText = async (id: string) => {
+      await fig(id).scrollIntoViewIfNeeded();
+      await expect.poll(async () => (await fig(id).innerText()).length, { message: `${id} laid out` }).toBeGreaterThan(100);
+      return fig(id).innerText();
+    };
     for (const id of ['quaternion-negation-identite', 'quaternion-norme-conjugue']) {
-      const text = (await fig(id).innerText()).replace(/‖q‖² = q · q/g, '');
+      const text = (await shownText(id)).replace(/‖q‖² = q · q/g, '');
       expect(text.match(/.{0,12}·.{0,12}/g), `${id} : un point hors du produit scalaire`).toBeNull();
     }
-    expect(await fig('quaternion-negation-identite').innerText()).toContain('q [−1 (0 0 0)]');
-    expect(await fig('quaternion-norme-conjugue').innerText()).toContain('r q, r appliqué après q');
+    expect(await shownText('quaternion-negation-identite')).toContain('q [−1 (0 0 0)]');
+    expect(await shownText('quaternion-norme-conjugue')).toContain('r q, r appliqué après q');
   });
 });
 

@@ -157,15 +157,21 @@ export function sectionize(html, lesson) {
     if (node.type !== 'element' || node.tagName !== 'section') continue;
     if (lesson && opens(node.children[0])) node.children.splice(1, 0, ...searchTerms(lesson, node.children[0]));
   }
-  const chunked = out.flatMap((node) =>
-    node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],
-  );
+  // (cutting long sections into chunks, `chunks` below, is off: a figure in a later chunk moved
+  // under the reader when the chunks above it were laid out at another width — see the README)
+  const chunked = CHUNKED
+    ? out.flatMap((node) =>
+        node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],
+      )
+    : out;
   for (const node of chunked) if (node.type === 'element' && (node.tagName === 'section' || hasClass(node, 'lesson-section'))) sized(node);
   return toHtml({ type: 'root', children: chunked });
 }
 
 /** The estimated height (px, phone) past which a section goes on in a chunk of its own. */
 export const CHUNK_HEIGHT = 2400;
+/** Whether long sections are cut into chunks (off: measured, not yet safe; see sectionize). */
+const CHUNKED = false;
 
 /**
  * A long section cut into chunks the browser lays out one by one (a two-topic lesson is two

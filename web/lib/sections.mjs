@@ -158,7 +158,7 @@ export function sectionize(html, lesson) {
     if (lesson && opens(node.children[0])) node.children.splice(1, 0, ...searchTerms(lesson, node.children[0]));
   }
   // (cutting long sections into chunks, `chunks` below, is off: a figure in a later chunk moved
-  // under the reader when the chunks above it were laid out at another width — see the README)
+  // under the reader when the chunks above it were laid out at another width, and its estimate fell short at 360 px)
   const chunked = CHUNKED
     ? out.flatMap((node) =>
         node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],

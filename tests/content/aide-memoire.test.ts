@@ -9,7 +9,7 @@ import { fromHtml } from 'hast-util-from-html';
 import { toText } from 'hast-util-to-text';
 import type { Element, Nodes } from 'hast';
 import { describe, expect, it } from 'vitest';
-import { dist, root } from '../helpers/lessons';
+import { AIDE_MEMOIRE_GROUPS, dist, root } from '../helpers/lessons';
 
 const page = fs.readFileSync(path.join(dist, 'aide-memoire/index.html'), 'utf8');
 const source = fs.readFileSync(path.join(root, 'web/revision/aide-memoire.md'), 'utf8');
@@ -37,14 +37,7 @@ const ids = (file: string) => new Set([...fs.readFileSync(file, 'utf8').matchAll
 
 describe('the aide-mémoire', () => {
   it('groups the formulas by topic', () => {
-    expect(groups().map((g) => g.title)).toEqual([
-      'Coordonnées',
-      'Matrices',
-      'Angles d’Euler',
-      'Quaternions',
-      'Conversions',
-      'Interpolation',
-    ]);
+    expect(groups().map((g) => g.title)).toEqual(AIDE_MEMOIRE_GROUPS);
   });
 
   it.each(groups().map((g) => [g.title, g]))('%s: every formula has its section’s link, its formula and a computed example', (_, g) => {

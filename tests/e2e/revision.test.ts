@@ -4,6 +4,7 @@
 import fs from 'node:fs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { newPage, openSite, pdfPages, type Site } from './browser';
+import { AIDE_MEMOIRE_GROUPS } from '../helpers/lessons';
 
 let site: Site;
 beforeAll(async () => {
@@ -17,14 +18,7 @@ describe('the aide-mémoire', () => {
     await page.goto(`${site.url}/aide-memoire/`, { waitUntil: 'networkidle' });
     await page.emulateMedia({ media: 'print' });
     const groups = await page.locator('.aide-memoire h2').allTextContents();
-    expect(groups, 'the formula groups').toEqual([
-      'Coordonnées',
-      'Matrices',
-      'Angles d’Euler',
-      'Quaternions',
-      'Conversions',
-      'Interpolation',
-    ]);
+    expect(groups, 'the formula groups').toEqual(AIDE_MEMOIRE_GROUPS);
     expect(await page.locator('.site-header').isVisible(), 'the site header is not printed').toBe(false);
     const pdf = await page.pdf({ preferCSSPageSize: true, printBackground: true });
     fs.mkdirSync('tests/.artifacts', { recursive: true });

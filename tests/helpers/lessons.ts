@@ -73,3 +73,6 @@ export function testOutDir(prefix: string): string {
   fs.mkdirSync(parent, { recursive: true });
   return fs.mkdtempSync(path.join(parent, prefix));
 }
+
+/** The aide-mémoire's formula groups, in order (web/revision/aide-memoire.md's `##` headings). */
+export const AIDE_MEMOIRE_GROUPS = ['Coordonnées', 'Matrices', 'Angles d’Euler', 'Quaternions', 'Conversions', 'Interpolation'];

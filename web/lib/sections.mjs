@@ -53,9 +53,9 @@ function measure(nodes, m = { chars: 0, displays: 0, figures: 0, blocks: 0, rows
  * a figure + 45 a block, within −33 %/+23 %), then × 1,5; a figure now counts 1 100, for the phone
  * figures that stack a plot under their stage (nlerp: 4 252 px for 4 200), 60 more a row of
  * their readout tables (lesson 16's comparison table: 3 308 px for 3 185) and 0,5 a character of
- * its controls and readouts, plus 100 px: the chunks of a long section (about 2 400 px each) are
- * short enough for one figure to be most of one (angles-euler: 2 517 px at 360 px for 2 100 from
- * the figure count alone); checked in tests/e2e/pages.test.ts at 360, 412 and 1 280 px.
+ * its controls and readouts, plus 100 px: a short run of text around one figure is mostly that
+ * figure (angles-euler: 2 517 px at 360 px for 2 100 from the figure count alone); checked in
+ * tests/e2e/pages.test.ts at 360, 412 and 1 280 px.
  * @param {Node[]} nodes
  */
 export function heightEstimate(nodes) {
@@ -67,7 +67,7 @@ export function heightEstimate(nodes) {
 /**
  * The same over-estimate on a wide screen (px): the prose runs about 0,65 as tall as on a
  * phone, a figure and its readout tables no less (a wide figure beside its panel keeps its
- * height: a chunk of the slerp lesson, 1 545 px at 1 280 px for 1 495 from 0,65 × the phone's).
+ * height: a run of the slerp lesson, 1 545 px at 1 280 px for 1 495 from 0,65 × the phone's).
  * @param {Node[]} nodes
  */
 export function wideHeightEstimate(nodes) {
@@ -156,48 +156,7 @@ export function sectionize(html, lesson) {
   for (const node of out) {
     if (node.type !== 'element' || node.tagName !== 'section') continue;
     if (lesson && opens(node.children[0])) node.children.splice(1, 0, ...searchTerms(lesson, node.children[0]));
+    sized(node);
   }
-  // (cutting long sections into chunks, `chunks` below, is off: a figure in a later chunk moved
-  // under the reader when the chunks above it were laid out at another width, and its estimate fell short at 360 px)
-  const chunked = CHUNKED
-    ? out.flatMap((node) =>
-        node.type === 'element' && node.tagName === 'section' && hasClass(node, 'lesson-section') ? chunks(node) : [node],
-      )
-    : out;
-  for (const node of chunked) if (node.type === 'element' && (node.tagName === 'section' || hasClass(node, 'lesson-section'))) sized(node);
-  return toHtml({ type: 'root', children: chunked });
-}
-
-/** The estimated height (px, phone) past which a section goes on in a chunk of its own. */
-export const CHUNK_HEIGHT = 2400;
-/** Whether long sections are cut into chunks (off: measured, not yet safe; see sectionize). */
-const CHUNKED = false;
-
-/**
- * A long section cut into chunks the browser lays out one by one (a two-topic lesson is two
- * sections of 20 screens each, all laid out at load otherwise): the section keeps its heading and
- * what follows up to about CHUNK_HEIGHT, each further run goes in a
- * `<div class="lesson-section lesson-suite">` after it. Cuts fall between the section's own
- * blocks only, never right after a heading nor before speaker notes (they stay with what they
- * speak of).
- * @param {import('hast').Element} section
- * @returns {import('hast').Element[]}
- */
-function chunks(section) {
-  /** @type {import('hast').Element[]} */
-  const out = [{ ...section, children: [] }];
-  let run = /** @type {Node[]} */ ([]);
-  for (const node of /** @type {Node[]} */ (section.children)) {
-    const last = out[out.length - 1];
-    // (the hidden line of a section's other names, for the search, sits after its heading)
-    const prev = /** @type {Node[]} */ (last.children).findLast((n) => n.type === 'element' && !n.properties?.hidden);
-    const canCut = prev !== undefined && !opens(prev) && !hasClass(node, 'notes-orateur') && node.type === 'element';
-    if (canCut && heightEstimate([...run, node]) > CHUNK_HEIGHT) {
-      out.push({ type: 'element', tagName: 'div', properties: { className: ['lesson-section', 'lesson-suite'] }, children: [] });
-      run = [];
-    }
-    out[out.length - 1].children.push(node);
-    run.push(node);
-  }
-  return out;
+  return toHtml({ type: 'root', children: out });
 }
